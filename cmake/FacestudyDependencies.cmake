@@ -1,0 +1,41 @@
+# Finds every dependency facestudy builds with, from Debian 12 packages only.
+# A missing one stops configure with the Debian package that provides it.
+
+find_package(PkgConfig)
+if(NOT PkgConfig_FOUND)
+  message(FATAL_ERROR "pkg-config not found: apt-get install pkg-config (or run scripts/setup-debian.sh)")
+endif()
+
+macro(facestudy_require_package name debian)
+  find_package(${name} ${ARGN} QUIET)
+  if(NOT ${name}_FOUND)
+    message(FATAL_ERROR "${name} not found: apt-get install ${debian} (or run scripts/setup-debian.sh)")
+  endif()
+endmacro()
+
+macro(facestudy_require_pkgconfig prefix module debian)
+  pkg_check_modules(${prefix} QUIET IMPORTED_TARGET ${module})
+  if(NOT ${prefix}_FOUND)
+    message(FATAL_ERROR "${module} (pkg-config) not found: apt-get install ${debian} (or run scripts/setup-debian.sh)")
+  endif()
+endmacro()
+
+facestudy_require_package(Eigen3 libeigen3-dev 3.4 NO_MODULE)
+facestudy_require_package(Boost libboost-math-dev 1.74)
+facestudy_require_package(nlohmann_json nlohmann-json3-dev 3.10)
+facestudy_require_package(CLI11 libcli11-dev)
+facestudy_require_package(SQLite3 libsqlite3-dev)
+facestudy_require_pkgconfig(TOMLPP tomlplusplus libtomlplusplus-dev)
+facestudy_require_pkgconfig(STB stb libstb-dev)
+facestudy_require_pkgconfig(GLFW glfw3>=3.3 libglfw3-dev)
+facestudy_require_pkgconfig(EGL egl libegl-dev)
+facestudy_require_pkgconfig(GL gl libgl-dev)
+facestudy_require_pkgconfig(FFMPEG "libavcodec>=59;libavformat>=59;libswscale>=6;libavutil>=57" "libavcodec-dev libavformat-dev libswscale-dev libavutil-dev")
+facestudy_require_pkgconfig(X264 x264 libx264-dev)
+
+if(FACESTUDY_BUILD_TESTS)
+  facestudy_require_package(GTest libgtest-dev)
+endif()
+if(FACESTUDY_BUILD_BENCH)
+  facestudy_require_package(benchmark libbenchmark-dev)
+endif()

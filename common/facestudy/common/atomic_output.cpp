@@ -1,0 +1,85 @@
+#include "facestudy/common/atomic_output.h"
+
+#include <unistd.h>
+
+#include <system_error>
+
+#include "facestudy/common/input_error.h"
+
+namespace facestudy {
+namespace fs = std::filesystem;
+
+namespace {
+fs::path TempSibling(const fs::path& path) {
+  fs::path tmp = path;
+  tmp += ".tmp-" + std::to_string(::getpid());
+  return tmp;
+}
+}  // namespace
+
+AtomicFile::AtomicFile(fs::path path) : path_(std::move(path)), tmp_(TempSibling(path_)) {
+  if (path_.has_parent_path()) {
+    std::error_code ec;
+    fs::create_directories(path_.parent_path(), ec);
+  }
+  out_.open(tmp_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw InputError(path_.string(), 0, "cannot be written (folder missing or read-only)");
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) {
+    out_.close();
+    std::error_code ec;
+    fs::remove(tmp_, ec);
+  }
+}
+
+void AtomicFile::Commit() {
+  out_.flush();
+  const bool ok = static_cast<bool>(out_);
+  out_.close();
+  if (!ok) throw InputError(path_.string(), 0, "write failed (disk full?)");
+  std::error_code ec;
+  fs::rename(tmp_, path_, ec);
+  if (ec) throw InputError(path_.string(), 0, "cannot rename into place: " + ec.message());
+  committed_ = true;
+}
+
+void WriteFileAtomically(const fs::path& path, const std::string& bytes) {
+  AtomicFile f(path);
+  f.stream().write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  f.Commit();
+}
+
+AtomicFolder::AtomicFolder(fs::path path) : path_(std::move(path)), tmp_(TempSibling(path_)) {
+  std::error_code ec;
+  fs::remove_all(tmp_, ec);
+  fs::create_directories(tmp_, ec);
+  if (ec) throw InputError(path_.string(), 0, "cannot be created: " + ec.message());
+}
+
+AtomicFolder::~AtomicFolder() {
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove_all(tmp_, ec);
+  }
+}
+
+void AtomicFolder::Commit() {
+  std::error_code ec;
+  if (fs::exists(path_)) {
+    fs::path old = path_;
+    old += ".old-" + std::to_string(::getpid());
+    fs::rename(path_, old, ec);
+    if (ec)
+      throw InputError(path_.string(), 0, "cannot replace the existing folder: " + ec.message());
+    fs::rename(tmp_, path_, ec);
+    fs::remove_all(old);
+  } else {
+    fs::rename(tmp_, path_, ec);
+  }
+  if (ec) throw InputError(path_.string(), 0, "cannot rename into place: " + ec.message());
+  committed_ = true;
+}
+
+}  // namespace facestudy

@@ -1,0 +1,15 @@
+# runner: the experiment runner and the `facestudy` executable.
+
+add_library(facestudy_cli
+  cli/actors_command.cpp
+  cli/convert_command.cpp
+  cli/inspect_command.cpp)
+target_include_directories(facestudy_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(facestudy_cli
+  PUBLIC facestudy_stimuli_core CLI11::CLI11
+  PRIVATE facestudy_warnings nlohmann_json::nlohmann_json)
+
+add_executable(facestudy cli/main.cpp)
+target_link_libraries(facestudy PRIVATE facestudy_cli facestudy_warnings)
+# The executable sits at the top of the build folder: build/release/facestudy.
+set_target_properties(facestudy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,16 @@
+#pragma once
+// The subcommands of `facestudy`. Each Add*Command registers its options on `app` and a
+// callback that runs it; the callback throws InputError for bad input (exit 2).
+
+#include <CLI/CLI.hpp>
+
+namespace facestudy::cli {
+
+void AddActorsCommand(CLI::App& app);
+void AddConvertCommand(CLI::App& app);
+void AddInspectCommand(CLI::App& app);
+
+// Prints a reader's warnings as `facestudy: warning: <file>: <warning>` on stderr.
+void PrintWarnings(const std::string& file, const std::vector<std::string>& warnings);
+
+}  // namespace facestudy::cli

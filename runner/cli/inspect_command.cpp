@@ -1,0 +1,138 @@
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "facestudy/common/input_error.h"
+#include "runner/cli/commands.h"
+#include "stimuli/mocap/c3d.h"
+#include "stimuli/mocap/marker_file.h"
+#include "stimuli/model/obj.h"
+
+namespace facestudy::cli {
+
+namespace {
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+json InspectMarkers(const std::string& path) {
+  std::vector<std::string> warnings;
+  json j;
+  mocap::MarkerSequence seq;
+  if (mocap::MarkerFormatOf(path) == mocap::MarkerFormat::kC3d) {
+    mocap::C3dInfo info;
+    seq = mocap::ReadC3d(path, &info);
+    warnings = info.warnings;
+    const char* proc = info.processor == mocap::C3dProcessor::kIntel ? "intel"
+                       : info.processor == mocap::C3dProcessor::kDec ? "dec"
+                                                                     : "mips";
+    j["c3d"] = {{"processor", proc},
+                {"point_format", info.float_data ? "float" : "int16"},
+                {"scale", info.scale},
+                {"analog_channels", info.analog_channels},
+                {"analog_samples_per_frame", info.analog_samples_per_frame},
+                {"declared_frames", info.declared_frames}};
+    j["units"] = info.units;
+  } else {
+    seq = mocap::ReadMarkerFile(path, &warnings);
+    j["units"] = "mm";
+  }
+  j["file"] = path;
+  j["format"] = fs::path(path).extension().string().substr(1);
+  j["rate_hz"] = seq.rate_hz;
+  j["frames"] = seq.frames();
+  j["first_frame"] = seq.first_frame;
+  j["duration_s"] = seq.duration_s();
+  j["markers"] = seq.markers();
+  j["labels"] = seq.labels;
+  const auto gaps = mocap::FindGaps(seq);
+  json per = json::array();
+  int longest = 0;
+  for (const auto& g : gaps) longest = std::max(longest, g.length);
+  for (int m = 0; m < seq.markers(); ++m) {
+    int n = 0, missing = 0;
+    for (const auto& g : gaps)
+      if (g.marker == m) ++n, missing += g.length;
+    if (n) per.push_back({{"label", seq.labels[m]}, {"gaps", n}, {"missing_frames", missing}});
+  }
+  j["missing_samples"] = mocap::CountMissing(seq);
+  j["gaps"] = {{"count", gaps.size()}, {"longest_frames", longest}, {"markers_with_gaps", per}};
+  j["warnings"] = warnings;
+  return j;
+}
+
+json InspectObjFolder(const std::string& path) {
+  std::vector<std::string> warnings;
+  const auto model = model::ReadObjFolder(path, &warnings);
+  json shapes = json::array();
+  for (int i = 0; i < model.shape_count(); ++i)
+    shapes.push_back({{"label", model.labels[i]},
+                      {"max_displacement_mm", model.deltas[i].colwise().norm().maxCoeff()}});
+  const auto& v = model.neutral.vertices;
+  const Eigen::Vector3d lo = v.rowwise().minCoeff(), hi = v.rowwise().maxCoeff();
+  return {
+      {"folder", path},
+      {"format", "obj-folder"},
+      {"vertices", model.neutral.vertex_count()},
+      {"triangles", model.neutral.face_count()},
+      {"uvs", model.neutral.uvs.cols() > 0},
+      {"texture", model.texture.empty() ? "" : model.texture.filename().string()},
+      {"bounding_box_mm", {{"min", {lo.x(), lo.y(), lo.z()}}, {"max", {hi.x(), hi.y(), hi.z()}}}},
+      {"shapes", shapes},
+      {"warnings", warnings}};
+}
+
+void PrintText(const json& j) {
+  if (j["format"] == "obj-folder") {
+    std::printf(
+        "%s: OBJ folder\n  vertices   %d\n  triangles  %d\n  texture    %s\n  shapes     %zu\n",
+        j["folder"].get<std::string>().c_str(), j["vertices"].get<int>(), j["triangles"].get<int>(),
+        j["texture"].get<std::string>().empty() ? "(none)"
+                                                : j["texture"].get<std::string>().c_str(),
+        j["shapes"].size());
+    for (const auto& s : j["shapes"])
+      std::printf("    %-6s max %.2f mm\n", s["label"].get<std::string>().c_str(),
+                  s["max_displacement_mm"].get<double>());
+    return;
+  }
+  std::printf("%s: %s\n", j["file"].get<std::string>().c_str(),
+              j["format"].get<std::string>().c_str());
+  if (j.contains("c3d")) {
+    const auto& c = j["c3d"];
+    std::printf("  processor  %s, %s points, %d analog channels (skipped)\n",
+                c["processor"].get<std::string>().c_str(),
+                c["point_format"].get<std::string>().c_str(), c["analog_channels"].get<int>());
+  }
+  std::printf(
+      "  rate       %g Hz\n  frames     %d (%.3f s)\n  units      %s (read as mm)\n  markers    "
+      "%d\n",
+      j["rate_hz"].get<double>(), j["frames"].get<int>(), j["duration_s"].get<double>(),
+      j["units"].get<std::string>().c_str(), j["markers"].get<int>());
+  std::string labels;
+  for (const auto& l : j["labels"]) labels += (labels.empty() ? "" : " ") + l.get<std::string>();
+  std::printf("  labels     %s\n", labels.c_str());
+  std::printf("  missing    %ld samples in %zu gaps (longest %d frames)\n",
+              j["missing_samples"].get<long>(), j["gaps"]["count"].get<size_t>(),
+              j["gaps"]["longest_frames"].get<int>());
+  for (const auto& w : j["warnings"])
+    std::printf("  warning    %s\n", w.get<std::string>().c_str());
+}
+}  // namespace
+
+void AddInspectCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("inspect", "Show what a C3D/TRC/CSV file or an OBJ folder holds");
+  auto path = std::make_shared<std::string>();
+  auto as_json = std::make_shared<bool>(false);
+  cmd->add_option("FILE", *path, "Marker file or OBJ folder")->required();
+  cmd->add_flag("--json", *as_json, "Machine-readable output");
+  cmd->callback([path, as_json] {
+    if (!fs::exists(*path)) throw InputError(*path, 0, "does not exist");
+    const json j = fs::is_directory(*path) ? InspectObjFolder(*path) : InspectMarkers(*path);
+    if (*as_json)
+      std::printf("%s\n", j.dump(2).c_str());
+    else
+      PrintText(j);
+  });
+}
+
+}  // namespace facestudy::cli

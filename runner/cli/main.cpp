@@ -1,0 +1,42 @@
+// facestudy: the command line. Parses arguments, runs one subcommand of the library and
+// maps outcomes to exit codes: 0 success, 2 bad input (one line
+// `facestudy: <file>[:<line>]: <problem>`), 1 internal failure.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "facestudy/common/input_error.h"
+#include "facestudy/common/version.h"
+#include "runner/cli/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "facestudy: stimuli, 2AFC experiments and analysis for perception research on "
+      "facial animation (after Curio et al. 2006)",
+      "facestudy"};
+  app.set_version_flag("--version", facestudy::kVersion);
+  app.require_subcommand(1);
+  facestudy::cli::AddActorsCommand(app);
+  facestudy::cli::AddConvertCommand(app);
+  facestudy::cli::AddInspectCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "facestudy: %s (see facestudy --help)\n", e.what());
+    return 2;
+  } catch (const facestudy::InputError& e) {
+    std::fprintf(stderr, "facestudy: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "facestudy: internal error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,22 @@
+# stimuli: from motion capture and scans to stimulus movies.
+# facestudy_stimuli_core is the numeric core (mocap I/O, models, actors); it builds
+# without OpenGL or FFmpeg. Rendering and video live in their own targets.
+
+add_library(facestudy_stimuli_core
+  mocap/marker_sequence.cpp
+  mocap/text_fields.cpp
+  mocap/c3d.cpp
+  mocap/trc.cpp
+  mocap/marker_csv.cpp
+  mocap/marker_file.cpp
+  model/mesh.cpp
+  model/obj.cpp
+  actors/face_shape.cpp
+  actors/action_units.cpp
+  actors/scan_actor.cpp
+  actors/mocap_actor.cpp
+  actors/dataset.cpp)
+target_include_directories(facestudy_stimuli_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(facestudy_stimuli_core
+  PUBLIC facestudy_common Eigen3::Eigen
+  PRIVATE facestudy_warnings nlohmann_json::nlohmann_json PkgConfig::STB)

@@ -1,0 +1,170 @@
+#include "stimuli/actors/dataset.h"
+
+#include <Eigen/Geometry>
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "facestudy/common/atomic_output.h"
+#include "facestudy/common/progress.h"
+#include "facestudy/common/version.h"
+#include "stimuli/actors/action_units.h"
+#include "stimuli/actors/mocap_actor.h"
+#include "stimuli/actors/scan_actor.h"
+#include "stimuli/mocap/c3d.h"
+#include "stimuli/model/obj.h"
+
+namespace facestudy::actors {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+double Round(double v, double q = 1e5) {
+  return std::round(v * q) / q;
+}
+
+json Courses(const std::map<std::string, std::vector<double>>& m) {
+  json j = json::object();
+  for (const auto& [au, c] : m) {
+    json a = json::array();
+    for (double v : c) a.push_back(Round(v));
+    j[au] = a;
+  }
+  return j;
+}
+
+json RecordingJson(const Recording& r, const std::string& file, const std::string& recipe) {
+  json j;
+  j["name"] = r.name;
+  j["file"] = file;
+  j["kind"] = r.single_au ? "single_au" : "complex";
+  j["frames"] = r.markers.frames();
+  j["duration_s"] = Round(r.markers.duration_s());
+  if (!recipe.empty()) j["recipe"] = recipe;
+  j["weights"] = Courses(r.weights);
+  j["unmodelled_intensity"] = Courses(r.unmodelled);
+  json rv = json::array(), tr = json::array();
+  for (const auto& h : r.head_to_lab) {
+    const Eigen::AngleAxisd aa(h.linear());
+    const Eigen::Vector3d v = aa.axis() * aa.angle();
+    rv.push_back({Round(v.x(), 1e6), Round(v.y(), 1e6), Round(v.z(), 1e6)});
+    tr.push_back({Round(h.translation().x(), 1e4), Round(h.translation().y(), 1e4),
+                  Round(h.translation().z(), 1e4)});
+  }
+  j["head_to_lab"] = {{"rotation_vector_rad", rv}, {"translation_mm", tr}};
+  json d = json::array();
+  for (const auto& g : r.dropped)
+    d.push_back(
+        {{"marker", r.markers.labels[g.marker]}, {"first_frame", g.first}, {"frames", g.length}});
+  j["dropped"] = d;
+  return j;
+}
+
+const char* kReadme = R"(# facestudy built-in data set
+
+Written by `facestudy actors`. Two virtual actors of different identities, as in
+Curio et al. 2006, which had one actor in a 3D scanner and another in a Vicon system.
+
+- `scan/`: the scan actor, an OBJ folder (millimetres; x to the viewer's right, y up,
+  z towards the viewer): `neutral.obj` plus one OBJ per FACS Action Unit shape, named
+  by its label (`AU12.obj`, `AU12L.obj` = actor's left side), and `texture.png` (RGBA;
+  alpha is the transparency map that blends the mesh border into the background).
+- `mocap/basis/`: the mocap actor's single-AU recordings, one C3D each (69 face markers
+  + 3 head-target markers HEADL, HEADR, HEADF; 120 Hz; mm; lab frame with z up).
+- `mocap/takes/`: the 12 complex expressions of the paper's Table 1, one C3D each.
+- `ground_truth.json`: per recording the AU time courses (on the scale of the actor's
+  own single-AU peaks: 1 = as strong as in that AU's single recording), actions the
+  mocap basis lacks (`unmodelled_intensity`), the head pose per frame (head frame ->
+  lab frame, rotation vector in radians and translation in mm), and the dropped samples.
+  Marker noise is Gaussian, 0.2 mm sd per coordinate.
+)";
+}  // namespace
+
+std::string ActorDatasetSummary::BriefReport() const {
+  std::ostringstream o;
+  o << "scan actor: " << scan_vertices << " vertices, " << scan_triangles << " triangles, "
+    << scan_shapes << " AU shapes\n"
+    << "mocap actor: " << markers << " markers at 120 Hz, " << basis_recordings
+    << " single-AU recordings, " << expression_recordings << " complex expressions\n"
+    << "frames: " << frames << " in all, " << dropped_samples << " marker samples dropped\n";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.1f s", seconds);
+  o << "written in " << buf;
+  return o.str();
+}
+
+ActorDatasetSummary WriteActorDataset(const fs::path& dir, const ActorDatasetOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  AtomicFolder out(dir);
+  const fs::path root = out.staging();
+  fs::create_directories(root / "scan");
+  fs::create_directories(root / "mocap" / "basis");
+  fs::create_directories(root / "mocap" / "takes");
+
+  const auto labels = MocapActorLabels();
+  const auto scripts = ComplexExpressions();
+  Progress progress("actors", 1 + static_cast<int>(labels.size() + scripts.size()), options.quiet);
+  ActorDatasetSummary sum;
+
+  const ScanActor scan = MakeScanActor(options.seed);
+  model::WriteObjFolder(scan.model, root / "scan", scan.texture_png);
+  sum.scan_vertices = scan.model.neutral.vertex_count();
+  sum.scan_triangles = scan.model.neutral.face_count();
+  sum.scan_shapes = scan.model.shape_count();
+  progress.Step("scan actor");
+
+  const MocapActor actor = MakeMocapActor(options.seed);
+  Random rng(options.seed * 1000003 + 7);
+  json recordings = json::array();
+  auto add = [&](const Recording& r, const std::string& rel, const std::string& recipe) {
+    mocap::WriteC3d(r.markers, root / rel);
+    recordings.push_back(RecordingJson(r, rel, recipe));
+    sum.frames += r.markers.frames();
+    for (const auto& g : r.dropped) sum.dropped_samples += g.length;
+    progress.Step(r.name);
+  };
+  for (const auto& l : labels) {
+    add(PerformSingleAu(actor, l, rng), "mocap/basis/" + l + ".c3d", "");
+    ++sum.basis_recordings;
+  }
+  for (const auto& s : scripts) {
+    add(PerformExpression(actor, s, rng), "mocap/takes/" + s.file_stem + ".c3d", s.recipe);
+    ++sum.expression_recordings;
+  }
+  sum.markers = static_cast<int>(actor.sites.size());
+
+  json gt;
+  gt["generator"] = std::string("facestudy actors ") + kVersion;
+  gt["seed"] = options.seed;
+  gt["rate_hz"] = kMocapRateHz;
+  gt["marker_noise_mm"] = kMarkerNoiseMm;
+  json names = json::object();
+  for (const auto& a : AuCatalogue()) names[a.label] = a.name;
+  gt["au_names"] = names;
+  gt["scan_actor"] = {{"folder", "scan"},
+                      {"vertices", sum.scan_vertices},
+                      {"triangles", sum.scan_triangles},
+                      {"shapes", scan.model.labels}};
+  json peaks = json::object(), gains = json::object();
+  for (const auto& [au, p] : actor.recorded_peak) peaks[au] = Round(p);
+  for (const auto& [au, g] : actor.gain) gains[au] = Round(g);
+  std::vector<std::string> marker_labels, head_labels;
+  for (const auto& s : actor.sites)
+    (s.head_target ? head_labels : marker_labels).push_back(s.label);
+  gt["mocap_actor"] = {{"face_markers", marker_labels},
+                       {"head_markers", head_labels},
+                       {"actions", labels},
+                       {"recorded_peak_intensity", peaks},
+                       {"gain", gains}};
+  gt["recordings"] = recordings;
+  WriteFileAtomically(root / "ground_truth.json", gt.dump(1) + "\n");
+  WriteFileAtomically(root / "README.md", kReadme);
+  out.Commit();
+  progress.Finish();
+  sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return sum;
+}
+
+}  // namespace facestudy::actors

@@ -1,0 +1,70 @@
+#include "stimuli/mocap/text_fields.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+
+#include "facestudy/common/input_error.h"
+
+namespace facestudy::mocap {
+
+std::vector<std::string_view> SplitFields(std::string_view line, char sep) {
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  std::vector<std::string_view> out;
+  size_t start = 0;
+  while (true) {
+    const size_t p = line.find(sep, start);
+    out.push_back(
+        line.substr(start, p == std::string_view::npos ? std::string_view::npos : p - start));
+    if (p == std::string_view::npos) break;
+    start = p + 1;
+  }
+  return out;
+}
+
+double ParseNumber(std::string_view text, const std::string& file, int line,
+                   const std::string& what) {
+  while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
+  while (!text.empty() && (text.back() == ' ' || text.back() == '\t' || text.back() == '\r'))
+    text.remove_suffix(1);
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || ptr != text.data() + text.size())
+    throw InputError(file, line, what + ": '" + std::string(text) + "' is not a number");
+  if (std::isnan(v)) throw InputError(file, line, what + " is NaN");
+  if (std::isinf(v)) throw InputError(file, line, what + " is infinite");
+  return v;
+}
+
+std::string FormatMm(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6f", v);
+  std::string s(buf);
+  while (!s.empty() && s.back() == '0') s.pop_back();
+  if (!s.empty() && s.back() == '.') s.pop_back();
+  if (s == "-0") s = "0";
+  return s;
+}
+
+std::vector<std::string_view> SplitLines(std::string_view text) {
+  std::vector<std::string_view> lines;
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t p = text.find('\n', start);
+    if (p == std::string_view::npos) p = text.size();
+    lines.push_back(text.substr(start, p - start));
+    start = p + 1;
+  }
+  return lines;
+}
+
+std::string ReadWholeFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot be opened");
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+}  // namespace facestudy::mocap

@@ -1,0 +1,28 @@
+#pragma once
+// Small parsing pieces shared by the text readers (TRC, CSV, OBJ): splitting a line
+// into fields and reading one number with the file and line in the error.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace facestudy::mocap {
+
+// Splits `line` at every `sep` (empty fields kept); a trailing '\r' is dropped first.
+std::vector<std::string_view> SplitFields(std::string_view line, char sep);
+
+// Parses a finite double; throws InputError(file, line, "<what>: '<text>' is not a number"
+// or "... is NaN"/"... is infinite").
+double ParseNumber(std::string_view text, const std::string& file, int line,
+                   const std::string& what);
+
+// Formats a coordinate in mm with 6 decimals, trailing zeros trimmed.
+std::string FormatMm(double v);
+
+// Lines of `text` (split at '\n').
+std::vector<std::string_view> SplitLines(std::string_view text);
+
+// Whole file as bytes; throws InputError(path, 0, "cannot be opened").
+std::string ReadWholeFile(const std::string& path);
+
+}  // namespace facestudy::mocap

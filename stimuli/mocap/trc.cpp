@@ -1,0 +1,148 @@
+#include "stimuli/mocap/trc.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "facestudy/common/atomic_output.h"
+#include "facestudy/common/input_error.h"
+#include "stimuli/mocap/text_fields.h"
+
+namespace facestudy::mocap {
+
+namespace {
+std::string Trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
+  return std::string(s);
+}
+}  // namespace
+
+MarkerSequence ParseTrc(const std::string& text, const std::string& name,
+                        std::vector<std::string>* warnings) {
+  const auto lines = SplitLines(text);
+  if (lines.size() < 5 || lines[0].substr(0, 12) != "PathFileType")
+    throw InputError(name, 1, "not a TRC file (expected a 'PathFileType' first line)");
+  const auto keys = SplitFields(lines[1], '\t');
+  const auto vals = SplitFields(lines[2], '\t');
+  double rate = 0.0;
+  int declared_frames = -1, declared_markers = -1;
+  std::string units = "mm";
+  for (size_t i = 0; i < keys.size() && i < vals.size(); ++i) {
+    const std::string k = Trim(keys[i]);
+    if (k == "DataRate")
+      rate = ParseNumber(vals[i], name, 3, "DataRate");
+    else if (k == "NumFrames")
+      declared_frames = static_cast<int>(ParseNumber(vals[i], name, 3, "NumFrames"));
+    else if (k == "NumMarkers")
+      declared_markers = static_cast<int>(ParseNumber(vals[i], name, 3, "NumMarkers"));
+    else if (k == "Units")
+      units = Trim(vals[i]);
+  }
+  if (!(rate > 0)) throw InputError(name, 3, "DataRate missing or not positive");
+  double to_mm = 1.0;
+  if (units == "m")
+    to_mm = 1000.0;
+  else if (units == "cm")
+    to_mm = 10.0;
+  else if (units != "mm")
+    throw InputError(name, 3, "unknown Units '" + units + "' (mm, cm or m)");
+
+  // Line 4: Frame#, Time, then each label followed by two empty fields.
+  const auto head = SplitFields(lines[3], '\t');
+  if (head.size() < 2 || Trim(head[0]) != "Frame#")
+    throw InputError(name, 4, "expected 'Frame#<tab>Time<tab><labels>'");
+  MarkerSequence seq;
+  seq.rate_hz = rate;
+  for (size_t i = 2; i < head.size(); ++i) {
+    const std::string l = Trim(head[i]);
+    if (!l.empty()) seq.labels.push_back(l);
+  }
+  if (declared_markers >= 0 && declared_markers != seq.markers())
+    throw InputError(name, 4,
+                     "NumMarkers is " + std::to_string(declared_markers) + " but " +
+                         std::to_string(seq.markers()) + " labels are given");
+  const size_t fields = 2 + 3 * static_cast<size_t>(seq.markers());
+
+  std::vector<std::vector<double>> rows;
+  int first_frame = 1;
+  for (size_t li = 5; li < lines.size(); ++li) {
+    const int line_no = static_cast<int>(li) + 1;
+    const std::string_view line = lines[li];
+    if (Trim(line).empty()) continue;
+    auto f = SplitFields(line, '\t');
+    while (f.size() > fields && Trim(f.back()).empty()) f.pop_back();
+    if (f.size() < fields)
+      throw InputError(
+          name, line_no,
+          "row has " + std::to_string(f.size()) + " fields, expected " + std::to_string(fields));
+    if (f.size() > fields)
+      throw InputError(
+          name, line_no,
+          "row has " + std::to_string(f.size()) + " fields, expected " + std::to_string(fields));
+    const int frame_no = static_cast<int>(ParseNumber(f[0], name, line_no, "Frame#"));
+    if (rows.empty()) first_frame = frame_no;
+    std::vector<double> row(3 * static_cast<size_t>(seq.markers()), std::nan(""));
+    for (int m = 0; m < seq.markers(); ++m) {
+      const std::string_view x = f[2 + 3 * m], y = f[3 + 3 * m], z = f[4 + 3 * m];
+      const bool ex = Trim(x).empty(), ey = Trim(y).empty(), ez = Trim(z).empty();
+      if (ex && ey && ez) continue;
+      if (ex || ey || ez)
+        throw InputError(name, line_no, "marker " + seq.labels[m] + " has only some of X/Y/Z");
+      const std::string what = "marker " + seq.labels[m] + " coordinate";
+      row[3 * m] = ParseNumber(x, name, line_no, what) * to_mm;
+      row[3 * m + 1] = ParseNumber(y, name, line_no, what) * to_mm;
+      row[3 * m + 2] = ParseNumber(z, name, line_no, what) * to_mm;
+    }
+    rows.push_back(std::move(row));
+  }
+  if (declared_frames >= 0 && declared_frames != static_cast<int>(rows.size()) && warnings)
+    warnings->push_back("NumFrames is " + std::to_string(declared_frames) + " but " +
+                        std::to_string(rows.size()) + " rows are present; reading the rows");
+  seq.first_frame = first_frame;
+  seq.Resize(static_cast<int>(rows.size()));
+  for (size_t fr = 0; fr < rows.size(); ++fr)
+    for (int m = 0; m < seq.markers(); ++m)
+      seq.at(static_cast<int>(fr), m) =
+          Eigen::Vector3d(rows[fr][3 * m], rows[fr][3 * m + 1], rows[fr][3 * m + 2]);
+  return seq;
+}
+
+MarkerSequence ReadTrc(const std::filesystem::path& path, std::vector<std::string>* warnings) {
+  return ParseTrc(ReadWholeFile(path.string()), path.string(), warnings);
+}
+
+std::string SerializeTrc(const MarkerSequence& seq, const std::string& file_name) {
+  std::ostringstream o;
+  const int frames = seq.frames();
+  o << "PathFileType\t4\t(X/Y/Z)\t" << file_name << "\n";
+  o << "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigN"
+       "umFrames\n";
+  o << FormatMm(seq.rate_hz) << "\t" << FormatMm(seq.rate_hz) << "\t" << frames << "\t"
+    << seq.markers() << "\tmm\t" << FormatMm(seq.rate_hz) << "\t" << seq.first_frame << "\t"
+    << frames << "\n";
+  o << "Frame#\tTime";
+  for (const auto& l : seq.labels) o << "\t" << l << "\t\t";
+  o << "\n\t";
+  for (int m = 1; m <= seq.markers(); ++m) o << "\tX" << m << "\tY" << m << "\tZ" << m;
+  o << "\n\n";
+  for (int f = 0; f < frames; ++f) {
+    o << seq.first_frame + f << "\t" << FormatMm(f / seq.rate_hz);
+    for (int m = 0; m < seq.markers(); ++m) {
+      if (seq.missing(f, m)) {
+        o << "\t\t\t";
+      } else {
+        const Eigen::Vector3d v = seq.at(f, m);
+        o << "\t" << FormatMm(v.x()) << "\t" << FormatMm(v.y()) << "\t" << FormatMm(v.z());
+      }
+    }
+    o << "\n";
+  }
+  return o.str();
+}
+
+void WriteTrc(const MarkerSequence& seq, const std::filesystem::path& path) {
+  WriteFileAtomically(path, SerializeTrc(seq, path.filename().string()));
+}
+
+}  // namespace facestudy::mocap

@@ -1,0 +1,45 @@
+#pragma once
+// Triangle meshes and blendshape models: a neutral mesh plus one named delta per shape
+// (FACS Action Units, "AU01", "AU12L", ...), all of one topology.
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace facestudy::model {
+
+struct TriangleMesh {
+  // 3 x #V vertex positions, mm, in the model frame (x to the viewer's right, y up,
+  // z out of the face towards the viewer; origin near the centre of the face).
+  Eigen::Matrix3Xd vertices;
+  // 3 x #F vertex indices per triangle, counter-clockwise seen from outside.
+  Eigen::Matrix3Xi faces;
+  // 2 x #T texture coordinates in [0,1] (may be empty), and 3 x #F indices into them
+  // (empty when uvs is empty).
+  Eigen::Matrix2Xd uvs;
+  Eigen::Matrix3Xi face_uvs;
+
+  int vertex_count() const { return static_cast<int>(vertices.cols()); }
+  int face_count() const { return static_cast<int>(faces.cols()); }
+};
+
+struct BlendshapeModel {
+  TriangleMesh neutral;
+  // Shape labels in the canonical form of CanonicalAuLabel ("AU01", "AU12L"), sorted.
+  std::vector<std::string> labels;
+  // One 3 x #V delta (shape minus neutral, mm) per label.
+  std::vector<Eigen::Matrix3Xd> deltas;
+  // Colour texture (PNG), empty when the folder has none.
+  std::filesystem::path texture;
+
+  int shape_count() const { return static_cast<int>(labels.size()); }
+  // Index of `label` (any spelling CanonicalAuLabel accepts), or -1.
+  int Find(const std::string& label) const;
+};
+
+// "AU1", "au01", "AU12l" -> "AU01", "AU01", "AU12L"; returns "" when `name` is not an AU
+// label (AU followed by 1-2 digits and an optional L or R side).
+std::string CanonicalAuLabel(const std::string& name);
+
+}  // namespace facestudy::model

@@ -1,0 +1,210 @@
+#include "stimuli/model/obj.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "facestudy/common/atomic_output.h"
+#include "facestudy/common/input_error.h"
+#include "stimuli/mocap/text_fields.h"
+
+namespace facestudy::model {
+
+using mocap::ParseNumber;
+
+namespace {
+
+std::vector<std::string_view> Words(std::string_view line) {
+  std::vector<std::string_view> w;
+  size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    size_t j = i;
+    while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r') ++j;
+    if (j > i) w.push_back(line.substr(i, j - i));
+    i = j;
+  }
+  return w;
+}
+
+// Resolves a 1-based (or negative, relative) OBJ index into 0-based.
+int ResolveIndex(std::string_view text, int count, const std::string& name, int line,
+                 const char* what) {
+  const double v = ParseNumber(text, name, line, std::string(what) + " index");
+  const long i = static_cast<long>(v);
+  if (static_cast<double>(i) != v)
+    throw InputError(name, line,
+                     std::string(what) + " index '" + std::string(text) + "' is not an integer");
+  const long r = i > 0 ? i - 1 : count + i;
+  if (i == 0 || r < 0 || r >= count)
+    throw InputError(name, line,
+                     std::string(what) + " index " + std::to_string(i) + " out of range (" +
+                         std::to_string(count) + " defined)");
+  return static_cast<int>(r);
+}
+
+}  // namespace
+
+TriangleMesh ParseObj(const std::string& text, const std::string& name) {
+  std::vector<Eigen::Vector3d> v;
+  std::vector<Eigen::Vector2d> vt;
+  std::vector<Eigen::Vector3i> f, fuv;
+  bool any_uv = false, all_uv = true;
+  const auto lines = mocap::SplitLines(text);
+  for (size_t li = 0; li < lines.size(); ++li) {
+    const int ln = static_cast<int>(li) + 1;
+    const auto w = Words(lines[li]);
+    if (w.empty() || w[0][0] == '#') continue;
+    if (w[0] == "v") {
+      if (w.size() < 4) throw InputError(name, ln, "vertex needs three coordinates");
+      v.emplace_back(ParseNumber(w[1], name, ln, "x"), ParseNumber(w[2], name, ln, "y"),
+                     ParseNumber(w[3], name, ln, "z"));
+    } else if (w[0] == "vt") {
+      if (w.size() < 3) throw InputError(name, ln, "texture coordinate needs u and v");
+      vt.emplace_back(ParseNumber(w[1], name, ln, "u"), ParseNumber(w[2], name, ln, "v"));
+    } else if (w[0] == "f") {
+      if (w.size() < 4) throw InputError(name, ln, "face needs at least three vertices");
+      std::vector<int> pv, pt;
+      for (size_t k = 1; k < w.size(); ++k) {
+        const auto parts = mocap::SplitFields(w[k], '/');
+        pv.push_back(ResolveIndex(parts[0], static_cast<int>(v.size()), name, ln, "vertex"));
+        if (parts.size() > 1 && !parts[1].empty()) {
+          pt.push_back(ResolveIndex(parts[1], static_cast<int>(vt.size()), name, ln, "texture"));
+        }
+      }
+      const bool has_uv = pt.size() == pv.size();
+      any_uv |= has_uv;
+      all_uv &= has_uv;
+      for (size_t k = 1; k + 1 < pv.size(); ++k) {
+        f.emplace_back(pv[0], pv[k], pv[k + 1]);
+        if (has_uv) fuv.emplace_back(pt[0], pt[k], pt[k + 1]);
+      }
+    }
+  }
+  if (v.empty()) throw InputError(name, 0, "no vertices");
+  if (f.empty()) throw InputError(name, 0, "no faces");
+  TriangleMesh m;
+  m.vertices.resize(3, static_cast<Eigen::Index>(v.size()));
+  for (size_t i = 0; i < v.size(); ++i) m.vertices.col(static_cast<Eigen::Index>(i)) = v[i];
+  m.faces.resize(3, static_cast<Eigen::Index>(f.size()));
+  for (size_t i = 0; i < f.size(); ++i) m.faces.col(static_cast<Eigen::Index>(i)) = f[i];
+  if (any_uv && all_uv) {
+    m.uvs.resize(2, static_cast<Eigen::Index>(vt.size()));
+    for (size_t i = 0; i < vt.size(); ++i) m.uvs.col(static_cast<Eigen::Index>(i)) = vt[i];
+    m.face_uvs.resize(3, static_cast<Eigen::Index>(fuv.size()));
+    for (size_t i = 0; i < fuv.size(); ++i) m.face_uvs.col(static_cast<Eigen::Index>(i)) = fuv[i];
+  }
+  return m;
+}
+
+TriangleMesh ReadObj(const std::filesystem::path& path) {
+  return ParseObj(mocap::ReadWholeFile(path.string()), path.string());
+}
+
+std::string SerializeObj(const TriangleMesh& mesh, const std::string& mtl) {
+  std::string o;
+  o.reserve(static_cast<size_t>(mesh.vertex_count()) * 40 +
+            static_cast<size_t>(mesh.face_count()) * 30);
+  o += "# facestudy OBJ, millimetres\n";
+  if (!mtl.empty()) o += "mtllib " + mtl + "\nusemtl skin\n";
+  char buf[128];
+  for (int i = 0; i < mesh.vertex_count(); ++i) {
+    std::snprintf(buf, sizeof buf, "v %.5f %.5f %.5f\n", mesh.vertices(0, i), mesh.vertices(1, i),
+                  mesh.vertices(2, i));
+    o += buf;
+  }
+  for (Eigen::Index i = 0; i < mesh.uvs.cols(); ++i) {
+    std::snprintf(buf, sizeof buf, "vt %.6f %.6f\n", mesh.uvs(0, i), mesh.uvs(1, i));
+    o += buf;
+  }
+  const bool uv = mesh.face_uvs.cols() == mesh.faces.cols() && mesh.uvs.cols() > 0;
+  for (int i = 0; i < mesh.face_count(); ++i) {
+    if (uv) {
+      std::snprintf(buf, sizeof buf, "f %d/%d %d/%d %d/%d\n", mesh.faces(0, i) + 1,
+                    mesh.face_uvs(0, i) + 1, mesh.faces(1, i) + 1, mesh.face_uvs(1, i) + 1,
+                    mesh.faces(2, i) + 1, mesh.face_uvs(2, i) + 1);
+    } else {
+      std::snprintf(buf, sizeof buf, "f %d %d %d\n", mesh.faces(0, i) + 1, mesh.faces(1, i) + 1,
+                    mesh.faces(2, i) + 1);
+    }
+    o += buf;
+  }
+  return o;
+}
+
+BlendshapeModel ReadObjFolder(const std::filesystem::path& folder,
+                              std::vector<std::string>* warnings) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(folder)) throw InputError(folder.string(), 0, "is not a folder");
+  const fs::path neutral_path = folder / "neutral.obj";
+  if (!fs::exists(neutral_path)) throw InputError(folder.string(), 0, "has no neutral.obj");
+  BlendshapeModel model;
+  model.neutral = ReadObj(neutral_path);
+  std::map<std::string, fs::path> shapes;
+  std::vector<fs::path> entries;
+  for (const auto& e : fs::directory_iterator(folder)) entries.push_back(e.path());
+  std::sort(entries.begin(), entries.end());
+  for (const auto& p : entries) {
+    std::string ext = p.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
+    if (ext == ".png" && p.stem() == "texture") model.texture = p;
+    if (ext != ".obj" || p.filename() == "neutral.obj") continue;
+    const std::string label = CanonicalAuLabel(p.stem().string());
+    if (label.empty()) {
+      if (warnings)
+        warnings->push_back(p.string() +
+                            ": not named as an AU label (AU01.obj, AU12L.obj); skipped");
+      continue;
+    }
+    if (shapes.count(label))
+      throw InputError(p.string(), 0,
+                       "a second file for " + label + " (also " + shapes[label].string() + ")");
+    shapes[label] = p;
+  }
+  if (shapes.empty())
+    throw InputError(folder.string(), 0,
+                     "no AU shape files (AU01.obj, AU12L.obj, ...) beside neutral.obj");
+  const TriangleMesh& n = model.neutral;
+  for (const auto& [label, path] : shapes) {
+    const TriangleMesh s = ReadObj(path);
+    if (s.vertex_count() != n.vertex_count())
+      throw InputError(path.string(), 0,
+                       std::to_string(s.vertex_count()) + " vertices, but neutral.obj has " +
+                           std::to_string(n.vertex_count()));
+    if (s.face_count() != n.face_count())
+      throw InputError(path.string(), 0,
+                       std::to_string(s.face_count()) + " triangles, but neutral.obj has " +
+                           std::to_string(n.face_count()));
+    for (int fi = 0; fi < n.face_count(); ++fi)
+      if (s.faces.col(fi) != n.faces.col(fi))
+        throw InputError(
+            path.string(), 0,
+            "triangle " + std::to_string(fi + 1) + " connects other vertices than in neutral.obj");
+    model.labels.push_back(label);
+    model.deltas.push_back(s.vertices - n.vertices);
+  }
+  return model;
+}
+
+void WriteObjFolder(const BlendshapeModel& model, const std::filesystem::path& folder,
+                    const std::string& texture_png) {
+  const bool tex = !texture_png.empty();
+  if (tex) {
+    WriteFileAtomically(folder / "texture.png", texture_png);
+    WriteFileAtomically(folder / "neutral.mtl",
+                        "newmtl skin\nKa 1 1 1\nKd 1 1 1\nKs 0.1 0.1 0.1\nNs 20\nmap_Kd "
+                        "texture.png\nmap_d -imfchan m texture.png\n");
+  }
+  WriteFileAtomically(folder / "neutral.obj",
+                      SerializeObj(model.neutral, tex ? "neutral.mtl" : ""));
+  for (int i = 0; i < model.shape_count(); ++i) {
+    TriangleMesh s = model.neutral;
+    s.vertices += model.deltas[i];
+    WriteFileAtomically(folder / (model.labels[i] + ".obj"),
+                        SerializeObj(s, tex ? "neutral.mtl" : ""));
+  }
+}
+
+}  // namespace facestudy::model

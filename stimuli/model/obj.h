@@ -1,0 +1,34 @@
+#pragma once
+// Wavefront OBJ meshes (v, vt, f; polygons fanned into triangles; normals and groups
+// ignored) and the OBJ-folder blendshape format: `neutral.obj` plus one OBJ per shape
+// named by its AU label (`AU01.obj`, `AU12L.obj`), all of one topology, and an optional
+// `texture.png`.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "stimuli/model/mesh.h"
+
+namespace facestudy::model {
+
+// Parses OBJ text. Throws InputError(name, line, problem) for a bad number, an index
+// out of range, or a face with fewer than three vertices.
+TriangleMesh ParseObj(const std::string& text, const std::string& name);
+TriangleMesh ReadObj(const std::filesystem::path& path);
+
+// OBJ text: v (mm, 5 decimals), vt, f v/vt; `mtl` names a material library when not empty.
+std::string SerializeObj(const TriangleMesh& mesh, const std::string& mtl = {});
+
+// Reads an OBJ folder. Files that are not OBJ or not named as AUs are skipped with a
+// warning. Throws InputError for a missing neutral.obj, a shape of another topology
+// (naming the file and what differs), or a folder without shapes.
+BlendshapeModel ReadObjFolder(const std::filesystem::path& folder,
+                              std::vector<std::string>* warnings = nullptr);
+
+// Writes neutral.obj, one <label>.obj per shape (neutral + delta), neutral.mtl and, when
+// `texture_png` is not empty, texture.png, into `folder` (which must exist).
+void WriteObjFolder(const BlendshapeModel& model, const std::filesystem::path& folder,
+                    const std::string& texture_png = {});
+
+}  // namespace facestudy::model
