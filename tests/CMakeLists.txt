@@ -1,1 +1,22 @@
-# tests
+# GoogleTest suites mirroring the modules, and end-to-end tests of the command line.
+include(GoogleTest)
+
+# Tests that use ../shared (real C3D files) skip with a message when it is absent.
+set(FACESTUDY_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared")
+
+add_executable(stimuli_tests
+  stimuli/mocap/c3d_test.cpp
+  stimuli/mocap/trc_test.cpp
+  stimuli/mocap/marker_csv_test.cpp
+  stimuli/model/obj_test.cpp
+  stimuli/actors/actors_test.cpp)
+target_link_libraries(stimuli_tests PRIVATE facestudy_stimuli_core facestudy_warnings GTest::gtest_main
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(stimuli_tests PRIVATE FACESTUDY_SHARED_DIR="${FACESTUDY_SHARED_DIR}")
+gtest_discover_tests(stimuli_tests DISCOVERY_TIMEOUT 60)
+
+find_program(PYTHON3 python3)
+add_test(NAME cli.end_to_end
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:facestudy>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tools ${FACESTUDY_SHARED_DIR})
+set_tests_properties(cli.end_to_end PROPERTIES TIMEOUT 300)

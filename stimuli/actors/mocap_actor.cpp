@@ -390,7 +390,7 @@ std::vector<ExpressionScript> ComplexExpressions() {
        6.2,
        "conversational recipe: 4+7+17+23, lip press (24, outside the mocap basis), looking down "
        "and aside",
-       {{"AU04", 0.8, 0.8, 3.8, 0.8, 0.6},
+       {{"AU04", 0.8, 0.8, 3.6, 0.8, 0.6},
         {"AU07", 1.0, 0.7, 3.4, 0.8, 0.4},
         {"AU17", 1.4, 0.6, 3.0, 0.8, 0.5},
         {"AU23", 1.5, 0.6, 2.8, 0.8, 0.5},

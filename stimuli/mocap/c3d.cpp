@@ -179,8 +179,10 @@ void Reader::ParseParameters(size_t start, int declared_blocks) {
          " parameter blocks the header declares");
   for (auto& e : pending) {
     auto g = groups.find(e.group_id);
-    const std::string group = g == groups.end() ? "#" + std::to_string(e.group_id) : g->second;
-    params_[group + ":" + e.name] = e.p;
+    std::string key = g == groups.end() ? std::string("#") : g->second;
+    if (g == groups.end()) key.append(std::to_string(e.group_id));
+    key.append(":").append(e.name);
+    params_[key] = e.p;
   }
 }
 

@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# End-to-end tests of the facestudy command line, as a user runs it.
+#   cli_test.sh FACESTUDY TOOLS_DIR SHARED_DIR
+set -u
+fs=$1 tools=$2 shared=$3
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0 fail=0
+ok() { pass=$((pass + 1)); echo "ok: $1"; }
+bad() { fail=$((fail + 1)); echo "FAIL: $1"; }
+
+# expect_bad_input NAME OUTPUT_PATH NEEDLE -- command...: exit 2, one stderr line that
+# starts with "facestudy: " and contains NEEDLE, and OUTPUT_PATH not created.
+expect_bad_input() {
+  local name=$1 out=$2 needle=$3
+  shift 4
+  "$@" >"$tmp/stdout" 2>"$tmp/stderr"
+  local rc=$? lines
+  lines=$(wc -l <"$tmp/stderr")
+  if [ $rc -ne 2 ]; then bad "$name: exit $rc, expected 2 ($(head -c 300 "$tmp/stderr"))"; return; fi
+  if [ "$lines" -ne 1 ]; then bad "$name: $lines stderr lines, expected 1"; cat "$tmp/stderr"; return; fi
+  if ! grep -q "^facestudy: .*$needle" "$tmp/stderr"; then bad "$name: stderr '$(cat "$tmp/stderr")' lacks '$needle'"; return; fi
+  if [ -n "$out" ] && ls "$out"* >/dev/null 2>&1; then bad "$name: left output behind: $(ls -d "$out"*)"; return; fi
+  ok "$name -> $(cat "$tmp/stderr")"
+}
+
+# --- help and exit codes
+"$fs" --help >/dev/null && ok "--help" || bad "--help"
+for c in actors convert inspect; do "$fs" $c --help >/dev/null && ok "$c --help" || bad "$c --help"; done
+"$fs" frobnicate >/dev/null 2>&1; [ $? -eq 2 ] && ok "unknown command exits 2" || bad "unknown command"
+
+# --- the built-in data set, read by the independent reader
+if "$fs" actors --out "$tmp/actors" --quiet >"$tmp/actors.txt"; then
+  ok "actors: $(head -2 "$tmp/actors.txt" | tr '\n' ' ')"
+  n=0 wrong=0
+  for f in "$tmp"/actors/mocap/basis/*.c3d "$tmp"/actors/mocap/takes/*.c3d; do
+    n=$((n + 1))
+    python3 "$tools/c3d_reference.py" "$f" | python3 -c 'import json,sys; d=json.load(sys.stdin); sys.exit(0 if d["markers"]==72 and d["rate_hz"]==120.0 else 1)' || wrong=$((wrong + 1))
+  done
+  [ $n -eq 37 ] && [ $wrong -eq 0 ] && ok "independent reader: $n recordings, 72 points at 120 Hz" || bad "independent reader: $wrong of $n wrong"
+  "$fs" inspect "$tmp/actors/scan" --json | python3 -c 'import json,sys; d=json.load(sys.stdin); sys.exit(0 if d["shapes"] and d["vertices"]>3900 else 1)' && ok "inspect OBJ folder --json" || bad "inspect OBJ folder"
+  # A round trip through every format keeps the samples.
+  take="$tmp/actors/mocap/takes/happy.c3d"
+  "$fs" convert "$take" "$tmp/happy.trc" >/dev/null && "$fs" convert "$tmp/happy.trc" "$tmp/happy2.c3d" >/dev/null &&
+    "$fs" convert "$tmp/happy2.c3d" "$tmp/happy2.csv" >/dev/null && "$fs" convert "$take" "$tmp/happy.csv" >/dev/null &&
+    "$fs" convert "$tmp/happy.csv" "$tmp/happy3.csv" >/dev/null &&
+    python3 "$tools/compare_marker_csv.py" "$tmp/happy.csv" "$tmp/happy2.csv" 1e-4 >/dev/null &&
+    python3 "$tools/compare_marker_csv.py" "$tmp/happy.csv" "$tmp/happy3.csv" 0 >/dev/null &&
+    ok "C3D -> TRC -> C3D -> CSV round trip" || bad "round trip"
+else
+  bad "actors"
+fi
+
+# --- real files of three vendors against the independent reader
+if [ -d "$shared/data/c3d" ]; then
+  for v in Vicon Qualisys Optotrak; do
+    "$fs" convert "$shared/data/c3d/$v.c3d" "$tmp/$v.csv" >/dev/null 2>"$tmp/$v.warn" &&
+      python3 "$tools/c3d_reference.py" "$shared/data/c3d/$v.c3d" --csv "$tmp/$v.ref.csv" >/dev/null &&
+      msg=$(python3 "$tools/compare_marker_csv.py" "$tmp/$v.csv" "$tmp/$v.ref.csv" 1e-4) &&
+      ok "convert $v.c3d matches the independent reader: $msg" || bad "convert $v.c3d"
+  done
+  grep -q "declares 1149 frames but holds 29" "$tmp/Optotrak.warn" && ok "Optotrak warning" || bad "Optotrak warning missing"
+else
+  echo "skip: $shared/data/c3d not found; vendor C3D files not tested"
+fi
+
+# --- bad input: one line, exit 2, nothing written
+printf 'PathFileType\t4\t(X/Y/Z)\tx.trc\nDataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\nX\t120\t2\t1\tmm\nFrame#\tTime\tA\t\t\n\t\tX1\tY1\tZ1\n\n1\t0\t1\t2\t3\n2\t0.00833\tNaN\t2\t3\n' >"$tmp/nan.trc"
+sed -i 's/^X\t120/120\t120/' "$tmp/nan.trc"
+printf 'PathFileType\t4\t(X/Y/Z)\tx.trc\nDataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\n120\t120\t2\t1\tmm\nFrame#\tTime\tA\t\t\n\t\tX1\tY1\tZ1\n\n1\t0\t1\t2\t3\n2\t0.00833\t1\t2\n' >"$tmp/short.trc"
+if [ -f "$tmp/actors/mocap/takes/happy.c3d" ]; then
+  head -c 300 "$tmp/actors/mocap/takes/happy.c3d" >"$tmp/truncated.c3d"
+  python3 - "$tmp/actors/mocap/takes/happy.c3d" "$tmp" <<'PY'
+import sys
+b = bytearray(open(sys.argv[1], "rb").read())
+magic = bytearray(b); magic[1] = 0x42
+open(sys.argv[2] + "/magic.c3d", "wb").write(magic)
+at = b.find(b"LABELS") + 6 + 2 + 1 + 1 + 1  # second dimension of POINT:LABELS
+assert b[at] == 72
+b[at] = 70
+open(sys.argv[2] + "/labels.c3d", "wb").write(b)
+PY
+  expect_bad_input "truncated C3D" "$tmp/out1.csv" "truncated.c3d: .*truncated" -- "$fs" convert "$tmp/truncated.c3d" "$tmp/out1.csv"
+  expect_bad_input "wrong magic byte" "$tmp/out2.csv" "magic.c3d: .*not a C3D file" -- "$fs" convert "$tmp/magic.c3d" "$tmp/out2.csv"
+  expect_bad_input "label count" "$tmp/out3.csv" "labels.c3d: .*70 labels for 72 points" -- "$fs" convert "$tmp/labels.c3d" "$tmp/out3.csv"
+  mkdir -p "$tmp/topo" && cp "$tmp/actors/scan/neutral.obj" "$tmp/actors/scan/AU01.obj" "$tmp/topo/" &&
+    head -n -5 "$tmp/actors/scan/AU12.obj" >"$tmp/topo/AU12.obj"
+  expect_bad_input "OBJ topology" "" "AU12.obj: .*triangles, but neutral.obj has" -- "$fs" inspect "$tmp/topo"
+fi
+expect_bad_input "TRC NaN" "$tmp/out4.csv" "nan.trc:8: .*NaN" -- "$fs" convert "$tmp/nan.trc" "$tmp/out4.csv"
+expect_bad_input "TRC short row" "$tmp/out5.csv" "short.trc:8: row has 4 fields, expected 5" -- "$fs" convert "$tmp/short.trc" "$tmp/out5.csv"
+expect_bad_input "missing file" "$tmp/out6.csv" "nope.c3d: cannot be opened" -- "$fs" convert "$tmp/nope.c3d" "$tmp/out6.csv"
+expect_bad_input "unknown extension" "$tmp/out7.xyz" "out7.xyz: unknown marker file extension" -- "$fs" convert "$tmp/nan.trc" "$tmp/out7.xyz"
+expect_bad_input "unwritable output" "" "cannot be" -- "$fs" actors --out /proc/facestudy-actors --quiet
+expect_bad_input "bad flag" "" "seed" -- "$fs" actors --seed banana
+
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]

@@ -1,0 +1,37 @@
+#include "stimuli/mocap/marker_csv.h"
+
+#include <gtest/gtest.h>
+
+#include "facestudy/common/input_error.h"
+
+namespace facestudy::mocap {
+namespace {
+
+TEST(MarkerCsv, HeaderAndEmptyCellsAsSpecified) {
+  MarkerSequence s;
+  s.rate_hz = 100;
+  s.labels = {"A", "B"};
+  s.Resize(2);
+  s.at(0, 0) = Eigen::Vector3d(1, 2, 3);
+  s.at(0, 1) = Eigen::Vector3d(4.5, 5, 6);
+  s.at(1, 0) = Eigen::Vector3d(7, 8, 9.25);
+  const std::string t = SerializeMarkerCsv(s);
+  EXPECT_EQ(t, "frame,time_s,A_x,A_y,A_z,B_x,B_y,B_z\n0,0,1,2,3,4.5,5,6\n1,0.01,7,8,9.25,,,\n");
+  const MarkerSequence r = ParseMarkerCsv(t, "x.csv");
+  EXPECT_EQ(r.labels, s.labels);
+  EXPECT_DOUBLE_EQ(r.rate_hz, 100);
+  EXPECT_TRUE(r.missing(1, 1));
+  EXPECT_EQ(r.at(1, 0), Eigen::Vector3d(7, 8, 9.25));
+}
+
+TEST(MarkerCsvBadInput, ShortRowNamesTheLine) {
+  try {
+    ParseMarkerCsv("frame,time_s,A_x,A_y,A_z\n0,0,1,2,3\n1,0.01,1,2\n", "x.csv");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+  }
+}
+
+}  // namespace
+}  // namespace facestudy::mocap
