@@ -18,7 +18,7 @@ include(FacestudyDependencies)
 
 # Warnings for project code only; applied per target through this interface library.
 add_library(facestudy_warnings INTERFACE)
-target_compile_options(facestudy_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local)
+target_compile_options(facestudy_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local>)
 if(FACESTUDY_WERROR)
   target_compile_options(facestudy_warnings INTERFACE -Werror)
 endif()

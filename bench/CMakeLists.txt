@@ -1,1 +1,4 @@
-# bench
+# Benchmarks: programs that print the figures the README quotes, each beside a
+# reference measured in the same run. Not run by ctest.
+add_executable(solve_bench solve_bench.cpp)
+target_link_libraries(solve_bench PRIVATE facestudy_stimuli_core facestudy_warnings)

@@ -9,13 +9,22 @@ add_library(facestudy_stimuli_core
   mocap/trc.cpp
   mocap/marker_csv.cpp
   mocap/marker_file.cpp
+  mocap/gap_fill.cpp
+  mocap/rigid_align.cpp
   model/mesh.cpp
   model/obj.cpp
   actors/face_shape.cpp
   actors/action_units.cpp
   actors/scan_actor.cpp
   actors/mocap_actor.cpp
-  actors/dataset.cpp)
+  actors/dataset.cpp
+  solve/bounded_least_squares.cpp
+  solve/take_alignment.cpp
+  solve/marker_basis.cpp
+  solve/decompose.cpp
+  solve/technique_b.cpp
+  solve/weights_file.cpp
+  solve/evaluate.cpp)
 target_include_directories(facestudy_stimuli_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_stimuli_core
   PUBLIC facestudy_common Eigen3::Eigen

@@ -9,7 +9,10 @@ add_executable(stimuli_tests
   stimuli/mocap/trc_test.cpp
   stimuli/mocap/marker_csv_test.cpp
   stimuli/model/obj_test.cpp
-  stimuli/actors/actors_test.cpp)
+  stimuli/actors/actors_test.cpp
+  stimuli/solve/bounded_least_squares_test.cpp
+  stimuli/solve/alignment_test.cpp
+  stimuli/solve/evaluate_test.cpp)
 target_link_libraries(stimuli_tests PRIVATE facestudy_stimuli_core facestudy_warnings GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(stimuli_tests PRIVATE FACESTUDY_SHARED_DIR="${FACESTUDY_SHARED_DIR}")

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   facestudy::cli::AddActorsCommand(app);
   facestudy::cli::AddConvertCommand(app);
   facestudy::cli::AddInspectCommand(app);
+  facestudy::cli::AddSolveCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -140,6 +140,7 @@ ActorDatasetSummary WriteActorDataset(const fs::path& dir, const ActorDatasetOpt
   gt["seed"] = options.seed;
   gt["rate_hz"] = kMocapRateHz;
   gt["marker_noise_mm"] = kMarkerNoiseMm;
+  gt["head_marker_noise_mm"] = kHeadMarkerNoiseMm;
   json names = json::object();
   for (const auto& a : AuCatalogue()) names[a.label] = a.name;
   gt["au_names"] = names;

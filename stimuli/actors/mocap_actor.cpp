@@ -30,23 +30,41 @@ std::vector<MarkerSite> MakeSites() {
   const double M = kMouthT, E = kEyeT;
   // Left side of the face (s > 0, the actor's left); mirrored to R*.
   const Site sided[] = {
-      {"BRO1", 0.12, 0.47},      {"BRO2", 0.26, 0.49},       {"BRO3", 0.40, 0.48},
-      {"BRO4", 0.55, 0.44},      {"ULID1", 0.33, E + 0.035}, {"ULID2", 0.43, E + 0.035},
-      {"LLID1", 0.33, E - 0.05}, {"LLID2", 0.43, E - 0.05},  {"CHK1", 0.30, 0.08},
-      {"CHK2", 0.45, 0.06},      {"CHK3", 0.58, 0.0},        {"CHK4", 0.38, -0.12},
-      {"CHK5", 0.52, -0.20},     {"ZYG", 0.62, 0.20},        {"ALA", 0.12, -0.16},
-      {"NL1", 0.20, -0.20},      {"NL2", 0.27, -0.32},       {"ULIP1", 0.13, M + 0.035},
-      {"ULIP2", 0.23, M + 0.03}, {"LLIP1", 0.13, M - 0.045}, {"LLIP2", 0.23, M - 0.04},
-      {"MC", 0.30, M},           {"CHIN", 0.15, -0.78},      {"JAW1", 0.52, -0.45},
-      {"JAW2", 0.50, -0.66},     {"JAW3", 0.33, -0.86},      {"TMP", 0.76, 0.35},
+      {"BRO1", 0.12, 0.47},
+      {"BRO2", 0.26, 0.49},
+      {"BRO3", 0.40, 0.48},
+      {"BRO4", 0.55, 0.44},
+      {"ULID1", 0.33, E + 0.035},
+      {"ULID2", 0.43, E + 0.035},
+      {"LLID1", 0.33, E - 0.05},
+      {"LLID2", 0.43, E - 0.05},
+      {"CHK1", 0.30, 0.08},
+      {"CHK2", 0.45, 0.06},
+      {"CHK3", 0.58, 0.0},
+      {"CHK4", 0.38, -0.12},
+      {"CHK5", 0.52, -0.20},
+      {"ZYG", 0.62, 0.20},
+      {"ALA", 0.12, -0.16},
+      {"NAS", 0.09, 0.15},
+      {"NL1", 0.20, -0.20},
+      {"NL2", 0.27, -0.32},
+      {"ULIP1", 0.13, M + 0.035},
+      {"ULIP2", 0.23, M + 0.03},
+      {"LLIP1", 0.13, M - 0.045},
+      {"LLIP2", 0.23, M - 0.04},
+      {"MC", 0.30, M},
+      {"CHIN", 0.15, -0.78},
+      {"JAW1", 0.52, -0.45},
+      {"JAW2", 0.50, -0.66},
+      {"JAW3", 0.33, -0.86},
+      {"TMP", 0.76, 0.35},
       {"FH", 0.30, 0.70},
   };
   const Site mid[] = {
-      {"FH0", 0.0, 0.76},       {"FHM", 0.0, 0.60},      {"GLAB", 0.0, 0.42},
-      {"NOSEB", 0.0, 0.25},     {"NOSEM", 0.0, 0.05},    {"NOSET", 0.0, -0.12},
-      {"COL", 0.0, -0.22},      {"PHIL", 0.0, M + 0.12}, {"ULIP0", 0.0, M + 0.035},
-      {"LLIP0", 0.0, M - 0.05}, {"SULC", 0.0, M - 0.2},  {"CHIN0", 0.0, -0.70},
-      {"MENT", 0.0, -0.88},
+      {"FH0", 0.0, 0.76},      {"FHM", 0.0, 0.60},        {"GLAB", 0.0, 0.42},
+      {"NOSEB", 0.0, 0.25},    {"NOSEM", 0.0, 0.05},      {"NOSET", 0.0, -0.12},
+      {"PHIL", 0.0, M + 0.12}, {"ULIP0", 0.0, M + 0.035}, {"LLIP0", 0.0, M - 0.05},
+      {"CHIN0", 0.0, -0.70},   {"MENT", 0.0, -0.88},
   };
   std::vector<MarkerSite> sites;
   for (const auto& m : mid) sites.push_back({m.name, m.s, m.t, false, {}});
@@ -54,9 +72,10 @@ std::vector<MarkerSite> MakeSites() {
     sites.push_back({std::string("L") + m.name, m.s, m.t, false, {}});
     sites.push_back({std::string("R") + m.name, -m.s, m.t, false, {}});
   }
-  sites.push_back({"HEADL", 0, 0, true, Eigen::Vector3d(-48, 122, 30)});
-  sites.push_back({"HEADR", 0, 0, true, Eigen::Vector3d(48, 122, 30)});
-  sites.push_back({"HEADF", 0, 0, true, Eigen::Vector3d(0, 140, 78)});
+  // A rigid target on a headband: two markers above the temples, one on a post in front.
+  sites.push_back({"HEADL", 0, 0, true, Eigen::Vector3d(-75, 118, -5)});
+  sites.push_back({"HEADR", 0, 0, true, Eigen::Vector3d(75, 118, -5)});
+  sites.push_back({"HEADF", 0, 0, true, Eigen::Vector3d(0, 150, 95)});
   return sites;
 }
 
@@ -129,8 +148,8 @@ Recording Render(const MocapActor& actor, const std::string& name, const std::st
     rec.head_to_lab.push_back(to_lab);
     for (int m = 0; m < n; ++m) {
       Eigen::Vector3d p = to_lab * local.col(m).eval();
-      p += Eigen::Vector3d(rng.Normal(0, kMarkerNoiseMm), rng.Normal(0, kMarkerNoiseMm),
-                           rng.Normal(0, kMarkerNoiseMm));
+      const double sd = actor.sites[m].head_target ? kHeadMarkerNoiseMm : kMarkerNoiseMm;
+      p += Eigen::Vector3d(rng.Normal(0, sd), rng.Normal(0, sd), rng.Normal(0, sd));
       seq.at(f, m) = p;
     }
   }

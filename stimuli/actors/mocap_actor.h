@@ -20,7 +20,9 @@
 namespace facestudy::actors {
 
 inline constexpr double kMocapRateHz = 120.0;
-inline constexpr double kMarkerNoiseMm = 0.2;  // sd per coordinate
+inline constexpr double kMarkerNoiseMm = 0.2;  // sd per coordinate, 2 mm face markers
+// The head target carries larger markers (10 mm), which the cameras locate better.
+inline constexpr double kHeadMarkerNoiseMm = 0.1;
 inline constexpr int kFaceMarkers = 69, kHeadMarkers = 3;
 
 struct MarkerSite {

@@ -12,6 +12,7 @@
 
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
+#include "stimuli/mocap/text_fields.h"
 
 namespace facestudy::mocap {
 namespace {
@@ -481,10 +482,7 @@ MarkerSequence ParseC3d(std::string_view bytes, const std::string& name, C3dInfo
 }
 
 MarkerSequence ReadC3d(const std::filesystem::path& path, C3dInfo* info) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, "cannot be opened");
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return ParseC3d(bytes, path.string(), info);
+  return ParseC3d(ReadWholeFile(path.string()), path.string(), info);
 }
 
 std::string SerializeC3d(const MarkerSequence& seq, const C3dWriteOptions& options) {

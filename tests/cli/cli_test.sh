@@ -94,5 +94,63 @@ expect_bad_input "unknown extension" "$tmp/out7.xyz" "out7.xyz: unknown marker f
 expect_bad_input "unwritable output" "" "cannot be" -- "$fs" actors --out /proc/facestudy-actors --quiet
 expect_bad_input "bad flag" "" "seed" -- "$fs" actors --seed banana
 
+# --- motion analysis
+if [ -d "$tmp/actors" ]; then
+  A="$tmp/actors"
+  if "$fs" solve --basis "$A/mocap/basis" --take "$A/mocap/takes/happy.c3d" --model "$A/scan" --out "$tmp/happy_a.csv" \
+      --plot "$tmp/happy.png" >/dev/null && [ -s "$tmp/happy.png" ] && [ -s "$tmp/happy_a_head_pose.csv" ] &&
+      head -1 "$tmp/happy_a.csv" | grep -q '^frame,time_s,AU01,AU02,AU04,AU05,AU06,AU07,AU09,AU10,AU12,AU14,AU15,AU17,AU20,AU23,AU25,AU26,AU45,residual_mm$' &&
+      [ "$(wc -l <"$tmp/happy_a.csv")" -eq 529 ]; then ok "solve technique A: weights, head pose, plot"; else bad "solve technique A"; fi
+  "$fs" solve --basis "$A/mocap/basis" --take "$A/mocap/takes/happy.c3d" --model "$A/scan" --technique B --out "$tmp/happy_b.csv" >/dev/null &&
+    head -1 "$tmp/happy_b.csv" | grep -q '^frame,time_s,peak,AU45,residual_mm$' && ok "solve technique B" || bad "solve technique B"
+  "$fs" solve --actors "$A" --evaluate --json | python3 -c '
+import json, sys
+d = json.load(sys.stdin)
+assert len(d["expressions"]) == 24, len(d["expressions"])
+assert all(set(e) >= {"name", "technique", "au_correlation_median", "au_rmse_median", "residual_mm_rms"} for e in d["expressions"])
+assert d["median_correlation_a"] >= 0.95 and d["median_rmse_a"] <= 0.05, d
+print("r %.3f RMSE %.3f residual %.3f mm" % (d["median_correlation_a"], d["median_rmse_a"], d["median_residual_mm_a"]))' >"$tmp/eval.txt" &&
+    ok "solve --evaluate --json: $(cat "$tmp/eval.txt")" || bad "solve --evaluate"
+  "$fs" convert "$A/mocap/takes/sad.c3d" "$tmp/sad.csv" >/dev/null
+  python3 - "$tmp" <<'PY'
+import sys
+t = sys.argv[1]
+rows = open(t + "/sad.csv").read().splitlines()
+head = rows[0].split(",")
+lmc = [i for i, h in enumerate(head) if h.startswith("LMC_")]
+# Missing marker (LMC dropped) and an extra one (NOSEB renamed).
+out = []
+for r in rows:
+    f = r.split(",")
+    f = [x for i, x in enumerate(f) if i not in lmc]
+    out.append(",".join(f).replace("NOSEB_", "BINDI_") if r is rows[0] else ",".join(f))
+open(t + "/sad_markers.csv", "w").write("\n".join(out) + "\n")
+# A marker missing in every frame.
+out = [rows[0]]
+for r in rows[1:]:
+    f = r.split(",")
+    for i in lmc: f[i] = ""
+    out.append(",".join(f))
+open(t + "/sad_allmissing.csv", "w").write("\n".join(out) + "\n")
+PY
+  mkdir -p "$tmp/dupbasis" "$tmp/nobasis" && cp "$A/mocap/basis/AU01.c3d" "$A/mocap/basis/AU12.c3d" "$tmp/dupbasis/" &&
+    cp "$A/mocap/basis/AU01.c3d" "$tmp/dupbasis/AU02.c3d" && touch "$tmp/nobasis/readme.txt"
+  expect_bad_input "take with other markers" "$tmp/w1.csv" "sad_markers.csv: markers do not match the basis: missing LMC, NOSEB; extra BINDI" -- \
+    "$fs" solve --basis "$A/mocap/basis" --take "$tmp/sad_markers.csv" --out "$tmp/w1.csv"
+  expect_bad_input "all-missing marker" "$tmp/w2.csv" "sad_allmissing.csv: marker LMC is missing in every frame" -- \
+    "$fs" solve --basis "$A/mocap/basis" --take "$tmp/sad_allmissing.csv" --out "$tmp/w2.csv"
+  expect_bad_input "absent alignment markers" "$tmp/w3.csv" "alignment markers absent: FOO, BAR" -- \
+    "$fs" solve --basis "$A/mocap/basis" --take "$tmp/sad.csv" --align-markers FOO,NOSEB,BAR --out "$tmp/w3.csv"
+  expect_bad_input "collinear alignment markers" "$tmp/w4.csv" "alignment markers are collinear" -- \
+    "$fs" solve --basis "$A/mocap/basis" --take "$tmp/sad.csv" --align-markers NOSEB,NOSET,NOSEB --out "$tmp/w4.csv"
+  expect_bad_input "duplicate AUs in the basis" "$tmp/w5.csv" "AU01 and AU02 have the same marker displacements" -- \
+    "$fs" solve --basis "$tmp/dupbasis" --take "$tmp/sad.csv" --out "$tmp/w5.csv"
+  expect_bad_input "basis without AU files" "$tmp/w6.csv" "nobasis: no AU recordings" -- \
+    "$fs" solve --basis "$tmp/nobasis" --take "$tmp/sad.csv" --out "$tmp/w6.csv"
+  cp "$A/mocap/basis/AU01.c3d" "$A/mocap/basis/AU22.c3d" "$A/mocap/basis/AU28.c3d" "$tmp/nobasis/"
+  "$fs" solve --basis "$tmp/nobasis" --take "$tmp/sad.csv" --out "$tmp/w7.csv" >/dev/null 2>"$tmp/w7.err"
+  grep -q "AU22 and AU28 are nearly collinear" "$tmp/w7.err" && ok "nearly collinear AUs warned: $(head -1 "$tmp/w7.err")" || bad "collinear warning: $(cat "$tmp/w7.err")"
+fi
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

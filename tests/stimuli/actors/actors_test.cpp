@@ -41,9 +41,9 @@ TEST(ScanActor, MeshSizeAndShapes) {
   EXPECT_GT(m.neutral.vertex_count(), 3900);
   EXPECT_LT(m.neutral.vertex_count(), 4100);
   EXPECT_GE(m.shape_count(), 30);
-  for (const char* l : {"AU01", "AU02", "AU04", "AU05", "AU06", "AU07", "AU09", "AU10", "AU12", "AU14",
-                        "AU15", "AU16", "AU17", "AU20", "AU23", "AU24", "AU25", "AU26", "AU27", "AU45",
-                        "AU12L", "AU12R", "AU45L", "AU45R"})
+  for (const char* l : {"AU01", "AU02", "AU04", "AU05", "AU06",  "AU07",  "AU09",  "AU10",
+                        "AU12", "AU14", "AU15", "AU16", "AU17",  "AU20",  "AU23",  "AU24",
+                        "AU25", "AU26", "AU27", "AU45", "AU12L", "AU12R", "AU45L", "AU45R"})
     EXPECT_GE(m.Find(l), 0) << l;
   EXPECT_EQ(m.neutral.uvs.cols(), m.neutral.vertex_count());
   EXPECT_FALSE(Scan().texture_png.empty());
@@ -57,21 +57,22 @@ TEST(ScanActor, LipsHaveAPartingLine) {
   const Eigen::Matrix3Xd& jaw = Scan().model.deltas[Scan().model.Find("AU26")];
   int pairs = 0;
   for (Eigen::Index i = 0; i + 1 < v.cols(); ++i)
-    if ((v.col(i) - v.col(i + 1)).norm() < 1e-9 && (jaw.col(i) - jaw.col(i + 1)).norm() > 1.0) ++pairs;
+    if ((v.col(i) - v.col(i + 1)).norm() < 1e-9 && (jaw.col(i) - jaw.col(i + 1)).norm() > 1.0)
+      ++pairs;
   EXPECT_GE(pairs, 15);
 }
 
 TEST(ScanActor, ShapesMoveWhereFacsSays) {
   const double M = kMouthT;
-  EXPECT_GT(Shape("AU01", Nearest(0.14, 0.46)).y(), 5.0);  // inner brow up
-  EXPECT_GT(Shape("AU02", Nearest(0.5, 0.45)).y(), 5.0);   // outer brow up
+  EXPECT_GT(Shape("AU01", Nearest(0.14, 0.46)).y(), 5.0);   // inner brow up
+  EXPECT_GT(Shape("AU02", Nearest(0.5, 0.45)).y(), 5.0);    // outer brow up
   EXPECT_LT(Shape("AU04", Nearest(0.18, 0.43)).y(), -3.0);  // brow down
   const Eigen::Vector3d corner = Shape("AU12", Nearest(0.30, M));
   EXPECT_GT(corner.x(), 3.0);  // lip corner pulled outwards (the +s corner)...
   EXPECT_GT(corner.y(), 3.0);  // ...and up
-  EXPECT_LT(Shape("AU15", Nearest(0.30, M)).y(), -3.0);            // corner down
-  EXPECT_LT(Shape("AU26", Nearest(0.0, -0.8)).y(), -8.0);          // chin drops
-  EXPECT_GT(Shape("AU17", Nearest(0.0, -0.8)).y(), 3.0);           // chin up
+  EXPECT_LT(Shape("AU15", Nearest(0.30, M)).y(), -3.0);              // corner down
+  EXPECT_LT(Shape("AU26", Nearest(0.0, -0.8)).y(), -8.0);            // chin drops
+  EXPECT_GT(Shape("AU17", Nearest(0.0, -0.8)).y(), 3.0);             // chin up
   EXPECT_LT(Shape("AU45", Nearest(kEyeS, kEyeT + 0.03)).y(), -6.0);  // upper lid down
   EXPECT_GT(Shape("AU05", Nearest(kEyeS, kEyeT + 0.045)).y(), 2.0);  // upper lid up
   EXPECT_GT(Shape("AU09", Nearest(0.09, 0.16)).y(), 2.0);            // nose sides up
@@ -112,15 +113,16 @@ TEST(MocapActor, SingleAuRecordingPeaksInTheMiddleAndHeadTargetIsRigid) {
   const auto& w = r.weights.at("AU12");
   EXPECT_DOUBLE_EQ(w.front(), 0.0);
   EXPECT_NEAR(*std::max_element(w.begin(), w.end()), 1.0, 1e-12);  // the peak is its own scale
-  // Distances between head-target markers vary by noise only (0.2 mm per coordinate).
+  // Distances between head-target markers vary by noise only (0.1 mm per coordinate).
   std::vector<double> d;
   for (int f = 0; f < r.markers.frames(); ++f)
-    if (!r.markers.missing(f, 69) && !r.markers.missing(f, 70)) d.push_back((r.markers.at(f, 69) - r.markers.at(f, 70)).norm());
+    if (!r.markers.missing(f, 69) && !r.markers.missing(f, 70))
+      d.push_back((r.markers.at(f, 69) - r.markers.at(f, 70)).norm());
   double mean = 0, var = 0;
   for (double x : d) mean += x / d.size();
   for (double x : d) var += (x - mean) * (x - mean) / (d.size() - 1);
-  EXPECT_NEAR(std::sqrt(var), kMarkerNoiseMm * std::sqrt(2.0), 0.06);
-  EXPECT_NEAR(mean, 96.0, 0.5);
+  EXPECT_NEAR(std::sqrt(var), kHeadMarkerNoiseMm * std::sqrt(2.0), 0.03);
+  EXPECT_NEAR(mean, 150.0, 0.2);
 }
 
 TEST(MocapActor, TwelveComplexExpressionsOfTwoToEightSeconds) {
@@ -131,17 +133,21 @@ TEST(MocapActor, TwelveComplexExpressionsOfTwoToEightSeconds) {
     names.insert(s.name);
     EXPECT_GE(s.duration_s, 2.0) << s.name;
     EXPECT_LE(s.duration_s, 8.0) << s.name;
-    for (const auto& e : s.aus) EXPECT_LE(e.onset_s + e.rise_s + e.hold_s + e.fall_s, s.duration_s - 0.2 + 1e-9) << s.name << " " << e.au;
+    for (const auto& e : s.aus)
+      EXPECT_LE(e.onset_s + e.rise_s + e.hold_s + e.fall_s, s.duration_s - 0.2 + 1e-9)
+          << s.name << " " << e.au;
   }
-  for (const char* n : {"Agreement Continue", "Agreement Yes", "Confusion", "Disagreement", "Disgust", "Staged Fear",
-                        "Fear", "Happy", "Sad", "Surprise", "Thinking Problem", "Thinking Remember"})
+  for (const char* n :
+       {"Agreement Continue", "Agreement Yes", "Confusion", "Disagreement", "Disgust",
+        "Staged Fear", "Fear", "Happy", "Sad", "Surprise", "Thinking Problem", "Thinking Remember"})
     EXPECT_TRUE(names.count(n)) << n;
 }
 
 class DatasetTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new fs::path(fs::temp_directory_path() / ("facestudy_actors_" + std::to_string(::getpid())));
+    dir_ = new fs::path(fs::temp_directory_path() /
+                        ("facestudy_actors_" + std::to_string(::getpid())));
     ActorDatasetOptions o;
     o.quiet = true;
     summary_ = WriteActorDataset(*dir_, o);
@@ -172,7 +178,8 @@ TEST_F(DatasetTest, EveryRecordingReadsBackWithItsGroundTruth) {
       const int m = seq.Find(d["marker"].get<std::string>());
       ASSERT_GE(m, 0);
       EXPECT_LE(d["frames"].get<int>(), 36);
-      for (int f = d["first_frame"].get<int>(), k = 0; k < d["frames"].get<int>(); ++k) EXPECT_TRUE(seq.missing(f + k, m));
+      for (int f = d["first_frame"].get<int>(), k = 0; k < d["frames"].get<int>(); ++k)
+        EXPECT_TRUE(seq.missing(f + k, m));
       dropped += d["frames"].get<int>();
     }
     EXPECT_EQ(mocap::CountMissing(seq), dropped) << r["name"];

@@ -1,0 +1,162 @@
+#include "stimuli/solve/evaluate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "facestudy/common/input_error.h"
+#include "facestudy/common/progress.h"
+#include "stimuli/mocap/marker_file.h"
+#include "stimuli/model/mesh.h"
+#include "stimuli/solve/technique_b.h"
+
+namespace facestudy::solve {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> CommonBasis(const std::vector<std::string>& scan,
+                                     const std::vector<std::string>& mocap) {
+  std::vector<std::string> out;
+  for (const auto& m : mocap) {
+    const std::string c = model::CanonicalAuLabel(m);
+    for (const auto& s : scan)
+      if (model::CanonicalAuLabel(s) == c) {
+        out.push_back(c);
+        break;
+      }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::vector<std::string> ObjFolderLabels(const fs::path& dir) {
+  if (!fs::is_directory(dir)) throw InputError(dir.string(), 0, "is not a folder");
+  std::vector<std::string> labels;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".obj") {
+      const std::string l = model::CanonicalAuLabel(e.path().stem().string());
+      if (!l.empty()) labels.push_back(l);
+    }
+  std::sort(labels.begin(), labels.end());
+  return labels;
+}
+
+namespace {
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+ExpressionScore Score(const std::string& name, const std::string& technique,
+                      const Eigen::MatrixXd& w, const Eigen::VectorXd& residual,
+                      const std::vector<std::string>& aus, const nlohmann::json& truth) {
+  ExpressionScore s;
+  s.name = name;
+  s.technique = technique;
+  const Eigen::Index frames = w.cols();
+  std::vector<double> rs, rmses;
+  for (size_t k = 0; k < aus.size(); ++k) {
+    if (!truth.contains(aus[k])) continue;
+    const auto& course = truth[aus[k]];
+    if (static_cast<Eigen::Index>(course.size()) != frames) continue;
+    Eigen::VectorXd t(frames);
+    for (Eigen::Index f = 0; f < frames; ++f) t[f] = course[f].get<double>();
+    const Eigen::VectorXd e = w.row(static_cast<Eigen::Index>(k)).transpose();
+    const Eigen::VectorXd tc = t.array() - t.mean(), ec = e.array() - e.mean();
+    if (tc.norm() < 1e-9) continue;
+    rs.push_back(ec.norm() < 1e-12 ? 0.0 : tc.dot(ec) / (tc.norm() * ec.norm()));
+    rmses.push_back(std::sqrt((e - t).squaredNorm() / static_cast<double>(frames)));
+  }
+  s.aus_scored = static_cast<int>(rs.size());
+  s.au_correlation_median = Median(rs);
+  s.au_rmse_median = Median(rmses);
+  s.residual_mm_rms = std::sqrt(residual.squaredNorm() /
+                                static_cast<double>(std::max<Eigen::Index>(1, residual.size())));
+  return s;
+}
+
+}  // namespace
+
+std::string Evaluation::Table() const {
+  std::string o;
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "%-20s %-4s %5s %10s %10s %12s\n", "expression", "tech", "AUs",
+                "median r", "median RMSE", "residual mm");
+  o += buf;
+  for (const auto& e : expressions) {
+    std::snprintf(buf, sizeof buf, "%-20s %-4s %5d %10.3f %10.3f %12.3f\n", e.name.c_str(),
+                  e.technique.c_str(), e.aus_scored, e.au_correlation_median, e.au_rmse_median,
+                  e.residual_mm_rms);
+    o += buf;
+  }
+  std::snprintf(
+      buf, sizeof buf,
+      "technique A over %zu expressions: median r %.3f, median RMSE %.3f, median residual %.3f mm "
+      "(marker noise %.2f mm per coordinate, %.2f mm in 3D)\n",
+      expressions.size() / 2, median_correlation_a, median_rmse_a, median_residual_a, noise_mm,
+      noise_mm * std::sqrt(3.0));
+  o += buf;
+  return o;
+}
+
+Evaluation EvaluateOnActors(const fs::path& dir, const EvaluationOptions& options) {
+  const fs::path gt_path = dir / "ground_truth.json";
+  if (!fs::exists(gt_path))
+    throw InputError(dir.string(), 0, "has no ground_truth.json (write one with facestudy actors)");
+  std::ifstream in(gt_path);
+  nlohmann::json gt;
+  try {
+    gt = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(gt_path.string(), 0, std::string("not valid JSON: ") + e.what());
+  }
+  Evaluation ev;
+  ev.noise_mm = gt.value("marker_noise_mm", 0.0);
+  std::vector<std::string> mocap;
+  for (const auto& [label, path] : ListAuRecordings(dir / "mocap" / "basis"))
+    mocap.push_back(label);
+  ev.basis = CommonBasis(ObjFolderLabels(dir / "scan"), mocap);
+  BasisOptions bo;
+  bo.alignment = options.alignment;
+  bo.aus = ev.basis;
+  const MarkerBasis basis = BuildMarkerBasis(dir / "mocap" / "basis", bo);
+  ev.warnings = basis.warnings;
+
+  std::vector<const nlohmann::json*> takes;
+  for (const auto& r : gt["recordings"])
+    if (r["kind"] == "complex") takes.push_back(&r);
+  Progress progress("evaluate", static_cast<int>(takes.size()), options.quiet);
+  std::vector<double> ra, rmsea, resa;
+  for (const nlohmann::json* r : takes) {
+    const fs::path file = dir / (*r)["file"].get<std::string>();
+    AlignedTake take =
+        AlignTake(mocap::ReadMarkerFile(file), file.string(), basis.reference, options.alignment);
+    CheckSameMarkers(basis, take);
+    const std::string name = (*r)["name"];
+    const Decomposition a = Decompose(basis.B, basis.aus, take, options.decompose);
+    const ExpressionScore sa =
+        Score(name, "A", a.weights, a.residual_mm, basis.aus, (*r)["weights"]);
+    const TechniqueB tb = MakeTechniqueB(basis, take, a);
+    const Decomposition b = Decompose(tb.B, tb.labels, take, options.decompose);
+    const ExpressionScore sb = Score(name, "B", TechniqueBAsAuWeights(tb, b, basis), b.residual_mm,
+                                     basis.aus, (*r)["weights"]);
+    ev.expressions.push_back(sa);
+    ev.expressions.push_back(sb);
+    ra.push_back(sa.au_correlation_median);
+    rmsea.push_back(sa.au_rmse_median);
+    resa.push_back(sa.residual_mm_rms);
+    progress.Step(name);
+  }
+  ev.median_correlation_a = Median(ra);
+  ev.median_rmse_a = Median(rmsea);
+  ev.median_residual_a = Median(resa);
+  return ev;
+}
+
+}  // namespace facestudy::solve

@@ -1,0 +1,51 @@
+#pragma once
+// Accuracy of the motion analysis on the built-in actors (or any folder of that layout):
+// every complex expression is decomposed with techniques A and B on the common basis
+// and compared with the ground truth, AU by AU.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "stimuli/solve/decompose.h"
+#include "stimuli/solve/marker_basis.h"
+
+namespace facestudy::solve {
+
+// Labels present in both lists (canonical, sorted): the paper's common basis.
+std::vector<std::string> CommonBasis(const std::vector<std::string>& scan,
+                                     const std::vector<std::string>& mocap);
+
+// AU labels of the shapes in an OBJ folder, from the file names alone.
+std::vector<std::string> ObjFolderLabels(const std::filesystem::path& dir);
+
+struct EvaluationOptions {
+  AlignmentOptions alignment;
+  DecomposeOptions decompose;
+  bool quiet = false;
+};
+
+struct ExpressionScore {
+  std::string name;
+  std::string technique;             // "A" or "B"
+  int aus_scored = 0;                // AUs active in the ground truth
+  double au_correlation_median = 0;  // median over those AUs of Pearson r (recovered, truth)
+  double au_rmse_median = 0;         // median RMSE, on the scale of the single-AU peaks
+  double residual_mm_rms = 0;        // RMS over frames of the per-frame marker residual
+};
+
+struct Evaluation {
+  std::vector<std::string> basis;  // the common basis used
+  std::vector<ExpressionScore> expressions;
+  double noise_mm = 0;  // the data set's marker noise, sd per coordinate
+  // Medians over the expressions, technique A.
+  double median_correlation_a = 0, median_rmse_a = 0, median_residual_a = 0;
+  std::vector<std::string> warnings;
+  std::string Table() const;
+};
+
+// Evaluates on `dir` (scan/, mocap/basis/, mocap/takes/, ground_truth.json as written
+// by `facestudy actors`). Throws InputError for a folder of another layout.
+Evaluation EvaluateOnActors(const std::filesystem::path& dir, const EvaluationOptions& options);
+
+}  // namespace facestudy::solve
