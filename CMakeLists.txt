@@ -18,7 +18,9 @@ include(FacestudyDependencies)
 
 # Warnings for project code only; applied per target through this interface library.
 add_library(facestudy_warnings INTERFACE)
-target_compile_options(facestudy_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local>)
+# -Wno-restrict: GCC 12 reports false overlaps in std::string's operator+ (GCC PR 105329).
+target_compile_options(facestudy_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local -Wno-restrict>)
 if(FACESTUDY_WERROR)
   target_compile_options(facestudy_warnings INTERFACE -Werror)
 endif()

@@ -1,8 +1,14 @@
 # analysis: statistics, the study analysis and its report, from plain tables. Never
 # includes stimuli/ or runner/. Figures are drawn with cairo.
 add_library(facestudy_analysis
-  report/line_plot.cpp)
+  stats/tests.cpp
+  stats/glmm.cpp
+  study/csv_table.cpp
+  study/study_tables.cpp
+  study/study_analysis.cpp
+  report/line_plot.cpp
+  report/study_report.cpp)
 target_include_directories(facestudy_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_analysis
-  PUBLIC facestudy_common
-  PRIVATE facestudy_warnings PkgConfig::CAIRO)
+  PUBLIC facestudy_common Eigen3::Eigen Boost::boost
+  PRIVATE facestudy_warnings PkgConfig::CAIRO nlohmann_json::nlohmann_json)

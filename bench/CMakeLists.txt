@@ -2,3 +2,6 @@
 # reference measured in the same run. Not run by ctest.
 add_executable(solve_bench solve_bench.cpp)
 target_link_libraries(solve_bench PRIVATE facestudy_stimuli_core facestudy_warnings)
+
+add_executable(analysis_bench analysis_bench.cpp)
+target_link_libraries(analysis_bench PRIVATE facestudy_analysis facestudy_warnings)

@@ -4,7 +4,8 @@ add_library(facestudy_cli
   cli/actors_command.cpp
   cli/convert_command.cpp
   cli/inspect_command.cpp
-  cli/solve_command.cpp)
+  cli/solve_command.cpp
+  cli/analyze_command.cpp)
 target_include_directories(facestudy_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_cli
   PUBLIC facestudy_stimuli_core facestudy_analysis CLI11::CLI11

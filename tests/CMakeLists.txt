@@ -18,6 +18,12 @@ target_link_libraries(stimuli_tests PRIVATE facestudy_stimuli_core facestudy_war
 target_compile_definitions(stimuli_tests PRIVATE FACESTUDY_SHARED_DIR="${FACESTUDY_SHARED_DIR}")
 gtest_discover_tests(stimuli_tests DISCOVERY_TIMEOUT 60)
 
+add_executable(analysis_tests
+  analysis/stats_test.cpp
+  analysis/study_test.cpp)
+target_link_libraries(analysis_tests PRIVATE facestudy_analysis facestudy_warnings GTest::gtest_main)
+gtest_discover_tests(analysis_tests DISCOVERY_TIMEOUT 60)
+
 find_program(PYTHON3 python3)
 add_test(NAME cli.end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:facestudy>

@@ -152,5 +152,35 @@ PY
   grep -q "AU22 and AU28 are nearly collinear" "$tmp/w7.err" && ok "nearly collinear AUs warned: $(head -1 "$tmp/w7.err")" || bad "collinear warning: $(cat "$tmp/w7.err")"
 fi
 
+# --- analysis of a trial table
+mkdir -p "$tmp/study"
+python3 "$tools/make_trials.py" "$tmp/study" --participants 19 --seed 3
+if "$fs" analyze --trials "$tmp/study/trials.csv" --participants "$tmp/study/participants.csv" \
+    --metrics "$tmp/study/metrics.csv" --out "$tmp/study/out" >"$tmp/analyze.txt"; then
+  python3 - "$tmp/study/out/results.json" <<'PY' && ok "analyze: results.json, report.html, figures" || bad "analyze results"
+import json, os, sys
+d = json.load(open(sys.argv[1]))
+assert len(d["expressions"]) == 12
+assert set(d["expressions"][0]) >= {"expression", "n", "mean", "sem", "t", "df", "p", "p_holm", "cohen_d"}
+assert set(d["rm_anova"]) >= {"F", "df1", "df2", "p", "mauchly_W", "mauchly_p", "gg_epsilon", "hf_epsilon", "p_gg", "p_hf"}
+assert (d["rm_anova"]["df1"], d["rm_anova"]["df2"]) == (11, 198)
+pairs = {(c["x"], c["y"]) for c in d["correlations"]}
+assert {("preference", "head_speed_mm_s"), ("male", "exp_games"), ("exp_animated_movies", "preference")} <= pairs
+assert (d["block_trend"]["df1"], d["block_trend"]["df2"]) == (1, 11)
+out = os.path.dirname(sys.argv[1])
+for f in ["report.html", "report.md", "figure6.svg", "figure6.png", "preference_scores.csv"]:
+    assert os.path.getsize(os.path.join(out, f)) > 500, f
+PY
+  grep -q "RM ANOVA, expression" "$tmp/analyze.txt" && ok "analyze prints the paper-versus-ours table" || bad "analyze table"
+else
+  bad "analyze: $(head -3 "$tmp/analyze.txt")"
+fi
+cut -d, -f1-5 "$tmp/study/trials.csv" >"$tmp/study/short.csv"
+expect_bad_input "trials missing columns" "$tmp/study/out2" "short.csv:1: missing columns: response, chose_a, rt_s" -- \
+  "$fs" analyze --trials "$tmp/study/short.csv" --out "$tmp/study/out2"
+sed '5s/,left,/,up,/' "$tmp/study/trials.csv" >"$tmp/study/side.csv"
+expect_bad_input "unknown a_side value" "$tmp/study/out3" "side.csv:5: a_side 'up' is not left or right" -- \
+  "$fs" analyze --trials "$tmp/study/side.csv" --out "$tmp/study/out3"
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -1,0 +1,256 @@
+#include "analysis/study/study_analysis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "facestudy/common/input_error.h"
+
+namespace facestudy::study {
+
+namespace {
+
+std::string Fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+std::string FormatR(const CorrelationResult& c) {
+  if (!c.r) return "undefined (constant)";
+  return "r = " + Fmt("%.3f", *c.r) + " (n = " + std::to_string(c.n) + ", p = " + Fmt("%.3g", c.p) +
+         ")";
+}
+
+int IndexOf(const std::vector<std::string>& v, const std::string& s) {
+  auto it = std::find(v.begin(), v.end(), s);
+  return it == v.end() ? -1 : static_cast<int>(it - v.begin());
+}
+
+}  // namespace
+
+StudyResults AnalyzeStudy(const StudyTables& tables, const StudyAnalysisOptions& options) {
+  StudyResults R;
+  R.notes = tables.notes;
+  // Expressions in the metrics' order when given, then in order of appearance.
+  for (const auto& m : tables.metrics)
+    if (IndexOf(R.expressions, m.expression) < 0) R.expressions.push_back(m.expression);
+  std::vector<std::string> seen_expr;
+  std::set<int> blocks;
+  for (const auto& t : tables.trials) {
+    if (IndexOf(R.participants, t.participant) < 0) R.participants.push_back(t.participant);
+    if (IndexOf(seen_expr, t.expression) < 0) seen_expr.push_back(t.expression);
+    blocks.insert(t.block);
+  }
+  std::vector<std::string> ordered;
+  for (const auto& e : R.expressions)
+    if (IndexOf(seen_expr, e) >= 0) ordered.push_back(e);
+  for (const auto& e : seen_expr)
+    if (IndexOf(ordered, e) < 0) ordered.push_back(e);
+  R.expressions = ordered;
+  R.blocks.assign(blocks.begin(), blocks.end());
+  const int P = static_cast<int>(R.participants.size()), E = static_cast<int>(R.expressions.size()),
+            B = static_cast<int>(R.blocks.size());
+  if (P < 2)
+    throw InputError("trials", 0, "need at least 2 participants, found " + std::to_string(P));
+
+  // Preference scores.
+  Eigen::MatrixXd chosen = Eigen::MatrixXd::Zero(P, E), count = Eigen::MatrixXd::Zero(P, E);
+  Eigen::MatrixXd bchosen = Eigen::MatrixXd::Zero(E * B, P),
+                  bcount = Eigen::MatrixXd::Zero(E * B, P);
+  std::map<std::string, std::pair<int, int>> left;  // participant -> (left responses, n)
+  for (const auto& t : tables.trials) {
+    const int p = IndexOf(R.participants, t.participant), e = IndexOf(R.expressions, t.expression);
+    const int b = static_cast<int>(std::lower_bound(R.blocks.begin(), R.blocks.end(), t.block) -
+                                   R.blocks.begin());
+    chosen(p, e) += t.chose_a, count(p, e) += 1;
+    bchosen(e * B + b, p) += t.chose_a, bcount(e * B + b, p) += 1;
+    auto& l = left[t.participant];
+    l.first += t.response_left, l.second += 1;
+  }
+  R.preference = Eigen::MatrixXd::Constant(P, E, std::nan(""));
+  for (int p = 0; p < P; ++p)
+    for (int e = 0; e < E; ++e)
+      if (count(p, e) > 0) R.preference(p, e) = chosen(p, e) / count(p, e);
+
+  // Per-expression one-tailed t tests against chance.
+  std::vector<double> pvals;
+  double overall = 0;
+  int overall_n = 0;
+  for (int e = 0; e < E; ++e) {
+    std::vector<double> x;
+    for (int p = 0; p < P; ++p)
+      if (!std::isnan(R.preference(p, e))) x.push_back(R.preference(p, e));
+    const stats::OneSampleT t = stats::OneSampleTTest(x, 0.5, stats::Tail::kGreater);
+    ExpressionResult r;
+    r.expression = R.expressions[e];
+    r.n = t.n, r.mean = t.mean, r.sem = t.sem, r.t = t.t, r.df = t.df, r.p = t.p;
+    r.cohen_d = t.cohen_d, r.d_ci_low = t.d_ci_low, r.d_ci_high = t.d_ci_high;
+    r.significant = t.n >= 2 && t.p < options.alpha;
+    if (t.n < 2) R.notes.push_back(r.expression + ": fewer than 2 participants, no t test");
+    R.per_expression.push_back(r);
+    pvals.push_back(t.p);
+    for (double v : x) overall += v, ++overall_n;
+  }
+  R.overall_mean = overall_n ? overall / overall_n : std::nan("");
+  const std::vector<double> holm = stats::Holm(pvals);
+  for (int e = 0; e < E; ++e) R.per_expression[e].p_holm = holm[e];
+
+  // Repeated-measures ANOVA over complete participants.
+  std::vector<int> complete;
+  for (int p = 0; p < P; ++p) {
+    bool ok = true;
+    for (int e = 0; e < E; ++e) ok &= !std::isnan(R.preference(p, e));
+    if (ok)
+      complete.push_back(p);
+    else
+      R.rm_excluded.push_back(R.participants[p]);
+  }
+  if (!R.rm_excluded.empty())
+    R.notes.push_back(std::to_string(R.rm_excluded.size()) +
+                      " participant(s) lack some expressions and are left out of the "
+                      "repeated-measures tests (kept elsewhere)");
+  Eigen::MatrixXd Y(complete.size(), E);
+  for (size_t i = 0; i < complete.size(); ++i)
+    Y.row(static_cast<Eigen::Index>(i)) = R.preference.row(complete[i]);
+  if (complete.size() >= 2 && E >= 2)
+    R.rm_anova = stats::RepeatedMeasuresAnova(Y);
+  else
+    R.notes.push_back("repeated-measures ANOVA needs 2 complete participants and 2 expressions");
+
+  R.head_speed_mm_s.assign(E, std::nan(""));
+  for (int e = 0; e < E; ++e)
+    for (const auto& m : tables.metrics)
+      if (m.expression == R.expressions[e]) R.head_speed_mm_s[e] = m.head_speed_mm_s;
+  // Correlations over expressions with the stimulus metrics.
+  auto add_corr = [&](const std::string& x, const std::string& y, std::vector<double> a,
+                      std::vector<double> b) {
+    std::vector<double> xa, yb;
+    for (size_t i = 0; i < a.size(); ++i)
+      if (std::isfinite(a[i]) && std::isfinite(b[i])) xa.push_back(a[i]), yb.push_back(b[i]);
+    const stats::Correlation c = stats::Pearson(xa, yb);
+    CorrelationResult r{x, y, c.n, c.r, c.p, c.ci_low, c.ci_high, stats::Spearman(xa, yb).r};
+    if (!c.r && c.n >= 3)
+      R.notes.push_back("correlation of " + x + " with " + y + " is undefined: a constant column");
+    R.correlations.push_back(r);
+  };
+  if (!tables.metrics.empty()) {
+    std::vector<double> pref, dur, speed, mesh;
+    for (int e = 0; e < E; ++e) {
+      const ExpressionMetrics* m = nullptr;
+      for (const auto& mm : tables.metrics)
+        if (mm.expression == R.expressions[e]) m = &mm;
+      if (!m) {
+        R.notes.push_back("no metrics for expression " + R.expressions[e]);
+        continue;
+      }
+      pref.push_back(R.per_expression[e].mean), dur.push_back(m->duration_s),
+          speed.push_back(m->head_speed_mm_s), mesh.push_back(m->mesh_difference_mm);
+    }
+    add_corr("preference", "duration_s", pref, dur);
+    add_corr("preference", "head_speed_mm_s", pref, speed);
+    add_corr("preference", "mesh_difference_mm", pref, mesh);
+  }
+  // Over participants: gender and experience.
+  if (!tables.participants.empty()) {
+    std::vector<double> male, ppref, exps[4];
+    for (int p = 0; p < P; ++p) {
+      const ParticipantInfo* info = nullptr;
+      for (const auto& q : tables.participants)
+        if (q.participant == R.participants[p]) info = &q;
+      if (!info) {
+        R.notes.push_back("participant " + R.participants[p] + " is not in the participants table");
+        continue;
+      }
+      double sum = 0;
+      int n = 0;
+      for (int e = 0; e < E; ++e)
+        if (!std::isnan(R.preference(p, e))) sum += R.preference(p, e), ++n;
+      male.push_back(MaleCode(info->gender));
+      ppref.push_back(n ? sum / n : std::nan(""));
+      for (int k = 0; k < 4; ++k) exps[k].push_back(info->experience[k]);
+    }
+    for (int k = 0; k < 4; ++k) add_corr("male", kExperienceColumns[k], male, exps[k]);
+    for (int k = 0; k < 4; ++k) add_corr(kExperienceColumns[k], "preference", exps[k], ppref);
+  }
+
+  // Learning across blocks: mean preference per expression and block, linear trend with
+  // expressions as the repeated unit.
+  R.block_means = Eigen::MatrixXd::Constant(E, B, std::nan(""));
+  for (int e = 0; e < E; ++e)
+    for (int b = 0; b < B; ++b) {
+      double s = 0;
+      int n = 0;
+      for (int p = 0; p < P; ++p)
+        if (bcount(e * B + b, p) > 0) s += bchosen(e * B + b, p) / bcount(e * B + b, p), ++n;
+      if (n) R.block_means(e, b) = s / n;
+    }
+  if (B >= 2 && !R.block_means.hasNaN())
+    R.block_trend = stats::LinearTrend(R.block_means);
+  else if (B >= 2)
+    R.notes.push_back("block trend not tested: some expression lacks trials in some block");
+
+  // Side bias: does a participant press one side more often than chance?
+  std::vector<double> sp;
+  for (const auto& name : R.participants) {
+    const auto& l = left[name];
+    SideBias s{name, l.first, l.second, stats::BinomialTestTwoSided(l.first, l.second), 1};
+    R.side_bias.push_back(s);
+    sp.push_back(s.p);
+  }
+  const auto sh = stats::Holm(sp);
+  for (size_t i = 0; i < R.side_bias.size(); ++i) R.side_bias[i].p_holm = sh[i];
+
+  // Trial-level logistic mixed model: random intercepts for participants and expressions.
+  if (options.mixed_model && E >= 2) {
+    stats::GlmmData d;
+    d.levels1 = P, d.levels2 = E;
+    d.X = Eigen::MatrixXd::Ones(static_cast<Eigen::Index>(tables.trials.size()), 1);
+    d.x_names = {"intercept"};
+    for (const auto& t : tables.trials) {
+      d.y.push_back(t.chose_a);
+      d.group1.push_back(IndexOf(R.participants, t.participant));
+      d.group2.push_back(IndexOf(R.expressions, t.expression));
+    }
+    R.glmm = stats::FitLogisticGlmm(d);
+  }
+
+  // The paper's statistics beside ours.
+  int sig = 0;
+  for (const auto& e : R.per_expression) sig += e.significant;
+  R.paper_table.push_back({"expressions preferring A (one-tailed t, p < .05)", "6 of 12",
+                           std::to_string(sig) + " of " + std::to_string(E)});
+  R.paper_table.push_back({"RM ANOVA, expression", "F(11, 198) = 2.4",
+                           "F(" + Fmt("%g", R.rm_anova.df1) + ", " + Fmt("%g", R.rm_anova.df2) +
+                               ") = " + Fmt("%.3g", R.rm_anova.F) +
+                               ", p = " + Fmt("%.3g", R.rm_anova.p)});
+  auto find_corr = [&](const std::string& x, const std::string& y) -> const CorrelationResult* {
+    for (const auto& c : R.correlations)
+      if (c.x == x && c.y == y) return &c;
+    return nullptr;
+  };
+  const struct {
+    const char *x, *y, *label, *paper;
+  } rows[] = {
+      {"preference", "duration_s", "r(duration, preference)", "r = 0.782 (n = 12)"},
+      {"preference", "head_speed_mm_s", "r(head speed, preference)", "r = -0.646 (n = 12)"},
+      {"preference", "mesh_difference_mm", "r(mesh difference, preference)", "r = 0.254 (n.s.)"},
+      {"male", "exp_games", "r(male, 3D games experience)", "r = 0.601 (n = 19)"},
+      {"male", "exp_graphics", "r(male, computer graphics experience)", "r = 0.651"},
+      {"exp_animated_movies", "preference", "r(animated movies experience, preference)",
+       "r = -0.566"}};
+  for (const auto& row : rows) {
+    const CorrelationResult* c = find_corr(row.x, row.y);
+    R.paper_table.push_back({row.label, row.paper, c ? FormatR(*c) : "not available (no table)"});
+  }
+  R.paper_table.push_back({"linear trend over blocks", "F(1, 11) = 3.328 (n.s.)",
+                           B >= 2 ? "F(1, " + Fmt("%g", R.block_trend.df2) +
+                                        ") = " + Fmt("%.3f", R.block_trend.F) +
+                                        ", p = " + Fmt("%.3g", R.block_trend.p)
+                                  : "one block only"});
+  return R;
+}
+
+}  // namespace facestudy::study

@@ -1,0 +1,71 @@
+#pragma once
+// The paper's analysis (section 3.3) of a 2AFC preference study, plus what a reviewer
+// would ask today: effect sizes with confidence intervals, sphericity corrections,
+// multiple-comparison corrections, side bias, and a trial-level mixed model.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/stats/glmm.h"
+#include "analysis/stats/tests.h"
+#include "analysis/study/study_tables.h"
+
+namespace facestudy::study {
+
+struct StudyAnalysisOptions {
+  double alpha = 0.05;
+  bool mixed_model = true;
+};
+
+struct ExpressionResult {
+  std::string expression;
+  int n = 0;  // participants with trials of this expression
+  double mean = 0, sem = 0;
+  double t = 0, df = 0, p = 1;  // one-tailed, preference for A > 0.5
+  double p_holm = 1;
+  double cohen_d = 0, d_ci_low = 0, d_ci_high = 0;
+  bool significant = false;  // p < alpha, uncorrected (as the paper)
+};
+
+struct CorrelationResult {
+  std::string x, y;
+  int n = 0;
+  std::optional<double> r;  // empty: undefined (a constant column)
+  double p = 1, ci_low = 0, ci_high = 0;
+  std::optional<double> spearman;
+};
+
+struct SideBias {
+  std::string participant;
+  int left = 0, n = 0;
+  double p = 1, p_holm = 1;
+};
+
+struct PaperRow {
+  std::string statistic, paper, ours;
+};
+
+struct StudyResults {
+  std::vector<std::string> participants, expressions;
+  Eigen::MatrixXd preference;  // participants x expressions, fraction choosing A; NaN if no trials
+  std::vector<ExpressionResult> per_expression;
+  std::vector<double> head_speed_mm_s;  // per expression, NaN without metrics
+  double overall_mean = 0;
+  stats::RmAnova rm_anova;
+  std::vector<std::string> rm_excluded;  // participants missing an expression
+  std::vector<CorrelationResult> correlations;
+  std::vector<int> blocks;
+  Eigen::MatrixXd block_means;  // expressions x blocks, mean preference over participants
+  stats::Contrast block_trend;
+  std::vector<SideBias> side_bias;
+  std::optional<stats::GlmmFit> glmm;
+  std::vector<PaperRow> paper_table;
+  std::vector<std::string> notes;  // what limits the analysis, for the report
+};
+
+// Throws InputError when nothing can be analysed (fewer than 2 participants, ...).
+StudyResults AnalyzeStudy(const StudyTables& tables, const StudyAnalysisOptions& options = {});
+
+}  // namespace facestudy::study

@@ -1,0 +1,69 @@
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "analysis/report/study_report.h"
+#include "analysis/study/study_analysis.h"
+#include "facestudy/common/input_error.h"
+#include "runner/cli/commands.h"
+
+namespace facestudy::cli {
+
+namespace {
+struct AnalyzeArgs {
+  std::string trials, participants, metrics, study, out = "results/analysis";
+  double alpha = 0.05;
+  bool no_mixed = false;
+};
+}  // namespace
+
+void AddAnalyzeCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "analyze", "The paper's statistics and a report from trial tables (or a study's database)");
+  auto a = std::make_shared<AnalyzeArgs>();
+  cmd->add_option("--trials", a->trials,
+                  "trials.csv: participant,expression,block,trial,a_side,response,chose_a,rt_s");
+  cmd->add_option(
+      "--participants", a->participants,
+      "participants.csv: "
+      "participant,gender,age,exp_games,exp_graphics,exp_facial_animation,exp_animated_movies");
+  cmd->add_option("--metrics", a->metrics,
+                  "metrics.csv (expression,duration_s,head_speed_mm_s,mesh_difference_mm) or a "
+                  "stimulus manifest.json");
+  cmd->add_option("--study", a->study,
+                  "A study folder with study.sqlite (needs the experiment runner)");
+  cmd->add_option("--out", a->out,
+                  "Folder for results.json, report.html, report.md, tables and figures")
+      ->capture_default_str();
+  cmd->add_option("--alpha", a->alpha, "Critical p value")->capture_default_str();
+  cmd->add_flag("--no-mixed-model", a->no_mixed,
+                "Skip the trial-level mixed-effects logistic regression");
+  cmd->callback([a] {
+    if (!a->study.empty())
+      throw InputError(a->study, 0,
+                       "reading a study database needs the experiment runner, which is not built "
+                       "yet; pass --trials "
+                       "(and --participants, --metrics) instead");
+    if (a->trials.empty()) throw InputError("analyze", 0, "needs --trials FILE (or --study DIR)");
+    if (!(a->alpha > 0 && a->alpha < 1)) throw InputError("--alpha", 0, "must lie between 0 and 1");
+    const auto start = std::chrono::steady_clock::now();
+    study::StudyTables t;
+    t.trials = study::ReadTrials(a->trials);
+    if (!a->participants.empty()) t.participants = study::ReadParticipants(a->participants);
+    if (!a->metrics.empty()) t.metrics = study::ReadMetrics(a->metrics);
+    study::StudyAnalysisOptions o;
+    o.alpha = a->alpha;
+    o.mixed_model = !a->no_mixed;
+    const study::StudyResults r = study::AnalyzeStudy(t, o);
+    const report::ReportSummary s = report::WriteStudyReport(r, a->out);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    std::printf("%zu trials, %zu participants, %zu expressions, %zu blocks\n\n%s\n",
+                t.trials.size(), r.participants.size(), r.expressions.size(), r.blocks.size(),
+                s.paper_table.c_str());
+    for (const auto& n : r.notes) std::printf("note: %s\n", n.c_str());
+    std::printf("wrote %d files to %s (report.html) in %.0f ms\n", s.files, a->out.c_str(), ms);
+  });
+}
+
+}  // namespace facestudy::cli

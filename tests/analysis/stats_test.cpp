@@ -1,0 +1,175 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "analysis/stats/glmm.h"
+#include "analysis/stats/tests.h"
+
+namespace facestudy::stats {
+namespace {
+
+// Student's sleep data (Cushny & Peebles 1905): extra sleep, drug 2 minus drug 1.
+// R: t.test(extra ~ group, data = sleep, paired = TRUE): t = -4.0621, df = 9, p = 0.002833.
+TEST(OneSampleT, StudentsSleepData) {
+  const std::vector<double> diff = {1.2, 2.4, 1.3, 1.3, 0.0, 1.0, 1.8, 0.8, 4.6, 1.4};
+  const OneSampleT t = OneSampleTTest(diff, 0.0, Tail::kTwo);
+  EXPECT_NEAR(t.t, 4.0621, 5e-5);
+  EXPECT_EQ(t.df, 9);
+  EXPECT_NEAR(t.p, 0.002833, 5e-7);
+  EXPECT_NEAR(t.mean, 1.58, 1e-12);
+  const OneSampleT g = OneSampleTTest(diff, 0.0, Tail::kGreater);
+  EXPECT_NEAR(g.p, 0.002833 / 2, 5e-7);
+  EXPECT_NEAR(OneSampleTTest(diff, 0.0, Tail::kLess).p, 1 - 0.002833 / 2, 5e-7);
+  EXPECT_NEAR(t.cohen_d, 1.58 / 1.229995, 1e-5);
+}
+
+TEST(OneSampleT, CohensDIntervalBracketsDAndMatchesTheLargeSampleFormula) {
+  std::mt19937 gen(3);
+  std::normal_distribution<double> n(0.3, 1.0);
+  std::vector<double> x(2000);
+  for (auto& v : x) v = n(gen);
+  const OneSampleT t = OneSampleTTest(x, 0.0, Tail::kTwo);
+  EXPECT_LT(t.d_ci_low, t.cohen_d);
+  EXPECT_GT(t.d_ci_high, t.cohen_d);
+  const double se = std::sqrt(1.0 / 2000 + t.cohen_d * t.cohen_d / (2 * 2000));
+  EXPECT_NEAR(t.d_ci_low, t.cohen_d - 1.959964 * se, 2e-3);
+  EXPECT_NEAR(t.d_ci_high, t.cohen_d + 1.959964 * se, 2e-3);
+}
+
+// Field, Discovering Statistics (Bushtucker Trial): 8 celebrities x 4 animals, time to retch.
+// SPSS: F(3, 21) = 3.794, p = .026; Mauchly W = .136, chi2(5) = 11.41;
+// GG epsilon = .533 (p = .063), HF epsilon = .666 (p = .048). The p of Mauchly's test is
+// checked against the chi-square tail of 11.41 on 5 df (0.0439).
+TEST(RepeatedMeasuresAnova, FieldBushtuckerTrial) {
+  Eigen::MatrixXd y(8, 4);
+  y << 8, 7, 1, 6, 9, 5, 2, 5, 6, 2, 3, 8, 5, 3, 1, 9, 8, 4, 5, 8, 7, 5, 6, 7, 10, 2, 7, 2, 12, 6,
+      8, 1;
+  const RmAnova a = RepeatedMeasuresAnova(y);
+  EXPECT_EQ(a.df1, 3);
+  EXPECT_EQ(a.df2, 21);
+  EXPECT_NEAR(a.F, 3.794, 5e-4);
+  EXPECT_NEAR(a.p, 0.026, 5e-4);
+  EXPECT_NEAR(a.mauchly_w, 0.136, 5e-4);
+  EXPECT_NEAR(a.mauchly_chi2, 11.41, 5e-3);
+  EXPECT_NEAR(a.mauchly_p, 0.0439, 5e-4);
+  EXPECT_NEAR(a.gg_epsilon, 0.533, 5e-4);
+  EXPECT_NEAR(a.hf_epsilon, 0.666, 5e-4);
+  EXPECT_NEAR(a.p_gg, 0.063, 5e-4);
+  EXPECT_NEAR(a.p_hf, 0.048, 5e-4);
+}
+
+TEST(RepeatedMeasuresAnova, TwoLevelsEqualsThePairedTTestSquared) {
+  Eigen::MatrixXd y(10, 2);
+  const double d[] = {1.2, 2.4, 1.3, 1.3, 0.0, 1.0, 1.8, 0.8, 4.6, 1.4};
+  for (int i = 0; i < 10; ++i) y(i, 0) = i * 0.7, y(i, 1) = i * 0.7 + d[i];
+  const RmAnova a = RepeatedMeasuresAnova(y);
+  EXPECT_NEAR(a.F, 4.0621 * 4.0621, 2e-3);
+  EXPECT_NEAR(a.p, 0.002833, 5e-7);
+  EXPECT_NEAR(a.gg_epsilon, 1.0, 1e-12);
+  EXPECT_NEAR(LinearTrend(y).F, a.F, 1e-9);
+}
+
+// R: PlantGrowth, anova(lm(weight ~ group)): F(2, 27) = 4.8461, p = 0.01591.
+TEST(OneWayAnova, PlantGrowthAndNistStyleOffsets) {
+  std::vector<std::vector<double>> g = {
+      {4.17, 5.58, 5.18, 6.11, 4.50, 4.61, 5.17, 4.53, 5.33, 5.14},
+      {4.81, 4.17, 4.41, 3.59, 5.87, 3.83, 6.03, 4.89, 4.32, 4.69},
+      {6.31, 5.12, 5.54, 5.50, 5.37, 5.29, 4.92, 6.15, 5.80, 5.26}};
+  const OneWayAnova a = OneWayAnovaTest(g);
+  EXPECT_NEAR(a.F, 4.8461, 5e-5);
+  EXPECT_NEAR(a.p, 0.01591, 5e-6);
+  EXPECT_EQ(a.df1, 2);
+  EXPECT_EQ(a.df2, 27);
+  // NIST StRD's hard cases put 7 to 13 constant leading digits before the data: the
+  // centred two-pass sums must keep the F value.
+  for (double offset : {1e6, 1e9, 1e12}) {
+    auto h = g;
+    for (auto& grp : h)
+      for (auto& v : grp) v += offset;
+    EXPECT_NEAR(OneWayAnovaTest(h).F, a.F, offset >= 1e12 ? 2e-2 : 1e-5) << offset;
+  }
+}
+
+// Anscombe's quartet, set I. R: cor.test(x1, y1): r = 0.8164205, t = 4.2415, df = 9,
+// p = 0.00217, 95 % CI 0.4243912 to 0.9506933.
+TEST(Correlation, AnscombeQuartetOne) {
+  const std::vector<double> x = {10, 8, 13, 9, 11, 14, 6, 4, 12, 7, 5};
+  const std::vector<double> y = {8.04, 6.95, 7.58, 8.81, 8.33, 9.96, 7.24, 4.26, 10.84, 4.82, 5.68};
+  const Correlation c = Pearson(x, y);
+  ASSERT_TRUE(c.r.has_value());
+  EXPECT_NEAR(*c.r, 0.8164205, 1e-7);
+  EXPECT_NEAR(c.t, 4.2415, 5e-5);
+  EXPECT_NEAR(c.p, 0.00217, 5e-6);
+  EXPECT_NEAR(c.ci_low, 0.4243912, 1e-6);
+  EXPECT_NEAR(c.ci_high, 0.9506933, 1e-6);
+}
+
+TEST(Correlation, ConstantColumnIsUndefinedAndSpearmanUsesRanks) {
+  EXPECT_FALSE(Pearson({1, 2, 3, 4}, {5, 5, 5, 5}).r.has_value());
+  EXPECT_NEAR(*Spearman({1, 2, 3, 4, 5}, {2, 1, 4, 3, 5}).r, 0.8, 1e-12);
+  EXPECT_NEAR(*Spearman({1, 2, 3, 4, 5}, {1, 8, 27, 64, 125}).r, 1.0, 1e-12);
+}
+
+TEST(Corrections, HolmAndBenjaminiHochberg) {
+  const std::vector<double> p = {0.01, 0.04, 0.03, 0.005};
+  const auto h = Holm(p), b = BenjaminiHochberg(p);
+  const double hx[] = {0.03, 0.06, 0.06, 0.02}, bx[] = {0.02, 0.04, 0.04, 0.02};
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(h[i], hx[i], 1e-12);
+    EXPECT_NEAR(b[i], bx[i], 1e-12);
+  }
+}
+
+// R: binom.test(7, 10)$p.value = 0.34375; binom.test(9, 10)$p.value = 0.02148438.
+TEST(Binomial, ExactTwoSided) {
+  EXPECT_NEAR(BinomialTestTwoSided(7, 10), 0.34375, 1e-9);
+  EXPECT_NEAR(BinomialTestTwoSided(9, 10), 0.02148438, 1e-8);
+  EXPECT_NEAR(BinomialTestTwoSided(5, 10), 1.0, 1e-12);
+}
+
+TEST(LinearTrend, DetectsATrendAndNotItsAbsence) {
+  Eigen::MatrixXd y(12, 6);
+  std::mt19937 gen(1);
+  std::normal_distribution<double> n(0, 0.05);
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 6; ++j) y(i, j) = 0.5 + 0.03 * j + n(gen);
+  const Contrast c = LinearTrend(y);
+  EXPECT_EQ(c.df2, 11);
+  EXPECT_LT(c.p, 0.001);
+  EXPECT_GT(c.estimate, 0);
+  Eigen::MatrixXd flat = y;
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 6; ++j) flat(i, j) = 0.5 + n(gen);
+  EXPECT_GT(LinearTrend(flat).p, 0.001);
+}
+
+TEST(Glmm, RecoversSimulatedParameters) {
+  std::mt19937 gen(7);
+  std::normal_distribution<double> n(0, 1);
+  std::uniform_real_distribution<double> u(0, 1);
+  const int P = 60, E = 30, R = 8;
+  std::vector<double> up(P), ue(E);
+  for (auto& v : up) v = 0.6 * n(gen);
+  for (auto& v : ue) v = 0.4 * n(gen);
+  GlmmData d;
+  d.levels1 = P, d.levels2 = E;
+  d.x_names = {"intercept"};
+  for (int p = 0; p < P; ++p)
+    for (int e = 0; e < E; ++e)
+      for (int r = 0; r < R; ++r) {
+        const double eta = 0.5 + up[p] + ue[e];
+        d.y.push_back(u(gen) < 1 / (1 + std::exp(-eta)));
+        d.group1.push_back(p), d.group2.push_back(e);
+      }
+  d.X = Eigen::MatrixXd::Ones(static_cast<Eigen::Index>(d.y.size()), 1);
+  const GlmmFit f = FitLogisticGlmm(d);
+  EXPECT_TRUE(f.converged);
+  EXPECT_NEAR(f.beta[0], 0.5, 3 * f.se[0]);
+  EXPECT_GT(f.se[0], 0.05);
+  EXPECT_LT(f.se[0], 0.25);
+  EXPECT_NEAR(f.sd1, 0.6, 0.2);
+  EXPECT_NEAR(f.sd2, 0.4, 0.2);
+}
+
+}  // namespace
+}  // namespace facestudy::stats

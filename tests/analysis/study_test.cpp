@@ -1,0 +1,148 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "analysis/report/study_report.h"
+#include "analysis/study/csv_table.h"
+#include "analysis/study/study_analysis.h"
+#include "facestudy/common/input_error.h"
+
+namespace facestudy::study {
+namespace {
+namespace fs = std::filesystem;
+
+// P participants x E expressions x B blocks; P(choose A) = pa[e]; sides alternate by block.
+StudyTables Synthetic(int P, int E, int B, const std::vector<double>& pa, uint64_t seed = 1) {
+  std::mt19937 gen(static_cast<unsigned>(seed));
+  std::uniform_real_distribution<double> u(0, 1);
+  StudyTables t;
+  for (int p = 0; p < P; ++p) {
+    int k = 0;
+    for (int b = 0; b < B; ++b)
+      for (int e = 0; e < E; ++e) {
+        Trial tr;
+        tr.participant = "P" + std::to_string(p);
+        tr.expression = "E" + std::to_string(e);
+        tr.block = b + 1, tr.trial = ++k;
+        tr.a_left = (b + e + p) % 2 == 0;
+        tr.chose_a = u(gen) < pa[e];
+        tr.response_left = tr.a_left == static_cast<bool>(tr.chose_a);
+        tr.rt_s = 1.0;
+        t.trials.push_back(tr);
+      }
+    ParticipantInfo info;
+    info.participant = "P" + std::to_string(p);
+    info.gender = p % 2 ? "female" : "male";
+    info.age = 25;
+    for (int j = 0; j < 4; ++j)
+      info.experience[j] = j == 0 ? 3.0 : 1 + (p * (j + 1)) % 5;  // exp_games constant
+    t.participants.push_back(info);
+  }
+  for (int e = 0; e < E; ++e)
+    t.metrics.push_back({"E" + std::to_string(e), 2.0 + e, 10.0 * e, 0.5});
+  return t;
+}
+
+TEST(StudyAnalysis, PreferenceScoresTTestsAndAnovaShape) {
+  const std::vector<double> pa = {0.5, 0.9, 0.8, 0.5};
+  StudyTables t = Synthetic(19, 4, 6, pa);
+  const StudyResults r = AnalyzeStudy(t);
+  ASSERT_EQ(r.participants.size(), 19u);
+  ASSERT_EQ(r.expressions, (std::vector<std::string>{"E0", "E1", "E2", "E3"}));
+  // Preference of P0 for E1 is the fraction of its 6 trials choosing A.
+  int chose = 0;
+  for (const auto& tr : t.trials)
+    if (tr.participant == "P0" && tr.expression == "E1") chose += tr.chose_a;
+  EXPECT_DOUBLE_EQ(r.preference(0, 1), chose / 6.0);
+  EXPECT_TRUE(r.per_expression[1].significant);
+  EXPECT_LT(r.per_expression[1].p_holm, 0.001);
+  EXPECT_FALSE(r.per_expression[0].significant && r.per_expression[0].p < 0.001);
+  EXPECT_EQ(r.rm_anova.df1, 3);
+  EXPECT_EQ(r.rm_anova.df2, 54);
+  EXPECT_LT(r.rm_anova.p, 0.001);
+  EXPECT_EQ(r.block_trend.df2, 3);  // expressions - 1
+  ASSERT_TRUE(r.glmm.has_value());
+  EXPECT_GT(r.glmm->beta[0], 0);
+  EXPECT_EQ(r.paper_table.size(), 9u);
+}
+
+TEST(StudyAnalysis, ParticipantMissingAnExpressionIsLeftOutOfRepeatedMeasuresOnly) {
+  StudyTables t = Synthetic(10, 3, 2, {0.6, 0.7, 0.8});
+  std::erase_if(t.trials,
+                [](const Trial& tr) { return tr.participant == "P3" && tr.expression == "E2"; });
+  const StudyResults r = AnalyzeStudy(t);
+  EXPECT_EQ(r.rm_excluded, std::vector<std::string>{"P3"});
+  EXPECT_EQ(r.rm_anova.n, 9);
+  EXPECT_EQ(r.per_expression[2].n, 9);
+  EXPECT_EQ(r.per_expression[0].n, 10);
+  bool noted = false;
+  for (const auto& n : r.notes)
+    noted |= n.find("left out of the repeated-measures tests") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
+TEST(StudyAnalysis, ConstantColumnGivesAnUndefinedCorrelationNeverNaN) {
+  const StudyResults r = AnalyzeStudy(Synthetic(12, 4, 2, {0.5, 0.6, 0.7, 0.8}));
+  const CorrelationResult* games = nullptr;
+  for (const auto& c : r.correlations)
+    if (c.x == "male" && c.y == "exp_games") games = &c;
+  ASSERT_NE(games, nullptr);
+  EXPECT_FALSE(games->r.has_value());
+  const fs::path dir =
+      fs::temp_directory_path() / ("facestudy_report_" + std::to_string(::getpid()));
+  report::WriteStudyReport(r, dir);
+  for (const char* f :
+       {"results.json", "report.md", "report.html", "correlations.csv", "expressions.csv"}) {
+    std::ifstream in(dir / f);
+    const std::string s((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_FALSE(s.empty()) << f;
+    EXPECT_EQ(s.find("nan"), std::string::npos) << f;
+    EXPECT_EQ(s.find("NaN"), std::string::npos) << f;
+  }
+  EXPECT_TRUE(fs::file_size(dir / "figure6.png") > 1000);
+  EXPECT_TRUE(fs::file_size(dir / "figure6.svg") > 1000);
+  fs::remove_all(dir);
+}
+
+void WriteText(const fs::path& p, const std::string& s) {
+  std::ofstream(p) << s;
+}
+
+TEST(StudyTables, BadInputNamesFileLineAndProblem) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("facestudy_tables_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  auto expect = [&](const std::string& text, const std::string& needle, int line) {
+    WriteText(dir / "t.csv", text);
+    try {
+      ReadTrials(dir / "t.csv");
+      ADD_FAILURE() << "no error for " << needle;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      EXPECT_EQ(e.line(), line) << e.what();
+    }
+  };
+  const std::string head = "participant,expression,block,trial,a_side,response,chose_a,rt_s\n";
+  expect("participant,expression,block,trial,response\n", "missing columns: a_side, chose_a, rt_s",
+         1);
+  expect(head + "P1,Happy,1,1,left,left,1,0.9\nP1,Sad,1,2,up,left,1,1.0\n",
+         "a_side 'up' is not left or right", 3);
+  expect(head + "P1,Happy,1,1,left,right,1,0.9\n", "contradicts", 2);
+  expect(head + "P1,Happy,1,1,left,left,yes,0.9\n", "chose_a 'yes' is not 0 or 1", 2);
+  expect(head + "P1,Happy,1.5,1,left,left,1,0.9\n", "block '1.5' is not an integer", 2);
+  expect(head + "P1,\"Happy, sort of\",1,1,left,left\n", "row has 6 fields", 2);
+  fs::remove_all(dir);
+}
+
+TEST(CsvTable, QuotedFieldsAndBom) {
+  const CsvTable t = ParseCsvTable("\xEF\xBB\xBFname,text\nA,\"x, \"\"y\"\"\"\nB,z\n", "q.csv");
+  EXPECT_EQ(t.header[0], "name");
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[0][1], "x, \"y\"");
+  EXPECT_EQ(t.lines[1], 3);
+}
+
+}  // namespace
+}  // namespace facestudy::study
