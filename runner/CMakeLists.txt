@@ -5,10 +5,11 @@ add_library(facestudy_cli
   cli/convert_command.cpp
   cli/inspect_command.cpp
   cli/solve_command.cpp
-  cli/analyze_command.cpp)
+  cli/analyze_command.cpp
+  cli/stimuli_command.cpp)
 target_include_directories(facestudy_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_cli
-  PUBLIC facestudy_stimuli_core facestudy_analysis CLI11::CLI11
+  PUBLIC facestudy_stimuli_core facestudy_stimuli_media facestudy_analysis CLI11::CLI11
   PRIVATE facestudy_warnings nlohmann_json::nlohmann_json)
 
 add_executable(facestudy cli/main.cpp)

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config git
   libeigen3-dev libboost-math-dev
-  libglfw3-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libgbm1
+  libglfw3-dev libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri libgbm1
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev libx264-dev ffmpeg
   libsqlite3-dev libcairo2-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libstb-dev

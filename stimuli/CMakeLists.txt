@@ -24,8 +24,22 @@ add_library(facestudy_stimuli_core
   solve/decompose.cpp
   solve/technique_b.cpp
   solve/weights_file.cpp
-  solve/evaluate.cpp)
+  solve/evaluate.cpp
+  model/subdivision.cpp
+  retarget/retarget.cpp
+  metrics/stimulus_metrics.cpp)
 target_include_directories(facestudy_stimuli_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_stimuli_core
   PUBLIC facestudy_common Eigen3::Eigen
   PRIVATE facestudy_warnings nlohmann_json::nlohmann_json PkgConfig::STB)
+
+# Offscreen rendering (EGL + OpenGL 3.3 core) and H.264 encoding (FFmpeg), and the
+# stimulus-set pipeline that uses them.
+add_library(facestudy_stimuli_media
+  render/offscreen_renderer.cpp
+  video/h264_writer.cpp
+  build/stimulus_set.cpp)
+target_link_libraries(facestudy_stimuli_media
+  PUBLIC facestudy_stimuli_core
+  PRIVATE facestudy_warnings PkgConfig::EGL PkgConfig::OPENGL PkgConfig::FFMPEG PkgConfig::CAIRO PkgConfig::STB
+          nlohmann_json::nlohmann_json)

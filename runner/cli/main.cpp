@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   facestudy::cli::AddConvertCommand(app);
   facestudy::cli::AddInspectCommand(app);
   facestudy::cli::AddSolveCommand(app);
+  facestudy::cli::AddStimuliCommand(app);
   facestudy::cli::AddAnalyzeCommand(app);
   try {
     app.parse(argc, argv);

@@ -60,8 +60,9 @@ std::string SkinTexture(uint64_t seed) {
       const double crease =
           std::exp(-std::pow((as - kEyeS) / 0.11, 4) - std::pow((t - kEyeT - 0.06) / 0.012, 2));
       r -= 0.08 * crease, g -= 0.08 * crease, b -= 0.06 * crease;
-      const double edge = std::max(as, std::abs(t));
-      const double alpha = 1.0 - Smooth(0.9, 1.0, edge);
+      // An oval mask: the grid's corners fade out, so the face has no square outline.
+      const double edge = std::sqrt(s * s + 0.85 * t * t);
+      const double alpha = 1.0 - Smooth(0.86, 0.99, edge);
       unsigned char* p = &px[(static_cast<size_t>(j) * kSize + i) * 4];
       p[0] = static_cast<unsigned char>(std::clamp(r, 0.0, 1.0) * 255 + 0.5);
       p[1] = static_cast<unsigned char>(std::clamp(g, 0.0, 1.0) * 255 + 0.5);

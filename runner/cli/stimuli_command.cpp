@@ -1,0 +1,71 @@
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "analysis/report/line_plot.h"
+#include "facestudy/common/input_error.h"
+#include "runner/cli/commands.h"
+#include "stimuli/build/stimulus_set.h"
+
+namespace facestudy::cli {
+
+namespace {
+namespace fs = std::filesystem;
+
+report::Panel WeightPanel(const solve::Decomposition& d, double rate, const std::string& title) {
+  report::Panel p{title, "time (s)", "morph weight", {}};
+  for (Eigen::Index k = 0; k < d.weights.rows(); ++k) {
+    report::Series s{d.labels[static_cast<size_t>(k)], {}, {}};
+    for (Eigen::Index f = 0; f < d.weights.cols(); ++f)
+      s.x.push_back(f / rate), s.y.push_back(d.weights(k, f));
+    p.series.push_back(std::move(s));
+  }
+  return p;
+}
+
+struct StimuliArgs {
+  std::string actors, basis, takes, model, out = "results/stimuli", aus;
+  bool quiet = false;
+};
+}  // namespace
+
+void AddStimuliCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "stimuli", "Render and encode the A/B movie pairs with their metrics and manifest.json");
+  auto a = std::make_shared<StimuliArgs>();
+  cmd->add_option("--actors", a->actors, "A data set written by facestudy actors");
+  cmd->add_option("--basis", a->basis, "Instead of --actors: folder of single-AU recordings");
+  cmd->add_option("--takes", a->takes, "Instead of --actors: folder of complex-expression takes");
+  cmd->add_option("--model", a->model, "Instead of --actors: scan OBJ folder");
+  cmd->add_option("--aus", a->aus,
+                  "Comma-separated AU labels of the basis (default: the common basis)");
+  cmd->add_option("--out", a->out, "Folder to write (replaced if it exists)")
+      ->capture_default_str();
+  cmd->add_flag("--quiet", a->quiet, "No progress output");
+  cmd->callback([a] {
+    build::StimulusSetOptions o;
+    if (!a->actors.empty()) {
+      o = build::ActorsStimulusOptions(a->actors);
+    } else {
+      if (a->basis.empty() || a->takes.empty() || a->model.empty())
+        throw InputError("stimuli", 0,
+                         "needs --actors DIR, or --basis DIR --takes DIR --model DIR");
+      o.basis = a->basis, o.takes = a->takes, o.model = a->model;
+    }
+    std::stringstream ss(a->aus);
+    for (std::string item; std::getline(ss, item, ',');)
+      if (!item.empty()) o.aus.push_back(item);
+    o.quiet = a->quiet;
+    const build::StimulusSetSummary s = build::BuildStimulusSet(o, a->out);
+    if (s.plot_rate_hz > 0)
+      report::WriteLinePanels(
+          {WeightPanel(s.plot_a, s.plot_rate_hz, o.plot_expression + ": technique A"),
+           WeightPanel(s.plot_b, s.plot_rate_hz,
+                       o.plot_expression + ": technique B (peak shape + blink)")},
+          fs::path(a->out) / "pictures" / "figure5_happy.png");
+    std::printf("wrote %s\n%s\n", (fs::path(a->out) / "manifest.json").c_str(),
+                s.BriefReport().c_str());
+  });
+}
+
+}  // namespace facestudy::cli

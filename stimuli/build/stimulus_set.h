@@ -1,0 +1,54 @@
+#pragma once
+// The stimulus-set pipeline (the paper's sections 2.4 and 3.1): every complex expression
+// is decomposed with techniques A and B, retargeted onto the scan model with the recorded
+// head motion, rendered offscreen with motion blur (each 30 Hz frame averages its four
+// 120 Hz sub-frames), encoded as H.264 MP4 and measured. Writes into one folder:
+//   manifest.json                     expressions, movies, fps, duration, head speed, mesh
+//   difference, residuals <stem>_A.mp4, <stem>_B.mp4        480 x 640, 30 fps, yuv420p, faststart
+//   weights/<stem>_A.csv, _B.csv      the weights, head pose per frame (*_head_pose.csv)
+//   pictures/contact_sheet.png        the scan actor's neutral face and every AU at its peak
+//   pictures/<stem>_A_filmstrip.png   eight frames of each movie
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "stimuli/solve/decompose.h"
+
+namespace facestudy::build {
+
+struct StimulusSetOptions {
+  std::filesystem::path basis;         // folder of single-AU recordings
+  std::filesystem::path takes;         // folder of complex-expression takes
+  std::filesystem::path model;         // scan OBJ folder
+  std::filesystem::path ground_truth;  // optional: ground_truth.json for expression names
+  std::vector<std::string> aus;        // empty: the common basis of model and mocap
+  int fps = 30;
+  int width = 480, height = 640;
+  int msaa_samples = 0;  // motion blur already averages 4 sub-frames; 4 costs 3x on llvmpipe
+  bool quiet = false;
+  std::string plot_expression = "Happy";  // whose decompositions the summary keeps
+};
+
+struct StimulusSetSummary {
+  int expressions = 0, movies = 0, frames = 0;
+  std::string renderer;
+  double seconds_solve = 0, seconds_mesh = 0, seconds_render = 0, seconds_encode = 0,
+         seconds_total = 0;
+  // Decompositions of options.plot_expression (for the Figure-5 plot), if present.
+  solve::Decomposition plot_a, plot_b;
+  double plot_rate_hz = 0;
+  std::string BriefReport() const;
+};
+
+// Builds the set into `out` (replacing an earlier one; nothing half-written is left).
+// Throws InputError for an AU the scan model lacks, meshes of differing topology, an
+// output folder that cannot be written, or no EGL display.
+StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& options,
+                                    const std::filesystem::path& out);
+
+// The options for a folder written by `facestudy actors`.
+StimulusSetOptions ActorsStimulusOptions(const std::filesystem::path& actors);
+
+}  // namespace facestudy::build

@@ -1,0 +1,342 @@
+#include "stimuli/render/offscreen_renderer.h"
+
+#define EGL_EGLEXT_PROTOTYPES
+#define GL_GLEXT_PROTOTYPES
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GL/glcorearb.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "facestudy/common/input_error.h"
+
+namespace facestudy::render {
+
+namespace {
+
+const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec2 uv;
+uniform mat4 view_projection;
+uniform mat4 view;
+out vec3 v_normal_view;
+out vec3 v_position_view;
+out vec2 v_uv;
+void main() {
+  v_normal_view = mat3(view) * normal;
+  v_position_view = (view * vec4(position, 1.0)).xyz;
+  v_uv = uv;
+  gl_Position = view_projection * vec4(position, 1.0);
+}
+)";
+
+// Blinn shading: a directional light from above (and slightly in front), a weak fill
+// from below for soft shadow sides, an ambient term from the angle between the normal
+// and the view direction, and the texture alpha blending the border into the background.
+const char* kFragmentShader = R"(#version 330 core
+in vec3 v_normal_view;
+in vec3 v_position_view;
+in vec2 v_uv;
+uniform sampler2D skin;
+uniform vec3 light_view;
+uniform vec3 background;
+out vec4 color;
+void main() {
+  vec3 n = normalize(v_normal_view);
+  vec3 v = normalize(-v_position_view);
+  if (dot(n, v) < 0.0) n = -n;
+  vec4 tex = texture(skin, v_uv);
+  float diffuse = max(dot(n, light_view), 0.0);
+  float fill = 0.15 * max(dot(n, normalize(vec3(0.0, -0.3, 1.0))), 0.0);
+  float facing = max(dot(n, v), 0.0);
+  vec3 h = normalize(light_view + v);
+  float specular = 0.12 * pow(max(dot(n, h), 0.0), 24.0);
+  vec3 lit = tex.rgb * (0.18 + 0.62 * diffuse + fill + 0.22 * facing) + vec3(specular);
+  color = vec4(mix(background, lit, tex.a), 1.0);
+}
+)";
+
+Eigen::Matrix4f LookAt(const Eigen::Vector3f& eye, const Eigen::Vector3f& target,
+                       const Eigen::Vector3f& up) {
+  const Eigen::Vector3f f = (target - eye).normalized(), s = f.cross(up).normalized(),
+                        u = s.cross(f);
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.block<1, 3>(0, 0) = s.transpose(), m.block<1, 3>(1, 0) = u.transpose(),
+                   m.block<1, 3>(2, 0) = -f.transpose();
+  m(0, 3) = -s.dot(eye), m(1, 3) = -u.dot(eye), m(2, 3) = f.dot(eye);
+  return m;
+}
+
+Eigen::Matrix4f Perspective(float fovy_deg, float aspect, float n, float f) {
+  const float t = 1.0f / std::tan(fovy_deg * static_cast<float>(M_PI) / 360.0f);
+  Eigen::Matrix4f p = Eigen::Matrix4f::Zero();
+  p(0, 0) = t / aspect, p(1, 1) = t, p(2, 2) = (f + n) / (n - f), p(2, 3) = 2 * f * n / (n - f),
+       p(3, 2) = -1;
+  return p;
+}
+
+GLuint Compile(GLenum type, const char* src) {
+  const GLuint s = glCreateShader(type);
+  glShaderSource(s, 1, &src, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("shader compile failed: ") + log);
+  }
+  return s;
+}
+
+const char* kInstallHint =
+    "install Mesa's EGL (apt-get install libegl-mesa0 libgl1-mesa-dri libgbm1) or a GPU driver "
+    "with EGL";
+
+}  // namespace
+
+struct OffscreenRenderer::Impl {
+  RendererOptions options;
+  EGLDisplay display = EGL_NO_DISPLAY;
+  EGLContext context = EGL_NO_CONTEXT;
+  GLuint program = 0, vao = 0, vbo_pos = 0, vbo_nrm = 0, vbo_uv = 0, ebo = 0, texture = 0;
+  GLuint fbo_ms = 0, color_ms = 0, depth_ms = 0, fbo = 0, color = 0;
+  GLsizei index_count = 0;
+  std::string driver;
+  std::vector<uint8_t> readback;
+};
+
+OffscreenRenderer::OffscreenRenderer(const RendererOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.options = options;
+  // Surfaceless Mesa first, then the first EGL device (NVIDIA), then the default display.
+  auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+      eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto query_devices =
+      reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+  EGLint major = 0, minor = 0;
+  auto try_display = [&](EGLDisplay d) {
+    if (d == EGL_NO_DISPLAY) return false;
+    if (!eglInitialize(d, &major, &minor)) return false;
+    m.display = d;
+    return true;
+  };
+  bool ok = false;
+  if (get_platform_display)
+    ok = try_display(
+        get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr));
+  if (!ok && get_platform_display && query_devices) {
+    EGLDeviceEXT devices[8];
+    EGLint n = 0;
+    if (query_devices(8, devices, &n))
+      for (EGLint i = 0; i < n && !ok; ++i)
+        ok = try_display(get_platform_display(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr));
+  }
+  if (!ok) ok = try_display(eglGetDisplay(EGL_DEFAULT_DISPLAY));
+  if (!ok)
+    throw InputError("EGL", 0,
+                     std::string("no EGL display for offscreen rendering: ") + kInstallHint);
+  if (!eglBindAPI(EGL_OPENGL_API))
+    throw InputError("EGL", 0, std::string("EGL has no desktop OpenGL: ") + kInstallHint);
+  const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+  EGLConfig config = nullptr;
+  EGLint configs = 0;
+  eglChooseConfig(m.display, config_attribs, &config, 1, &configs);
+  const EGLint ctx_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                3,
+                                EGL_CONTEXT_MINOR_VERSION,
+                                3,
+                                EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                EGL_NONE};
+  m.context = eglCreateContext(m.display, configs > 0 ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT,
+                               ctx_attribs);
+  if (m.context == EGL_NO_CONTEXT ||
+      !eglMakeCurrent(m.display, EGL_NO_SURFACE, EGL_NO_SURFACE, m.context)) {
+    eglTerminate(m.display);
+    throw InputError("EGL", 0,
+                     std::string("no OpenGL 3.3 core context without a surface: ") + kInstallHint);
+  }
+  m.driver = std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))) + "; " +
+             reinterpret_cast<const char*>(glGetString(GL_VERSION));
+
+  const GLuint vs = Compile(GL_VERTEX_SHADER, kVertexShader),
+               fs = Compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  m.program = glCreateProgram();
+  glAttachShader(m.program, vs);
+  glAttachShader(m.program, fs);
+  glLinkProgram(m.program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint linked = 0;
+  glGetProgramiv(m.program, GL_LINK_STATUS, &linked);
+  if (!linked) throw std::runtime_error("shader link failed");
+
+  const int w = options.width, h = options.height;
+  glGenFramebuffers(1, &m.fbo_ms);
+  glGenRenderbuffers(1, &m.color_ms);
+  glGenRenderbuffers(1, &m.depth_ms);
+  glBindRenderbuffer(GL_RENDERBUFFER, m.color_ms);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, std::max(0, options.msaa_samples), GL_RGBA8, w,
+                                   h);
+  glBindRenderbuffer(GL_RENDERBUFFER, m.depth_ms);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, std::max(0, options.msaa_samples),
+                                   GL_DEPTH_COMPONENT24, w, h);
+  glBindFramebuffer(GL_FRAMEBUFFER, m.fbo_ms);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m.color_ms);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m.depth_ms);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("multisample framebuffer incomplete");
+  glGenFramebuffers(1, &m.fbo);
+  glGenRenderbuffers(1, &m.color);
+  glBindRenderbuffer(GL_RENDERBUFFER, m.color);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+  glBindFramebuffer(GL_FRAMEBUFFER, m.fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m.color);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("framebuffer incomplete");
+  glGenVertexArrays(1, &m.vao);
+  m.readback.resize(static_cast<size_t>(w) * h * 4);
+}
+
+OffscreenRenderer::~OffscreenRenderer() {
+  Impl& m = *impl_;
+  if (m.display == EGL_NO_DISPLAY) return;
+  GLuint buffers[] = {m.vbo_pos, m.vbo_nrm, m.vbo_uv, m.ebo};
+  glDeleteBuffers(4, buffers);
+  glDeleteTextures(1, &m.texture);
+  glDeleteVertexArrays(1, &m.vao);
+  GLuint rbs[] = {m.color_ms, m.depth_ms, m.color};
+  glDeleteRenderbuffers(3, rbs);
+  GLuint fbos[] = {m.fbo_ms, m.fbo};
+  glDeleteFramebuffers(2, fbos);
+  glDeleteProgram(m.program);
+  eglMakeCurrent(m.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  eglDestroyContext(m.display, m.context);
+  eglTerminate(m.display);
+}
+
+int OffscreenRenderer::width() const {
+  return impl_->options.width;
+}
+int OffscreenRenderer::height() const {
+  return impl_->options.height;
+}
+const std::string& OffscreenRenderer::driver() const {
+  return impl_->driver;
+}
+
+void OffscreenRenderer::SetMesh(const Eigen::Matrix3Xi& faces, const Eigen::Matrix2Xf& uvs,
+                                const std::vector<uint8_t>& rgba, int tw, int th) {
+  Impl& m = *impl_;
+  glBindVertexArray(m.vao);
+  if (!m.vbo_pos) {
+    GLuint b[4];
+    glGenBuffers(4, b);
+    m.vbo_pos = b[0], m.vbo_nrm = b[1], m.vbo_uv = b[2], m.ebo = b[3];
+  }
+  const GLsizeiptr vbytes = static_cast<GLsizeiptr>(uvs.cols()) * 3 * sizeof(float);
+  glBindBuffer(GL_ARRAY_BUFFER, m.vbo_pos);
+  glBufferData(GL_ARRAY_BUFFER, vbytes, nullptr, GL_STREAM_DRAW);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glEnableVertexAttribArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, m.vbo_nrm);
+  glBufferData(GL_ARRAY_BUFFER, vbytes, nullptr, GL_STREAM_DRAW);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glEnableVertexAttribArray(1);
+  glBindBuffer(GL_ARRAY_BUFFER, m.vbo_uv);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(uvs.cols()) * 2 * sizeof(float), uvs.data(),
+               GL_STATIC_DRAW);
+  glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glEnableVertexAttribArray(2);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ebo);
+  const Eigen::Matrix<unsigned, 3, Eigen::Dynamic> idx = faces.cast<unsigned>();
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(unsigned)),
+               idx.data(), GL_STATIC_DRAW);
+  m.index_count = static_cast<GLsizei>(idx.size());
+  if (!m.texture) glGenTextures(1, &m.texture);
+  glBindTexture(GL_TEXTURE_2D, m.texture);
+  // PNG rows run top-down; UV v runs bottom-up: upload flipped.
+  std::vector<uint8_t> flipped(rgba.size());
+  for (int y = 0; y < th; ++y)
+    std::memcpy(&flipped[static_cast<size_t>(y) * tw * 4],
+                &rgba[static_cast<size_t>(th - 1 - y) * tw * 4], static_cast<size_t>(tw) * 4);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, tw, th, 0, GL_RGBA, GL_UNSIGNED_BYTE, flipped.data());
+  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
+void OffscreenRenderer::Render(const Eigen::Matrix3Xf& vertices, const Eigen::Matrix3Xf& normals,
+                               const Camera& camera, std::vector<uint8_t>* rgb) {
+  Impl& m = *impl_;
+  const int w = m.options.width, h = m.options.height;
+  glBindVertexArray(m.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, m.vbo_pos);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
+                  vertices.data());
+  glBindBuffer(GL_ARRAY_BUFFER, m.vbo_nrm);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(normals.size() * sizeof(float)),
+                  normals.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, m.fbo_ms);
+  glViewport(0, 0, w, h);
+  const Eigen::Vector3f& bg = m.options.background;
+  glClearColor(bg.x(), bg.y(), bg.z(), 1);
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glUseProgram(m.program);
+  const Eigen::Matrix4f view = LookAt(camera.eye, camera.target, Eigen::Vector3f::UnitY());
+  const Eigen::Matrix4f vp =
+      Perspective(camera.vertical_fov_deg, float(w) / float(h), camera.near_mm, camera.far_mm) *
+      view;
+  glUniformMatrix4fv(glGetUniformLocation(m.program, "view_projection"), 1, GL_FALSE, vp.data());
+  glUniformMatrix4fv(glGetUniformLocation(m.program, "view"), 1, GL_FALSE, view.data());
+  const Eigen::Vector3f light =
+      (view.topLeftCorner<3, 3>() * Eigen::Vector3f(0.0f, 0.75f, 0.66f)).normalized();
+  glUniform3f(glGetUniformLocation(m.program, "light_view"), light.x(), light.y(), light.z());
+  glUniform3f(glGetUniformLocation(m.program, "background"), bg.x(), bg.y(), bg.z());
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, m.texture);
+  glUniform1i(glGetUniformLocation(m.program, "skin"), 0);
+  glDrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.fbo_ms);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.fbo);
+  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, m.readback.data());
+  rgb->resize(static_cast<size_t>(w) * h * 3);
+  for (int y = 0; y < h; ++y) {
+    const uint8_t* src = &m.readback[static_cast<size_t>(h - 1 - y) * w * 4];
+    uint8_t* dst = &(*rgb)[static_cast<size_t>(y) * w * 3];
+    for (int x = 0; x < w; ++x)
+      dst[3 * x] = src[4 * x], dst[3 * x + 1] = src[4 * x + 1], dst[3 * x + 2] = src[4 * x + 2];
+  }
+}
+
+Eigen::Matrix3Xf VertexNormals(const Eigen::Matrix3Xf& v, const Eigen::Matrix3Xi& f) {
+  Eigen::Matrix3Xf n = Eigen::Matrix3Xf::Zero(3, v.cols());
+  for (Eigen::Index i = 0; i < f.cols(); ++i) {
+    const Eigen::Vector3f a = v.col(f(0, i)), b = v.col(f(1, i)), c = v.col(f(2, i));
+    const Eigen::Vector3f fn = (b - a).cross(c - a);  // length = 2 x area
+    n.col(f(0, i)) += fn, n.col(f(1, i)) += fn, n.col(f(2, i)) += fn;
+  }
+  for (Eigen::Index i = 0; i < n.cols(); ++i) {
+    const float len = n.col(i).norm();
+    if (len > 0)
+      n.col(i) /= len;
+    else
+      n.col(i) = Eigen::Vector3f::UnitZ();
+  }
+  return n;
+}
+
+}  // namespace facestudy::render

@@ -1,0 +1,208 @@
+#include "stimuli/video/h264_writer.h"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/imgutils.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+
+#include <unistd.h>
+#include <fstream>
+#include <stdexcept>
+
+#include "facestudy/common/input_error.h"
+
+namespace facestudy::video {
+
+namespace {
+std::string AvError(int err) {
+  char buf[AV_ERROR_MAX_STRING_SIZE] = {0};
+  av_strerror(err, buf, sizeof buf);
+  return buf;
+}
+void Check(int err, const char* what) {
+  if (err < 0) throw std::runtime_error(std::string(what) + ": " + AvError(err));
+}
+}  // namespace
+
+struct H264Mp4Writer::Impl {
+  std::filesystem::path path, tmp;
+  H264Options options;
+  AVFormatContext* fmt = nullptr;
+  AVCodecContext* enc = nullptr;
+  AVStream* stream = nullptr;
+  AVFrame* frame = nullptr;
+  AVPacket* packet = nullptr;
+  SwsContext* sws = nullptr;
+  int64_t next_pts = 0;
+  bool finished = false;
+
+  void Drain(bool flush) {
+    if (flush) Check(avcodec_send_frame(enc, nullptr), "flushing the encoder");
+    while (true) {
+      const int r = avcodec_receive_packet(enc, packet);
+      if (r == AVERROR(EAGAIN) || r == AVERROR_EOF) break;
+      Check(r, "encoding");
+      av_packet_rescale_ts(packet, enc->time_base, stream->time_base);
+      packet->stream_index = stream->index;
+      Check(av_interleaved_write_frame(fmt, packet), "writing a packet");
+    }
+  }
+  ~Impl() {
+    sws_freeContext(sws);
+    av_frame_free(&frame);
+    av_packet_free(&packet);
+    avcodec_free_context(&enc);
+    if (fmt) {
+      if (fmt->pb) avio_closep(&fmt->pb);
+      avformat_free_context(fmt);
+    }
+    if (!finished) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+    }
+  }
+};
+
+H264Mp4Writer::H264Mp4Writer(const std::filesystem::path& path, const H264Options& o)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.path = path;
+  m.tmp = path;
+  m.tmp += ".tmp-" + std::to_string(::getpid()) + ".mp4";
+  m.options = o;
+  av_log_set_level(AV_LOG_ERROR);  // errors still reach the exceptions below
+  const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
+  if (!codec)
+    throw std::runtime_error(
+        "libavcodec has no libx264 encoder (apt-get install libavcodec59 with x264)");
+  Check(avformat_alloc_output_context2(&m.fmt, nullptr, "mp4", m.tmp.c_str()),
+        "creating the MP4 muxer");
+  m.stream = avformat_new_stream(m.fmt, nullptr);
+  m.enc = avcodec_alloc_context3(codec);
+  m.enc->width = o.width, m.enc->height = o.height;
+  m.enc->pix_fmt = AV_PIX_FMT_YUV420P;
+  m.enc->time_base = AVRational{1, o.fps};
+  m.enc->framerate = AVRational{o.fps, 1};
+  m.enc->gop_size = o.fps;
+  m.enc->thread_count = o.threads;
+  if (m.fmt->oformat->flags & AVFMT_GLOBALHEADER) m.enc->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  av_opt_set(m.enc->priv_data, "preset", o.preset.c_str(), 0);
+  av_opt_set(m.enc->priv_data, "crf", std::to_string(o.crf).c_str(), 0);
+  Check(avcodec_open2(m.enc, codec, nullptr), "opening libx264");
+  Check(avcodec_parameters_from_context(m.stream->codecpar, m.enc), "copying encoder parameters");
+  m.stream->time_base = m.enc->time_base;
+  m.stream->avg_frame_rate = m.enc->framerate;
+  if (avio_open(&m.fmt->pb, m.tmp.c_str(), AVIO_FLAG_WRITE) < 0)
+    throw InputError(path.string(), 0, "cannot be written (folder missing or read-only)");
+  AVDictionary* opts = nullptr;
+  av_dict_set(&opts, "movflags", "+faststart", 0);
+  const int r = avformat_write_header(m.fmt, &opts);
+  av_dict_free(&opts);
+  Check(r, "writing the MP4 header");
+  m.frame = av_frame_alloc();
+  m.frame->format = AV_PIX_FMT_YUV420P, m.frame->width = o.width, m.frame->height = o.height;
+  Check(av_frame_get_buffer(m.frame, 0), "allocating a frame");
+  m.packet = av_packet_alloc();
+  m.sws = sws_getContext(o.width, o.height, AV_PIX_FMT_RGB24, o.width, o.height, AV_PIX_FMT_YUV420P,
+                         SWS_BICUBIC, nullptr, nullptr, nullptr);
+  // Full-range-free BT.601, the default every player assumes for SD sizes.
+}
+
+H264Mp4Writer::~H264Mp4Writer() = default;
+
+int H264Mp4Writer::frames() const {
+  return static_cast<int>(impl_->next_pts);
+}
+
+void H264Mp4Writer::Add(const std::vector<uint8_t>& rgb) {
+  Impl& m = *impl_;
+  Check(av_frame_make_writable(m.frame), "making a frame writable");
+  const uint8_t* src[1] = {rgb.data()};
+  const int stride[1] = {m.options.width * 3};
+  sws_scale(m.sws, src, stride, 0, m.options.height, m.frame->data, m.frame->linesize);
+  m.frame->pts = m.next_pts++;
+  Check(avcodec_send_frame(m.enc, m.frame), "encoding");
+  m.Drain(false);
+}
+
+void H264Mp4Writer::Finish() {
+  Impl& m = *impl_;
+  m.Drain(true);
+  Check(av_write_trailer(m.fmt), "writing the MP4 index");
+  avio_closep(&m.fmt->pb);
+  std::error_code ec;
+  std::filesystem::rename(m.tmp, m.path, ec);
+  if (ec) throw InputError(m.path.string(), 0, "cannot rename into place: " + ec.message());
+  m.finished = true;
+}
+
+MovieInfo ProbeMovie(const std::filesystem::path& path, std::vector<std::vector<uint8_t>>* frames) {
+  MovieInfo info;
+  av_log_set_level(AV_LOG_ERROR);
+  AVFormatContext* fmt = nullptr;
+  if (avformat_open_input(&fmt, path.c_str(), nullptr, nullptr) < 0)
+    throw InputError(path.string(), 0, "cannot be opened as a movie");
+  struct Closer {
+    AVFormatContext** f;
+    ~Closer() { avformat_close_input(f); }
+  } closer{&fmt};
+  if (avformat_find_stream_info(fmt, nullptr) < 0)
+    throw InputError(path.string(), 0, "has no readable streams");
+  const int si = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+  if (si < 0) throw InputError(path.string(), 0, "has no video stream");
+  AVStream* st = fmt->streams[si];
+  const AVCodec* codec = avcodec_find_decoder(st->codecpar->codec_id);
+  if (!codec) throw InputError(path.string(), 0, "codec not supported");
+  AVCodecContext* dec = avcodec_alloc_context3(codec);
+  avcodec_parameters_to_context(dec, st->codecpar);
+  dec->thread_count = 1;
+  Check(avcodec_open2(dec, codec, nullptr), "opening the decoder");
+  info.width = dec->width, info.height = dec->height;
+  info.codec = codec->name;
+  info.pixel_format = av_get_pix_fmt_name(dec->pix_fmt) ? av_get_pix_fmt_name(dec->pix_fmt) : "";
+  info.fps = av_q2d(st->avg_frame_rate);
+  AVPacket* pkt = av_packet_alloc();
+  AVFrame* fr = av_frame_alloc();
+  SwsContext* sws = nullptr;
+  auto receive = [&]() {
+    while (avcodec_receive_frame(dec, fr) == 0) {
+      ++info.frames;
+      if (frames) {
+        if (!sws)
+          sws = sws_getContext(fr->width, fr->height, static_cast<AVPixelFormat>(fr->format),
+                               fr->width, fr->height, AV_PIX_FMT_RGB24, SWS_BICUBIC, nullptr,
+                               nullptr, nullptr);
+        std::vector<uint8_t> rgb(static_cast<size_t>(fr->width) * fr->height * 3);
+        uint8_t* dst[1] = {rgb.data()};
+        const int stride[1] = {fr->width * 3};
+        sws_scale(sws, fr->data, fr->linesize, 0, fr->height, dst, stride);
+        frames->push_back(std::move(rgb));
+      }
+    }
+  };
+  while (av_read_frame(fmt, pkt) >= 0) {
+    if (pkt->stream_index == si) {
+      avcodec_send_packet(dec, pkt);
+      receive();
+    }
+    av_packet_unref(pkt);
+  }
+  avcodec_send_packet(dec, nullptr);
+  receive();
+  sws_freeContext(sws);
+  av_frame_free(&fr);
+  av_packet_free(&pkt);
+  avcodec_free_context(&dec);
+  // faststart: the moov box comes before mdat in the file.
+  std::ifstream in(path, std::ios::binary);
+  std::string head(64 * 1024, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  const size_t moov = head.find("moov"), mdat = head.find("mdat");
+  info.faststart = moov != std::string::npos && (mdat == std::string::npos || moov < mdat);
+  return info;
+}
+
+}  // namespace facestudy::video
