@@ -152,6 +152,47 @@ PY
   grep -q "AU22 and AU28 are nearly collinear" "$tmp/w7.err" && ok "nearly collinear AUs warned: $(head -1 "$tmp/w7.err")" || bad "collinear warning: $(cat "$tmp/w7.err")"
 fi
 
+# --- stimulus synthesis on two takes of the built-in actors (the full set: bench/stimuli_bench.sh)
+if [ -d "$tmp/actors" ]; then
+  A="$tmp/actors"
+  mkdir -p "$tmp/two"
+  cp "$A/mocap/takes/happy.c3d" "$A/mocap/takes/agreement_yes.c3d" "$tmp/two/"
+  if "$fs" stimuli --basis "$A/mocap/basis" --takes "$tmp/two" --model "$A/scan" --out "$tmp/set" --quiet >"$tmp/set.txt" 2>&1; then
+    python3 - "$tmp/set" <<'PY' && ok "stimuli: manifest, movies checked by ffprobe, pictures" || bad "stimuli outputs"
+import json, os, subprocess, sys
+d = sys.argv[1]
+m = json.load(open(os.path.join(d, "manifest.json")))
+assert len(m["expressions"]) == 2
+for e in m["expressions"]:
+    for k in ("name", "duration_s", "head_speed_mm_s", "mesh_difference_mm", "movies"):
+        assert k in e, k
+    assert not e["face_touches_frame_border"], e["name"]
+    assert 0.3 < e["face_coverage_start"]["A"] < 0.6, e["face_coverage_start"]
+    for t in ("A", "B"):
+        out = subprocess.run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                              "stream=codec_name,width,height,pix_fmt,nb_read_frames,avg_frame_rate", "-of", "json",
+                              os.path.join(d, e["movies"][t])], capture_output=True, text=True, check=True).stdout
+        s = json.loads(out)["streams"][0]
+        assert (s["codec_name"], s["width"], s["height"], s["pix_fmt"], s["avg_frame_rate"]) == ("h264", 480, 640, "yuv420p", "30/1"), s
+        assert int(s["nb_read_frames"]) == round(e["duration_s"] * 30), (s, e["duration_s"])
+        head = open(os.path.join(d, e["movies"][t]), "rb").read(4096)
+        assert head.find(b"moov") >= 0, "not faststart"
+for f in ("contact_sheet.png", "happy_A_filmstrip.png", "agreement_yes_B_filmstrip.png"):
+    assert os.path.getsize(os.path.join(d, "pictures", f)) > 10000, f
+PY
+  else
+    bad "stimuli: $(tail -3 "$tmp/set.txt")"
+  fi
+  expect_bad_input "AU missing from the scan model" "$tmp/set2" "scan: the scan model has no shape for AU11" -- \
+    "$fs" stimuli --basis "$A/mocap/basis" --takes "$tmp/two" --model "$A/scan" --aus AU01,AU11,AU45 --out "$tmp/set2" --quiet
+  expect_bad_input "scan meshes of differing topology" "$tmp/set3" "AU12.obj: .*triangles, but neutral.obj has" -- \
+    "$fs" stimuli --basis "$A/mocap/basis" --takes "$tmp/two" --model "$tmp/topo" --out "$tmp/set3" --quiet
+  expect_bad_input "unwritable output folder" "" "/proc/facestudy-set: cannot be created" -- \
+    "$fs" stimuli --basis "$A/mocap/basis" --takes "$tmp/two" --model "$A/scan" --out /proc/facestudy-set --quiet
+  __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json expect_bad_input "no EGL display" "$tmp/set4" "EGL: no EGL display.*apt-get install" -- \
+    "$fs" stimuli --basis "$A/mocap/basis" --takes "$tmp/two" --model "$A/scan" --out "$tmp/set4" --quiet
+fi
+
 # --- analysis of a trial table
 mkdir -p "$tmp/study"
 python3 "$tools/make_trials.py" "$tmp/study" --participants 19 --seed 3

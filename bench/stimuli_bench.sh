@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Benchmark of the stimulus set (the stimulus issue's figures): builds the whole 24-movie
+# set from the built-in actors, prints the wall time and the per-stage times (solve, mesh,
+# render, encode), then encodes as many raw 480x640 frames with ffmpeg's own libx264 (same
+# preset, CRF and thread count, RGB input converted to yuv420p by ffmpeg) and prints the
+# ratio of our encode stage to ffmpeg's.
+#   bench/stimuli_bench.sh [build/release]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build/release}
+fs="$build/facestudy"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+"$fs" actors --out "$tmp/actors" --quiet >/dev/null
+start=$(date +%s.%N)
+"$fs" stimuli --actors "$tmp/actors" --out "$tmp/set" --quiet | tee "$tmp/summary.txt"
+end=$(date +%s.%N)
+ours=$(grep -o 'encode [0-9.]* s' "$tmp/summary.txt" | awk '{print $2}')
+frames=0
+ref=0
+for m in "$tmp"/set/*.mp4; do
+  ffmpeg -v error -i "$m" -f rawvideo -pix_fmt rgb24 "$tmp/raw.rgb"
+  n=$(( $(stat -c %s "$tmp/raw.rgb") / (480 * 640 * 3) ))
+  frames=$((frames + n))
+  t0=$(date +%s.%N)
+  ffmpeg -v error -y -f rawvideo -pix_fmt rgb24 -s 480x640 -r 30 -i "$tmp/raw.rgb" -c:v libx264 -preset veryfast \
+    -crf 16 -g 30 -threads 1 -pix_fmt yuv420p -movflags +faststart "$tmp/ref.mp4"
+  t1=$(date +%s.%N)
+  ref=$(echo "$ref + $t1 - $t0" | bc -l)
+  rm -f "$tmp/raw.rgb"
+done
+printf 'whole set: %.1f s wall (24 movies)\n' "$(echo "$end - $start" | bc -l)"
+printf 'encode stage: ours %.2f s, ffmpeg libx264 %.2f s for %d frames, ratio %.2f\n' "$ours" "$ref" "$frames" \
+  "$(echo "$ours / $ref" | bc -l)"
