@@ -1,15 +1,29 @@
 # runner: the experiment runner and the `facestudy` executable.
 
+# The experiment runner's library: protocols, schedules, the session store, simulated
+# observers and exports (the presenter will join it).
+add_library(facestudy_runner
+  protocol/protocol.cpp
+  schedule/schedule.cpp
+  store/study_store.cpp
+  simulate/observer.cpp
+  export/study_export.cpp)
+target_include_directories(facestudy_runner PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(facestudy_runner
+  PUBLIC facestudy_stimuli_core facestudy_analysis
+  PRIVATE facestudy_warnings SQLite::SQLite3 PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
+
 add_library(facestudy_cli
   cli/actors_command.cpp
   cli/convert_command.cpp
   cli/inspect_command.cpp
   cli/solve_command.cpp
   cli/analyze_command.cpp
-  cli/stimuli_command.cpp)
+  cli/stimuli_command.cpp
+  cli/study_commands.cpp)
 target_include_directories(facestudy_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_cli
-  PUBLIC facestudy_stimuli_core facestudy_stimuli_media facestudy_analysis CLI11::CLI11
+  PUBLIC facestudy_stimuli_core facestudy_stimuli_media facestudy_analysis facestudy_runner CLI11::CLI11
   PRIVATE facestudy_warnings nlohmann_json::nlohmann_json)
 
 add_executable(facestudy cli/main.cpp)

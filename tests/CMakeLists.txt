@@ -28,6 +28,11 @@ add_executable(analysis_tests
 target_link_libraries(analysis_tests PRIVATE facestudy_analysis facestudy_warnings GTest::gtest_main)
 gtest_discover_tests(analysis_tests DISCOVERY_TIMEOUT 60)
 
+add_executable(runner_tests runner/runner_test.cpp)
+target_link_libraries(runner_tests PRIVATE facestudy_runner facestudy_warnings GTest::gtest_main)
+target_compile_definitions(runner_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(runner_tests DISCOVERY_TIMEOUT 60)
+
 find_program(PYTHON3 python3)
 add_test(NAME cli.end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:facestudy>

@@ -6,6 +6,8 @@
 #include "analysis/study/study_analysis.h"
 #include "facestudy/common/input_error.h"
 #include "runner/cli/commands.h"
+#include "runner/export/study_export.h"
+#include "runner/store/study_store.h"
 
 namespace facestudy::cli {
 
@@ -31,7 +33,7 @@ void AddAnalyzeCommand(CLI::App& app) {
                   "metrics.csv (expression,duration_s,head_speed_mm_s,mesh_difference_mm) or a "
                   "stimulus manifest.json");
   cmd->add_option("--study", a->study,
-                  "A study folder with study.sqlite (needs the experiment runner)");
+                  "A study folder with study.sqlite (written by facestudy simulate)");
   cmd->add_option("--out", a->out,
                   "Folder for results.json, report.html, report.md, tables and figures")
       ->capture_default_str();
@@ -39,16 +41,20 @@ void AddAnalyzeCommand(CLI::App& app) {
   cmd->add_flag("--no-mixed-model", a->no_mixed,
                 "Skip the trial-level mixed-effects logistic regression");
   cmd->callback([a] {
-    if (!a->study.empty())
-      throw InputError(a->study, 0,
-                       "reading a study database needs the experiment runner, which is not built "
-                       "yet; pass --trials "
-                       "(and --participants, --metrics) instead");
-    if (a->trials.empty()) throw InputError("analyze", 0, "needs --trials FILE (or --study DIR)");
+    if (a->trials.empty() && a->study.empty())
+      throw InputError("analyze", 0, "needs --trials FILE (or --study DIR)");
     if (!(a->alpha > 0 && a->alpha < 1)) throw InputError("--alpha", 0, "must lie between 0 and 1");
     const auto start = std::chrono::steady_clock::now();
     study::StudyTables t;
-    t.trials = study::ReadTrials(a->trials);
+    if (!a->study.empty()) {
+      if (!std::filesystem::exists(std::filesystem::path(a->study) / "study.sqlite"))
+        throw InputError(a->study, 0, "has no study.sqlite");
+      const store::StudyStore s(a->study);
+      t = exporting::StudyTablesFrom(s);
+      if (t.trials.empty()) throw InputError(a->study, 0, "has no recorded trials yet");
+    } else {
+      t.trials = study::ReadTrials(a->trials);
+    }
     if (!a->participants.empty()) t.participants = study::ReadParticipants(a->participants);
     if (!a->metrics.empty()) t.metrics = study::ReadMetrics(a->metrics);
     study::StudyAnalysisOptions o;

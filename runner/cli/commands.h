@@ -12,6 +12,8 @@ void AddInspectCommand(CLI::App& app);
 void AddSolveCommand(CLI::App& app);
 void AddAnalyzeCommand(CLI::App& app);
 void AddStimuliCommand(CLI::App& app);
+void AddSimulateCommand(CLI::App& app);
+void AddExportCommand(CLI::App& app);
 
 // Prints a reader's warnings as `facestudy: warning: <file>: <warning>` on stderr.
 void PrintWarnings(const std::string& file, const std::vector<std::string>& warnings);

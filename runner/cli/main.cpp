@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   facestudy::cli::AddInspectCommand(app);
   facestudy::cli::AddSolveCommand(app);
   facestudy::cli::AddStimuliCommand(app);
+  facestudy::cli::AddSimulateCommand(app);
+  facestudy::cli::AddExportCommand(app);
   facestudy::cli::AddAnalyzeCommand(app);
   try {
     app.parse(argc, argv);

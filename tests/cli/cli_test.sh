@@ -193,6 +193,58 @@ PY
     "$fs" stimuli --basis "$A/mocap/basis" --takes "$tmp/two" --model "$A/scan" --out "$tmp/set4" --quiet
 fi
 
+# --- simulated participants, the session store, exports (on the two-take set above)
+if [ -f "$tmp/set/manifest.json" ]; then
+  cat >"$tmp/two.toml" <<'TOML'
+[study]
+name = "two"
+blocks = 2
+seed = 5
+
+[pairs]
+expressions = ["happy", "agreement_yes"]
+
+[display]
+refresh_hz = 60
+movie_fps = 30
+TOML
+  "$fs" simulate --protocol "$tmp/two.toml" --stimuli "$tmp/set" --study "$tmp/ref" --participants 600 --seed 9 >"$tmp/sim.txt" &&
+    grep -q "SIMULATED" "$tmp/sim.txt" && ok "simulate: $(head -1 "$tmp/sim.txt")" || bad "simulate"
+  # Killed at random moments and resumed, the study holds the same data as one uninterrupted run.
+  kills=0
+  for i in $(seq 1 25); do
+    "$fs" simulate --protocol "$tmp/two.toml" --stimuli "$tmp/set" --study "$tmp/killed" --participants 600 --seed 9 >/dev/null 2>&1 &
+    pid=$!
+    sleep "0.0$(( (RANDOM % 9) + 1 ))"
+    if kill -9 $pid 2>/dev/null; then kills=$((kills + 1)); fi
+    wait $pid 2>/dev/null
+  done
+  "$fs" simulate --protocol "$tmp/two.toml" --stimuli "$tmp/set" --study "$tmp/killed" --participants 600 --seed 9 >/dev/null
+  "$fs" export --study "$tmp/ref" --out "$tmp/ref_out" >/dev/null && "$fs" export --study "$tmp/killed" --out "$tmp/killed_out" >/dev/null
+  if cmp -s "$tmp/ref_out/trials.csv" "$tmp/killed_out/trials.csv" && cmp -s "$tmp/ref_out/participants.csv" "$tmp/killed_out/participants.csv" &&
+     [ "$(wc -l <"$tmp/ref_out/trials.csv")" -eq $((600 * 4 + 1)) ]; then
+    ok "kill -9 ($kills kills) then resume: same trials, none lost or duplicated"
+  else
+    bad "kill -9 resume: exports differ ($(wc -l <"$tmp/killed_out/trials.csv") lines)"
+  fi
+  [ -f "$tmp/ref_out/sub-S001/beh/sub-S001_task-two_beh.tsv" ] || [ -f "$tmp/ref_out/sub-S01/beh/sub-S01_task-two_beh.tsv" ] &&
+    ok "BIDS-style export" || bad "BIDS export: $(ls "$tmp/ref_out" | head -3)"
+  "$fs" analyze --study "$tmp/ref" --out "$tmp/ref_analysis" >/dev/null && [ -s "$tmp/ref_analysis/report.html" ] &&
+    ok "analyze --study reads the session store" || bad "analyze --study"
+  printf '[study]\nname = "x"\nblocks = 2\nspeed = 3\n[pairs]\nfrom_manifest = true\n' >"$tmp/badkey.toml"
+  expect_bad_input "unknown protocol key" "$tmp/s1" "badkey.toml:4: unknown key 'speed' in \\[study\\]" -- \
+    "$fs" simulate --protocol "$tmp/badkey.toml" --stimuli "$tmp/set" --study "$tmp/s1"
+  sed 's/refresh_hz = 60/refresh_hz = 75/' "$tmp/two.toml" >"$tmp/ratio.toml"
+  expect_bad_input "refresh/fps not an integer" "$tmp/s2" "ratio.toml:10: refresh_hz 75 is not an integer multiple" -- \
+    "$fs" simulate --protocol "$tmp/ratio.toml" --stimuli "$tmp/set" --study "$tmp/s2"
+  sed 's/blocks = 2/blocks = 3/' "$tmp/two.toml" >"$tmp/odd.toml"
+  expect_bad_input "pairs not counterbalanceable" "$tmp/s3" "odd.toml:3: pairs cannot be counterbalanced over 3 blocks" -- \
+    "$fs" simulate --protocol "$tmp/odd.toml" --stimuli "$tmp/set" --study "$tmp/s3"
+  cp -r "$tmp/set" "$tmp/set_missing" && rm "$tmp/set_missing/happy_B.mp4"
+  expect_bad_input "missing movie" "$tmp/s4" "happy_B.mp4: movie of 'happy' is missing" -- \
+    "$fs" simulate --protocol "$tmp/two.toml" --stimuli "$tmp/set_missing" --study "$tmp/s4"
+fi
+
 # --- analysis of a trial table
 mkdir -p "$tmp/study"
 python3 "$tools/make_trials.py" "$tmp/study" --participants 19 --seed 3

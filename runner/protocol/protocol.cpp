@@ -1,0 +1,192 @@
+#include "runner/protocol/protocol.h"
+
+#include <toml++/toml.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "facestudy/common/input_error.h"
+
+namespace facestudy::protocol {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+int Line(const toml::node& n) {
+  return static_cast<int>(n.source().begin.line);
+}
+
+void OnlyKeys(const toml::table& t, const std::string& file, const std::string& where,
+              const std::set<std::string>& allowed) {
+  for (auto&& [k, v] : t)
+    if (!allowed.count(std::string(k.str())))
+      throw InputError(file, Line(v), "unknown key '" + std::string(k.str()) + "' in " + where);
+}
+
+const toml::table& Table(const toml::table& root, const std::string& file, const char* name,
+                         bool required) {
+  static const toml::table empty;
+  const toml::node* n = root.get(name);
+  if (!n) {
+    if (required) throw InputError(file, 1, std::string("missing [") + name + "] table");
+    return empty;
+  }
+  if (!n->is_table()) throw InputError(file, Line(*n), std::string(name) + " must be a table");
+  return *n->as_table();
+}
+
+template <typename T>
+T Get(const toml::table& t, const std::string& file, const char* key, T fallback,
+      bool required = false) {
+  const toml::node* n = t.get(key);
+  if (!n) {
+    if (required) throw InputError(file, Line(t), std::string("missing key '") + key + "'");
+    return fallback;
+  }
+  if constexpr (std::is_same_v<T, double>) {
+    if (auto v = n->value<double>()) return *v;
+  } else if constexpr (std::is_same_v<T, bool>) {
+    if (n->is_boolean()) return *n->value<bool>();
+  } else if constexpr (std::is_integral_v<T>) {
+    if (n->is_integer()) return static_cast<T>(*n->value<int64_t>());
+  } else {
+    if (n->is_string()) return *n->value<std::string>();
+  }
+  throw InputError(file, Line(*n), std::string("'") + key + "' has the wrong type");
+}
+
+}  // namespace
+
+Protocol ReadProtocol(const fs::path& path) {
+  const std::string file = path.string();
+  toml::table root;
+  try {
+    root = toml::parse_file(file);
+  } catch (const toml::parse_error& e) {
+    throw InputError(file, static_cast<int>(e.source().begin.line), std::string(e.description()));
+  }
+  Protocol p;
+  p.file = path;
+  OnlyKeys(root, file, "the protocol",
+           {"study", "pairs", "keys", "display", "timing", "instructions", "questionnaire"});
+  const toml::table& study = Table(root, file, "study", true);
+  OnlyKeys(study, file, "[study]", {"name", "stimuli", "blocks", "seed"});
+  p.name = Get<std::string>(study, file, "name", "", true);
+  p.stimuli = path.parent_path() / Get<std::string>(study, file, "stimuli", "../results/stimuli");
+  p.blocks = Get<int>(study, file, "blocks", 1, true);
+  p.seed = Get<long long>(study, file, "seed", 1);
+  if (p.blocks < 1) throw InputError(file, Line(*study.get("blocks")), "blocks must be at least 1");
+  if (p.blocks % 2 != 0)
+    throw InputError(
+        file, Line(*study.get("blocks")),
+        "pairs cannot be counterbalanced over " + std::to_string(p.blocks) +
+            " blocks: A must be on the left in exactly half of them (use an even number)");
+  const toml::table& pairs = Table(root, file, "pairs", true);
+  OnlyKeys(pairs, file, "[pairs]", {"from_manifest", "expressions"});
+  p.pairs_from_manifest = Get<bool>(pairs, file, "from_manifest", false);
+  if (const toml::node* e = pairs.get("expressions")) {
+    if (!e->is_array()) throw InputError(file, Line(*e), "expressions must be an array of names");
+    for (const auto& x : *e->as_array()) {
+      if (!x.is_string()) throw InputError(file, Line(x), "expressions must be strings");
+      p.expressions.push_back(*x.value<std::string>());
+    }
+  }
+  if (!p.pairs_from_manifest && p.expressions.empty())
+    throw InputError(file, Line(pairs), "no pairs: set from_manifest = true or list expressions");
+  const toml::table& keys = Table(root, file, "keys", false);
+  OnlyKeys(keys, file, "[keys]", {"left", "right"});
+  p.key_left = Get<std::string>(keys, file, "left", "LEFT");
+  p.key_right = Get<std::string>(keys, file, "right", "RIGHT");
+  const toml::table& display = Table(root, file, "display", false);
+  OnlyKeys(display, file, "[display]",
+           {"refresh_hz", "movie_fps", "fullscreen", "background", "pair_width_deg",
+            "viewing_distance_cm"});
+  p.refresh_hz = Get<int>(display, file, "refresh_hz", 60);
+  p.movie_fps = Get<int>(display, file, "movie_fps", 30);
+  p.fullscreen = Get<bool>(display, file, "fullscreen", false);
+  p.pair_width_deg = Get<double>(display, file, "pair_width_deg", 0.0);
+  p.viewing_distance_cm = Get<double>(display, file, "viewing_distance_cm", 0.0);
+  if (p.movie_fps <= 0 || p.refresh_hz <= 0 || p.refresh_hz % p.movie_fps != 0)
+    throw InputError(file,
+                     display.get("refresh_hz") ? Line(*display.get("refresh_hz")) : Line(display),
+                     "refresh_hz " + std::to_string(p.refresh_hz) +
+                         " is not an integer multiple of movie_fps " + std::to_string(p.movie_fps));
+  if (const toml::node* bg = display.get("background")) {
+    const toml::array* a = bg->as_array();
+    if (!a || a->size() != 3)
+      throw InputError(file, Line(*bg), "background must be [r, g, b] in 0..1");
+    for (size_t i = 0; i < 3; ++i) {
+      auto v = (*a)[i].value<double>();
+      if (!v || *v < 0 || *v > 1)
+        throw InputError(file, Line(*bg), "background must be [r, g, b] in 0..1");
+      p.background[i] = *v;
+    }
+  }
+  const toml::table& timing = Table(root, file, "timing", false);
+  OnlyKeys(timing, file, "[timing]", {"policy", "repeat_dropped_trials"});
+  p.timing_policy = Get<std::string>(timing, file, "policy", "paced-ok");
+  if (p.timing_policy != "vsync" && p.timing_policy != "paced-ok")
+    throw InputError(file, Line(*timing.get("policy")), "policy must be \"vsync\" or \"paced-ok\"");
+  p.repeat_dropped_trials = Get<bool>(timing, file, "repeat_dropped_trials", false);
+  const toml::table& ins = Table(root, file, "instructions", false);
+  OnlyKeys(ins, file, "[instructions]", {"start", "block_break", "end"});
+  p.instructions_start = Get<std::string>(ins, file, "start", "");
+  p.instructions_block_break = Get<std::string>(ins, file, "block_break", "");
+  p.instructions_end = Get<std::string>(ins, file, "end", "");
+  if (const toml::node* q = root.get("questionnaire")) {
+    const toml::array* arr = q->as_array();
+    if (!arr)
+      throw InputError(file, Line(*q),
+                       "questionnaire must be an array of tables ([[questionnaire]])");
+    for (const auto& item : *arr) {
+      const toml::table* t = item.as_table();
+      if (!t) throw InputError(file, Line(item), "questionnaire entries must be tables");
+      OnlyKeys(*t, file, "[[questionnaire]]", {"id", "prompt", "type", "options"});
+      QuestionnaireItem qi;
+      qi.id = Get<std::string>(*t, file, "id", "", true);
+      qi.prompt = Get<std::string>(*t, file, "prompt", qi.id);
+      qi.type = Get<std::string>(*t, file, "type", "choice");
+      if (qi.type != "choice" && qi.type != "number" && qi.type != "scale")
+        throw InputError(file, Line(*t->get("type")), "type must be choice, number or scale");
+      if (const toml::node* o = t->get("options"))
+        if (const toml::array* oa = o->as_array())
+          for (const auto& x : *oa) qi.options.push_back(x.value<std::string>().value_or(""));
+      if (qi.type == "choice" && qi.options.empty())
+        throw InputError(file, Line(*t), "a choice item needs options");
+      p.questionnaire.push_back(qi);
+    }
+  }
+  return p;
+}
+
+void ResolvePairs(Protocol& p, const fs::path& stimuli) {
+  if (!stimuli.empty()) p.stimuli = stimuli;
+  const fs::path manifest = p.stimuli / "manifest.json";
+  std::ifstream in(manifest);
+  if (!in)
+    throw InputError(manifest.string(), 0,
+                     "cannot be opened (build a stimulus set with facestudy stimuli)");
+  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
+  if (!m.is_object() || !m.contains("expressions"))
+    throw InputError(manifest.string(), 0, "is not a stimulus manifest");
+  std::vector<std::string> names = p.expressions;
+  if (p.pairs_from_manifest)
+    for (const auto& e : m["expressions"]) names.push_back(e.value("name", ""));
+  p.pairs.clear();
+  for (const auto& n : names) {
+    const nlohmann::json* found = nullptr;
+    for (const auto& e : m["expressions"])
+      if (e.value("name", "") == n) found = &e;
+    if (!found)
+      throw InputError(manifest.string(), 0,
+                       "has no expression '" + n + "' that " + p.file.string() + " asks for");
+    Pair pair{n, (*found)["movies"].value("A", ""), (*found)["movies"].value("B", "")};
+    for (const auto& movie : {pair.movie_a, pair.movie_b})
+      if (movie.empty() || !fs::exists(p.stimuli / movie))
+        throw InputError((p.stimuli / movie).string(), 0, "movie of '" + n + "' is missing");
+    p.pairs.push_back(pair);
+  }
+}
+
+}  // namespace facestudy::protocol

@@ -1,0 +1,55 @@
+#pragma once
+// Experiment protocols (TOML): what a 2AFC study shows, in what order, with which keys,
+// questions and display requirements. Validated completely before anything is shown;
+// every problem is reported as `<file>:<line>: <problem>`.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace facestudy::protocol {
+
+struct Pair {
+  std::string expression;        // name in the stimulus manifest
+  std::string movie_a, movie_b;  // paths relative to the stimulus set
+};
+
+struct QuestionnaireItem {
+  std::string id, prompt;
+  std::string type = "choice";  // choice, number, scale (1-5)
+  std::vector<std::string> options;
+};
+
+struct Protocol {
+  std::filesystem::path file;
+  std::string name;
+  std::filesystem::path stimuli;  // stimulus set folder (manifest.json)
+  int blocks = 1;
+  long long seed = 1;
+  bool pairs_from_manifest = false;
+  std::vector<std::string> expressions;  // the pairs, when not from the manifest
+  std::vector<Pair> pairs;               // resolved against the manifest by ResolvePairs
+  std::string key_left = "LEFT", key_right = "RIGHT";
+  int refresh_hz = 60, movie_fps = 30;
+  bool fullscreen = false;
+  double background[3] = {0.42, 0.42, 0.45};
+  double pair_width_deg = 0, viewing_distance_cm = 0;
+  std::string timing_policy = "paced-ok";  // "vsync" or "paced-ok"
+  bool repeat_dropped_trials = false;
+  std::string instructions_start, instructions_block_break, instructions_end;
+  std::vector<QuestionnaireItem> questionnaire;
+
+  int frames_per_movie_frame() const { return refresh_hz / movie_fps; }
+};
+
+// Parses and validates a protocol: unknown keys, wrong types, a refresh rate that is not
+// an integer multiple of the movie rate, an odd number of blocks (A cannot be on the
+// left in exactly half of them), no pairs. Throws InputError(file, line, problem).
+Protocol ReadProtocol(const std::filesystem::path& path);
+
+// Fills protocol.pairs from the stimulus set's manifest.json and checks that every movie
+// exists. `stimuli` overrides protocol.stimuli when not empty. Throws InputError naming
+// the missing expression or movie.
+void ResolvePairs(Protocol& protocol, const std::filesystem::path& stimuli = {});
+
+}  // namespace facestudy::protocol

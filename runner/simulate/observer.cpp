@@ -1,0 +1,83 @@
+#include "runner/simulate/observer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "facestudy/common/version.h"
+#include "stimuli/actors/random.h"
+
+namespace facestudy::simulate {
+
+SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store, int n,
+                           uint64_t seed, const ObserverModel& m) {
+  // Head speed per expression, standardised.
+  std::map<std::string, double> speed;
+  {
+    std::ifstream in(p.stimuli / "manifest.json");
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_object() && j.contains("expressions"))
+      for (const auto& e : j["expressions"])
+        speed[e.value("name", "")] = e.value("head_speed_mm_s", 0.0);
+  }
+  double mean = 0, sd = 0;
+  for (const auto& pair : p.pairs) mean += speed[pair.expression] / p.pairs.size();
+  for (const auto& pair : p.pairs)
+    sd += std::pow(speed[pair.expression] - mean, 2) / std::max<size_t>(1, p.pairs.size() - 1);
+  sd = std::sqrt(sd);
+  SimulationSummary sum;
+  double chose = 0;
+  for (int i = 1; i <= n; ++i) {
+    char id[16];
+    std::snprintf(id, sizeof id, n > 99 ? "S%03d" : "S%02d", i);
+    if (store.IsFinished(id)) continue;
+    actors::Random rng(seed * 1000003ull + static_cast<uint64_t>(i));
+    const bool male = rng.Uniform() < 0.5;
+    const int age = rng.Int(24, 35);
+    auto rating = [&](double centre) {
+      return std::clamp(static_cast<int>(std::lround(rng.Normal(centre, 1.0))), 1, 5);
+    };
+    const int games = rating(male ? 3.3 : 2.0), graphics = rating(male ? 3.0 : 2.0),
+              facial = rating(1.6), movies = rating(3.0);
+    const double bias = rng.Normal(0, m.bias_sd), side = rng.Normal(0, m.side_sd);
+    const auto plan = schedule::MakeSchedule(p, id);
+    store.SavePlan(id, plan);
+    const long long session =
+        store.StartSession(id, {"simulated", "none (data-only)", "simulated", kVersion, 0});
+    for (int t = store.FirstUnanswered(id); t <= static_cast<int>(plan.size()); ++t) {
+      const auto& tr = plan[t - 1];
+      const double z = sd > 0 ? (speed[tr.expression] - mean) / sd : 0.0;
+      const double la = m.intercept + bias + m.movies_slope * (movies - 3) + m.speed_slope * z;
+      double pa = 1 / (1 + std::exp(-la));
+      pa = m.lapse / 2 + (1 - m.lapse) * pa;
+      // P(press left) from P(A) and the side of A, shifted by the side bias.
+      const double pl_raw = tr.a_left ? pa : 1 - pa;
+      const double pl = 1 / (1 + std::exp(-(std::log(pl_raw / (1 - pl_raw)) + side)));
+      // Each trial draws from its own stream, so a resumed session gives the same data as
+      // an uninterrupted one.
+      actors::Random trial_rng(seed * 1000003ull + static_cast<uint64_t>(i) * 7919ull +
+                               static_cast<uint64_t>(t) * 104729ull);
+      const bool left = trial_rng.Uniform() < pl;
+      const bool a = left == tr.a_left;
+      double rt =
+          trial_rng.Normal(m.rt_mu, m.rt_sigma) - m.rt_tau * std::log(1 - trial_rng.Uniform());
+      rt = std::max(0.2, rt);
+      store.RecordTrial(
+          session, {id, tr.expression, tr.block, tr.index, tr.a_left, left, a ? 1 : 0, rt, 0, 0});
+      chose += a, ++sum.trials;
+    }
+    store.SaveAnswers(id, {{"gender", male ? "male" : "female"},
+                           {"age", std::to_string(age)},
+                           {"exp_games", std::to_string(games)},
+                           {"exp_graphics", std::to_string(graphics)},
+                           {"exp_facial_animation", std::to_string(facial)},
+                           {"exp_animated_movies", std::to_string(movies)}});
+    store.Finish(id, session);
+    ++sum.participants;
+  }
+  sum.mean_preference = sum.trials ? chose / sum.trials : 0;
+  return sum;
+}
+
+}  // namespace facestudy::simulate

@@ -1,0 +1,40 @@
+#pragma once
+// Simulated participants for the 2AFC preference task: a documented, seeded observer
+// model run through the real schedule and store (data-only; the window-driven variant
+// waits for the presenter).
+//
+// Observer i prefers A with probability
+//   P(A) = lapse / 2 + (1 - lapse) * logistic(intercept + bias_i
+//            + movies_slope * (exp_animated_movies_i - 3) + speed_slope * z(head speed))
+// where z is the expression's head speed standardised over the stimulus set (the
+// paper's finding: head motion masks the difference) and bias_i ~ N(0, bias_sd). A side
+// bias s_i ~ N(0, side_sd) adds to the logit of pressing left. Reaction times are
+// ex-Gaussian: N(rt_mu, rt_sigma) + Exp(rt_tau) seconds.
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "runner/protocol/protocol.h"
+#include "runner/store/study_store.h"
+
+namespace facestudy::simulate {
+
+struct ObserverModel {
+  double intercept = 0.45, speed_slope = -0.45, movies_slope = -0.12;
+  double bias_sd = 0.3, side_sd = 0.1, lapse = 0.04;
+  double rt_mu = 0.9, rt_sigma = 0.15, rt_tau = 0.8;
+};
+
+struct SimulationSummary {
+  int participants = 0, trials = 0;
+  double mean_preference = 0;
+};
+
+// Runs `participants` simulated observers ("S01", "S02", ...) of `protocol` (pairs
+// resolved) into `store`, with head speeds from the stimulus set's manifest. The same
+// seed gives identical data. Participants already finished are skipped.
+SimulationSummary Simulate(const protocol::Protocol& protocol, store::StudyStore& store,
+                           int participants, uint64_t seed, const ObserverModel& model = {});
+
+}  // namespace facestudy::simulate

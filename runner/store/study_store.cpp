@@ -1,0 +1,285 @@
+#include "runner/store/study_store.h"
+
+#include <sqlite3.h>
+
+#include <stdexcept>
+
+#include "facestudy/common/input_error.h"
+
+namespace facestudy::store {
+
+namespace {
+// A prepared statement, finalized on scope exit.
+class Statement {
+ public:
+  Statement(sqlite3* db, const char* sql) : db_(db) {
+    if (sqlite3_prepare_v2(db, sql, -1, &s_, nullptr) != SQLITE_OK)
+      throw std::runtime_error(std::string("sqlite: ") + sqlite3_errmsg(db) + " in " + sql);
+  }
+  ~Statement() { sqlite3_finalize(s_); }
+  Statement& Bind(int i, const std::string& v) {
+    sqlite3_bind_text(s_, i, v.c_str(), -1, SQLITE_TRANSIENT);
+    return *this;
+  }
+  Statement& Bind(int i, long long v) {
+    sqlite3_bind_int64(s_, i, v);
+    return *this;
+  }
+  Statement& Bind(int i, double v) {
+    sqlite3_bind_double(s_, i, v);
+    return *this;
+  }
+  bool Step() {
+    const int r = sqlite3_step(s_);
+    if (r == SQLITE_ROW) return true;
+    if (r == SQLITE_DONE) return false;
+    throw std::runtime_error(std::string("sqlite: ") + sqlite3_errmsg(db_));
+  }
+  long long Int(int c) const { return sqlite3_column_int64(s_, c); }
+  double Double(int c) const { return sqlite3_column_double(s_, c); }
+  std::string Text(int c) const {
+    const unsigned char* t = sqlite3_column_text(s_, c);
+    return t ? reinterpret_cast<const char*>(t) : "";
+  }
+
+ private:
+  sqlite3* db_;
+  sqlite3_stmt* s_ = nullptr;
+};
+
+const char* kSchema = R"(
+CREATE TABLE IF NOT EXISTS schema_version (version INTEGER NOT NULL);
+CREATE TABLE IF NOT EXISTS study (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS participants (id TEXT PRIMARY KEY, created TEXT NOT NULL DEFAULT (datetime('now')),
+  finished INTEGER NOT NULL DEFAULT 0);
+CREATE TABLE IF NOT EXISTS sessions (id INTEGER PRIMARY KEY AUTOINCREMENT, participant TEXT NOT NULL REFERENCES participants(id),
+  started TEXT NOT NULL DEFAULT (datetime('now')), ended TEXT, machine TEXT, driver TEXT, measured_refresh_hz REAL,
+  timing_mode TEXT, program_version TEXT);
+CREATE TABLE IF NOT EXISTS planned_trials (participant TEXT NOT NULL REFERENCES participants(id), trial INTEGER NOT NULL,
+  block INTEGER NOT NULL, expression TEXT NOT NULL, a_left INTEGER NOT NULL, PRIMARY KEY (participant, trial));
+CREATE TABLE IF NOT EXISTS responses (participant TEXT NOT NULL, trial INTEGER NOT NULL, session INTEGER NOT NULL REFERENCES sessions(id),
+  response_left INTEGER NOT NULL, chose_a INTEGER NOT NULL, rt_s REAL NOT NULL, recorded TEXT NOT NULL DEFAULT (datetime('now')),
+  PRIMARY KEY (participant, trial), FOREIGN KEY (participant, trial) REFERENCES planned_trials(participant, trial));
+CREATE TABLE IF NOT EXISTS frame_timing (participant TEXT NOT NULL, trial INTEGER NOT NULL, frames_shown INTEGER NOT NULL,
+  frames_dropped INTEGER NOT NULL, PRIMARY KEY (participant, trial));
+CREATE TABLE IF NOT EXISTS answers (participant TEXT NOT NULL, item TEXT NOT NULL, value TEXT NOT NULL, PRIMARY KEY (participant, item));
+)";
+}  // namespace
+
+StudyStore::StudyStore(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  path_ = (dir / "study.sqlite").string();
+  if (sqlite3_open(path_.c_str(), &db_) != SQLITE_OK) {
+    const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw InputError(path_, 0, "cannot be opened: " + msg);
+  }
+  sqlite3_busy_timeout(db_, 5000);
+  Exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL; PRAGMA foreign_keys=ON;");
+  Exec(kSchema);
+  Statement v(db_, "SELECT version FROM schema_version");
+  if (v.Step()) {
+    if (v.Int(0) > kSchemaVersion)
+      throw InputError(path_, 0,
+                       "has schema version " + std::to_string(v.Int(0)) +
+                           ", newer than this program's " + std::to_string(kSchemaVersion));
+  } else {
+    Statement(db_, "INSERT INTO schema_version VALUES (?)")
+        .Bind(1, static_cast<long long>(kSchemaVersion))
+        .Step();
+  }
+}
+
+StudyStore::~StudyStore() {
+  sqlite3_close(db_);
+}
+
+void StudyStore::Exec(const std::string& sql) const {
+  char* err = nullptr;
+  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+    const std::string msg = err ? err : "unknown";
+    sqlite3_free(err);
+    throw std::runtime_error("sqlite: " + msg);
+  }
+}
+
+void StudyStore::SetStudyValue(const std::string& k, const std::string& v) {
+  Statement(db_,
+            "INSERT INTO study (key, value) VALUES (?, ?) ON CONFLICT(key) DO UPDATE SET value = "
+            "excluded.value")
+      .Bind(1, k)
+      .Bind(2, v)
+      .Step();
+}
+
+std::string StudyStore::StudyValue(const std::string& k) const {
+  Statement s(db_, "SELECT value FROM study WHERE key = ?");
+  s.Bind(1, k);
+  return s.Step() ? s.Text(0) : "";
+}
+
+bool StudyStore::HasParticipant(const std::string& id) const {
+  Statement s(db_, "SELECT 1 FROM participants WHERE id = ?");
+  s.Bind(1, id);
+  return s.Step();
+}
+
+bool StudyStore::IsFinished(const std::string& id) const {
+  Statement s(db_, "SELECT finished FROM participants WHERE id = ?");
+  s.Bind(1, id);
+  return s.Step() && s.Int(0) != 0;
+}
+
+void StudyStore::SavePlan(const std::string& participant,
+                          const std::vector<schedule::PlannedTrial>& plan) {
+  if (HasParticipant(participant)) {
+    const auto old = Plan(participant);
+    bool same = old.size() == plan.size();
+    for (size_t i = 0; same && i < plan.size(); ++i)
+      same = old[i].expression == plan[i].expression && old[i].a_left == plan[i].a_left &&
+             old[i].block == plan[i].block;
+    if (!same)
+      throw InputError(path_, 0,
+                       "participant " + participant +
+                           " has another trial list in this study (protocol changed?)");
+    return;
+  }
+  Exec("BEGIN IMMEDIATE");
+  try {
+    Statement(db_, "INSERT INTO participants (id) VALUES (?)").Bind(1, participant).Step();
+    for (const auto& t : plan)
+      Statement(db_, "INSERT INTO planned_trials VALUES (?, ?, ?, ?, ?)")
+          .Bind(1, participant)
+          .Bind(2, static_cast<long long>(t.index))
+          .Bind(3, static_cast<long long>(t.block))
+          .Bind(4, t.expression)
+          .Bind(5, static_cast<long long>(t.a_left))
+          .Step();
+    Exec("COMMIT");
+  } catch (...) {
+    Exec("ROLLBACK");
+    throw;
+  }
+}
+
+std::vector<schedule::PlannedTrial> StudyStore::Plan(const std::string& participant) const {
+  Statement s(db_,
+              "SELECT trial, block, expression, a_left FROM planned_trials WHERE participant = ? "
+              "ORDER BY trial");
+  s.Bind(1, participant);
+  std::vector<schedule::PlannedTrial> out;
+  while (s.Step())
+    out.push_back(
+        {static_cast<int>(s.Int(0)), static_cast<int>(s.Int(1)), s.Text(2), s.Int(3) != 0});
+  return out;
+}
+
+int StudyStore::FirstUnanswered(const std::string& participant) const {
+  Statement c(db_, "SELECT COUNT(*) FROM planned_trials WHERE participant = ?");
+  c.Bind(1, participant);
+  c.Step();
+  const long long total = c.Int(0);
+  Statement m(db_,
+              "SELECT COALESCE(MIN(p.trial), ?) FROM planned_trials p LEFT JOIN responses r ON "
+              "r.participant = p.participant "
+              "AND r.trial = p.trial WHERE p.participant = ? AND r.trial IS NULL");
+  m.Bind(1, total + 1).Bind(2, participant);
+  m.Step();
+  return static_cast<int>(m.Int(0));
+}
+
+long long StudyStore::StartSession(const std::string& participant, const SessionInfo& i) {
+  Statement(db_,
+            "INSERT INTO sessions (participant, machine, driver, measured_refresh_hz, timing_mode, "
+            "program_version) VALUES (?, ?, ?, ?, ?, ?)")
+      .Bind(1, participant)
+      .Bind(2, i.machine)
+      .Bind(3, i.driver)
+      .Bind(4, i.measured_refresh_hz)
+      .Bind(5, i.timing_mode)
+      .Bind(6, i.program_version)
+      .Step();
+  return sqlite3_last_insert_rowid(db_);
+}
+
+void StudyStore::RecordTrial(long long session, const TrialRecord& t) {
+  Exec("BEGIN IMMEDIATE");
+  try {
+    Statement(db_,
+              "INSERT INTO responses (participant, trial, session, response_left, chose_a, rt_s) "
+              "VALUES (?, ?, ?, ?, ?, ?)")
+        .Bind(1, t.participant)
+        .Bind(2, static_cast<long long>(t.trial))
+        .Bind(3, session)
+        .Bind(4, static_cast<long long>(t.response_left))
+        .Bind(5, static_cast<long long>(t.chose_a))
+        .Bind(6, t.rt_s)
+        .Step();
+    Statement(db_, "INSERT INTO frame_timing VALUES (?, ?, ?, ?)")
+        .Bind(1, t.participant)
+        .Bind(2, static_cast<long long>(t.trial))
+        .Bind(3, static_cast<long long>(t.frames_shown))
+        .Bind(4, static_cast<long long>(t.frames_dropped))
+        .Step();
+    Exec("COMMIT");
+  } catch (...) {
+    Exec("ROLLBACK");
+    throw;
+  }
+}
+
+void StudyStore::SaveAnswers(const std::string& participant,
+                             const std::map<std::string, std::string>& answers) {
+  Exec("BEGIN IMMEDIATE");
+  for (const auto& [k, v] : answers)
+    Statement(db_, "INSERT OR REPLACE INTO answers VALUES (?, ?, ?)")
+        .Bind(1, participant)
+        .Bind(2, k)
+        .Bind(3, v)
+        .Step();
+  Exec("COMMIT");
+}
+
+void StudyStore::Finish(const std::string& participant, long long session) {
+  Exec("BEGIN IMMEDIATE");
+  Statement(db_, "UPDATE participants SET finished = 1 WHERE id = ?").Bind(1, participant).Step();
+  Statement(db_, "UPDATE sessions SET ended = datetime('now') WHERE id = ?")
+      .Bind(1, session)
+      .Step();
+  Exec("COMMIT");
+}
+
+std::vector<TrialRecord> StudyStore::Trials() const {
+  Statement s(db_,
+              "SELECT p.participant, p.expression, p.block, p.trial, p.a_left, r.response_left, "
+              "r.chose_a, r.rt_s, "
+              "COALESCE(f.frames_shown, 0), COALESCE(f.frames_dropped, 0) FROM planned_trials p "
+              "JOIN responses r ON "
+              "r.participant = p.participant AND r.trial = p.trial LEFT JOIN frame_timing f ON "
+              "f.participant = p.participant "
+              "AND f.trial = p.trial ORDER BY p.participant, p.trial");
+  std::vector<TrialRecord> out;
+  while (s.Step())
+    out.push_back({s.Text(0), s.Text(1), static_cast<int>(s.Int(2)), static_cast<int>(s.Int(3)),
+                   s.Int(4) != 0, s.Int(5) != 0, static_cast<int>(s.Int(6)), s.Double(7),
+                   static_cast<int>(s.Int(8)), static_cast<int>(s.Int(9))});
+  return out;
+}
+
+std::vector<std::string> StudyStore::Participants() const {
+  Statement s(db_, "SELECT id FROM participants ORDER BY id");
+  std::vector<std::string> out;
+  while (s.Step()) out.push_back(s.Text(0));
+  return out;
+}
+
+std::map<std::string, std::map<std::string, std::string>> StudyStore::Answers() const {
+  Statement s(db_, "SELECT participant, item, value FROM answers");
+  std::map<std::string, std::map<std::string, std::string>> out;
+  while (s.Step()) out[s.Text(0)][s.Text(1)] = s.Text(2);
+  return out;
+}
+
+}  // namespace facestudy::store
