@@ -7,6 +7,7 @@ add_library(facestudy_runner
   schedule/schedule.cpp
   store/study_store.cpp
   simulate/observer.cpp
+  simulate/power.cpp
   export/study_export.cpp)
 target_include_directories(facestudy_runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_runner
@@ -20,11 +21,17 @@ add_library(facestudy_cli
   cli/solve_command.cpp
   cli/analyze_command.cpp
   cli/stimuli_command.cpp
-  cli/study_commands.cpp)
+  cli/study_commands.cpp
+  cli/demo_command.cpp)
 target_include_directories(facestudy_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_cli
   PUBLIC facestudy_stimuli_core facestudy_stimuli_media facestudy_analysis facestudy_runner CLI11::CLI11
   PRIVATE facestudy_warnings nlohmann_json::nlohmann_json)
+
+file(READ ${PROJECT_SOURCE_DIR}/protocols/curio2006.toml CURIO2006_TOML)
+file(READ ${PROJECT_SOURCE_DIR}/protocols/quick.toml QUICK_TOML)
+configure_file(cli/protocols.h.in ${PROJECT_BINARY_DIR}/generated/facestudy/protocols.h @ONLY)
+target_include_directories(facestudy_cli PRIVATE ${PROJECT_BINARY_DIR}/generated)
 
 add_executable(facestudy cli/main.cpp)
 target_link_libraries(facestudy PRIVATE facestudy_cli facestudy_warnings)

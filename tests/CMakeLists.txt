@@ -1,6 +1,16 @@
 # GoogleTest suites mirroring the modules, and end-to-end tests of the command line.
 include(GoogleTest)
 
+# Under the sanitizers: suppress the leaks of system libraries (fontconfig through cairo),
+# and skip leak checks where Mesa's llvmpipe runs (its driver keeps process-lifetime
+# allocations whose stacks ASan cannot unwind). AddressSanitizer and UBSan stay on.
+set(FACESTUDY_TEST_ENV "")
+set(FACESTUDY_GL_TEST_ENV "")
+if(FACESTUDY_SANITIZE)
+  set(FACESTUDY_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+  set(FACESTUDY_GL_TEST_ENV "ASAN_OPTIONS=detect_leaks=0")
+endif()
+
 # Tests that use ../shared (real C3D files) skip with a message when it is absent.
 set(FACESTUDY_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared")
 
@@ -16,25 +26,29 @@ add_executable(stimuli_tests
 target_link_libraries(stimuli_tests PRIVATE facestudy_stimuli_core facestudy_warnings GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(stimuli_tests PRIVATE FACESTUDY_SHARED_DIR="${FACESTUDY_SHARED_DIR}")
-gtest_discover_tests(stimuli_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(stimuli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
 add_executable(media_tests stimuli/render/render_video_test.cpp)
 target_link_libraries(media_tests PRIVATE facestudy_stimuli_media facestudy_warnings GTest::gtest_main)
-gtest_discover_tests(media_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(media_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_GL_TEST_ENV}")
 
 add_executable(analysis_tests
   analysis/stats_test.cpp
   analysis/study_test.cpp)
 target_link_libraries(analysis_tests PRIVATE facestudy_analysis facestudy_warnings GTest::gtest_main)
-gtest_discover_tests(analysis_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(analysis_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
 add_executable(runner_tests runner/runner_test.cpp)
 target_link_libraries(runner_tests PRIVATE facestudy_runner facestudy_warnings GTest::gtest_main)
 target_compile_definitions(runner_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(runner_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(runner_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
 find_program(PYTHON3 python3)
 add_test(NAME cli.end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:facestudy>
                  ${CMAKE_CURRENT_SOURCE_DIR}/tools ${FACESTUDY_SHARED_DIR})
-set_tests_properties(cli.end_to_end PROPERTIES TIMEOUT 300)
+if(FACESTUDY_SANITIZE)
+  set_tests_properties(cli.end_to_end PROPERTIES TIMEOUT 2400 ENVIRONMENT "${FACESTUDY_GL_TEST_ENV}")
+else()
+  set_tests_properties(cli.end_to_end PROPERTIES TIMEOUT 600)
+endif()

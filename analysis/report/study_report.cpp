@@ -5,9 +5,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "analysis/report/line_plot.h"
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/version.h"
 
@@ -344,6 +346,23 @@ ReportSummary WriteStudyReport(const study::StudyResults& r, const fs::path& dir
   const std::string svg = Figure6(r, true), png = Figure6(r, false);
   write("figure6.svg", svg);
   write("figure6.png", png);
+  std::string figure5_svg;
+  if (r.figure5) {
+    // The paper's Figure 5: morph weights over time, technique A above technique B.
+    const auto& w = *r.figure5;
+    auto panel = [&](const std::vector<std::string>& labels,
+                     const std::vector<std::vector<double>>& cols, const std::string& t) {
+      Panel p{w.expression + ": technique " + t, "time (s)", "morph weight", {}};
+      for (size_t k = 0; k < labels.size(); ++k) p.series.push_back({labels[k], w.time_s, cols[k]});
+      return p;
+    };
+    const std::vector<Panel> panels{panel(w.labels_a, w.a, "A"), panel(w.labels_b, w.b, "B")};
+    WriteLinePanels(panels, dir / "figure5.svg");
+    WriteLinePanels(panels, dir / "figure5.png");
+    sum.files += 2;
+    std::ifstream in(dir / "figure5.svg");
+    figure5_svg.assign(std::istreambuf_iterator<char>(in), {});
+  }
 
   // Markdown and HTML share the same sections.
   std::ostringstream md, html;
@@ -352,7 +371,9 @@ ReportSummary WriteStudyReport(const study::StudyResults& r, const fs::path& dir
      << r.participants.size() << " participants, " << r.expressions.size() << " expressions, "
      << r.blocks.size()
      << " blocks. Overall preference for technique A: " << F("%.3f", r.overall_mean) << ".\n\n";
-  md << "![Figure 6](figure6.png)\n\n## Preference per expression\n\nOne-tailed t tests against "
+  md << "![Figure 6](figure6.png)\n\n";
+  if (r.figure5) md << "![Figure 5](figure5.png)\n\n";
+  md << "## Preference per expression\n\nOne-tailed t tests against "
         "0.5 (df = n - 1), "
         "Holm-corrected p, Cohen's d with its 95 % CI.\n\n| expression | n | mean | SEM | t | p | "
         "p (Holm) | d [95 % CI] |\n"
@@ -423,6 +444,12 @@ ReportSummary WriteStudyReport(const study::StudyResults& r, const fs::path& dir
        << "<figcaption>Figure 6: mean preference for A (&plusmn;SEM); light bars p &lt; .05 "
           "one-tailed; line: head "
           "speed.</figcaption></figure>\n";
+  if (!figure5_svg.empty()) {
+    const size_t at = figure5_svg.find("<svg");
+    html << "<figure>" << figure5_svg.substr(at == std::string::npos ? 0 : at)
+         << "<figcaption>Figure 5: morph weights over time, technique A (top) and B "
+            "(bottom).</figcaption></figure>\n";
+  }
   html << "<h2>Preference per "
           "expression</h2><table><tr><th>expression</th><th>n</th><th>mean</th><th>SEM</th><th>t</"
           "th>"

@@ -62,6 +62,10 @@ std::vector<double> MidRanks(const std::vector<double>& x) {
 }
 }  // namespace
 
+double FTail(double F, double df1, double df2) {
+  return FUpper(F, df1, df2);
+}
+
 OneSampleT OneSampleTTest(const std::vector<double>& x, double mu, Tail tail, double ci_level) {
   OneSampleT r;
   r.n = static_cast<int>(x.size());
@@ -98,6 +102,7 @@ OneSampleT OneSampleTTest(const std::vector<double>& x, double mu, Tail tail, do
       break;
   }
   r.cohen_d = diff / r.sd;
+  if (!(ci_level > 0)) return r;  // no interval asked for (simulation loops)
   const double a = (1 - ci_level) / 2;
   const double sqn = std::sqrt(static_cast<double>(r.n));
   r.d_ci_low = NoncentralityFor(r.t, r.df, 1 - a) / sqn;

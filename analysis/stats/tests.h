@@ -19,7 +19,8 @@ struct OneSampleT {
   double d_ci_low = 0, d_ci_high = 0;  // 95 % CI of d (noncentral t inversion)
 };
 
-// One-sample t test of `x` (n >= 2) against `mu`. sd == 0 gives t = +-inf or 0 and the
+// One-sample t test of `x` (n >= 2) against `mu`; ci_level <= 0 skips the interval of d
+// (a root search on the noncentral t, the costly part). sd == 0 gives t = +-inf or 0 and the
 // CI of d as +-inf; callers report such a test as degenerate.
 OneSampleT OneSampleTTest(const std::vector<double>& x, double mu, Tail tail,
                           double ci_level = 0.95);
@@ -67,6 +68,9 @@ struct Correlation {
 Correlation Pearson(const std::vector<double>& x, const std::vector<double>& y);
 // Spearman's rho (Pearson on mid-ranks), t-approximation p value.
 Correlation Spearman(const std::vector<double>& x, const std::vector<double>& y);
+
+// Upper tail of the F distribution: P(F(df1, df2) > F).
+double FTail(double F, double df1, double df2);
 
 // Multiple-comparison corrections; same order as the input.
 std::vector<double> Holm(const std::vector<double>& p);

@@ -34,6 +34,7 @@ int IndexOf(const std::vector<std::string>& v, const std::string& s) {
 StudyResults AnalyzeStudy(const StudyTables& tables, const StudyAnalysisOptions& options) {
   StudyResults R;
   R.notes = tables.notes;
+  R.figure5 = tables.figure5;
   // Expressions in the metrics' order when given, then in order of appearance.
   for (const auto& m : tables.metrics)
     if (IndexOf(R.expressions, m.expression) < 0) R.expressions.push_back(m.expression);

@@ -63,6 +63,7 @@ struct StudyResults {
   std::optional<stats::GlmmFit> glmm;
   std::vector<PaperRow> paper_table;
   std::vector<std::string> notes;  // what limits the analysis, for the report
+  std::optional<WeightCourses> figure5;
 };
 
 // Throws InputError when nothing can be analysed (fewer than 2 participants, ...).

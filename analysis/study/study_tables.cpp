@@ -145,4 +145,37 @@ std::vector<ExpressionMetrics> ReadMetrics(const std::filesystem::path& path) {
   return out;
 }
 
+std::optional<WeightCourses> ReadWeightCourses(const std::filesystem::path& manifest,
+                                               const std::string& expression) {
+  std::ifstream in(manifest);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (!j.is_object() || !j.contains("expressions")) return std::nullopt;
+  const nlohmann::json* e = nullptr;
+  for (const auto& x : j["expressions"])
+    if (x.value("name", "") == expression) e = &x;
+  if (!e || !e->contains("weights")) return std::nullopt;
+  WeightCourses w;
+  w.expression = expression;
+  const auto dir = manifest.parent_path();
+  for (const char* tech : {"A", "B"}) {
+    const std::string rel = (*e)["weights"].value(tech, "");
+    if (rel.empty() || !std::filesystem::exists(dir / rel)) return std::nullopt;
+    const CsvTable t = ReadCsvTable(dir / rel);
+    auto& labels = tech[0] == 'A' ? w.labels_a : w.labels_b;
+    auto& cols = tech[0] == 'A' ? w.a : w.b;
+    std::vector<int> idx;
+    for (size_t c = 0; c < t.header.size(); ++c)
+      if (t.header[c] != "frame" && t.header[c] != "time_s" && t.header[c] != "residual_mm")
+        labels.push_back(t.header[c]), idx.push_back(static_cast<int>(c));
+    cols.assign(idx.size(), {});
+    const int ct = t.Column("time_s");
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+      if (tech[0] == 'A') w.time_s.push_back(Number(t.rows[r][ct], t, r, "time_s", false));
+      for (size_t k = 0; k < idx.size(); ++k)
+        cols[k].push_back(Number(t.rows[r][idx[k]], t, r, t.header[idx[k]], false));
+    }
+  }
+  return w;
+}
+
 }  // namespace facestudy::study

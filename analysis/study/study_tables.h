@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,11 +39,21 @@ struct ExpressionMetrics {
          mesh_difference_mm = std::nan("");
 };
 
+// The morph-weight time courses of one expression for both techniques (the paper's
+// Figure 5), read from a stimulus set's weights CSVs.
+struct WeightCourses {
+  std::string expression;
+  std::vector<double> time_s;
+  std::vector<std::string> labels_a, labels_b;
+  std::vector<std::vector<double>> a, b;  // per label, per frame
+};
+
 struct StudyTables {
   std::vector<Trial> trials;
   std::vector<ParticipantInfo> participants;  // may be empty
   std::vector<ExpressionMetrics> metrics;     // may be empty
   std::vector<std::string> notes;             // what the readers noticed
+  std::optional<WeightCourses> figure5;       // when a stimulus manifest is at hand
 };
 
 // Reads the trial table. Throws InputError(file, line) for missing columns (naming them),
@@ -52,6 +63,11 @@ std::vector<Trial> ReadTrials(const std::filesystem::path& path);
 std::vector<ParticipantInfo> ReadParticipants(const std::filesystem::path& path);
 // A metrics CSV, or a stimulus-set manifest.json (its "expressions" array).
 std::vector<ExpressionMetrics> ReadMetrics(const std::filesystem::path& path);
+
+// The weights of `expression` (or the first expression) of a stimulus manifest.json, from
+// the CSVs it lists under "weights"; empty when the manifest has none.
+std::optional<WeightCourses> ReadWeightCourses(const std::filesystem::path& manifest,
+                                               const std::string& expression);
 
 // 1 for male, 0 for female, NaN otherwise (case-insensitive "male"/"m", "female"/"f").
 double MaleCode(const std::string& gender);

@@ -57,6 +57,17 @@ void AddAnalyzeCommand(CLI::App& app) {
     }
     if (!a->participants.empty()) t.participants = study::ReadParticipants(a->participants);
     if (!a->metrics.empty()) t.metrics = study::ReadMetrics(a->metrics);
+    // With a stimulus manifest at hand, the report also draws Figure 5 for Happy.
+    std::filesystem::path manifest;
+    if (!a->metrics.empty() && std::filesystem::path(a->metrics).extension() == ".json")
+      manifest = a->metrics;
+    if (!a->study.empty()) {
+      const store::StudyStore s(a->study);
+      if (!s.StudyValue("stimuli").empty())
+        manifest = std::filesystem::path(s.StudyValue("stimuli")) / "manifest.json";
+    }
+    if (!manifest.empty() && std::filesystem::exists(manifest))
+      t.figure5 = study::ReadWeightCourses(manifest, "Happy");
     study::StudyAnalysisOptions o;
     o.alpha = a->alpha;
     o.mixed_model = !a->no_mixed;

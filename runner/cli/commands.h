@@ -14,6 +14,8 @@ void AddAnalyzeCommand(CLI::App& app);
 void AddStimuliCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);
 void AddExportCommand(CLI::App& app);
+void AddPowerCommand(CLI::App& app);
+void AddDemoCommand(CLI::App& app);
 
 // Prints a reader's warnings as `facestudy: warning: <file>: <warning>` on stderr.
 void PrintWarnings(const std::string& file, const std::vector<std::string>& warnings);

@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   facestudy::cli::AddSimulateCommand(app);
   facestudy::cli::AddExportCommand(app);
   facestudy::cli::AddAnalyzeCommand(app);
+  facestudy::cli::AddPowerCommand(app);
+  facestudy::cli::AddDemoCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,5 +1,6 @@
 #include "runner/simulate/observer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -9,6 +10,25 @@
 #include "stimuli/actors/random.h"
 
 namespace facestudy::simulate {
+
+Observer DrawObserver(const ObserverModel& m, uint64_t seed, int index) {
+  actors::Random rng(seed * 1000003ull + static_cast<uint64_t>(index));
+  Observer o;
+  o.male = rng.Uniform() < 0.5;
+  o.age = rng.Int(24, 35);
+  auto rating = [&](double centre) {
+    return std::clamp(static_cast<int>(std::lround(rng.Normal(centre, 1.0))), 1, 5);
+  };
+  o.games = rating(o.male ? 3.3 : 2.0), o.graphics = rating(o.male ? 3.0 : 2.0),
+  o.facial = rating(1.6), o.movies = rating(3.0);
+  o.bias = rng.Normal(0, m.bias_sd), o.side = rng.Normal(0, m.side_sd);
+  return o;
+}
+
+double PreferA(const ObserverModel& m, const Observer& o, double z) {
+  const double logit = m.intercept + o.bias + m.movies_slope * (o.movies - 3) + m.speed_slope * z;
+  return m.lapse / 2 + (1 - m.lapse) / (1 + std::exp(-logit));
+}
 
 SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store, int n,
                            uint64_t seed, const ObserverModel& m) {
@@ -32,15 +52,7 @@ SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store
     char id[16];
     std::snprintf(id, sizeof id, n > 99 ? "S%03d" : "S%02d", i);
     if (store.IsFinished(id)) continue;
-    actors::Random rng(seed * 1000003ull + static_cast<uint64_t>(i));
-    const bool male = rng.Uniform() < 0.5;
-    const int age = rng.Int(24, 35);
-    auto rating = [&](double centre) {
-      return std::clamp(static_cast<int>(std::lround(rng.Normal(centre, 1.0))), 1, 5);
-    };
-    const int games = rating(male ? 3.3 : 2.0), graphics = rating(male ? 3.0 : 2.0),
-              facial = rating(1.6), movies = rating(3.0);
-    const double bias = rng.Normal(0, m.bias_sd), side = rng.Normal(0, m.side_sd);
+    const Observer o = DrawObserver(m, seed, i);
     const auto plan = schedule::MakeSchedule(p, id);
     store.SavePlan(id, plan);
     const long long session =
@@ -48,12 +60,10 @@ SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store
     for (int t = store.FirstUnanswered(id); t <= static_cast<int>(plan.size()); ++t) {
       const auto& tr = plan[t - 1];
       const double z = sd > 0 ? (speed[tr.expression] - mean) / sd : 0.0;
-      const double la = m.intercept + bias + m.movies_slope * (movies - 3) + m.speed_slope * z;
-      double pa = 1 / (1 + std::exp(-la));
-      pa = m.lapse / 2 + (1 - m.lapse) * pa;
+      const double pa = PreferA(m, o, z);
       // P(press left) from P(A) and the side of A, shifted by the side bias.
       const double pl_raw = tr.a_left ? pa : 1 - pa;
-      const double pl = 1 / (1 + std::exp(-(std::log(pl_raw / (1 - pl_raw)) + side)));
+      const double pl = 1 / (1 + std::exp(-(std::log(pl_raw / (1 - pl_raw)) + o.side)));
       // Each trial draws from its own stream, so a resumed session gives the same data as
       // an uninterrupted one.
       actors::Random trial_rng(seed * 1000003ull + static_cast<uint64_t>(i) * 7919ull +
@@ -67,12 +77,12 @@ SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store
           session, {id, tr.expression, tr.block, tr.index, tr.a_left, left, a ? 1 : 0, rt, 0, 0});
       chose += a, ++sum.trials;
     }
-    store.SaveAnswers(id, {{"gender", male ? "male" : "female"},
-                           {"age", std::to_string(age)},
-                           {"exp_games", std::to_string(games)},
-                           {"exp_graphics", std::to_string(graphics)},
-                           {"exp_facial_animation", std::to_string(facial)},
-                           {"exp_animated_movies", std::to_string(movies)}});
+    store.SaveAnswers(id, {{"gender", o.male ? "male" : "female"},
+                           {"age", std::to_string(o.age)},
+                           {"exp_games", std::to_string(o.games)},
+                           {"exp_graphics", std::to_string(o.graphics)},
+                           {"exp_facial_animation", std::to_string(o.facial)},
+                           {"exp_animated_movies", std::to_string(o.movies)}});
     store.Finish(id, session);
     ++sum.participants;
   }

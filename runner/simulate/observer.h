@@ -26,6 +26,19 @@ struct ObserverModel {
   double rt_mu = 0.9, rt_sigma = 0.15, rt_tau = 0.8;
 };
 
+// One simulated participant: questionnaire answers and response parameters.
+struct Observer {
+  bool male = false;
+  int age = 0, games = 1, graphics = 1, facial = 1, movies = 1;
+  double bias = 0, side = 0;
+};
+
+// Draws participant `index` (1-based) of a simulation with `seed`.
+Observer DrawObserver(const ObserverModel& model, uint64_t seed, int index);
+
+// P(choose A) for `observer` and an expression whose standardised head speed is `z`.
+double PreferA(const ObserverModel& model, const Observer& observer, double z);
+
 struct SimulationSummary {
   int participants = 0, trials = 0;
   double mean_preference = 0;

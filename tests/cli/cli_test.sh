@@ -26,7 +26,7 @@ expect_bad_input() {
 
 # --- help and exit codes
 "$fs" --help >/dev/null && ok "--help" || bad "--help"
-for c in actors convert inspect; do "$fs" $c --help >/dev/null && ok "$c --help" || bad "$c --help"; done
+for c in actors convert inspect solve stimuli simulate export analyze power demo; do "$fs" $c --help >/dev/null && ok "$c --help" || bad "$c --help"; done
 "$fs" frobnicate >/dev/null 2>&1; [ $? -eq 2 ] && ok "unknown command exits 2" || bad "unknown command"
 
 # --- the built-in data set, read by the independent reader
@@ -231,6 +231,9 @@ TOML
     ok "BIDS-style export" || bad "BIDS export: $(ls "$tmp/ref_out" | head -3)"
   "$fs" analyze --study "$tmp/ref" --out "$tmp/ref_analysis" >/dev/null && [ -s "$tmp/ref_analysis/report.html" ] &&
     ok "analyze --study reads the session store" || bad "analyze --study"
+  "$fs" power --protocol "$tmp/two.toml" --stimuli "$tmp/set" --participants 10:20:10 --simulations 300 --out "$tmp/power" >"$tmp/power.txt" &&
+    [ "$(wc -l <"$tmp/power/power.csv")" -eq 3 ] && [ -s "$tmp/power/power.png" ] && grep -q SIMULATED "$tmp/power.txt" &&
+    ok "power: $(tail -3 "$tmp/power.txt" | head -1)" || bad "power"
   printf '[study]\nname = "x"\nblocks = 2\nspeed = 3\n[pairs]\nfrom_manifest = true\n' >"$tmp/badkey.toml"
   expect_bad_input "unknown protocol key" "$tmp/s1" "badkey.toml:4: unknown key 'speed' in \\[study\\]" -- \
     "$fs" simulate --protocol "$tmp/badkey.toml" --stimuli "$tmp/set" --study "$tmp/s1"

@@ -1,0 +1,179 @@
+// facestudy power and facestudy demo.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "analysis/report/line_plot.h"
+#include "analysis/report/study_report.h"
+#include "analysis/study/study_analysis.h"
+#include "facestudy/common/atomic_output.h"
+#include "facestudy/common/input_error.h"
+#include "facestudy/protocols.h"
+#include "runner/cli/commands.h"
+#include "runner/export/study_export.h"
+#include "runner/protocol/protocol.h"
+#include "runner/simulate/observer.h"
+#include "runner/simulate/power.h"
+#include "runner/store/study_store.h"
+#include "stimuli/actors/dataset.h"
+#include "stimuli/build/stimulus_set.h"
+
+namespace facestudy::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::vector<int> ParseRange(const std::string& s) {
+  // "10:40:5" (from:to:step), "19" or "10,19,30".
+  std::vector<int> out;
+  if (s.find(':') != std::string::npos) {
+    int a = 0, b = 0, c = 1;
+    if (std::sscanf(s.c_str(), "%d:%d:%d", &a, &b, &c) < 2 || c <= 0 || a < 2 || b < a)
+      throw InputError("--participants", 0, "'" + s + "' is not FROM:TO:STEP with 2 <= FROM <= TO");
+    for (int n = a; n <= b; n += c) out.push_back(n);
+    return out;
+  }
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');) {
+    const int n = std::atoi(item.c_str());
+    if (n < 2) throw InputError("--participants", 0, "'" + item + "' must be at least 2");
+    out.push_back(n);
+  }
+  return out;
+}
+}  // namespace
+
+void AddPowerCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "power", "Power of the per-expression t tests and the ANOVA by simulating whole studies");
+  struct Args {
+    std::string protocol, stimuli, participants = "10:40:5", out = "results/power";
+    simulate::PowerOptions o;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("--protocol", a->protocol, "Protocol TOML")->required();
+  cmd->add_option("--stimuli", a->stimuli, "Stimulus set (head speeds from its manifest)");
+  cmd->add_option("--participants", a->participants, "Sample sizes FROM:TO:STEP or a list")
+      ->capture_default_str();
+  cmd->add_option("--simulations", a->o.simulations, "Simulated studies per sample size")
+      ->capture_default_str();
+  cmd->add_option("--seed", a->o.seed, "Seed")->capture_default_str();
+  cmd->add_option("--speed-slope", a->o.model.speed_slope,
+                  "Observer model: logit change per SD of head speed")
+      ->capture_default_str();
+  cmd->add_option("--intercept", a->o.model.intercept, "Observer model: logit of preferring A")
+      ->capture_default_str();
+  cmd->add_option("--out", a->out, "Folder for power.csv and power.png")->capture_default_str();
+  cmd->callback([a] {
+    if (a->o.simulations < 1) throw InputError("--simulations", 0, "must be at least 1");
+    a->o.participants = ParseRange(a->participants);
+    protocol::Protocol p = protocol::ReadProtocol(a->protocol);
+    protocol::ResolvePairs(p, a->stimuli);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto points = simulate::EstimatePower(p, a->o);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::string csv = "participants,anova,any_expression";
+    for (const auto& pair : p.pairs) csv += "," + pair.expression;
+    csv += "\n";
+    report::Panel panel{
+        "power by simulation (" + std::to_string(a->o.simulations) + " studies per n)",
+        "participants",
+        "power",
+        {}};
+    report::Series anova{"RM ANOVA", {}, {}};
+    std::vector<report::Series> expr(p.pairs.size());
+    for (size_t e = 0; e < p.pairs.size(); ++e) expr[e].label = p.pairs[e].expression;
+    std::printf("%-14s %8s %8s  per expression\n", "participants", "ANOVA", "any");
+    for (const auto& pt : points) {
+      std::printf("%-14d %8.3f %8.3f ", pt.participants, pt.anova_power, pt.any_expression_power);
+      char b[64];
+      std::snprintf(b, sizeof b, "%d,%.4f,%.4f", pt.participants, pt.anova_power,
+                    pt.any_expression_power);
+      csv += b;
+      for (size_t e = 0; e < pt.expression_power.size(); ++e) {
+        std::printf(" %.2f", pt.expression_power[e]);
+        std::snprintf(b, sizeof b, ",%.4f", pt.expression_power[e]);
+        csv += b;
+        expr[e].x.push_back(pt.participants), expr[e].y.push_back(pt.expression_power[e]);
+      }
+      csv += "\n";
+      std::printf("\n");
+      anova.x.push_back(pt.participants), anova.y.push_back(pt.anova_power);
+    }
+    panel.series.push_back(anova);
+    for (auto& e : expr) panel.series.push_back(e);
+    fs::create_directories(a->out);
+    WriteFileAtomically(fs::path(a->out) / "power.csv", csv);
+    report::WriteLinePanels({panel}, fs::path(a->out) / "power.png", 1000, 600);
+    std::printf(
+        "SIMULATED studies of the observer model (not real data); %d x %zu studies in %.2f "
+        "s\nwrote %s\n",
+        a->o.simulations, points.size(), s, (fs::path(a->out) / "power.csv").c_str());
+  });
+}
+
+void AddDemoCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "demo",
+      "The whole pipeline on the built-in data: actors, stimuli, 19 simulated participants, "
+      "export, analysis and the paper-versus-ours table");
+  auto out = std::make_shared<std::string>("results/demo");
+  auto seed = std::make_shared<uint64_t>(1);
+  auto participants = std::make_shared<int>(19);
+  cmd->add_option("--out", *out, "Folder to write")->capture_default_str();
+  cmd->add_option("--seed", *seed, "Seed of the actors and the simulated participants")
+      ->capture_default_str();
+  cmd->add_option("--participants", *participants, "Simulated participants")->capture_default_str();
+  cmd->callback([out, seed, participants] {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto stage = [&](const char* what) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("[demo %6.1f s] %s\n", s, what);
+      std::fflush(stdout);
+    };
+    const fs::path root = *out;
+    fs::create_directories(root);
+    stage("1/6 writing the built-in actors");
+    actors::ActorDatasetOptions ao;
+    ao.seed = *seed;
+    ao.quiet = true;
+    actors::WriteActorDataset(root / "actors", ao);
+    stage("2/6 building the stimulus set (24 movies)");
+    build::StimulusSetOptions so = build::ActorsStimulusOptions(root / "actors");
+    so.quiet = true;
+    const build::StimulusSetSummary ss = build::BuildStimulusSet(so, root / "stimuli");
+    std::printf("           %s\n", ss.BriefReport().c_str());
+    stage("3/6 running SIMULATED participants through protocols/curio2006.toml (data-only)");
+    WriteFileAtomically(root / "curio2006.toml", kCurio2006Toml);
+    protocol::Protocol p = protocol::ReadProtocol(root / "curio2006.toml");
+    protocol::ResolvePairs(p, root / "stimuli");
+    fs::remove_all(root / "study");
+    {
+      store::StudyStore st(root / "study");
+      st.SetStudyValue("name", p.name);
+      st.SetStudyValue("stimuli", fs::absolute(root / "stimuli").string());
+      const simulate::SimulationSummary sim = simulate::Simulate(p, st, *participants, *seed);
+      std::printf(
+          "           %d simulated participants, %d trials (these are not real observers)\n",
+          sim.participants, sim.trials);
+      stage("4/6 the visual session of protocols/quick.toml");
+      std::printf("           skipped: the presenter (facestudy run) is not built yet\n");
+      stage("5/6 exporting");
+      exporting::ExportStudy(st, root / "export");
+      stage("6/6 analysing");
+      study::StudyTables t = exporting::StudyTablesFrom(st);
+      t.figure5 = study::ReadWeightCourses(root / "stimuli" / "manifest.json", "Happy");
+      const study::StudyResults r = study::AnalyzeStudy(t);
+      report::WriteStudyReport(r, root);
+      std::printf(
+          "\nThe participants are SIMULATED (observer model of runner/simulate/observer.h); the "
+          "paper's\n"
+          "values come from 19 real observers.\n\n%s\nreport: %s\n",
+          report::PaperTable(r).c_str(), (root / "report.html").c_str());
+    }
+    stage("done");
+  });
+}
+
+}  // namespace facestudy::cli
