@@ -26,6 +26,7 @@ add_library(facestudy_stimuli_core
   solve/weights_file.cpp
   solve/evaluate.cpp
   model/subdivision.cpp
+  model/gltf_export.cpp
   retarget/retarget.cpp
   metrics/stimulus_metrics.cpp)
 target_include_directories(facestudy_stimuli_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -15,6 +15,7 @@
 #include "facestudy/common/version.h"
 #include "stimuli/metrics/stimulus_metrics.h"
 #include "stimuli/mocap/marker_file.h"
+#include "stimuli/model/gltf_export.h"
 #include "stimuli/model/obj.h"
 #include "stimuli/model/subdivision.h"
 #include "stimuli/render/offscreen_renderer.h"
@@ -205,6 +206,7 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
   const fs::path root = folder.staging();
   fs::create_directories(root / "weights");
   fs::create_directories(root / "pictures");
+  fs::create_directories(root / "gltf");
 
   render::RendererOptions ro;
   ro.width = o.width, ro.height = o.height, ro.msaa_samples = o.msaa_samples;
@@ -348,8 +350,27 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
       ++sum.movies;
       sum.frames += frames;
     }
+    // glTF 2.0 of both techniques: mesh, morph targets, weight and head animation.
+    {
+      std::ifstream tin(scan.texture, std::ios::binary);
+      const std::string png = scan.texture.empty()
+                                  ? std::string()
+                                  : std::string((std::istreambuf_iterator<char>(tin)), {});
+      model::GltfAnimation ga;
+      for (int f = 0; f < take.frames(); ++f) ga.times_s.push_back(f / take.rate_hz);
+      ga.head = motion;
+      ga.weights = a.weights;
+      model::WriteGlb(root / "gltf" / (stem + "_A.glb"), scan.neutral, basis.aus, rig_a.deltas, ga,
+                      png, name + " (A)");
+      ga.weights = b.weights;
+      std::vector<std::string> b_names{"peak"};
+      if (rig_b.deltas.size() > 1) b_names.push_back("AU45");
+      model::WriteGlb(root / "gltf" / (stem + "_B.glb"), scan.neutral, b_names, rig_b.deltas, ga,
+                      png, name + " (B)");
+    }
     json e;
     e["name"] = name;
+    e["gltf"] = {{"A", "gltf/" + stem + "_A.glb"}, {"B", "gltf/" + stem + "_B.glb"}};
     e["take"] = fs::relative(path, o.takes).string();
     e["frames"] = frames;
     e["duration_s"] = frames / static_cast<double>(o.fps);

@@ -179,9 +179,34 @@ for e in m["expressions"]:
         assert head.find(b"moov") >= 0, "not faststart"
 for f in ("contact_sheet.png", "happy_A_filmstrip.png", "agreement_yes_B_filmstrip.png"):
     assert os.path.getsize(os.path.join(d, "pictures", f)) > 10000, f
+# glTF: the binary container, the JSON chunk, morph targets matching the weights animation.
+import struct
+for e in m["expressions"]:
+    for t in ("A", "B"):
+        b = open(os.path.join(d, e["gltf"][t]), "rb").read()
+        magic, version, length = struct.unpack_from("<III", b, 0)
+        assert magic == 0x46546C67 and version == 2 and length == len(b)
+        jl, jt = struct.unpack_from("<II", b, 12)
+        g = json.loads(b[20:20 + jl])
+        bl, bt = struct.unpack_from("<II", b, 20 + jl)
+        assert jt == 0x4E4F534A and bt == 0x004E4942 and g["buffers"][0]["byteLength"] == bl
+        for v in g["bufferViews"]:
+            assert v["byteOffset"] + v["byteLength"] <= bl
+        prim = g["meshes"][0]["primitives"][0]
+        targets = len(prim["targets"])
+        assert targets == (17 if t == "A" else 2), targets
+        anim = g["animations"][0]
+        w = anim["samplers"][anim["channels"][0]["sampler"]]
+        assert g["accessors"][w["output"]]["count"] == targets * g["accessors"][w["input"]]["count"]
 PY
   else
     bad "stimuli: $(tail -3 "$tmp/set.txt")"
+  fi
+  if [ -d "$tmp/set/gltf" ] && timeout 120 npm install --silent --prefix "$tmp/gv" gltf-validator >/dev/null 2>&1; then
+    NODE_PATH="$tmp/gv/node_modules" node "$tools/gltf_validate.js" "$tmp"/set/gltf/*.glb >"$tmp/gv.txt" 2>&1 &&
+      ok "Khronos glTF validator: $(tr '\n' ' ' <"$tmp/gv.txt" | sed "s|$tmp/set/gltf/||g")" || bad "glTF validator: $(cat "$tmp/gv.txt")"
+  else
+    echo "skip: the Khronos glTF validator (npm gltf-validator) could not be installed"
   fi
   expect_bad_input "AU missing from the scan model" "$tmp/set2" "scan: the scan model has no shape for AU11" -- \
     "$fs" stimuli --basis "$A/mocap/basis" --takes "$tmp/two" --model "$A/scan" --aus AU01,AU11,AU45 --out "$tmp/set2" --quiet

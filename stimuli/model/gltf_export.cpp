@@ -1,0 +1,190 @@
+#include "stimuli/model/gltf_export.h"
+
+#include <cstring>
+#include <nlohmann/json.hpp>
+
+#include "facestudy/common/atomic_output.h"
+
+namespace facestudy::model {
+
+namespace {
+using nlohmann::json;
+
+constexpr int kFloat = 5126, kUint = 5125;
+constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+
+class Builder {
+ public:
+  // Appends raw floats as a bufferView + accessor; returns the accessor index.
+  int Floats(const std::vector<float>& data, int components, const char* type, bool minmax,
+             int target = 0) {
+    const size_t count = data.size() / static_cast<size_t>(components);
+    const int view = View(data.data(), data.size() * sizeof(float), target);
+    json acc = {{"bufferView", view}, {"componentType", kFloat}, {"count", count}, {"type", type}};
+    if (minmax) {
+      std::vector<float> lo(components, 1e30f), hi(components, -1e30f);
+      for (size_t i = 0; i < count; ++i)
+        for (int c = 0; c < components; ++c) {
+          lo[c] = std::min(lo[c], data[i * components + c]);
+          hi[c] = std::max(hi[c], data[i * components + c]);
+        }
+      acc["min"] = lo, acc["max"] = hi;
+    }
+    accessors.push_back(acc);
+    return static_cast<int>(accessors.size()) - 1;
+  }
+  int Indices(const std::vector<uint32_t>& data) {
+    const int view = View(data.data(), data.size() * sizeof(uint32_t), kElementArrayBuffer);
+    accessors.push_back({{"bufferView", view},
+                         {"componentType", kUint},
+                         {"count", data.size()},
+                         {"type", "SCALAR"}});
+    return static_cast<int>(accessors.size()) - 1;
+  }
+  int Bytes(const std::string& bytes) { return View(bytes.data(), bytes.size(), 0); }
+  std::string bin;
+  json views = json::array(), accessors = json::array();
+
+ private:
+  int View(const void* p, size_t n, int target) {
+    while (bin.size() % 4) bin.push_back('\0');
+    json v = {{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", n}};
+    if (target) v["target"] = target;
+    bin.append(static_cast<const char*>(p), n);
+    views.push_back(v);
+    return static_cast<int>(views.size()) - 1;
+  }
+};
+
+void Put32(std::string& s, uint32_t v) {
+  s.append(reinterpret_cast<const char*>(&v), 4);
+}
+}  // namespace
+
+void WriteGlb(const std::filesystem::path& path, const TriangleMesh& m,
+              const std::vector<std::string>& names, const std::vector<Eigen::Matrix3Xf>& deltas,
+              const GltfAnimation& anim, const std::string& texture_png, const std::string& name) {
+  constexpr float kMetre = 0.001f;
+  const int nv = m.vertex_count();
+  Builder b;
+  std::vector<float> pos(3 * static_cast<size_t>(nv)), nrm(3 * static_cast<size_t>(nv), 0.0f),
+      uv(2 * static_cast<size_t>(nv), 0.5f);
+  for (int i = 0; i < nv; ++i)
+    for (int k = 0; k < 3; ++k) pos[3 * i + k] = static_cast<float>(m.vertices(k, i)) * kMetre;
+  for (int f = 0; f < m.face_count(); ++f) {
+    const Eigen::Vector3d a = m.vertices.col(m.faces(0, f)), c1 = m.vertices.col(m.faces(1, f)),
+                          c2 = m.vertices.col(m.faces(2, f));
+    const Eigen::Vector3d n = (c1 - a).cross(c2 - a);
+    for (int k = 0; k < 3; ++k)
+      for (int d = 0; d < 3; ++d) nrm[3 * m.faces(k, f) + d] += static_cast<float>(n[d]);
+    if (m.uvs.cols() > 0)
+      for (int k = 0; k < 3; ++k) {
+        uv[2 * m.faces(k, f)] = static_cast<float>(m.uvs(0, m.face_uvs(k, f)));
+        uv[2 * m.faces(k, f) + 1] =
+            1.0f - static_cast<float>(m.uvs(1, m.face_uvs(k, f)));  // glTF v runs down
+      }
+  }
+  for (int i = 0; i < nv; ++i) {
+    const float l = std::sqrt(nrm[3 * i] * nrm[3 * i] + nrm[3 * i + 1] * nrm[3 * i + 1] +
+                              nrm[3 * i + 2] * nrm[3 * i + 2]);
+    for (int k = 0; k < 3; ++k)
+      nrm[3 * i + k] = l > 0 ? nrm[3 * i + k] / l : (k == 2 ? 1.0f : 0.0f);
+  }
+  std::vector<uint32_t> idx;
+  for (int f = 0; f < m.face_count(); ++f)
+    for (int k = 0; k < 3; ++k) idx.push_back(static_cast<uint32_t>(m.faces(k, f)));
+  json prim = {{"attributes",
+                {{"POSITION", b.Floats(pos, 3, "VEC3", true, kArrayBuffer)},
+                 {"NORMAL", b.Floats(nrm, 3, "VEC3", false, kArrayBuffer)},
+                 {"TEXCOORD_0", b.Floats(uv, 2, "VEC2", false, kArrayBuffer)}}},
+               {"indices", b.Indices(idx)},
+               {"mode", 4}};
+  json targets = json::array();
+  for (const auto& d : deltas) {
+    std::vector<float> t(3 * static_cast<size_t>(nv));
+    for (int i = 0; i < nv; ++i)
+      for (int k = 0; k < 3; ++k) t[3 * i + k] = d(k, i) * kMetre;
+    targets.push_back({{"POSITION", b.Floats(t, 3, "VEC3", true, kArrayBuffer)}});
+  }
+  if (!targets.empty()) prim["targets"] = targets;
+  json mesh = {{"name", name}, {"primitives", {prim}}, {"extras", {{"targetNames", names}}}};
+  mesh["weights"] = std::vector<float>(deltas.size(), 0.0f);
+  json doc;
+  doc["asset"] = {{"version", "2.0"}, {"generator", "facestudy"}};
+  doc["scene"] = 0;
+  doc["scenes"] = {{{"nodes", {0}}}};
+  doc["nodes"] = {{{"name", name}, {"mesh", 0}}};
+  doc["meshes"] = {mesh};
+  json material = {{"name", "skin"},
+                   {"alphaMode", "BLEND"},
+                   {"doubleSided", true},
+                   {"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 0.7}}}};
+  if (!texture_png.empty()) {
+    const int view = b.Bytes(texture_png);
+    doc["images"] = {{{"bufferView", view}, {"mimeType", "image/png"}}};
+    doc["samplers"] = {{{"magFilter", 9729}, {"minFilter", 9987}}};
+    doc["textures"] = {{{"sampler", 0}, {"source", 0}}};
+    material["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
+  }
+  doc["materials"] = {material};
+  doc["meshes"][0]["primitives"][0]["material"] = 0;
+  const size_t n = anim.times_s.size();
+  if (n > 0) {
+    std::vector<float> times(n);
+    for (size_t i = 0; i < n; ++i) times[i] = static_cast<float>(anim.times_s[i]);
+    const int input = b.Floats(times, 1, "SCALAR", true);
+    json samplers = json::array(), channels = json::array();
+    if (anim.weights.rows() > 0) {
+      std::vector<float> w;
+      for (size_t i = 0; i < n; ++i)
+        for (Eigen::Index k = 0; k < anim.weights.rows(); ++k)
+          w.push_back(static_cast<float>(anim.weights(k, static_cast<Eigen::Index>(i))));
+      samplers.push_back({{"input", input},
+                          {"output", b.Floats(w, 1, "SCALAR", false)},
+                          {"interpolation", "LINEAR"}});
+      channels.push_back({{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}});
+    }
+    if (anim.head.size() == n) {
+      std::vector<float> t, r;
+      for (const auto& h : anim.head) {
+        const Eigen::Vector3d tr = h.translation() * kMetre;
+        Eigen::Quaterniond q(h.linear());
+        q.normalize();
+        t.insert(t.end(), {static_cast<float>(tr.x()), static_cast<float>(tr.y()),
+                           static_cast<float>(tr.z())});
+        r.insert(r.end(), {static_cast<float>(q.x()), static_cast<float>(q.y()),
+                           static_cast<float>(q.z()), static_cast<float>(q.w())});
+      }
+      samplers.push_back({{"input", input},
+                          {"output", b.Floats(t, 3, "VEC3", false)},
+                          {"interpolation", "LINEAR"}});
+      channels.push_back({{"sampler", static_cast<int>(samplers.size()) - 1},
+                          {"target", {{"node", 0}, {"path", "translation"}}}});
+      samplers.push_back({{"input", input},
+                          {"output", b.Floats(r, 4, "VEC4", false)},
+                          {"interpolation", "LINEAR"}});
+      channels.push_back({{"sampler", static_cast<int>(samplers.size()) - 1},
+                          {"target", {{"node", 0}, {"path", "rotation"}}}});
+    }
+    doc["animations"] = {{{"name", name}, {"samplers", samplers}, {"channels", channels}}};
+  }
+  while (b.bin.size() % 4) b.bin.push_back('\0');
+  doc["buffers"] = {{{"byteLength", b.bin.size()}}};
+  doc["bufferViews"] = b.views;
+  doc["accessors"] = b.accessors;
+  std::string js = doc.dump();
+  while (js.size() % 4) js.push_back(' ');
+  std::string glb;
+  Put32(glb, 0x46546C67);  // "glTF"
+  Put32(glb, 2);
+  Put32(glb, static_cast<uint32_t>(12 + 8 + js.size() + 8 + b.bin.size()));
+  Put32(glb, static_cast<uint32_t>(js.size()));
+  Put32(glb, 0x4E4F534A);  // "JSON"
+  glb += js;
+  Put32(glb, static_cast<uint32_t>(b.bin.size()));
+  Put32(glb, 0x004E4942);  // "BIN\0"
+  glb += b.bin;
+  WriteFileAtomically(path, glb);
+}
+
+}  // namespace facestudy::model
