@@ -6,6 +6,7 @@
 #include "analysis/report/line_plot.h"
 #include "facestudy/common/input_error.h"
 #include "runner/cli/commands.h"
+#include "runner/cli/weight_panel.h"
 #include "stimuli/mocap/marker_file.h"
 #include "stimuli/solve/evaluate.h"
 #include "stimuli/solve/technique_b.h"
@@ -109,20 +110,11 @@ void RunSolve(const SolveArgs& a, const solve::AlignmentOptions& align,
     const solve::TechniqueB tb = solve::MakeTechniqueB(basis, take, da);
     const solve::Decomposition db =
         a.technique == "B" ? result : solve::Decompose(tb.B, tb.labels, take, dec);
-    auto panel = [&](const solve::Decomposition& d, const std::string& title) {
-      report::Panel p{title, "time (s)", "morph weight", {}};
-      for (Eigen::Index k = 0; k < d.weights.rows(); ++k) {
-        report::Series s{d.labels[static_cast<size_t>(k)], {}, {}};
-        for (Eigen::Index f = 0; f < d.weights.cols(); ++f)
-          s.x.push_back(f / take.rate_hz), s.y.push_back(d.weights(k, f));
-        p.series.push_back(std::move(s));
-      }
-      return p;
-    };
     const std::string name = fs::path(a.take).stem().string();
     report::WriteLinePanels(
-        {panel(da, name + ": technique A (" + std::to_string(basis.size()) + " AUs)"),
-         panel(db, name + ": technique B (peak shape + blink)")},
+        {WeightPanel(da, take.rate_hz,
+                     name + ": technique A (" + std::to_string(basis.size()) + " AUs)"),
+         WeightPanel(db, take.rate_hz, name + ": technique B (peak shape + blink)")},
         a.plot);
   }
   solve::WriteWeightsCsv(result, take.rate_hz, a.out);

@@ -5,23 +5,13 @@
 #include "analysis/report/line_plot.h"
 #include "facestudy/common/input_error.h"
 #include "runner/cli/commands.h"
+#include "runner/cli/weight_panel.h"
 #include "stimuli/build/stimulus_set.h"
 
 namespace facestudy::cli {
 
 namespace {
 namespace fs = std::filesystem;
-
-report::Panel WeightPanel(const solve::Decomposition& d, double rate, const std::string& title) {
-  report::Panel p{title, "time (s)", "morph weight", {}};
-  for (Eigen::Index k = 0; k < d.weights.rows(); ++k) {
-    report::Series s{d.labels[static_cast<size_t>(k)], {}, {}};
-    for (Eigen::Index f = 0; f < d.weights.cols(); ++f)
-      s.x.push_back(f / rate), s.y.push_back(d.weights(k, f));
-    p.series.push_back(std::move(s));
-  }
-  return p;
-}
 
 struct StimuliArgs {
   std::string actors, basis, takes, model, out = "results/stimuli", aus;

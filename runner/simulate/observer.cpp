@@ -30,22 +30,30 @@ double PreferA(const ObserverModel& m, const Observer& o, double z) {
   return m.lapse / 2 + (1 - m.lapse) / (1 + std::exp(-logit));
 }
 
+std::vector<double> StandardisedHeadSpeeds(const protocol::Protocol& p) {
+  std::map<std::string, double> speed;
+  std::ifstream in(p.stimuli / "manifest.json");
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_object() && j.contains("expressions"))
+    for (const auto& e : j["expressions"])
+      speed[e.value("name", "")] = e.value("head_speed_mm_s", 0.0);
+  const size_t n = p.pairs.size();
+  std::vector<double> z(n, 0.0);
+  double mean = 0, var = 0;
+  for (const auto& pair : p.pairs) mean += speed[pair.expression] / static_cast<double>(n);
+  for (const auto& pair : p.pairs)
+    var += std::pow(speed[pair.expression] - mean, 2) /
+           static_cast<double>(std::max<size_t>(1, n - 1));
+  const double sd = std::sqrt(var);
+  for (size_t k = 0; k < n; ++k) z[k] = sd > 0 ? (speed[p.pairs[k].expression] - mean) / sd : 0.0;
+  return z;
+}
+
 SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store, int n,
                            uint64_t seed, const ObserverModel& m) {
-  // Head speed per expression, standardised.
-  std::map<std::string, double> speed;
-  {
-    std::ifstream in(p.stimuli / "manifest.json");
-    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-    if (j.is_object() && j.contains("expressions"))
-      for (const auto& e : j["expressions"])
-        speed[e.value("name", "")] = e.value("head_speed_mm_s", 0.0);
-  }
-  double mean = 0, sd = 0;
-  for (const auto& pair : p.pairs) mean += speed[pair.expression] / p.pairs.size();
-  for (const auto& pair : p.pairs)
-    sd += std::pow(speed[pair.expression] - mean, 2) / std::max<size_t>(1, p.pairs.size() - 1);
-  sd = std::sqrt(sd);
+  const std::vector<double> z_speed = StandardisedHeadSpeeds(p);
+  std::map<std::string, double> z_of;
+  for (size_t k = 0; k < p.pairs.size(); ++k) z_of[p.pairs[k].expression] = z_speed[k];
   SimulationSummary sum;
   double chose = 0;
   for (int i = 1; i <= n; ++i) {
@@ -59,7 +67,7 @@ SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store
         store.StartSession(id, {"simulated", "none (data-only)", "simulated", kVersion, 0});
     for (int t = store.FirstUnanswered(id); t <= static_cast<int>(plan.size()); ++t) {
       const auto& tr = plan[t - 1];
-      const double z = sd > 0 ? (speed[tr.expression] - mean) / sd : 0.0;
+      const double z = z_of[tr.expression];
       const double pa = PreferA(m, o, z);
       // P(press left) from P(A) and the side of A, shifted by the side bias.
       const double pl_raw = tr.a_left ? pa : 1 - pa;

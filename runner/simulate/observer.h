@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "runner/protocol/protocol.h"
 #include "runner/store/study_store.h"
@@ -35,6 +36,10 @@ struct Observer {
 
 // Draws participant `index` (1-based) of a simulation with `seed`.
 Observer DrawObserver(const ObserverModel& model, uint64_t seed, int index);
+
+// Per pair of `protocol` (pairs resolved), the head speed of its expression from the
+// stimulus manifest, standardised over the pairs (zeros when the manifest has none).
+std::vector<double> StandardisedHeadSpeeds(const protocol::Protocol& protocol);
 
 // P(choose A) for `observer` and an expression whose standardised head speed is `z`.
 double PreferA(const ObserverModel& model, const Observer& observer, double z);

@@ -11,22 +11,8 @@
 namespace facestudy::simulate {
 
 std::vector<PowerPoint> EstimatePower(const protocol::Protocol& p, const PowerOptions& o) {
-  std::map<std::string, double> speed;
-  {
-    std::ifstream in(p.stimuli / "manifest.json");
-    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-    if (j.is_object() && j.contains("expressions"))
-      for (const auto& e : j["expressions"])
-        speed[e.value("name", "")] = e.value("head_speed_mm_s", 0.0);
-  }
   const int E = static_cast<int>(p.pairs.size());
-  std::vector<double> z(E);
-  double mean = 0, sd = 0;
-  for (int e = 0; e < E; ++e) mean += speed[p.pairs[e].expression] / E;
-  for (int e = 0; e < E; ++e)
-    sd += std::pow(speed[p.pairs[e].expression] - mean, 2) / std::max(1, E - 1);
-  sd = std::sqrt(sd);
-  for (int e = 0; e < E; ++e) z[e] = sd > 0 ? (speed[p.pairs[e].expression] - mean) / sd : 0;
+  const std::vector<double> z = StandardisedHeadSpeeds(p);
   std::vector<PowerPoint> out;
   for (int n : o.participants) {
     PowerPoint pt;
