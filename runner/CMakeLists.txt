@@ -14,6 +14,13 @@ target_link_libraries(facestudy_runner
   PUBLIC facestudy_stimuli_core facestudy_analysis
   PRIVATE facestudy_warnings SQLite::SQLite3 PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
 
+# The presenter: a GLFW window with OpenGL 3.3 core, movie playback, key input.
+add_library(facestudy_present present/presenter.cpp)
+target_include_directories(facestudy_present PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(facestudy_present
+  PUBLIC facestudy_runner
+  PRIVATE facestudy_warnings facestudy_stimuli_media PkgConfig::GLFW PkgConfig::GL PkgConfig::STB)
+
 add_library(facestudy_cli
   cli/actors_command.cpp
   cli/convert_command.cpp
@@ -25,7 +32,7 @@ add_library(facestudy_cli
   cli/demo_command.cpp)
 target_include_directories(facestudy_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_cli
-  PUBLIC facestudy_stimuli_core facestudy_stimuli_media facestudy_analysis facestudy_runner CLI11::CLI11
+  PUBLIC facestudy_stimuli_core facestudy_stimuli_media facestudy_analysis facestudy_runner facestudy_present CLI11::CLI11
   PRIVATE facestudy_warnings nlohmann_json::nlohmann_json)
 
 file(READ ${PROJECT_SOURCE_DIR}/protocols/curio2006.toml CURIO2006_TOML)

@@ -16,6 +16,7 @@ void AddSimulateCommand(CLI::App& app);
 void AddExportCommand(CLI::App& app);
 void AddPowerCommand(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
+void AddRunCommand(CLI::App& app);
 
 // Prints a reader's warnings as `facestudy: warning: <file>: <warning>` on stderr.
 void PrintWarnings(const std::string& file, const std::vector<std::string>& warnings);

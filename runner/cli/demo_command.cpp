@@ -1,8 +1,15 @@
 // facestudy power and facestudy demo.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <thread>
 
 #include "analysis/report/line_plot.h"
 #include "analysis/report/study_report.h"
@@ -12,6 +19,7 @@
 #include "facestudy/protocols.h"
 #include "runner/cli/commands.h"
 #include "runner/export/study_export.h"
+#include "runner/present/presenter.h"
 #include "runner/protocol/protocol.h"
 #include "runner/simulate/observer.h"
 #include "runner/simulate/power.h"
@@ -22,6 +30,9 @@
 namespace facestudy::cli {
 
 namespace fs = std::filesystem;
+
+present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::string& id,
+                                        uint64_t seed, int index);
 
 namespace {
 std::vector<int> ParseRange(const std::string& s) {
@@ -43,6 +54,55 @@ std::vector<int> ParseRange(const std::string& s) {
   return out;
 }
 }  // namespace
+
+// One simulated participant of quick.toml in the real window: on the display in DISPLAY,
+// else on an Xvfb started for it, else skipped with a note.
+void RunVisualSession(const fs::path& root) {
+  pid_t xvfb = 0;
+  if (!std::getenv("DISPLAY")) {
+    if (!fs::exists("/usr/bin/Xvfb")) {
+      std::printf("           skipped: no display and no Xvfb (apt-get install xvfb)\n");
+      return;
+    }
+    const std::string disp = ":" + std::to_string(70 + ::getpid() % 20);
+    char arg0[] = "Xvfb", arg2[] = "-screen", arg3[] = "0", arg4[] = "1280x1024x24";
+    std::string d = disp;
+    char* argv[] = {arg0, d.data(), arg2, arg3, arg4, nullptr};
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+    if (posix_spawn(&xvfb, "/usr/bin/Xvfb", &fa, nullptr, argv, environ) != 0) xvfb = 0;
+    posix_spawn_file_actions_destroy(&fa);
+    if (!xvfb) {
+      std::printf("           skipped: Xvfb could not be started\n");
+      return;
+    }
+    ::setenv("DISPLAY", disp.c_str(), 1);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    std::printf("           on Xvfb %s (no vsync: paced timing)\n", disp.c_str());
+  }
+  try {
+    WriteFileAtomically(root / "quick.toml", kQuickToml);
+    protocol::Protocol q = protocol::ReadProtocol(root / "quick.toml");
+    protocol::ResolvePairs(q, root / "stimuli");
+    fs::remove_all(root / "visual_study");
+    store::StudyStore vs(root / "visual_study");
+    vs.SetStudyValue("name", q.name);
+    present::SessionOptions o = VisualAutopilot(q, "V01", 1, 1);
+    const present::SessionSummary r = present::RunSession(q, vs, o);
+    std::printf("           %d trials in the window, %d dropped frames, timing %s; %s\n", r.trials,
+                r.dropped_frames, r.timing_mode.c_str(),
+                (root / "visual_study" / "study.sqlite").c_str());
+  } catch (const InputError& e) {
+    std::printf("           skipped: %s\n", e.what());
+  }
+  if (xvfb) {
+    ::kill(xvfb, SIGTERM);
+    ::waitpid(xvfb, nullptr, 0);
+    ::unsetenv("DISPLAY");
+  }
+}
 
 void AddPowerCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -157,8 +217,8 @@ void AddDemoCommand(CLI::App& app) {
       std::printf(
           "           %d simulated participants, %d trials (these are not real observers)\n",
           sim.participants, sim.trials);
-      stage("4/6 the visual session of protocols/quick.toml");
-      std::printf("           skipped: the presenter (facestudy run) is not built yet\n");
+      stage("4/6 one SIMULATED visual session of protocols/quick.toml in a real window");
+      RunVisualSession(root);
       stage("5/6 exporting");
       exporting::ExportStudy(st, root / "export");
       stage("6/6 analysing");

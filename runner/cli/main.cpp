@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   facestudy::cli::AddInspectCommand(app);
   facestudy::cli::AddSolveCommand(app);
   facestudy::cli::AddStimuliCommand(app);
+  facestudy::cli::AddRunCommand(app);
   facestudy::cli::AddSimulateCommand(app);
   facestudy::cli::AddExportCommand(app);
   facestudy::cli::AddAnalyzeCommand(app);

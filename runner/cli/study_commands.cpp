@@ -5,6 +5,7 @@
 #include "facestudy/common/input_error.h"
 #include "runner/cli/commands.h"
 #include "runner/export/study_export.h"
+#include "runner/present/presenter.h"
 #include "runner/protocol/protocol.h"
 #include "runner/simulate/observer.h"
 #include "runner/store/study_store.h"
@@ -12,6 +13,9 @@
 namespace facestudy::cli {
 
 namespace fs = std::filesystem;
+
+present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::string& id,
+                                        uint64_t seed, int index);
 
 void AddSimulateCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -22,6 +26,7 @@ void AddSimulateCommand(CLI::App& app) {
     std::string protocol, stimuli, study;
     int participants = 19;
     uint64_t seed = 1;
+    bool visual = false;
     simulate::ObserverModel model;
   };
   auto a = std::make_shared<Args>();
@@ -37,6 +42,8 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->add_option("--intercept", a->model.intercept, "Logit of preferring A at average head speed")
       ->capture_default_str();
   cmd->add_option("--lapse", a->model.lapse, "Lapse rate")->capture_default_str();
+  cmd->add_flag("--visual", a->visual,
+                "Drive the real window and its key handling (needs a display or Xvfb)");
   cmd->callback([a] {
     if (a->participants < 1) throw InputError("--participants", 0, "must be at least 1");
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
@@ -45,6 +52,18 @@ void AddSimulateCommand(CLI::App& app) {
     s.SetStudyValue("name", p.name);
     s.SetStudyValue("stimuli", fs::absolute(p.stimuli).string());
     s.SetStudyValue("protocol", fs::absolute(p.file).string());
+    if (a->visual) {
+      int trials = 0;
+      for (int i = 1; i <= a->participants; ++i) {
+        char id[16];
+        std::snprintf(id, sizeof id, a->participants > 99 ? "S%03d" : "S%02d", i);
+        if (s.IsFinished(id)) continue;
+        present::SessionOptions o = VisualAutopilot(p, id, a->seed, i);
+        trials += present::RunSession(p, s, o).trials;
+      }
+      std::printf("SIMULATED participants (not real data) in the real window: %d trials\n", trials);
+      return;
+    }
     const simulate::SimulationSummary r =
         simulate::Simulate(p, s, a->participants, a->seed, a->model);
     std::printf(
@@ -67,6 +86,93 @@ void AddExportCommand(CLI::App& app) {
     store::StudyStore s(*study);
     const int n = exporting::ExportStudy(s, *out);
     std::printf("wrote %d files to %s\n", n, out->c_str());
+  });
+}
+
+}  // namespace facestudy::cli
+
+#include "runner/present/presenter.h"
+#include "runner/simulate/observer.h"
+#include "stimuli/actors/random.h"
+
+namespace facestudy::cli {
+
+// Key presses of a simulated participant for the presenter (simulate --visual, run
+// --simulated, the demo's visual session).
+present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::string& id,
+                                        uint64_t seed, int index) {
+  present::SessionOptions o;
+  o.participant = id;
+  const simulate::ObserverModel model;
+  const simulate::Observer obs = simulate::DrawObserver(model, seed, index);
+  const std::vector<double> z = simulate::StandardisedHeadSpeeds(p);
+  auto rng = std::make_shared<actors::Random>(seed * 31 + static_cast<uint64_t>(index));
+  o.autopilot = [p, obs, z, rng, model](const std::string& kind, bool a_left,
+                                        const std::string& item, double* delay) {
+    *delay = 0.05;
+    if (kind == "trial") {
+      size_t k = 0;
+      while (k < p.pairs.size() && p.pairs[k].expression != item) ++k;
+      const bool chose_a =
+          rng->Uniform() < simulate::PreferA(model, obs, k < z.size() ? z[k] : 0.0);
+      *delay = std::min(0.4, 0.15 - 0.1 * std::log(1 - rng->Uniform()));  // short, for a quick run
+      return (chose_a == a_left) ? p.key_left : p.key_right;
+    }
+    if (kind == "question") {
+      if (item == "gender") return std::string(obs.male ? "2" : "1");
+      if (item == "age") return std::to_string(obs.age);
+      if (item == "exp_games") return std::to_string(obs.games);
+      if (item == "exp_graphics") return std::to_string(obs.graphics);
+      if (item == "exp_facial_animation") return std::to_string(obs.facial);
+      if (item == "exp_animated_movies") return std::to_string(obs.movies);
+      return std::string("1");
+    }
+    return std::string("SPACE");
+  };
+  return o;
+}
+
+void AddRunCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "run", "Run a participant's 2AFC session in a window (vsync-locked, or paced without vsync)");
+  struct Args {
+    std::string protocol, stimuli, study, participant;
+    bool resume = false, strict = false, again = false, visual_simulated = false;
+    uint64_t seed = 1;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("--protocol", a->protocol, "Protocol TOML")->required();
+  cmd->add_option("--participant", a->participant, "Participant id")->required();
+  cmd->add_option("--study", a->study, "Study folder (study.sqlite)")->required();
+  cmd->add_option("--stimuli", a->stimuli, "Stimulus set (default: the protocol's)");
+  cmd->add_flag("--resume", a->resume,
+                "Continue an interrupted session at its first unanswered trial");
+  cmd->add_flag("--strict", a->strict, "Refuse to run without real vsync");
+  cmd->add_flag("--again", a->again, "Allow a participant who already finished");
+  cmd->add_flag("--simulated", a->visual_simulated,
+                "A simulated participant presses the keys (for tests and demos)");
+  cmd->add_option("--seed", a->seed, "Seed of the simulated participant")->capture_default_str();
+  cmd->callback([a] {
+    protocol::Protocol p = protocol::ReadProtocol(a->protocol);
+    protocol::ResolvePairs(p, a->stimuli);
+    store::StudyStore s(a->study);
+    s.SetStudyValue("name", p.name);
+    s.SetStudyValue("stimuli", fs::absolute(p.stimuli).string());
+    if (s.HasParticipant(a->participant) && !s.IsFinished(a->participant) &&
+        s.FirstUnanswered(a->participant) > 1 && !a->resume)
+      throw InputError(
+          a->participant, 0,
+          "has an interrupted session in " + a->study + ": pass --resume to continue it");
+    present::SessionOptions o = a->visual_simulated ? VisualAutopilot(p, a->participant, a->seed, 1)
+                                                    : present::SessionOptions{};
+    o.participant = a->participant;
+    o.strict = a->strict;
+    o.allow_finished = a->again;
+    const present::SessionSummary r = present::RunSession(p, s, o);
+    std::printf("%s: %d trials recorded, %d dropped frames, timing %s (measured %.1f Hz), %s%s\n",
+                a->participant.c_str(), r.trials, r.dropped_frames, r.timing_mode.c_str(),
+                r.measured_refresh_hz, r.driver.c_str(),
+                r.quit_early ? ", quit early (recorded trials kept)" : "");
   });
 }
 

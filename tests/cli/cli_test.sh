@@ -273,6 +273,80 @@ TOML
     "$fs" simulate --protocol "$tmp/two.toml" --stimuli "$tmp/set_missing" --study "$tmp/s4"
 fi
 
+# --- the presenter in a real window under Xvfb, key presses injected through the X server (XTEST)
+if command -v Xvfb >/dev/null && command -v xdotool >/dev/null && [ -f "$tmp/set/manifest.json" ]; then
+  disp=":$(( 90 + RANDOM % 9 ))"
+  Xvfb "$disp" -screen 0 1280x1024x24 >/dev/null 2>&1 &
+  xvfb=$!
+  sleep 1.5
+  cat >"$tmp/window.toml" <<'TOML'
+[study]
+name = "window"
+blocks = 2
+seed = 3
+
+[pairs]
+expressions = ["happy", "agreement_yes"]
+
+[display]
+refresh_hz = 60
+movie_fps = 30
+
+[instructions]
+start = "Which face moves more naturally? Press any key."
+block_break = "Break. Press any key."
+end = "Done. Press any key."
+
+[[questionnaire]]
+id = "gender"
+prompt = "Gender"
+options = ["female", "male", "other"]
+
+[[questionnaire]]
+id = "age"
+prompt = "Age"
+type = "number"
+TOML
+  DISPLAY=$disp "$fs" run --protocol "$tmp/window.toml" --stimuli "$tmp/set" --participant W1 --study "$tmp/win" >"$tmp/win.txt" 2>&1 &
+  runpid=$!
+  wid=$(DISPLAY=$disp timeout 20 xdotool search --sync --name facestudy | head -1)
+  keys=""
+  if [ -n "$wid" ]; then
+    DISPLAY=$disp xdotool windowfocus --sync "$wid"
+    # start, 2 trials, block break, 2 trials, end, gender = male, age = 31
+    for k in space Left Right space Right Left space 2; do
+      sleep 1.2
+      DISPLAY=$disp xdotool key "$k"
+      keys="$keys $k"
+    done
+    sleep 0.8
+    DISPLAY=$disp xdotool type 31
+    DISPLAY=$disp xdotool key Return
+  fi
+  wait $runpid
+  python3 - "$tmp/win/study.sqlite" <<'PY' && ok "presenter under Xvfb: $(tail -1 "$tmp/win.txt")" || bad "presenter under Xvfb: $(cat "$tmp/win.txt")"
+import sqlite3, sys
+db = sqlite3.connect(sys.argv[1])
+rows = db.execute("SELECT p.trial, p.a_left, r.response_left, r.chose_a, r.rt_s FROM planned_trials p JOIN responses r "
+                  "ON r.participant = p.participant AND r.trial = p.trial WHERE p.participant = 'W1' ORDER BY p.trial").fetchall()
+assert [r[2] for r in rows] == [1, 0, 0, 1], rows          # Left, Right, Right, Left as pressed
+assert all(r[3] == (r[1] == r[2]) for r in rows), rows     # chose_a follows the side of A
+assert all(0 < r[4] < 10 for r in rows), rows
+answers = dict(db.execute("SELECT item, value FROM answers WHERE participant = 'W1'").fetchall())
+assert answers == {"gender": "male", "age": "31"}, answers
+mode = db.execute("SELECT timing_mode FROM sessions").fetchone()[0]
+assert mode == "paced", mode                                  # Xvfb has no vsync
+assert db.execute("SELECT finished FROM participants WHERE id = 'W1'").fetchone()[0] == 1
+PY
+  DISPLAY=$disp "$fs" run --protocol "$tmp/window.toml" --stimuli "$tmp/set" --participant W1 --study "$tmp/win" >/dev/null 2>"$tmp/again.err"
+  [ $? -eq 2 ] && grep -q "already finished" "$tmp/again.err" && ok "a finished participant is refused: $(cat "$tmp/again.err")" || bad "finished participant not refused"
+  DISPLAY=$disp "$fs" run --protocol "$tmp/window.toml" --stimuli "$tmp/set" --participant W2 --study "$tmp/win" --strict >/dev/null 2>"$tmp/strict.err"
+  [ $? -eq 2 ] && grep -q "strict" "$tmp/strict.err" && ok "--strict refuses paced timing" || bad "--strict: $(cat "$tmp/strict.err")"
+  kill $xvfb 2>/dev/null
+else
+  echo "skip: Xvfb or xdotool missing; presenter not tested"
+fi
+
 # --- analysis of a trial table
 mkdir -p "$tmp/study"
 python3 "$tools/make_trials.py" "$tmp/study" --participants 19 --seed 3
