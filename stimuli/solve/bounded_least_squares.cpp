@@ -21,22 +21,15 @@ void BoundedLsSolver::SetGram(const Eigen::MatrixXd& G) {
   rhs_.resize(k), z_.resize(k), g_.resize(k), y_.resize(k);
 }
 
+// Freeing an entry appends one row to the factor: O(n^2).
 void BoundedLsSolver::Append(int j) {
-  const int n = static_cast<int>(order_.size());
-  double diag = G_(j, j);
-  for (int c = 0; c < n; ++c) {
-    double v = G_(j, order_[c]);
-    for (int t = 0; t < c; ++t) v -= L_(n, t) * L_(c, t);
-    v /= L_(c, c);
-    L_(n, c) = v;
-    diag -= v * v;
-  }
-  // A (numerically) dependent column: keep the factor usable; the step logic and the
-  // KKT test catch what this costs in accuracy.
-  L_(n, n) = std::sqrt(std::max(diag, 1e-14 * std::max(1.0, G_(j, j))));
   order_.push_back(j);
+  Refactor(static_cast<int>(order_.size()) - 1);
 }
 
+// Recomputes the factor's rows from `from_row` on; earlier rows do not depend on them.
+// A (numerically) dependent column keeps a tiny pivot: the step logic and the KKT test
+// catch what this costs in accuracy.
 void BoundedLsSolver::Refactor(int from_row) {
   const int n = static_cast<int>(order_.size());
   for (int r = from_row; r < n; ++r) {

@@ -8,7 +8,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
-    facestudy::mocap::ParseC3d(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.c3d");
+    facestudy::mocap::ParseC3d(std::string_view(reinterpret_cast<const char*>(data), size),
+                               "fuzz.c3d");
   } catch (const facestudy::InputError&) {
   }
   return 0;

@@ -24,7 +24,8 @@ MarkerSequence MakeSequence(int frames, int markers, double range_mm = 1500.0) {
       if ((f * 7 + m * 3) % 23 == 0) continue;  // missing
       // Multiples of 1/1024 mm below 16384 mm need at most 24 significant bits: exactly
       // representable as float, so a float C3D must give them back unchanged.
-      for (int k = 0; k < 3; ++k) s.at(f, m)[k] = std::round(rng.Uniform(-range_mm, range_mm) * 1024) / 1024;
+      for (int k = 0; k < 3; ++k)
+        s.at(f, m)[k] = std::round(rng.Uniform(-range_mm, range_mm) * 1024) / 1024;
     }
   return s;
 }
@@ -33,7 +34,8 @@ void ExpectSameMissing(const MarkerSequence& a, const MarkerSequence& b) {
   ASSERT_EQ(a.frames(), b.frames());
   ASSERT_EQ(a.markers(), b.markers());
   for (int f = 0; f < a.frames(); ++f)
-    for (int m = 0; m < a.markers(); ++m) ASSERT_EQ(a.missing(f, m), b.missing(f, m)) << f << " " << m;
+    for (int m = 0; m < a.markers(); ++m)
+      ASSERT_EQ(a.missing(f, m), b.missing(f, m)) << f << " " << m;
 }
 
 class C3dProcessorRoundTrip : public ::testing::TestWithParam<C3dProcessor> {};
@@ -53,7 +55,8 @@ TEST_P(C3dProcessorRoundTrip, FloatDataIsExact) {
   for (int f = 0; f < s.frames(); ++f)
     for (int m = 0; m < s.markers(); ++m)
       if (!s.missing(f, m)) {
-        ASSERT_EQ(r.at(f, m), s.at(f, m)) << f << " " << m << " diff " << (r.at(f, m) - s.at(f, m)).transpose();
+        ASSERT_EQ(r.at(f, m), s.at(f, m))
+            << f << " " << m << " diff " << (r.at(f, m) - s.at(f, m)).transpose();
       }
 }
 
@@ -75,7 +78,8 @@ TEST_P(C3dProcessorRoundTrip, Int16DataWithinHalfTheScale) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllProcessors, C3dProcessorRoundTrip,
-                         ::testing::Values(C3dProcessor::kIntel, C3dProcessor::kDec, C3dProcessor::kMips));
+                         ::testing::Values(C3dProcessor::kIntel, C3dProcessor::kDec,
+                                           C3dProcessor::kMips));
 
 TEST(C3d, ManyLabelsSpillIntoLabels2) {
   const MarkerSequence s = MakeSequence(3, 300);
@@ -83,7 +87,9 @@ TEST(C3d, ManyLabelsSpillIntoLabels2) {
   EXPECT_EQ(r.labels, s.labels);
 }
 
-std::string Serialized() { return SerializeC3d(MakeSequence(20, 3)); }
+std::string Serialized() {
+  return SerializeC3d(MakeSequence(20, 3));
+}
 
 void ExpectInputError(const std::string& bytes, const std::string& needle) {
   try {
@@ -95,9 +101,13 @@ void ExpectInputError(const std::string& bytes, const std::string& needle) {
   }
 }
 
-TEST(C3dBadInput, TruncatedHeader) { ExpectInputError(Serialized().substr(0, 300), "truncated"); }
+TEST(C3dBadInput, TruncatedHeader) {
+  ExpectInputError(Serialized().substr(0, 300), "truncated");
+}
 
-TEST(C3dBadInput, TruncatedParameters) { ExpectInputError(Serialized().substr(0, 530), "truncated"); }
+TEST(C3dBadInput, TruncatedParameters) {
+  ExpectInputError(Serialized().substr(0, 530), "truncated");
+}
 
 TEST(C3dBadInput, WrongMagicByte) {
   std::string b = Serialized();
@@ -174,7 +184,8 @@ TEST_F(C3dVendorFile, Vicon) {
   EXPECT_TRUE(info.float_data);
   EXPECT_NEAR((s.at(0, 0) - Eigen::Vector3d(44.162788, -276.861938, 675.696838)).norm(), 0, 1e-4);
   EXPECT_EQ(s.labels[20], "Daphnee:CLAV_ant");
-  EXPECT_NEAR((s.at(100, 20) - Eigen::Vector3d(715.999817, 274.220917, 639.994568)).norm(), 0, 1e-4);
+  EXPECT_NEAR((s.at(100, 20) - Eigen::Vector3d(715.999817, 274.220917, 639.994568)).norm(), 0,
+              1e-4);
 }
 
 TEST_F(C3dVendorFile, Qualisys) {

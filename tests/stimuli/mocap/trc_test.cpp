@@ -13,7 +13,8 @@ MarkerSequence Small() {
   s.labels = {"HEADL", "LMC", "RMC"};
   s.Resize(4);
   for (int f = 0; f < 4; ++f)
-    for (int m = 0; m < 3; ++m) s.at(f, m) = Eigen::Vector3d(f + 0.125, m * 10.5, -f * m - 0.000001 * f);
+    for (int m = 0; m < 3; ++m)
+      s.at(f, m) = Eigen::Vector3d(f + 0.125, m * 10.5, -f * m - 0.000001 * f);
   s.at(2, 1).setConstant(std::nan(""));
   return s;
 }

@@ -11,7 +11,8 @@ namespace facestudy::model {
 namespace {
 namespace fs = std::filesystem;
 
-const char* kQuad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n";
+const char* kQuad =
+    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n";
 
 TEST(Obj, PolygonsAreFannedAndUvsKept) {
   const TriangleMesh m = ParseObj(kQuad, "q.obj");
@@ -61,13 +62,16 @@ class ObjFolderTest : public ::testing::Test {
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
-  void Write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
+  void Write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+  }
   fs::path dir_;
 };
 
 TEST_F(ObjFolderTest, ShapesByLabelAsDeltas) {
   Write("neutral.obj", kQuad);
-  Write("AU1.obj", "v 0 0 1\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n");
+  Write("AU1.obj",
+        "v 0 0 1\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n");
   Write("notes.obj", kQuad);
   std::vector<std::string> warnings;
   const BlendshapeModel m = ReadObjFolder(dir_, &warnings);
@@ -85,7 +89,8 @@ TEST_F(ObjFolderTest, DifferingTopologyNamesTheFile) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("AU12L.obj"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("3 vertices, but neutral.obj has 4"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("3 vertices, but neutral.obj has 4"), std::string::npos)
+        << e.what();
   }
 }
 
