@@ -64,7 +64,10 @@ void RunVisualSession(const fs::path& root) {
       std::printf("           skipped: no display and no Xvfb (apt-get install xvfb)\n");
       return;
     }
-    const std::string disp = ":" + std::to_string(70 + ::getpid() % 20);
+    // The first display number without an X server lock file.
+    int n = 70;
+    while (n < 90 && fs::exists("/tmp/.X" + std::to_string(n) + "-lock")) ++n;
+    const std::string disp = ":" + std::to_string(n);
     char arg0[] = "Xvfb", arg2[] = "-screen", arg3[] = "0", arg4[] = "1280x1024x24";
     std::string d = disp;
     char* argv[] = {arg0, d.data(), arg2, arg3, arg4, nullptr};

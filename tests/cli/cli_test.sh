@@ -275,7 +275,9 @@ fi
 
 # --- the presenter in a real window under Xvfb, key presses injected through the X server (XTEST)
 if command -v Xvfb >/dev/null && command -v xdotool >/dev/null && [ -f "$tmp/set/manifest.json" ]; then
-  disp=":$(( 90 + RANDOM % 9 ))"
+  disp=""
+  for n in $(seq 90 99); do [ -e "/tmp/.X$n-lock" ] || { disp=":$n"; break; }; done
+  [ -n "$disp" ] || disp=":$(( 90 + RANDOM % 9 ))"
   Xvfb "$disp" -screen 0 1280x1024x24 >/dev/null 2>&1 &
   xvfb=$!
   sleep 1.5
