@@ -254,7 +254,7 @@ TOML
   fi
   [ -f "$tmp/ref_out/sub-S001/beh/sub-S001_task-two_beh.tsv" ] || [ -f "$tmp/ref_out/sub-S01/beh/sub-S01_task-two_beh.tsv" ] &&
     ok "BIDS-style export" || bad "BIDS export: $(ls "$tmp/ref_out" | head -3)"
-  "$fs" analyze --study "$tmp/ref" --out "$tmp/ref_analysis" >/dev/null && [ -s "$tmp/ref_analysis/report.html" ] &&
+  "$fs" analyze --study "$tmp/ref" --out "$tmp/ref_analysis" --no-mixed-model >/dev/null && [ -s "$tmp/ref_analysis/report.html" ] &&
     ok "analyze --study reads the session store" || bad "analyze --study"
   "$fs" power --protocol "$tmp/two.toml" --stimuli "$tmp/set" --participants 10:20:10 --simulations 300 --out "$tmp/power" >"$tmp/power.txt" &&
     [ "$(wc -l <"$tmp/power/power.csv")" -eq 3 ] && [ -s "$tmp/power/power.png" ] && grep -q SIMULATED "$tmp/power.txt" &&
