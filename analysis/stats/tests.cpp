@@ -47,10 +47,16 @@ Eigen::MatrixXd Contrasts(int k) {
   return c;
 }
 
-std::vector<double> MidRanks(const std::vector<double>& x) {
+// Indices of `x` in ascending order of value (stable for ties).
+std::vector<size_t> AscendingOrder(const std::vector<double>& x) {
   std::vector<size_t> idx(x.size());
   std::iota(idx.begin(), idx.end(), 0);
-  std::sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return x[a] < x[b]; });
+  std::stable_sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return x[a] < x[b]; });
+  return idx;
+}
+
+std::vector<double> MidRanks(const std::vector<double>& x) {
+  const std::vector<size_t> idx = AscendingOrder(x);
   std::vector<double> r(x.size());
   for (size_t i = 0; i < idx.size();) {
     size_t j = i;
@@ -249,9 +255,7 @@ Correlation Spearman(const std::vector<double>& x, const std::vector<double>& y)
 
 std::vector<double> Holm(const std::vector<double>& p) {
   const size_t m = p.size();
-  std::vector<size_t> idx(m);
-  std::iota(idx.begin(), idx.end(), 0);
-  std::sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return p[a] < p[b]; });
+  const std::vector<size_t> idx = AscendingOrder(p);
   std::vector<double> out(m);
   double running = 0;
   for (size_t i = 0; i < m; ++i) {
@@ -263,9 +267,7 @@ std::vector<double> Holm(const std::vector<double>& p) {
 
 std::vector<double> BenjaminiHochberg(const std::vector<double>& p) {
   const size_t m = p.size();
-  std::vector<size_t> idx(m);
-  std::iota(idx.begin(), idx.end(), 0);
-  std::sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return p[a] < p[b]; });
+  const std::vector<size_t> idx = AscendingOrder(p);
   std::vector<double> out(m);
   double running = 1.0;
   for (size_t i = m; i-- > 0;) {

@@ -55,6 +55,14 @@ std::vector<int> ParseRange(const std::string& s) {
 }
 }  // namespace
 
+// A shipped protocol written into the demo folder, read and resolved against its stimuli.
+protocol::Protocol ShippedProtocol(const fs::path& root, const char* file, const char* text) {
+  WriteFileAtomically(root / file, text);
+  protocol::Protocol p = protocol::ReadProtocol(root / file);
+  protocol::ResolvePairs(p, root / "stimuli");
+  return p;
+}
+
 // One simulated participant of quick.toml in the real window: on the display in DISPLAY,
 // else on an Xvfb started for it, else skipped with a note.
 void RunVisualSession(const fs::path& root) {
@@ -86,9 +94,7 @@ void RunVisualSession(const fs::path& root) {
     std::printf("           on Xvfb %s (no vsync: paced timing)\n", disp.c_str());
   }
   try {
-    WriteFileAtomically(root / "quick.toml", kQuickToml);
-    protocol::Protocol q = protocol::ReadProtocol(root / "quick.toml");
-    protocol::ResolvePairs(q, root / "stimuli");
+    const protocol::Protocol q = ShippedProtocol(root, "quick.toml", kQuickToml);
     fs::remove_all(root / "visual_study");
     store::StudyStore vs(root / "visual_study");
     vs.SetStudyValue("name", q.name);
@@ -208,9 +214,7 @@ void AddDemoCommand(CLI::App& app) {
     const build::StimulusSetSummary ss = build::BuildStimulusSet(so, root / "stimuli");
     std::printf("           %s\n", ss.BriefReport().c_str());
     stage("3/6 running SIMULATED participants through protocols/curio2006.toml (data-only)");
-    WriteFileAtomically(root / "curio2006.toml", kCurio2006Toml);
-    protocol::Protocol p = protocol::ReadProtocol(root / "curio2006.toml");
-    protocol::ResolvePairs(p, root / "stimuli");
+    const protocol::Protocol p = ShippedProtocol(root, "curio2006.toml", kCurio2006Toml);
     fs::remove_all(root / "study");
     {
       store::StudyStore st(root / "study");
