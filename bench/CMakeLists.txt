@@ -5,3 +5,6 @@ target_link_libraries(solve_bench PRIVATE facestudy_stimuli_core facestudy_warni
 
 add_executable(analysis_bench analysis_bench.cpp)
 target_link_libraries(analysis_bench PRIVATE facestudy_analysis facestudy_warnings)
+
+add_executable(playback_bench playback_bench.cpp)
+target_link_libraries(playback_bench PRIVATE facestudy_playback facestudy_stimuli_media facestudy_warnings)

@@ -14,12 +14,21 @@ target_link_libraries(facestudy_runner
   PUBLIC facestudy_stimuli_core facestudy_analysis
   PRIVATE facestudy_warnings SQLite::SQLite3 PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
 
-# The presenter: a GLFW window with OpenGL 3.3 core, movie playback, key input.
-add_library(facestudy_present present/presenter.cpp)
+# Playback: looping clips decoded on background threads into ring buffers (no display).
+find_package(Threads REQUIRED)
+add_library(facestudy_playback playback/clip_stream.cpp)
+target_include_directories(facestudy_playback PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(facestudy_playback
+  PUBLIC facestudy_common Threads::Threads
+  PRIVATE facestudy_warnings facestudy_stimuli_media)
+
+# The presenter: a GLFW window with OpenGL 3.3 core, playback, swap timestamps, keys.
+add_library(facestudy_present present/presenter.cpp present/swap_clock.cpp)
 target_include_directories(facestudy_present PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_present
   PUBLIC facestudy_runner
-  PRIVATE facestudy_warnings facestudy_stimuli_media PkgConfig::GLFW PkgConfig::GL PkgConfig::STB)
+  PRIVATE facestudy_warnings facestudy_playback facestudy_stimuli_media PkgConfig::GLFW PkgConfig::GL
+          PkgConfig::STB)
 
 add_library(facestudy_cli
   cli/actors_command.cpp

@@ -39,6 +39,7 @@ target_link_libraries(facestudy_stimuli_core
 add_library(facestudy_stimuli_media
   render/offscreen_renderer.cpp
   video/h264_writer.cpp
+  video/movie_reader.cpp
   build/stimulus_set.cpp)
 target_link_libraries(facestudy_stimuli_media
   PUBLIC facestudy_stimuli_core

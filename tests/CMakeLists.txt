@@ -39,9 +39,15 @@ target_link_libraries(analysis_tests PRIVATE facestudy_analysis facestudy_warnin
 gtest_discover_tests(analysis_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
 add_executable(runner_tests runner/runner_test.cpp)
-target_link_libraries(runner_tests PRIVATE facestudy_runner facestudy_warnings GTest::gtest_main)
+target_link_libraries(runner_tests PRIVATE facestudy_runner facestudy_warnings GTest::gtest_main
+                      SQLite::SQLite3)
 target_compile_definitions(runner_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(runner_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
+
+add_executable(playback_tests runner/playback/clip_stream_test.cpp)
+target_link_libraries(playback_tests PRIVATE facestudy_playback facestudy_stimuli_media facestudy_warnings
+                      GTest::gtest_main)
+gtest_discover_tests(playback_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
 find_program(PYTHON3 python3)
 add_test(NAME cli.end_to_end

@@ -1,0 +1,86 @@
+#include "runner/playback/clip_stream.h"
+
+#include "facestudy/common/input_error.h"
+#include "stimuli/video/movie_reader.h"
+
+namespace facestudy::playback {
+
+ClipStream::ClipStream(const std::filesystem::path& path, int loop_frames, int capacity)
+    : path_(path.string()), loop_frames_(loop_frames), capacity_(std::max(2, capacity)) {
+  // Opened here, on the caller's thread, so a missing movie throws from the constructor.
+  auto reader = std::make_shared<video::MovieReader>(path, video::MovieReader::Pixels::kBgra);
+  width_ = reader->width(), height_ = reader->height();
+  ring_.resize(static_cast<size_t>(capacity_));
+  index_.resize(static_cast<size_t>(capacity_));
+  thread_ = std::thread([this, reader]() {
+    try {
+      std::vector<uint8_t> rgb;
+      int k = 0, loop = loop_frames_;
+      while (true) {
+        if ((loop > 0 && k == loop) || !reader->Next(&rgb)) {
+          if (k == 0) throw InputError(path_, 0, "has no decodable frames");
+          loop = k;
+          {
+            std::lock_guard<std::mutex> lock(mu_);
+            known_loop_ = k;
+          }
+          reader->Rewind();
+          k = 0;
+          continue;
+        }
+        std::unique_lock<std::mutex> lock(mu_);
+        cv_.wait(lock, [&] { return stop_ || count_ < static_cast<size_t>(capacity_); });
+        if (stop_) return;
+        const size_t slot = (head_ + count_) % ring_.size();
+        ring_[slot].swap(rgb);
+        index_[slot] = k++;
+        ++count_;
+        cv_.notify_all();
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mu_);
+      error_ = std::current_exception();
+      cv_.notify_all();
+    }
+  });
+}
+
+ClipStream::~ClipStream() {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  thread_.join();
+}
+
+const std::vector<uint8_t>& ClipStream::Pop() {
+  std::unique_lock<std::mutex> lock(mu_);
+  if (count_ == 0 && !error_) {
+    ++underruns_;
+    cv_.wait(lock, [&] { return count_ > 0 || error_; });
+  }
+  if (count_ == 0) std::rethrow_exception(error_);
+  current_.swap(ring_[head_]);  // the old current frame's buffer goes back to the ring
+  last_index_ = index_[head_];
+  head_ = (head_ + 1) % ring_.size();
+  --count_;
+  cv_.notify_all();
+  return current_;
+}
+
+bool ClipStream::Ready() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return count_ > 0;
+}
+
+void ClipStream::WaitFilled(int frames) {
+  std::unique_lock<std::mutex> lock(mu_);
+  const size_t want = static_cast<size_t>(std::min(frames, capacity_));
+  cv_.wait(lock, [&] {
+    return count_ >= want || error_ ||
+           (known_loop_ > 0 && count_ >= static_cast<size_t>(known_loop_));
+  });
+}
+
+}  // namespace facestudy::playback

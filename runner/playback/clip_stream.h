@@ -1,0 +1,61 @@
+#pragma once
+// A looping clip decoded ahead of display: a background thread decodes the movie with
+// libavcodec (one core) into a ring buffer of BGRA frames and, after frame
+// loop_frames - 1, seeks back to frame 0, so the consumer sees 0, 1, ..., n-1, 0, 1, ...
+// with no frame repeated or skipped at the wrap. Two streams of a pair, given the same
+// loop_frames, stay in lockstep as long as both are popped once per movie frame.
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <exception>
+#include <filesystem>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace facestudy::playback {
+
+class ClipStream {
+ public:
+  // Starts decoding `path` at once. loop_frames: frames per loop (<= the movie's frames;
+  // 0: all of them). capacity: frames held ahead of display (>= 2).
+  ClipStream(const std::filesystem::path& path, int loop_frames, int capacity = 12);
+  ~ClipStream();  // stops and joins the decoder thread
+  ClipStream(const ClipStream&) = delete;
+  ClipStream& operator=(const ClipStream&) = delete;
+
+  // The next frame (width x height x 4 BGRA, rows top-down), valid until the next Pop. Waits
+  // for the decoder when the ring is empty and counts that in underruns(). Throws the
+  // decoder's InputError (a corrupt movie) when the thread met one.
+  const std::vector<uint8_t>& Pop();
+  // True when a frame is ready without waiting.
+  bool Ready() const;
+  // Blocks until the ring holds `frames` frames (or the whole loop, if shorter).
+  void WaitFilled(int frames);
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int underruns() const { return underruns_; }
+  // Index within the loop of the frame the last Pop returned.
+  int frame_index() const { return last_index_; }
+
+ private:
+  void Run();
+
+  std::string path_;
+  int loop_frames_, capacity_, width_ = 0, height_ = 0;
+  std::vector<std::vector<uint8_t>> ring_;
+  std::vector<int> index_;
+  std::vector<uint8_t> current_;
+  size_t head_ = 0, count_ = 0;  // guarded by mu_
+  int underruns_ = 0, last_index_ = -1;
+  std::exception_ptr error_;  // guarded by mu_
+  int known_loop_ = 0;        // frames per loop once known; guarded by mu_
+  bool stop_ = false;         // guarded by mu_
+  mutable std::mutex mu_;
+  std::condition_variable cv_;
+  std::thread thread_;
+};
+
+}  // namespace facestudy::playback

@@ -1,0 +1,118 @@
+#include "stimuli/video/movie_reader.h"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libswscale/swscale.h>
+}
+
+#include "facestudy/common/input_error.h"
+
+namespace facestudy::video {
+
+struct MovieReader::Impl {
+  std::string path;
+  AVFormatContext* fmt = nullptr;
+  AVCodecContext* dec = nullptr;
+  AVPacket* packet = nullptr;
+  AVFrame* frame = nullptr;
+  SwsContext* sws = nullptr;
+  int stream = -1;
+  AVPixelFormat out = AV_PIX_FMT_RGB24;
+  bool draining = false;  // the demuxer is at its end; the decoder gives what it holds
+
+  ~Impl() {
+    sws_freeContext(sws);
+    av_frame_free(&frame);
+    av_packet_free(&packet);
+    avcodec_free_context(&dec);
+    avformat_close_input(&fmt);
+  }
+  [[noreturn]] void Fail(const std::string& what) const { throw InputError(path, 0, what); }
+  void Convert(std::vector<uint8_t>* rgb) {
+    sws = sws_getCachedContext(sws, frame->width, frame->height,
+                               static_cast<AVPixelFormat>(frame->format), frame->width,
+                               frame->height, out, SWS_BICUBIC, nullptr, nullptr, nullptr);
+    if (!sws) Fail("has frames swscale cannot convert to RGB");
+    const int channels = out == AV_PIX_FMT_BGRA ? 4 : 3;
+    rgb->resize(static_cast<size_t>(frame->width) * frame->height * channels);
+    uint8_t* dst[1] = {rgb->data()};
+    const int stride[1] = {frame->width * channels};
+    sws_scale(sws, frame->data, frame->linesize, 0, frame->height, dst, stride);
+  }
+};
+
+MovieReader::MovieReader(const std::filesystem::path& path, Pixels pixels)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.path = path.string();
+  m.out = pixels == Pixels::kBgra ? AV_PIX_FMT_BGRA : AV_PIX_FMT_RGB24;
+  av_log_set_level(AV_LOG_QUIET);  // every failure is reported as an InputError instead
+  if (avformat_open_input(&m.fmt, m.path.c_str(), nullptr, nullptr) < 0)
+    m.Fail("cannot be opened as a movie");
+  if (avformat_find_stream_info(m.fmt, nullptr) < 0) m.Fail("has no readable streams");
+  m.stream = av_find_best_stream(m.fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+  if (m.stream < 0) m.Fail("has no video stream");
+  const AVCodecParameters* par = m.fmt->streams[m.stream]->codecpar;
+  const AVCodec* codec = avcodec_find_decoder(par->codec_id);
+  if (!codec) m.Fail("has a video codec this FFmpeg cannot decode");
+  m.dec = avcodec_alloc_context3(codec);
+  avcodec_parameters_to_context(m.dec, par);
+  m.dec->thread_count = 1;
+  if (avcodec_open2(m.dec, codec, nullptr) < 0) m.Fail("cannot open its video decoder");
+  m.packet = av_packet_alloc();
+  m.frame = av_frame_alloc();
+}
+
+MovieReader::~MovieReader() = default;
+
+int MovieReader::width() const {
+  return impl_->dec->width;
+}
+int MovieReader::height() const {
+  return impl_->dec->height;
+}
+
+bool MovieReader::Next(std::vector<uint8_t>* rgb) {
+  Impl& m = *impl_;
+  while (true) {
+    const int got = avcodec_receive_frame(m.dec, m.frame);
+    if (got == 0) {
+      m.Convert(rgb);
+      return true;
+    }
+    if (got == AVERROR_EOF) return false;
+    if (got != AVERROR(EAGAIN)) m.Fail("has a frame the decoder rejects");
+    if (m.draining) return false;
+    // Feed one more packet of the video stream (or the end-of-stream marker).
+    while (true) {
+      const int r = av_read_frame(m.fmt, m.packet);
+      if (r < 0) {
+        m.draining = true;
+        avcodec_send_packet(m.dec, nullptr);
+        break;
+      }
+      const bool ours = m.packet->stream_index == m.stream;
+      if (ours && avcodec_send_packet(m.dec, m.packet) < 0) {
+        av_packet_unref(m.packet);
+        m.Fail("has a packet the decoder rejects");
+      }
+      av_packet_unref(m.packet);
+      if (ours) break;
+    }
+  }
+}
+
+void MovieReader::Rewind() {
+  Impl& m = *impl_;
+  if (av_seek_frame(m.fmt, m.stream,
+                    m.fmt->streams[m.stream]->start_time == AV_NOPTS_VALUE
+                        ? 0
+                        : m.fmt->streams[m.stream]->start_time,
+                    AVSEEK_FLAG_BACKWARD) < 0)
+    m.Fail("cannot seek back to its first frame");
+  avcodec_flush_buffers(m.dec);
+  m.draining = false;
+}
+
+}  // namespace facestudy::video

@@ -1,0 +1,37 @@
+#pragma once
+// A streaming movie decoder (libavformat + libavcodec on the calling thread, one decoder
+// thread inside libavcodec): frames come out one at a time as RGB24 or BGRA (alpha 255,
+// the layout GPUs and llvmpipe upload and sample fastest), rows top-down, and
+// Rewind() starts again at frame 0, so a clip can loop without holding all its frames.
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+namespace facestudy::video {
+
+class MovieReader {
+ public:
+  // Opens `path` and its video stream. Throws InputError(path) when it cannot be opened
+  // or has no decodable video stream.
+  enum class Pixels { kRgb24, kBgra };
+  explicit MovieReader(const std::filesystem::path& path, Pixels pixels = Pixels::kRgb24);
+  ~MovieReader();
+  MovieReader(const MovieReader&) = delete;
+  MovieReader& operator=(const MovieReader&) = delete;
+
+  int width() const;
+  int height() const;
+  // Decodes the next frame into `rgb` (width x height x 3 or 4 bytes, resized as needed).
+  // Returns false at the end of the movie. Throws InputError(path) on a corrupt stream.
+  bool Next(std::vector<uint8_t>* rgb);
+  // Seeks back to the first frame; the next Next() returns frame 0.
+  void Rewind();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace facestudy::video
