@@ -36,7 +36,8 @@ study::StudyTables StudyTablesFrom(const store::StudyStore& s) {
 int ExportStudy(const store::StudyStore& s, const fs::path& out) {
   fs::create_directories(out);
   int files = 0;
-  const auto trials = s.Trials();
+  const auto trials = s.Trials();  // superseded trials (replaced by a repeat) left out
+  const auto all_trials = s.Trials(true);
   std::string csv = "participant,expression,block,trial,a_side,response,chose_a,rt_s\n";
   char b[512];
   auto q = [](const std::string& v) {
@@ -103,17 +104,27 @@ int ExportStudy(const store::StudyStore& s, const fs::path& out) {
        {{"Description", "from the onset of the first frame of the trial to the key press"},
         {"Units", "s"}}},
       {"frames_dropped",
-       {{"Description", "display refreshes that missed their deadline during the trial"}}}};
+       {{"Description", "display refreshes that missed their deadline during the trial"}}},
+      {"repeat_of",
+       {{"Description",
+         "n/a, or the trial number this trial repeats (a trial with dropped frames is shown "
+         "again at the end of its block when the protocol says so)"}}},
+      {"superseded",
+       {{"Description", "1 if a later repeat replaces this trial; trials.csv leaves it out"},
+        {"Levels", {{"0", "valid"}, {"1", "replaced by its repeat"}}}}}};
   for (const auto& id : s.Participants()) {
     const fs::path dir = out / ("sub-" + id) / "beh";
     fs::create_directories(dir);
     std::string tsv =
-        "expression\tblock\ttrial\ta_side\tresponse\tchose_a\tresponse_time\tframes_dropped\n";
-    for (const auto& t : trials) {
+        "expression\tblock\ttrial\ta_side\tresponse\tchose_a\tresponse_time\tframes_dropped\t"
+        "repeat_of\tsuperseded\n";
+    for (const auto& t : all_trials) {
       if (t.participant != id) continue;
-      std::snprintf(b, sizeof b, "%s\t%d\t%d\t%s\t%s\t%d\t%.4f\t%d\n", t.expression.c_str(),
+      std::snprintf(b, sizeof b, "%s\t%d\t%d\t%s\t%s\t%d\t%.4f\t%d\t%s\t%d\n", t.expression.c_str(),
                     t.block, t.trial, t.a_left ? "left" : "right",
-                    t.response_left ? "left" : "right", t.chose_a, t.rt_s, t.frames_dropped);
+                    t.response_left ? "left" : "right", t.chose_a, t.rt_s, t.frames_dropped,
+                    t.repeat_of > 0 ? std::to_string(t.repeat_of).c_str() : "n/a",
+                    t.superseded ? 1 : 0);
       tsv += b;
     }
     const std::string stem = "sub-" + id + "_task-" + task + "_beh";

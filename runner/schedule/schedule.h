@@ -16,6 +16,7 @@ struct PlannedTrial {
   int block = 0;  // 1-based
   std::string expression;
   bool a_left = false;
+  int repeat_of = 0;  // index of the trial this repeats (a dropped-frame repeat), 0: none
 };
 
 std::vector<PlannedTrial> MakeSchedule(const protocol::Protocol& p, const std::string& participant);

@@ -54,15 +54,29 @@ CREATE TABLE IF NOT EXISTS participants (id TEXT PRIMARY KEY, created TEXT NOT N
   finished INTEGER NOT NULL DEFAULT 0);
 CREATE TABLE IF NOT EXISTS sessions (id INTEGER PRIMARY KEY AUTOINCREMENT, participant TEXT NOT NULL REFERENCES participants(id),
   started TEXT NOT NULL DEFAULT (datetime('now')), ended TEXT, machine TEXT, driver TEXT, measured_refresh_hz REAL,
-  timing_mode TEXT, program_version TEXT);
+  timing_mode TEXT, program_version TEXT, timestamp_source TEXT, pair_width_deg REAL);
 CREATE TABLE IF NOT EXISTS planned_trials (participant TEXT NOT NULL REFERENCES participants(id), trial INTEGER NOT NULL,
-  block INTEGER NOT NULL, expression TEXT NOT NULL, a_left INTEGER NOT NULL, PRIMARY KEY (participant, trial));
+  block INTEGER NOT NULL, expression TEXT NOT NULL, a_left INTEGER NOT NULL, repeat_of INTEGER,
+  PRIMARY KEY (participant, trial));
 CREATE TABLE IF NOT EXISTS responses (participant TEXT NOT NULL, trial INTEGER NOT NULL, session INTEGER NOT NULL REFERENCES sessions(id),
   response_left INTEGER NOT NULL, chose_a INTEGER NOT NULL, rt_s REAL NOT NULL, recorded TEXT NOT NULL DEFAULT (datetime('now')),
   PRIMARY KEY (participant, trial), FOREIGN KEY (participant, trial) REFERENCES planned_trials(participant, trial));
 CREATE TABLE IF NOT EXISTS frame_timing (participant TEXT NOT NULL, trial INTEGER NOT NULL, frames_shown INTEGER NOT NULL,
-  frames_dropped INTEGER NOT NULL, PRIMARY KEY (participant, trial));
+  frames_dropped INTEGER NOT NULL, work_ms_median REAL, work_ms_max REAL, interval_ms_max REAL,
+  decoder_underruns INTEGER, PRIMARY KEY (participant, trial));
 CREATE TABLE IF NOT EXISTS answers (participant TEXT NOT NULL, item TEXT NOT NULL, value TEXT NOT NULL, PRIMARY KEY (participant, item));
+)";
+
+// Schema 1 -> 2: the columns schema 2 added, on a database written by an older program.
+const char* kMigrate1To2 = R"(
+ALTER TABLE sessions ADD COLUMN timestamp_source TEXT;
+ALTER TABLE sessions ADD COLUMN pair_width_deg REAL;
+ALTER TABLE planned_trials ADD COLUMN repeat_of INTEGER;
+ALTER TABLE frame_timing ADD COLUMN work_ms_median REAL;
+ALTER TABLE frame_timing ADD COLUMN work_ms_max REAL;
+ALTER TABLE frame_timing ADD COLUMN interval_ms_max REAL;
+ALTER TABLE frame_timing ADD COLUMN decoder_underruns INTEGER;
+UPDATE schema_version SET version = 2;
 )";
 }  // namespace
 
@@ -81,10 +95,21 @@ StudyStore::StudyStore(const std::filesystem::path& dir) {
   Exec(kSchema);
   Statement v(db_, "SELECT version FROM schema_version");
   if (v.Step()) {
-    if (v.Int(0) > kSchemaVersion)
+    const long long version = v.Int(0);
+    if (version > kSchemaVersion)
       throw InputError(path_, 0,
-                       "has schema version " + std::to_string(v.Int(0)) +
+                       "has schema version " + std::to_string(version) +
                            ", newer than this program's " + std::to_string(kSchemaVersion));
+    if (version == 1) {
+      Exec("BEGIN IMMEDIATE");
+      try {
+        Exec(kMigrate1To2);
+        Exec("COMMIT");
+      } catch (...) {
+        Exec("ROLLBACK");
+        throw;
+      }
+    }
   } else {
     Statement(db_, "INSERT INTO schema_version VALUES (?)")
         .Bind(1, static_cast<long long>(kSchemaVersion))
@@ -135,7 +160,9 @@ bool StudyStore::IsFinished(const std::string& id) const {
 void StudyStore::SavePlan(const std::string& participant,
                           const std::vector<schedule::PlannedTrial>& plan) {
   if (HasParticipant(participant)) {
-    const auto old = Plan(participant);
+    std::vector<schedule::PlannedTrial> old;
+    for (const auto& t : Plan(participant))
+      if (t.repeat_of == 0) old.push_back(t);
     bool same = old.size() == plan.size();
     for (size_t i = 0; same && i < plan.size(); ++i)
       same = old[i].expression == plan[i].expression && old[i].a_left == plan[i].a_left &&
@@ -150,7 +177,9 @@ void StudyStore::SavePlan(const std::string& participant,
   try {
     Statement(db_, "INSERT INTO participants (id) VALUES (?)").Bind(1, participant).Step();
     for (const auto& t : plan)
-      Statement(db_, "INSERT INTO planned_trials VALUES (?, ?, ?, ?, ?)")
+      Statement(db_,
+                "INSERT INTO planned_trials (participant, trial, block, expression, a_left) "
+                "VALUES (?, ?, ?, ?, ?)")
           .Bind(1, participant)
           .Bind(2, static_cast<long long>(t.index))
           .Bind(3, static_cast<long long>(t.block))
@@ -166,13 +195,13 @@ void StudyStore::SavePlan(const std::string& participant,
 
 std::vector<schedule::PlannedTrial> StudyStore::Plan(const std::string& participant) const {
   Statement s(db_,
-              "SELECT trial, block, expression, a_left FROM planned_trials WHERE participant = ? "
-              "ORDER BY trial");
+              "SELECT trial, block, expression, a_left, COALESCE(repeat_of, 0) FROM planned_trials "
+              "WHERE participant = ? ORDER BY trial");
   s.Bind(1, participant);
   std::vector<schedule::PlannedTrial> out;
   while (s.Step())
-    out.push_back(
-        {static_cast<int>(s.Int(0)), static_cast<int>(s.Int(1)), s.Text(2), s.Int(3) != 0});
+    out.push_back({static_cast<int>(s.Int(0)), static_cast<int>(s.Int(1)), s.Text(2), s.Int(3) != 0,
+                   static_cast<int>(s.Int(4))});
   return out;
 }
 
@@ -193,18 +222,20 @@ int StudyStore::FirstUnanswered(const std::string& participant) const {
 long long StudyStore::StartSession(const std::string& participant, const SessionInfo& i) {
   Statement(db_,
             "INSERT INTO sessions (participant, machine, driver, measured_refresh_hz, timing_mode, "
-            "program_version) VALUES (?, ?, ?, ?, ?, ?)")
+            "program_version, timestamp_source, pair_width_deg) VALUES (?, ?, ?, ?, ?, ?, ?, ?)")
       .Bind(1, participant)
       .Bind(2, i.machine)
       .Bind(3, i.driver)
       .Bind(4, i.measured_refresh_hz)
       .Bind(5, i.timing_mode)
       .Bind(6, i.program_version)
+      .Bind(7, i.timestamp_source)
+      .Bind(8, i.pair_width_deg)
       .Step();
   return sqlite3_last_insert_rowid(db_);
 }
 
-void StudyStore::RecordTrial(long long session, const TrialRecord& t) {
+void StudyStore::RecordTrial(long long session, const TrialRecord& t, bool repeat) {
   Exec("BEGIN IMMEDIATE");
   try {
     Statement(db_,
@@ -217,17 +248,69 @@ void StudyStore::RecordTrial(long long session, const TrialRecord& t) {
         .Bind(5, static_cast<long long>(t.chose_a))
         .Bind(6, t.rt_s)
         .Step();
-    Statement(db_, "INSERT INTO frame_timing VALUES (?, ?, ?, ?)")
+    Statement(db_, "INSERT INTO frame_timing VALUES (?, ?, ?, ?, ?, ?, ?, ?)")
         .Bind(1, t.participant)
         .Bind(2, static_cast<long long>(t.trial))
         .Bind(3, static_cast<long long>(t.frames_shown))
         .Bind(4, static_cast<long long>(t.frames_dropped))
+        .Bind(5, t.timing.work_ms_median)
+        .Bind(6, t.timing.work_ms_max)
+        .Bind(7, t.timing.interval_ms_max)
+        .Bind(8, static_cast<long long>(t.timing.decoder_underruns))
         .Step();
+    if (repeat) {
+      Statement e(db_,
+                  "SELECT MAX(trial) FROM planned_trials WHERE "
+                  "participant = ? AND block = (SELECT block FROM planned_trials WHERE "
+                  "participant = ? AND trial = ?)");
+      e.Bind(1, t.participant).Bind(2, t.participant).Bind(3, static_cast<long long>(t.trial));
+      if (!e.Step()) throw std::runtime_error("sqlite: trial to repeat is not planned");
+      const long long end = e.Int(0);
+      Statement p(db_,
+                  "SELECT block, expression, a_left FROM planned_trials WHERE participant = ? "
+                  "AND trial = ?");
+      p.Bind(1, t.participant).Bind(2, static_cast<long long>(t.trial));
+      p.Step();
+      // Make room after the block's last trial; later trials are all unanswered. Two
+      // steps keep the primary key unique while it moves.
+      Statement(
+          db_, "UPDATE planned_trials SET trial = -(trial + 1) WHERE participant = ? AND trial > ?")
+          .Bind(1, t.participant)
+          .Bind(2, end)
+          .Step();
+      Statement(db_, "UPDATE planned_trials SET trial = -trial WHERE participant = ? AND trial < 0")
+          .Bind(1, t.participant)
+          .Step();
+      const int original = t.repeat_of > 0 ? t.repeat_of : t.trial;
+      Statement(db_,
+                "INSERT INTO planned_trials (participant, trial, block, expression, a_left, "
+                "repeat_of) VALUES (?, ?, ?, ?, ?, ?)")
+          .Bind(1, t.participant)
+          .Bind(2, end + 1)
+          .Bind(3, p.Int(0))
+          .Bind(4, p.Text(1))
+          .Bind(5, p.Int(2))
+          .Bind(6, static_cast<long long>(original))
+          .Step();
+    }
     Exec("COMMIT");
   } catch (...) {
     Exec("ROLLBACK");
     throw;
   }
+}
+
+int StudyStore::RepeatCount(const std::string& participant, int trial) const {
+  Statement o(db_,
+              "SELECT COALESCE(repeat_of, trial) FROM planned_trials WHERE participant = ? AND "
+              "trial = ?");
+  o.Bind(1, participant).Bind(2, static_cast<long long>(trial));
+  if (!o.Step()) return 0;
+  const long long original = o.Int(0);
+  Statement c(db_, "SELECT COUNT(*) FROM planned_trials WHERE participant = ? AND repeat_of = ?");
+  c.Bind(1, participant).Bind(2, original);
+  c.Step();
+  return static_cast<int>(c.Int(0));
 }
 
 void StudyStore::SaveAnswers(const std::string& participant,
@@ -251,20 +334,37 @@ void StudyStore::Finish(const std::string& participant, long long session) {
   Exec("COMMIT");
 }
 
-std::vector<TrialRecord> StudyStore::Trials() const {
+std::vector<TrialRecord> StudyStore::Trials(bool include_superseded) const {
+  // A trial is superseded when a later planned trial repeats the same original (or it).
   Statement s(db_,
               "SELECT p.participant, p.expression, p.block, p.trial, p.a_left, r.response_left, "
-              "r.chose_a, r.rt_s, "
-              "COALESCE(f.frames_shown, 0), COALESCE(f.frames_dropped, 0) FROM planned_trials p "
-              "JOIN responses r ON "
-              "r.participant = p.participant AND r.trial = p.trial LEFT JOIN frame_timing f ON "
-              "f.participant = p.participant "
-              "AND f.trial = p.trial ORDER BY p.participant, p.trial");
+              "r.chose_a, r.rt_s, COALESCE(f.frames_shown, 0), COALESCE(f.frames_dropped, 0), "
+              "COALESCE(f.work_ms_median, 0), COALESCE(f.work_ms_max, 0), "
+              "COALESCE(f.interval_ms_max, 0), COALESCE(f.decoder_underruns, 0), "
+              "COALESCE(p.repeat_of, 0), EXISTS (SELECT 1 FROM planned_trials q WHERE "
+              "q.participant = p.participant AND q.trial > p.trial AND q.repeat_of = "
+              "COALESCE(p.repeat_of, p.trial)) FROM planned_trials p "
+              "JOIN responses r ON r.participant = p.participant AND r.trial = p.trial "
+              "LEFT JOIN frame_timing f ON f.participant = p.participant AND f.trial = p.trial "
+              "ORDER BY p.participant, p.trial");
   std::vector<TrialRecord> out;
-  while (s.Step())
-    out.push_back({s.Text(0), s.Text(1), static_cast<int>(s.Int(2)), static_cast<int>(s.Int(3)),
-                   s.Int(4) != 0, s.Int(5) != 0, static_cast<int>(s.Int(6)), s.Double(7),
-                   static_cast<int>(s.Int(8)), static_cast<int>(s.Int(9))});
+  while (s.Step()) {
+    TrialRecord t{s.Text(0),
+                  s.Text(1),
+                  static_cast<int>(s.Int(2)),
+                  static_cast<int>(s.Int(3)),
+                  s.Int(4) != 0,
+                  s.Int(5) != 0,
+                  static_cast<int>(s.Int(6)),
+                  s.Double(7),
+                  static_cast<int>(s.Int(8)),
+                  static_cast<int>(s.Int(9))};
+    t.timing = {t.frames_shown, t.frames_dropped, s.Double(10),
+                s.Double(11),   s.Double(12),     static_cast<int>(s.Int(13))};
+    t.repeat_of = static_cast<int>(s.Int(14));
+    t.superseded = s.Int(15) != 0;
+    if (include_superseded || !t.superseded) out.push_back(t);
+  }
   return out;
 }
 

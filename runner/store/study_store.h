@@ -15,11 +15,25 @@ struct sqlite3;
 
 namespace facestudy::store {
 
-inline constexpr int kSchemaVersion = 1;
+// 2: planned_trials.repeat_of; per-trial work and interval figures, timestamp source and
+// decoder underruns in frame_timing; pair size and timestamp source in sessions.
+inline constexpr int kSchemaVersion = 2;
 
 struct SessionInfo {
   std::string machine, driver, timing_mode, program_version;
   double measured_refresh_hz = 0;
+  std::string timestamp_source = {};  // "GLX_OML_sync_control" or "glFinish + steady clock"
+  double pair_width_deg = 0;          // as shown (0: fitted to the window, size unknown)
+};
+
+// How the frames of one trial went (the presenter's measurements).
+struct FrameTiming {
+  int frames_shown = 0;       // refreshes (swaps) from the first frame to the response
+  int frames_dropped = 0;     // refreshes missed: intervals > 1.5 periods, or MSC jumps
+  double work_ms_median = 0;  // upload + draw + swap call per refresh, without waiting
+  double work_ms_max = 0;
+  double interval_ms_max = 0;  // longest swap-to-swap interval
+  int decoder_underruns = 0;   // times a movie frame was not decoded in time
 };
 
 struct TrialRecord {
@@ -29,6 +43,9 @@ struct TrialRecord {
   int chose_a = 0;
   double rt_s = 0;
   int frames_shown = 0, frames_dropped = 0;
+  FrameTiming timing = {};  // frames_shown / frames_dropped above mirror it
+  int repeat_of = 0;        // the trial this one repeats (0: an original trial)
+  bool superseded = false;  // a later repeat replaces this trial (it dropped frames)
 };
 
 class StudyStore {
@@ -46,19 +63,25 @@ class StudyStore {
 
   bool HasParticipant(const std::string& id) const;
   bool IsFinished(const std::string& id) const;
-  // Writes the plan if the participant has none; otherwise checks it is identical.
+  // Writes the plan if the participant has none; otherwise checks that the stored plan,
+  // without the repeats added during sessions, is identical.
   void SavePlan(const std::string& participant, const std::vector<schedule::PlannedTrial>& plan);
   std::vector<schedule::PlannedTrial> Plan(const std::string& participant) const;
   // 1-based index of the first planned trial without a response, or plan size + 1.
   int FirstUnanswered(const std::string& participant) const;
   long long StartSession(const std::string& participant, const SessionInfo& info);
   // One transaction: the response and its frame timing. Throws if already recorded.
-  void RecordTrial(long long session, const TrialRecord& t);
+  // With `repeat` the same transaction plans a repeat of the trial at the end of its
+  // block (later trials move one place on); the answered trial is then superseded.
+  void RecordTrial(long long session, const TrialRecord& t, bool repeat = false);
+  // How many times the trial's original has been repeated so far (0 for none).
+  int RepeatCount(const std::string& participant, int trial) const;
   void SaveAnswers(const std::string& participant,
                    const std::map<std::string, std::string>& answers);
   void Finish(const std::string& participant, long long session);
 
-  std::vector<TrialRecord> Trials() const;
+  // Answered trials in presentation order; superseded ones only when asked for.
+  std::vector<TrialRecord> Trials(bool include_superseded = false) const;
   std::vector<std::string> Participants() const;
   std::map<std::string, std::map<std::string, std::string>> Answers() const;
 

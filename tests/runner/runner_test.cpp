@@ -5,9 +5,12 @@
 #include <map>
 
 #include "facestudy/common/input_error.h"
+#include "runner/export/study_export.h"
 #include "runner/protocol/protocol.h"
 #include "runner/schedule/schedule.h"
 #include "runner/store/study_store.h"
+
+#include <sqlite3.h>
 
 namespace facestudy {
 namespace {
@@ -136,6 +139,97 @@ TEST_F(StoreTest, ResumesAtTheFirstUnansweredTrialAndNeverRecordsTwice) {
   auto changed = plan;
   changed[0].a_left = !changed[0].a_left;
   EXPECT_THROW(s.SavePlan("P01", changed), InputError);
+}
+
+TEST_F(StoreTest, RepeatsATrialWithDropsAtTheEndOfItsBlock) {
+  const protocol::Protocol p = Resolved(Write("p.toml", kProtocol));
+  const auto plan = schedule::MakeSchedule(p, "P01");  // 6 blocks x 4 pairs
+  store::StudyStore s(dir_);
+  s.SavePlan("P01", plan);
+  const long long session = s.StartSession("P01", {"test", "none", "paced", "0", 60});
+  auto record = [&](const schedule::PlannedTrial& t, int dropped, bool repeat) {
+    store::TrialRecord r{"P01", t.expression,     t.block, t.index, t.a_left,
+                         true,  t.a_left ? 1 : 0, 0.8,     90,      dropped};
+    r.repeat_of = t.repeat_of;
+    s.RecordTrial(session, r, repeat);
+  };
+  record(plan[0], 0, false);
+  record(plan[1], 3, true);  // trial 2 dropped frames: repeated after trial 4
+  auto now = s.Plan("P01");
+  ASSERT_EQ(now.size(), 25u);
+  EXPECT_EQ(now[4].index, 5);
+  EXPECT_EQ(now[4].block, 1);
+  EXPECT_EQ(now[4].repeat_of, 2);
+  EXPECT_EQ(now[4].expression, plan[1].expression);
+  EXPECT_EQ(now[4].a_left, plan[1].a_left);
+  EXPECT_EQ(now[5].expression, plan[4].expression);  // block 2 moved one place on
+  EXPECT_EQ(now[5].block, 2);
+  EXPECT_EQ(s.FirstUnanswered("P01"), 3);
+  EXPECT_EQ(s.RepeatCount("P01", 2), 1);
+  record(now[2], 0, false);
+  record(now[3], 0, false);
+  record(now[4], 1, true);  // the repeat dropped frames too: repeated once more
+  now = s.Plan("P01");
+  ASSERT_EQ(now.size(), 26u);
+  EXPECT_EQ(now[5].repeat_of, 2);
+  EXPECT_EQ(s.RepeatCount("P01", 6), 2);
+  record(now[5], 0, false);
+  // Valid trials: 1, 3, 4 and the second repeat (6); 2 and 5 are superseded.
+  const auto valid = s.Trials();
+  ASSERT_EQ(valid.size(), 4u);
+  EXPECT_EQ(valid[3].trial, 6);
+  EXPECT_EQ(valid[3].repeat_of, 2);
+  const auto all = s.Trials(true);
+  ASSERT_EQ(all.size(), 6u);
+  EXPECT_TRUE(all[1].superseded);
+  EXPECT_TRUE(all[4].superseded);
+  EXPECT_FALSE(all[5].superseded);
+  // The schedule still matches the stored plan once the repeats are set aside.
+  EXPECT_NO_THROW(s.SavePlan("P01", plan));
+  // trials.csv holds the valid trials only; the BIDS file all of them, marked.
+  exporting::ExportStudy(s, dir_ / "out");
+  std::ifstream csv(dir_ / "out" / "trials.csv");
+  int lines = 0;
+  for (std::string l; std::getline(csv, l);) ++lines;
+  EXPECT_EQ(lines, 5);
+}
+
+TEST_F(StoreTest, MigratesASchemaOneDatabase) {
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open((dir_ / "study.sqlite").c_str(), &db), SQLITE_OK);
+    const char* v1 = R"(
+CREATE TABLE schema_version (version INTEGER NOT NULL); INSERT INTO schema_version VALUES (1);
+CREATE TABLE study (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE participants (id TEXT PRIMARY KEY, created TEXT NOT NULL DEFAULT (datetime('now')),
+  finished INTEGER NOT NULL DEFAULT 0);
+CREATE TABLE sessions (id INTEGER PRIMARY KEY AUTOINCREMENT, participant TEXT NOT NULL, started TEXT NOT NULL
+  DEFAULT (datetime('now')), ended TEXT, machine TEXT, driver TEXT, measured_refresh_hz REAL, timing_mode TEXT,
+  program_version TEXT);
+CREATE TABLE planned_trials (participant TEXT NOT NULL, trial INTEGER NOT NULL, block INTEGER NOT NULL,
+  expression TEXT NOT NULL, a_left INTEGER NOT NULL, PRIMARY KEY (participant, trial));
+CREATE TABLE responses (participant TEXT NOT NULL, trial INTEGER NOT NULL, session INTEGER NOT NULL,
+  response_left INTEGER NOT NULL, chose_a INTEGER NOT NULL, rt_s REAL NOT NULL, recorded TEXT NOT NULL
+  DEFAULT (datetime('now')), PRIMARY KEY (participant, trial));
+CREATE TABLE frame_timing (participant TEXT NOT NULL, trial INTEGER NOT NULL, frames_shown INTEGER NOT NULL,
+  frames_dropped INTEGER NOT NULL, PRIMARY KEY (participant, trial));
+CREATE TABLE answers (participant TEXT NOT NULL, item TEXT NOT NULL, value TEXT NOT NULL,
+  PRIMARY KEY (participant, item));
+INSERT INTO participants (id) VALUES ('P01');
+INSERT INTO planned_trials VALUES ('P01', 1, 1, 'A1', 1);
+INSERT INTO sessions (participant) VALUES ('P01');
+INSERT INTO responses (participant, trial, session, response_left, chose_a, rt_s) VALUES ('P01', 1, 1, 1, 1, 0.5);
+INSERT INTO frame_timing VALUES ('P01', 1, 45, 0);
+)";
+    ASSERT_EQ(sqlite3_exec(db, v1, nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(db);
+  }
+  store::StudyStore s(dir_);
+  const auto trials = s.Trials();
+  ASSERT_EQ(trials.size(), 1u);
+  EXPECT_EQ(trials[0].frames_shown, 45);
+  EXPECT_EQ(trials[0].repeat_of, 0);
+  EXPECT_NO_THROW(s.StartSession("P01", {"test", "none", "paced", "0", 60, "glFinish", 17.0}));
 }
 
 }  // namespace
