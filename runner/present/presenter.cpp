@@ -11,11 +11,14 @@
 #include <deque>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <thread>
 #include <vector>
 
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/version.h"
+#include "runner/playback/clip_stream.h"
+#include "runner/present/swap_clock.h"
 #include "runner/schedule/schedule.h"
 #include "stimuli/video/h264_writer.h"
 
@@ -23,7 +26,9 @@ namespace facestudy::present {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-constexpr int kW = 960, kH = 640;
+constexpr int kW = 960, kH = 640;  // the text screen's size, pixels
+constexpr int kRingFrames = 12;    // movie frames decoded ahead of display, per clip
+constexpr int kMaxRepeats = 2;     // repeats of one trial for dropped frames, at most
 
 struct KeyEvent {
   int key;
@@ -55,7 +60,7 @@ int KeyCode(const std::string& name) {
   return GLFW_KEY_UNKNOWN;
 }
 
-// Text in DejaVu Sans, word-wrapped, white on the background, as a kW x kH RGB image.
+// Text in DejaVu Sans, word-wrapped, white on the background, as a kW x kH RGBA image.
 class TextRenderer {
  public:
   TextRenderer() {
@@ -71,10 +76,11 @@ class TextRenderer {
         !stbtt_InitFont(&info_, reinterpret_cast<const unsigned char*>(font_.data()), 0))
       throw InputError("font", 0, "DejaVu Sans not found: apt-get install fonts-dejavu-core");
   }
+  // BGRA, rows top-down (text is white: only the background's order matters).
   std::vector<uint8_t> Render(const std::string& text, const double bg[3]) const {
-    std::vector<uint8_t> rgb(static_cast<size_t>(kW) * kH * 3);
-    for (size_t i = 0; i < rgb.size(); i += 3)
-      for (int c = 0; c < 3; ++c) rgb[i + c] = static_cast<uint8_t>(bg[c] * 255);
+    std::vector<uint8_t> rgb(static_cast<size_t>(kW) * kH * 4, 255);
+    for (size_t i = 0; i < rgb.size(); i += 4)
+      for (int c = 0; c < 3; ++c) rgb[i + 2 - c] = static_cast<uint8_t>(bg[c] * 255);
     const float scale = stbtt_ScaleForPixelHeight(&info_, 26);
     int ascent, descent, gap;
     stbtt_GetFontVMetrics(&info_, &ascent, &descent, &gap);
@@ -121,7 +127,7 @@ class TextRenderer {
             const int px = x + xo + i, py = y + yo + j;
             if (px < 0 || py < 0 || px >= kW || py >= kH) continue;
             const double a = bm[j * w + i] / 255.0;
-            uint8_t* d = &rgb[(static_cast<size_t>(py) * kW + px) * 3];
+            uint8_t* d = &rgb[(static_cast<size_t>(py) * kW + px) * 4];
             for (int c = 0; c < 3; ++c) d[c] = static_cast<uint8_t>(d[c] * (1 - a) + 255 * a);
           }
         stbtt_FreeBitmap(bm, nullptr);
@@ -146,9 +152,62 @@ const char* kFs =
     "#version 330 core\nin vec2 uv; out vec4 c; uniform sampler2D t; void main(){ c = texture(t, "
     "uv); }\n";
 
+double Seconds(Clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
+Clock::duration Duration(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+struct SwapTime {
+  Clock::time_point time;
+  int64_t msc = -1;  // refresh counter (GLX_OML_sync_control), -1 without
+};
+
+// The pair's size on screen, in framebuffer pixels, from degrees of visual angle.
+struct PairSize {
+  double width_px = 0;   // 0: fit to the window
+  double shown_deg = 0;  // what the participant sees (0: unknown)
+  std::string note;      // why the size differs from the protocol's, if it does
+};
+
+PairSize SizeFromVisualAngle(const protocol::Protocol& p, GLFWmonitor* monitor, int fb_w, int fb_h,
+                             int win_w, double pair_aspect) {
+  PairSize s;
+  if (p.pair_width_deg <= 0) return s;
+  int wmm = 0, hmm = 0;
+  glfwGetMonitorPhysicalSize(monitor, &wmm, &hmm);
+  const GLFWvidmode* mode = glfwGetVideoMode(monitor);
+  const double monitor_mm = p.monitor_width_mm > 0 ? p.monitor_width_mm : wmm;
+  if (monitor_mm <= 0 || !mode) {
+    s.note =
+        "the monitor does not report its size; set monitor_width_mm in [display]: the pair "
+        "is fitted to the window";
+    return s;
+  }
+  // Screen pixels per mm, then framebuffer pixels (HiDPI) per screen pixel.
+  const double px_per_mm = mode->width / monitor_mm * (win_w > 0 ? double(fb_w) / win_w : 1.0);
+  const double d_mm = p.viewing_distance_cm * 10;
+  const double width_mm = 2 * d_mm * std::tan(p.pair_width_deg * M_PI / 360);
+  s.width_px = width_mm * px_per_mm;
+  const double fit = std::min(double(fb_w), double(fb_h) * pair_aspect);
+  if (s.width_px > fit) {
+    char b[256];
+    std::snprintf(b, sizeof b,
+                  "%.1f degrees need %.0f px, the window has %.0f: the pair is shown smaller",
+                  p.pair_width_deg, s.width_px, fit);
+    s.note = b;
+    s.width_px = fit;
+  }
+  s.shown_deg = 2 * std::atan(s.width_px / px_per_mm / 2 / d_mm) * 180 / M_PI;
+  return s;
+}
+
 class Screen {
  public:
-  Screen(const protocol::Protocol& p, Events* events) : p_(p) {
+  // clip_w x clip_h: the size of every clip (checked before), pixels.
+  Screen(const protocol::Protocol& p, Events* events, int clip_w, int clip_h)
+      : p_(p), clip_w_(clip_w), clip_h_(clip_h) {
     if (!glfwInit())
       throw InputError(
           "display", 0,
@@ -157,7 +216,8 @@ class Screen {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
-    GLFWmonitor* monitor = p.fullscreen ? glfwGetPrimaryMonitor() : nullptr;
+    GLFWmonitor* primary = glfwGetPrimaryMonitor();
+    GLFWmonitor* monitor = p.fullscreen ? primary : nullptr;
     int w = kW, h = kH;
     if (monitor) {
       const GLFWvidmode* mode = glfwGetVideoMode(monitor);
@@ -176,95 +236,151 @@ class Screen {
     glfwSetKeyCallback(window_, OnKey);
     glfwSetCharCallback(window_, OnChar);
     driver_ = std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+    swap_clock_ = SwapClock::ForWindow(window_);
+    int fw, fh, ww, wh;
+    glfwGetFramebufferSize(window_, &fw, &fh);
+    glfwGetWindowSize(window_, &ww, &wh);
+    if (primary) size_ = SizeFromVisualAngle(p, primary, fw, fh, ww, 2.0 * clip_w / clip_h);
     const GLuint vs = glCreateShader(GL_VERTEX_SHADER), fs = glCreateShader(GL_FRAGMENT_SHADER);
     glShaderSource(vs, 1, &kVs, nullptr), glCompileShader(vs);
     glShaderSource(fs, 1, &kFs, nullptr), glCompileShader(fs);
     program_ = glCreateProgram();
     glAttachShader(program_, vs), glAttachShader(program_, fs), glLinkProgram(program_);
+    glDeleteShader(vs), glDeleteShader(fs);
+    rect_ = glGetUniformLocation(program_, "rect");
     const float quad[] = {0, 0, 1, 0, 0, 1, 1, 1};
     glGenVertexArrays(1, &vao_);
     glBindVertexArray(vao_);
-    GLuint vbo;
-    glGenBuffers(1, &vbo);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glGenBuffers(1, &vbo_);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
     glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
     glEnableVertexAttribArray(0);
     glGenTextures(3, tex_);
     for (int i = 0; i < 3; ++i) {
+      // Shown at exactly its own size a clip is copied pixel for pixel (and llvmpipe
+      // draws nearest sampling 30 % faster); any other size is filtered.
+      const GLint filter = std::abs(Scale(i < 2, fw, fh) - 1.0) < 1e-9 ? GL_NEAREST : GL_LINEAR;
       glBindTexture(GL_TEXTURE_2D, tex_[i]);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, i == 2 ? kW : 480, kH, 0, GL_RGB, GL_UNSIGNED_BYTE,
-                   nullptr);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, i == 2 ? kW : clip_w_, i == 2 ? kH : clip_h_, 0,
+                   GL_BGRA, GL_UNSIGNED_BYTE, nullptr);
     }
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   }
   ~Screen() {
+    glDeleteTextures(3, tex_);
+    glDeleteBuffers(1, &vbo_);
+    glDeleteVertexArrays(1, &vao_);
+    glDeleteProgram(program_);
     glfwDestroyWindow(window_);
     glfwTerminate();
   }
-  // Measures >= 50 refresh intervals with swap interval 1.
+  // Measures `intervals` (>= 50) refresh intervals with swap interval 1.
   void SyncTest(int intervals, double* mean_s, double* sd_s) {
     std::vector<double> dt;
-    auto last = Clock::now();
+    SwapTime last{};
     for (int i = 0; i <= intervals; ++i) {
-      glClearColor(p_.background[0], p_.background[1], p_.background[2], 1);
+      glClearColor(static_cast<float>(p_.background[0]), static_cast<float>(p_.background[1]),
+                   static_cast<float>(p_.background[2]), 1);
       glClear(GL_COLOR_BUFFER_BIT);
-      glfwSwapBuffers(window_);
-      glFinish();
-      const auto now = Clock::now();
-      if (i > 0) dt.push_back(std::chrono::duration<double>(now - last).count());
+      const SwapTime now = Swap();
+      if (i > 0) dt.push_back(Seconds(now.time - last.time));
       last = now;
     }
     double m = 0, v = 0;
-    for (double x : dt) m += x / dt.size();
-    for (double x : dt) v += (x - m) * (x - m) / (dt.size() - 1);
+    for (double x : dt) m += x / static_cast<double>(dt.size());
+    for (double x : dt) v += (x - m) * (x - m) / static_cast<double>(dt.size() - 1);
     *mean_s = m, *sd_s = std::sqrt(v);
   }
-  void Upload(int which, const std::vector<uint8_t>& rgb) {
+  // Texture 0 / 1: the left / right clip (clip_w x clip_h); 2: a text screen (kW x kH).
+  // BGRA, rows top-down: the layout drivers, llvmpipe included, copy and sample without
+  // conversion.
+  void Upload(int which, const std::vector<uint8_t>& bgra) {
     glBindTexture(GL_TEXTURE_2D, tex_[which]);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, which == 2 ? kW : 480, kH, GL_RGB, GL_UNSIGNED_BYTE,
-                    rgb.data());
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, which == 2 ? kW : clip_w_, which == 2 ? kH : clip_h_,
+                    GL_BGRA, GL_UNSIGNED_BYTE, bgra.data());
   }
-  // Draws the pair (0, 1) or the text (2), fitted into the window keeping the aspect.
+  // Draws the pair (textures 0, 1) at its size in degrees, or fitted; or the text (2).
   void Draw(bool pair) {
     int fw, fh;
     glfwGetFramebufferSize(window_, &fw, &fh);
     glViewport(0, 0, fw, fh);
-    glClearColor(p_.background[0], p_.background[1], p_.background[2], 1);
+    glClearColor(static_cast<float>(p_.background[0]), static_cast<float>(p_.background[1]),
+                 static_cast<float>(p_.background[2]), 1);
     glClear(GL_COLOR_BUFFER_BIT);
     glUseProgram(program_);
     glBindVertexArray(vao_);
-    const double s = std::min(fw / double(kW), fh / double(kH));
-    const float w = static_cast<float>(2 * kW * s / fw), h = static_cast<float>(2 * kH * s / fh);
-    const GLint rect = glGetUniformLocation(program_, "rect");
+    const double cw = pair ? 2.0 * clip_w_ : kW, ch = pair ? clip_h_ : kH;
+    const double s = Scale(pair, fw, fh);
+    const float w = static_cast<float>(2 * cw * s / fw), h = static_cast<float>(2 * ch * s / fh);
     if (pair) {
       for (int i = 0; i < 2; ++i) {
         glBindTexture(GL_TEXTURE_2D, tex_[i]);
-        glUniform4f(rect, -w / 2 + i * w / 2, -h / 2, w / 2, h);
+        glUniform4f(rect_, -w / 2 + static_cast<float>(i) * w / 2, -h / 2, w / 2, h);
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
       }
     } else {
       glBindTexture(GL_TEXTURE_2D, tex_[2]);
-      glUniform4f(rect, -w / 2, -h / 2, w, h);
+      glUniform4f(rect_, -w / 2, -h / 2, w, h);
       glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     }
   }
-  Clock::time_point Swap() {
+  // Framebuffer pixels per image pixel: the pair at its size in degrees, or fitted.
+  double Scale(bool pair, int fw, int fh) const {
+    const double cw = pair ? 2.0 * clip_w_ : kW, ch = pair ? clip_h_ : kH;
+    if (pair && size_.width_px > 0) return size_.width_px / cw;
+    return std::min(fw / cw, fh / ch);
+  }
+  // Swaps and waits for the swap to complete: the OML time of the vertical blank where
+  // the driver offers it, else glFinish and the steady clock.
+  SwapTime Swap() {
     glfwSwapBuffers(window_);
+    SwapTime t;
+    if (swap_clock_ && swap_clock_->WaitForSwaps(&t.time, &t.msc)) return t;
     glFinish();
-    return Clock::now();
+    t.time = Clock::now();
+    t.msc = -1;
+    return t;
   }
   void Poll() { glfwPollEvents(); }
+  // Handles events (keys get their timestamps in the callbacks) until `deadline`.
+  void WaitEventsUntil(Clock::time_point deadline) {
+    // glfwWaitEventsTimeout may wake a little late; the last 1.5 ms is slept precisely.
+    while (true) {
+      const double left = Seconds(deadline - Clock::now());
+      if (left <= 1.5e-3) break;
+      glfwWaitEventsTimeout(left - 1.5e-3);
+    }
+    glfwPollEvents();
+    std::this_thread::sleep_until(deadline);
+  }
   bool Closed() const { return glfwWindowShouldClose(window_); }
   const std::string& driver() const { return driver_; }
+  std::string timestamp_source() const {
+    return swap_clock_ ? "GLX_OML_sync_control" : "glFinish + steady clock";
+  }
+  const PairSize& pair_size() const { return size_; }
 
  private:
   const protocol::Protocol& p_;
+  int clip_w_, clip_h_;
   GLFWwindow* window_ = nullptr;
-  GLuint program_ = 0, vao_ = 0, tex_[3] = {0, 0, 0};
+  GLuint program_ = 0, vao_ = 0, vbo_ = 0, tex_[3] = {0, 0, 0};
+  GLint rect_ = -1;
   std::string driver_;
+  std::unique_ptr<SwapClock> swap_clock_;
+  PairSize size_;
+};
+
+// The two clips of a trial, decoding ahead of display.
+struct PairStreams {
+  std::string expression;
+  bool a_left = false;
+  std::unique_ptr<playback::ClipStream> left, right;
 };
 
 }  // namespace
@@ -274,19 +390,33 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
   if (store.IsFinished(o.participant) && !o.allow_finished)
     throw InputError(o.participant, 0,
                      "has already finished this study (pass --again to run more)");
-  // Every stimulus is opened and checked before anything is shown.
+  // Every stimulus is opened and decoded before anything is shown; all clips must have
+  // one size, so both sides of every pair are drawn at the same scale.
+  std::map<std::string, int> movie_frames;
+  int clip_w = 0, clip_h = 0;
   for (const auto& pair : p.pairs)
     for (const auto& m : {pair.movie_a, pair.movie_b}) {
       const video::MovieInfo info = video::ProbeMovie(p.stimuli / m);
       if (info.frames < 1) throw InputError((p.stimuli / m).string(), 0, "has no decodable frames");
+      if (clip_w == 0) clip_w = info.width, clip_h = info.height;
+      if (info.width != clip_w || info.height != clip_h)
+        throw InputError((p.stimuli / m).string(), 0,
+                         "is " + std::to_string(info.width) + " x " + std::to_string(info.height) +
+                             " pixels; the other clips are " + std::to_string(clip_w) + " x " +
+                             std::to_string(clip_h));
+      movie_frames[m] = info.frames;
     }
-  const auto plan = schedule::MakeSchedule(p, o.participant);
-  store.SavePlan(o.participant, plan);
+  store.SavePlan(o.participant, schedule::MakeSchedule(p, o.participant));
+  auto plan = store.Plan(o.participant);  // with the repeats planned in earlier sessions
   Events events;
-  Screen screen(p, &events);
+  Screen screen(p, &events, clip_w, clip_h);
   TextRenderer text;
   SessionSummary sum;
   sum.driver = screen.driver();
+  sum.timestamp_source = screen.timestamp_source();
+  sum.pair_width_deg = screen.pair_size().shown_deg;
+  if (!screen.pair_size().note.empty())
+    std::fprintf(stderr, "facestudy: warning: pair size: %s\n", screen.pair_size().note.c_str());
   const double period = 1.0 / p.refresh_hz;
   double mean = 0, sd = 0;
   screen.SyncTest(60, &mean, &sd);
@@ -304,16 +434,23 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
                  mean * 1e3, sd * 1e3, period * 1e3);
   }
   const long long session = store.StartSession(
-      o.participant, {"", sum.driver, sum.timing_mode, kVersion, sum.measured_refresh_hz});
+      o.participant, {"", sum.driver, sum.timing_mode, kVersion, sum.measured_refresh_hz,
+                      sum.timestamp_source, sum.pair_width_deg});
 
+  // Paced mode: swaps at the nominal rate by the clock, handling events (and so
+  // timestamping keys) while waiting. With vsync the swap itself waits for the refresh.
   auto next_time = Clock::now();
+  double swap_call_s = 0;  // duration of the last swap call (paced: the driver's work)
   auto swap_paced = [&]() {
     if (!vsync) {
-      next_time +=
-          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period));
-      std::this_thread::sleep_until(next_time);
+      next_time += Duration(period);
+      if (next_time < Clock::now() - Duration(period)) next_time = Clock::now();  // fell behind
+      screen.WaitEventsUntil(next_time);
     }
-    return screen.Swap();
+    const auto t0 = Clock::now();
+    const SwapTime t = screen.Swap();
+    swap_call_s = Seconds(Clock::now() - t0);
+    return t;
   };
   // One poll for a key (any key when `accepted` is empty); a pending autopilot key is
   // pressed once its delay after `shown` has passed. Returns GLFW_KEY_UNKNOWN for none yet.
@@ -321,8 +458,7 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
                       Clock::time_point shown) -> KeyEvent {
     screen.Poll();
     if (screen.Closed()) return {GLFW_KEY_ESCAPE, Clock::now()};
-    if (!auto_key.empty() && Clock::now() >= shown + std::chrono::duration_cast<Clock::duration>(
-                                                         std::chrono::duration<double>(delay))) {
+    if (!auto_key.empty() && Clock::now() >= shown + Duration(delay)) {
       events.keys.push_back({KeyCode(auto_key), Clock::now()});
       auto_key.clear();
     }
@@ -338,7 +474,7 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
   auto show_text = [&](const std::string& t) {
     screen.Upload(2, text.Render(t, p.background));
     screen.Draw(false);
-    return swap_paced();
+    return swap_paced().time;
   };
   // A text screen until a key; Escape pauses, Escape again quits.
   auto text_screen = [&](const std::string& t, const std::vector<int>& accepted,
@@ -371,9 +507,28 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
     }
   };
 
+  // The clips of a planned trial, opened (decoding starts at once on two threads).
+  auto open_pair = [&](const schedule::PlannedTrial& tr) {
+    const protocol::Pair* pair = nullptr;
+    for (const auto& q : p.pairs)
+      if (q.expression == tr.expression) pair = &q;
+    if (!pair) throw InputError(p.file.string(), 0, "no pair for expression " + tr.expression);
+    // Both loop over the shorter clip's frames, so they stay frame-locked.
+    const int n = std::min(movie_frames[pair->movie_a], movie_frames[pair->movie_b]);
+    auto streams = std::make_unique<PairStreams>();
+    streams->expression = tr.expression, streams->a_left = tr.a_left;
+    streams->left = std::make_unique<playback::ClipStream>(
+        p.stimuli / (tr.a_left ? pair->movie_a : pair->movie_b), n, kRingFrames);
+    streams->right = std::make_unique<playback::ClipStream>(
+        p.stimuli / (tr.a_left ? pair->movie_b : pair->movie_a), n, kRingFrames);
+    return streams;
+  };
+
   const int left_key = KeyCode(p.key_left), right_key = KeyCode(p.key_right);
   const int fpm = p.frames_per_movie_frame();
   const int first = store.FirstUnanswered(o.participant);
+  std::unique_ptr<PairStreams> prefetched;
+  if (first <= static_cast<int>(plan.size())) prefetched = open_pair(plan[first - 1]);
   if (first <= static_cast<int>(plan.size()) &&
       text_screen(first == 1 ? p.instructions_start : "Welcome back. Press any key to continue.",
                   {}, "") == GLFW_KEY_ESCAPE) {
@@ -387,53 +542,68 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
       sum.quit_early = true;
       return sum;
     }
-    const protocol::Pair* pair = nullptr;
-    for (const auto& q : p.pairs)
-      if (q.expression == tr.expression) pair = &q;
-    std::vector<std::vector<uint8_t>> fa, fb;
-    video::ProbeMovie(p.stimuli / pair->movie_a, &fa);
-    video::ProbeMovie(p.stimuli / pair->movie_b, &fb);
-    const auto& left = tr.a_left ? fa : fb;
-    const auto& right = tr.a_left ? fb : fa;
-    const int n = static_cast<int>(std::min(left.size(), right.size()));
-    Clock::time_point onset{}, last{};
+    std::unique_ptr<PairStreams> streams;
+    if (prefetched && prefetched->expression == tr.expression && prefetched->a_left == tr.a_left)
+      streams = std::move(prefetched);
+    else
+      streams = open_pair(tr);
+    prefetched.reset();
+    streams->left->WaitFilled(kRingFrames);
+    streams->right->WaitFilled(kRingFrames);
+    SwapTime onset{}, last{};
     int dropped = 0, refreshes = 0;
+    double interval_max = 0;
+    std::vector<double> work_ms;
     KeyEvent key{GLFW_KEY_UNKNOWN, {}};
     double delay = 0;
     std::string auto_key =
         o.autopilot ? o.autopilot("trial", tr.a_left, tr.expression, &delay) : "";
     next_time = Clock::now();
+    events.keys.clear();
     while (true) {
+      const auto work_start = Clock::now();
       if (refreshes % fpm == 0) {
-        const int k = (refreshes / fpm) % n;  // exact wrap: frame n-1 is followed by frame 0
-        screen.Upload(0, left[k]);
-        screen.Upload(1, right[k]);
+        // Frame k of both clips in the same swap; the streams wrap n-1 -> 0 exactly.
+        screen.Upload(0, streams->left->Pop());
+        screen.Upload(1, streams->right->Pop());
       }
       screen.Draw(true);
-      const auto when = swap_paced();
-      if (refreshes == 0)
+      const double draw_s = Seconds(Clock::now() - work_start);
+      const SwapTime when = swap_paced();
+      // Work per refresh: upload, draw and, when paced, the swap call (with vsync the
+      // swap call includes the wait for the refresh and is left out).
+      work_ms.push_back(1e3 * (draw_s + (vsync ? 0 : swap_call_s)));
+      if (refreshes == 0) {
         onset = when;
-      else if (std::chrono::duration<double>(when - last).count() > 1.5 * period)
-        dropped += static_cast<int>(
-                       std::lround(std::chrono::duration<double>(when - last).count() / period)) -
-                   1;
+      } else {
+        const double dt = Seconds(when.time - last.time);
+        interval_max = std::max(interval_max, dt);
+        if (when.msc >= 0 && last.msc >= 0)
+          dropped += static_cast<int>(std::max<int64_t>(0, when.msc - last.msc - 1));
+        else if (dt > 1.5 * period)
+          dropped += static_cast<int>(std::lround(dt / period)) - 1;
+      }
       last = when;
       ++refreshes;
-      screen.Poll();
-      if (!auto_key.empty() && when >= onset + std::chrono::duration_cast<Clock::duration>(
-                                                   std::chrono::duration<double>(delay))) {
+      if (vsync) screen.Poll();  // paced: events were handled while waiting
+      if (!auto_key.empty() && when.time >= onset.time + Duration(delay)) {
         events.keys.push_back({KeyCode(auto_key), Clock::now()});
         auto_key.clear();
       }
       while (!events.keys.empty() && key.key == GLFW_KEY_UNKNOWN) {
         const KeyEvent k = events.keys.front();
         events.keys.pop_front();
+        if (k.time < onset.time) continue;  // pressed before the first frame was shown
         if (k.key == left_key || k.key == right_key || k.key == GLFW_KEY_ESCAPE) key = k;
       }
       if (screen.Closed()) key = {GLFW_KEY_ESCAPE, Clock::now()};
       if (key.key != GLFW_KEY_UNKNOWN) break;
     }
+    // The next trial's clips start decoding now, while this one is stored.
+    if (key.key != GLFW_KEY_ESCAPE && t < static_cast<int>(plan.size()))
+      prefetched = open_pair(plan[t]);
     if (key.key == GLFW_KEY_ESCAPE) {
+      streams.reset();
       if (text_screen("Paused. Press Escape again to quit (everything so far is saved), any other "
                       "key to repeat this trial.",
                       {}, "") == GLFW_KEY_ESCAPE) {
@@ -444,11 +614,42 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
       continue;
     }
     const bool response_left = key.key == left_key;
-    const double rt = std::chrono::duration<double>(key.time - onset).count();
-    store.RecordTrial(session,
-                      {o.participant, tr.expression, tr.block, tr.index, tr.a_left, response_left,
-                       response_left == tr.a_left ? 1 : 0, rt, refreshes, dropped});
+    // Keys pressed before the first frame were left out above, so rt >= 0.
+    const double rt = Seconds(key.time - onset.time);
+    store::TrialRecord rec{o.participant,
+                           tr.expression,
+                           tr.block,
+                           tr.index,
+                           tr.a_left,
+                           response_left,
+                           response_left == tr.a_left ? 1 : 0,
+                           rt,
+                           refreshes,
+                           dropped};
+    std::sort(work_ms.begin(), work_ms.end());
+    rec.timing = {refreshes,
+                  dropped,
+                  work_ms[work_ms.size() / 2],
+                  work_ms.back(),
+                  1e3 * interval_max,
+                  streams->left->underruns() + streams->right->underruns()};
+    rec.repeat_of = tr.repeat_of;
+    const bool repeat = p.repeat_dropped_trials && dropped > 0 &&
+                        store.RepeatCount(o.participant, tr.index) < kMaxRepeats;
+    store.RecordTrial(session, rec, repeat);
+    if (repeat) {
+      std::fprintf(stderr,
+                   "facestudy: trial %d (%s) dropped %d frame(s): shown again at the end of "
+                   "block %d\n",
+                   tr.index, tr.expression.c_str(), dropped, tr.block);
+      plan = store.Plan(o.participant);
+      ++sum.repeated_trials;
+      prefetched.reset();  // the next planned trial may have changed
+      if (t < static_cast<int>(plan.size())) prefetched = open_pair(plan[t]);
+    }
     sum.dropped_frames += dropped;
+    sum.max_work_ms = std::max(sum.max_work_ms, rec.timing.work_ms_max);
+    sum.work_ms_medians.push_back(rec.timing.work_ms_median);
     ++sum.trials;
   }
   // The questionnaire.

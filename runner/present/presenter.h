@@ -5,17 +5,25 @@
 // the protocol's refresh rate, and records timing = "paced" (--strict refuses to run).
 // Both clips of a pair are shown side by side in lockstep, frame k of both in the same
 // swap, each movie frame held for refresh/fps refreshes, looping with an exact wrap until
-// a left or right key. Every swap is timestamped; an interval over 1.5 periods counts as a
-// dropped frame for the trial. Keys are timestamped in the event callback on the same
-// clock; the reaction time runs from the onset of the trial's first frame. Instructions,
-// block breaks and the questionnaire are text on screen (DejaVu Sans). Escape pauses;
-// quitting keeps every recorded trial.
-// Not implemented: decoding on background threads into ring buffers (a trial's two clips
-// are decoded before it starts), GLX_OML_sync_control timestamps, visual-angle sizing.
+// a left or right key. Each clip is decoded on its own thread into a ring buffer ahead of
+// display (runner/playback); the next trial's clips start decoding at the response. The
+// pair is sized in degrees of visual angle when the protocol gives pair_width_deg and
+// viewing_distance_cm (the monitor's width from GLFW or monitor_width_mm), else fitted.
+// Every swap is timestamped: GLX_OML_sync_control's UST/MSC where the driver offers it
+// (MSC jumps count dropped refreshes), else glFinish plus the steady clock (an interval
+// over 1.5 periods counts). A trial with drops is flagged and, when the protocol says
+// repeat_dropped_trials, shown again at the end of its block (at most twice). Keys are
+// timestamped in the event callback on the same clock; in paced mode events are handled
+// while waiting for the next swap, so a key's time is exact to the event loop's wake-up;
+// with vsync they are handled after each swap, up to one refresh late. The reaction time
+// runs from the onset of the trial's first frame. Instructions, block breaks and the
+// questionnaire are text on screen (DejaVu Sans). Escape pauses; quitting keeps every
+// recorded trial. FACESTUDY_NO_OML=1 in the environment ignores the OML extension.
 
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "runner/protocol/protocol.h"
 #include "runner/store/study_store.h"
@@ -35,9 +43,12 @@ struct SessionOptions {
 };
 
 struct SessionSummary {
-  int trials = 0, dropped_frames = 0;
-  std::string timing_mode, driver;
+  int trials = 0, dropped_frames = 0, repeated_trials = 0;
+  std::string timing_mode, driver, timestamp_source;
   double measured_refresh_hz = 0;
+  double pair_width_deg = 0;  // as shown; 0 when fitted to the window
+  double max_work_ms = 0;     // longest upload + draw (+ swap call when paced) of a refresh
+  std::vector<double> work_ms_medians;  // per trial
   bool quit_early = false;
 };
 

@@ -101,12 +101,22 @@ Protocol ReadProtocol(const fs::path& path) {
   const toml::table& display = Table(root, file, "display", false);
   OnlyKeys(display, file, "[display]",
            {"refresh_hz", "movie_fps", "fullscreen", "background", "pair_width_deg",
-            "viewing_distance_cm"});
+            "viewing_distance_cm", "monitor_width_mm"});
   p.refresh_hz = Get<int>(display, file, "refresh_hz", 60);
   p.movie_fps = Get<int>(display, file, "movie_fps", 30);
   p.fullscreen = Get<bool>(display, file, "fullscreen", false);
   p.pair_width_deg = Get<double>(display, file, "pair_width_deg", 0.0);
   p.viewing_distance_cm = Get<double>(display, file, "viewing_distance_cm", 0.0);
+  p.monitor_width_mm = Get<double>(display, file, "monitor_width_mm", 0.0);
+  for (const char* k : {"pair_width_deg", "viewing_distance_cm", "monitor_width_mm"})
+    if (const toml::node* n = display.get(k); n && n->value<double>().value_or(0) < 0)
+      throw InputError(file, Line(*n), std::string(k) + " must not be negative");
+  if (p.pair_width_deg >= 180)
+    throw InputError(file, Line(*display.get("pair_width_deg")),
+                     "pair_width_deg must be under 180 degrees");
+  if ((p.pair_width_deg > 0) != (p.viewing_distance_cm > 0))
+    throw InputError(file, Line(display),
+                     "pair_width_deg and viewing_distance_cm go together: give both or neither");
   if (p.movie_fps <= 0 || p.refresh_hz <= 0 || p.refresh_hz % p.movie_fps != 0)
     throw InputError(file,
                      display.get("refresh_hz") ? Line(*display.get("refresh_hz")) : Line(display),

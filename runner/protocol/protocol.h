@@ -33,7 +33,10 @@ struct Protocol {
   int refresh_hz = 60, movie_fps = 30;
   bool fullscreen = false;
   double background[3] = {0.42, 0.42, 0.45};
-  double pair_width_deg = 0, viewing_distance_cm = 0;
+  // Size of the pair (both clips) in degrees of visual angle at the viewing distance;
+  // 0: fitted to the window. The monitor's width in mm comes from the display (EDID, via
+  // GLFW) unless monitor_width_mm overrides it.
+  double pair_width_deg = 0, viewing_distance_cm = 0, monitor_width_mm = 0;
   std::string timing_policy = "paced-ok";  // "vsync" or "paced-ok"
   bool repeat_dropped_trials = false;
   std::string instructions_start, instructions_block_break, instructions_end;

@@ -293,6 +293,9 @@ expressions = ["happy", "agreement_yes"]
 [display]
 refresh_hz = 60
 movie_fps = 30
+pair_width_deg = 17.0       # 239 mm at 80 cm: 765 px on a 1280 px, 400 mm wide monitor
+viewing_distance_cm = 80.0
+monitor_width_mm = 400.0
 
 [instructions]
 start = "Which face moves more naturally? Press any key."
@@ -336,8 +339,14 @@ assert all(r[3] == (r[1] == r[2]) for r in rows), rows     # chose_a follows the
 assert all(0 < r[4] < 10 for r in rows), rows
 answers = dict(db.execute("SELECT item, value FROM answers WHERE participant = 'W1'").fetchall())
 assert answers == {"gender": "male", "age": "31"}, answers
-mode = db.execute("SELECT timing_mode FROM sessions").fetchone()[0]
+mode, source, deg = db.execute("SELECT timing_mode, timestamp_source, pair_width_deg FROM sessions").fetchone()
 assert mode == "paced", mode                                  # Xvfb has no vsync
+assert source == "glFinish + steady clock", source            # Xvfb's GLX has no OML
+assert abs(deg - 17.0) < 1e-6, deg                            # sized in degrees of visual angle
+for shown, dropped, work, longest, underruns in db.execute(
+        "SELECT frames_shown, frames_dropped, work_ms_median, work_ms_max, decoder_underruns FROM frame_timing"):
+    assert shown > 30 and 0 < work <= longest and underruns >= 0, (shown, work, longest)
+
 assert db.execute("SELECT finished FROM participants WHERE id = 'W1'").fetchone()[0] == 1
 PY
   DISPLAY=$disp "$fs" run --protocol "$tmp/window.toml" --stimuli "$tmp/set" --participant W1 --study "$tmp/win" >/dev/null 2>"$tmp/again.err"
