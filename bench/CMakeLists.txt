@@ -8,3 +8,6 @@ target_link_libraries(analysis_bench PRIVATE facestudy_analysis facestudy_warnin
 
 add_executable(playback_bench playback_bench.cpp)
 target_link_libraries(playback_bench PRIVATE facestudy_playback facestudy_stimuli_media facestudy_warnings)
+
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE facestudy_stimuli_media facestudy_warnings)

@@ -4,10 +4,14 @@
 #include <stb_image.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <fstream>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
@@ -150,11 +154,11 @@ bool TouchesBorder(const std::vector<uint8_t>& rgb, int w, int h, const Eigen::V
 std::string StimulusSetSummary::BriefReport() const {
   char b[512];
   std::snprintf(b, sizeof b,
-                "%d expressions, %d movies, %d frames in %.1f s (solve %.2f s, mesh %.2f s, render "
-                "%.2f s, encode %.2f s)\n"
+                "%d expressions, %d movies, %d frames in %.1f s (solve %.2f s; summed over %d "
+                "render threads: mesh %.2f s, render %.2f s, encode %.2f s)\n"
                 "renderer: %s",
-                expressions, movies, frames, seconds_total, seconds_solve, seconds_mesh,
-                seconds_render, seconds_encode, renderer.c_str());
+                expressions, movies, frames, seconds_total, seconds_solve, render_threads,
+                seconds_mesh, seconds_render, seconds_encode, renderer.c_str());
   return b;
 }
 
@@ -210,24 +214,24 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
 
   render::RendererOptions ro;
   ro.width = o.width, ro.height = o.height, ro.msaa_samples = o.msaa_samples;
-  render::OffscreenRenderer renderer(ro);
-  sum.renderer = renderer.driver();
   const model::LoopSubdivision sub =
       model::MakeLoopSubdivision(scan.neutral.faces, scan.neutral.vertex_count());
   const Texture tex = LoadTexture(scan);
   const Eigen::Matrix2Xf uv = VertexUvs(scan.neutral) * sub.uvs_t;
-  renderer.SetMesh(sub.faces, uv, tex.rgba, tex.width, tex.height);
   render::Camera cam;
   cam.vertical_fov_deg = 16.0f;
   cam.target = Eigen::Vector3f(0, -4, 0);
-  std::vector<uint8_t> rgb;
-  auto draw = [&](const Eigen::Matrix3Xf& base) {
-    const Eigen::Matrix3Xf v = base * sub.positions_t;
-    renderer.Render(v, render::VertexNormals(v, sub.faces), cam, &rgb);
-  };
 
   // Contact sheet: neutral and every shape at full weight.
   {
+    render::OffscreenRenderer renderer(ro);
+    sum.renderer = renderer.driver();
+    renderer.SetMesh(sub.faces, uv, tex.rgba, tex.width, tex.height);
+    std::vector<uint8_t> rgb;
+    auto draw = [&](const Eigen::Matrix3Xf& base) {
+      const Eigen::Matrix3Xf v = base * sub.positions_t;
+      renderer.Render(v, render::VertexNormals(v, sub.faces), cam, &rgb);
+    };
     std::vector<std::vector<uint8_t>> images;
     std::vector<std::string> captions{"neutral"};
     draw(scan.neutral.vertices.cast<float>());
@@ -253,140 +257,232 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
   manifest["motion_blur_subframes"] = 4;
   video::H264Options vo;
   vo.width = o.width, vo.height = o.height, vo.fps = o.fps;
-  Progress progress("stimuli", static_cast<int>(takes.size()), o.quiet);
   const Eigen::Vector3f bg = ro.background;
+
+  // Each take: decompositions, technique B's rig, head motion (fast, on this thread).
+  struct Take {
+    std::string stem, name;
+    fs::path path;
+    solve::Decomposition a, b;
+    solve::TechniqueB tb;
+    retarget::Rig rig_b;
+    std::vector<Eigen::Isometry3d> motion;
+    double rate_hz = 0, head_speed = 0;
+    int frames = 0, sub_per_frame = 1;
+  };
+  std::vector<Take> jobs_in;
   for (const fs::path& path : takes) {
-    const std::string stem = path.stem().string();
-    const std::string name = names.count(stem) && !names[stem].empty() ? names[stem] : stem;
+    Take tk;
+    tk.path = path;
+    tk.stem = path.stem().string();
+    tk.name = names.count(tk.stem) && !names[tk.stem].empty() ? names[tk.stem] : tk.stem;
     auto t0 = Clock::now();
     const solve::AlignedTake take =
         solve::AlignTake(mocap::ReadMarkerFile(path), path.string(), basis.reference, {});
     solve::CheckSameMarkers(basis, take);
-    const solve::Decomposition a = solve::Decompose(basis.B, basis.aus, take, {});
-    const solve::TechniqueB tb = solve::MakeTechniqueB(basis, take, a);
-    const solve::Decomposition b = solve::Decompose(tb.B, tb.labels, take, {});
+    tk.a = solve::Decompose(basis.B, basis.aus, take, {});
+    tk.tb = solve::MakeTechniqueB(basis, take, tk.a);
+    tk.b = solve::Decompose(tk.tb.B, tk.tb.labels, take, {});
     sum.seconds_solve += Since(t0);
-    if (name == o.plot_expression) sum.plot_a = a, sum.plot_b = b, sum.plot_rate_hz = take.rate_hz;
-    solve::WriteWeightsCsv(a, take.rate_hz, root / "weights" / (stem + "_A.csv"));
-    solve::WriteWeightsCsv(b, take.rate_hz, root / "weights" / (stem + "_B.csv"));
+    tk.rate_hz = take.rate_hz;
+    if (tk.name == o.plot_expression)
+      sum.plot_a = tk.a, sum.plot_b = tk.b, sum.plot_rate_hz = take.rate_hz;
+    solve::WriteWeightsCsv(tk.a, take.rate_hz, root / "weights" / (tk.stem + "_A.csv"));
+    solve::WriteWeightsCsv(tk.b, take.rate_hz, root / "weights" / (tk.stem + "_B.csv"));
     solve::WriteHeadPoseCsv(take.head_to_lab, take.rate_hz,
-                            root / "weights" / (stem + "_head_pose.csv"));
-
+                            root / "weights" / (tk.stem + "_head_pose.csv"));
     // Technique B's rig: the compound peak shape on the scan model, and the blink.
-    retarget::Rig rig_b;
-    rig_b.neutral = rig_a.neutral;
+    tk.rig_b.neutral = rig_a.neutral;
     Eigen::Matrix3Xf compound = Eigen::Matrix3Xf::Zero(3, rig_a.neutral.cols());
     for (size_t k = 0; k < rig_a.deltas.size(); ++k)
       compound +=
-          static_cast<float>(tb.peak_weights[static_cast<Eigen::Index>(k)]) * rig_a.deltas[k];
-    rig_b.deltas.push_back(compound);
-    if (tb.labels.size() > 1 && blink_scan >= 0)
-      rig_b.deltas.push_back(scan.deltas[blink_scan].cast<float>());
-
+          static_cast<float>(tk.tb.peak_weights[static_cast<Eigen::Index>(k)]) * rig_a.deltas[k];
+    tk.rig_b.deltas.push_back(compound);
+    if (tk.tb.labels.size() > 1 && blink_scan >= 0)
+      tk.rig_b.deltas.push_back(scan.deltas[blink_scan].cast<float>());
     // Rigid head motion: relative to frame 0, about the face centre of the neutral start.
     Eigen::Vector3d centre_head = Eigen::Vector3d::Zero();
     for (int m = 0; m < take.markers(); ++m)
       centre_head += take.neutral.segment<3>(3 * m) / take.markers();
     const Eigen::Vector3d centre_lab = take.head_to_lab.front() * centre_head;
-    const auto motion = retarget::ModelHeadMotion(take.head_to_lab, centre_lab);
-
-    const int sub_per_frame = static_cast<int>(std::lround(take.rate_hz / o.fps));
-    const int frames = take.frames() / sub_per_frame;
-    metrics::MeshDifference diff;
-    json movies, residuals, coverage;
-    bool leaves = false;
-    for (const char* technique : {"A", "B"}) {
-      const bool is_a = technique[0] == 'A';
-      const std::string file = stem + "_" + technique + ".mp4";
-      video::H264Mp4Writer writer(root / file, vo);
-      std::vector<uint16_t> acc(static_cast<size_t>(o.width) * o.height * 3);
-      std::vector<uint8_t> frame(acc.size());
-      std::vector<std::vector<uint8_t>> strip;
-      std::vector<std::string> strip_captions;
-      for (int n = 0; n < frames; ++n) {
-        std::fill(acc.begin(), acc.end(), 0);
-        for (int s = 0; s < sub_per_frame; ++s) {
-          const int f = n * sub_per_frame + s;
-          auto tm = Clock::now();
-          Eigen::Matrix3Xf mesh =
-              retarget::Pose(is_a ? rig_a : rig_b, (is_a ? a : b).weights.col(f));
-          if (is_a) {
-            diff.Add(mesh, retarget::Pose(rig_b, b.weights.col(f)));
-          }
-          const Eigen::Matrix3f r = motion[f].linear().cast<float>();
-          const Eigen::Vector3f t = motion[f].translation().cast<float>();
-          mesh = (r * mesh).colwise() + t;
-          const Eigen::Matrix3Xf v = mesh * sub.positions_t;
-          const Eigen::Matrix3Xf nrm = render::VertexNormals(v, sub.faces);
-          sum.seconds_mesh += Since(tm);
-          tm = Clock::now();
-          renderer.Render(v, nrm, cam, &rgb);
-          sum.seconds_render += Since(tm);
-          for (size_t i = 0; i < acc.size(); ++i) acc[i] += rgb[i];
-        }
-        for (size_t i = 0; i < acc.size(); ++i)
-          frame[i] = static_cast<uint8_t>((acc[i] + sub_per_frame / 2) / sub_per_frame);
-        if (n == 0) coverage[technique] = Coverage(frame, bg);
-        leaves |= TouchesBorder(frame, o.width, o.height, bg);
-        const auto te = Clock::now();
-        writer.Add(frame);
-        sum.seconds_encode += Since(te);
-        if (n % std::max(1, frames / 8) == 0 && strip.size() < 8) {
-          strip.push_back(frame);
-          char cap[32];
-          std::snprintf(cap, sizeof cap, "%.2f s", n / static_cast<double>(o.fps));
-          strip_captions.push_back(cap);
-        }
-      }
-      const auto te = Clock::now();
-      writer.Finish();
-      sum.seconds_encode += Since(te);
-      WriteFileAtomically(root / "pictures" / (stem + "_" + technique + "_filmstrip.png"),
-                          Sheet(strip, strip_captions, o.width, o.height, 8, 4));
-      movies[technique] = file;
-      const Eigen::VectorXd& res = (is_a ? a : b).residual_mm;
-      residuals[technique] =
-          std::sqrt(res.squaredNorm() / static_cast<double>(std::max<Eigen::Index>(1, res.size())));
-      ++sum.movies;
-      sum.frames += frames;
-    }
+    tk.motion = retarget::ModelHeadMotion(take.head_to_lab, centre_lab);
+    tk.head_speed = metrics::HeadSpeedMmPerS(tk.motion, take.rate_hz);
+    tk.sub_per_frame = static_cast<int>(std::lround(take.rate_hz / o.fps));
+    tk.frames = take.frames() / tk.sub_per_frame;
     // glTF 2.0 of both techniques: mesh, morph targets, weight and head animation.
+    std::ifstream tin(scan.texture, std::ios::binary);
+    const std::string png = scan.texture.empty()
+                                ? std::string()
+                                : std::string((std::istreambuf_iterator<char>(tin)), {});
+    model::GltfAnimation ga;
+    for (int f = 0; f < take.frames(); ++f) ga.times_s.push_back(f / take.rate_hz);
+    ga.head = tk.motion;
+    ga.weights = tk.a.weights;
+    model::WriteGlb(root / "gltf" / (tk.stem + "_A.glb"), scan.neutral, basis.aus, rig_a.deltas, ga,
+                    png, tk.name + " (A)");
+    ga.weights = tk.b.weights;
+    std::vector<std::string> b_names{"peak"};
+    if (tk.rig_b.deltas.size() > 1) b_names.push_back("AU45");
+    model::WriteGlb(root / "gltf" / (tk.stem + "_B.glb"), scan.neutral, b_names, tk.rig_b.deltas,
+                    ga, png, tk.name + " (B)");
+    jobs_in.push_back(std::move(tk));
+  }
+
+  // The movies: one job per take and technique, on `threads` workers, each with its own
+  // EGL context (llvmpipe's vertex work runs on the thread that draws, so two contexts
+  // keep two cores busy). Output does not depend on which worker renders a movie.
+  struct Movie {
+    double coverage = 0, mesh_difference = 0, residual = 0;
+    bool leaves = false;
+    double seconds_mesh = 0, seconds_render = 0, seconds_encode = 0;
+  };
+  const int n_jobs = static_cast<int>(2 * jobs_in.size());
+  std::vector<Movie> movies_out(static_cast<size_t>(n_jobs));
+  std::vector<char> done(static_cast<size_t>(n_jobs), 0);
+  std::mutex mu;
+  std::condition_variable cv;
+  std::atomic<int> next_job{0};
+  auto render_movie = [&](render::OffscreenRenderer& renderer, int job) {
+    const Take& tk = jobs_in[static_cast<size_t>(job / 2)];
+    const bool is_a = job % 2 == 0;
+    const char* technique = is_a ? "A" : "B";
+    Movie& out = movies_out[static_cast<size_t>(job)];
+    const std::string file = tk.stem + "_" + technique + ".mp4";
+    video::H264Mp4Writer writer(root / file, vo);
+    std::vector<uint16_t> acc(static_cast<size_t>(o.width) * o.height * 3);
+    std::vector<uint8_t> frame(acc.size()), rgb;
+    std::vector<std::vector<uint8_t>> strip;
+    std::vector<std::string> strip_captions;
+    metrics::MeshDifference diff;
+    // Sub-frame f + 1 is drawn while f is still being rasterized (Submit / Collect).
+    auto submit = [&](int f) {
+      auto tm = Clock::now();
+      Eigen::Matrix3Xf mesh =
+          retarget::Pose(is_a ? rig_a : tk.rig_b, (is_a ? tk.a : tk.b).weights.col(f));
+      if (is_a) diff.Add(mesh, retarget::Pose(tk.rig_b, tk.b.weights.col(f)));
+      const Eigen::Matrix3f r = tk.motion[static_cast<size_t>(f)].linear().cast<float>();
+      const Eigen::Vector3f t = tk.motion[static_cast<size_t>(f)].translation().cast<float>();
+      mesh = (r * mesh).colwise() + t;
+      const Eigen::Matrix3Xf v = mesh * sub.positions_t;
+      const Eigen::Matrix3Xf nrm = render::VertexNormals(v, sub.faces);
+      out.seconds_mesh += Since(tm);
+      tm = Clock::now();
+      renderer.Submit(v, nrm, cam);
+      out.seconds_render += Since(tm);
+    };
+    const int subframes = tk.frames * tk.sub_per_frame;
+    if (subframes > 0) submit(0);
+    for (int f = 0; f < subframes; ++f) {
+      if (f + 1 < subframes) submit(f + 1);
+      auto tm = Clock::now();
+      renderer.Collect(&rgb);
+      out.seconds_render += Since(tm);
+      if (f % tk.sub_per_frame == 0) std::fill(acc.begin(), acc.end(), 0);
+      for (size_t i = 0; i < acc.size(); ++i) acc[i] += rgb[i];
+      if (f % tk.sub_per_frame != tk.sub_per_frame - 1) continue;
+      const int n = f / tk.sub_per_frame;
+      for (size_t i = 0; i < acc.size(); ++i)
+        frame[i] = static_cast<uint8_t>((acc[i] + tk.sub_per_frame / 2) / tk.sub_per_frame);
+      if (n == 0) out.coverage = Coverage(frame, bg);
+      out.leaves |= TouchesBorder(frame, o.width, o.height, bg);
+      const auto te = Clock::now();
+      writer.Add(frame);
+      out.seconds_encode += Since(te);
+      if (n % std::max(1, tk.frames / 8) == 0 && strip.size() < 8) {
+        strip.push_back(frame);
+        char cap[32];
+        std::snprintf(cap, sizeof cap, "%.2f s", n / static_cast<double>(o.fps));
+        strip_captions.push_back(cap);
+      }
+    }
+    const auto te = Clock::now();
+    writer.Finish();
+    out.seconds_encode += Since(te);
+    WriteFileAtomically(root / "pictures" / (tk.stem + "_" + technique + "_filmstrip.png"),
+                        Sheet(strip, strip_captions, o.width, o.height, 8, 4));
+    const Eigen::VectorXd& res = (is_a ? tk.a : tk.b).residual_mm;
+    out.residual =
+        std::sqrt(res.squaredNorm() / static_cast<double>(std::max<Eigen::Index>(1, res.size())));
+    if (is_a) out.mesh_difference = diff.Mean();
+  };
+  // llvmpipe already rasterizes on every core: on 2 cores a second context only adds
+  // contention (measured: 10.9 s against 9.7 s for one take), so one context per two cores.
+  const int cores = static_cast<int>(std::max(2u, std::thread::hardware_concurrency()));
+  const int threads =
+      std::max(1, std::min({o.render_threads > 0 ? o.render_threads : cores / 2, n_jobs, 4}));
+  sum.render_threads = threads;
+  std::vector<std::thread> workers;
+  std::exception_ptr error;  // the first failure (guarded by mu); the others then stop
+  auto fail = [&](std::exception_ptr e) {
+    std::lock_guard<std::mutex> lock(mu);
+    if (!error) error = e;
+    next_job = n_jobs;
+    cv.notify_all();
+  };
+  for (int w = 0; w < threads; ++w)
+    workers.emplace_back([&]() {
+      try {
+        render::OffscreenRenderer renderer(ro);
+        renderer.SetMesh(sub.faces, uv, tex.rgba, tex.width, tex.height);
+        for (int job; (job = next_job++) < n_jobs;) {
+          render_movie(renderer, job);
+          std::lock_guard<std::mutex> lock(mu);
+          done[static_cast<size_t>(job)] = 1;
+          cv.notify_all();
+        }
+      } catch (...) {
+        fail(std::current_exception());
+      }
+    });
+  auto join_all = [&]() {
+    for (auto& t : workers)
+      if (t.joinable()) t.join();
+  };
+  struct Joiner {
+    std::function<void()> join;
+    ~Joiner() { join(); }
+  } joiner{join_all};
+
+  Progress progress("stimuli", static_cast<int>(jobs_in.size()), o.quiet);
+  for (size_t k = 0; k < jobs_in.size(); ++k) {
     {
-      std::ifstream tin(scan.texture, std::ios::binary);
-      const std::string png = scan.texture.empty()
-                                  ? std::string()
-                                  : std::string((std::istreambuf_iterator<char>(tin)), {});
-      model::GltfAnimation ga;
-      for (int f = 0; f < take.frames(); ++f) ga.times_s.push_back(f / take.rate_hz);
-      ga.head = motion;
-      ga.weights = a.weights;
-      model::WriteGlb(root / "gltf" / (stem + "_A.glb"), scan.neutral, basis.aus, rig_a.deltas, ga,
-                      png, name + " (A)");
-      ga.weights = b.weights;
-      std::vector<std::string> b_names{"peak"};
-      if (rig_b.deltas.size() > 1) b_names.push_back("AU45");
-      model::WriteGlb(root / "gltf" / (stem + "_B.glb"), scan.neutral, b_names, rig_b.deltas, ga,
-                      png, name + " (B)");
+      std::unique_lock<std::mutex> lock(mu);
+      cv.wait(lock, [&] { return (done[2 * k] && done[2 * k + 1]) || error; });
+      if (error) {
+        const std::exception_ptr e = error;
+        lock.unlock();
+        join_all();
+        std::rethrow_exception(e);
+      }
+    }
+    const Take& tk = jobs_in[k];
+    const Movie& ma = movies_out[2 * k];
+    const Movie& mb = movies_out[2 * k + 1];
+    for (const Movie* m : {&ma, &mb}) {
+      sum.seconds_mesh += m->seconds_mesh, sum.seconds_render += m->seconds_render,
+          sum.seconds_encode += m->seconds_encode;
+      ++sum.movies;
+      sum.frames += tk.frames;
     }
     json e;
-    e["name"] = name;
-    e["gltf"] = {{"A", "gltf/" + stem + "_A.glb"}, {"B", "gltf/" + stem + "_B.glb"}};
-    e["take"] = fs::relative(path, o.takes).string();
-    e["frames"] = frames;
-    e["duration_s"] = frames / static_cast<double>(o.fps);
-    e["head_speed_mm_s"] = metrics::HeadSpeedMmPerS(motion, take.rate_hz);
-    e["mesh_difference_mm"] = diff.Mean();
-    e["movies"] = movies;
-    e["residual_mm_rms"] = residuals;
-    e["face_coverage_start"] = coverage;
-    e["face_touches_frame_border"] = leaves;
-    e["peak_frame_120hz"] = tb.peak_frame;
-    e["weights"] = {{"A", "weights/" + stem + "_A.csv"},
-                    {"B", "weights/" + stem + "_B.csv"},
-                    {"head_pose", "weights/" + stem + "_head_pose.csv"}};
+    e["name"] = tk.name;
+    e["gltf"] = {{"A", "gltf/" + tk.stem + "_A.glb"}, {"B", "gltf/" + tk.stem + "_B.glb"}};
+    e["take"] = fs::relative(tk.path, o.takes).string();
+    e["frames"] = tk.frames;
+    e["duration_s"] = tk.frames / static_cast<double>(o.fps);
+    e["head_speed_mm_s"] = tk.head_speed;
+    e["mesh_difference_mm"] = ma.mesh_difference;
+    e["movies"] = {{"A", tk.stem + "_A.mp4"}, {"B", tk.stem + "_B.mp4"}};
+    e["residual_mm_rms"] = {{"A", ma.residual}, {"B", mb.residual}};
+    e["face_coverage_start"] = {{"A", ma.coverage}, {"B", mb.coverage}};
+    e["face_touches_frame_border"] = ma.leaves || mb.leaves;
+    e["peak_frame_120hz"] = tk.tb.peak_frame;
+    e["weights"] = {{"A", "weights/" + tk.stem + "_A.csv"},
+                    {"B", "weights/" + tk.stem + "_B.csv"},
+                    {"head_pose", "weights/" + tk.stem + "_head_pose.csv"}};
     manifest["expressions"].push_back(e);
     ++sum.expressions;
-    progress.Step(name);
+    progress.Step(tk.name);
   }
   progress.Finish();
   WriteFileAtomically(root / "manifest.json", manifest.dump(2) + "\n");

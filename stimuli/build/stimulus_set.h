@@ -27,6 +27,8 @@ struct StimulusSetOptions {
   int fps = 30;
   int width = 480, height = 640;
   int msaa_samples = 0;  // motion blur already averages 4 sub-frames; 4 costs 3x on llvmpipe
+  int render_threads =
+      0;  // movies rendered at once, each with its own context; 0: one per core (max 4)
   bool quiet = false;
   std::string plot_expression = "Happy";  // whose decompositions the summary keeps
 };
@@ -34,6 +36,8 @@ struct StimulusSetOptions {
 struct StimulusSetSummary {
   int expressions = 0, movies = 0, frames = 0;
   std::string renderer;
+  int render_threads = 1;
+  // Stage times; mesh, render and encode are summed over the render threads.
   double seconds_solve = 0, seconds_mesh = 0, seconds_render = 0, seconds_encode = 0,
          seconds_total = 0;
   // Decompositions of options.plot_expression (for the Figure-5 plot), if present.

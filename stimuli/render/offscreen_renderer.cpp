@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <mutex>
 
 #include "facestudy/common/input_error.h"
 
@@ -93,18 +94,39 @@ GLuint Compile(GLenum type, const char* src) {
   return s;
 }
 
+// EGL displays are per process: eglTerminate would pull the display from under the
+// renderers of other threads, so only the last renderer alive terminates it.
+std::mutex g_display_mu;
+int g_renderers = 0;
+void ReleaseDisplay(EGLDisplay d) {
+  std::lock_guard<std::mutex> lock(g_display_mu);
+  if (--g_renderers == 0) eglTerminate(d);
+}
+
 const char* kInstallHint =
     "install Mesa's EGL (apt-get install libegl-mesa0 libgl1-mesa-dri libgbm1) or a GPU driver "
     "with EGL";
 
 }  // namespace
 
+// Two slots, so one frame can be drawn while the other is still being rasterized: each
+// has its vertex buffers (the driver may still read the other's), its framebuffer and,
+// with multisampling, its multisample framebuffer.
+struct Slot {
+  GLuint vao = 0, vbo_pos = 0, vbo_nrm = 0;
+  GLuint fbo_ms = 0, color_ms = 0, depth_ms = 0, fbo = 0, color = 0, depth = 0;
+};
+
 struct OffscreenRenderer::Impl {
   RendererOptions options;
   EGLDisplay display = EGL_NO_DISPLAY;
   EGLContext context = EGL_NO_CONTEXT;
-  GLuint program = 0, vao = 0, vbo_pos = 0, vbo_nrm = 0, vbo_uv = 0, ebo = 0, texture = 0;
-  GLuint fbo_ms = 0, color_ms = 0, depth_ms = 0, fbo = 0, color = 0;
+  GLuint program = 0, vbo_uv = 0, ebo = 0, texture = 0;
+  GLint u_view_projection = -1, u_view = -1, u_light = -1, u_background = -1, u_skin = -1;
+  Slot slots[2];
+  int next_slot = 0;        // where the next Submit draws
+  int pending[2] = {0, 0};  // slots submitted and not yet collected, oldest first
+  int pending_count = 0;
   GLsizei index_count = 0;
   std::string driver;
   std::vector<uint8_t> readback;
@@ -120,10 +142,12 @@ OffscreenRenderer::OffscreenRenderer(const RendererOptions& options)
   auto query_devices =
       reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
   EGLint major = 0, minor = 0;
+  std::unique_lock<std::mutex> display_lock(g_display_mu);
   auto try_display = [&](EGLDisplay d) {
     if (d == EGL_NO_DISPLAY) return false;
     if (!eglInitialize(d, &major, &minor)) return false;
     m.display = d;
+    ++g_renderers;
     return true;
   };
   bool ok = false;
@@ -138,6 +162,7 @@ OffscreenRenderer::OffscreenRenderer(const RendererOptions& options)
         ok = try_display(get_platform_display(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr));
   }
   if (!ok) ok = try_display(eglGetDisplay(EGL_DEFAULT_DISPLAY));
+  display_lock.unlock();
   if (!ok)
     throw InputError("EGL", 0,
                      std::string("no EGL display for offscreen rendering: ") + kInstallHint);
@@ -158,7 +183,7 @@ OffscreenRenderer::OffscreenRenderer(const RendererOptions& options)
                                ctx_attribs);
   if (m.context == EGL_NO_CONTEXT ||
       !eglMakeCurrent(m.display, EGL_NO_SURFACE, EGL_NO_SURFACE, m.context)) {
-    eglTerminate(m.display);
+    ReleaseDisplay(m.display);
     throw InputError("EGL", 0,
                      std::string("no OpenGL 3.3 core context without a surface: ") + kInstallHint);
   }
@@ -177,48 +202,71 @@ OffscreenRenderer::OffscreenRenderer(const RendererOptions& options)
   glGetProgramiv(m.program, GL_LINK_STATUS, &linked);
   if (!linked) throw std::runtime_error("shader link failed");
 
+  m.u_view_projection = glGetUniformLocation(m.program, "view_projection");
+  m.u_view = glGetUniformLocation(m.program, "view");
+  m.u_light = glGetUniformLocation(m.program, "light_view");
+  m.u_background = glGetUniformLocation(m.program, "background");
+  m.u_skin = glGetUniformLocation(m.program, "skin");
+
   const int w = options.width, h = options.height;
-  glGenFramebuffers(1, &m.fbo_ms);
-  glGenRenderbuffers(1, &m.color_ms);
-  glGenRenderbuffers(1, &m.depth_ms);
-  glBindRenderbuffer(GL_RENDERBUFFER, m.color_ms);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, std::max(0, options.msaa_samples), GL_RGBA8, w,
-                                   h);
-  glBindRenderbuffer(GL_RENDERBUFFER, m.depth_ms);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, std::max(0, options.msaa_samples),
-                                   GL_DEPTH_COMPONENT24, w, h);
-  glBindFramebuffer(GL_FRAMEBUFFER, m.fbo_ms);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m.color_ms);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m.depth_ms);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("multisample framebuffer incomplete");
-  glGenFramebuffers(1, &m.fbo);
-  glGenRenderbuffers(1, &m.color);
-  glBindRenderbuffer(GL_RENDERBUFFER, m.color);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-  glBindFramebuffer(GL_FRAMEBUFFER, m.fbo);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m.color);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("framebuffer incomplete");
-  glGenVertexArrays(1, &m.vao);
+  const int samples = std::max(0, options.msaa_samples);
+  for (Slot& slot : m.slots) {
+    // The single-sample framebuffer that is read back; drawn into directly without
+    // multisampling, else the resolve target of the multisample one.
+    glGenFramebuffers(1, &slot.fbo);
+    glGenRenderbuffers(1, &slot.color);
+    glBindRenderbuffer(GL_RENDERBUFFER, slot.color);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    glBindFramebuffer(GL_FRAMEBUFFER, slot.fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, slot.color);
+    if (samples == 0) {
+      glGenRenderbuffers(1, &slot.depth);
+      glBindRenderbuffer(GL_RENDERBUFFER, slot.depth);
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, slot.depth);
+    }
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("framebuffer incomplete");
+    if (samples > 0) {
+      glGenFramebuffers(1, &slot.fbo_ms);
+      glGenRenderbuffers(1, &slot.color_ms);
+      glGenRenderbuffers(1, &slot.depth_ms);
+      glBindRenderbuffer(GL_RENDERBUFFER, slot.color_ms);
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
+      glBindRenderbuffer(GL_RENDERBUFFER, slot.depth_ms);
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, w, h);
+      glBindFramebuffer(GL_FRAMEBUFFER, slot.fbo_ms);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                slot.color_ms);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                                slot.depth_ms);
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("multisample framebuffer incomplete");
+    }
+    glGenVertexArrays(1, &slot.vao);
+  }
   m.readback.resize(static_cast<size_t>(w) * h * 4);
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
   Impl& m = *impl_;
   if (m.display == EGL_NO_DISPLAY) return;
-  GLuint buffers[] = {m.vbo_pos, m.vbo_nrm, m.vbo_uv, m.ebo};
-  glDeleteBuffers(4, buffers);
+  GLuint buffers[] = {m.vbo_uv, m.ebo};
+  glDeleteBuffers(2, buffers);
   glDeleteTextures(1, &m.texture);
-  glDeleteVertexArrays(1, &m.vao);
-  GLuint rbs[] = {m.color_ms, m.depth_ms, m.color};
-  glDeleteRenderbuffers(3, rbs);
-  GLuint fbos[] = {m.fbo_ms, m.fbo};
-  glDeleteFramebuffers(2, fbos);
+  for (Slot& slot : m.slots) {
+    GLuint vbos[] = {slot.vbo_pos, slot.vbo_nrm};
+    glDeleteBuffers(2, vbos);
+    glDeleteVertexArrays(1, &slot.vao);
+    GLuint rbs[] = {slot.color_ms, slot.depth_ms, slot.color, slot.depth};
+    glDeleteRenderbuffers(4, rbs);
+    GLuint fbos[] = {slot.fbo_ms, slot.fbo};
+    glDeleteFramebuffers(2, fbos);
+  }
   glDeleteProgram(m.program);
   eglMakeCurrent(m.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   eglDestroyContext(m.display, m.context);
-  eglTerminate(m.display);
+  ReleaseDisplay(m.display);
 }
 
 int OffscreenRenderer::width() const {
@@ -234,28 +282,28 @@ const std::string& OffscreenRenderer::driver() const {
 void OffscreenRenderer::SetMesh(const Eigen::Matrix3Xi& faces, const Eigen::Matrix2Xf& uvs,
                                 const std::vector<uint8_t>& rgba, int tw, int th) {
   Impl& m = *impl_;
-  glBindVertexArray(m.vao);
-  if (!m.vbo_pos) {
-    GLuint b[4];
-    glGenBuffers(4, b);
-    m.vbo_pos = b[0], m.vbo_nrm = b[1], m.vbo_uv = b[2], m.ebo = b[3];
-  }
-  const GLsizeiptr vbytes = static_cast<GLsizeiptr>(uvs.cols()) * 3 * sizeof(float);
-  glBindBuffer(GL_ARRAY_BUFFER, m.vbo_pos);
-  glBufferData(GL_ARRAY_BUFFER, vbytes, nullptr, GL_STREAM_DRAW);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-  glEnableVertexAttribArray(0);
-  glBindBuffer(GL_ARRAY_BUFFER, m.vbo_nrm);
-  glBufferData(GL_ARRAY_BUFFER, vbytes, nullptr, GL_STREAM_DRAW);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-  glEnableVertexAttribArray(1);
+  if (!m.vbo_uv) glGenBuffers(1, &m.vbo_uv), glGenBuffers(1, &m.ebo);
   glBindBuffer(GL_ARRAY_BUFFER, m.vbo_uv);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(uvs.cols()) * 2 * sizeof(float), uvs.data(),
                GL_STATIC_DRAW);
-  glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-  glEnableVertexAttribArray(2);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ebo);
   const Eigen::Matrix<unsigned, 3, Eigen::Dynamic> idx = faces.cast<unsigned>();
+  const GLsizeiptr vbytes = static_cast<GLsizeiptr>(uvs.cols()) * 3 * sizeof(float);
+  for (Slot& slot : m.slots) {
+    glBindVertexArray(slot.vao);
+    if (!slot.vbo_pos) glGenBuffers(1, &slot.vbo_pos), glGenBuffers(1, &slot.vbo_nrm);
+    glBindBuffer(GL_ARRAY_BUFFER, slot.vbo_pos);
+    glBufferData(GL_ARRAY_BUFFER, vbytes, nullptr, GL_STREAM_DRAW);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glEnableVertexAttribArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, slot.vbo_nrm);
+    glBufferData(GL_ARRAY_BUFFER, vbytes, nullptr, GL_STREAM_DRAW);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glEnableVertexAttribArray(1);
+    glBindBuffer(GL_ARRAY_BUFFER, m.vbo_uv);
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glEnableVertexAttribArray(2);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ebo);  // part of the vertex array's state
+  }
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(unsigned)),
                idx.data(), GL_STATIC_DRAW);
   m.index_count = static_cast<GLsizei>(idx.size());
@@ -276,16 +324,29 @@ void OffscreenRenderer::SetMesh(const Eigen::Matrix3Xi& faces, const Eigen::Matr
 
 void OffscreenRenderer::Render(const Eigen::Matrix3Xf& vertices, const Eigen::Matrix3Xf& normals,
                                const Camera& camera, std::vector<uint8_t>* rgb) {
+  while (impl_->pending_count > 0) {
+    std::vector<uint8_t> discard;
+    Collect(&discard);
+  }
+  Submit(vertices, normals, camera);
+  Collect(rgb);
+}
+
+void OffscreenRenderer::Submit(const Eigen::Matrix3Xf& vertices, const Eigen::Matrix3Xf& normals,
+                               const Camera& camera) {
   Impl& m = *impl_;
+  if (m.pending_count == 2)
+    throw std::logic_error("OffscreenRenderer: Collect before a third Submit");
   const int w = m.options.width, h = m.options.height;
-  glBindVertexArray(m.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, m.vbo_pos);
+  Slot& slot = m.slots[m.next_slot];
+  glBindVertexArray(slot.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, slot.vbo_pos);
   glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
                   vertices.data());
-  glBindBuffer(GL_ARRAY_BUFFER, m.vbo_nrm);
+  glBindBuffer(GL_ARRAY_BUFFER, slot.vbo_nrm);
   glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(normals.size() * sizeof(float)),
                   normals.data());
-  glBindFramebuffer(GL_FRAMEBUFFER, m.fbo_ms);
+  glBindFramebuffer(GL_FRAMEBUFFER, slot.fbo_ms ? slot.fbo_ms : slot.fbo);
   glViewport(0, 0, w, h);
   const Eigen::Vector3f& bg = m.options.background;
   glClearColor(bg.x(), bg.y(), bg.z(), 1);
@@ -297,20 +358,34 @@ void OffscreenRenderer::Render(const Eigen::Matrix3Xf& vertices, const Eigen::Ma
   const Eigen::Matrix4f vp =
       Perspective(camera.vertical_fov_deg, float(w) / float(h), camera.near_mm, camera.far_mm) *
       view;
-  glUniformMatrix4fv(glGetUniformLocation(m.program, "view_projection"), 1, GL_FALSE, vp.data());
-  glUniformMatrix4fv(glGetUniformLocation(m.program, "view"), 1, GL_FALSE, view.data());
+  glUniformMatrix4fv(m.u_view_projection, 1, GL_FALSE, vp.data());
+  glUniformMatrix4fv(m.u_view, 1, GL_FALSE, view.data());
   const Eigen::Vector3f light =
       (view.topLeftCorner<3, 3>() * Eigen::Vector3f(0.0f, 0.75f, 0.66f)).normalized();
-  glUniform3f(glGetUniformLocation(m.program, "light_view"), light.x(), light.y(), light.z());
-  glUniform3f(glGetUniformLocation(m.program, "background"), bg.x(), bg.y(), bg.z());
+  glUniform3f(m.u_light, light.x(), light.y(), light.z());
+  glUniform3f(m.u_background, bg.x(), bg.y(), bg.z());
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, m.texture);
-  glUniform1i(glGetUniformLocation(m.program, "skin"), 0);
+  glUniform1i(m.u_skin, 0);
   glDrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.fbo_ms);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.fbo);
-  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.fbo);
+  if (slot.fbo_ms) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, slot.fbo_ms);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, slot.fbo);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  glFlush();  // starts the rasterization; Collect waits for it
+  m.pending[m.pending_count++] = m.next_slot;
+  m.next_slot ^= 1;
+}
+
+void OffscreenRenderer::Collect(std::vector<uint8_t>* rgb) {
+  Impl& m = *impl_;
+  if (m.pending_count == 0) throw std::logic_error("OffscreenRenderer: Collect without Submit");
+  const int w = m.options.width, h = m.options.height;
+  const Slot& slot = m.slots[m.pending[0]];
+  m.pending[0] = m.pending[1];
+  --m.pending_count;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, slot.fbo);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, m.readback.data());
   rgb->resize(static_cast<size_t>(w) * h * 3);

@@ -4,7 +4,7 @@
 // as the NVIDIA driver's). Draws a textured face mesh with the paper's look: Blinn
 // shading under a directional light from above, an ambient term from the angle between
 // normal and view direction, the texture's alpha blending the mesh border into the
-// background, 4x multisampling. Reads the image back as RGB.
+// background, optional multisampling. Reads the image back as RGB.
 // Not implemented: shadows, eyes, a mouth interior (the paper had none either).
 
 #include <Eigen/Core>
@@ -46,6 +46,15 @@ class OffscreenRenderer {
   // image as width x height x 3 bytes, rows top-down.
   void Render(const Eigen::Matrix3Xf& vertices, const Eigen::Matrix3Xf& normals,
               const Camera& camera, std::vector<uint8_t>* rgb);
+
+  // The same in two halves, so that drawing one frame overlaps finishing the one before:
+  // Submit() hands the draw to the driver and returns (llvmpipe rasterizes it on its own
+  // threads); Collect() waits for the oldest submitted frame and reads it back. At most
+  // two frames are in flight: Submit, Submit, Collect, Submit, Collect, ..., Collect.
+  // Returns the same pixels as Render().
+  void Submit(const Eigen::Matrix3Xf& vertices, const Eigen::Matrix3Xf& normals,
+              const Camera& camera);
+  void Collect(std::vector<uint8_t>* rgb);
 
   int width() const;
   int height() const;

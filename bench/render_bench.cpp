@@ -1,0 +1,92 @@
+// The render stage of the stimulus set, by itself: the scan actor's face, subdivided once
+// (Loop), posed with changing AU weights and drawn 480 x 640 by the offscreen renderer,
+// the way `facestudy stimuli` draws its 120 Hz sub-frames. Side by side in one run, in
+// alternating rounds: Render() (draw, wait, read back) against Submit()/Collect() (the
+// next sub-frame drawn while the last one is rasterized), and the mesh work alone (pose,
+// subdivision, normals) as the floor. Prints medians over the rounds, ms per sub-frame.
+//   render_bench SCAN_FOLDER [SUBFRAMES_PER_ROUND]
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "stimuli/model/obj.h"
+#include "stimuli/model/subdivision.h"
+#include "stimuli/render/offscreen_renderer.h"
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s SCAN_FOLDER [SUBFRAMES_PER_ROUND]\n", argv[0]);
+    return 2;
+  }
+  using namespace facestudy;
+  try {
+    const int n = argc > 2 ? std::atoi(argv[2]) : 120;
+    const model::BlendshapeModel scan = model::ReadObjFolder(argv[1]);
+    const model::LoopSubdivision sub =
+        model::MakeLoopSubdivision(scan.neutral.faces, scan.neutral.vertex_count());
+    render::RendererOptions ro;
+    ro.msaa_samples = 0;
+    render::OffscreenRenderer renderer(ro);
+    Eigen::Matrix2Xf uv = Eigen::Matrix2Xf::Constant(2, scan.neutral.vertex_count(), 0.5f);
+    const Eigen::Matrix2Xf uv_sub = uv * sub.uvs_t;
+    const std::vector<uint8_t> skin = {200, 160, 140, 255};
+    renderer.SetMesh(sub.faces, uv_sub, skin, 1, 1);
+    render::Camera cam;
+    cam.vertical_fov_deg = 16.0f;
+    cam.target = Eigen::Vector3f(0, -4, 0);
+    auto mesh = [&](int f, Eigen::Matrix3Xf* v, Eigen::Matrix3Xf* nrm) {
+      Eigen::Matrix3Xd base = scan.neutral.vertices;
+      for (int k = 0; k < scan.shape_count(); ++k)
+        base += (0.5 + 0.5 * std::sin(0.05 * f + k)) / scan.shape_count() * scan.deltas[k];
+      *v = base.cast<float>() * sub.positions_t;
+      *nrm = render::VertexNormals(*v, sub.faces);
+    };
+    std::vector<double> t_mesh, t_sync, t_pipe;
+    std::vector<uint8_t> rgb;
+    Eigen::Matrix3Xf v, nrm;
+    for (int round = 0; round < 5; ++round) {
+      auto t0 = Clock::now();
+      for (int f = 0; f < n; ++f) mesh(f, &v, &nrm);
+      t_mesh.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / n);
+      t0 = Clock::now();
+      for (int f = 0; f < n; ++f) {
+        mesh(f, &v, &nrm);
+        renderer.Render(v, nrm, cam, &rgb);
+      }
+      t_sync.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / n);
+      t0 = Clock::now();
+      mesh(0, &v, &nrm);
+      renderer.Submit(v, nrm, cam);
+      for (int f = 0; f < n; ++f) {
+        if (f + 1 < n) {
+          mesh(f + 1, &v, &nrm);
+          renderer.Submit(v, nrm, cam);
+        }
+        renderer.Collect(&rgb);
+      }
+      t_pipe.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / n);
+    }
+    std::printf("%s; %d x %d, %ld triangles after one Loop step, %d sub-frames x 5 rounds\n",
+                renderer.driver().c_str(), renderer.width(), renderer.height(),
+                static_cast<long>(sub.faces.cols()), n);
+    std::printf("mesh only (pose + subdivide + normals): %.2f ms per sub-frame\n", Median(t_mesh));
+    std::printf("mesh + Render (draw, wait, read back):  %.2f ms per sub-frame\n", Median(t_sync));
+    std::printf("mesh + Submit/Collect (overlapped):     %.2f ms per sub-frame, %.2fx\n",
+                Median(t_pipe), Median(t_sync) / Median(t_pipe));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "render_bench: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
