@@ -32,7 +32,7 @@ namespace facestudy::cli {
 namespace fs = std::filesystem;
 
 present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::string& id,
-                                        uint64_t seed, int index);
+                                        uint64_t seed, int index, bool full_rt = false);
 
 namespace {
 std::vector<int> ParseRange(const std::string& s) {

@@ -1,4 +1,5 @@
 // facestudy simulate / export: the data side of the experiment runner.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -15,7 +16,7 @@ namespace facestudy::cli {
 namespace fs = std::filesystem;
 
 present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::string& id,
-                                        uint64_t seed, int index);
+                                        uint64_t seed, int index, bool full_rt = false);
 
 void AddSimulateCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -26,7 +27,7 @@ void AddSimulateCommand(CLI::App& app) {
     std::string protocol, stimuli, study;
     int participants = 19;
     uint64_t seed = 1;
-    bool visual = false;
+    bool visual = false, full_rt = false;
     simulate::ObserverModel model;
   };
   auto a = std::make_shared<Args>();
@@ -44,6 +45,9 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->add_option("--lapse", a->model.lapse, "Lapse rate")->capture_default_str();
   cmd->add_flag("--visual", a->visual,
                 "Drive the real window and its key handling (needs a display or Xvfb)");
+  cmd->add_flag("--full-rt", a->full_rt,
+                "With --visual: answer after the observer model's reaction times (about 1.7 s), "
+                "not after 0.15-0.4 s");
   cmd->callback([a] {
     if (a->participants < 1) throw InputError("--participants", 0, "must be at least 1");
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
@@ -58,7 +62,7 @@ void AddSimulateCommand(CLI::App& app) {
         char id[16];
         std::snprintf(id, sizeof id, a->participants > 99 ? "S%03d" : "S%02d", i);
         if (s.IsFinished(id)) continue;
-        present::SessionOptions o = VisualAutopilot(p, id, a->seed, i);
+        present::SessionOptions o = VisualAutopilot(p, id, a->seed, i, a->full_rt);
         trials += present::RunSession(p, s, o).trials;
       }
       std::printf("SIMULATED participants (not real data) in the real window: %d trials\n", trials);
@@ -99,23 +103,27 @@ namespace facestudy::cli {
 
 // Key presses of a simulated participant for the presenter (simulate --visual, run
 // --simulated, the demo's visual session).
+// Reaction times are short (0.15-0.4 s) for a quick run, or, with full_rt, drawn from the
+// observer model's ex-Gaussian as in a data-only simulation.
 present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::string& id,
-                                        uint64_t seed, int index) {
+                                        uint64_t seed, int index, bool full_rt) {
   present::SessionOptions o;
   o.participant = id;
   const simulate::ObserverModel model;
   const simulate::Observer obs = simulate::DrawObserver(model, seed, index);
   const std::vector<double> z = simulate::StandardisedHeadSpeeds(p);
   auto rng = std::make_shared<actors::Random>(seed * 31 + static_cast<uint64_t>(index));
-  o.autopilot = [p, obs, z, rng, model](const std::string& kind, bool a_left,
-                                        const std::string& item, double* delay) {
+  o.autopilot = [p, obs, z, rng, model, full_rt](const std::string& kind, bool a_left,
+                                                 const std::string& item, double* delay) {
     *delay = 0.05;
     if (kind == "trial") {
       size_t k = 0;
       while (k < p.pairs.size() && p.pairs[k].expression != item) ++k;
       const bool chose_a =
           rng->Uniform() < simulate::PreferA(model, obs, k < z.size() ? z[k] : 0.0);
-      *delay = std::min(0.4, 0.15 - 0.1 * std::log(1 - rng->Uniform()));  // short, for a quick run
+      *delay = full_rt ? std::max(0.2, rng->Normal(model.rt_mu, model.rt_sigma) -
+                                           model.rt_tau * std::log(1 - rng->Uniform()))
+                       : std::min(0.4, 0.15 - 0.1 * std::log(1 - rng->Uniform()));
       return (chose_a == a_left) ? p.key_left : p.key_right;
     }
     if (kind == "question") {
@@ -169,10 +177,15 @@ void AddRunCommand(CLI::App& app) {
     o.strict = a->strict;
     o.allow_finished = a->again;
     const present::SessionSummary r = present::RunSession(p, s, o);
-    std::printf("%s: %d trials recorded, %d dropped frames, timing %s (measured %.1f Hz), %s%s\n",
-                a->participant.c_str(), r.trials, r.dropped_frames, r.timing_mode.c_str(),
-                r.measured_refresh_hz, r.driver.c_str(),
-                r.quit_early ? ", quit early (recorded trials kept)" : "");
+    std::vector<double> work = r.work_ms_medians;
+    std::sort(work.begin(), work.end());
+    std::printf(
+        "%s: %d trials recorded, %d dropped frames, %d trials repeated, timing %s (measured "
+        "%.1f Hz, %s), work per refresh: median %.2f ms, max %.2f ms, %s%s\n",
+        a->participant.c_str(), r.trials, r.dropped_frames, r.repeated_trials,
+        r.timing_mode.c_str(), r.measured_refresh_hz, r.timestamp_source.c_str(),
+        work.empty() ? 0.0 : work[work.size() / 2], r.max_work_ms, r.driver.c_str(),
+        r.quit_early ? ", quit early (recorded trials kept)" : "");
   });
 }
 

@@ -335,6 +335,10 @@ class Screen {
     if (pair && size_.width_px > 0) return size_.width_px / cw;
     return std::min(fw / cw, fh / ch);
   }
+  // Waits until the drawing issued so far is done (Psychtoolbox's DrawingFinished): a
+  // software renderer such as llvmpipe rasterizes only now, and doing it before the
+  // deadline leaves the swap itself short and steady.
+  void Finish() { glFinish(); }
   // Swaps and waits for the swap to complete: the OML time of the vertical blank where
   // the driver offers it, else glFinish and the steady clock.
   SwapTime Swap() {
@@ -568,6 +572,7 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
         screen.Upload(1, streams->right->Pop());
       }
       screen.Draw(true);
+      screen.Finish();
       const double draw_s = Seconds(Clock::now() - work_start);
       const SwapTime when = swap_paced();
       // Work per refresh: upload, draw and, when paced, the swap call (with vsync the
