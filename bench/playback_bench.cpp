@@ -11,17 +11,13 @@
 #include <cstdio>
 #include <vector>
 
+#include "bench/bench_util.h"
 #include "runner/playback/clip_stream.h"
 #include "stimuli/video/h264_writer.h"
 #include "stimuli/video/movie_reader.h"
 
-namespace {
-using Clock = std::chrono::steady_clock;
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-}  // namespace
+using facestudy::bench::Clock;
+using facestudy::bench::Median;
 
 int main(int argc, char** argv) {
   if (argc != 3) {

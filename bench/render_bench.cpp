@@ -12,17 +12,13 @@
 #include <cstdlib>
 #include <vector>
 
+#include "bench/bench_util.h"
 #include "stimuli/model/obj.h"
 #include "stimuli/model/subdivision.h"
 #include "stimuli/render/offscreen_renderer.h"
 
-namespace {
-using Clock = std::chrono::steady_clock;
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-}  // namespace
+using facestudy::bench::Clock;
+using facestudy::bench::Median;
 
 int main(int argc, char** argv) {
   if (argc < 2) {

@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "bench/bench_util.h"
 #include "stimuli/actors/dataset.h"
 #include "stimuli/mocap/marker_file.h"
 #include "stimuli/solve/bounded_least_squares.h"
@@ -22,12 +23,8 @@
 
 using namespace facestudy;
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-static double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using bench::Clock;
+using bench::Median;
 
 int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::atoi(argv[1]) : 21;
