@@ -5,8 +5,10 @@
 # 2.5 minutes), then, from the study database: dropped frames over the
 # session (target 0), trials repeated for drops, and the work per refresh (texture
 # upload + draw + swap call, without the pacing wait; target under 2 ms), median of the
-# trials' medians and the worst refresh. Keep the machine otherwise idle.
-#   bench/presenter_bench.sh [STIMULUS_SET] [build/release]
+# trials' medians and the worst refresh. Keep the machine otherwise idle. By default the
+# presenter and Xvfb run at real-time priority (SCHED_FIFO 10, --realtime; as root);
+# PRIORITY=normal runs both at normal priority, for comparison.
+#   [PRIORITY=normal] bench/presenter_bench.sh [STIMULUS_SET] [build/release]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 set_dir=${1:-results/demo/stimuli}
@@ -18,23 +20,26 @@ build=${2:-build/release}
 tmp=$(mktemp -d)
 disp=""
 for n in $(seq 70 89); do [ -e "/tmp/.X$n-lock" ] || { disp=":$n"; break; }; done
-Xvfb "$disp" -screen 0 1280x1024x24 >/dev/null 2>&1 &
+rt=()
+flag=()
+if [ "${PRIORITY:-realtime}" != normal ]; then rt=(chrt -f 10) flag=(--realtime); fi
+"${rt[@]}" Xvfb "$disp" -screen 0 1280x1024x24 >/dev/null 2>&1 &
 xvfb=$!
 trap 'kill $xvfb 2>/dev/null; rm -rf "$tmp"' EXIT
 sleep 1.5
 start=$(date +%s)
 DISPLAY=$disp "$build/facestudy" simulate --protocol protocols/curio2006.toml --stimuli "$set_dir" \
-  --study "$tmp/study" --participants 1 --seed 1 --visual --full-rt
+  --study "$tmp/study" --participants 1 --seed 1 --visual --full-rt "${flag[@]}"
 echo "session: $(($(date +%s) - start)) s wall"
 python3 - "$tmp/study/study.sqlite" <<'PY'
 import sqlite3, statistics, sys
 db = sqlite3.connect(sys.argv[1])
 rows = db.execute("SELECT frames_shown, frames_dropped, work_ms_median, work_ms_max, interval_ms_max, "
                   "decoder_underruns FROM frame_timing").fetchall()
-mode, source, hz, deg = db.execute(
-    "SELECT timing_mode, timestamp_source, measured_refresh_hz, pair_width_deg FROM sessions").fetchone()
+mode, source, hz, deg, sched = db.execute(
+    "SELECT timing_mode, timestamp_source, measured_refresh_hz, pair_width_deg, scheduling FROM sessions").fetchone()
 repeats = db.execute("SELECT COUNT(*) FROM planned_trials WHERE repeat_of IS NOT NULL").fetchone()[0]
-print(f"timing {mode}, timestamps: {source}, pair shown at {deg:.1f} deg")
+print(f"timing {mode}, timestamps: {source}, pair shown at {deg:.1f} deg, presenter scheduling: {sched}")
 print(f"trials shown {len(rows)} (of them repeats {repeats}), refreshes {sum(r[0] for r in rows)}, "
       f"dropped frames {sum(r[1] for r in rows)} (target 0), decoder underruns {sum(r[5] for r in rows)}")
 print(f"work per refresh: median of trial medians {statistics.median(r[2] for r in rows):.2f} ms "

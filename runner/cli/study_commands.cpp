@@ -27,7 +27,7 @@ void AddSimulateCommand(CLI::App& app) {
     std::string protocol, stimuli, study;
     int participants = 19;
     uint64_t seed = 1;
-    bool visual = false, full_rt = false;
+    bool visual = false, full_rt = false, realtime = false;
     simulate::ObserverModel model;
   };
   auto a = std::make_shared<Args>();
@@ -45,6 +45,9 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->add_option("--lapse", a->model.lapse, "Lapse rate")->capture_default_str();
   cmd->add_flag("--visual", a->visual,
                 "Drive the real window and its key handling (needs a display or Xvfb)");
+  cmd->add_flag("--realtime", a->realtime,
+                "With --visual: real-time priority for the presenter (SCHED_FIFO; root or "
+                "CAP_SYS_NICE)");
   cmd->add_flag("--full-rt", a->full_rt,
                 "With --visual: answer after the observer model's reaction times (about 1.7 s), "
                 "not after 0.15-0.4 s");
@@ -63,6 +66,7 @@ void AddSimulateCommand(CLI::App& app) {
         std::snprintf(id, sizeof id, a->participants > 99 ? "S%03d" : "S%02d", i);
         if (s.IsFinished(id)) continue;
         present::SessionOptions o = VisualAutopilot(p, id, a->seed, i, a->full_rt);
+        o.realtime = a->realtime;
         trials += present::RunSession(p, s, o).trials;
       }
       std::printf("SIMULATED participants (not real data) in the real window: %d trials\n", trials);
@@ -145,7 +149,7 @@ void AddRunCommand(CLI::App& app) {
       "run", "Run a participant's 2AFC session in a window (vsync-locked, or paced without vsync)");
   struct Args {
     std::string protocol, stimuli, study, participant;
-    bool resume = false, strict = false, again = false, visual_simulated = false;
+    bool resume = false, strict = false, again = false, visual_simulated = false, realtime = false;
     uint64_t seed = 1;
   };
   auto a = std::make_shared<Args>();
@@ -159,6 +163,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--again", a->again, "Allow a participant who already finished");
   cmd->add_flag("--simulated", a->visual_simulated,
                 "A simulated participant presses the keys (for tests and demos)");
+  cmd->add_flag("--realtime", a->realtime,
+                "Real-time priority for the presenter (SCHED_FIFO, as Psychtoolbox's Priority; "
+                "needs root or CAP_SYS_NICE), recorded with the session");
   cmd->add_option("--seed", a->seed, "Seed of the simulated participant")->capture_default_str();
   cmd->callback([a] {
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
@@ -175,17 +182,18 @@ void AddRunCommand(CLI::App& app) {
                                                     : present::SessionOptions{};
     o.participant = a->participant;
     o.strict = a->strict;
+    o.realtime = a->realtime;
     o.allow_finished = a->again;
     const present::SessionSummary r = present::RunSession(p, s, o);
     std::vector<double> work = r.work_ms_medians;
     std::sort(work.begin(), work.end());
     std::printf(
         "%s: %d trials recorded, %d dropped frames, %d trials repeated, timing %s (measured "
-        "%.1f Hz, %s), work per refresh: median %.2f ms, max %.2f ms, %s%s\n",
+        "%.1f Hz, %s, %s), work per refresh: median %.2f ms, max %.2f ms, %s%s\n",
         a->participant.c_str(), r.trials, r.dropped_frames, r.repeated_trials,
         r.timing_mode.c_str(), r.measured_refresh_hz, r.timestamp_source.c_str(),
-        work.empty() ? 0.0 : work[work.size() / 2], r.max_work_ms, r.driver.c_str(),
-        r.quit_early ? ", quit early (recorded trials kept)" : "");
+        r.scheduling.c_str(), work.empty() ? 0.0 : work[work.size() / 2], r.max_work_ms,
+        r.driver.c_str(), r.quit_early ? ", quit early (recorded trials kept)" : "");
   });
 }
 

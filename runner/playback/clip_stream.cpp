@@ -1,5 +1,8 @@
 #include "runner/playback/clip_stream.h"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include "facestudy/common/input_error.h"
 #include "stimuli/video/movie_reader.h"
 
@@ -13,6 +16,11 @@ ClipStream::ClipStream(const std::filesystem::path& path, int loop_frames, int c
   ring_.resize(static_cast<size_t>(capacity_));
   index_.resize(static_cast<size_t>(capacity_));
   thread_ = std::thread([this, reader]() {
+    // Decoding runs at normal priority even under a real-time presenter: the ring's 12
+    // frames are 0.4 s of slack at 30 fps, a refresh has milliseconds.
+    sched_param normal{};
+    normal.sched_priority = 0;
+    pthread_setschedparam(pthread_self(), SCHED_OTHER, &normal);
     try {
       std::vector<uint8_t> rgb;
       int k = 0, loop = loop_frames_;

@@ -5,9 +5,13 @@
 #include <GLFW/glfw3.h>
 #include <stb_truetype.h>
 
+#include <sched.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <deque>
 #include <fstream>
 #include <map>
@@ -26,9 +30,10 @@ namespace facestudy::present {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-constexpr int kW = 960, kH = 640;  // the text screen's size, pixels
-constexpr int kRingFrames = 12;    // movie frames decoded ahead of display, per clip
-constexpr int kMaxRepeats = 2;     // repeats of one trial for dropped frames, at most
+constexpr int kW = 960, kH = 640;      // the text screen's size, pixels
+constexpr int kRingFrames = 12;        // movie frames decoded ahead of display, per clip
+constexpr int kMaxRepeats = 2;         // repeats of one trial for dropped frames, at most
+constexpr int kRealtimePriority = 10;  // SCHED_FIFO, with --realtime
 
 struct KeyEvent {
   int key;
@@ -411,11 +416,35 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
       movie_frames[m] = info.frames;
     }
   store.SavePlan(o.participant, schedule::MakeSchedule(p, o.participant));
+  // Real-time priority before the window exists, so the driver's threads inherit it;
+  // dropped again when the session ends, however it ends.
+  SessionSummary sum;
+  struct Scheduling {
+    bool raised = false;
+    ~Scheduling() {
+      if (!raised) return;
+      sched_param normal{};
+      normal.sched_priority = 0;
+      sched_setscheduler(0, SCHED_OTHER, &normal);
+    }
+  } scheduling;
+  if (o.realtime) {
+    sched_param rt{};
+    rt.sched_priority = kRealtimePriority;
+    if (sched_setscheduler(0, SCHED_FIFO, &rt) == 0) {
+      scheduling.raised = true;
+      sum.scheduling = "SCHED_FIFO " + std::to_string(kRealtimePriority);
+    } else {
+      std::fprintf(stderr,
+                   "facestudy: warning: no real-time priority (%s; needs root, CAP_SYS_NICE or "
+                   "an rtprio limit): running at normal priority\n",
+                   std::strerror(errno));
+    }
+  }
   auto plan = store.Plan(o.participant);  // with the repeats planned in earlier sessions
   Events events;
   Screen screen(p, &events, clip_w, clip_h);
   TextRenderer text;
-  SessionSummary sum;
   sum.driver = screen.driver();
   sum.timestamp_source = screen.timestamp_source();
   sum.pair_width_deg = screen.pair_size().shown_deg;
@@ -439,7 +468,7 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
   }
   const long long session = store.StartSession(
       o.participant, {"", sum.driver, sum.timing_mode, kVersion, sum.measured_refresh_hz,
-                      sum.timestamp_source, sum.pair_width_deg});
+                      sum.timestamp_source, sum.pair_width_deg, sum.scheduling});
 
   // Paced mode: swaps at the nominal rate by the clock, handling events (and so
   // timestamping keys) while waiting. With vsync the swap itself waits for the refresh.

@@ -34,6 +34,10 @@ struct SessionOptions {
   std::string participant;
   bool strict = false;          // refuse to run without real vsync
   bool allow_finished = false;  // run a participant who already finished (new trials only)
+  // Real-time scheduling (SCHED_FIFO) for the presenter and the driver threads it starts,
+  // as Psychtoolbox's Priority(): needs root or CAP_SYS_NICE / an rtprio limit, else the
+  // session runs at normal priority with a warning. The decoder threads stay normal.
+  bool realtime = false;
   // Simulated participant: called at each screen with its kind ("instructions", "trial",
   // "question") and, for trials, whether A is on the left; returns the key name to press
   // and sets the delay in seconds before pressing it. Empty: real key presses.
@@ -45,6 +49,7 @@ struct SessionOptions {
 struct SessionSummary {
   int trials = 0, dropped_frames = 0, repeated_trials = 0;
   std::string timing_mode, driver, timestamp_source;
+  std::string scheduling = "normal";  // or "SCHED_FIFO 10"
   double measured_refresh_hz = 0;
   double pair_width_deg = 0;  // as shown; 0 when fitted to the window
   double max_work_ms = 0;     // longest upload + draw (+ swap call when paced) of a refresh

@@ -54,7 +54,7 @@ CREATE TABLE IF NOT EXISTS participants (id TEXT PRIMARY KEY, created TEXT NOT N
   finished INTEGER NOT NULL DEFAULT 0);
 CREATE TABLE IF NOT EXISTS sessions (id INTEGER PRIMARY KEY AUTOINCREMENT, participant TEXT NOT NULL REFERENCES participants(id),
   started TEXT NOT NULL DEFAULT (datetime('now')), ended TEXT, machine TEXT, driver TEXT, measured_refresh_hz REAL,
-  timing_mode TEXT, program_version TEXT, timestamp_source TEXT, pair_width_deg REAL);
+  timing_mode TEXT, program_version TEXT, timestamp_source TEXT, pair_width_deg REAL, scheduling TEXT);
 CREATE TABLE IF NOT EXISTS planned_trials (participant TEXT NOT NULL REFERENCES participants(id), trial INTEGER NOT NULL,
   block INTEGER NOT NULL, expression TEXT NOT NULL, a_left INTEGER NOT NULL, repeat_of INTEGER,
   PRIMARY KEY (participant, trial));
@@ -71,6 +71,7 @@ CREATE TABLE IF NOT EXISTS answers (participant TEXT NOT NULL, item TEXT NOT NUL
 const char* kMigrate1To2 = R"(
 ALTER TABLE sessions ADD COLUMN timestamp_source TEXT;
 ALTER TABLE sessions ADD COLUMN pair_width_deg REAL;
+ALTER TABLE sessions ADD COLUMN scheduling TEXT;
 ALTER TABLE planned_trials ADD COLUMN repeat_of INTEGER;
 ALTER TABLE frame_timing ADD COLUMN work_ms_median REAL;
 ALTER TABLE frame_timing ADD COLUMN work_ms_max REAL;
@@ -222,7 +223,8 @@ int StudyStore::FirstUnanswered(const std::string& participant) const {
 long long StudyStore::StartSession(const std::string& participant, const SessionInfo& i) {
   Statement(db_,
             "INSERT INTO sessions (participant, machine, driver, measured_refresh_hz, timing_mode, "
-            "program_version, timestamp_source, pair_width_deg) VALUES (?, ?, ?, ?, ?, ?, ?, ?)")
+            "program_version, timestamp_source, pair_width_deg, scheduling) VALUES (?, ?, ?, ?, ?, "
+            "?, ?, ?, ?)")
       .Bind(1, participant)
       .Bind(2, i.machine)
       .Bind(3, i.driver)
@@ -231,6 +233,7 @@ long long StudyStore::StartSession(const std::string& participant, const Session
       .Bind(6, i.program_version)
       .Bind(7, i.timestamp_source)
       .Bind(8, i.pair_width_deg)
+      .Bind(9, i.scheduling)
       .Step();
   return sqlite3_last_insert_rowid(db_);
 }

@@ -16,7 +16,7 @@ struct sqlite3;
 namespace facestudy::store {
 
 // 2: planned_trials.repeat_of; per-trial work and interval figures, timestamp source and
-// decoder underruns in frame_timing; pair size and timestamp source in sessions.
+// decoder underruns in frame_timing; pair size, timestamp source, scheduling in sessions.
 inline constexpr int kSchemaVersion = 2;
 
 struct SessionInfo {
@@ -24,6 +24,7 @@ struct SessionInfo {
   double measured_refresh_hz = 0;
   std::string timestamp_source = {};  // "GLX_OML_sync_control" or "glFinish + steady clock"
   double pair_width_deg = 0;          // as shown (0: fitted to the window, size unknown)
+  std::string scheduling = "normal";  // the presenter's: "normal" or "SCHED_FIFO 10"
 };
 
 // How the frames of one trial went (the presenter's measurements).
