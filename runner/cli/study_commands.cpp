@@ -150,6 +150,7 @@ void AddRunCommand(CLI::App& app) {
   struct Args {
     std::string protocol, stimuli, study, participant;
     bool resume = false, strict = false, again = false, visual_simulated = false, realtime = false;
+    int monitor = 0;
     uint64_t seed = 1;
   };
   auto a = std::make_shared<Args>();
@@ -163,6 +164,10 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--again", a->again, "Allow a participant who already finished");
   cmd->add_flag("--simulated", a->visual_simulated,
                 "A simulated participant presses the keys (for tests and demos)");
+  cmd->add_option("--monitor", a->monitor,
+                  "Monitor for a full-screen protocol and for visual-angle sizing, counted from 0 "
+                  "(0: the primary)")
+      ->capture_default_str();
   cmd->add_flag("--realtime", a->realtime,
                 "Real-time priority for the presenter (SCHED_FIFO, as Psychtoolbox's Priority; "
                 "needs root or CAP_SYS_NICE), recorded with the session");
@@ -183,6 +188,7 @@ void AddRunCommand(CLI::App& app) {
     o.participant = a->participant;
     o.strict = a->strict;
     o.realtime = a->realtime;
+    o.monitor = a->monitor;
     o.allow_finished = a->again;
     const present::SessionSummary r = present::RunSession(p, s, o);
     std::vector<double> work = r.work_ms_medians;

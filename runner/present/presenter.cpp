@@ -211,7 +211,9 @@ PairSize SizeFromVisualAngle(const protocol::Protocol& p, GLFWmonitor* monitor, 
 class Screen {
  public:
   // clip_w x clip_h: the size of every clip (checked before), pixels.
-  Screen(const protocol::Protocol& p, Events* events, int clip_w, int clip_h)
+  // monitor_index: which of GLFW's monitors (0: the primary) shows the full-screen window
+  // and whose size the visual angle uses.
+  Screen(const protocol::Protocol& p, Events* events, int clip_w, int clip_h, int monitor_index)
       : p_(p), clip_w_(clip_w), clip_h_(clip_h) {
     if (!glfwInit())
       throw InputError(
@@ -221,7 +223,15 @@ class Screen {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
-    GLFWmonitor* primary = glfwGetPrimaryMonitor();
+    int count = 0;
+    GLFWmonitor** monitors = glfwGetMonitors(&count);
+    if (monitor_index < 0 || (monitor_index > 0 && monitor_index >= count)) {
+      glfwTerminate();
+      throw InputError("--monitor", 0,
+                       "monitor " + std::to_string(monitor_index) + " does not exist (" +
+                           std::to_string(count) + " connected, counted from 0)");
+    }
+    GLFWmonitor* primary = monitor_index == 0 ? glfwGetPrimaryMonitor() : monitors[monitor_index];
     GLFWmonitor* monitor = p.fullscreen ? primary : nullptr;
     int w = kW, h = kH;
     if (monitor) {
@@ -415,7 +425,6 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
                              std::to_string(clip_h));
       movie_frames[m] = info.frames;
     }
-  store.SavePlan(o.participant, schedule::MakeSchedule(p, o.participant));
   // Real-time priority before the window exists, so the driver's threads inherit it;
   // dropped again when the session ends, however it ends.
   SessionSummary sum;
@@ -441,10 +450,12 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
                    std::strerror(errno));
     }
   }
-  auto plan = store.Plan(o.participant);  // with the repeats planned in earlier sessions
   Events events;
-  Screen screen(p, &events, clip_w, clip_h);
+  Screen screen(p, &events, clip_w, clip_h, o.monitor);
   TextRenderer text;
+  // The plan is stored only once the display is known to work.
+  store.SavePlan(o.participant, schedule::MakeSchedule(p, o.participant));
+  auto plan = store.Plan(o.participant);  // with the repeats planned in earlier sessions
   sum.driver = screen.driver();
   sum.timestamp_source = screen.timestamp_source();
   sum.pair_width_deg = screen.pair_size().shown_deg;

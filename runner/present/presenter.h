@@ -38,6 +38,7 @@ struct SessionOptions {
   // as Psychtoolbox's Priority(): needs root or CAP_SYS_NICE / an rtprio limit, else the
   // session runs at normal priority with a warning. The decoder threads stay normal.
   bool realtime = false;
+  int monitor = 0;  // GLFW's monitor index for full screen and visual angle; 0: primary
   // Simulated participant: called at each screen with its kind ("instructions", "trial",
   // "question") and, for trials, whether A is on the left; returns the key name to press
   // and sets the delay in seconds before pressing it. Empty: real key presses.
