@@ -353,6 +353,10 @@ PY
   [ $? -eq 2 ] && grep -q "already finished" "$tmp/again.err" && ok "a finished participant is refused: $(cat "$tmp/again.err")" || bad "finished participant not refused"
   DISPLAY=$disp "$fs" run --protocol "$tmp/window.toml" --stimuli "$tmp/set" --participant W2 --study "$tmp/win" --strict >/dev/null 2>"$tmp/strict.err"
   [ $? -eq 2 ] && grep -q "strict" "$tmp/strict.err" && ok "--strict refuses paced timing" || bad "--strict: $(cat "$tmp/strict.err")"
+  DISPLAY=$disp "$fs" run --protocol "$tmp/window.toml" --stimuli "$tmp/set" --participant W3 --study "$tmp/win" --monitor 7 >/dev/null 2>"$tmp/monitor.err"
+  [ $? -eq 2 ] && grep -q "monitor 7 does not exist" "$tmp/monitor.err" && [ "$(wc -l <"$tmp/monitor.err")" -eq 1 ] &&
+    python3 -c "import sqlite3,sys; sys.exit(sqlite3.connect('$tmp/win/study.sqlite').execute(\"SELECT COUNT(*) FROM participants WHERE id = 'W3'\").fetchone()[0])" &&
+    ok "a monitor that does not exist: $(cat "$tmp/monitor.err"), nothing stored" || bad "--monitor 7: $(cat "$tmp/monitor.err")"
   kill $xvfb 2>/dev/null
 else
   echo "skip: Xvfb or xdotool missing; presenter not tested"
