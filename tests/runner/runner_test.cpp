@@ -86,6 +86,17 @@ TEST_F(ProtocolTest, BadProtocolsNameTheLine) {
   odd.replace(odd.find("blocks = 6"), 10, "blocks = 5");
   expect(odd, 3, "cannot be counterbalanced over 5 blocks");
   expect("[study\nname = 1\n", 1, "");
+  std::string size = kProtocol;  // [display] is lines 9-11
+  expect(size + "pair_width_deg = 17.0\n", 9, "give both or neither");
+  expect(size + "pair_width_deg = 17.0\nviewing_distance_cm = 80.0\nmonitor_width_mm = -5.0\n", 14,
+         "monitor_width_mm must not be negative");
+  expect(size + "pair_width_deg = 200.0\nviewing_distance_cm = 80.0\n", 12,
+         "pair_width_deg must be under 180 degrees");
+  const protocol::Protocol sized = protocol::ReadProtocol(
+      Write("sized.toml", size + "pair_width_deg = 17.0\nviewing_distance_cm = 80.0\n"));
+  EXPECT_DOUBLE_EQ(sized.pair_width_deg, 17.0);
+  EXPECT_DOUBLE_EQ(sized.viewing_distance_cm, 80.0);
+  EXPECT_DOUBLE_EQ(sized.monitor_width_mm, 0.0);
 }
 
 using ScheduleTest = TempDir;
