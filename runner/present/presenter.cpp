@@ -580,7 +580,7 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
     return sum;
   }
   for (int t = first; t <= static_cast<int>(plan.size()); ++t) {
-    const auto& tr = plan[t - 1];
+    const schedule::PlannedTrial tr = plan[t - 1];  // a copy: a repeat replaces `plan`
     if (t > first && tr.block != plan[t - 2].block &&
         text_screen(p.instructions_block_break, {}, "") == GLFW_KEY_ESCAPE) {
       sum.quit_early = true;
