@@ -2,8 +2,9 @@
 // (Loop), posed with changing AU weights and drawn 480 x 640 by the offscreen renderer,
 // the way `facestudy stimuli` draws its 120 Hz sub-frames. Side by side in one run, in
 // alternating rounds: Render() (draw, wait, read back) against Submit()/Collect() (the
-// next sub-frame drawn while the last one is rasterized), and the mesh work alone (pose,
-// subdivision, normals) as the floor. Prints medians over the rounds, ms per sub-frame.
+// next sub-frame drawn while the last one is rasterized) and against lighting evaluated
+// per vertex, and the mesh work alone (pose, subdivision, normals) as the floor. Prints medians
+// over the rounds, ms per sub-frame.
 //   render_bench SCAN_FOLDER [SUBFRAMES_PER_ROUND]
 #include <algorithm>
 #include <chrono>
@@ -34,10 +35,14 @@ int main(int argc, char** argv) {
     render::RendererOptions ro;
     ro.msaa_samples = 0;
     render::OffscreenRenderer renderer(ro);
+    render::RendererOptions ro_vertex = ro;
+    ro_vertex.per_vertex_lighting = true;
     Eigen::Matrix2Xf uv = Eigen::Matrix2Xf::Constant(2, scan.neutral.vertex_count(), 0.5f);
     const Eigen::Matrix2Xf uv_sub = uv * sub.uvs_t;
     const std::vector<uint8_t> skin = {200, 160, 140, 255};
     renderer.SetMesh(sub.faces, uv_sub, skin, 1, 1);
+    render::OffscreenRenderer gouraud(ro_vertex);
+    gouraud.SetMesh(sub.faces, uv_sub, skin, 1, 1);
     render::Camera cam;
     cam.vertical_fov_deg = 16.0f;
     cam.target = Eigen::Vector3f(0, -4, 0);
@@ -48,7 +53,7 @@ int main(int argc, char** argv) {
       *v = base.cast<float>() * sub.positions_t;
       *nrm = render::VertexNormals(*v, sub.faces);
     };
-    std::vector<double> t_mesh, t_sync, t_pipe;
+    std::vector<double> t_mesh, t_sync, t_pipe, t_vertex;
     std::vector<uint8_t> rgb;
     Eigen::Matrix3Xf v, nrm;
     for (int round = 0; round < 5; ++round) {
@@ -72,6 +77,12 @@ int main(int argc, char** argv) {
         renderer.Collect(&rgb);
       }
       t_pipe.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / n);
+      t0 = Clock::now();
+      for (int f = 0; f < n; ++f) {
+        mesh(f, &v, &nrm);
+        gouraud.Render(v, nrm, cam, &rgb);
+      }
+      t_vertex.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / n);
     }
     std::printf("%s; %d x %d, %ld triangles after one Loop step, %d sub-frames x 5 rounds\n",
                 renderer.driver().c_str(), renderer.width(), renderer.height(),
@@ -80,6 +91,25 @@ int main(int argc, char** argv) {
     std::printf("mesh + Render (draw, wait, read back):  %.2f ms per sub-frame\n", Median(t_sync));
     std::printf("mesh + Submit/Collect (overlapped):     %.2f ms per sub-frame, %.2fx\n",
                 Median(t_pipe), Median(t_sync) / Median(t_pipe));
+    // How far the two lightings differ: PSNR over the sub-frames of one round.
+    double se = 0;
+    long count = 0;
+    std::vector<uint8_t> other;
+    for (int f = 0; f < n; f += 10) {
+      mesh(f, &v, &nrm);
+      renderer.Render(v, nrm, cam, &rgb);
+      gouraud.Render(v, nrm, cam, &other);
+      for (size_t i = 0; i < rgb.size(); ++i) {
+        const double d = double(rgb[i]) - double(other[i]);
+        se += d * d;
+      }
+      count += static_cast<long>(rgb.size());
+    }
+    std::printf(
+        "mesh + Render, lighting per vertex:     %.2f ms per sub-frame, %.2fx; PSNR against "
+        "per pixel %.1f dB\n",
+        Median(t_vertex), Median(t_sync) / Median(t_vertex),
+        10 * std::log10(255.0 * 255.0 / std::max(1e-12, se / count)));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "render_bench: %s\n", e.what());
     return 2;

@@ -61,6 +61,46 @@ void main() {
 }
 )";
 
+// The same lighting evaluated per vertex and interpolated (Gouraud): on the subdivided
+// face a triangle covers about 2 pixels at 480 x 640, so the images barely differ.
+const char* kVertexShaderPerVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec2 uv;
+uniform mat4 view_projection;
+uniform mat4 view;
+uniform vec3 light_view;
+out vec2 v_uv;
+out float v_shade;
+out float v_specular;
+void main() {
+  vec3 n = normalize(mat3(view) * normal);
+  vec3 v = normalize(-(view * vec4(position, 1.0)).xyz);
+  if (dot(n, v) < 0.0) n = -n;
+  float diffuse = max(dot(n, light_view), 0.0);
+  float fill = 0.15 * max(dot(n, normalize(vec3(0.0, -0.3, 1.0))), 0.0);
+  float facing = max(dot(n, v), 0.0);
+  vec3 h = normalize(light_view + v);
+  v_specular = 0.12 * pow(max(dot(n, h), 0.0), 24.0);
+  v_shade = 0.18 + 0.62 * diffuse + fill + 0.22 * facing;
+  v_uv = uv;
+  gl_Position = view_projection * vec4(position, 1.0);
+}
+)";
+
+const char* kFragmentShaderPerVertex = R"(#version 330 core
+in vec2 v_uv;
+in float v_shade;
+in float v_specular;
+uniform sampler2D skin;
+uniform vec3 background;
+out vec4 color;
+void main() {
+  vec4 tex = texture(skin, v_uv);
+  color = vec4(mix(background, tex.rgb * v_shade + vec3(v_specular), tex.a), 1.0);
+}
+)";
+
 Eigen::Matrix4f LookAt(const Eigen::Vector3f& eye, const Eigen::Vector3f& target,
                        const Eigen::Vector3f& up) {
   const Eigen::Vector3f f = (target - eye).normalized(), s = f.cross(up).normalized(),
@@ -130,6 +170,11 @@ struct OffscreenRenderer::Impl {
   GLsizei index_count = 0;
   std::string driver;
   std::vector<uint8_t> readback;
+  // Several renderers may share a thread: each call makes its own context current.
+  void MakeCurrent() const {
+    if (eglGetCurrentContext() != context)
+      eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context);
+  }
 };
 
 OffscreenRenderer::OffscreenRenderer(const RendererOptions& options)
@@ -190,8 +235,10 @@ OffscreenRenderer::OffscreenRenderer(const RendererOptions& options)
   m.driver = std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))) + "; " +
              reinterpret_cast<const char*>(glGetString(GL_VERSION));
 
-  const GLuint vs = Compile(GL_VERTEX_SHADER, kVertexShader),
-               fs = Compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  const bool per_vertex = options.per_vertex_lighting;
+  const GLuint vs = Compile(GL_VERTEX_SHADER, per_vertex ? kVertexShaderPerVertex : kVertexShader),
+               fs = Compile(GL_FRAGMENT_SHADER,
+                            per_vertex ? kFragmentShaderPerVertex : kFragmentShader);
   m.program = glCreateProgram();
   glAttachShader(m.program, vs);
   glAttachShader(m.program, fs);
@@ -251,6 +298,7 @@ OffscreenRenderer::OffscreenRenderer(const RendererOptions& options)
 OffscreenRenderer::~OffscreenRenderer() {
   Impl& m = *impl_;
   if (m.display == EGL_NO_DISPLAY) return;
+  m.MakeCurrent();
   GLuint buffers[] = {m.vbo_uv, m.ebo};
   glDeleteBuffers(2, buffers);
   glDeleteTextures(1, &m.texture);
@@ -282,6 +330,7 @@ const std::string& OffscreenRenderer::driver() const {
 void OffscreenRenderer::SetMesh(const Eigen::Matrix3Xi& faces, const Eigen::Matrix2Xf& uvs,
                                 const std::vector<uint8_t>& rgba, int tw, int th) {
   Impl& m = *impl_;
+  m.MakeCurrent();
   if (!m.vbo_uv) glGenBuffers(1, &m.vbo_uv), glGenBuffers(1, &m.ebo);
   glBindBuffer(GL_ARRAY_BUFFER, m.vbo_uv);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(uvs.cols()) * 2 * sizeof(float), uvs.data(),
@@ -380,6 +429,7 @@ void OffscreenRenderer::Submit(const Eigen::Matrix3Xf& vertices, const Eigen::Ma
 
 void OffscreenRenderer::Collect(std::vector<uint8_t>* rgb) {
   Impl& m = *impl_;
+  m.MakeCurrent();
   if (m.pending_count == 0) throw std::logic_error("OffscreenRenderer: Collect without Submit");
   const int w = m.options.width, h = m.options.height;
   const Slot& slot = m.slots[m.pending[0]];

@@ -25,6 +25,7 @@ struct Camera {
 struct RendererOptions {
   int width = 480, height = 640;
   int msaa_samples = 4;
+  bool per_vertex_lighting = false;  // Gouraud instead of per-pixel Blinn (for speed)
   Eigen::Vector3f background{0.42f, 0.42f, 0.45f};  // linear RGB 0..1
 };
 
