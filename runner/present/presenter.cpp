@@ -6,6 +6,8 @@
 #include <stb_truetype.h>
 
 #include <sched.h>
+#include <sys/utsname.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -395,6 +397,16 @@ class Screen {
   PairSize size_;
 };
 
+// "host (Linux 6.1.0 x86_64, 16 cores)": where a session ran, for the session record.
+std::string MachineName() {
+  char host[256] = {0};
+  gethostname(host, sizeof host - 1);
+  utsname u{};
+  uname(&u);
+  return std::string(host) + " (" + u.sysname + " " + u.release + " " + u.machine + ", " +
+         std::to_string(std::thread::hardware_concurrency()) + " cores)";
+}
+
 // The two clips of a trial, decoding ahead of display.
 struct PairStreams {
   std::string expression;
@@ -478,7 +490,7 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
                  mean * 1e3, sd * 1e3, period * 1e3);
   }
   const long long session = store.StartSession(
-      o.participant, {"", sum.driver, sum.timing_mode, kVersion, sum.measured_refresh_hz,
+      o.participant, {MachineName(), sum.driver, sum.timing_mode, kVersion, sum.measured_refresh_hz,
                       sum.timestamp_source, sum.pair_width_deg, sum.scheduling});
 
   // Paced mode: swaps at the nominal rate by the clock, handling events (and so

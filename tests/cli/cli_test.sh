@@ -343,6 +343,8 @@ mode, source, deg = db.execute("SELECT timing_mode, timestamp_source, pair_width
 assert mode == "paced", mode                                  # Xvfb has no vsync
 assert source == "glFinish + steady clock", source            # Xvfb's GLX has no OML
 assert abs(deg - 17.0) < 1e-6, deg                            # sized in degrees of visual angle
+machine = db.execute("SELECT machine FROM sessions").fetchone()[0]
+assert "cores)" in machine, machine                           # host, kernel, cores
 for shown, dropped, work, longest, underruns in db.execute(
         "SELECT frames_shown, frames_dropped, work_ms_median, work_ms_max, decoder_underruns FROM frame_timing"):
     assert shown > 30 and 0 < work <= longest and underruns >= 0, (shown, work, longest)
