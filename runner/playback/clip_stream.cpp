@@ -8,11 +8,14 @@
 
 namespace facestudy::playback {
 
-ClipStream::ClipStream(const std::filesystem::path& path, int loop_frames, int capacity)
+ClipStream::ClipStream(const std::filesystem::path& path, int loop_frames, int capacity,
+                       int out_width, int out_height)
     : path_(path.string()), loop_frames_(loop_frames), capacity_(std::max(2, capacity)) {
   // Opened here, on the caller's thread, so a missing movie throws from the constructor.
-  auto reader = std::make_shared<video::MovieReader>(path, video::MovieReader::Pixels::kBgra);
-  width_ = reader->width(), height_ = reader->height();
+  auto reader = std::make_shared<video::MovieReader>(path, video::MovieReader::Pixels::kBgra,
+                                                     out_width, out_height);
+  width_ = out_width > 0 ? out_width : reader->width();
+  height_ = out_height > 0 ? out_height : reader->height();
   ring_.resize(static_cast<size_t>(capacity_));
   index_.resize(static_cast<size_t>(capacity_));
   thread_ = std::thread([this, reader]() {

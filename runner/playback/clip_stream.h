@@ -21,7 +21,10 @@ class ClipStream {
  public:
   // Starts decoding `path` at once. loop_frames: frames per loop (<= the movie's frames;
   // 0: all of them). capacity: frames held ahead of display (>= 2).
-  ClipStream(const std::filesystem::path& path, int loop_frames, int capacity = 12);
+  // out_width x out_height: the size frames are scaled to on the decoder thread (so the
+  // display copies them pixel for pixel); 0 x 0: the movie's own.
+  ClipStream(const std::filesystem::path& path, int loop_frames, int capacity = 12,
+             int out_width = 0, int out_height = 0);
   ~ClipStream();  // stops and joins the decoder thread
   ClipStream(const ClipStream&) = delete;
   ClipStream& operator=(const ClipStream&) = delete;
@@ -34,7 +37,7 @@ class ClipStream {
   bool Ready() const;
   // Blocks until the ring holds `frames` frames (or the whole loop, if shorter).
   void WaitFilled(int frames);
-  int width() const { return width_; }
+  int width() const { return width_; }  // of the frames Pop returns
   int height() const { return height_; }
   int underruns() const { return underruns_; }
   // Index within the loop of the frame the last Pop returned.

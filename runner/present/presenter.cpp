@@ -173,9 +173,10 @@ struct SwapTime {
 
 // The pair's size on screen, in framebuffer pixels, from degrees of visual angle.
 struct PairSize {
-  double width_px = 0;   // 0: fit to the window
-  double shown_deg = 0;  // what the participant sees (0: unknown)
-  std::string note;      // why the size differs from the protocol's, if it does
+  double width_px = 0;                    // 0: fit to the window
+  double shown_deg = 0;                   // what the participant sees (0: unknown)
+  std::string note;                       // why the size differs from the protocol's, if it does
+  double px_per_mm = 0, distance_mm = 0;  // to recompute shown_deg after rounding
 };
 
 PairSize SizeFromVisualAngle(const protocol::Protocol& p, GLFWmonitor* monitor, int fb_w, int fb_h,
@@ -207,6 +208,7 @@ PairSize SizeFromVisualAngle(const protocol::Protocol& p, GLFWmonitor* monitor, 
     s.width_px = fit;
   }
   s.shown_deg = 2 * std::atan(s.width_px / px_per_mm / 2 / d_mm) * 180 / M_PI;
+  s.px_per_mm = px_per_mm, s.distance_mm = d_mm;
   return s;
 }
 
@@ -258,6 +260,14 @@ class Screen {
     glfwGetFramebufferSize(window_, &fw, &fh);
     glfwGetWindowSize(window_, &ww, &wh);
     if (primary) size_ = SizeFromVisualAngle(p, primary, fw, fh, ww, 2.0 * clip_w / clip_h);
+    // Each clip is scaled to its size on screen by the decoder (bicubic), so the display
+    // copies it pixel for pixel at whole-pixel positions.
+    const double scale = Scale(true, fw, fh);
+    shown_w_ = std::max(1, static_cast<int>(std::lround(clip_w_ * scale)));
+    shown_h_ = std::max(1, static_cast<int>(std::lround(clip_h_ * scale)));
+    if (size_.px_per_mm > 0)
+      size_.shown_deg =
+          2 * std::atan(2.0 * shown_w_ / size_.px_per_mm / 2 / size_.distance_mm) * 180 / M_PI;
     const GLuint vs = glCreateShader(GL_VERTEX_SHADER), fs = glCreateShader(GL_FRAGMENT_SHADER);
     glShaderSource(vs, 1, &kVs, nullptr), glCompileShader(vs);
     glShaderSource(fs, 1, &kFs, nullptr), glCompileShader(fs);
@@ -275,15 +285,16 @@ class Screen {
     glEnableVertexAttribArray(0);
     glGenTextures(3, tex_);
     for (int i = 0; i < 3; ++i) {
-      // Shown at exactly its own size a clip is copied pixel for pixel (and llvmpipe
-      // draws nearest sampling 30 % faster); any other size is filtered.
-      const GLint filter = std::abs(Scale(i < 2, fw, fh) - 1.0) < 1e-9 ? GL_NEAREST : GL_LINEAR;
+      // The clips arrive at their size on screen and are copied pixel for pixel (nearest
+      // sampling, which llvmpipe also draws 30 % faster); the text screen is filtered.
+      const GLint filter =
+          i < 2 || std::abs(Scale(false, fw, fh) - 1.0) < 1e-9 ? GL_NEAREST : GL_LINEAR;
       glBindTexture(GL_TEXTURE_2D, tex_[i]);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, i == 2 ? kW : clip_w_, i == 2 ? kH : clip_h_, 0,
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, i == 2 ? kW : shown_w_, i == 2 ? kH : shown_h_, 0,
                    GL_BGRA, GL_UNSIGNED_BYTE, nullptr);
     }
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -313,12 +324,12 @@ class Screen {
     for (double x : dt) v += (x - m) * (x - m) / static_cast<double>(dt.size() - 1);
     *mean_s = m, *sd_s = std::sqrt(v);
   }
-  // Texture 0 / 1: the left / right clip (clip_w x clip_h); 2: a text screen (kW x kH).
+  // Texture 0 / 1: the left / right clip (shown_w x shown_h); 2: a text screen (kW x kH).
   // BGRA, rows top-down: the layout drivers, llvmpipe included, copy and sample without
   // conversion.
   void Upload(int which, const std::vector<uint8_t>& bgra) {
     glBindTexture(GL_TEXTURE_2D, tex_[which]);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, which == 2 ? kW : clip_w_, which == 2 ? kH : clip_h_,
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, which == 2 ? kW : shown_w_, which == 2 ? kH : shown_h_,
                     GL_BGRA, GL_UNSIGNED_BYTE, bgra.data());
   }
   // Draws the pair (textures 0, 1) at its size in degrees, or fitted; or the text (2).
@@ -326,25 +337,28 @@ class Screen {
     int fw, fh;
     glfwGetFramebufferSize(window_, &fw, &fh);
     glViewport(0, 0, fw, fh);
-    glClearColor(static_cast<float>(p_.background[0]), static_cast<float>(p_.background[1]),
-                 static_cast<float>(p_.background[2]), 1);
+    const double* bg = pair && clip_background_[0] >= 0 ? clip_background_ : p_.background;
+    glClearColor(static_cast<float>(bg[0]), static_cast<float>(bg[1]), static_cast<float>(bg[2]),
+                 1);
     glClear(GL_COLOR_BUFFER_BIT);
     glUseProgram(program_);
     glBindVertexArray(vao_);
-    const double cw = pair ? 2.0 * clip_w_ : kW, ch = pair ? clip_h_ : kH;
-    const double s = Scale(pair, fw, fh);
-    const float w = static_cast<float>(2 * cw * s / fw), h = static_cast<float>(2 * ch * s / fh);
     if (pair) {
+      // Whole-pixel viewports: texel centres fall on pixel centres.
+      const int left = (fw - 2 * shown_w_) / 2, bottom = (fh - shown_h_) / 2;
+      glUniform4f(rect_, -1, -1, 2, 2);
       for (int i = 0; i < 2; ++i) {
+        glViewport(left + i * shown_w_, bottom, shown_w_, shown_h_);
         glBindTexture(GL_TEXTURE_2D, tex_[i]);
-        glUniform4f(rect_, -w / 2 + static_cast<float>(i) * w / 2, -h / 2, w / 2, h);
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
       }
-    } else {
-      glBindTexture(GL_TEXTURE_2D, tex_[2]);
-      glUniform4f(rect_, -w / 2, -h / 2, w, h);
-      glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+      return;
     }
+    const double s = Scale(false, fw, fh);
+    const float w = static_cast<float>(2 * kW * s / fw), h = static_cast<float>(2 * kH * s / fh);
+    glBindTexture(GL_TEXTURE_2D, tex_[2]);
+    glUniform4f(rect_, -w / 2, -h / 2, w, h);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
   }
   // Framebuffer pixels per image pixel: the pair at its size in degrees, or fitted.
   double Scale(bool pair, int fw, int fh) const {
@@ -385,10 +399,28 @@ class Screen {
     return swap_clock_ ? "GLX_OML_sync_control" : "glFinish + steady clock";
   }
   const PairSize& pair_size() const { return size_; }
+  // Around the pair, the background of the clips themselves: the protocol's colour after
+  // an H.264 round trip is a shade off, which would show the clips' edges as a faint box.
+  // Per channel, the median of a row 8 pixels below the top of the frame (BGRA); the
+  // outermost rows differ again (chroma at the edge).
+  void SetClipBackground(const std::vector<uint8_t>& bgra) {
+    const int y = std::min(8, shown_h_ / 2);
+    for (int c = 0; c < 3; ++c) {
+      std::vector<uint8_t> row(static_cast<size_t>(shown_w_));
+      for (int x = 0; x < shown_w_; ++x)
+        row[static_cast<size_t>(x)] =
+            bgra[(static_cast<size_t>(y) * shown_w_ + x) * 4 + static_cast<size_t>(2 - c)];
+      std::nth_element(row.begin(), row.begin() + row.size() / 2, row.end());
+      clip_background_[c] = row[row.size() / 2] / 255.0;
+    }
+  }
+  int shown_width() const { return shown_w_; }  // of one clip on screen, pixels
+  int shown_height() const { return shown_h_; }
 
  private:
   const protocol::Protocol& p_;
-  int clip_w_, clip_h_;
+  int clip_w_, clip_h_, shown_w_ = 0, shown_h_ = 0;
+  double clip_background_[3] = {-1, -1, -1};  // RGB 0..1; -1: the protocol's
   GLFWwindow* window_ = nullptr;
   GLuint program_ = 0, vao_ = 0, vbo_ = 0, tex_[3] = {0, 0, 0};
   GLint rect_ = -1;
@@ -573,10 +605,11 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
     const int n = std::min(movie_frames[pair->movie_a], movie_frames[pair->movie_b]);
     auto streams = std::make_unique<PairStreams>();
     streams->expression = tr.expression, streams->a_left = tr.a_left;
+    const int w = screen.shown_width(), h = screen.shown_height();
     streams->left = std::make_unique<playback::ClipStream>(
-        p.stimuli / (tr.a_left ? pair->movie_a : pair->movie_b), n, kRingFrames);
+        p.stimuli / (tr.a_left ? pair->movie_a : pair->movie_b), n, kRingFrames, w, h);
     streams->right = std::make_unique<playback::ClipStream>(
-        p.stimuli / (tr.a_left ? pair->movie_b : pair->movie_a), n, kRingFrames);
+        p.stimuli / (tr.a_left ? pair->movie_b : pair->movie_a), n, kRingFrames, w, h);
     return streams;
   };
 
@@ -620,7 +653,9 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
       const auto work_start = Clock::now();
       if (refreshes % fpm == 0) {
         // Frame k of both clips in the same swap; the streams wrap n-1 -> 0 exactly.
-        screen.Upload(0, streams->left->Pop());
+        const std::vector<uint8_t>& left_frame = streams->left->Pop();
+        if (refreshes == 0) screen.SetClipBackground(left_frame);
+        screen.Upload(0, left_frame);
         screen.Upload(1, streams->right->Pop());
       }
       screen.Draw(true);

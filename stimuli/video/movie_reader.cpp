@@ -19,7 +19,8 @@ struct MovieReader::Impl {
   SwsContext* sws = nullptr;
   int stream = -1;
   AVPixelFormat out = AV_PIX_FMT_RGB24;
-  bool draining = false;  // the demuxer is at its end; the decoder gives what it holds
+  int out_w = 0, out_h = 0;  // 0: the frame's own size
+  bool draining = false;     // the demuxer is at its end; the decoder gives what it holds
 
   ~Impl() {
     sws_freeContext(sws);
@@ -30,22 +31,25 @@ struct MovieReader::Impl {
   }
   [[noreturn]] void Fail(const std::string& what) const { throw InputError(path, 0, what); }
   void Convert(std::vector<uint8_t>* rgb) {
+    const int w = out_w > 0 ? out_w : frame->width, h = out_h > 0 ? out_h : frame->height;
     sws = sws_getCachedContext(sws, frame->width, frame->height,
-                               static_cast<AVPixelFormat>(frame->format), frame->width,
-                               frame->height, out, SWS_BICUBIC, nullptr, nullptr, nullptr);
+                               static_cast<AVPixelFormat>(frame->format), w, h, out, SWS_BICUBIC,
+                               nullptr, nullptr, nullptr);
     if (!sws) Fail("has frames swscale cannot convert to RGB");
     const int channels = out == AV_PIX_FMT_BGRA ? 4 : 3;
-    rgb->resize(static_cast<size_t>(frame->width) * frame->height * channels);
+    rgb->resize(static_cast<size_t>(w) * h * channels);
     uint8_t* dst[1] = {rgb->data()};
-    const int stride[1] = {frame->width * channels};
+    const int stride[1] = {w * channels};
     sws_scale(sws, frame->data, frame->linesize, 0, frame->height, dst, stride);
   }
 };
 
-MovieReader::MovieReader(const std::filesystem::path& path, Pixels pixels)
+MovieReader::MovieReader(const std::filesystem::path& path, Pixels pixels, int out_width,
+                         int out_height)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.path = path.string();
+  m.out_w = out_width, m.out_h = out_height;
   m.out = pixels == Pixels::kBgra ? AV_PIX_FMT_BGRA : AV_PIX_FMT_RGB24;
   av_log_set_level(AV_LOG_QUIET);  // every failure is reported as an InputError instead
   if (avformat_open_input(&m.fmt, m.path.c_str(), nullptr, nullptr) < 0)

@@ -16,14 +16,18 @@ class MovieReader {
   // Opens `path` and its video stream. Throws InputError(path) when it cannot be opened
   // or has no decodable video stream.
   enum class Pixels { kRgb24, kBgra };
-  explicit MovieReader(const std::filesystem::path& path, Pixels pixels = Pixels::kRgb24);
+  // out_width x out_height: the size frames come out at (swscale, bicubic); 0 x 0: the
+  // movie's own.
+  explicit MovieReader(const std::filesystem::path& path, Pixels pixels = Pixels::kRgb24,
+                       int out_width = 0, int out_height = 0);
   ~MovieReader();
   MovieReader(const MovieReader&) = delete;
   MovieReader& operator=(const MovieReader&) = delete;
 
-  int width() const;
+  int width() const;  // the movie's own size, pixels
   int height() const;
-  // Decodes the next frame into `rgb` (width x height x 3 or 4 bytes, resized as needed).
+  // Decodes the next frame into `rgb` (out_width x out_height x 3 or 4 bytes, resized as
+  // needed).
   // Returns false at the end of the movie. Throws InputError(path) on a corrupt stream.
   bool Next(std::vector<uint8_t>* rgb);
   // Seeks back to the first frame; the next Next() returns frame 0.

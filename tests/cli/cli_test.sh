@@ -342,7 +342,7 @@ assert answers == {"gender": "male", "age": "31"}, answers
 mode, source, deg = db.execute("SELECT timing_mode, timestamp_source, pair_width_deg FROM sessions").fetchone()
 assert mode == "paced", mode                                  # Xvfb has no vsync
 assert source == "glFinish + steady clock", source            # Xvfb's GLX has no OML
-assert abs(deg - 17.0) < 1e-6, deg                            # sized in degrees of visual angle
+assert abs(deg - 17.0) < 0.05, deg                            # degrees of visual angle, whole pixels
 machine = db.execute("SELECT machine FROM sessions").fetchone()[0]
 assert "cores)" in machine, machine                           # host, kernel, cores
 for shown, dropped, work, longest, underruns in db.execute(
