@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <mutex>
+#include <string>
 
 #include "facestudy/common/input_error.h"
 
@@ -18,7 +19,24 @@ namespace facestudy::render {
 
 namespace {
 
-const char* kVertexShader = R"(#version 330 core
+// Blinn shading: a directional light from above (and slightly in front), a weak fill
+// from below for soft shadow sides, an ambient term from the angle between the normal
+// and the view direction. Returns the factor on the texture colour and sets the
+// specular term; n and v are unit vectors in the view frame. Shared by both shaders.
+const char* kLighting = R"(
+float Shade(vec3 n, vec3 v, vec3 light_view, out float specular) {
+  if (dot(n, v) < 0.0) n = -n;
+  float diffuse = max(dot(n, light_view), 0.0);
+  float fill = 0.15 * max(dot(n, normalize(vec3(0.0, -0.3, 1.0))), 0.0);
+  float facing = max(dot(n, v), 0.0);
+  vec3 h = normalize(light_view + v);
+  specular = 0.12 * pow(max(dot(n, h), 0.0), 24.0);
+  return 0.18 + 0.62 * diffuse + fill + 0.22 * facing;
+}
+)";
+
+// Per pixel: the vertex shader passes the view-frame normal and position on.
+const char* kVertexShader = R"(
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec2 uv;
@@ -35,10 +53,8 @@ void main() {
 }
 )";
 
-// Blinn shading: a directional light from above (and slightly in front), a weak fill
-// from below for soft shadow sides, an ambient term from the angle between the normal
-// and the view direction, and the texture alpha blending the border into the background.
-const char* kFragmentShader = R"(#version 330 core
+// The texture's alpha blends the border into the background.
+const char* kFragmentShader = R"(
 in vec3 v_normal_view;
 in vec3 v_position_view;
 in vec2 v_uv;
@@ -47,23 +63,17 @@ uniform vec3 light_view;
 uniform vec3 background;
 out vec4 color;
 void main() {
-  vec3 n = normalize(v_normal_view);
-  vec3 v = normalize(-v_position_view);
-  if (dot(n, v) < 0.0) n = -n;
   vec4 tex = texture(skin, v_uv);
-  float diffuse = max(dot(n, light_view), 0.0);
-  float fill = 0.15 * max(dot(n, normalize(vec3(0.0, -0.3, 1.0))), 0.0);
-  float facing = max(dot(n, v), 0.0);
-  vec3 h = normalize(light_view + v);
-  float specular = 0.12 * pow(max(dot(n, h), 0.0), 24.0);
-  vec3 lit = tex.rgb * (0.18 + 0.62 * diffuse + fill + 0.22 * facing) + vec3(specular);
+  float specular;
+  float shade = Shade(normalize(v_normal_view), normalize(-v_position_view), light_view, specular);
+  vec3 lit = tex.rgb * shade + vec3(specular);
   color = vec4(mix(background, lit, tex.a), 1.0);
 }
 )";
 
 // The same lighting evaluated per vertex and interpolated (Gouraud): on the subdivided
 // face a triangle covers about 2 pixels at 480 x 640, so the images barely differ.
-const char* kVertexShaderPerVertex = R"(#version 330 core
+const char* kVertexShaderPerVertex = R"(
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec2 uv;
@@ -74,21 +84,14 @@ out vec2 v_uv;
 out float v_shade;
 out float v_specular;
 void main() {
-  vec3 n = normalize(mat3(view) * normal);
-  vec3 v = normalize(-(view * vec4(position, 1.0)).xyz);
-  if (dot(n, v) < 0.0) n = -n;
-  float diffuse = max(dot(n, light_view), 0.0);
-  float fill = 0.15 * max(dot(n, normalize(vec3(0.0, -0.3, 1.0))), 0.0);
-  float facing = max(dot(n, v), 0.0);
-  vec3 h = normalize(light_view + v);
-  v_specular = 0.12 * pow(max(dot(n, h), 0.0), 24.0);
-  v_shade = 0.18 + 0.62 * diffuse + fill + 0.22 * facing;
+  v_shade = Shade(normalize(mat3(view) * normal), normalize(-(view * vec4(position, 1.0)).xyz),
+                  light_view, v_specular);
   v_uv = uv;
   gl_Position = view_projection * vec4(position, 1.0);
 }
 )";
 
-const char* kFragmentShaderPerVertex = R"(#version 330 core
+const char* kFragmentShaderPerVertex = R"(
 in vec2 v_uv;
 in float v_shade;
 in float v_specular;
@@ -100,6 +103,11 @@ void main() {
   color = vec4(mix(background, tex.rgb * v_shade + vec3(v_specular), tex.a), 1.0);
 }
 )";
+
+// A shader's source: the version line, the lighting function, the body.
+std::string ShaderSource(const char* body) {
+  return std::string("#version 330 core\n") + kLighting + body;
+}
 
 Eigen::Matrix4f LookAt(const Eigen::Vector3f& eye, const Eigen::Vector3f& target,
                        const Eigen::Vector3f& up) {
@@ -120,8 +128,9 @@ Eigen::Matrix4f Perspective(float fovy_deg, float aspect, float n, float f) {
   return p;
 }
 
-GLuint Compile(GLenum type, const char* src) {
+GLuint Compile(GLenum type, const std::string& source) {
   const GLuint s = glCreateShader(type);
+  const char* src = source.c_str();
   glShaderSource(s, 1, &src, nullptr);
   glCompileShader(s);
   GLint ok = 0;
@@ -236,9 +245,10 @@ OffscreenRenderer::OffscreenRenderer(const RendererOptions& options)
              reinterpret_cast<const char*>(glGetString(GL_VERSION));
 
   const bool per_vertex = options.per_vertex_lighting;
-  const GLuint vs = Compile(GL_VERTEX_SHADER, per_vertex ? kVertexShaderPerVertex : kVertexShader),
+  const GLuint vs = Compile(GL_VERTEX_SHADER,
+                            ShaderSource(per_vertex ? kVertexShaderPerVertex : kVertexShader)),
                fs = Compile(GL_FRAGMENT_SHADER,
-                            per_vertex ? kFragmentShaderPerVertex : kFragmentShader);
+                            ShaderSource(per_vertex ? kFragmentShaderPerVertex : kFragmentShader));
   m.program = glCreateProgram();
   glAttachShader(m.program, vs);
   glAttachShader(m.program, fs);
