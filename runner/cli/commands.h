@@ -3,6 +3,12 @@
 // callback that runs it; the callback throws InputError for bad input (exit 2).
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "runner/present/presenter.h"
+#include "runner/protocol/protocol.h"
 
 namespace facestudy::cli {
 
@@ -17,6 +23,11 @@ void AddExportCommand(CLI::App& app);
 void AddPowerCommand(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
+
+// Key presses of simulated participant `index` (seeded) for the presenter: simulate
+// --visual, run --simulated and the demo's visual session (study_commands.cpp).
+present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::string& id,
+                                        uint64_t seed, int index, bool full_rt = false);
 
 // Prints a reader's warnings as `facestudy: warning: <file>: <warning>` on stderr.
 void PrintWarnings(const std::string& file, const std::vector<std::string>& warnings);

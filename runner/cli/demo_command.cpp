@@ -31,9 +31,6 @@ namespace facestudy::cli {
 
 namespace fs = std::filesystem;
 
-present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::string& id,
-                                        uint64_t seed, int index, bool full_rt = false);
-
 namespace {
 std::vector<int> ParseRange(const std::string& s) {
   // "10:40:5" (from:to:step), "19" or "10,19,30".

@@ -15,9 +15,6 @@ namespace facestudy::cli {
 
 namespace fs = std::filesystem;
 
-present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::string& id,
-                                        uint64_t seed, int index, bool full_rt = false);
-
 void AddSimulateCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "simulate",
@@ -105,8 +102,6 @@ void AddExportCommand(CLI::App& app) {
 
 namespace facestudy::cli {
 
-// Key presses of a simulated participant for the presenter (simulate --visual, run
-// --simulated, the demo's visual session).
 // Reaction times are short (0.15-0.4 s) for a quick run, or, with full_rt, drawn from the
 // observer model's ex-Gaussian as in a data-only simulation.
 present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::string& id,

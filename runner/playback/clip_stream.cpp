@@ -80,11 +80,6 @@ const std::vector<uint8_t>& ClipStream::Pop() {
   return current_;
 }
 
-bool ClipStream::Ready() const {
-  std::lock_guard<std::mutex> lock(mu_);
-  return count_ > 0;
-}
-
 void ClipStream::WaitFilled(int frames) {
   std::unique_lock<std::mutex> lock(mu_);
   const size_t want = static_cast<size_t>(std::min(frames, capacity_));

@@ -33,8 +33,6 @@ class ClipStream {
   // for the decoder when the ring is empty and counts that in underruns(). Throws the
   // decoder's InputError (a corrupt movie) when the thread met one.
   const std::vector<uint8_t>& Pop();
-  // True when a frame is ready without waiting.
-  bool Ready() const;
   // Blocks until the ring holds `frames` frames (or the whole loop, if shorter).
   void WaitFilled(int frames);
   int width() const { return width_; }  // of the frames Pop returns

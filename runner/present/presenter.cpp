@@ -207,8 +207,7 @@ PairSize SizeFromVisualAngle(const protocol::Protocol& p, GLFWmonitor* monitor, 
     s.note = b;
     s.width_px = fit;
   }
-  s.shown_deg = 2 * std::atan(s.width_px / px_per_mm / 2 / d_mm) * 180 / M_PI;
-  s.px_per_mm = px_per_mm, s.distance_mm = d_mm;
+  s.px_per_mm = px_per_mm, s.distance_mm = d_mm;  // shown_deg follows from the whole pixels
   return s;
 }
 
@@ -719,11 +718,7 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
                            refreshes,
                            dropped};
     std::sort(work_ms.begin(), work_ms.end());
-    rec.timing = {refreshes,
-                  dropped,
-                  work_ms[work_ms.size() / 2],
-                  work_ms.back(),
-                  1e3 * interval_max,
+    rec.timing = {work_ms[work_ms.size() / 2], work_ms.back(), 1e3 * interval_max,
                   streams->left->underruns() + streams->right->underruns()};
     rec.repeat_of = tr.repeat_of;
     const bool repeat = p.repeat_dropped_trials && dropped > 0 &&

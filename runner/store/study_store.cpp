@@ -262,18 +262,14 @@ void StudyStore::RecordTrial(long long session, const TrialRecord& t, bool repea
         .Bind(8, static_cast<long long>(t.timing.decoder_underruns))
         .Step();
     if (repeat) {
-      Statement e(db_,
-                  "SELECT MAX(trial) FROM planned_trials WHERE "
-                  "participant = ? AND block = (SELECT block FROM planned_trials WHERE "
-                  "participant = ? AND trial = ?)");
-      e.Bind(1, t.participant).Bind(2, t.participant).Bind(3, static_cast<long long>(t.trial));
-      if (!e.Step()) throw std::runtime_error("sqlite: trial to repeat is not planned");
-      const long long end = e.Int(0);
+      // The planned trial (the source of what is repeated) and its block's last trial.
       Statement p(db_,
-                  "SELECT block, expression, a_left FROM planned_trials WHERE participant = ? "
-                  "AND trial = ?");
+                  "SELECT p.block, p.expression, p.a_left, (SELECT MAX(q.trial) FROM "
+                  "planned_trials q WHERE q.participant = p.participant AND q.block = p.block) "
+                  "FROM planned_trials p WHERE p.participant = ? AND p.trial = ?");
       p.Bind(1, t.participant).Bind(2, static_cast<long long>(t.trial));
-      p.Step();
+      if (!p.Step()) throw std::runtime_error("sqlite: trial to repeat is not planned");
+      const long long end = p.Int(3);
       // Make room after the block's last trial; later trials are all unanswered. Two
       // steps keep the primary key unique while it moves.
       Statement(
@@ -362,8 +358,7 @@ std::vector<TrialRecord> StudyStore::Trials(bool include_superseded) const {
                   s.Double(7),
                   static_cast<int>(s.Int(8)),
                   static_cast<int>(s.Int(9))};
-    t.timing = {t.frames_shown, t.frames_dropped, s.Double(10),
-                s.Double(11),   s.Double(12),     static_cast<int>(s.Int(13))};
+    t.timing = {s.Double(10), s.Double(11), s.Double(12), static_cast<int>(s.Int(13))};
     t.repeat_of = static_cast<int>(s.Int(14));
     t.superseded = s.Int(15) != 0;
     if (include_superseded || !t.superseded) out.push_back(t);

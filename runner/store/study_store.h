@@ -27,10 +27,9 @@ struct SessionInfo {
   std::string scheduling = "normal";  // the presenter's: "normal" or "SCHED_FIFO 10"
 };
 
-// How the frames of one trial went (the presenter's measurements).
+// How the frames of one trial went, beyond TrialRecord's frames_shown (refreshes from the
+// first frame to the response) and frames_dropped (intervals > 1.5 periods, or MSC jumps).
 struct FrameTiming {
-  int frames_shown = 0;       // refreshes (swaps) from the first frame to the response
-  int frames_dropped = 0;     // refreshes missed: intervals > 1.5 periods, or MSC jumps
   double work_ms_median = 0;  // upload + draw + swap call per refresh, without waiting
   double work_ms_max = 0;
   double interval_ms_max = 0;  // longest swap-to-swap interval
@@ -44,7 +43,7 @@ struct TrialRecord {
   int chose_a = 0;
   double rt_s = 0;
   int frames_shown = 0, frames_dropped = 0;
-  FrameTiming timing = {};  // frames_shown / frames_dropped above mirror it
+  FrameTiming timing = {};  // the presenter's measurements (0 for simulated trials)
   int repeat_of = 0;        // the trial this one repeats (0: an original trial)
   bool superseded = false;  // a later repeat replaces this trial (it dropped frames)
 };

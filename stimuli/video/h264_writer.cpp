@@ -13,6 +13,7 @@ extern "C" {
 #include <stdexcept>
 
 #include "facestudy/common/input_error.h"
+#include "stimuli/video/movie_reader.h"
 
 namespace facestudy::video {
 
@@ -141,61 +142,16 @@ void H264Mp4Writer::Finish() {
 
 MovieInfo ProbeMovie(const std::filesystem::path& path, std::vector<std::vector<uint8_t>>* frames) {
   MovieInfo info;
-  av_log_set_level(AV_LOG_ERROR);
-  AVFormatContext* fmt = nullptr;
-  if (avformat_open_input(&fmt, path.c_str(), nullptr, nullptr) < 0)
-    throw InputError(path.string(), 0, "cannot be opened as a movie");
-  struct Closer {
-    AVFormatContext** f;
-    ~Closer() { avformat_close_input(f); }
-  } closer{&fmt};
-  if (avformat_find_stream_info(fmt, nullptr) < 0)
-    throw InputError(path.string(), 0, "has no readable streams");
-  const int si = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
-  if (si < 0) throw InputError(path.string(), 0, "has no video stream");
-  AVStream* st = fmt->streams[si];
-  const AVCodec* codec = avcodec_find_decoder(st->codecpar->codec_id);
-  if (!codec) throw InputError(path.string(), 0, "codec not supported");
-  AVCodecContext* dec = avcodec_alloc_context3(codec);
-  avcodec_parameters_to_context(dec, st->codecpar);
-  dec->thread_count = 1;
-  Check(avcodec_open2(dec, codec, nullptr), "opening the decoder");
-  info.width = dec->width, info.height = dec->height;
-  info.codec = codec->name;
-  info.pixel_format = av_get_pix_fmt_name(dec->pix_fmt) ? av_get_pix_fmt_name(dec->pix_fmt) : "";
-  info.fps = av_q2d(st->avg_frame_rate);
-  AVPacket* pkt = av_packet_alloc();
-  AVFrame* fr = av_frame_alloc();
-  SwsContext* sws = nullptr;
-  auto receive = [&]() {
-    while (avcodec_receive_frame(dec, fr) == 0) {
-      ++info.frames;
-      if (frames) {
-        if (!sws)
-          sws = sws_getContext(fr->width, fr->height, static_cast<AVPixelFormat>(fr->format),
-                               fr->width, fr->height, AV_PIX_FMT_RGB24, SWS_BICUBIC, nullptr,
-                               nullptr, nullptr);
-        std::vector<uint8_t> rgb(static_cast<size_t>(fr->width) * fr->height * 3);
-        uint8_t* dst[1] = {rgb.data()};
-        const int stride[1] = {fr->width * 3};
-        sws_scale(sws, fr->data, fr->linesize, 0, fr->height, dst, stride);
-        frames->push_back(std::move(rgb));
-      }
-    }
-  };
-  while (av_read_frame(fmt, pkt) >= 0) {
-    if (pkt->stream_index == si) {
-      avcodec_send_packet(dec, pkt);
-      receive();
-    }
-    av_packet_unref(pkt);
+  MovieReader reader(path);
+  info.width = reader.width(), info.height = reader.height();
+  info.codec = reader.codec();
+  info.pixel_format = reader.pixel_format();
+  info.fps = reader.fps();
+  std::vector<uint8_t> rgb;
+  while (reader.Next(frames ? &rgb : nullptr)) {
+    ++info.frames;
+    if (frames) frames->push_back(rgb);
   }
-  avcodec_send_packet(dec, nullptr);
-  receive();
-  sws_freeContext(sws);
-  av_frame_free(&fr);
-  av_packet_free(&pkt);
-  avcodec_free_context(&dec);
   // faststart: the moov box comes before mdat in the file.
   std::ifstream in(path, std::ios::binary);
   std::string head(64 * 1024, '\0');

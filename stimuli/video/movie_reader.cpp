@@ -3,6 +3,7 @@
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
+#include <libavutil/pixdesc.h>
 #include <libswscale/swscale.h>
 }
 
@@ -77,12 +78,23 @@ int MovieReader::height() const {
   return impl_->dec->height;
 }
 
+double MovieReader::fps() const {
+  return av_q2d(impl_->fmt->streams[impl_->stream]->avg_frame_rate);
+}
+std::string MovieReader::codec() const {
+  return impl_->dec->codec ? impl_->dec->codec->name : "";
+}
+std::string MovieReader::pixel_format() const {
+  const char* name = av_get_pix_fmt_name(impl_->dec->pix_fmt);
+  return name ? name : "";
+}
+
 bool MovieReader::Next(std::vector<uint8_t>* rgb) {
   Impl& m = *impl_;
   while (true) {
     const int got = avcodec_receive_frame(m.dec, m.frame);
     if (got == 0) {
-      m.Convert(rgb);
+      if (rgb) m.Convert(rgb);
       return true;
     }
     if (got == AVERROR_EOF) return false;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace facestudy::video {
@@ -26,8 +27,11 @@ class MovieReader {
 
   int width() const;  // the movie's own size, pixels
   int height() const;
+  double fps() const;                // average frame rate of the video stream
+  std::string codec() const;         // decoder name, e.g. "h264"
+  std::string pixel_format() const;  // e.g. "yuv420p"
   // Decodes the next frame into `rgb` (out_width x out_height x 3 or 4 bytes, resized as
-  // needed).
+  // needed); with `rgb` null the frame is decoded and not converted (counting frames).
   // Returns false at the end of the movie. Throws InputError(path) on a corrupt stream.
   bool Next(std::vector<uint8_t>* rgb);
   // Seeks back to the first frame; the next Next() returns frame 0.
