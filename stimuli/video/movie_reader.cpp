@@ -21,6 +21,7 @@ struct MovieReader::Impl {
   int stream = -1;
   AVPixelFormat out = AV_PIX_FMT_RGB24;
   int out_w = 0, out_h = 0;  // 0: the frame's own size
+  bool bottom_up = false;    // rows from the bottom of the picture up
   bool draining = false;     // the demuxer is at its end; the decoder gives what it holds
 
   ~Impl() {
@@ -38,10 +39,31 @@ struct MovieReader::Impl {
                                nullptr, nullptr, nullptr);
     if (!sws) Fail("has frames swscale cannot convert to RGB");
     const int channels = out == AV_PIX_FMT_BGRA ? 4 : 3;
-    rgb->resize(static_cast<size_t>(w) * h * channels);
+    const size_t bytes = static_cast<size_t>(w) * h * channels;
+    // swscale's SIMD output writes whole vectors, up to 28 bytes past the end of a row
+    // (measured; more with wider vectors): the last row would overrun the buffer. The slack
+    // takes that and is dropped.
+    constexpr size_t kSlack = 256;
+    rgb->resize(bytes + kSlack);
     uint8_t* dst[1] = {rgb->data()};
     const int stride[1] = {w * channels};
-    sws_scale(sws, frame->data, frame->linesize, 0, frame->height, dst, stride);
+    if (!bottom_up) {
+      sws_scale(sws, frame->data, frame->linesize, 0, frame->height, dst, stride);
+    } else {
+      // Bottom-up: the source planes are read from their last row up (negative strides).
+      // Not the output: a row's overrun would land on the row written before it.
+      const AVPixFmtDescriptor* d = av_pix_fmt_desc_get(static_cast<AVPixelFormat>(frame->format));
+      const uint8_t* src[4] = {};
+      int src_stride[4] = {};
+      for (int i = 0; i < 4 && frame->data[i]; ++i) {
+        const int rows =
+            i == 1 || i == 2 ? AV_CEIL_RSHIFT(frame->height, d->log2_chroma_h) : frame->height;
+        src[i] = frame->data[i] + static_cast<ptrdiff_t>(rows - 1) * frame->linesize[i];
+        src_stride[i] = -frame->linesize[i];
+      }
+      sws_scale(sws, src, src_stride, 0, frame->height, dst, stride);
+    }
+    rgb->resize(bytes);  // keeps the capacity: the next frame reuses the buffer
   }
 };
 
@@ -51,7 +73,8 @@ MovieReader::MovieReader(const std::filesystem::path& path, Pixels pixels, int o
   Impl& m = *impl_;
   m.path = path.string();
   m.out_w = out_width, m.out_h = out_height;
-  m.out = pixels == Pixels::kBgra ? AV_PIX_FMT_BGRA : AV_PIX_FMT_RGB24;
+  m.out = pixels == Pixels::kRgb24 ? AV_PIX_FMT_RGB24 : AV_PIX_FMT_BGRA;
+  m.bottom_up = pixels == Pixels::kBgraBottomUp;
   av_log_set_level(AV_LOG_QUIET);  // every failure is reported as an InputError instead
   if (avformat_open_input(&m.fmt, m.path.c_str(), nullptr, nullptr) < 0)
     m.Fail("cannot be opened as a movie");
