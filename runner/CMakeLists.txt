@@ -19,8 +19,8 @@ find_package(Threads REQUIRED)
 add_library(facestudy_playback playback/clip_stream.cpp)
 target_include_directories(facestudy_playback PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_playback
-  PUBLIC facestudy_common Threads::Threads
-  PRIVATE facestudy_warnings facestudy_stimuli_media)
+  PUBLIC facestudy_common facestudy_stimuli_media Threads::Threads
+  PRIVATE facestudy_warnings)
 
 # The presenter: a GLFW window with OpenGL 3.3 core, playback, swap timestamps, keys.
 add_library(facestudy_present present/presenter.cpp present/swap_clock.cpp)

@@ -10,26 +10,48 @@
 #include <cstdint>
 #include <exception>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "stimuli/video/movie_reader.h"
+
 namespace facestudy::playback {
+
+// Frame buffers handed from the clips of one trial to those of the next. A clip's ring
+// is about 14 frames of 1 MB; allocated afresh for every trial, its pages are faulted in
+// again and zeroed (measured: 5 % of the decoder threads' time in a session).
+// Thread-safe.
+class FramePool {
+ public:
+  std::vector<uint8_t> Take();  // a buffer from an earlier clip, or an empty one
+  void Give(std::vector<uint8_t> buffer);
+
+ private:
+  std::mutex mu_;
+  std::vector<std::vector<uint8_t>> free_;
+};
 
 class ClipStream {
  public:
   // Starts decoding `path` at once. loop_frames: frames per loop (<= the movie's frames;
   // 0: all of them). capacity: frames held ahead of display (>= 2).
   // out_width x out_height: the size frames are scaled to on the decoder thread (so the
-  // display copies them pixel for pixel); 0 x 0: the movie's own.
+  // display copies them pixel for pixel); 0 x 0: the movie's own. pixels: kBgra (rows
+  // top-down) or kBgraBottomUp (OpenGL's row order). pool: where the frame buffers come
+  // from and go back to (none: allocated and freed with the clip).
   ClipStream(const std::filesystem::path& path, int loop_frames, int capacity = 12,
-             int out_width = 0, int out_height = 0);
-  ~ClipStream();  // stops and joins the decoder thread
+             int out_width = 0, int out_height = 0,
+             video::MovieReader::Pixels pixels = video::MovieReader::Pixels::kBgra,
+             std::shared_ptr<FramePool> pool = nullptr);
+  ~ClipStream();  // stops and joins the decoder thread; gives the buffers to the pool
   ClipStream(const ClipStream&) = delete;
   ClipStream& operator=(const ClipStream&) = delete;
 
-  // The next frame (width x height x 4 BGRA, rows top-down), valid until the next Pop. Waits
+  // The next frame (width x height x 4 BGRA, rows in the order asked for), valid until
+  // the next Pop. Waits
   // for the decoder when the ring is empty and counts that in underruns(). Throws the
   // decoder's InputError (a corrupt movie) when the thread met one.
   const std::vector<uint8_t>& Pop();
@@ -44,6 +66,7 @@ class ClipStream {
  private:
   void Run();
 
+  std::shared_ptr<FramePool> pool_;
   std::string path_;
   int loop_frames_, capacity_, width_ = 0, height_ = 0;
   std::vector<std::vector<uint8_t>> ring_;

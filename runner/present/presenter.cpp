@@ -27,6 +27,7 @@
 #include "runner/present/swap_clock.h"
 #include "runner/schedule/schedule.h"
 #include "stimuli/video/h264_writer.h"
+#include "stimuli/video/movie_reader.h"
 
 namespace facestudy::present {
 
@@ -154,7 +155,9 @@ class TextRenderer {
 
 const char* kVs =
     "#version 330 core\nlayout(location=0) in vec2 p; out vec2 uv; uniform vec4 rect;\n"
-    "void main(){ uv = vec2(p.x, 1.0 - p.y); gl_Position = vec4(rect.xy + p * rect.zw, 0, 1); }\n";
+    "uniform float flip;\n"
+    "void main(){ uv = vec2(p.x, flip > 0.5 ? 1.0 - p.y : p.y);\n"
+    "  gl_Position = vec4(rect.xy + p * rect.zw, 0, 1); }\n";
 const char* kFs =
     "#version 330 core\nin vec2 uv; out vec4 c; uniform sampler2D t; void main(){ c = texture(t, "
     "uv); }\n";
@@ -226,6 +229,10 @@ class Screen {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
+    // No depth or stencil buffer: nothing here needs them, and without them llvmpipe
+    // takes its fast path for a textured rectangle (copying whole tiles).
+    glfwWindowHint(GLFW_DEPTH_BITS, 0);
+    glfwWindowHint(GLFW_STENCIL_BITS, 0);
     int count = 0;
     GLFWmonitor** monitors = glfwGetMonitors(&count);
     if (monitor_index < 0 || (monitor_index > 0 && monitor_index >= count)) {
@@ -258,11 +265,17 @@ class Screen {
     int fw, fh, ww, wh;
     glfwGetFramebufferSize(window_, &fw, &fh);
     glfwGetWindowSize(window_, &ww, &wh);
+    fb_w_ = fw, fb_h_ = fh;  // the window cannot be resized: asked once, not per refresh
     if (primary) size_ = SizeFromVisualAngle(p, primary, fw, fh, ww, 2.0 * clip_w / clip_h);
     // Each clip is scaled to its size on screen by the decoder (bicubic), so the display
     // copies it pixel for pixel at whole-pixel positions.
+    // The width is rounded to an even number of pixels: swscale has no SIMD path for odd
+    // output widths and scales to them about 10x slower (7 ms instead of 0.7 ms per
+    // 480 x 640 frame), which starves the presenter of the cores it shares with the decoders.
     const double scale = Scale(true, fw, fh);
-    shown_w_ = std::max(1, static_cast<int>(std::lround(clip_w_ * scale)));
+    shown_w_ = 2 * static_cast<int>(std::lround(clip_w_ * scale / 2));
+    if (2 * shown_w_ > fw) shown_w_ -= 2;
+    shown_w_ = std::max(2, shown_w_);
     shown_h_ = std::max(1, static_cast<int>(std::lround(clip_h_ * scale)));
     if (size_.px_per_mm > 0)
       size_.shown_deg =
@@ -274,6 +287,7 @@ class Screen {
     glAttachShader(program_, vs), glAttachShader(program_, fs), glLinkProgram(program_);
     glDeleteShader(vs), glDeleteShader(fs);
     rect_ = glGetUniformLocation(program_, "rect");
+    flip_ = glGetUniformLocation(program_, "flip");
     const float quad[] = {0, 0, 1, 0, 0, 1, 1, 1};
     glGenVertexArrays(1, &vao_);
     glBindVertexArray(vao_);
@@ -293,7 +307,9 @@ class Screen {
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, i == 2 ? kW : shown_w_, i == 2 ? kH : shown_h_, 0,
+      // Unsized GL_RGBA lets the driver store the texture as the BGRA it is given, so an
+      // upload is a copy (llvmpipe converts a sized GL_RGBA8 to RGBA on every upload).
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, i == 2 ? kW : shown_w_, i == 2 ? kH : shown_h_, 0,
                    GL_BGRA, GL_UNSIGNED_BYTE, nullptr);
     }
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -323,9 +339,10 @@ class Screen {
     for (double x : dt) v += (x - m) * (x - m) / static_cast<double>(dt.size() - 1);
     *mean_s = m, *sd_s = std::sqrt(v);
   }
-  // Texture 0 / 1: the left / right clip (shown_w x shown_h); 2: a text screen (kW x kH).
-  // BGRA, rows top-down: the layout drivers, llvmpipe included, copy and sample without
-  // conversion.
+  // Texture 0 / 1: the left / right clip (shown_w x shown_h, BGRA, rows bottom-up, so the
+  // clips are drawn unflipped: one texel per pixel in both directions, which llvmpipe
+  // copies instead of shading); 2: a text screen (kW x kH, BGRA, rows top-down). BGRA is
+  // the layout drivers, llvmpipe included, copy and sample without conversion.
   void Upload(int which, const std::vector<uint8_t>& bgra) {
     glBindTexture(GL_TEXTURE_2D, tex_[which]);
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, which == 2 ? kW : shown_w_, which == 2 ? kH : shown_h_,
@@ -333,8 +350,7 @@ class Screen {
   }
   // Draws the pair (textures 0, 1) at its size in degrees, or fitted; or the text (2).
   void Draw(bool pair) {
-    int fw, fh;
-    glfwGetFramebufferSize(window_, &fw, &fh);
+    const int fw = fb_w_, fh = fb_h_;
     glViewport(0, 0, fw, fh);
     const double* bg = pair && clip_background_[0] >= 0 ? clip_background_ : p_.background;
     glClearColor(static_cast<float>(bg[0]), static_cast<float>(bg[1]), static_cast<float>(bg[2]),
@@ -346,6 +362,7 @@ class Screen {
       // Whole-pixel viewports: texel centres fall on pixel centres.
       const int left = (fw - 2 * shown_w_) / 2, bottom = (fh - shown_h_) / 2;
       glUniform4f(rect_, -1, -1, 2, 2);
+      glUniform1f(flip_, 0);
       for (int i = 0; i < 2; ++i) {
         glViewport(left + i * shown_w_, bottom, shown_w_, shown_h_);
         glBindTexture(GL_TEXTURE_2D, tex_[i]);
@@ -357,6 +374,7 @@ class Screen {
     const float w = static_cast<float>(2 * kW * s / fw), h = static_cast<float>(2 * kH * s / fh);
     glBindTexture(GL_TEXTURE_2D, tex_[2]);
     glUniform4f(rect_, -w / 2, -h / 2, w, h);
+    glUniform1f(flip_, 1);
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
   }
   // Framebuffer pixels per image pixel: the pair at its size in degrees, or fitted.
@@ -400,10 +418,10 @@ class Screen {
   const PairSize& pair_size() const { return size_; }
   // Around the pair, the background of the clips themselves: the protocol's colour after
   // an H.264 round trip is a shade off, which would show the clips' edges as a faint box.
-  // Per channel, the median of a row 8 pixels below the top of the frame (BGRA); the
-  // outermost rows differ again (chroma at the edge).
+  // Per channel, the median of a row 8 pixels below the top of the frame (BGRA, rows
+  // bottom-up); the outermost rows differ again (chroma at the edge).
   void SetClipBackground(const std::vector<uint8_t>& bgra) {
-    const int y = std::min(8, shown_h_ / 2);
+    const int y = shown_h_ - 1 - std::min(8, shown_h_ / 2);
     for (int c = 0; c < 3; ++c) {
       std::vector<uint8_t> row(static_cast<size_t>(shown_w_));
       for (int x = 0; x < shown_w_; ++x)
@@ -422,7 +440,8 @@ class Screen {
   double clip_background_[3] = {-1, -1, -1};  // RGB 0..1; -1: the protocol's
   GLFWwindow* window_ = nullptr;
   GLuint program_ = 0, vao_ = 0, vbo_ = 0, tex_[3] = {0, 0, 0};
-  GLint rect_ = -1;
+  GLint rect_ = -1, flip_ = -1;
+  int fb_w_ = 0, fb_h_ = 0;  // framebuffer size, pixels
   std::string driver_;
   std::unique_ptr<SwapClock> swap_clock_;
   PairSize size_;
@@ -595,6 +614,8 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
   };
 
   // The clips of a planned trial, opened (decoding starts at once on two threads).
+  // The clips of one trial pass their frame buffers on to those of the next.
+  auto frame_pool = std::make_shared<playback::FramePool>();
   auto open_pair = [&](const schedule::PlannedTrial& tr) {
     const protocol::Pair* pair = nullptr;
     for (const auto& q : p.pairs)
@@ -606,9 +627,11 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
     streams->expression = tr.expression, streams->a_left = tr.a_left;
     const int w = screen.shown_width(), h = screen.shown_height();
     streams->left = std::make_unique<playback::ClipStream>(
-        p.stimuli / (tr.a_left ? pair->movie_a : pair->movie_b), n, kRingFrames, w, h);
+        p.stimuli / (tr.a_left ? pair->movie_a : pair->movie_b), n, kRingFrames, w, h,
+        video::MovieReader::Pixels::kBgraBottomUp, frame_pool);
     streams->right = std::make_unique<playback::ClipStream>(
-        p.stimuli / (tr.a_left ? pair->movie_b : pair->movie_a), n, kRingFrames, w, h);
+        p.stimuli / (tr.a_left ? pair->movie_b : pair->movie_a), n, kRingFrames, w, h,
+        video::MovieReader::Pixels::kBgraBottomUp, frame_pool);
     return streams;
   };
 
