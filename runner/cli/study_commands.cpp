@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "facestudy/common/input_error.h"
 #include "runner/cli/commands.h"
@@ -14,6 +15,45 @@
 namespace facestudy::cli {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// The study store of a command that may stop before it stores its first participant (no
+// display, a monitor that does not exist, a movie that does not decode): when the command
+// created the database (and the folder) and no participant was stored, both are removed
+// again, so nothing half-written is left.
+class OpenedStudy {
+ public:
+  explicit OpenedStudy(const fs::path& study)
+      : study_(study),
+        db_(study / "study.sqlite"),
+        new_folder_(!fs::exists(study)),
+        new_db_(!fs::exists(db_)) {
+    store_.emplace(study);
+  }
+  ~OpenedStudy() {
+    try {
+      if (!new_db_ || !store_->Participants().empty()) return;
+    } catch (...) {
+      return;  // the database cannot even be read: leave it for the user to see
+    }
+    store_.reset();
+    std::error_code ec;
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"})
+      fs::remove(db_.string() + suffix, ec);
+    if (new_folder_ && fs::is_empty(study_, ec)) fs::remove(study_, ec);
+  }
+  OpenedStudy(const OpenedStudy&) = delete;
+  OpenedStudy& operator=(const OpenedStudy&) = delete;
+  store::StudyStore& store() { return *store_; }
+
+ private:
+  fs::path study_, db_;
+  bool new_folder_, new_db_;
+  std::optional<store::StudyStore> store_;
+};
+
+}  // namespace
 
 void AddSimulateCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -52,7 +92,8 @@ void AddSimulateCommand(CLI::App& app) {
     if (a->participants < 1) throw InputError("--participants", 0, "must be at least 1");
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
     protocol::ResolvePairs(p, a->stimuli);
-    store::StudyStore s(a->study);
+    OpenedStudy opened(a->study);
+    store::StudyStore& s = opened.store();
     s.SetStudyValue("name", p.name);
     s.SetStudyValue("stimuli", fs::absolute(p.stimuli).string());
     s.SetStudyValue("protocol", fs::absolute(p.file).string());
@@ -170,7 +211,8 @@ void AddRunCommand(CLI::App& app) {
   cmd->callback([a] {
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
     protocol::ResolvePairs(p, a->stimuli);
-    store::StudyStore s(a->study);
+    OpenedStudy opened(a->study);
+    store::StudyStore& s = opened.store();
     s.SetStudyValue("name", p.name);
     s.SetStudyValue("stimuli", fs::absolute(p.stimuli).string());
     if (s.HasParticipant(a->participant) && !s.IsFinished(a->participant) &&

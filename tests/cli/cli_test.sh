@@ -359,6 +359,10 @@ PY
   [ $? -eq 2 ] && grep -q "monitor 7 does not exist" "$tmp/monitor.err" && [ "$(wc -l <"$tmp/monitor.err")" -eq 1 ] &&
     python3 -c "import sqlite3,sys; sys.exit(sqlite3.connect('$tmp/win/study.sqlite').execute(\"SELECT COUNT(*) FROM participants WHERE id = 'W3'\").fetchone()[0])" &&
     ok "a monitor that does not exist: $(cat "$tmp/monitor.err"), nothing stored" || bad "--monitor 7: $(cat "$tmp/monitor.err")"
+  # The same into a new study folder: the failed run leaves no folder behind.
+  DISPLAY=$disp "$fs" run --protocol "$tmp/window.toml" --stimuli "$tmp/set" --participant W3 --study "$tmp/never" --monitor 7 >/dev/null 2>"$tmp/monitor2.err"
+  [ $? -eq 2 ] && [ ! -e "$tmp/never" ] && ok "a run that fails before its first trial leaves no new study folder" ||
+    bad "failed run left $(ls -A "$tmp/never" 2>&1 | tr '\n' ' ')"
   kill $xvfb 2>/dev/null
 else
   echo "skip: Xvfb or xdotool missing; presenter not tested"
