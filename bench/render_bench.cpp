@@ -3,8 +3,9 @@
 // the way `facestudy stimuli` draws its 120 Hz sub-frames. Side by side in one run, in
 // alternating rounds: Render() (draw, wait, read back) against Submit()/Collect() (the
 // next sub-frame drawn while the last one is rasterized) and against lighting evaluated
-// per vertex, and the mesh work alone (pose, subdivision, normals) as the floor. Prints medians
-// over the rounds, ms per sub-frame.
+// per vertex, the mesh work alone (pose, subdivision, normals), and the same with a single
+// triangle drawn (what a sub-frame costs however coarse the mesh). Prints medians over the
+// rounds, ms per sub-frame.
 //   render_bench SCAN_FOLDER [SUBFRAMES_PER_ROUND]
 #include <algorithm>
 #include <chrono>
@@ -43,6 +44,10 @@ int main(int argc, char** argv) {
     renderer.SetMesh(sub.faces, uv_sub, skin, 1, 1);
     render::OffscreenRenderer gouraud(ro_vertex);
     gouraud.SetMesh(sub.faces, uv_sub, skin, 1, 1);
+    // The floor: the same vertices with one triangle drawn (clear, upload, draw call, wait,
+    // read back), what a sub-frame costs however coarse the mesh.
+    render::OffscreenRenderer one(ro);
+    one.SetMesh(sub.faces.leftCols(1), uv_sub, skin, 1, 1);
     render::Camera cam;
     cam.vertical_fov_deg = 16.0f;
     cam.target = Eigen::Vector3f(0, -4, 0);
@@ -53,7 +58,7 @@ int main(int argc, char** argv) {
       *v = base.cast<float>() * sub.positions_t;
       *nrm = render::VertexNormals(*v, sub.faces);
     };
-    std::vector<double> t_mesh, t_sync, t_pipe, t_vertex;
+    std::vector<double> t_mesh, t_sync, t_pipe, t_vertex, t_one;
     std::vector<uint8_t> rgb;
     Eigen::Matrix3Xf v, nrm;
     for (int round = 0; round < 5; ++round) {
@@ -83,6 +88,12 @@ int main(int argc, char** argv) {
         gouraud.Render(v, nrm, cam, &rgb);
       }
       t_vertex.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / n);
+      t0 = Clock::now();
+      for (int f = 0; f < n; ++f) {
+        mesh(f, &v, &nrm);
+        one.Render(v, nrm, cam, &rgb);
+      }
+      t_one.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / n);
     }
     std::printf("%s; %d x %d, %ld triangles after one Loop step, %d sub-frames x 5 rounds\n",
                 renderer.driver().c_str(), renderer.width(), renderer.height(),
@@ -110,6 +121,7 @@ int main(int argc, char** argv) {
         "per pixel %.1f dB\n",
         Median(t_vertex), Median(t_sync) / Median(t_vertex),
         10 * std::log10(255.0 * 255.0 / std::max(1e-12, se / count)));
+    std::printf("mesh + Render of one triangle (floor):  %.2f ms per sub-frame\n", Median(t_one));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "render_bench: %s\n", e.what());
     return 2;

@@ -394,6 +394,7 @@ void OffscreenRenderer::Render(const Eigen::Matrix3Xf& vertices, const Eigen::Ma
 void OffscreenRenderer::Submit(const Eigen::Matrix3Xf& vertices, const Eigen::Matrix3Xf& normals,
                                const Camera& camera) {
   Impl& m = *impl_;
+  m.MakeCurrent();
   if (m.pending_count == 2)
     throw std::logic_error("OffscreenRenderer: Collect before a third Submit");
   const int w = m.options.width, h = m.options.height;

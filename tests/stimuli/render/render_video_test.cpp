@@ -74,6 +74,33 @@ TEST(OffscreenRenderer, SameInputsSamePixels) {
   EXPECT_EQ(a, b);
 }
 
+// Several renderers on one thread (render_bench compares lightings that way): each call
+// draws with its own context, so interleaved calls give what each gives alone.
+TEST(OffscreenRenderer, RenderersSharingAThreadKeepTheirOwnContexts) {
+  render::RendererOptions red, blue;
+  red.background = {0.8f, 0.1f, 0.1f};
+  blue.background = {0.1f, 0.1f, 0.8f};
+  blue.per_vertex_lighting = true;
+  auto a = MakeRenderer(red), b = MakeRenderer(blue);
+  if (!a || !b) GTEST_SKIP() << "no EGL display on this machine";
+  const Plane p;
+  a->SetMesh(p.f, p.uv, std::vector<uint8_t>(4, 255), 1, 1);
+  b->SetMesh(p.f, p.uv, {40, 200, 40, 255}, 1, 1);
+  Eigen::Matrix3Xf n(3, 4);
+  n.colwise() = Eigen::Vector3f::UnitZ();
+  std::vector<uint8_t> alone_a, alone_b, x, y;
+  a->Render(p.v, n, {}, &alone_a);
+  b->Render(p.v, n, {}, &alone_b);
+  for (int round = 0; round < 2; ++round) {
+    a->Render(p.v, n, {}, &x);
+    b->Render(p.v, n, {}, &y);
+    EXPECT_EQ(x, alone_a) << "round " << round;
+    EXPECT_EQ(y, alone_b) << "round " << round;
+  }
+  EXPECT_NEAR(x[0], 0.8 * 255, 1.0);  // each its own background
+  EXPECT_NEAR(y[2], 0.8 * 255, 1.0);
+}
+
 TEST(LoopSubdivision, CountsAndBoundaryRules) {
   const Plane p;
   const model::LoopSubdivision s = model::MakeLoopSubdivision(p.f, 4);
