@@ -3,8 +3,10 @@
 # set from the built-in actors, prints the wall time and the per-stage times (solve, mesh,
 # render, encode), then encodes as many raw 480x640 frames with ffmpeg's own libx264 (same
 # preset, CRF and thread count, RGB input converted to yuv420p by ffmpeg) and prints the
-# ratio of our encode stage to ffmpeg's.
-#   bench/stimuli_bench.sh [build/release]
+# ratio of our encode stage to ffmpeg's. With COMPARE_LIGHTING=1 it also builds the set
+# with --per-pixel-lighting and prints its wall time and the PSNR of its movies against
+# the default (per vertex) ones, per movie (ffmpeg's psnr filter, average over frames).
+#   [COMPARE_LIGHTING=1] bench/stimuli_bench.sh [build/release]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
@@ -32,3 +34,13 @@ done
 printf 'whole set: %.1f s wall (24 movies)\n' "$(echo "$end - $start" | bc -l)"
 printf 'encode stage: ours %.2f s, ffmpeg libx264 %.2f s for %d frames, ratio %.2f\n' "$ours" "$ref" "$frames" \
   "$(echo "$ours / $ref" | bc -l)"
+if [ "${COMPARE_LIGHTING:-0}" = 1 ]; then
+  start=$(date +%s.%N)
+  "$fs" stimuli --actors "$tmp/actors" --out "$tmp/per_pixel" --quiet --per-pixel-lighting >/dev/null
+  end=$(date +%s.%N)
+  printf 'per-pixel lighting: whole set %.1f s wall\n' "$(echo "$end - $start" | bc -l)"
+  for m in "$tmp"/set/*.mp4; do
+    ffmpeg -i "$m" -i "$tmp/per_pixel/$(basename "$m")" -lavfi psnr -f null - 2>&1 |
+      grep -o 'average:[0-9.inf]*' | sed "s|average:|$(basename "$m" .mp4): PSNR per vertex vs per pixel |; s|$| dB|"
+  done | sort -t" " -k8 -n | sed -n '1p;$p' | sed '1s/^/lowest  /; 2s/^/highest /'
+fi

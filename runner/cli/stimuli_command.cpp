@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 
 struct StimuliArgs {
   std::string actors, basis, takes, model, out = "results/stimuli", aus;
-  bool quiet = false;
+  bool quiet = false, per_pixel = false;
 };
 }  // namespace
 
@@ -32,6 +32,9 @@ void AddStimuliCommand(CLI::App& app) {
   cmd->add_option("--out", a->out, "Folder to write (replaced if it exists)")
       ->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "No progress output");
+  cmd->add_flag("--per-pixel-lighting", a->per_pixel,
+                "Blinn shading per pixel instead of per vertex (61 dB apart on the subdivided "
+                "face; 1.2x slower on llvmpipe)");
   cmd->callback([a] {
     build::StimulusSetOptions o;
     if (!a->actors.empty()) {
@@ -46,6 +49,7 @@ void AddStimuliCommand(CLI::App& app) {
     for (std::string item; std::getline(ss, item, ',');)
       if (!item.empty()) o.aus.push_back(item);
     o.quiet = a->quiet;
+    o.per_pixel_lighting = a->per_pixel;
     const build::StimulusSetSummary s = build::BuildStimulusSet(o, a->out);
     if (s.plot_rate_hz > 0)
       report::WriteLinePanels(

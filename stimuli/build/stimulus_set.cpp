@@ -214,6 +214,7 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
 
   render::RendererOptions ro;
   ro.width = o.width, ro.height = o.height, ro.msaa_samples = o.msaa_samples;
+  ro.per_vertex_lighting = !o.per_pixel_lighting;
   const model::LoopSubdivision sub =
       model::MakeLoopSubdivision(scan.neutral.faces, scan.neutral.vertex_count());
   const Texture tex = LoadTexture(scan);
@@ -253,6 +254,7 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
   manifest["codec"] = "h264";
   manifest["pixel_format"] = "yuv420p";
   manifest["renderer"] = sum.renderer;
+  manifest["lighting"] = o.per_pixel_lighting ? "Blinn per pixel" : "Blinn per vertex";
   manifest["basis"] = basis.aus;
   manifest["motion_blur_subframes"] = 4;
   video::H264Options vo;

@@ -27,6 +27,10 @@ struct StimulusSetOptions {
   int fps = 30;
   int width = 480, height = 640;
   int msaa_samples = 0;  // motion blur already averages 4 sub-frames; 4 costs 3x on llvmpipe
+  // Blinn shading evaluated per pixel instead of per vertex. Per vertex is what OpenGL's
+  // fixed pipeline of the paper's time did; on the subdivided face (triangles of about
+  // 2 pixels) it is 61 dB from per pixel and 1.2x faster on llvmpipe (bench/render_bench).
+  bool per_pixel_lighting = false;
   int render_threads =
       0;  // movies rendered at once, each with its own context; 0: one per core (max 4)
   bool quiet = false;
