@@ -11,3 +11,6 @@ target_link_libraries(playback_bench PRIVATE facestudy_playback facestudy_stimul
 
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE facestudy_stimuli_media facestudy_warnings)
+
+add_executable(encode_bench encode_bench.cpp)
+target_link_libraries(encode_bench PRIVATE facestudy_stimuli_media facestudy_warnings)

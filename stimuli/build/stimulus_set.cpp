@@ -8,6 +8,8 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <deque>
+#include <exception>
 #include <fstream>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -148,6 +150,94 @@ bool TouchesBorder(const std::vector<uint8_t>& rgb, int w, int h, const Eigen::V
     if (off(0, y) || off(w - 1, y)) return true;
   return false;
 }
+
+// Encodes a movie on a thread of its own, so that libx264 runs on the cycles the renderer
+// leaves while it waits for llvmpipe's rasterizer. At most 4 frames wait; their buffers
+// are reused. The encoder's first error is rethrown by Add or Finish.
+class BackgroundEncoder {
+ public:
+  BackgroundEncoder(const fs::path& path, const video::H264Options& options)
+      : writer_(path, options), thread_([this] { Run(); }) {}
+  ~BackgroundEncoder() {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+  }
+  BackgroundEncoder(const BackgroundEncoder&) = delete;
+  BackgroundEncoder& operator=(const BackgroundEncoder&) = delete;
+
+  // Queues a copy of `rgb` (width x height x 3, rows top-down); waits while 4 are queued.
+  void Add(const std::vector<uint8_t>& rgb) {
+    std::unique_lock<std::mutex> lock(mu_);
+    cv_.wait(lock, [&] { return queue_.size() < 4 || error_; });
+    if (error_) std::rethrow_exception(error_);
+    std::vector<uint8_t> b;
+    if (!spare_.empty()) b = std::move(spare_.back()), spare_.pop_back();
+    b.assign(rgb.begin(), rgb.end());
+    queue_.push_back(std::move(b));
+    cv_.notify_all();
+  }
+  // Encodes what is queued, flushes and renames the movie (H264Mp4Writer::Finish).
+  void Finish() {
+    std::unique_lock<std::mutex> lock(mu_);
+    finishing_ = true;
+    cv_.notify_all();
+    cv_.wait(lock, [&] { return finished_ || error_; });
+    if (error_) std::rethrow_exception(error_);
+  }
+  // Seconds the encoder thread spent in libx264 and the muxer.
+  double seconds() const {
+    std::lock_guard<std::mutex> lock(mu_);
+    return seconds_;
+  }
+
+ private:
+  void Run() {
+    try {
+      while (true) {
+        std::vector<uint8_t> b;
+        {
+          std::unique_lock<std::mutex> lock(mu_);
+          cv_.wait(lock, [&] { return stop_ || finishing_ || !queue_.empty(); });
+          if (stop_) return;
+          if (queue_.empty()) break;  // finishing, all encoded
+          b = std::move(queue_.front());
+          queue_.pop_front();
+          cv_.notify_all();
+        }
+        const auto t = Clock::now();
+        writer_.Add(b);
+        const double dt = Since(t);
+        std::lock_guard<std::mutex> lock(mu_);
+        seconds_ += dt;
+        spare_.push_back(std::move(b));
+      }
+      const auto t = Clock::now();
+      writer_.Finish();
+      const double dt = Since(t);
+      std::lock_guard<std::mutex> lock(mu_);
+      seconds_ += dt;
+      finished_ = true;
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mu_);
+      error_ = std::current_exception();
+    }
+    cv_.notify_all();
+  }
+
+  video::H264Mp4Writer writer_;
+  mutable std::mutex mu_;
+  std::condition_variable cv_;
+  std::deque<std::vector<uint8_t>> queue_;                    // guarded by mu_
+  std::vector<std::vector<uint8_t>> spare_;                   // guarded by mu_
+  bool stop_ = false, finishing_ = false, finished_ = false;  // guarded by mu_
+  std::exception_ptr error_;                                  // guarded by mu_
+  double seconds_ = 0;                                        // guarded by mu_
+  std::thread thread_;  // last: starts once the members above exist
+};
 
 }  // namespace
 
@@ -350,7 +440,7 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
     const char* technique = is_a ? "A" : "B";
     Movie& out = movies_out[static_cast<size_t>(job)];
     const std::string file = tk.stem + "_" + technique + ".mp4";
-    video::H264Mp4Writer writer(root / file, vo);
+    BackgroundEncoder writer(root / file, vo);
     std::vector<uint16_t> acc(static_cast<size_t>(o.width) * o.height * 3);
     std::vector<uint8_t> frame(acc.size()), rgb;
     std::vector<std::vector<uint8_t>> strip;
@@ -387,9 +477,7 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
         frame[i] = static_cast<uint8_t>((acc[i] + tk.sub_per_frame / 2) / tk.sub_per_frame);
       if (n == 0) out.coverage = Coverage(frame, bg);
       out.leaves |= TouchesBorder(frame, o.width, o.height, bg);
-      const auto te = Clock::now();
-      writer.Add(frame);
-      out.seconds_encode += Since(te);
+      writer.Add(frame);  // encoded on the writer's thread; its time is counted there
       if (n % std::max(1, tk.frames / 8) == 0 && strip.size() < 8) {
         strip.push_back(frame);
         char cap[32];
@@ -397,9 +485,8 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
         strip_captions.push_back(cap);
       }
     }
-    const auto te = Clock::now();
     writer.Finish();
-    out.seconds_encode += Since(te);
+    out.seconds_encode = writer.seconds();
     WriteFileAtomically(root / "pictures" / (tk.stem + "_" + technique + "_filmstrip.png"),
                         Sheet(strip, strip_captions, o.width, o.height, 8, 4));
     const Eigen::VectorXd& res = (is_a ? tk.a : tk.b).residual_mm;
