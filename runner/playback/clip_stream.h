@@ -51,9 +51,8 @@ class ClipStream {
   ClipStream& operator=(const ClipStream&) = delete;
 
   // The next frame (width x height x 4 BGRA, rows in the order asked for), valid until
-  // the next Pop. Waits
-  // for the decoder when the ring is empty and counts that in underruns(). Throws the
-  // decoder's InputError (a corrupt movie) when the thread met one.
+  // the next Pop. Waits for the decoder when the ring is empty and counts that in
+  // underruns(). Throws the decoder's InputError (a corrupt movie) when the thread met one.
   const std::vector<uint8_t>& Pop();
   // Blocks until the ring holds `frames` frames (or the whole loop, if shorter).
   void WaitFilled(int frames);
