@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "bench/bench_util.h"
+#include "stimuli/build/stimulus_set.h"
 #include "stimuli/model/obj.h"
 #include "stimuli/model/subdivision.h"
 #include "stimuli/render/offscreen_renderer.h"
@@ -48,9 +49,7 @@ int main(int argc, char** argv) {
     // read back), what a sub-frame costs however coarse the mesh.
     render::OffscreenRenderer one(ro);
     one.SetMesh(sub.faces.leftCols(1), uv_sub, skin, 1, 1);
-    render::Camera cam;
-    cam.vertical_fov_deg = 16.0f;
-    cam.target = Eigen::Vector3f(0, -4, 0);
+    const render::Camera cam = build::StimulusCamera();
     auto mesh = [&](int f, Eigen::Matrix3Xf* v, Eigen::Matrix3Xf* nrm) {
       Eigen::Matrix3Xd base = scan.neutral.vertices;
       for (int k = 0; k < scan.shape_count(); ++k)
@@ -61,17 +60,19 @@ int main(int argc, char** argv) {
     std::vector<double> t_mesh, t_sync, t_pipe, t_vertex, t_one;
     std::vector<uint8_t> rgb;
     Eigen::Matrix3Xf v, nrm;
-    for (int round = 0; round < 5; ++round) {
-      auto t0 = Clock::now();
-      for (int f = 0; f < n; ++f) mesh(f, &v, &nrm);
-      t_mesh.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / n);
-      t0 = Clock::now();
+    // ms per sub-frame of n sub-frames, each posed and then drawn by `r` (none: posed only).
+    auto time_render = [&](render::OffscreenRenderer* r) {
+      const auto t0 = Clock::now();
       for (int f = 0; f < n; ++f) {
         mesh(f, &v, &nrm);
-        renderer.Render(v, nrm, cam, &rgb);
+        if (r) r->Render(v, nrm, cam, &rgb);
       }
-      t_sync.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / n);
-      t0 = Clock::now();
+      return std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / n;
+    };
+    for (int round = 0; round < 5; ++round) {
+      t_mesh.push_back(time_render(nullptr));
+      t_sync.push_back(time_render(&renderer));
+      const auto t0 = Clock::now();
       mesh(0, &v, &nrm);
       renderer.Submit(v, nrm, cam);
       for (int f = 0; f < n; ++f) {
@@ -82,18 +83,8 @@ int main(int argc, char** argv) {
         renderer.Collect(&rgb);
       }
       t_pipe.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / n);
-      t0 = Clock::now();
-      for (int f = 0; f < n; ++f) {
-        mesh(f, &v, &nrm);
-        gouraud.Render(v, nrm, cam, &rgb);
-      }
-      t_vertex.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / n);
-      t0 = Clock::now();
-      for (int f = 0; f < n; ++f) {
-        mesh(f, &v, &nrm);
-        one.Render(v, nrm, cam, &rgb);
-      }
-      t_one.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / n);
+      t_vertex.push_back(time_render(&gouraud));
+      t_one.push_back(time_render(&one));
     }
     std::printf("%s; %d x %d, %ld triangles after one Loop step, %d sub-frames x 5 rounds\n",
                 renderer.driver().c_str(), renderer.width(), renderer.height(),

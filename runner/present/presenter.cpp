@@ -269,9 +269,8 @@ class Screen {
     if (primary) size_ = SizeFromVisualAngle(p, primary, fw, fh, ww, 2.0 * clip_w / clip_h);
     // Each clip is scaled to its size on screen by the decoder (bicubic), so the display
     // copies it pixel for pixel at whole-pixel positions.
-    // The width is rounded to an even number of pixels: swscale has no SIMD path for odd
-    // output widths and scales to them about 10x slower (7 ms instead of 0.7 ms per
-    // 480 x 640 frame), which starves the presenter of the cores it shares with the decoders.
+    // The width is rounded to an even number of pixels: odd widths make the decoders'
+    // scaling about 10x slower (see MovieReader), starving the presenter of its cores.
     const double scale = Scale(true, fw, fh);
     shown_w_ = 2 * static_cast<int>(std::lround(clip_w_ * scale / 2));
     if (2 * shown_w_ > fw) shown_w_ -= 2;

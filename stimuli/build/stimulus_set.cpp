@@ -171,12 +171,15 @@ class BackgroundEncoder {
 
   // Queues a copy of `rgb` (width x height x 3, rows top-down); waits while 4 are queued.
   void Add(const std::vector<uint8_t>& rgb) {
-    std::unique_lock<std::mutex> lock(mu_);
-    cv_.wait(lock, [&] { return queue_.size() < 4 || error_; });
-    if (error_) std::rethrow_exception(error_);
     std::vector<uint8_t> b;
-    if (!spare_.empty()) b = std::move(spare_.back()), spare_.pop_back();
-    b.assign(rgb.begin(), rgb.end());
+    {
+      std::unique_lock<std::mutex> lock(mu_);
+      cv_.wait(lock, [&] { return queue_.size() < 4 || error_; });
+      if (error_) std::rethrow_exception(error_);
+      if (!spare_.empty()) b = std::move(spare_.back()), spare_.pop_back();
+    }
+    b.assign(rgb.begin(), rgb.end());  // copied without holding the encoder up
+    std::lock_guard<std::mutex> lock(mu_);
     queue_.push_back(std::move(b));
     cv_.notify_all();
   }
@@ -261,6 +264,13 @@ StimulusSetOptions ActorsStimulusOptions(const fs::path& actors) {
   return o;
 }
 
+render::Camera StimulusCamera() {
+  render::Camera cam;
+  cam.vertical_fov_deg = 16.0f;
+  cam.target = Eigen::Vector3f(0, -4, 0);
+  return cam;
+}
+
 StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path& out_dir) {
   const auto t_start = Clock::now();
   StimulusSetSummary sum;
@@ -309,9 +319,7 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
       model::MakeLoopSubdivision(scan.neutral.faces, scan.neutral.vertex_count());
   const Texture tex = LoadTexture(scan);
   const Eigen::Matrix2Xf uv = VertexUvs(scan.neutral) * sub.uvs_t;
-  render::Camera cam;
-  cam.vertical_fov_deg = 16.0f;
-  cam.target = Eigen::Vector3f(0, -4, 0);
+  const render::Camera cam = StimulusCamera();
 
   // Contact sheet: neutral and every shape at full weight.
   {
@@ -363,6 +371,12 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
     int frames = 0, sub_per_frame = 1;
   };
   std::vector<Take> jobs_in;
+  // The texture as the PNG file it is, embedded in every glTF.
+  std::string png;
+  if (!scan.texture.empty()) {
+    std::ifstream tin(scan.texture, std::ios::binary);
+    png.assign(std::istreambuf_iterator<char>(tin), {});
+  }
   for (const fs::path& path : takes) {
     Take tk;
     tk.path = path;
@@ -402,10 +416,6 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
     tk.sub_per_frame = static_cast<int>(std::lround(take.rate_hz / o.fps));
     tk.frames = take.frames() / tk.sub_per_frame;
     // glTF 2.0 of both techniques: mesh, morph targets, weight and head animation.
-    std::ifstream tin(scan.texture, std::ios::binary);
-    const std::string png = scan.texture.empty()
-                                ? std::string()
-                                : std::string((std::istreambuf_iterator<char>(tin)), {});
     model::GltfAnimation ga;
     for (int f = 0; f < take.frames(); ++f) ga.times_s.push_back(f / take.rate_hz);
     ga.head = tk.motion;

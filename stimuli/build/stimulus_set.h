@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "stimuli/render/offscreen_renderer.h"
 #include "stimuli/solve/decompose.h"
 
 namespace facestudy::build {
@@ -32,7 +33,7 @@ struct StimulusSetOptions {
   // 2 pixels) it is 61 dB from per pixel and 1.2x faster on llvmpipe (bench/render_bench).
   bool per_pixel_lighting = false;
   int render_threads =
-      0;  // movies rendered at once, each with its own context; 0: one per core (max 4)
+      0;  // movies rendered at once, each with its own context; 0: one per two cores (max 4)
   bool quiet = false;
   std::string plot_expression = "Happy";  // whose decompositions the summary keeps
 };
@@ -55,6 +56,10 @@ struct StimulusSetSummary {
 // output folder that cannot be written, or no EGL display.
 StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& options,
                                     const std::filesystem::path& out);
+
+// The camera of every stimulus movie (model frame, mm): 16 degrees vertical field of view
+// on the face centre; bench/render_bench draws with the same.
+render::Camera StimulusCamera();
 
 // The options for a folder written by `facestudy actors`.
 StimulusSetOptions ActorsStimulusOptions(const std::filesystem::path& actors);

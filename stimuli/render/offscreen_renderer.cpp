@@ -35,13 +35,17 @@ float Shade(vec3 n, vec3 v, vec3 light_view, out float specular) {
 }
 )";
 
-// Per pixel: the vertex shader passes the view-frame normal and position on.
-const char* kVertexShader = R"(
+// What both vertex shaders take: the mesh's attributes and the camera.
+const char* kVertexInputs = R"(
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec2 uv;
 uniform mat4 view_projection;
 uniform mat4 view;
+)";
+
+// Per pixel: the vertex shader passes the view-frame normal and position on.
+const char* kVertexShader = R"(
 out vec3 v_normal_view;
 out vec3 v_position_view;
 out vec2 v_uv;
@@ -74,11 +78,6 @@ void main() {
 // The same lighting evaluated per vertex and interpolated (Gouraud): on the subdivided
 // face a triangle covers about 2 pixels at 480 x 640, so the images barely differ.
 const char* kVertexShaderPerVertex = R"(
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec3 normal;
-layout(location = 2) in vec2 uv;
-uniform mat4 view_projection;
-uniform mat4 view;
 uniform vec3 light_view;
 out vec2 v_uv;
 out float v_shade;
@@ -104,9 +103,10 @@ void main() {
 }
 )";
 
-// A shader's source: the version line, the lighting function, the body.
-std::string ShaderSource(const char* body) {
-  return std::string("#version 330 core\n") + kLighting + body;
+// A shader's source: the version line, the lighting function, the vertex inputs (for a
+// vertex shader), the body.
+std::string ShaderSource(const char* body, bool vertex) {
+  return std::string("#version 330 core\n") + kLighting + (vertex ? kVertexInputs : "") + body;
 }
 
 Eigen::Matrix4f LookAt(const Eigen::Vector3f& eye, const Eigen::Vector3f& target,
@@ -245,10 +245,12 @@ OffscreenRenderer::OffscreenRenderer(const RendererOptions& options)
              reinterpret_cast<const char*>(glGetString(GL_VERSION));
 
   const bool per_vertex = options.per_vertex_lighting;
-  const GLuint vs = Compile(GL_VERTEX_SHADER,
-                            ShaderSource(per_vertex ? kVertexShaderPerVertex : kVertexShader)),
-               fs = Compile(GL_FRAGMENT_SHADER,
-                            ShaderSource(per_vertex ? kFragmentShaderPerVertex : kFragmentShader));
+  const GLuint vs =
+                   Compile(GL_VERTEX_SHADER,
+                           ShaderSource(per_vertex ? kVertexShaderPerVertex : kVertexShader, true)),
+               fs = Compile(
+                   GL_FRAGMENT_SHADER,
+                   ShaderSource(per_vertex ? kFragmentShaderPerVertex : kFragmentShader, false));
   m.program = glCreateProgram();
   glAttachShader(m.program, vs);
   glAttachShader(m.program, fs);

@@ -150,7 +150,7 @@ MovieInfo ProbeMovie(const std::filesystem::path& path, std::vector<std::vector<
   std::vector<uint8_t> rgb;
   while (reader.Next(frames ? &rgb : nullptr)) {
     ++info.frames;
-    if (frames) frames->push_back(rgb);
+    if (frames) frames->push_back(std::move(rgb));
   }
   // faststart: the moov box comes before mdat in the file.
   std::ifstream in(path, std::ios::binary);
