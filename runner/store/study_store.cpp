@@ -54,7 +54,7 @@ CREATE TABLE IF NOT EXISTS participants (id TEXT PRIMARY KEY, created TEXT NOT N
   finished INTEGER NOT NULL DEFAULT 0);
 CREATE TABLE IF NOT EXISTS sessions (id INTEGER PRIMARY KEY AUTOINCREMENT, participant TEXT NOT NULL REFERENCES participants(id),
   started TEXT NOT NULL DEFAULT (datetime('now')), ended TEXT, machine TEXT, driver TEXT, measured_refresh_hz REAL,
-  timing_mode TEXT, program_version TEXT, timestamp_source TEXT, pair_width_deg REAL, scheduling TEXT);
+  timing_mode TEXT, program_version TEXT, timestamp_source TEXT, pair_width_deg REAL, scheduling TEXT, back_buffer TEXT);
 CREATE TABLE IF NOT EXISTS planned_trials (participant TEXT NOT NULL REFERENCES participants(id), trial INTEGER NOT NULL,
   block INTEGER NOT NULL, expression TEXT NOT NULL, a_left INTEGER NOT NULL, repeat_of INTEGER,
   PRIMARY KEY (participant, trial));
@@ -63,7 +63,7 @@ CREATE TABLE IF NOT EXISTS responses (participant TEXT NOT NULL, trial INTEGER N
   PRIMARY KEY (participant, trial), FOREIGN KEY (participant, trial) REFERENCES planned_trials(participant, trial));
 CREATE TABLE IF NOT EXISTS frame_timing (participant TEXT NOT NULL, trial INTEGER NOT NULL, frames_shown INTEGER NOT NULL,
   frames_dropped INTEGER NOT NULL, work_ms_median REAL, work_ms_max REAL, interval_ms_max REAL,
-  decoder_underruns INTEGER, PRIMARY KEY (participant, trial));
+  decoder_underruns INTEGER, work_ms_median_new_frame REAL, PRIMARY KEY (participant, trial));
 CREATE TABLE IF NOT EXISTS answers (participant TEXT NOT NULL, item TEXT NOT NULL, value TEXT NOT NULL, PRIMARY KEY (participant, item));
 )";
 
@@ -78,6 +78,13 @@ ALTER TABLE frame_timing ADD COLUMN work_ms_max REAL;
 ALTER TABLE frame_timing ADD COLUMN interval_ms_max REAL;
 ALTER TABLE frame_timing ADD COLUMN decoder_underruns INTEGER;
 UPDATE schema_version SET version = 2;
+)";
+
+// Schema 2 -> 3.
+const char* kMigrate2To3 = R"(
+ALTER TABLE sessions ADD COLUMN back_buffer TEXT;
+ALTER TABLE frame_timing ADD COLUMN work_ms_median_new_frame REAL;
+UPDATE schema_version SET version = 3;
 )";
 }  // namespace
 
@@ -101,10 +108,11 @@ StudyStore::StudyStore(const std::filesystem::path& dir) {
       throw InputError(path_, 0,
                        "has schema version " + std::to_string(version) +
                            ", newer than this program's " + std::to_string(kSchemaVersion));
-    if (version == 1) {
+    if (version < kSchemaVersion) {
       Exec("BEGIN IMMEDIATE");
       try {
-        Exec(kMigrate1To2);
+        if (version < 2) Exec(kMigrate1To2);
+        if (version < 3) Exec(kMigrate2To3);
         Exec("COMMIT");
       } catch (...) {
         Exec("ROLLBACK");
@@ -221,10 +229,11 @@ int StudyStore::FirstUnanswered(const std::string& participant) const {
 }
 
 long long StudyStore::StartSession(const std::string& participant, const SessionInfo& i) {
-  Statement(db_,
-            "INSERT INTO sessions (participant, machine, driver, measured_refresh_hz, timing_mode, "
-            "program_version, timestamp_source, pair_width_deg, scheduling) VALUES (?, ?, ?, ?, ?, "
-            "?, ?, ?, ?)")
+  Statement(
+      db_,
+      "INSERT INTO sessions (participant, machine, driver, measured_refresh_hz, timing_mode, "
+      "program_version, timestamp_source, pair_width_deg, scheduling, back_buffer) VALUES (?, "
+      "?, ?, ?, ?, ?, ?, ?, ?, ?)")
       .Bind(1, participant)
       .Bind(2, i.machine)
       .Bind(3, i.driver)
@@ -234,6 +243,7 @@ long long StudyStore::StartSession(const std::string& participant, const Session
       .Bind(7, i.timestamp_source)
       .Bind(8, i.pair_width_deg)
       .Bind(9, i.scheduling)
+      .Bind(10, i.back_buffer)
       .Step();
   return sqlite3_last_insert_rowid(db_);
 }
@@ -251,7 +261,10 @@ void StudyStore::RecordTrial(long long session, const TrialRecord& t, bool repea
         .Bind(5, static_cast<long long>(t.chose_a))
         .Bind(6, t.rt_s)
         .Step();
-    Statement(db_, "INSERT INTO frame_timing VALUES (?, ?, ?, ?, ?, ?, ?, ?)")
+    Statement(db_,
+              "INSERT INTO frame_timing (participant, trial, frames_shown, frames_dropped, "
+              "work_ms_median, work_ms_max, interval_ms_max, decoder_underruns, "
+              "work_ms_median_new_frame) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)")
         .Bind(1, t.participant)
         .Bind(2, static_cast<long long>(t.trial))
         .Bind(3, static_cast<long long>(t.frames_shown))
@@ -260,6 +273,7 @@ void StudyStore::RecordTrial(long long session, const TrialRecord& t, bool repea
         .Bind(6, t.timing.work_ms_max)
         .Bind(7, t.timing.interval_ms_max)
         .Bind(8, static_cast<long long>(t.timing.decoder_underruns))
+        .Bind(9, t.timing.work_ms_median_new_frame)
         .Step();
     if (repeat) {
       // The planned trial (the source of what is repeated) and its block's last trial.
@@ -340,6 +354,7 @@ std::vector<TrialRecord> StudyStore::Trials(bool include_superseded) const {
               "r.chose_a, r.rt_s, COALESCE(f.frames_shown, 0), COALESCE(f.frames_dropped, 0), "
               "COALESCE(f.work_ms_median, 0), COALESCE(f.work_ms_max, 0), "
               "COALESCE(f.interval_ms_max, 0), COALESCE(f.decoder_underruns, 0), "
+              "COALESCE(f.work_ms_median_new_frame, 0), "
               "COALESCE(p.repeat_of, 0), EXISTS (SELECT 1 FROM planned_trials q WHERE "
               "q.participant = p.participant AND q.trial > p.trial AND q.repeat_of = "
               "COALESCE(p.repeat_of, p.trial)) FROM planned_trials p "
@@ -358,9 +373,10 @@ std::vector<TrialRecord> StudyStore::Trials(bool include_superseded) const {
                   s.Double(7),
                   static_cast<int>(s.Int(8)),
                   static_cast<int>(s.Int(9))};
-    t.timing = {s.Double(10), s.Double(11), s.Double(12), static_cast<int>(s.Int(13))};
-    t.repeat_of = static_cast<int>(s.Int(14));
-    t.superseded = s.Int(15) != 0;
+    t.timing = {s.Double(10), s.Double(11), s.Double(12), static_cast<int>(s.Int(13)),
+                s.Double(14)};
+    t.repeat_of = static_cast<int>(s.Int(15));
+    t.superseded = s.Int(16) != 0;
     if (include_superseded || !t.superseded) out.push_back(t);
   }
   return out;

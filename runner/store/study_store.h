@@ -17,7 +17,8 @@ namespace facestudy::store {
 
 // 2: planned_trials.repeat_of; per-trial work and interval figures, timestamp source and
 // decoder underruns in frame_timing; pair size, timestamp source, scheduling in sessions.
-inline constexpr int kSchemaVersion = 2;
+// 3: sessions.back_buffer; frame_timing.work_ms_median_new_frame.
+inline constexpr int kSchemaVersion = 3;
 
 struct SessionInfo {
   std::string machine, driver, timing_mode, program_version;
@@ -25,6 +26,9 @@ struct SessionInfo {
   std::string timestamp_source = {};  // "GLX_OML_sync_control" or "glFinish + steady clock"
   double pair_width_deg = 0;          // as shown (0: fitted to the window, size unknown)
   std::string scheduling = "normal";  // the presenter's: "normal" or "SCHED_FIFO 10"
+  // "kept": the back buffer keeps its content over a swap (measured), so refreshes that
+  // hold a movie frame swap without drawing; "redrawn": every refresh is drawn whole.
+  std::string back_buffer = "redrawn";
 };
 
 // How the frames of one trial went, beyond TrialRecord's frames_shown (refreshes from the
@@ -34,6 +38,9 @@ struct FrameTiming {
   double work_ms_max = 0;
   double interval_ms_max = 0;  // longest swap-to-swap interval
   int decoder_underruns = 0;   // times a movie frame was not decoded in time
+  // The median over the refreshes that show a new movie frame (two uploads and a draw),
+  // ms; with a kept back buffer the others are a swap alone.
+  double work_ms_median_new_frame = 0;
 };
 
 struct TrialRecord {

@@ -241,6 +241,58 @@ INSERT INTO frame_timing VALUES ('P01', 1, 45, 0);
   EXPECT_EQ(trials[0].frames_shown, 45);
   EXPECT_EQ(trials[0].repeat_of, 0);
   EXPECT_NO_THROW(s.StartSession("P01", {"test", "none", "paced", "0", 60, "glFinish", 17.0}));
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open((dir_ / "study.sqlite").c_str(), &db), SQLITE_OK);
+  sqlite3_stmt* v = nullptr;
+  sqlite3_prepare_v2(db, "SELECT version FROM schema_version", -1, &v, nullptr);
+  ASSERT_EQ(sqlite3_step(v), SQLITE_ROW);
+  EXPECT_EQ(sqlite3_column_int(v, 0), store::kSchemaVersion);
+  sqlite3_finalize(v);
+  sqlite3_close(db);
+}
+
+// A schema-2 database (before sessions.back_buffer and the new-frame work figure) gains
+// both columns, and the figures go in and come out again.
+TEST_F(StoreTest, MigratesASchemaTwoDatabaseAndKeepsTheNewFigures) {
+  {
+    store::StudyStore s(dir_);
+    s.SavePlan("P01", {{1, 1, "A1", true, 0}, {2, 1, "A2", false, 0}});
+    const long long session = s.StartSession("P01", {"test", "none", "paced", "0", 60});
+    s.RecordTrial(session, {"P01", "A1", 1, 1, true, true, 1, 0.8, 90, 0});
+  }
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open((dir_ / "study.sqlite").c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db,
+                           "ALTER TABLE sessions DROP COLUMN back_buffer; ALTER TABLE frame_timing "
+                           "DROP COLUMN work_ms_median_new_frame; UPDATE schema_version SET "
+                           "version = 2;",
+                           nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(db);
+  }
+  store::StudyStore s(dir_);
+  ASSERT_EQ(s.Trials().size(), 1u);
+  EXPECT_EQ(s.Trials()[0].timing.work_ms_median_new_frame, 0);  // not measured then
+  store::SessionInfo info{"test", "none", "paced", "0", 90};
+  info.back_buffer = "kept";
+  const long long session = s.StartSession("P01", info);
+  store::TrialRecord r{"P01", "A2", 1, 2, false, true, 0, 0.6, 90, 0};
+  r.timing = {0.8, 2.5, 12.0, 0, 1.6};
+  s.RecordTrial(session, r);
+  const auto trials = s.Trials();
+  ASSERT_EQ(trials.size(), 2u);
+  EXPECT_DOUBLE_EQ(trials[1].timing.work_ms_median, 0.8);
+  EXPECT_DOUBLE_EQ(trials[1].timing.work_ms_median_new_frame, 1.6);
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open((dir_ / "study.sqlite").c_str(), &db), SQLITE_OK);
+  sqlite3_stmt* q = nullptr;
+  sqlite3_prepare_v2(db, "SELECT back_buffer FROM sessions ORDER BY id DESC LIMIT 1", -1, &q,
+                     nullptr);
+  ASSERT_EQ(sqlite3_step(q), SQLITE_ROW);
+  EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(q, 0)), "kept");
+  sqlite3_finalize(q);
+  sqlite3_close(db);
 }
 
 }  // namespace
