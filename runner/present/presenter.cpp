@@ -13,6 +13,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <fstream>
@@ -287,7 +288,10 @@ class Screen {
     glDeleteShader(vs), glDeleteShader(fs);
     rect_ = glGetUniformLocation(program_, "rect");
     flip_ = glGetUniformLocation(program_, "flip");
-    const float quad[] = {0, 0, 1, 0, 0, 1, 1, 1};
+    // A fan of four vertices: llvmpipe recognises a fan (or a pair of triangles, not a
+    // strip) as a screen-aligned rectangle, and a rectangle of one texel per pixel as a
+    // copy of memory (a strip is shaded pixel by pixel, several times slower).
+    const float quad[] = {0, 0, 1, 0, 1, 1, 0, 1};
     glGenVertexArrays(1, &vao_);
     glBindVertexArray(vao_);
     glGenBuffers(1, &vbo_);
@@ -295,12 +299,12 @@ class Screen {
     glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
     glEnableVertexAttribArray(0);
-    glGenTextures(3, tex_);
-    for (int i = 0; i < 3; ++i) {
+    glGenTextures(5, tex_);
+    for (int i = 0; i < 5; ++i) {
       // The clips arrive at their size on screen and are copied pixel for pixel (nearest
       // sampling, which llvmpipe also draws 30 % faster); the text screen is filtered.
       const GLint filter =
-          i < 2 || std::abs(Scale(false, fw, fh) - 1.0) < 1e-9 ? GL_NEAREST : GL_LINEAR;
+          i != 2 || std::abs(Scale(false, fw, fh) - 1.0) < 1e-9 ? GL_NEAREST : GL_LINEAR;
       glBindTexture(GL_TEXTURE_2D, tex_[i]);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
@@ -314,7 +318,7 @@ class Screen {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   }
   ~Screen() {
-    glDeleteTextures(3, tex_);
+    glDeleteTextures(5, tex_);
     glDeleteBuffers(1, &vbo_);
     glDeleteVertexArrays(1, &vao_);
     glDeleteProgram(program_);
@@ -338,23 +342,55 @@ class Screen {
     for (double x : dt) v += (x - m) * (x - m) / static_cast<double>(dt.size() - 1);
     *mean_s = m, *sd_s = std::sqrt(v);
   }
-  // Texture 0 / 1: the left / right clip (shown_w x shown_h, BGRA, rows bottom-up, so the
-  // clips are drawn unflipped: one texel per pixel in both directions, which llvmpipe
-  // copies instead of shading); 2: a text screen (kW x kH, BGRA, rows top-down). BGRA is
-  // the layout drivers, llvmpipe included, copy and sample without conversion.
+  // Whether the back buffer keeps what was drawn over a swap, as a copy swap does (Mesa's
+  // software drivers, EGL_BUFFER_PRESERVED), so a held refresh can swap without redrawing.
+  // GLX does not say (GLFW chooses a config whose swap method is undefined, and Xvfb has no
+  // GLX_EXT_buffer_age), so it is measured: eight swaps of eight colours one or two levels
+  // from the background (invisible), each read back after its swap at five points. A
+  // flipping driver reads back an older colour and is redrawn every refresh.
+  bool ProbeKeptBackBuffer() {
+    glReadBuffer(GL_BACK);
+    int base[3];
+    for (int c = 0; c < 3; ++c)
+      base[c] = std::clamp(static_cast<int>(std::lround(p_.background[c] * 255)), 0, 239);
+    const int xs[5] = {0, fb_w_ - 1, 0, fb_w_ - 1, fb_w_ / 2};
+    const int ys[5] = {0, 0, fb_h_ - 1, fb_h_ - 1, fb_h_ / 2};
+    bool kept = true;
+    for (int i = 0; i < 8; ++i) {
+      const int want[3] = {base[0] + (i & 1), base[1] + ((i >> 1) & 1), base[2] + 2 * (i >> 2)};
+      glClearColor(want[0] / 255.f, want[1] / 255.f, want[2] / 255.f, 1);
+      glClear(GL_COLOR_BUFFER_BIT);
+      Swap();
+      for (int k = 0; k < 5; ++k) {
+        uint8_t px[4];
+        glReadPixels(xs[k], ys[k], 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        for (int c = 0; c < 3; ++c) kept = kept && px[c] == want[c];
+      }
+    }
+    return kept;
+  }
+  // Texture 0 / 1: the left / right clip of the first set, 3 / 4 of the second (so the
+  // next movie frame can be uploaded while the current one is still shown);
+  // shown_w x shown_h, BGRA, rows bottom-up, so the clips are drawn unflipped: one texel
+  // per pixel in both directions, which llvmpipe copies instead of shading. 2: a text
+  // screen (kW x kH, BGRA, rows top-down). BGRA is the layout drivers, llvmpipe included,
+  // copy and sample without conversion.
   void Upload(int which, const std::vector<uint8_t>& bgra) {
     glBindTexture(GL_TEXTURE_2D, tex_[which]);
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, which == 2 ? kW : shown_w_, which == 2 ? kH : shown_h_,
                     GL_BGRA, GL_UNSIGNED_BYTE, bgra.data());
   }
-  // Draws the pair (textures 0, 1) at its size in degrees, or fitted; or the text (2).
-  void Draw(bool pair) {
+  // Draws the pair (textures 0, 1 for set 0; 3, 4 for set 1) at its size in degrees, or
+  // fitted; or the text (2). Without `clear` only the clips are drawn over what the back
+  // buffer holds: for a kept back buffer (ProbeKeptBackBuffer) whose background around the
+  // pair is already drawn.
+  void Draw(bool pair, bool clear = true, int set = 0) {
     const int fw = fb_w_, fh = fb_h_;
     glViewport(0, 0, fw, fh);
     const double* bg = pair && clip_background_[0] >= 0 ? clip_background_ : p_.background;
     glClearColor(static_cast<float>(bg[0]), static_cast<float>(bg[1]), static_cast<float>(bg[2]),
                  1);
-    glClear(GL_COLOR_BUFFER_BIT);
+    if (clear || !pair) glClear(GL_COLOR_BUFFER_BIT);
     glUseProgram(program_);
     glBindVertexArray(vao_);
     if (pair) {
@@ -364,8 +400,8 @@ class Screen {
       glUniform1f(flip_, 0);
       for (int i = 0; i < 2; ++i) {
         glViewport(left + i * shown_w_, bottom, shown_w_, shown_h_);
-        glBindTexture(GL_TEXTURE_2D, tex_[i]);
-        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+        glBindTexture(GL_TEXTURE_2D, tex_[set == 0 ? i : 3 + i]);
+        glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
       }
       return;
     }
@@ -374,7 +410,7 @@ class Screen {
     glBindTexture(GL_TEXTURE_2D, tex_[2]);
     glUniform4f(rect_, -w / 2, -h / 2, w, h);
     glUniform1f(flip_, 1);
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
   }
   // Framebuffer pixels per image pixel: the pair at its size in degrees, or fitted.
   double Scale(bool pair, int fw, int fh) const {
@@ -438,7 +474,7 @@ class Screen {
   int clip_w_, clip_h_, shown_w_ = 0, shown_h_ = 0;
   double clip_background_[3] = {-1, -1, -1};  // RGB 0..1; -1: the protocol's
   GLFWwindow* window_ = nullptr;
-  GLuint program_ = 0, vao_ = 0, vbo_ = 0, tex_[3] = {0, 0, 0};
+  GLuint program_ = 0, vao_ = 0, vbo_ = 0, tex_[5] = {0, 0, 0, 0, 0};
   GLint rect_ = -1, flip_ = -1;
   int fb_w_ = 0, fb_h_ = 0;  // framebuffer size, pixels
   std::string driver_;
@@ -538,9 +574,13 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
                  "nominal %.3f ms): pacing swaps by the clock; timing = paced\n",
                  mean * 1e3, sd * 1e3, period * 1e3);
   }
+  // Held refreshes swap without drawing where the back buffer is kept (measured);
+  // FACESTUDY_REDRAW=1 draws every refresh whole, for comparison.
+  const bool kept = !std::getenv("FACESTUDY_REDRAW") && screen.ProbeKeptBackBuffer();
+  sum.back_buffer = kept ? "kept" : "redrawn";
   const long long session = store.StartSession(
       o.participant, {MachineName(), sum.driver, sum.timing_mode, kVersion, sum.measured_refresh_hz,
-                      sum.timestamp_source, sum.pair_width_deg, sum.scheduling});
+                      sum.timestamp_source, sum.pair_width_deg, sum.scheduling, sum.back_buffer});
 
   // Paced mode: swaps at the nominal rate by the clock, handling events (and so
   // timestamping keys) while waiting. With vsync the swap itself waits for the refresh.
@@ -663,7 +703,8 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
     SwapTime onset{}, last{};
     int dropped = 0, refreshes = 0;
     double interval_max = 0;
-    std::vector<double> work_ms;
+    std::vector<double> work_ms, new_frame_ms;
+    int shown_set = 0;  // the texture set on screen (Screen::Upload)
     KeyEvent key{GLFW_KEY_UNKNOWN, {}};
     double delay = 0;
     std::string auto_key =
@@ -672,20 +713,30 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
     events.keys.clear();
     while (true) {
       const auto work_start = Clock::now();
-      if (refreshes % fpm == 0) {
-        // Frame k of both clips in the same swap; the streams wrap n-1 -> 0 exactly.
+      // Movie frame k of both clips shows from refresh k * fpm on, in the same swap; the
+      // streams wrap n-1 -> 0 exactly. With held refreshes (fpm > 1) frame k+1 goes into
+      // the other texture set on the refresh after frame k first shows, so no refresh
+      // both uploads and draws; with a kept back buffer the held ones draw nothing.
+      const int phase = refreshes % fpm;
+      auto upload = [&](int set) {
         const std::vector<uint8_t>& left_frame = streams->left->Pop();
         if (refreshes == 0) screen.SetClipBackground(left_frame);
-        screen.Upload(0, left_frame);
-        screen.Upload(1, streams->right->Pop());
-      }
-      screen.Draw(true);
+        screen.Upload(set == 0 ? 0 : 3, left_frame);
+        screen.Upload(set == 0 ? 1 : 4, streams->right->Pop());
+      };
+      if (refreshes == 0 || (phase == 0 && fpm == 1))
+        upload(shown_set);
+      else if (phase == 0)
+        shown_set = 1 - shown_set;
+      if (fpm > 1 && phase == 1) upload(1 - shown_set);
+      if (phase == 0 || !kept) screen.Draw(true, refreshes == 0 || !kept, shown_set);
       screen.Finish();
       const double draw_s = Seconds(Clock::now() - work_start);
       const SwapTime when = swap_paced();
       // Work per refresh: upload, draw and, when paced, the swap call (with vsync the
       // swap call includes the wait for the refresh and is left out).
       work_ms.push_back(1e3 * (draw_s + (vsync ? 0 : swap_call_s)));
+      if ((refreshes % fpm) == 0) new_frame_ms.push_back(work_ms.back());
       if (refreshes == 0) {
         onset = when;
       } else {
@@ -740,8 +791,10 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
                            refreshes,
                            dropped};
     std::sort(work_ms.begin(), work_ms.end());
+    std::sort(new_frame_ms.begin(), new_frame_ms.end());
     rec.timing = {work_ms[work_ms.size() / 2], work_ms.back(), 1e3 * interval_max,
-                  streams->left->underruns() + streams->right->underruns()};
+                  streams->left->underruns() + streams->right->underruns(),
+                  new_frame_ms[new_frame_ms.size() / 2]};
     rec.repeat_of = tr.repeat_of;
     const bool repeat = p.repeat_dropped_trials && dropped > 0 &&
                         store.RepeatCount(o.participant, tr.index) < kMaxRepeats;

@@ -5,7 +5,11 @@
 // the protocol's refresh rate, and records timing = "paced" (--strict refuses to run).
 // Both clips of a pair are shown side by side in lockstep, frame k of both in the same
 // swap, each movie frame held for refresh/fps refreshes, looping with an exact wrap until
-// a left or right key. Each clip is decoded on its own thread into a ring buffer ahead of
+// a left or right key. Where the back buffer keeps its content over a swap (measured at
+// start-up: Mesa's software drivers do, flipping GPU drivers do not), a refresh that holds
+// the movie frame of the one before is a swap alone, and the next frame is uploaded on the
+// refresh after a frame first shows; elsewhere every refresh is drawn whole (sessions
+// record which: back_buffer). Each clip is decoded on its own thread into a ring buffer ahead of
 // display (runner/playback); the next trial's clips start decoding at the response. The
 // pair is sized in degrees of visual angle when the protocol gives pair_width_deg and
 // viewing_distance_cm (the monitor's width from GLFW or monitor_width_mm), else fitted.
@@ -50,7 +54,8 @@ struct SessionOptions {
 struct SessionSummary {
   int trials = 0, dropped_frames = 0, repeated_trials = 0;
   std::string timing_mode, driver, timestamp_source;
-  std::string scheduling = "normal";  // or "SCHED_FIFO 10"
+  std::string scheduling = "normal";    // or "SCHED_FIFO 10"
+  std::string back_buffer = "redrawn";  // or "kept" (see store::SessionInfo)
   double measured_refresh_hz = 0;
   double pair_width_deg = 0;  // as shown; 0 when fitted to the window
   double max_work_ms = 0;     // longest upload + draw (+ swap call when paced) of a refresh

@@ -323,6 +323,15 @@ TOML
       sleep 1.2
       DISPLAY=$disp xdotool key "$k"
       keys="$keys $k"
+      # During the first trial, the screen as the X server has it, 8 times at 30 Hz: with a
+      # kept back buffer two of every three refreshes are swapped without drawing.
+      if [ "$keys" = " space" ] && command -v ffmpeg >/dev/null; then
+        sleep 0.2
+        eval "$(DISPLAY=$disp xdotool getwindowgeometry --shell "$wid")"  # X Y WIDTH HEIGHT
+        grab_size="${WIDTH}x${HEIGHT}"
+        ffmpeg -loglevel error -f x11grab -framerate 30 -video_size "$grab_size" -i "$disp+$X,$Y" \
+          -frames:v 8 -pix_fmt gray -f rawvideo "$tmp/grab.raw" 2>"$tmp/grab.err" || true
+      fi
     done
     sleep 0.8
     DISPLAY=$disp xdotool type 31
@@ -350,7 +359,32 @@ for shown, dropped, work, longest, underruns in db.execute(
     assert shown > 30 and 0 < work <= longest and underruns >= 0, (shown, work, longest)
 
 assert db.execute("SELECT finished FROM participants WHERE id = 'W1'").fetchone()[0] == 1
+back = db.execute("SELECT back_buffer FROM sessions").fetchone()[0]
+assert back == "kept", back                                   # Mesa's software GLX swaps by copying
+for (new_frame,) in db.execute("SELECT work_ms_median_new_frame FROM frame_timing"):
+    assert new_frame > 0, new_frame
 PY
+  if [ -s "$tmp/grab.raw" ]; then
+    python3 - "$tmp/grab.raw" "$grab_size" <<'PY' 2>"$tmp/grab.py.err" && ok "every screen grabbed in a trial shows both clips (held refreshes are not drawn)" || bad "screen grabs: $(tail -1 "$tmp/grab.py.err") $(cat "$tmp/grab.err")"
+import sys
+W, H = map(int, sys.argv[2].split("x"))
+raw = open(sys.argv[1], "rb").read()
+frames = [raw[i * W * H:(i + 1) * W * H] for i in range(len(raw) // (W * H))]
+assert len(frames) == 8, len(frames)
+def spread(f, x0, x1, y0, y1):  # grey levels in a box, every 4th pixel
+    v = [f[y * W + x] for y in range(y0, y1, 4) for x in range(x0, x1, 4)]
+    return max(v) - min(v)
+for i, f in enumerate(frames):
+    # The pair (765 x 510 px, centred in the window) has a face in each half; above and
+    # below it, the uniform background.
+    cx, cy = W // 2, H // 2
+    s = (spread(f, cx - 350, cx - 30, cy - 200, cy + 200), spread(f, cx + 30, cx + 350, cy - 200, cy + 200),
+         spread(f, 0, W, 0, cy - 262), spread(f, 0, W, cy + 262, H))
+    assert s[0] > 40 and s[1] > 40 and s[2] <= 2 and s[3] <= 2, (i, s)
+PY
+  else
+    echo "skip: ffmpeg's x11grab gave no screen grabs ($(cat "$tmp/grab.err" 2>/dev/null)); screen content not checked"
+  fi
   DISPLAY=$disp "$fs" run --protocol "$tmp/window.toml" --stimuli "$tmp/set" --participant W1 --study "$tmp/win" >/dev/null 2>"$tmp/again.err"
   [ $? -eq 2 ] && grep -q "already finished" "$tmp/again.err" && ok "a finished participant is refused: $(cat "$tmp/again.err")" || bad "finished participant not refused"
   DISPLAY=$disp "$fs" run --protocol "$tmp/window.toml" --stimuli "$tmp/set" --participant W2 --study "$tmp/win" --strict >/dev/null 2>"$tmp/strict.err"
