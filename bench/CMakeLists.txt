@@ -14,3 +14,6 @@ target_link_libraries(render_bench PRIVATE facestudy_stimuli_media facestudy_war
 
 add_executable(encode_bench encode_bench.cpp)
 target_link_libraries(encode_bench PRIVATE facestudy_stimuli_media facestudy_warnings)
+
+add_executable(pacing_bench pacing_bench.cpp)
+target_link_libraries(pacing_bench PRIVATE facestudy_warnings PkgConfig::GLFW PkgConfig::GL)

@@ -1,0 +1,134 @@
+// The references for the presenter's dropped frames: what this machine drops with nothing
+// of facestudy's work, paced at the same deadlines (every 1/HZ s by the steady clock,
+// with the presenter's wait) for SECONDS, counted by the presenter's rule (a swap-to-swap
+// interval over 1.5 periods drops round(dt/period) - 1).
+//   --wake: a thread that only wakes at the deadlines (the scheduler's floor);
+//   --swap: a full-screen GLFW window (OpenGL 3.3 core, as the presenter's: no depth or
+//           stencil) on $DISPLAY that clears (finished before the deadline) and swaps at
+//           each deadline, then glFinish: the least a presenter that draws can do.
+// What these drop, no presenter on the machine could have shown in time.
+//   pacing_bench --wake|--swap SECONDS [HZ] [--realtime]
+// --realtime: SCHED_FIFO 10, as facestudy run --realtime (needs root or CAP_SYS_NICE).
+#define GL_GLEXT_PROTOTYPES
+#include <GL/glcorearb.h>
+#include <GLFW/glfw3.h>
+#include <sched.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double Ms(Clock::duration d) {
+  return std::chrono::duration<double, std::milli>(d).count();
+}
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3 || (std::strcmp(argv[1], "--wake") != 0 && std::strcmp(argv[1], "--swap") != 0)) {
+    std::fprintf(stderr, "usage: pacing_bench --wake|--swap SECONDS [HZ] [--realtime]\n");
+    return 2;
+  }
+  const bool swap = std::strcmp(argv[1], "--swap") == 0;
+  const double seconds = std::atof(argv[2]);
+  double hz = 90;
+  bool realtime = false;
+  for (int i = 3; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--realtime") == 0)
+      realtime = true;
+    else
+      hz = std::atof(argv[i]);
+  }
+  if (!(seconds > 0) || !(hz > 0)) {
+    std::fprintf(stderr, "pacing_bench: SECONDS and HZ must be positive\n");
+    return 2;
+  }
+  std::string sched = "normal";
+  if (realtime) {
+    sched_param rt{};
+    rt.sched_priority = 10;
+    if (sched_setscheduler(0, SCHED_FIFO, &rt) == 0)
+      sched = "SCHED_FIFO 10";
+    else
+      std::fprintf(stderr, "pacing_bench: no real-time priority (%s)\n", std::strerror(errno));
+  }
+  GLFWwindow* window = nullptr;
+  if (swap) {
+    if (!glfwInit()) {
+      std::fprintf(stderr, "pacing_bench: no display\n");
+      return 2;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_DEPTH_BITS, 0);
+    glfwWindowHint(GLFW_STENCIL_BITS, 0);
+    GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+    const GLFWvidmode* mode = glfwGetVideoMode(monitor);
+    window = glfwCreateWindow(mode->width, mode->height, "pacing_bench", monitor, nullptr);
+    if (!window) {
+      std::fprintf(stderr, "pacing_bench: no OpenGL 3.3 core window\n");
+      return 2;
+    }
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(1);
+  }
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1 / hz));
+  const int refreshes = static_cast<int>(seconds * hz);
+  std::vector<double> late_ms, work_ms;  // after the deadline; clear + swap + glFinish
+  late_ms.reserve(static_cast<size_t>(refreshes));
+  int dropped = 0;
+  double longest_ms = 0;
+  auto next = Clock::now(), last = next;
+  for (int i = 0; i < refreshes; ++i) {
+    // The presenter's pacing: the next deadline one period on, unless a period behind.
+    next += period;
+    if (next < Clock::now() - period) next = Clock::now();
+    const auto draw_start = Clock::now();
+    if (swap) {
+      glClearColor(0.42f, 0.42f, (i % 2) ? 0.45f : 0.44f, 1);
+      glClear(GL_COLOR_BUFFER_BIT);
+      glFinish();  // drawn before the deadline, as the presenter does
+    }
+    const double draw_ms = Ms(Clock::now() - draw_start);
+    std::this_thread::sleep_until(next);
+    const auto swap_start = Clock::now();
+    if (swap) {
+      glfwSwapBuffers(window);
+      glFinish();
+      glfwPollEvents();
+    }
+    const auto now = Clock::now();
+    late_ms.push_back(Ms(swap_start - next));
+    work_ms.push_back(draw_ms + Ms(now - swap_start));
+    const double dt = std::chrono::duration<double>(now - last).count();
+    if (i > 0) {
+      longest_ms = std::max(longest_ms, 1e3 * dt);
+      if (dt > 1.5 / hz) dropped += static_cast<int>(std::lround(dt * hz)) - 1;
+    }
+    last = now;
+  }
+  if (window) glfwTerminate();
+  std::sort(late_ms.begin(), late_ms.end());
+  std::printf(
+      "reference, %s (%s, %d refreshes at %.0f Hz, %.0f s): dropped %d, longest interval "
+      "%.2f ms, wake-up late by median %.3f ms, worst %.2f ms",
+      swap ? "clearing and swapping alone" : "waking alone", sched.c_str(), refreshes, hz, seconds,
+      dropped, longest_ms, late_ms[late_ms.size() / 2], late_ms.back());
+  if (swap) std::printf(", work per refresh median %.2f ms", Median(work_ms));
+  std::printf("\n");
+  return 0;
+}
