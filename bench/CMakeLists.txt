@@ -17,3 +17,4 @@ target_link_libraries(encode_bench PRIVATE facestudy_stimuli_media facestudy_war
 
 add_executable(pacing_bench pacing_bench.cpp)
 target_link_libraries(pacing_bench PRIVATE facestudy_warnings PkgConfig::GLFW PkgConfig::GL)
+target_include_directories(pacing_bench PRIVATE ${PROJECT_SOURCE_DIR})

@@ -1,7 +1,7 @@
 // The references for the presenter's dropped frames: what this machine drops with nothing
-// of facestudy's work, paced at the same deadlines (every 1/HZ s by the steady clock,
-// with the presenter's wait) for SECONDS, counted by the presenter's rule (a swap-to-swap
-// interval over 1.5 periods drops round(dt/period) - 1).
+// of facestudy's work, paced at the same deadlines (every 1/HZ s by the steady clock:
+// present::NextPacedDeadline) for SECONDS, counted by the presenter's rule
+// (present::DroppedByInterval).
 //   --wake: a thread that only wakes at the deadlines (the scheduler's floor);
 //   --swap: a full-screen GLFW window (OpenGL 3.3 core, as the presenter's: no depth or
 //           stencil) on $DISPLAY that clears (finished before the deadline) and swaps at
@@ -17,7 +17,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -25,14 +24,13 @@
 #include <thread>
 #include <vector>
 
+#include "bench/bench_util.h"
+#include "runner/present/swap_clock.h"
+
 namespace {
-using Clock = std::chrono::steady_clock;
+using facestudy::bench::Clock;
 double Ms(Clock::duration d) {
   return std::chrono::duration<double, std::milli>(d).count();
-}
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
 }
 }  // namespace
 
@@ -94,9 +92,7 @@ int main(int argc, char** argv) {
   double longest_ms = 0;
   auto next = Clock::now(), last = next;
   for (int i = 0; i < refreshes; ++i) {
-    // The presenter's pacing: the next deadline one period on, unless a period behind.
-    next += period;
-    if (next < Clock::now() - period) next = Clock::now();
+    next = facestudy::present::NextPacedDeadline(next, period, Clock::now());
     const auto draw_start = Clock::now();
     if (swap) {
       glClearColor(0.42f, 0.42f, (i % 2) ? 0.45f : 0.44f, 1);
@@ -117,7 +113,7 @@ int main(int argc, char** argv) {
     const double dt = std::chrono::duration<double>(now - last).count();
     if (i > 0) {
       longest_ms = std::max(longest_ms, 1e3 * dt);
-      if (dt > 1.5 / hz) dropped += static_cast<int>(std::lround(dt * hz)) - 1;
+      dropped += facestudy::present::DroppedByInterval(dt, 1 / hz);
     }
     last = now;
   }
@@ -128,7 +124,7 @@ int main(int argc, char** argv) {
       "%.2f ms, wake-up late by median %.3f ms, worst %.2f ms",
       swap ? "clearing and swapping alone" : "waking alone", sched.c_str(), refreshes, hz, seconds,
       dropped, longest_ms, late_ms[late_ms.size() / 2], late_ms.back());
-  if (swap) std::printf(", work per refresh median %.2f ms", Median(work_ms));
+  if (swap) std::printf(", work per refresh median %.2f ms", facestudy::bench::Median(work_ms));
   std::printf("\n");
   return 0;
 }

@@ -301,10 +301,11 @@ class Screen {
     glEnableVertexAttribArray(0);
     glGenTextures(5, tex_);
     for (int i = 0; i < 5; ++i) {
+      const bool text = i == kTextTexture;
       // The clips arrive at their size on screen and are copied pixel for pixel (nearest
       // sampling, which llvmpipe also draws 30 % faster); the text screen is filtered.
       const GLint filter =
-          i != 2 || std::abs(Scale(false, fw, fh) - 1.0) < 1e-9 ? GL_NEAREST : GL_LINEAR;
+          !text || std::abs(Scale(false, fw, fh) - 1.0) < 1e-9 ? GL_NEAREST : GL_LINEAR;
       glBindTexture(GL_TEXTURE_2D, tex_[i]);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
@@ -312,7 +313,7 @@ class Screen {
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
       // Unsized GL_RGBA lets the driver store the texture as the BGRA it is given, so an
       // upload is a copy (llvmpipe converts a sized GL_RGBA8 to RGBA on every upload).
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, i == 2 ? kW : shown_w_, i == 2 ? kH : shown_h_, 0,
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, text ? kW : shown_w_, text ? kH : shown_h_, 0,
                    GL_BGRA, GL_UNSIGNED_BYTE, nullptr);
     }
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -369,21 +370,25 @@ class Screen {
     }
     return kept;
   }
-  // Texture 0 / 1: the left / right clip of the first set, 3 / 4 of the second (so the
-  // next movie frame can be uploaded while the current one is still shown);
-  // shown_w x shown_h, BGRA, rows bottom-up, so the clips are drawn unflipped: one texel
-  // per pixel in both directions, which llvmpipe copies instead of shading. 2: a text
-  // screen (kW x kH, BGRA, rows top-down). BGRA is the layout drivers, llvmpipe included,
-  // copy and sample without conversion.
-  void Upload(int which, const std::vector<uint8_t>& bgra) {
-    glBindTexture(GL_TEXTURE_2D, tex_[which]);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, which == 2 ? kW : shown_w_, which == 2 ? kH : shown_h_,
-                    GL_BGRA, GL_UNSIGNED_BYTE, bgra.data());
+  // One clip of texture set `set` (0 or 1: two sets, so the next movie frame can be
+  // uploaded while the current one is still shown), `side` 0 left, 1 right; shown_w x
+  // shown_h, BGRA, rows bottom-up, so the clips are drawn unflipped: one texel per pixel in
+  // both directions, which llvmpipe copies instead of shading. BGRA is the layout drivers,
+  // llvmpipe included, copy and sample without conversion.
+  void UploadClip(int set, int side, const std::vector<uint8_t>& bgra) {
+    glBindTexture(GL_TEXTURE_2D, tex_[ClipTexture(set, side)]);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, shown_w_, shown_h_, GL_BGRA, GL_UNSIGNED_BYTE,
+                    bgra.data());
   }
-  // Draws the pair (textures 0, 1 for set 0; 3, 4 for set 1) at its size in degrees, or
-  // fitted; or the text (2). Without `clear` only the clips are drawn over what the back
-  // buffer holds: for a kept back buffer (ProbeKeptBackBuffer) whose background around the
-  // pair is already drawn.
+  // The text screen: kW x kH, BGRA, rows top-down.
+  void UploadText(const std::vector<uint8_t>& bgra) {
+    glBindTexture(GL_TEXTURE_2D, tex_[kTextTexture]);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kW, kH, GL_BGRA, GL_UNSIGNED_BYTE, bgra.data());
+  }
+  // Draws the pair (the clips of texture set `set`) at its size in degrees, or fitted; or
+  // the text. Without `clear` only the clips are drawn over what the back buffer holds:
+  // for a kept back buffer (ProbeKeptBackBuffer) whose background around the pair is
+  // already drawn.
   void Draw(bool pair, bool clear = true, int set = 0) {
     const int fw = fb_w_, fh = fb_h_;
     glViewport(0, 0, fw, fh);
@@ -400,14 +405,14 @@ class Screen {
       glUniform1f(flip_, 0);
       for (int i = 0; i < 2; ++i) {
         glViewport(left + i * shown_w_, bottom, shown_w_, shown_h_);
-        glBindTexture(GL_TEXTURE_2D, tex_[set == 0 ? i : 3 + i]);
+        glBindTexture(GL_TEXTURE_2D, tex_[ClipTexture(set, i)]);
         glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
       }
       return;
     }
     const double s = Scale(false, fw, fh);
     const float w = static_cast<float>(2 * kW * s / fw), h = static_cast<float>(2 * kH * s / fh);
-    glBindTexture(GL_TEXTURE_2D, tex_[2]);
+    glBindTexture(GL_TEXTURE_2D, tex_[kTextTexture]);
     glUniform4f(rect_, -w / 2, -h / 2, w, h);
     glUniform1f(flip_, 1);
     glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
@@ -474,6 +479,9 @@ class Screen {
   int clip_w_, clip_h_, shown_w_ = 0, shown_h_ = 0;
   double clip_background_[3] = {-1, -1, -1};  // RGB 0..1; -1: the protocol's
   GLFWwindow* window_ = nullptr;
+  // tex_: the text screen, then the clips of set 0 (left, right) and of set 1.
+  static constexpr int kTextTexture = 0;
+  static int ClipTexture(int set, int side) { return 1 + 2 * set + side; }
   GLuint program_ = 0, vao_ = 0, vbo_ = 0, tex_[5] = {0, 0, 0, 0, 0};
   GLint rect_ = -1, flip_ = -1;
   int fb_w_ = 0, fb_h_ = 0;  // framebuffer size, pixels
@@ -588,8 +596,7 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
   double swap_call_s = 0;  // duration of the last swap call (paced: the driver's work)
   auto swap_paced = [&]() {
     if (!vsync) {
-      next_time += Duration(period);
-      if (next_time < Clock::now() - Duration(period)) next_time = Clock::now();  // fell behind
+      next_time = NextPacedDeadline(next_time, Duration(period), Clock::now());
       screen.WaitEventsUntil(next_time);
     }
     const auto t0 = Clock::now();
@@ -617,7 +624,7 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
     return {GLFW_KEY_UNKNOWN, {}};
   };
   auto show_text = [&](const std::string& t) {
-    screen.Upload(2, text.Render(t, p.background));
+    screen.UploadText(text.Render(t, p.background));
     screen.Draw(false);
     return swap_paced().time;
   };
@@ -704,7 +711,7 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
     int dropped = 0, refreshes = 0;
     double interval_max = 0;
     std::vector<double> work_ms, new_frame_ms;
-    int shown_set = 0;  // the texture set on screen (Screen::Upload)
+    int shown_set = 0;  // the texture set on screen (Screen::UploadClip)
     KeyEvent key{GLFW_KEY_UNKNOWN, {}};
     double delay = 0;
     std::string auto_key =
@@ -721,8 +728,8 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
       auto upload = [&](int set) {
         const std::vector<uint8_t>& left_frame = streams->left->Pop();
         if (refreshes == 0) screen.SetClipBackground(left_frame);
-        screen.Upload(set == 0 ? 0 : 3, left_frame);
-        screen.Upload(set == 0 ? 1 : 4, streams->right->Pop());
+        screen.UploadClip(set, 0, left_frame);
+        screen.UploadClip(set, 1, streams->right->Pop());
       };
       if (refreshes == 0 || (phase == 0 && fpm == 1))
         upload(shown_set);
@@ -736,7 +743,7 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
       // Work per refresh: upload, draw and, when paced, the swap call (with vsync the
       // swap call includes the wait for the refresh and is left out).
       work_ms.push_back(1e3 * (draw_s + (vsync ? 0 : swap_call_s)));
-      if ((refreshes % fpm) == 0) new_frame_ms.push_back(work_ms.back());
+      if (phase == 0) new_frame_ms.push_back(work_ms.back());
       if (refreshes == 0) {
         onset = when;
       } else {
@@ -744,8 +751,8 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
         interval_max = std::max(interval_max, dt);
         if (when.msc >= 0 && last.msc >= 0)
           dropped += static_cast<int>(std::max<int64_t>(0, when.msc - last.msc - 1));
-        else if (dt > 1.5 * period)
-          dropped += static_cast<int>(std::lround(dt / period)) - 1;
+        else
+          dropped += DroppedByInterval(dt, period);
       }
       last = when;
       ++refreshes;
