@@ -3,12 +3,13 @@
 add_library(facestudy_analysis
   stats/tests.cpp
   stats/glmm.cpp
-  study/csv_table.cpp
   study/study_tables.cpp
   study/study_analysis.cpp
   report/line_plot.cpp
+  report/report_document.cpp
+  report/figure6.cpp
   report/study_report.cpp)
 target_include_directories(facestudy_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_analysis
-  PUBLIC facestudy_common Eigen3::Eigen Boost::boost
+  PUBLIC facestudy_common facestudy_formats Eigen3::Eigen Boost::boost
   PRIVATE facestudy_warnings PkgConfig::CAIRO nlohmann_json::nlohmann_json)

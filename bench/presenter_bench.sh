@@ -32,7 +32,7 @@ trap 'kill $xvfb 2>/dev/null; rm -rf "$tmp"' EXIT
 sleep 1.5
 start=$(date +%s)
 DISPLAY=$disp "$build/facestudy" simulate --protocol protocols/curio2006.toml --stimuli "$set_dir" \
-  --study "$tmp/study" --participants 1 --seed 1 --visual --full-rt "${flag[@]}"
+  --study "$tmp/study" --participants 1 --seed 1 --visual --timing-policy paced-ok --full-rt "${flag[@]}"
 session_s=$(($(date +%s) - start))
 echo "session: $session_s s wall"
 python3 - "$tmp/study/study.sqlite" <<'PY'

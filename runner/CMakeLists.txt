@@ -11,7 +11,7 @@ add_library(facestudy_runner
   export/study_export.cpp)
 target_include_directories(facestudy_runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_runner
-  PUBLIC facestudy_stimuli_core facestudy_analysis
+  PUBLIC facestudy_formats facestudy_analysis
   PRIVATE facestudy_warnings SQLite::SQLite3 PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
 
 # Playback: looping clips decoded on background threads into ring buffers (no display).

@@ -4,7 +4,6 @@
 
 add_library(facestudy_stimuli_core
   mocap/marker_sequence.cpp
-  mocap/text_fields.cpp
   mocap/c3d.cpp
   mocap/trc.cpp
   mocap/marker_csv.cpp
@@ -31,7 +30,7 @@ add_library(facestudy_stimuli_core
   metrics/stimulus_metrics.cpp)
 target_include_directories(facestudy_stimuli_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_stimuli_core
-  PUBLIC facestudy_common Eigen3::Eigen
+  PUBLIC facestudy_common facestudy_formats Eigen3::Eigen
   PRIVATE facestudy_warnings nlohmann_json::nlohmann_json PkgConfig::STB)
 
 # Offscreen rendering (EGL + OpenGL 3.3 core) and H.264 encoding (FFmpeg), and the

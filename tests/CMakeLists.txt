@@ -14,6 +14,10 @@ endif()
 # Tests that use ../shared (real C3D files) skip with a message when it is absent.
 set(FACESTUDY_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared")
 
+add_executable(common_tests common/formats_test.cpp)
+target_link_libraries(common_tests PRIVATE facestudy_formats facestudy_warnings GTest::gtest_main)
+gtest_discover_tests(common_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
+
 add_executable(stimuli_tests
   stimuli/mocap/c3d_test.cpp
   stimuli/mocap/trc_test.cpp

@@ -160,10 +160,20 @@ RmAnova RepeatedMeasuresAnova(const Eigen::MatrixXd& y) {
     r.mauchly_df = p * (p + 1) / 2.0 - 1;
     const double f = 1.0 - (2.0 * p * p + p + 2.0) / (6.0 * p * (r.n - 1.0));
     r.mauchly_chi2 = positive ? -(r.n - 1.0) * f * log_w : kInf;
-    r.mauchly_p =
-        r.n - 1 > p && positive
-            ? bm::cdf(bm::complement(bm::chi_squared(r.mauchly_df), std::max(0.0, r.mauchly_chi2)))
-            : std::nan("");
+    if (r.n - 1 > p && positive) {
+      const double z = std::max(0.0, r.mauchly_chi2), m = r.n - 1.0;
+      const double p1 = bm::cdf(bm::complement(bm::chi_squared(r.mauchly_df), z));
+      const double p2 = bm::cdf(bm::complement(bm::chi_squared(r.mauchly_df + 4), z));
+      // As R's mauchly.test.SSD writes it, "3 * p" with p the number of levels (k), not
+      // the number of contrasts: kept, so that our p is R's to the last digit.
+      const double omega2 = (p + 2) * (p - 1) * (p - 2) *
+                            (2 * p * p * p + 6 * p * p + 3.0 * r.k + 2) /
+                            (288.0 * std::pow(m * p * f, 2));
+      r.mauchly_p_first_order = p1;
+      r.mauchly_p = std::clamp(p1 + omega2 * (p2 - p1), 0.0, 1.0);
+    } else {
+      r.mauchly_p = r.mauchly_p_first_order = std::nan("");
+    }
   }
   r.p_gg = FUpper(r.F, r.df1 * r.gg_epsilon, r.df2 * r.gg_epsilon);
   r.p_hf = FUpper(r.F, r.df1 * r.hf_epsilon, r.df2 * r.hf_epsilon);

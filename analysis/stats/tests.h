@@ -30,8 +30,13 @@ struct RmAnova {
   double ss_effect = 0, ss_error = 0, ss_subjects = 0;
   double F = 0, df1 = 0, df2 = 0, p = 1;
   double partial_eta_squared = 0;
-  // Sphericity (undefined for k == 2: W = 1, p = 1).
-  double mauchly_w = 1, mauchly_chi2 = 0, mauchly_df = 0, mauchly_p = 1;
+  // Sphericity (undefined for k == 2: W = 1, p = 1). mauchly_chi2 is Bartlett's
+  // chi-square, -(n - 1) rho ln W with rho = 1 - (2p^2 + p + 2) / (6p(n - 1)), p = k - 1.
+  // Two p values of it, each named for its convention:
+  //   mauchly_p              R's mauchly.test: chi-square tail with Anderson's
+  //                          second-order term (df + 4 tail weighted by omega2)
+  //   mauchly_p_first_order  the chi-square tail alone, as SPSS and pingouin report it
+  double mauchly_w = 1, mauchly_chi2 = 0, mauchly_df = 0, mauchly_p = 1, mauchly_p_first_order = 1;
   double gg_epsilon = 1, hf_epsilon = 1;  // HF capped at 1
   double p_gg = 1, p_hf = 1;
 };

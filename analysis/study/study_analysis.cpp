@@ -1,5 +1,7 @@
 #include "analysis/study/study_analysis.h"
 
+#include "facestudy/common/number_text.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,9 +15,7 @@ namespace facestudy::study {
 namespace {
 
 std::string Fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
+  return NumberText(f, v);
 }
 
 std::string FormatR(const CorrelationResult& c) {
@@ -57,8 +57,7 @@ StudyResults AnalyzeStudy(const StudyTables& tables, const StudyAnalysisOptions&
   if (P < 2)
     throw InputError("trials", 0, "need at least 2 participants, found " + std::to_string(P));
 
-  // Preference scores.
-  Eigen::MatrixXd chosen = Eigen::MatrixXd::Zero(P, E), count = Eigen::MatrixXd::Zero(P, E);
+  // Per block and per side.
   Eigen::MatrixXd bchosen = Eigen::MatrixXd::Zero(E * B, P),
                   bcount = Eigen::MatrixXd::Zero(E * B, P);
   std::map<std::string, std::pair<int, int>> left;  // participant -> (left responses, n)
@@ -66,15 +65,17 @@ StudyResults AnalyzeStudy(const StudyTables& tables, const StudyAnalysisOptions&
     const int p = IndexOf(R.participants, t.participant), e = IndexOf(R.expressions, t.expression);
     const int b = static_cast<int>(std::lower_bound(R.blocks.begin(), R.blocks.end(), t.block) -
                                    R.blocks.begin());
-    chosen(p, e) += t.chose_a, count(p, e) += 1;
     bchosen(e * B + b, p) += t.chose_a, bcount(e * B + b, p) += 1;
     auto& l = left[t.participant];
     l.first += t.response_left, l.second += 1;
   }
+  // The scores as the export writes them: one computation for both.
+  const formats::PreferenceScores scores =
+      formats::ScorePreferences(tables.trials, R.participants, R.expressions);
   R.preference = Eigen::MatrixXd::Constant(P, E, std::nan(""));
   for (int p = 0; p < P; ++p)
     for (int e = 0; e < E; ++e)
-      if (count(p, e) > 0) R.preference(p, e) = chosen(p, e) / count(p, e);
+      R.preference(p, e) = scores.score[static_cast<size_t>(p)][static_cast<size_t>(e)];
 
   // Per-expression one-tailed t tests against chance.
   std::vector<double> pvals;

@@ -53,10 +53,10 @@ void AddAnalyzeCommand(CLI::App& app) {
       t = exporting::StudyTablesFrom(s);
       if (t.trials.empty()) throw InputError(a->study, 0, "has no recorded trials yet");
     } else {
-      t.trials = study::ReadTrials(a->trials);
+      t.trials = formats::ReadTrials(a->trials);
     }
-    if (!a->participants.empty()) t.participants = study::ReadParticipants(a->participants);
-    if (!a->metrics.empty()) t.metrics = study::ReadMetrics(a->metrics);
+    if (!a->participants.empty()) t.participants = formats::ReadParticipants(a->participants);
+    if (!a->metrics.empty()) t.metrics = formats::ReadMetrics(a->metrics);
     // With a stimulus manifest at hand, the report also draws Figure 5 for Happy.
     std::filesystem::path manifest;
     if (!a->metrics.empty() && std::filesystem::path(a->metrics).extension() == ".json")

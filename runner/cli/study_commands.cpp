@@ -61,7 +61,7 @@ void AddSimulateCommand(CLI::App& app) {
       "Run simulated participants (a seeded observer model) through a protocol's real schedule "
       "and store (data-only)");
   struct Args {
-    std::string protocol, stimuli, study;
+    std::string protocol, stimuli, study, timing_policy;
     int participants = 19;
     uint64_t seed = 1;
     bool visual = false, full_rt = false, realtime = false;
@@ -85,6 +85,9 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->add_flag("--realtime", a->realtime,
                 "With --visual: real-time priority for the presenter (SCHED_FIFO; root or "
                 "CAP_SYS_NICE)");
+  cmd->add_option("--timing-policy", a->timing_policy,
+                  "With --visual: vsync or paced-ok, in place of the protocol's [timing] policy")
+      ->check(CLI::IsMember({"vsync", "paced-ok"}));
   cmd->add_flag("--full-rt", a->full_rt,
                 "With --visual: answer after the observer model's reaction times (about 1.7 s), "
                 "not after 0.15-0.4 s");
@@ -97,6 +100,8 @@ void AddSimulateCommand(CLI::App& app) {
     s.SetStudyValue("name", p.name);
     s.SetStudyValue("stimuli", fs::absolute(p.stimuli).string());
     s.SetStudyValue("protocol", fs::absolute(p.file).string());
+    s.SetStudyValue("seed", std::to_string(p.seed));  // the schedules'
+    s.SetStudyValue("simulation_seed", std::to_string(a->seed));
     if (a->visual) {
       int trials = 0;
       for (int i = 1; i <= a->participants; ++i) {
@@ -105,6 +110,7 @@ void AddSimulateCommand(CLI::App& app) {
         if (s.IsFinished(id)) continue;
         present::SessionOptions o = VisualAutopilot(p, id, a->seed, i, a->full_rt);
         o.realtime = a->realtime;
+        o.timing_policy = a->timing_policy.empty() ? p.timing_policy : a->timing_policy;
         trials += present::RunSession(p, s, o).trials;
       }
       std::printf("SIMULATED participants (not real data) in the real window: %d trials\n", trials);
@@ -137,9 +143,9 @@ void AddExportCommand(CLI::App& app) {
 
 }  // namespace facestudy::cli
 
+#include "facestudy/common/random.h"
 #include "runner/present/presenter.h"
 #include "runner/simulate/observer.h"
-#include "stimuli/actors/random.h"
 
 namespace facestudy::cli {
 
@@ -152,7 +158,7 @@ present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::
   const simulate::ObserverModel model;
   const simulate::Observer obs = simulate::DrawObserver(model, seed, index);
   const std::vector<double> z = simulate::StandardisedHeadSpeeds(p);
-  auto rng = std::make_shared<actors::Random>(seed * 31 + static_cast<uint64_t>(index));
+  auto rng = std::make_shared<Random>(seed * 31 + static_cast<uint64_t>(index));
   o.autopilot = [p, obs, z, rng, model, full_rt](const std::string& kind, bool a_left,
                                                  const std::string& item, double* delay) {
     *delay = 0.05;
@@ -185,6 +191,7 @@ void AddRunCommand(CLI::App& app) {
       "run", "Run a participant's 2AFC session in a window (vsync-locked, or paced without vsync)");
   struct Args {
     std::string protocol, stimuli, study, participant;
+    std::string timing_policy;
     bool resume = false, strict = false, again = false, visual_simulated = false, realtime = false;
     int monitor = 0;
     uint64_t seed = 1;
@@ -196,7 +203,11 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--stimuli", a->stimuli, "Stimulus set (default: the protocol's)");
   cmd->add_flag("--resume", a->resume,
                 "Continue an interrupted session at its first unanswered trial");
-  cmd->add_flag("--strict", a->strict, "Refuse to run without real vsync");
+  cmd->add_flag("--strict", a->strict,
+                "Refuse to run without real vsync (the same as --timing-policy vsync)");
+  cmd->add_option("--timing-policy", a->timing_policy,
+                  "vsync or paced-ok, in place of the protocol's [timing] policy")
+      ->check(CLI::IsMember({"vsync", "paced-ok"}));
   cmd->add_flag("--again", a->again, "Allow a participant who already finished");
   cmd->add_flag("--simulated", a->visual_simulated,
                 "A simulated participant presses the keys (for tests and demos)");
@@ -215,6 +226,7 @@ void AddRunCommand(CLI::App& app) {
     store::StudyStore& s = opened.store();
     s.SetStudyValue("name", p.name);
     s.SetStudyValue("stimuli", fs::absolute(p.stimuli).string());
+    s.SetStudyValue("seed", std::to_string(p.seed));
     if (s.HasParticipant(a->participant) && !s.IsFinished(a->participant) &&
         s.FirstUnanswered(a->participant) > 1 && !a->resume)
       throw InputError(
@@ -223,7 +235,11 @@ void AddRunCommand(CLI::App& app) {
     present::SessionOptions o = a->visual_simulated ? VisualAutopilot(p, a->participant, a->seed, 1)
                                                     : present::SessionOptions{};
     o.participant = a->participant;
-    o.strict = a->strict;
+    if (a->strict && a->timing_policy == "paced-ok")
+      throw InputError("--strict", 0, "contradicts --timing-policy paced-ok");
+    o.timing_policy = a->strict                  ? "vsync"
+                      : a->timing_policy.empty() ? p.timing_policy
+                                                 : a->timing_policy;
     o.realtime = a->realtime;
     o.monitor = a->monitor;
     o.allow_finished = a->again;

@@ -1,15 +1,33 @@
 #include "runner/export/study_export.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
 
 #include "facestudy/common/atomic_output.h"
+#include "facestudy/common/csv.h"
+#include "facestudy/formats/study_tables.h"
 
 namespace facestudy::exporting {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// An answer as a number, NaN when empty or not a number.
+double AnswerNumber(const std::map<std::string, std::string>& answers, const char* key) {
+  const auto it = answers.find(key);
+  if (it == answers.end() || it->second.empty()) return std::nan("");
+  double v = 0;
+  const std::string& t = it->second;
+  const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  return ec == std::errc() && p == t.data() + t.size() && std::isfinite(v) ? v : std::nan("");
+}
+
+}  // namespace
 
 study::StudyTables StudyTablesFrom(const store::StudyStore& s) {
   study::StudyTables t;
@@ -19,71 +37,35 @@ study::StudyTables StudyTablesFrom(const store::StudyStore& s) {
   for (const auto& [id, a] : s.Answers()) {
     study::ParticipantInfo p;
     p.participant = id;
-    auto num = [&](const char* k) {
-      return a.count(k) && !a.at(k).empty() ? std::atof(a.at(k).c_str()) : std::nan("");
-    };
     p.gender = a.count("gender") ? a.at("gender") : "";
-    p.age = num("age");
-    for (int k = 0; k < 4; ++k) p.experience[k] = num(study::kExperienceColumns[k]);
+    p.age = AnswerNumber(a, "age");
+    for (int k = 0; k < 4; ++k) p.experience[k] = AnswerNumber(a, study::kExperienceColumns[k]);
     t.participants.push_back(p);
   }
   const std::string stimuli = s.StudyValue("stimuli");
   if (!stimuli.empty() && fs::exists(fs::path(stimuli) / "manifest.json"))
-    t.metrics = study::ReadMetrics(fs::path(stimuli) / "manifest.json");
+    t.metrics = formats::ReadMetrics(fs::path(stimuli) / "manifest.json");
   return t;
 }
 
 int ExportStudy(const store::StudyStore& s, const fs::path& out) {
   fs::create_directories(out);
   int files = 0;
-  const auto trials = s.Trials();  // superseded trials (replaced by a repeat) left out
-  const auto all_trials = s.Trials(true);
-  std::string csv = "participant,expression,block,trial,a_side,response,chose_a,rt_s\n";
-  char b[512];
-  auto q = [](const std::string& v) {
-    return v.find(',') != std::string::npos ? "\"" + v + "\"" : v;
-  };
-  for (const auto& t : trials) {
-    std::snprintf(b, sizeof b, "%s,%s,%d,%d,%s,%s,%d,%.4f\n", q(t.participant).c_str(),
-                  q(t.expression).c_str(), t.block, t.trial, t.a_left ? "left" : "right",
-                  t.response_left ? "left" : "right", t.chose_a, t.rt_s);
-    csv += b;
-  }
-  WriteFileAtomically(out / "trials.csv", csv), ++files;
-  std::string pc =
-      "participant,gender,age,exp_games,exp_graphics,exp_facial_animation,exp_animated_movies\n";
-  for (const auto& [id, a] : s.Answers()) {
-    auto g = [&](const char* k) { return a.count(k) ? a.at(k) : std::string(); };
-    pc += q(id) + "," + g("gender") + "," + g("age") + "," + g("exp_games") + "," +
-          g("exp_graphics") + "," + g("exp_facial_animation") + "," + g("exp_animated_movies") +
-          "\n";
-  }
-  WriteFileAtomically(out / "participants.csv", pc), ++files;
-  // Per-subject preference scores.
-  std::map<std::string, std::map<std::string, std::pair<int, int>>> score;
-  std::vector<std::string> exprs;
-  for (const auto& t : trials) {
-    auto& c = score[t.participant][t.expression];
-    c.first += t.chose_a, c.second += 1;
+  const study::StudyTables tables = StudyTablesFrom(s);  // superseded trials left out
+  formats::WriteTrials(tables.trials, out / "trials.csv"), ++files;
+  formats::WriteParticipants(tables.participants, out / "participants.csv"), ++files;
+  // Per-subject preference scores: participants sorted, expressions in order of appearance.
+  std::vector<std::string> ids, exprs;
+  for (const auto& t : tables.trials) {
+    if (std::find(ids.begin(), ids.end(), t.participant) == ids.end()) ids.push_back(t.participant);
     if (std::find(exprs.begin(), exprs.end(), t.expression) == exprs.end())
       exprs.push_back(t.expression);
   }
-  std::string ps = "participant";
-  for (const auto& e : exprs) ps += "," + q(e);
-  ps += "\n";
-  for (const auto& [id, m] : score) {
-    ps += q(id);
-    for (const auto& e : exprs) {
-      if (!m.count(e)) {
-        ps += ",";
-        continue;
-      }
-      std::snprintf(b, sizeof b, ",%.6g", static_cast<double>(m.at(e).first) / m.at(e).second);
-      ps += b;
-    }
-    ps += "\n";
-  }
-  WriteFileAtomically(out / "preference_scores.csv", ps), ++files;
+  std::sort(ids.begin(), ids.end());
+  formats::WritePreferenceScores(formats::ScorePreferences(tables.trials, ids, exprs),
+                                 out / "preference_scores.csv"),
+      ++files;
+  const auto all_trials = s.Trials(true);
   // BIDS-style behavioural files.
   const std::string task = s.StudyValue("name").empty() ? "preference" : s.StudyValue("name");
   const nlohmann::json sidecar = {
@@ -115,20 +97,21 @@ int ExportStudy(const store::StudyStore& s, const fs::path& out) {
   for (const auto& id : s.Participants()) {
     const fs::path dir = out / ("sub-" + id) / "beh";
     fs::create_directories(dir);
-    std::string tsv =
-        "expression\tblock\ttrial\ta_side\tresponse\tchose_a\tresponse_time\tframes_dropped\t"
-        "repeat_of\tsuperseded\n";
+    std::vector<std::vector<std::string>> tsv{{"expression", "block", "trial", "a_side", "response",
+                                               "chose_a", "response_time", "frames_dropped",
+                                               "repeat_of", "superseded"}};
     for (const auto& t : all_trials) {
       if (t.participant != id) continue;
-      std::snprintf(b, sizeof b, "%s\t%d\t%d\t%s\t%s\t%d\t%.4f\t%d\t%s\t%d\n", t.expression.c_str(),
-                    t.block, t.trial, t.a_left ? "left" : "right",
-                    t.response_left ? "left" : "right", t.chose_a, t.rt_s, t.frames_dropped,
-                    t.repeat_of > 0 ? std::to_string(t.repeat_of).c_str() : "n/a",
-                    t.superseded ? 1 : 0);
-      tsv += b;
+      char rt[32] = "n/a";
+      if (std::isfinite(t.rt_s)) std::snprintf(rt, sizeof rt, "%.4f", t.rt_s);
+      tsv.push_back({t.expression, std::to_string(t.block), std::to_string(t.trial),
+                     t.a_left ? "left" : "right", t.response_left ? "left" : "right",
+                     std::to_string(t.chose_a), rt, std::to_string(t.frames_dropped),
+                     t.repeat_of > 0 ? std::to_string(t.repeat_of) : "n/a",
+                     t.superseded ? "1" : "0"});
     }
     const std::string stem = "sub-" + id + "_task-" + task + "_beh";
-    WriteFileAtomically(dir / (stem + ".tsv"), tsv), ++files;
+    WriteFileAtomically(dir / (stem + ".tsv"), FormatTsv(tsv)), ++files;
     WriteFileAtomically(dir / (stem + ".json"), sidecar.dump(2) + "\n"), ++files;
   }
   return files;

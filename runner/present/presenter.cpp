@@ -558,9 +558,6 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
   Events events;
   Screen screen(p, &events, clip_w, clip_h, o.monitor);
   TextRenderer text;
-  // The plan is stored only once the display is known to work.
-  store.SavePlan(o.participant, schedule::MakeSchedule(p, o.participant));
-  auto plan = store.Plan(o.participant);  // with the repeats planned in earlier sessions
   sum.driver = screen.driver();
   sum.timestamp_source = screen.timestamp_source();
   sum.pair_width_deg = screen.pair_size().shown_deg;
@@ -572,10 +569,15 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
   const bool vsync = std::abs(mean - period) < 0.1 * period && sd < 0.2e-3;
   sum.timing_mode = vsync ? "vsync" : "paced";
   sum.measured_refresh_hz = mean > 0 ? 1.0 / mean : 0;
-  if (!vsync && o.strict)
+  if (!vsync && o.timing_policy == "vsync")
     throw InputError("display", 0,
                      "no real vsync (measured interval " + std::to_string(mean * 1e3) +
-                         " ms) and --strict: refusing to run the study");
+                         " ms) and the timing policy is \"vsync\" (the protocol's [timing] "
+                         "policy, or --strict): refusing to run the study; --timing-policy "
+                         "paced-ok runs it with paced timing, recorded as such");
+  // The plan is stored only once the display is known to work and the timing allowed.
+  store.SavePlan(o.participant, schedule::MakeSchedule(p, o.participant));
+  auto plan = store.Plan(o.participant);  // with the repeats planned in earlier sessions
   if (!vsync) {
     std::fprintf(stderr,
                  "facestudy: warning: no real vsync (measured interval %.3f ms, sd %.3f ms, "
@@ -587,8 +589,9 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
   const bool kept = !std::getenv("FACESTUDY_REDRAW") && screen.ProbeKeptBackBuffer();
   sum.back_buffer = kept ? "kept" : "redrawn";
   const long long session = store.StartSession(
-      o.participant, {MachineName(), sum.driver, sum.timing_mode, kVersion, sum.measured_refresh_hz,
-                      sum.timestamp_source, sum.pair_width_deg, sum.scheduling, sum.back_buffer});
+      o.participant,
+      {MachineName(), sum.driver, sum.timing_mode, kVersion, sum.measured_refresh_hz,
+       sum.timestamp_source, sum.pair_width_deg, sum.scheduling, sum.back_buffer, o.timing_policy});
 
   // Paced mode: swaps at the nominal rate by the clock, handling events (and so
   // timestamping keys) while waiting. With vsync the swap itself waits for the refresh.

@@ -36,7 +36,9 @@ namespace facestudy::present {
 
 struct SessionOptions {
   std::string participant;
-  bool strict = false;          // refuse to run without real vsync
+  // The timing policy in force: "vsync" refuses to run without real vsync (the protocol's
+  // [timing] policy, or --strict), "paced-ok" paces swaps by the clock and records it.
+  std::string timing_policy = "paced-ok";
   bool allow_finished = false;  // run a participant who already finished (new trials only)
   // Real-time scheduling (SCHED_FIFO) for the presenter and the driver threads it starts,
   // as Psychtoolbox's Priority(): needs root or CAP_SYS_NICE / an rtprio limit, else the

@@ -2,10 +2,10 @@
 
 #include <toml++/toml.h>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <set>
 
 #include "facestudy/common/input_error.h"
+#include "facestudy/formats/stimulus_manifest.h"
 
 namespace facestudy::protocol {
 
@@ -173,27 +173,22 @@ Protocol ReadProtocol(const fs::path& path) {
 void ResolvePairs(Protocol& p, const fs::path& stimuli) {
   if (!stimuli.empty()) p.stimuli = stimuli;
   const fs::path manifest = p.stimuli / "manifest.json";
-  std::ifstream in(manifest);
-  if (!in)
+  if (!fs::exists(manifest))
     throw InputError(manifest.string(), 0,
                      "cannot be opened (build a stimulus set with facestudy stimuli)");
-  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
-  if (!m.is_object() || !m.contains("expressions"))
-    throw InputError(manifest.string(), 0, "is not a stimulus manifest");
+  const formats::StimulusManifest m = formats::ReadStimulusManifest(manifest);
   std::vector<std::string> names = p.expressions;
   if (p.pairs_from_manifest)
-    for (const auto& e : m["expressions"]) names.push_back(e.value("name", ""));
+    for (const auto& e : m.expressions) names.push_back(e.name);
   p.pairs.clear();
   for (const auto& n : names) {
-    const nlohmann::json* found = nullptr;
-    for (const auto& e : m["expressions"])
-      if (e.value("name", "") == n) found = &e;
+    const formats::ManifestExpression* found = m.Find(n);
     if (!found)
       throw InputError(manifest.string(), 0,
                        "has no expression '" + n + "' that " + p.file.string() + " asks for");
-    Pair pair{n, (*found)["movies"].value("A", ""), (*found)["movies"].value("B", "")};
+    Pair pair{n, found->movie_a, found->movie_b};
     for (const auto& movie : {pair.movie_a, pair.movie_b})
-      if (movie.empty() || !fs::exists(p.stimuli / movie))
+      if (!fs::exists(p.stimuli / movie))
         throw InputError((p.stimuli / movie).string(), 0, "movie of '" + n + "' is missing");
     p.pairs.push_back(pair);
   }

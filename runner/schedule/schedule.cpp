@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
-#include "stimuli/actors/random.h"
+#include "facestudy/common/random.h"
 
 namespace facestudy::schedule {
 
@@ -15,7 +15,7 @@ uint64_t ParticipantSeed(long long study_seed, const std::string& participant) {
 
 namespace {
 template <typename T>
-void Shuffle(std::vector<T>& v, actors::Random& rng) {
+void Shuffle(std::vector<T>& v, Random& rng) {
   for (size_t i = v.size(); i > 1; --i)
     std::swap(v[i - 1], v[static_cast<size_t>(rng.Uniform() * static_cast<double>(i))]);
 }
@@ -23,7 +23,7 @@ void Shuffle(std::vector<T>& v, actors::Random& rng) {
 
 std::vector<PlannedTrial> MakeSchedule(const protocol::Protocol& p,
                                        const std::string& participant) {
-  actors::Random rng(ParticipantSeed(p.seed, participant));
+  Random rng(ParticipantSeed(p.seed, participant));
   const int pairs = static_cast<int>(p.pairs.size());
   // Per pair, the blocks in which A is on the left: a random half.
   std::vector<std::vector<bool>> left(pairs, std::vector<bool>(p.blocks, false));

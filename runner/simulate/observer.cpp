@@ -3,16 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <nlohmann/json.hpp>
 
+#include "facestudy/common/random.h"
 #include "facestudy/common/version.h"
-#include "stimuli/actors/random.h"
+#include "facestudy/formats/stimulus_manifest.h"
 
 namespace facestudy::simulate {
 
 Observer DrawObserver(const ObserverModel& m, uint64_t seed, int index) {
-  actors::Random rng(seed * 1000003ull + static_cast<uint64_t>(index));
+  Random rng(seed * 1000003ull + static_cast<uint64_t>(index));
   Observer o;
   o.male = rng.Uniform() < 0.5;
   o.age = rng.Int(24, 35);
@@ -31,12 +30,10 @@ double PreferA(const ObserverModel& m, const Observer& o, double z) {
 }
 
 std::vector<double> StandardisedHeadSpeeds(const protocol::Protocol& p) {
+  // A pair whose expression has no head speed in the manifest counts as 0 mm/s.
   std::map<std::string, double> speed;
-  std::ifstream in(p.stimuli / "manifest.json");
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_object() && j.contains("expressions"))
-    for (const auto& e : j["expressions"])
-      speed[e.value("name", "")] = e.value("head_speed_mm_s", 0.0);
+  for (const auto& e : formats::ReadStimulusManifest(p.stimuli / "manifest.json").expressions)
+    if (std::isfinite(e.head_speed_mm_s)) speed[e.name] = e.head_speed_mm_s;
   const size_t n = p.pairs.size();
   std::vector<double> z(n, 0.0);
   double mean = 0, var = 0;
@@ -74,8 +71,8 @@ SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store
       const double pl = 1 / (1 + std::exp(-(std::log(pl_raw / (1 - pl_raw)) + o.side)));
       // Each trial draws from its own stream, so a resumed session gives the same data as
       // an uninterrupted one.
-      actors::Random trial_rng(seed * 1000003ull + static_cast<uint64_t>(i) * 7919ull +
-                               static_cast<uint64_t>(t) * 104729ull);
+      Random trial_rng(seed * 1000003ull + static_cast<uint64_t>(i) * 7919ull +
+                       static_cast<uint64_t>(t) * 104729ull);
       const bool left = trial_rng.Uniform() < pl;
       const bool a = left == tr.a_left;
       double rt =

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/stats/tests.h"
-#include "stimuli/actors/random.h"
+#include "facestudy/common/random.h"
 
 namespace facestudy::simulate {
 
@@ -23,7 +23,7 @@ std::vector<PowerPoint> EstimatePower(const protocol::Protocol& p, const PowerOp
     for (int s = 0; s < o.simulations; ++s) {
       const uint64_t study_seed =
           o.seed * 2654435761ull + static_cast<uint64_t>(s) * 97ull + static_cast<uint64_t>(n);
-      actors::Random rng(study_seed ^ 0xABCDEFull);
+      Random rng(study_seed ^ 0xABCDEFull);
       for (int i = 0; i < n; ++i) {
         const Observer obs = DrawObserver(o.model, study_seed, i + 1);
         for (int e = 0; e < E; ++e) {

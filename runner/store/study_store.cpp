@@ -9,12 +9,59 @@
 namespace facestudy::store {
 
 namespace {
+
+// A failure of SQLite on `db`. What the user's file or disk causes (locked, corrupt, not
+// a database, full, read-only, an I/O error) is an InputError naming the database; the
+// rest is a program error, still with the database's name.
+[[noreturn]] void Fail(sqlite3* db, const std::string& context = {}) {
+  const char* name = db ? sqlite3_db_filename(db, "main") : nullptr;
+  const std::string path = name && *name ? name : "study.sqlite";
+  const std::string msg = std::string("sqlite: ") + (db ? sqlite3_errmsg(db) : "out of memory");
+  switch (db ? sqlite3_errcode(db) & 0xff : SQLITE_NOMEM) {
+    case SQLITE_BUSY:
+    case SQLITE_LOCKED:
+    case SQLITE_CORRUPT:
+    case SQLITE_NOTADB:
+    case SQLITE_FULL:
+    case SQLITE_IOERR:
+    case SQLITE_READONLY:
+    case SQLITE_CANTOPEN:
+    case SQLITE_PERM:
+      throw InputError(path, 0, msg);
+    default:
+      throw std::runtime_error(path + ": " + msg + context);
+  }
+}
+
+// A write transaction (BEGIN IMMEDIATE) that rolls back unless committed.
+class Transaction {
+ public:
+  explicit Transaction(sqlite3* db) : db_(db) {
+    if (sqlite3_exec(db_, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr) != SQLITE_OK) Fail(db_);
+  }
+  ~Transaction() {
+    // A failed statement may already have ended the transaction (SQLITE_FULL does).
+    if (!committed_ && !sqlite3_get_autocommit(db_))
+      sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+  }
+  Transaction(const Transaction&) = delete;
+  Transaction& operator=(const Transaction&) = delete;
+  void Commit() {
+    if (sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr) != SQLITE_OK) Fail(db_);
+    committed_ = true;
+  }
+
+ private:
+  sqlite3* db_;
+  bool committed_ = false;
+};
+
 // A prepared statement, finalized on scope exit.
 class Statement {
  public:
   Statement(sqlite3* db, const char* sql) : db_(db) {
     if (sqlite3_prepare_v2(db, sql, -1, &s_, nullptr) != SQLITE_OK)
-      throw std::runtime_error(std::string("sqlite: ") + sqlite3_errmsg(db) + " in " + sql);
+      Fail(db, std::string(" in ") + sql);
   }
   ~Statement() { sqlite3_finalize(s_); }
   Statement& Bind(int i, const std::string& v) {
@@ -33,7 +80,7 @@ class Statement {
     const int r = sqlite3_step(s_);
     if (r == SQLITE_ROW) return true;
     if (r == SQLITE_DONE) return false;
-    throw std::runtime_error(std::string("sqlite: ") + sqlite3_errmsg(db_));
+    Fail(db_);
   }
   long long Int(int c) const { return sqlite3_column_int64(s_, c); }
   double Double(int c) const { return sqlite3_column_double(s_, c); }
@@ -54,7 +101,7 @@ CREATE TABLE IF NOT EXISTS participants (id TEXT PRIMARY KEY, created TEXT NOT N
   finished INTEGER NOT NULL DEFAULT 0);
 CREATE TABLE IF NOT EXISTS sessions (id INTEGER PRIMARY KEY AUTOINCREMENT, participant TEXT NOT NULL REFERENCES participants(id),
   started TEXT NOT NULL DEFAULT (datetime('now')), ended TEXT, machine TEXT, driver TEXT, measured_refresh_hz REAL,
-  timing_mode TEXT, program_version TEXT, timestamp_source TEXT, pair_width_deg REAL, scheduling TEXT, back_buffer TEXT);
+  timing_mode TEXT, program_version TEXT, timestamp_source TEXT, pair_width_deg REAL, scheduling TEXT, back_buffer TEXT, timing_policy TEXT);
 CREATE TABLE IF NOT EXISTS planned_trials (participant TEXT NOT NULL REFERENCES participants(id), trial INTEGER NOT NULL,
   block INTEGER NOT NULL, expression TEXT NOT NULL, a_left INTEGER NOT NULL, repeat_of INTEGER,
   PRIMARY KEY (participant, trial));
@@ -86,6 +133,12 @@ ALTER TABLE sessions ADD COLUMN back_buffer TEXT;
 ALTER TABLE frame_timing ADD COLUMN work_ms_median_new_frame REAL;
 UPDATE schema_version SET version = 3;
 )";
+
+// Schema 3 -> 4.
+const char* kMigrate3To4 = R"(
+ALTER TABLE sessions ADD COLUMN timing_policy TEXT;
+UPDATE schema_version SET version = 4;
+)";
 }  // namespace
 
 StudyStore::StudyStore(const std::filesystem::path& dir) {
@@ -109,15 +162,11 @@ StudyStore::StudyStore(const std::filesystem::path& dir) {
                        "has schema version " + std::to_string(version) +
                            ", newer than this program's " + std::to_string(kSchemaVersion));
     if (version < kSchemaVersion) {
-      Exec("BEGIN IMMEDIATE");
-      try {
-        if (version < 2) Exec(kMigrate1To2);
-        if (version < 3) Exec(kMigrate2To3);
-        Exec("COMMIT");
-      } catch (...) {
-        Exec("ROLLBACK");
-        throw;
-      }
+      Transaction tx(db_);
+      if (version < 2) Exec(kMigrate1To2);
+      if (version < 3) Exec(kMigrate2To3);
+      if (version < 4) Exec(kMigrate3To4);
+      tx.Commit();
     }
   } else {
     Statement(db_, "INSERT INTO schema_version VALUES (?)")
@@ -131,12 +180,7 @@ StudyStore::~StudyStore() {
 }
 
 void StudyStore::Exec(const std::string& sql) const {
-  char* err = nullptr;
-  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
-    const std::string msg = err ? err : "unknown";
-    sqlite3_free(err);
-    throw std::runtime_error("sqlite: " + msg);
-  }
+  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, nullptr) != SQLITE_OK) Fail(db_);
 }
 
 void StudyStore::SetStudyValue(const std::string& k, const std::string& v) {
@@ -182,8 +226,8 @@ void StudyStore::SavePlan(const std::string& participant,
                            " has another trial list in this study (protocol changed?)");
     return;
   }
-  Exec("BEGIN IMMEDIATE");
-  try {
+  Transaction tx(db_);
+  {
     Statement(db_, "INSERT INTO participants (id) VALUES (?)").Bind(1, participant).Step();
     for (const auto& t : plan)
       Statement(db_,
@@ -195,11 +239,8 @@ void StudyStore::SavePlan(const std::string& participant,
           .Bind(4, t.expression)
           .Bind(5, static_cast<long long>(t.a_left))
           .Step();
-    Exec("COMMIT");
-  } catch (...) {
-    Exec("ROLLBACK");
-    throw;
   }
+  tx.Commit();
 }
 
 std::vector<schedule::PlannedTrial> StudyStore::Plan(const std::string& participant) const {
@@ -232,8 +273,8 @@ long long StudyStore::StartSession(const std::string& participant, const Session
   Statement(
       db_,
       "INSERT INTO sessions (participant, machine, driver, measured_refresh_hz, timing_mode, "
-      "program_version, timestamp_source, pair_width_deg, scheduling, back_buffer) VALUES (?, "
-      "?, ?, ?, ?, ?, ?, ?, ?, ?)")
+      "program_version, timestamp_source, pair_width_deg, scheduling, back_buffer, timing_policy) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
       .Bind(1, participant)
       .Bind(2, i.machine)
       .Bind(3, i.driver)
@@ -244,13 +285,14 @@ long long StudyStore::StartSession(const std::string& participant, const Session
       .Bind(8, i.pair_width_deg)
       .Bind(9, i.scheduling)
       .Bind(10, i.back_buffer)
+      .Bind(11, i.timing_policy)
       .Step();
   return sqlite3_last_insert_rowid(db_);
 }
 
 void StudyStore::RecordTrial(long long session, const TrialRecord& t, bool repeat) {
-  Exec("BEGIN IMMEDIATE");
-  try {
+  Transaction tx(db_);
+  {
     Statement(db_,
               "INSERT INTO responses (participant, trial, session, response_left, chose_a, rt_s) "
               "VALUES (?, ?, ?, ?, ?, ?)")
@@ -306,11 +348,8 @@ void StudyStore::RecordTrial(long long session, const TrialRecord& t, bool repea
           .Bind(6, static_cast<long long>(original))
           .Step();
     }
-    Exec("COMMIT");
-  } catch (...) {
-    Exec("ROLLBACK");
-    throw;
   }
+  tx.Commit();
 }
 
 int StudyStore::RepeatCount(const std::string& participant, int trial) const {
@@ -328,23 +367,23 @@ int StudyStore::RepeatCount(const std::string& participant, int trial) const {
 
 void StudyStore::SaveAnswers(const std::string& participant,
                              const std::map<std::string, std::string>& answers) {
-  Exec("BEGIN IMMEDIATE");
+  Transaction tx(db_);
   for (const auto& [k, v] : answers)
     Statement(db_, "INSERT OR REPLACE INTO answers VALUES (?, ?, ?)")
         .Bind(1, participant)
         .Bind(2, k)
         .Bind(3, v)
         .Step();
-  Exec("COMMIT");
+  tx.Commit();
 }
 
 void StudyStore::Finish(const std::string& participant, long long session) {
-  Exec("BEGIN IMMEDIATE");
+  Transaction tx(db_);
   Statement(db_, "UPDATE participants SET finished = 1 WHERE id = ?").Bind(1, participant).Step();
   Statement(db_, "UPDATE sessions SET ended = datetime('now') WHERE id = ?")
       .Bind(1, session)
       .Step();
-  Exec("COMMIT");
+  tx.Commit();
 }
 
 std::vector<TrialRecord> StudyStore::Trials(bool include_superseded) const {

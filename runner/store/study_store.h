@@ -18,7 +18,8 @@ namespace facestudy::store {
 // 2: planned_trials.repeat_of; per-trial work and interval figures, timestamp source and
 // decoder underruns in frame_timing; pair size, timestamp source, scheduling in sessions.
 // 3: sessions.back_buffer; frame_timing.work_ms_median_new_frame.
-inline constexpr int kSchemaVersion = 3;
+// 4: sessions.timing_policy (the policy asked for, beside timing_mode, the timing got).
+inline constexpr int kSchemaVersion = 4;
 
 struct SessionInfo {
   std::string machine, driver, timing_mode, program_version;
@@ -29,6 +30,7 @@ struct SessionInfo {
   // "kept": the back buffer keeps its content over a swap (measured), so refreshes that
   // hold a movie frame swap without drawing; "redrawn": every refresh is drawn whole.
   std::string back_buffer = "redrawn";
+  std::string timing_policy = "paced-ok";  // asked for: "vsync" or "paced-ok"
 };
 
 // How the frames of one trial went, beyond TrialRecord's frames_shown (refreshes from the

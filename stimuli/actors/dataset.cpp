@@ -3,12 +3,12 @@
 #include <Eigen/Geometry>
 #include <chrono>
 #include <cmath>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/progress.h"
 #include "facestudy/common/version.h"
+#include "facestudy/formats/ground_truth.h"
 #include "stimuli/actors/action_units.h"
 #include "stimuli/actors/mocap_actor.h"
 #include "stimuli/actors/scan_actor.h"
@@ -18,48 +18,44 @@
 namespace facestudy::actors {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 namespace {
 double Round(double v, double q = 1e5) {
   return std::round(v * q) / q;
 }
 
-json Courses(const std::map<std::string, std::vector<double>>& m) {
-  json j = json::object();
+std::map<std::string, std::vector<double>> Rounded(
+    const std::map<std::string, std::vector<double>>& m) {
+  std::map<std::string, std::vector<double>> out;
   for (const auto& [au, c] : m) {
-    json a = json::array();
-    for (double v : c) a.push_back(Round(v));
-    j[au] = a;
+    std::vector<double>& course = out[au];
+    for (double v : c) course.push_back(Round(v));
   }
-  return j;
+  return out;
 }
 
-json RecordingJson(const Recording& r, const std::string& file, const std::string& recipe) {
-  json j;
-  j["name"] = r.name;
-  j["file"] = file;
-  j["kind"] = r.single_au ? "single_au" : "complex";
-  j["frames"] = r.markers.frames();
-  j["duration_s"] = Round(r.markers.duration_s());
-  if (!recipe.empty()) j["recipe"] = recipe;
-  j["weights"] = Courses(r.weights);
-  j["unmodelled_intensity"] = Courses(r.unmodelled);
-  json rv = json::array(), tr = json::array();
+formats::GroundTruthRecording RecordingTruth(const Recording& r, const std::string& file,
+                                             const std::string& recipe) {
+  formats::GroundTruthRecording g;
+  g.name = r.name;
+  g.file = file;
+  g.single_au = r.single_au;
+  g.frames = r.markers.frames();
+  g.duration_s = Round(r.markers.duration_s());
+  g.recipe = recipe;
+  g.weights = Rounded(r.weights);
+  g.unmodelled = Rounded(r.unmodelled);
   for (const auto& h : r.head_to_lab) {
     const Eigen::AngleAxisd aa(h.linear());
     const Eigen::Vector3d v = aa.axis() * aa.angle();
-    rv.push_back({Round(v.x(), 1e6), Round(v.y(), 1e6), Round(v.z(), 1e6)});
-    tr.push_back({Round(h.translation().x(), 1e4), Round(h.translation().y(), 1e4),
-                  Round(h.translation().z(), 1e4)});
+    g.head_rotation_vector_rad.push_back({Round(v.x(), 1e6), Round(v.y(), 1e6), Round(v.z(), 1e6)});
+    g.head_translation_mm.push_back({Round(h.translation().x(), 1e4),
+                                     Round(h.translation().y(), 1e4),
+                                     Round(h.translation().z(), 1e4)});
   }
-  j["head_to_lab"] = {{"rotation_vector_rad", rv}, {"translation_mm", tr}};
-  json d = json::array();
-  for (const auto& g : r.dropped)
-    d.push_back(
-        {{"marker", r.markers.labels[g.marker]}, {"first_frame", g.first}, {"frames", g.length}});
-  j["dropped"] = d;
-  return j;
+  for (const auto& d : r.dropped)
+    g.dropped.push_back({r.markers.labels[d.marker], d.first, d.length});
+  return g;
 }
 
 const char* kReadme = R"(# facestudy built-in data set
@@ -117,10 +113,10 @@ ActorDatasetSummary WriteActorDataset(const fs::path& dir, const ActorDatasetOpt
 
   const MocapActor actor = MakeMocapActor(options.seed);
   Random rng(options.seed * 1000003 + 7);
-  json recordings = json::array();
+  formats::GroundTruth gt;
   auto add = [&](const Recording& r, const std::string& rel, const std::string& recipe) {
     mocap::WriteC3d(r.markers, root / rel);
-    recordings.push_back(RecordingJson(r, rel, recipe));
+    gt.recordings.push_back(RecordingTruth(r, rel, recipe));
     sum.frames += r.markers.frames();
     for (const auto& g : r.dropped) sum.dropped_samples += g.length;
     progress.Step(r.name);
@@ -135,32 +131,20 @@ ActorDatasetSummary WriteActorDataset(const fs::path& dir, const ActorDatasetOpt
   }
   sum.markers = static_cast<int>(actor.sites.size());
 
-  json gt;
-  gt["generator"] = std::string("facestudy actors ") + kVersion;
-  gt["seed"] = options.seed;
-  gt["rate_hz"] = kMocapRateHz;
-  gt["marker_noise_mm"] = kMarkerNoiseMm;
-  gt["head_marker_noise_mm"] = kHeadMarkerNoiseMm;
-  json names = json::object();
-  for (const auto& a : AuCatalogue()) names[a.label] = a.name;
-  gt["au_names"] = names;
-  gt["scan_actor"] = {{"folder", "scan"},
-                      {"vertices", sum.scan_vertices},
-                      {"triangles", sum.scan_triangles},
-                      {"shapes", scan.model.labels}};
-  json peaks = json::object(), gains = json::object();
-  for (const auto& [au, p] : actor.recorded_peak) peaks[au] = Round(p);
-  for (const auto& [au, g] : actor.gain) gains[au] = Round(g);
-  std::vector<std::string> marker_labels, head_labels;
+  gt.generator = std::string("facestudy actors ") + kVersion;
+  gt.seed = options.seed;
+  gt.rate_hz = kMocapRateHz;
+  gt.marker_noise_mm = kMarkerNoiseMm;
+  gt.head_marker_noise_mm = kHeadMarkerNoiseMm;
+  for (const auto& a : AuCatalogue()) gt.au_names[a.label] = a.name;
+  gt.scan_vertices = sum.scan_vertices, gt.scan_triangles = sum.scan_triangles;
+  gt.scan_shapes = scan.model.labels;
+  for (const auto& [au, p] : actor.recorded_peak) gt.recorded_peak_intensity[au] = Round(p);
+  for (const auto& [au, g] : actor.gain) gt.gain[au] = Round(g);
   for (const auto& s : actor.sites)
-    (s.head_target ? head_labels : marker_labels).push_back(s.label);
-  gt["mocap_actor"] = {{"face_markers", marker_labels},
-                       {"head_markers", head_labels},
-                       {"actions", labels},
-                       {"recorded_peak_intensity", peaks},
-                       {"gain", gains}};
-  gt["recordings"] = recordings;
-  WriteFileAtomically(root / "ground_truth.json", gt.dump(1) + "\n");
+    (s.head_target ? gt.head_markers : gt.face_markers).push_back(s.label);
+  gt.actions = labels;
+  formats::WriteGroundTruth(gt, root / "ground_truth.json");
   WriteFileAtomically(root / "README.md", kReadme);
   out.Commit();
   progress.Finish();

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "facestudy/common/random.h"
 #include "stimuli/actors/face_shape.h"
-#include "stimuli/actors/random.h"
 #include "stimuli/mocap/marker_sequence.h"
 
 namespace facestudy::actors {

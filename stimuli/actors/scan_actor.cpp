@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "facestudy/common/random.h"
 #include "stimuli/actors/action_units.h"
-#include "stimuli/actors/random.h"
 
 namespace facestudy::actors {
 

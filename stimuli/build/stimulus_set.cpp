@@ -12,8 +12,9 @@
 #include <exception>
 #include <fstream>
 #include <mutex>
-#include <nlohmann/json.hpp>
 #include <thread>
+#include "facestudy/formats/ground_truth.h"
+#include "facestudy/formats/stimulus_manifest.h"
 
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
@@ -34,7 +35,6 @@
 namespace facestudy::build {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -298,13 +298,9 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
   std::sort(takes.begin(), takes.end());
   if (takes.empty()) throw InputError(o.takes.string(), 0, "has no takes (.c3d, .trc, .csv)");
   std::map<std::string, std::string> names;  // file stem -> expression name
-  if (!o.ground_truth.empty()) {
-    std::ifstream in(o.ground_truth);
-    const json gt = json::parse(in, nullptr, false);
-    if (gt.is_object() && gt.contains("recordings"))
-      for (const auto& r : gt["recordings"])
-        names[fs::path(r.value("file", "")).stem().string()] = r.value("name", "");
-  }
+  if (!o.ground_truth.empty())
+    for (const auto& r : formats::ReadGroundTruth(o.ground_truth).recordings)
+      names[fs::path(r.file).stem().string()] = r.name;
 
   AtomicFolder folder(out_dir);
   const fs::path root = folder.staging();
@@ -344,17 +340,13 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
                         Sheet(images, captions, o.width, o.height, 8, 4));
   }
 
-  json manifest;
-  manifest["generator"] = std::string("facestudy stimuli ") + kVersion;
-  manifest["fps"] = o.fps;
-  manifest["width"] = o.width;
-  manifest["height"] = o.height;
-  manifest["codec"] = "h264";
-  manifest["pixel_format"] = "yuv420p";
-  manifest["renderer"] = sum.renderer;
-  manifest["lighting"] = o.per_pixel_lighting ? "Blinn per pixel" : "Blinn per vertex";
-  manifest["basis"] = basis.aus;
-  manifest["motion_blur_subframes"] = 4;
+  formats::StimulusManifest manifest;
+  manifest.generator = std::string("facestudy stimuli ") + kVersion;
+  manifest.fps = o.fps, manifest.width = o.width, manifest.height = o.height;
+  manifest.renderer = sum.renderer;
+  manifest.lighting = o.per_pixel_lighting ? "Blinn per pixel" : "Blinn per vertex";
+  manifest.basis = basis.aus;
+  manifest.motion_blur_subframes = 4;
   video::H264Options vo;
   vo.width = o.width, vo.height = o.height, vo.fps = o.fps;
   const Eigen::Vector3f bg = ro.background;
@@ -563,28 +555,27 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
       ++sum.movies;
       sum.frames += tk.frames;
     }
-    json e;
-    e["name"] = tk.name;
-    e["gltf"] = {{"A", "gltf/" + tk.stem + "_A.glb"}, {"B", "gltf/" + tk.stem + "_B.glb"}};
-    e["take"] = fs::relative(tk.path, o.takes).string();
-    e["frames"] = tk.frames;
-    e["duration_s"] = tk.frames / static_cast<double>(o.fps);
-    e["head_speed_mm_s"] = tk.head_speed;
-    e["mesh_difference_mm"] = ma.mesh_difference;
-    e["movies"] = {{"A", tk.stem + "_A.mp4"}, {"B", tk.stem + "_B.mp4"}};
-    e["residual_mm_rms"] = {{"A", ma.residual}, {"B", mb.residual}};
-    e["face_coverage_start"] = {{"A", ma.coverage}, {"B", mb.coverage}};
-    e["face_touches_frame_border"] = ma.leaves || mb.leaves;
-    e["peak_frame_120hz"] = tk.tb.peak_frame;
-    e["weights"] = {{"A", "weights/" + tk.stem + "_A.csv"},
-                    {"B", "weights/" + tk.stem + "_B.csv"},
-                    {"head_pose", "weights/" + tk.stem + "_head_pose.csv"}};
-    manifest["expressions"].push_back(e);
+    formats::ManifestExpression e;
+    e.name = tk.name;
+    e.gltf_a = "gltf/" + tk.stem + "_A.glb", e.gltf_b = "gltf/" + tk.stem + "_B.glb";
+    e.take = fs::relative(tk.path, o.takes).string();
+    e.frames = tk.frames;
+    e.duration_s = tk.frames / static_cast<double>(o.fps);
+    e.head_speed_mm_s = tk.head_speed;
+    e.mesh_difference_mm = ma.mesh_difference;
+    e.movie_a = tk.stem + "_A.mp4", e.movie_b = tk.stem + "_B.mp4";
+    e.residual_mm_rms_a = ma.residual, e.residual_mm_rms_b = mb.residual;
+    e.face_coverage_a = ma.coverage, e.face_coverage_b = mb.coverage;
+    e.touches_border = ma.leaves || mb.leaves;
+    e.peak_frame_120hz = tk.tb.peak_frame;
+    e.weights_a = "weights/" + tk.stem + "_A.csv", e.weights_b = "weights/" + tk.stem + "_B.csv";
+    e.head_pose = "weights/" + tk.stem + "_head_pose.csv";
+    manifest.expressions.push_back(e);
     ++sum.expressions;
     progress.Step(tk.name);
   }
   progress.Finish();
-  WriteFileAtomically(root / "manifest.json", manifest.dump(2) + "\n");
+  formats::WriteStimulusManifest(manifest, root / "manifest.json");
   folder.Commit();
   sum.seconds_total = Since(t_start);
   return sum;

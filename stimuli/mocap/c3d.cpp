@@ -12,7 +12,7 @@
 
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
-#include "stimuli/mocap/text_fields.h"
+#include "facestudy/common/text_fields.h"
 
 namespace facestudy::mocap {
 namespace {

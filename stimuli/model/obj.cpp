@@ -7,11 +7,9 @@
 
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
-#include "stimuli/mocap/text_fields.h"
+#include "facestudy/common/text_fields.h"
 
 namespace facestudy::model {
-
-using mocap::ParseNumber;
 
 namespace {
 
@@ -51,7 +49,7 @@ TriangleMesh ParseObj(const std::string& text, const std::string& name) {
   std::vector<Eigen::Vector2d> vt;
   std::vector<Eigen::Vector3i> f, fuv;
   bool any_uv = false, all_uv = true;
-  const auto lines = mocap::SplitLines(text);
+  const auto lines = SplitLines(text);
   for (size_t li = 0; li < lines.size(); ++li) {
     const int ln = static_cast<int>(li) + 1;
     const auto w = Words(lines[li]);
@@ -67,7 +65,7 @@ TriangleMesh ParseObj(const std::string& text, const std::string& name) {
       if (w.size() < 4) throw InputError(name, ln, "face needs at least three vertices");
       std::vector<int> pv, pt;
       for (size_t k = 1; k < w.size(); ++k) {
-        const auto parts = mocap::SplitFields(w[k], '/');
+        const auto parts = SplitFields(w[k], '/');
         pv.push_back(ResolveIndex(parts[0], static_cast<int>(v.size()), name, ln, "vertex"));
         if (parts.size() > 1 && !parts[1].empty()) {
           pt.push_back(ResolveIndex(parts[1], static_cast<int>(vt.size()), name, ln, "texture"));
@@ -99,7 +97,7 @@ TriangleMesh ParseObj(const std::string& text, const std::string& name) {
 }
 
 TriangleMesh ReadObj(const std::filesystem::path& path) {
-  return ParseObj(mocap::ReadWholeFile(path.string()), path.string());
+  return ParseObj(ReadWholeFile(path.string()), path.string());
 }
 
 std::string SerializeObj(const TriangleMesh& mesh, const std::string& mtl) {

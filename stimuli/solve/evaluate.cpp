@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <nlohmann/json.hpp>
+#include <map>
 
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/progress.h"
+#include "facestudy/formats/ground_truth.h"
 #include "stimuli/mocap/marker_file.h"
 #include "stimuli/model/mesh.h"
 #include "stimuli/solve/technique_b.h"
@@ -55,18 +55,17 @@ double Median(std::vector<double> v) {
 
 ExpressionScore Score(const std::string& name, const std::string& technique,
                       const Eigen::MatrixXd& w, const Eigen::VectorXd& residual,
-                      const std::vector<std::string>& aus, const nlohmann::json& truth) {
+                      const std::vector<std::string>& aus,
+                      const std::map<std::string, std::vector<double>>& truth) {
   ExpressionScore s;
   s.name = name;
   s.technique = technique;
   const Eigen::Index frames = w.cols();
   std::vector<double> rs, rmses;
   for (size_t k = 0; k < aus.size(); ++k) {
-    if (!truth.contains(aus[k])) continue;
-    const auto& course = truth[aus[k]];
-    if (static_cast<Eigen::Index>(course.size()) != frames) continue;
-    Eigen::VectorXd t(frames);
-    for (Eigen::Index f = 0; f < frames; ++f) t[f] = course[f].get<double>();
+    const auto it = truth.find(aus[k]);
+    if (it == truth.end() || static_cast<Eigen::Index>(it->second.size()) != frames) continue;
+    const Eigen::VectorXd t = Eigen::Map<const Eigen::VectorXd>(it->second.data(), frames);
     const Eigen::VectorXd e = w.row(static_cast<Eigen::Index>(k)).transpose();
     const Eigen::VectorXd tc = t.array() - t.mean(), ec = e.array() - e.mean();
     if (tc.norm() < 1e-9) continue;
@@ -109,15 +108,9 @@ Evaluation EvaluateOnActors(const fs::path& dir, const EvaluationOptions& option
   const fs::path gt_path = dir / "ground_truth.json";
   if (!fs::exists(gt_path))
     throw InputError(dir.string(), 0, "has no ground_truth.json (write one with facestudy actors)");
-  std::ifstream in(gt_path);
-  nlohmann::json gt;
-  try {
-    gt = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(gt_path.string(), 0, std::string("not valid JSON: ") + e.what());
-  }
+  const formats::GroundTruth gt = formats::ReadGroundTruth(gt_path);
   Evaluation ev;
-  ev.noise_mm = gt.value("marker_noise_mm", 0.0);
+  ev.noise_mm = gt.marker_noise_mm;
   std::vector<std::string> mocap;
   for (const auto& [label, path] : ListAuRecordings(dir / "mocap" / "basis"))
     mocap.push_back(label);
@@ -128,24 +121,23 @@ Evaluation EvaluateOnActors(const fs::path& dir, const EvaluationOptions& option
   const MarkerBasis basis = BuildMarkerBasis(dir / "mocap" / "basis", bo);
   ev.warnings = basis.warnings;
 
-  std::vector<const nlohmann::json*> takes;
-  for (const auto& r : gt["recordings"])
-    if (r["kind"] == "complex") takes.push_back(&r);
+  std::vector<const formats::GroundTruthRecording*> takes;
+  for (const auto& r : gt.recordings)
+    if (!r.single_au) takes.push_back(&r);
   Progress progress("evaluate", static_cast<int>(takes.size()), options.quiet);
   std::vector<double> ra, rmsea, resa;
-  for (const nlohmann::json* r : takes) {
-    const fs::path file = dir / (*r)["file"].get<std::string>();
+  for (const formats::GroundTruthRecording* r : takes) {
+    const fs::path file = dir / r->file;
     AlignedTake take =
         AlignTake(mocap::ReadMarkerFile(file), file.string(), basis.reference, options.alignment);
     CheckSameMarkers(basis, take);
-    const std::string name = (*r)["name"];
+    const std::string& name = r->name;
     const Decomposition a = Decompose(basis.B, basis.aus, take, options.decompose);
-    const ExpressionScore sa =
-        Score(name, "A", a.weights, a.residual_mm, basis.aus, (*r)["weights"]);
+    const ExpressionScore sa = Score(name, "A", a.weights, a.residual_mm, basis.aus, r->weights);
     const TechniqueB tb = MakeTechniqueB(basis, take, a);
     const Decomposition b = Decompose(tb.B, tb.labels, take, options.decompose);
-    const ExpressionScore sb = Score(name, "B", TechniqueBAsAuWeights(tb, b, basis), b.residual_mm,
-                                     basis.aus, (*r)["weights"]);
+    const ExpressionScore sb =
+        Score(name, "B", TechniqueBAsAuWeights(tb, b, basis), b.residual_mm, basis.aus, r->weights);
     ev.expressions.push_back(sa);
     ev.expressions.push_back(sb);
     ra.push_back(sa.au_correlation_median);

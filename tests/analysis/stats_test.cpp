@@ -38,8 +38,9 @@ TEST(OneSampleT, CohensDIntervalBracketsDAndMatchesTheLargeSampleFormula) {
 
 // Field, Discovering Statistics (Bushtucker Trial): 8 celebrities x 4 animals, time to retch.
 // SPSS: F(3, 21) = 3.794, p = .026; Mauchly W = .136, chi2(5) = 11.41;
-// GG epsilon = .533 (p = .063), HF epsilon = .666 (p = .048). The p of Mauchly's test is
-// checked against the chi-square tail of 11.41 on 5 df (0.0439).
+// GG epsilon = .533 (p = .063), HF epsilon = .666 (p = .048). Mauchly's p: SPSS's
+// first-order chi-square tail of 11.41 on 5 df is 0.0439; R 4.2.2's
+// mauchly.test(lm(y ~ 1), X = ~1), with its second-order term, gives 0.0468458123.
 TEST(RepeatedMeasuresAnova, FieldBushtuckerTrial) {
   Eigen::MatrixXd y(8, 4);
   y << 8, 7, 1, 6, 9, 5, 2, 5, 6, 2, 3, 8, 5, 3, 1, 9, 8, 4, 5, 8, 7, 5, 6, 7, 10, 2, 7, 2, 12, 6,
@@ -51,11 +52,29 @@ TEST(RepeatedMeasuresAnova, FieldBushtuckerTrial) {
   EXPECT_NEAR(a.p, 0.026, 5e-4);
   EXPECT_NEAR(a.mauchly_w, 0.136, 5e-4);
   EXPECT_NEAR(a.mauchly_chi2, 11.41, 5e-3);
-  EXPECT_NEAR(a.mauchly_p, 0.0439, 5e-4);
+  EXPECT_NEAR(a.mauchly_p_first_order, 0.0438989530898, 1e-9);
+  EXPECT_NEAR(a.mauchly_p, 0.0468458123, 1e-9);
   EXPECT_NEAR(a.gg_epsilon, 0.533, 5e-4);
   EXPECT_NEAR(a.hf_epsilon, 0.666, 5e-4);
   EXPECT_NEAR(a.p_gg, 0.063, 5e-4);
   EXPECT_NEAR(a.p_hf, 0.048, 5e-4);
+}
+
+// 10 x 5, from R 4.2.2: set.seed(3); round(matrix(rnorm(50), 10, 5) + rnorm(10), 2).
+// mauchly.test(lm(z ~ 1), X = ~1): W = 0.720303196279, p = 0.98319591461; the first-order
+// chi-square is 2.43328261838 on 9 df, p = 0.982624208075.
+TEST(RepeatedMeasuresAnova, MauchlyAgreesWithRBothWays) {
+  Eigen::MatrixXd y(10, 5);
+  y << -0.24, -0.02, 0.15, 1.63, 1.51, -1.1, -1.94, -1.75, 0.04, -1.12, 0.53, -0.45, 0.06, 0.99,
+      1.97, -2.89, -1.48, -3.4, -1, -2.53, -1.22, -1.26, -1.9, -1.76, -1.06, -0.42, -0.76, -1.19,
+      0.25, -2.72, -0.95, -1.99, 0.13, 0.26, -1.2, 2.48, 0.71, 2.37, 1.4, 2.49, -0.3, 2.14, 0.85,
+      -0.06, 0.46, 0.48, -0.59, -1.92, 0.01, -1.68;
+  const RmAnova a = RepeatedMeasuresAnova(y);
+  EXPECT_NEAR(a.mauchly_w, 0.720303196279, 1e-10);
+  EXPECT_NEAR(a.mauchly_chi2, 2.43328261838, 1e-9);
+  EXPECT_EQ(a.mauchly_df, 9);
+  EXPECT_NEAR(a.mauchly_p, 0.98319591461, 1e-10);
+  EXPECT_NEAR(a.mauchly_p_first_order, 0.982624208075, 1e-10);
 }
 
 TEST(RepeatedMeasuresAnova, TwoLevelsEqualsThePairedTTestSquared) {

@@ -5,8 +5,8 @@
 #include <random>
 
 #include "analysis/report/study_report.h"
-#include "analysis/study/csv_table.h"
 #include "analysis/study/study_analysis.h"
+#include "facestudy/common/csv.h"
 #include "facestudy/common/input_error.h"
 
 namespace facestudy::study {
@@ -117,7 +117,7 @@ TEST(StudyTables, BadInputNamesFileLineAndProblem) {
   auto expect = [&](const std::string& text, const std::string& needle, int line) {
     WriteText(dir / "t.csv", text);
     try {
-      ReadTrials(dir / "t.csv");
+      formats::ReadTrials(dir / "t.csv");
       ADD_FAILURE() << "no error for " << needle;
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();

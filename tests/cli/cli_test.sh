@@ -256,6 +256,20 @@ TOML
     ok "BIDS-style export" || bad "BIDS export: $(ls "$tmp/ref_out" | head -3)"
   "$fs" analyze --study "$tmp/ref" --out "$tmp/ref_analysis" --no-mixed-model >/dev/null && [ -s "$tmp/ref_analysis/report.html" ] &&
     ok "analyze --study reads the session store" || bad "analyze --study"
+  # The report in a real browser: figures load as images of their own, fit the page.
+  verdict=$(bash "$tools/check_report_render.sh" "$tmp/ref_analysis/report.html" "$tmp/report.png")
+  case $? in
+    0) ok "report.html in headless chromium: $verdict" ;;
+    77) echo "skip: report.html not opened in a browser ($verdict)" ;;
+    *) bad "report.html in headless chromium: $verdict" ;;
+  esac
+  # A manifest with a value of the wrong type is one line naming the file and the key.
+  mkdir -p "$tmp/badset" && cp "$tmp/set"/*.mp4 "$tmp/badset/" &&
+    sed '0,/"head_speed_mm_s": [0-9.e+-]*/s//"head_speed_mm_s": "fast"/' "$tmp/set/manifest.json" >"$tmp/badset/manifest.json"
+  "$fs" simulate --protocol "$tmp/two.toml" --stimuli "$tmp/badset" --study "$tmp/badstudy" --participants 2 >/dev/null 2>"$tmp/badset.err"
+  [ $? -eq 2 ] && grep -q 'manifest.json: expressions\[0\].head_speed_mm_s: is a string, not a number' "$tmp/badset.err" &&
+    [ "$(wc -l <"$tmp/badset.err")" -eq 1 ] && [ ! -e "$tmp/badstudy" ] &&
+    ok "simulate on a corrupt manifest: $(cat "$tmp/badset.err")" || bad "corrupt manifest: $(cat "$tmp/badset.err")"
   "$fs" power --protocol "$tmp/two.toml" --stimuli "$tmp/set" --participants 10:20:10 --simulations 300 --out "$tmp/power" >"$tmp/power.txt" &&
     [ "$(wc -l <"$tmp/power/power.csv")" -eq 3 ] && [ -s "$tmp/power/power.png" ] && grep -q SIMULATED "$tmp/power.txt" &&
     ok "power: $(tail -3 "$tmp/power.txt" | head -1)" || bad "power"
@@ -389,6 +403,13 @@ PY
   [ $? -eq 2 ] && grep -q "already finished" "$tmp/again.err" && ok "a finished participant is refused: $(cat "$tmp/again.err")" || bad "finished participant not refused"
   DISPLAY=$disp "$fs" run --protocol "$tmp/window.toml" --stimuli "$tmp/set" --participant W2 --study "$tmp/win" --strict >/dev/null 2>"$tmp/strict.err"
   [ $? -eq 2 ] && grep -q "strict" "$tmp/strict.err" && ok "--strict refuses paced timing" || bad "--strict: $(cat "$tmp/strict.err")"
+  # The protocol's [timing] policy = "vsync" is honoured without --strict, and the refused
+  # session stores nothing; --timing-policy paced-ok is the way past it.
+  sed 's/^\[display\]/[timing]\npolicy = "vsync"\n\n[display]/' "$tmp/window.toml" >"$tmp/vsync.toml"
+  DISPLAY=$disp "$fs" run --protocol "$tmp/vsync.toml" --stimuli "$tmp/set" --participant W4 --study "$tmp/win" >/dev/null 2>"$tmp/policy.err"
+  [ $? -eq 2 ] && grep -q 'timing policy is "vsync"' "$tmp/policy.err" && [ "$(wc -l <"$tmp/policy.err")" -eq 1 ] &&
+    python3 -c "import sqlite3,sys; sys.exit(sqlite3.connect('$tmp/win/study.sqlite').execute(\"SELECT COUNT(*) FROM participants WHERE id = 'W4'\").fetchone()[0])" &&
+    ok "policy = \"vsync\" without vsync: refused, nothing stored" || bad "policy vsync: $(cat "$tmp/policy.err")"
   DISPLAY=$disp "$fs" run --protocol "$tmp/window.toml" --stimuli "$tmp/set" --participant W3 --study "$tmp/win" --monitor 7 >/dev/null 2>"$tmp/monitor.err"
   [ $? -eq 2 ] && grep -q "monitor 7 does not exist" "$tmp/monitor.err" && [ "$(wc -l <"$tmp/monitor.err")" -eq 1 ] &&
     python3 -c "import sqlite3,sys; sys.exit(sqlite3.connect('$tmp/win/study.sqlite').execute(\"SELECT COUNT(*) FROM participants WHERE id = 'W3'\").fetchone()[0])" &&

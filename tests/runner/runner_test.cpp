@@ -160,6 +160,9 @@ TEST_F(StoreTest, ResumesAtTheFirstUnansweredTrialAndNeverRecordsTwice) {
     EXPECT_THROW(
         s.RecordTrial(session, {"P01", plan[0].expression, 1, 1, true, true, 1, 0.8, 90, 0}),
         std::exception);
+    // The failed statement's transaction was rolled back, not left open.
+    EXPECT_NO_THROW(s.SaveAnswers("P01", {{"age", "30"}}));
+    EXPECT_NO_THROW(s.Finish("P02", session));
   }
   store::StudyStore s(dir_);  // reopened, as after a crash
   EXPECT_EQ(s.FirstUnanswered("P01"), 6);
@@ -283,7 +286,8 @@ TEST_F(StoreTest, MigratesASchemaTwoDatabaseAndKeepsTheNewFigures) {
     sqlite3* db = nullptr;
     ASSERT_EQ(sqlite3_open((dir_ / "study.sqlite").c_str(), &db), SQLITE_OK);
     ASSERT_EQ(sqlite3_exec(db,
-                           "ALTER TABLE sessions DROP COLUMN back_buffer; ALTER TABLE frame_timing "
+                           "ALTER TABLE sessions DROP COLUMN back_buffer; ALTER TABLE sessions "
+                           "DROP COLUMN timing_policy; ALTER TABLE frame_timing "
                            "DROP COLUMN work_ms_median_new_frame; UPDATE schema_version SET "
                            "version = 2;",
                            nullptr, nullptr, nullptr),
@@ -295,6 +299,7 @@ TEST_F(StoreTest, MigratesASchemaTwoDatabaseAndKeepsTheNewFigures) {
   EXPECT_EQ(s.Trials()[0].timing.work_ms_median_new_frame, 0);  // not measured then
   store::SessionInfo info{"test", "none", "paced", "0", 90};
   info.back_buffer = "kept";
+  info.timing_policy = "vsync";
   const long long session = s.StartSession("P01", info);
   store::TrialRecord r{"P01", "A2", 1, 2, false, true, 0, 0.6, 90, 0};
   r.timing = {0.8, 2.5, 12.0, 0, 1.6};
@@ -306,12 +311,24 @@ TEST_F(StoreTest, MigratesASchemaTwoDatabaseAndKeepsTheNewFigures) {
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open((dir_ / "study.sqlite").c_str(), &db), SQLITE_OK);
   sqlite3_stmt* q = nullptr;
-  sqlite3_prepare_v2(db, "SELECT back_buffer FROM sessions ORDER BY id DESC LIMIT 1", -1, &q,
-                     nullptr);
+  sqlite3_prepare_v2(db, "SELECT back_buffer, timing_policy FROM sessions ORDER BY id DESC LIMIT 1",
+                     -1, &q, nullptr);
   ASSERT_EQ(sqlite3_step(q), SQLITE_ROW);
   EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(q, 0)), "kept");
+  EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(q, 1)), "vsync");
   sqlite3_finalize(q);
   sqlite3_close(db);
+}
+
+TEST_F(StoreTest, AFileThatIsNoDatabaseIsAnInputErrorNamingIt) {
+  std::ofstream(dir_ / "study.sqlite", std::ios::binary) << std::string(4096, 'x');
+  try {
+    store::StudyStore s(dir_);
+    ADD_FAILURE() << "opened a file that is no database";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), (dir_ / "study.sqlite").string()) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not a database"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

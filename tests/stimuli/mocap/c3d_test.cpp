@@ -7,14 +7,14 @@
 #include <filesystem>
 
 #include "facestudy/common/input_error.h"
-#include "stimuli/actors/random.h"
+#include "facestudy/common/random.h"
 
 namespace facestudy::mocap {
 namespace {
 
 // A sequence with float-representable coordinates (1/1024 mm steps) and a few missing samples.
 MarkerSequence MakeSequence(int frames, int markers, double range_mm = 1500.0) {
-  actors::Random rng(42);
+  Random rng(42);
   MarkerSequence s;
   s.rate_hz = 120.0;
   for (int m = 0; m < markers; ++m) s.labels.push_back("MK" + std::to_string(m));

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "stimuli/actors/random.h"
+#include "facestudy/common/random.h"
 #include "stimuli/mocap/gap_fill.h"
 #include "stimuli/mocap/rigid_align.h"
 
@@ -8,7 +8,7 @@ namespace facestudy::mocap {
 namespace {
 
 TEST(ArunAlign, RecoversAKnownRotationAndTranslation) {
-  actors::Random rng(5);
+  Random rng(5);
   Eigen::Matrix3Xd from(3, 6);
   for (int i = 0; i < 6; ++i)
     from.col(i) =

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "stimuli/actors/random.h"
+#include "facestudy/common/random.h"
 
 namespace facestudy::solve {
 namespace {
@@ -13,7 +13,7 @@ struct Problem {
 };
 
 Problem RandomProblem(int m, int k, uint64_t seed) {
-  actors::Random rng(seed);
+  Random rng(seed);
   Problem p{Eigen::MatrixXd(m, k), Eigen::VectorXd(m)};
   for (int i = 0; i < m; ++i) {
     for (int j = 0; j < k; ++j) p.B(i, j) = rng.Normal();

@@ -1,4 +1,4 @@
-#include "stimuli/mocap/text_fields.h"
+#include "facestudy/common/text_fields.h"
 
 #include <charconv>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "facestudy/common/input_error.h"
 
-namespace facestudy::mocap {
+namespace facestudy {
 
 std::vector<std::string_view> SplitFields(std::string_view line, char sep) {
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
@@ -72,4 +72,4 @@ std::string ReadWholeFile(const std::string& path) {
   return bytes;
 }
 
-}  // namespace facestudy::mocap
+}  // namespace facestudy

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
-namespace facestudy::actors {
+namespace facestudy {
 
 class Random {
  public:
@@ -46,4 +46,4 @@ class Random {
   bool has_spare_ = false;
 };
 
-}  // namespace facestudy::actors
+}  // namespace facestudy

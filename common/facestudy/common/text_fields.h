@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-namespace facestudy::mocap {
+namespace facestudy {
 
 // Splits `line` at every `sep` (empty fields kept); a trailing '\r' is dropped first.
 std::vector<std::string_view> SplitFields(std::string_view line, char sep);
@@ -25,4 +25,4 @@ std::vector<std::string_view> SplitLines(std::string_view text);
 // Whole file as bytes; throws InputError(path, 0, "cannot be opened").
 std::string ReadWholeFile(const std::string& path);
 
-}  // namespace facestudy::mocap
+}  // namespace facestudy

@@ -1,10 +1,11 @@
-#include "analysis/study/csv_table.h"
+#include "facestudy/common/csv.h"
 
 #include <fstream>
+#include <stdexcept>
 
 #include "facestudy/common/input_error.h"
 
-namespace facestudy::study {
+namespace facestudy {
 
 int CsvTable::Column(const std::string& name) const {
   for (size_t i = 0; i < header.size(); ++i)
@@ -85,4 +86,40 @@ CsvTable ReadCsvTable(const std::filesystem::path& path) {
   return ParseCsvTable(text, path.string(), path.extension() == ".tsv" ? '\t' : ',');
 }
 
-}  // namespace facestudy::study
+std::string CsvField(const std::string& value) {
+  if (value.find_first_of(",\"\r\n") == std::string::npos) return value;
+  std::string out = "\"";
+  for (char c : value) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string FormatCsv(const std::vector<std::vector<std::string>>& rows) {
+  std::string out;
+  for (const auto& row : rows) {
+    for (size_t i = 0; i < row.size(); ++i) {
+      if (i) out += ',';
+      out += CsvField(row[i]);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+std::string FormatTsv(const std::vector<std::vector<std::string>>& rows) {
+  std::string out;
+  for (const auto& row : rows) {
+    for (size_t i = 0; i < row.size(); ++i) {
+      if (row[i].find_first_of("\t\r\n") != std::string::npos)
+        throw std::invalid_argument("TSV field holds a tab or line break: " + row[i]);
+      if (i) out += '\t';
+      out += row[i];
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace facestudy

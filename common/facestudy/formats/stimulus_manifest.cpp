@@ -1,0 +1,128 @@
+#include "facestudy/formats/stimulus_manifest.h"
+
+#include <cmath>
+#include <set>
+#include <tuple>
+
+#include "facestudy/common/atomic_output.h"
+#include "facestudy/formats/json_fields.h"
+
+namespace facestudy::formats {
+
+using nlohmann::json;
+
+namespace {
+
+// The A/B pair of string members under `key`, or empty strings when `key` is absent.
+std::pair<std::string, std::string> Pair(const JsonField& e, const std::string& key,
+                                         bool required) {
+  if (!required && !e.Has(key)) return {};
+  const JsonField p = e.At(key);
+  return {p.At("A").String(), p.At("B").String()};
+}
+
+std::pair<double, double> NumberPair(const JsonField& e, const std::string& key) {
+  if (!e.Has(key)) return {std::nan(""), std::nan("")};
+  const JsonField p = e.At(key);
+  return {p.At("A").Number(), p.At("B").Number()};
+}
+
+int OptionalInt(const JsonField& f, const std::string& key, int fallback) {
+  if (!f.Has(key)) return fallback;
+  const long long v = f.At(key).Integer();
+  if (v < -1 || v > 1'000'000'000) f.At(key).Fail("is out of range");
+  return static_cast<int>(v);
+}
+
+ManifestExpression ReadExpression(const JsonField& e) {
+  ManifestExpression x;
+  x.name = e.At("name").String();
+  if (x.name.empty()) e.At("name").Fail("is empty");
+  std::tie(x.movie_a, x.movie_b) = Pair(e, "movies", true);
+  if (x.movie_a.empty() || x.movie_b.empty()) e.At("movies").Fail("names an empty movie");
+  std::tie(x.gltf_a, x.gltf_b) = Pair(e, "gltf", false);
+  if (e.Has("weights")) {
+    const JsonField w = e.At("weights");
+    x.weights_a = w.String("A", ""), x.weights_b = w.String("B", "");
+    x.head_pose = w.String("head_pose", "");
+  }
+  x.take = e.String("take", "");
+  x.frames = OptionalInt(e, "frames", -1);
+  x.duration_s = e.Number("duration_s", std::nan(""));
+  x.head_speed_mm_s = e.Number("head_speed_mm_s", std::nan(""));
+  x.mesh_difference_mm = e.Number("mesh_difference_mm", std::nan(""));
+  std::tie(x.residual_mm_rms_a, x.residual_mm_rms_b) = NumberPair(e, "residual_mm_rms");
+  std::tie(x.face_coverage_a, x.face_coverage_b) = NumberPair(e, "face_coverage_start");
+  x.touches_border = e.Has("face_touches_frame_border") && e.At("face_touches_frame_border").Bool();
+  x.peak_frame_120hz = OptionalInt(e, "peak_frame_120hz", -1);
+  return x;
+}
+
+}  // namespace
+
+const ManifestExpression* StimulusManifest::Find(const std::string& name) const {
+  for (const auto& e : expressions)
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+StimulusManifest ReadStimulusManifest(const std::filesystem::path& path) {
+  const json j = JsonField::Parse(path);
+  const JsonField top(j, path.string(), "");
+  if (!j.is_object() || !j.contains("expressions"))
+    top.Fail("has no \"expressions\" array (not a stimulus manifest.json)");
+  StimulusManifest m;
+  m.generator = top.String("generator", "");
+  m.codec = top.String("codec", m.codec);
+  m.pixel_format = top.String("pixel_format", m.pixel_format);
+  m.renderer = top.String("renderer", "");
+  m.lighting = top.String("lighting", "");
+  m.fps = OptionalInt(top, "fps", m.fps);
+  if (m.fps <= 0 || m.fps > 1000) top.At("fps").Fail("is not a frame rate in 1..1000");
+  m.width = OptionalInt(top, "width", 0);
+  m.height = OptionalInt(top, "height", 0);
+  m.motion_blur_subframes = OptionalInt(top, "motion_blur_subframes", 1);
+  if (top.Has("basis")) m.basis = top.At("basis").Strings();
+  std::set<std::string> seen;
+  for (const JsonField& e : top.At("expressions").Items()) {
+    m.expressions.push_back(ReadExpression(e));
+    if (!seen.insert(m.expressions.back().name).second)
+      e.At("name").Fail("repeats the expression '" + m.expressions.back().name + "'");
+  }
+  return m;
+}
+
+void WriteStimulusManifest(const StimulusManifest& m, const std::filesystem::path& path) {
+  json j;
+  j["generator"] = m.generator;
+  j["fps"] = m.fps;
+  j["width"] = m.width;
+  j["height"] = m.height;
+  j["codec"] = m.codec;
+  j["pixel_format"] = m.pixel_format;
+  j["renderer"] = m.renderer;
+  j["lighting"] = m.lighting;
+  j["basis"] = m.basis;
+  j["motion_blur_subframes"] = m.motion_blur_subframes;
+  j["expressions"] = json::array();
+  for (const auto& x : m.expressions) {
+    json e;
+    e["name"] = x.name;
+    e["gltf"] = {{"A", x.gltf_a}, {"B", x.gltf_b}};
+    e["take"] = x.take;
+    e["frames"] = x.frames;
+    e["duration_s"] = x.duration_s;
+    e["head_speed_mm_s"] = x.head_speed_mm_s;
+    e["mesh_difference_mm"] = x.mesh_difference_mm;
+    e["movies"] = {{"A", x.movie_a}, {"B", x.movie_b}};
+    e["residual_mm_rms"] = {{"A", x.residual_mm_rms_a}, {"B", x.residual_mm_rms_b}};
+    e["face_coverage_start"] = {{"A", x.face_coverage_a}, {"B", x.face_coverage_b}};
+    e["face_touches_frame_border"] = x.touches_border;
+    e["peak_frame_120hz"] = x.peak_frame_120hz;
+    e["weights"] = {{"A", x.weights_a}, {"B", x.weights_b}, {"head_pose", x.head_pose}};
+    j["expressions"].push_back(e);
+  }
+  WriteFileAtomically(path, j.dump(2) + "\n");
+}
+
+}  // namespace facestudy::formats

@@ -1,0 +1,57 @@
+#pragma once
+// manifest.json of a stimulus set: what `facestudy stimuli` writes and the runner, the
+// simulator, the export and the analysis read. The one reader and writer of the format.
+//
+// Layout (keys in alphabetical order, as written):
+//   { "basis": [AU labels], "codec": "h264", "expressions": [ {...}, ... ], "fps": 30,
+//     "generator": "...", "height": 640, "lighting": "...", "motion_blur_subframes": 4,
+//     "pixel_format": "yuv420p", "renderer": "...", "width": 480 }
+// Each expression: name, movies {A, B} (paths relative to the manifest's folder), and,
+// from `facestudy stimuli`, duration_s (s), frames (30 Hz movie frames), head_speed_mm_s
+// (mm/s), mesh_difference_mm (mm), residual_mm_rms {A, B} (mm), face_coverage_start
+// {A, B} (fraction of the first frame), face_touches_frame_border, peak_frame_120hz,
+// take, gltf {A, B}, weights {A, B, head_pose} (relative paths).
+//
+// Reading: `name` and `movies` are required (a lab's hand-made manifest may hold no
+// more); every other key may be absent (read as NaN, -1 or empty), but a key that is
+// present must have its type. Errors name the file and the key path.
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace facestudy::formats {
+
+struct ManifestExpression {
+  std::string name;
+  std::string movie_a, movie_b;  // relative to the manifest's folder
+  std::string take;              // the mocap take, relative to the takes folder
+  std::string gltf_a, gltf_b, weights_a, weights_b, head_pose;  // relative paths, may be empty
+  int frames = -1;                                              // movie frames, -1 unknown
+  double duration_s = std::nan(""), head_speed_mm_s = std::nan(""),
+         mesh_difference_mm = std::nan("");
+  double residual_mm_rms_a = std::nan(""), residual_mm_rms_b = std::nan("");
+  double face_coverage_a = std::nan(""), face_coverage_b = std::nan("");
+  bool touches_border = false;
+  int peak_frame_120hz = -1;
+};
+
+struct StimulusManifest {
+  std::string generator, codec = "h264", pixel_format = "yuv420p", renderer, lighting;
+  int fps = 30, width = 0, height = 0, motion_blur_subframes = 1;
+  std::vector<std::string> basis;  // the AU labels of technique A
+  std::vector<ManifestExpression> expressions;
+
+  // The expression called `name`, or nullptr.
+  const ManifestExpression* Find(const std::string& name) const;
+};
+
+// Throws InputError(path, 0, ..., key path) for a missing file, invalid JSON, a missing
+// name or movie, a value of the wrong type, or two expressions of one name.
+StimulusManifest ReadStimulusManifest(const std::filesystem::path& path);
+
+// Writes `m` to `path` atomically (2-space indented JSON, keys sorted, '\n' at the end).
+void WriteStimulusManifest(const StimulusManifest& m, const std::filesystem::path& path);
+
+}  // namespace facestudy::formats

@@ -1,0 +1,196 @@
+#include "facestudy/formats/study_tables.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cstdio>
+#include <map>
+
+#include "facestudy/common/atomic_output.h"
+#include "facestudy/common/csv.h"
+#include "facestudy/common/input_error.h"
+#include "facestudy/formats/stimulus_manifest.h"
+
+namespace facestudy::formats {
+
+namespace {
+
+std::string Lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+double Number(const std::string& text, const CsvTable& t, size_t row, const std::string& column,
+              bool allow_empty) {
+  if (text.empty()) {
+    if (allow_empty) return std::nan("");
+    throw InputError(t.file, t.lines[row], column + " is empty");
+  }
+  double v = 0;
+  const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || p != text.data() + text.size() || !std::isfinite(v))
+    throw InputError(t.file, t.lines[row], column + " '" + text + "' is not a number");
+  return v;
+}
+
+int Integer(const std::string& text, const CsvTable& t, size_t row, const std::string& column) {
+  const double v = Number(text, t, row, column, false);
+  if (v != std::floor(v))
+    throw InputError(t.file, t.lines[row], column + " '" + text + "' is not an integer");
+  if (std::fabs(v) > 1e9)
+    throw InputError(t.file, t.lines[row], column + " '" + text + "' is out of range");
+  return static_cast<int>(v);
+}
+
+bool Side(const std::string& text, const CsvTable& t, size_t row, const std::string& column) {
+  const std::string s = Lower(text);
+  if (s == "left") return true;
+  if (s == "right") return false;
+  throw InputError(t.file, t.lines[row], column + " '" + text + "' is not left or right");
+}
+
+}  // namespace
+
+double MaleCode(const std::string& gender) {
+  const std::string g = Lower(gender);
+  if (g == "male" || g == "m") return 1.0;
+  if (g == "female" || g == "f") return 0.0;
+  return std::nan("");
+}
+
+std::vector<Trial> ReadTrials(const std::filesystem::path& path) {
+  const CsvTable t = ReadCsvTable(path);
+  t.Require(
+      {"participant", "expression", "block", "trial", "a_side", "response", "chose_a", "rt_s"});
+  const int cp = t.Column("participant"), ce = t.Column("expression"), cb = t.Column("block"),
+            ct = t.Column("trial"), ca = t.Column("a_side"), cr = t.Column("response"),
+            cc = t.Column("chose_a"), crt = t.Column("rt_s");
+  std::vector<Trial> out;
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    const auto& r = t.rows[i];
+    Trial tr;
+    tr.participant = r[cp];
+    tr.expression = r[ce];
+    if (tr.participant.empty()) throw InputError(t.file, t.lines[i], "participant is empty");
+    if (tr.expression.empty()) throw InputError(t.file, t.lines[i], "expression is empty");
+    tr.block = Integer(r[cb], t, i, "block");
+    tr.trial = Integer(r[ct], t, i, "trial");
+    tr.a_left = Side(r[ca], t, i, "a_side");
+    tr.response_left = Side(r[cr], t, i, "response");
+    if (r[cc] != "0" && r[cc] != "1")
+      throw InputError(t.file, t.lines[i], "chose_a '" + r[cc] + "' is not 0 or 1");
+    tr.chose_a = r[cc] == "1";
+    if (tr.chose_a != (tr.a_left == tr.response_left))
+      throw InputError(
+          t.file, t.lines[i],
+          "chose_a " + r[cc] + " contradicts a_side " + r[ca] + " and response " + r[cr]);
+    tr.rt_s = Number(r[crt], t, i, "rt_s", true);
+    out.push_back(tr);
+  }
+  if (out.empty()) throw InputError(t.file, 2, "no trials");
+  return out;
+}
+
+std::vector<ParticipantInfo> ReadParticipants(const std::filesystem::path& path) {
+  const CsvTable t = ReadCsvTable(path);
+  t.Require({"participant", "gender", "age", kExperienceColumns[0], kExperienceColumns[1],
+             kExperienceColumns[2], kExperienceColumns[3]});
+  std::vector<ParticipantInfo> out;
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    const auto& r = t.rows[i];
+    ParticipantInfo p;
+    p.participant = r[t.Column("participant")];
+    p.gender = r[t.Column("gender")];
+    p.age = Number(r[t.Column("age")], t, i, "age", true);
+    for (int k = 0; k < 4; ++k)
+      p.experience[k] =
+          Number(r[t.Column(kExperienceColumns[k])], t, i, kExperienceColumns[k], true);
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::vector<ExpressionMetrics> ReadMetrics(const std::filesystem::path& path) {
+  std::vector<ExpressionMetrics> out;
+  if (path.extension() == ".json") {
+    for (const auto& e : ReadStimulusManifest(path).expressions)
+      out.push_back({e.name, e.duration_s, e.head_speed_mm_s, e.mesh_difference_mm});
+    return out;
+  }
+  const CsvTable t = ReadCsvTable(path);
+  t.Require({"expression", "duration_s", "head_speed_mm_s", "mesh_difference_mm"});
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    const auto& r = t.rows[i];
+    ExpressionMetrics m;
+    m.expression = r[t.Column("expression")];
+    m.duration_s = Number(r[t.Column("duration_s")], t, i, "duration_s", true);
+    m.head_speed_mm_s = Number(r[t.Column("head_speed_mm_s")], t, i, "head_speed_mm_s", true);
+    m.mesh_difference_mm =
+        Number(r[t.Column("mesh_difference_mm")], t, i, "mesh_difference_mm", true);
+    out.push_back(m);
+  }
+  return out;
+}
+
+std::string FormatNumber(double v) {
+  if (!std::isfinite(v)) return "";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+void WriteTrials(const std::vector<Trial>& trials, const std::filesystem::path& path) {
+  std::vector<std::vector<std::string>> rows{
+      {"participant", "expression", "block", "trial", "a_side", "response", "chose_a", "rt_s"}};
+  for (const auto& t : trials) {
+    char rt[32] = "";
+    if (std::isfinite(t.rt_s)) std::snprintf(rt, sizeof rt, "%.4f", t.rt_s);
+    rows.push_back({t.participant, t.expression, std::to_string(t.block), std::to_string(t.trial),
+                    t.a_left ? "left" : "right", t.response_left ? "left" : "right",
+                    std::to_string(t.chose_a), rt});
+  }
+  WriteFileAtomically(path, FormatCsv(rows));
+}
+
+void WriteParticipants(const std::vector<ParticipantInfo>& participants,
+                       const std::filesystem::path& path) {
+  std::vector<std::vector<std::string>> rows{{"participant", "gender", "age"}};
+  for (const char* c : kExperienceColumns) rows[0].push_back(c);
+  for (const auto& p : participants) {
+    rows.push_back({p.participant, p.gender, FormatNumber(p.age)});
+    for (double x : p.experience) rows.back().push_back(FormatNumber(x));
+  }
+  WriteFileAtomically(path, FormatCsv(rows));
+}
+
+void WritePreferenceScores(const PreferenceScores& s, const std::filesystem::path& path) {
+  std::vector<std::vector<std::string>> rows{{"participant"}};
+  for (const auto& e : s.expressions) rows[0].push_back(e);
+  for (size_t p = 0; p < s.participants.size(); ++p) {
+    rows.push_back({s.participants[p]});
+    for (double v : s.score[p]) rows.back().push_back(FormatNumber(v));
+  }
+  WriteFileAtomically(path, FormatCsv(rows));
+}
+
+PreferenceScores ScorePreferences(const std::vector<Trial>& trials,
+                                  const std::vector<std::string>& participants,
+                                  const std::vector<std::string>& expressions) {
+  PreferenceScores s{participants, expressions, {}};
+  std::map<std::string, size_t> pi, ei;
+  for (size_t i = 0; i < participants.size(); ++i) pi[participants[i]] = i;
+  for (size_t i = 0; i < expressions.size(); ++i) ei[expressions[i]] = i;
+  std::vector<std::vector<int>> chosen(participants.size(), std::vector<int>(expressions.size())),
+      count = chosen;
+  for (const auto& t : trials) {
+    const auto p = pi.find(t.participant), e = ei.find(t.expression);
+    if (p == pi.end() || e == ei.end()) continue;
+    chosen[p->second][e->second] += t.chose_a, count[p->second][e->second] += 1;
+  }
+  s.score.assign(participants.size(), std::vector<double>(expressions.size(), std::nan("")));
+  for (size_t p = 0; p < participants.size(); ++p)
+    for (size_t e = 0; e < expressions.size(); ++e)
+      if (count[p][e] > 0) s.score[p][e] = static_cast<double>(chosen[p][e]) / count[p][e];
+  return s;
+}
+
+}  // namespace facestudy::formats

@@ -1,0 +1,216 @@
+// The formats layer: every file passed between the stages reads back what was written,
+// and a broken one is an InputError naming the file and the key or line.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "facestudy/common/csv.h"
+#include "facestudy/common/input_error.h"
+#include "facestudy/formats/ground_truth.h"
+#include "facestudy/formats/stimulus_manifest.h"
+#include "facestudy/formats/study_tables.h"
+
+namespace facestudy::formats {
+namespace {
+
+namespace fs = std::filesystem;
+
+class FormatsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("facestudy_formats_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  void Write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name, std::ios::binary) << text;
+  }
+  std::string Read(const std::string& name) {
+    std::ifstream in(dir_ / name, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  // The message of the InputError `f` throws; a failure when it throws none.
+  template <typename F>
+  std::string ErrorOf(F f) {
+    try {
+      f();
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "no InputError";
+    return "";
+  }
+  fs::path dir_;
+};
+
+StimulusManifest TwoExpressions() {
+  StimulusManifest m;
+  m.generator = "test";
+  m.width = 480, m.height = 640, m.motion_blur_subframes = 4;
+  m.basis = {"AU01", "AU12"};
+  for (const char* name : {"Happy", "Sad, \"really\""}) {
+    ManifestExpression e;
+    e.name = name;
+    e.movie_a = std::string(name) + "_A.mp4", e.movie_b = std::string(name) + "_B.mp4";
+    e.frames = 90, e.duration_s = 3.0, e.head_speed_mm_s = 41.25, e.mesh_difference_mm = 0.5;
+    e.residual_mm_rms_a = 0.4, e.residual_mm_rms_b = 0.9;
+    e.face_coverage_a = 0.5, e.face_coverage_b = 0.51;
+    e.peak_frame_120hz = 200;
+    e.weights_a = "weights/a.csv";
+    m.expressions.push_back(e);
+  }
+  return m;
+}
+
+TEST_F(FormatsTest, ManifestRoundTripsAndRewritesTheSameBytes) {
+  WriteStimulusManifest(TwoExpressions(), dir_ / "manifest.json");
+  const StimulusManifest m = ReadStimulusManifest(dir_ / "manifest.json");
+  ASSERT_EQ(m.expressions.size(), 2u);
+  EXPECT_EQ(m.basis, (std::vector<std::string>{"AU01", "AU12"}));
+  EXPECT_EQ(m.motion_blur_subframes, 4);
+  const ManifestExpression* sad = m.Find("Sad, \"really\"");
+  ASSERT_NE(sad, nullptr);
+  EXPECT_EQ(sad->movie_b, "Sad, \"really\"_B.mp4");
+  EXPECT_DOUBLE_EQ(sad->head_speed_mm_s, 41.25);
+  EXPECT_EQ(sad->peak_frame_120hz, 200);
+  EXPECT_EQ(sad->weights_a, "weights/a.csv");
+  const std::string bytes = Read("manifest.json");
+  WriteStimulusManifest(m, dir_ / "manifest.json");
+  EXPECT_EQ(Read("manifest.json"), bytes);
+}
+
+TEST_F(FormatsTest, AHandMadeManifestNeedsOnlyNamesAndMovies) {
+  Write("m.json",
+        R"({"expressions": [{"name": "Happy", "movies": {"A": "a.mp4", "B": "b.mp4"}}]})");
+  const StimulusManifest m = ReadStimulusManifest(dir_ / "m.json");
+  ASSERT_EQ(m.expressions.size(), 1u);
+  EXPECT_TRUE(std::isnan(m.expressions[0].head_speed_mm_s));
+  EXPECT_EQ(m.fps, 30);
+}
+
+TEST_F(FormatsTest, ABrokenManifestNamesTheFileAndTheKey) {
+  auto error = [&](const std::string& text) {
+    Write("m.json", text);
+    return ErrorOf([&] { ReadStimulusManifest(dir_ / "m.json"); });
+  };
+  const std::string movies = R"("movies": {"A": "a.mp4", "B": "b.mp4"})";
+  std::string e = error(R"({"expressions": [{"name": "Happy", )" + movies +
+                        R"(, "head_speed_mm_s": "fast"}]})");
+  EXPECT_NE(e.find("m.json: expressions[0].head_speed_mm_s: is a string, not a number"),
+            std::string::npos)
+      << e;
+  e = error(R"({"expressions": [{"name": "Happy", "movies": {"A": "a.mp4"}}]})");
+  EXPECT_NE(e.find("expressions[0].movies.B: is missing"), std::string::npos) << e;
+  e = error(R"({"expressions": [{"name": "Happy", )" + movies + "}, {\"name\": \"Happy\", " +
+            movies + "}]}");
+  EXPECT_NE(e.find("repeats the expression 'Happy'"), std::string::npos) << e;
+  e = error(R"({"expressions": {}})");
+  EXPECT_NE(e.find("expressions: is an object, not an array"), std::string::npos) << e;
+  e = error("{\"expressions\": [");
+  EXPECT_NE(e.find("is not valid JSON"), std::string::npos) << e;
+  e = error(R"({"fps": 0, "expressions": []})");
+  EXPECT_NE(e.find("fps: is not a frame rate"), std::string::npos) << e;
+}
+
+GroundTruth SmallTruth() {
+  GroundTruth gt;
+  gt.generator = "test";
+  gt.seed = 7;
+  gt.marker_noise_mm = 0.2;
+  gt.au_names["AU12"] = "Lip Corner Puller";
+  gt.face_markers = {"M1", "M2"};
+  gt.head_markers = {"HEADL"};
+  gt.actions = {"AU12"};
+  gt.gain["AU12"] = 1.5;
+  gt.recorded_peak_intensity["AU12"] = 0.9;
+  GroundTruthRecording r;
+  r.name = "Happy", r.file = "mocap/takes/happy.c3d", r.frames = 3, r.duration_s = 0.025;
+  r.recipe = "6+12";
+  r.weights["AU12"] = {0, 0.5, 1};
+  r.unmodelled["AU16"] = {0, 0.1, 0};
+  r.head_rotation_vector_rad = {{0, 0, 0}, {0, 0.01, 0}, {0, 0.02, 0}};
+  r.head_translation_mm = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  r.dropped = {{"M2", 1, 2}};
+  gt.recordings.push_back(r);
+  return gt;
+}
+
+TEST_F(FormatsTest, GroundTruthRoundTrips) {
+  WriteGroundTruth(SmallTruth(), dir_ / "gt.json");
+  const GroundTruth gt = ReadGroundTruth(dir_ / "gt.json");
+  EXPECT_EQ(gt.seed, 7u);
+  EXPECT_DOUBLE_EQ(gt.marker_noise_mm, 0.2);
+  ASSERT_EQ(gt.recordings.size(), 1u);
+  const auto& r = gt.recordings[0];
+  EXPECT_FALSE(r.single_au);
+  EXPECT_EQ(r.weights.at("AU12"), (std::vector<double>{0, 0.5, 1}));
+  EXPECT_EQ(r.head_translation_mm[2][0], 2.0);
+  ASSERT_EQ(r.dropped.size(), 1u);
+  EXPECT_EQ(r.dropped[0].marker, "M2");
+  const std::string bytes = Read("gt.json");
+  WriteGroundTruth(gt, dir_ / "gt.json");
+  EXPECT_EQ(Read("gt.json"), bytes);
+}
+
+TEST_F(FormatsTest, ABrokenGroundTruthNamesTheKey) {
+  WriteGroundTruth(SmallTruth(), dir_ / "gt.json");
+  std::string text = Read("gt.json");
+  const std::string course = "\"AU12\": [\n     0.0,\n     0.5,\n     1.0\n    ]";
+  ASSERT_NE(text.find(course), std::string::npos) << text;
+  text.replace(text.find(course), course.size(), "\"AU12\": [0.0, 0.5]");
+  Write("gt.json", text);
+  const std::string e = ErrorOf([&] { ReadGroundTruth(dir_ / "gt.json"); });
+  EXPECT_NE(e.find("recordings[0].weights.AU12: has 2 values for 3 frames"), std::string::npos)
+      << e;
+}
+
+TEST_F(FormatsTest, TrialAndParticipantTablesRoundTripWithQuotes) {
+  std::vector<Trial> trials{{"S01", "Sad, \"really\"", 1, 1, true, false, 0, 0.75},
+                            {"S01", "Happy", 1, 2, false, false, 1, std::nan("")}};
+  WriteTrials(trials, dir_ / "trials.csv");
+  const std::vector<Trial> back = ReadTrials(dir_ / "trials.csv");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].expression, "Sad, \"really\"");
+  EXPECT_DOUBLE_EQ(back[0].rt_s, 0.75);
+  EXPECT_TRUE(std::isnan(back[1].rt_s));
+  EXPECT_EQ(back[1].chose_a, 1);
+  ParticipantInfo p;
+  p.participant = "S01", p.gender = "she said \"f\", then m", p.age = 27, p.experience[2] = 3;
+  WriteParticipants({p}, dir_ / "participants.csv");
+  const auto ps = ReadParticipants(dir_ / "participants.csv");
+  ASSERT_EQ(ps.size(), 1u);
+  EXPECT_EQ(ps[0].gender, p.gender);
+  EXPECT_EQ(ps[0].age, 27);
+  EXPECT_EQ(ps[0].experience[2], 3);
+  EXPECT_TRUE(std::isnan(ps[0].experience[0]));
+}
+
+TEST_F(FormatsTest, PreferenceScoresAreCountedOnceInTheOrdersAsked) {
+  std::vector<Trial> trials{{"S02", "Happy", 1, 1, true, true, 1, 1},
+                            {"S02", "Happy", 2, 2, true, false, 0, 1},
+                            {"S01", "Sad", 1, 1, true, true, 1, 1},
+                            {"S03", "Sad", 1, 1, true, true, 1, 1}};
+  const PreferenceScores s = ScorePreferences(trials, {"S01", "S02"}, {"Sad", "Happy"});
+  EXPECT_EQ(s.score[0][0], 1.0);
+  EXPECT_TRUE(std::isnan(s.score[0][1]));
+  EXPECT_EQ(s.score[1][1], 0.5);
+  WritePreferenceScores(s, dir_ / "scores.csv");
+  EXPECT_EQ(Read("scores.csv"), "participant,Sad,Happy\nS01,1,\nS02,,0.5\n");
+}
+
+TEST(Csv, WriterQuotesWhatTheReaderNeeds) {
+  EXPECT_EQ(CsvField("plain"), "plain");
+  EXPECT_EQ(CsvField("a,b"), "\"a,b\"");
+  EXPECT_EQ(CsvField("say \"hi\""), "\"say \"\"hi\"\"\"");
+  EXPECT_EQ(CsvField("two\nlines"), "\"two\nlines\"");
+  const std::vector<std::vector<std::string>> rows{{"h1", "h2"}, {"x,\"y\"", "two\nlines"}};
+  const CsvTable t = ParseCsvTable(FormatCsv(rows), "mem");
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.rows[0], rows[1]);
+  EXPECT_THROW(FormatTsv({{"a\tb"}}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace facestudy::formats
