@@ -38,7 +38,7 @@ echo "session: $session_s s wall"
 python3 - "$tmp/study/study.sqlite" <<'PY'
 import sqlite3, statistics, sys
 db = sqlite3.connect(sys.argv[1])
-rows = db.execute("SELECT frames_shown, frames_dropped, work_ms_median, work_ms_max, interval_ms_max, "
+rows = db.execute("SELECT refreshes_shown, refreshes_dropped, work_ms_median, work_ms_max, interval_ms_max, "
                   "decoder_underruns, work_ms_median_new_frame FROM frame_timing").fetchall()
 mode, source, hz, deg, sched, back = db.execute(
     "SELECT timing_mode, timestamp_source, measured_refresh_hz, pair_width_deg, scheduling, back_buffer "

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "bench/bench_util.h"
-#include "stimuli/build/stimulus_set.h"
+#include "stimuli/stimulus_set/stimulus_set.h"
 #include "stimuli/model/obj.h"
 #include "stimuli/model/subdivision.h"
 #include "stimuli/render/offscreen_renderer.h"
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
     // read back), what a sub-frame costs however coarse the mesh.
     render::OffscreenRenderer one(ro);
     one.SetMesh(sub.faces.leftCols(1), uv_sub, skin, 1, 1);
-    const render::Camera cam = build::StimulusCamera();
+    const render::Camera cam = stimulus_set::StimulusCamera();
     auto mesh = [&](int f, Eigen::Matrix3Xf* v, Eigen::Matrix3Xf* nrm) {
       Eigen::Matrix3Xd base = scan.neutral.vertices;
       for (int k = 0; k < scan.shape_count(); ++k)

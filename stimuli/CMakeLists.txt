@@ -26,6 +26,7 @@ add_library(facestudy_stimuli_core
   solve/evaluate.cpp
   model/subdivision.cpp
   model/gltf_export.cpp
+  solve/solve_take.cpp
   retarget/retarget.cpp
   metrics/stimulus_metrics.cpp)
 target_include_directories(facestudy_stimuli_core PUBLIC ${PROJECT_SOURCE_DIR})
@@ -39,7 +40,10 @@ add_library(facestudy_stimuli_media
   render/offscreen_renderer.cpp
   video/h264_writer.cpp
   video/movie_reader.cpp
-  build/stimulus_set.cpp)
+  video/background_encoder.cpp
+  stimulus_set/pictures.cpp
+  stimulus_set/movie_jobs.cpp
+  stimulus_set/stimulus_set.cpp)
 target_link_libraries(facestudy_stimuli_media
   PUBLIC facestudy_stimuli_core
   PRIVATE facestudy_warnings PkgConfig::EGL PkgConfig::OPENGL PkgConfig::FFMPEG PkgConfig::CAIRO PkgConfig::STB

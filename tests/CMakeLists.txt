@@ -14,7 +14,7 @@ endif()
 # Tests that use ../shared (real C3D files) skip with a message when it is absent.
 set(FACESTUDY_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared")
 
-add_executable(common_tests common/formats_test.cpp)
+add_executable(common_tests common/formats_test.cpp common/atomic_output_test.cpp)
 target_link_libraries(common_tests PRIVATE facestudy_formats facestudy_warnings GTest::gtest_main)
 gtest_discover_tests(common_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
@@ -26,9 +26,10 @@ add_executable(stimuli_tests
   stimuli/actors/actors_test.cpp
   stimuli/solve/bounded_least_squares_test.cpp
   stimuli/solve/alignment_test.cpp
-  stimuli/solve/evaluate_test.cpp)
-target_link_libraries(stimuli_tests PRIVATE facestudy_stimuli_core facestudy_warnings GTest::gtest_main
-                      nlohmann_json::nlohmann_json)
+  stimuli/solve/evaluate_test.cpp
+  stimuli/retarget/retarget_test.cpp
+  stimuli/metrics/stimulus_metrics_test.cpp)
+target_link_libraries(stimuli_tests PRIVATE facestudy_stimuli_core facestudy_warnings GTest::gtest_main)
 target_compile_definitions(stimuli_tests PRIVATE FACESTUDY_SHARED_DIR="${FACESTUDY_SHARED_DIR}")
 gtest_discover_tests(stimuli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 

@@ -25,7 +25,7 @@
 #include "runner/simulate/power.h"
 #include "runner/store/study_store.h"
 #include "stimuli/actors/dataset.h"
-#include "stimuli/build/stimulus_set.h"
+#include "stimuli/stimulus_set/stimulus_set.h"
 
 namespace facestudy::cli {
 
@@ -97,8 +97,8 @@ void RunVisualSession(const fs::path& root) {
     vs.SetStudyValue("name", q.name);
     present::SessionOptions o = VisualAutopilot(q, "V01", 1, 1);
     const present::SessionSummary r = present::RunSession(q, vs, o);
-    std::printf("           %d trials in the window, %d dropped frames, timing %s; %s\n", r.trials,
-                r.dropped_frames, r.timing_mode.c_str(),
+    std::printf("           %d trials in the window, %d dropped refreshes, timing %s; %s\n",
+                r.trials, r.dropped_refreshes, r.timing_mode.c_str(),
                 (root / "visual_study" / "study.sqlite").c_str());
   } catch (const InputError& e) {
     std::printf("           skipped: %s\n", e.what());
@@ -206,9 +206,10 @@ void AddDemoCommand(CLI::App& app) {
     ao.quiet = true;
     actors::WriteActorDataset(root / "actors", ao);
     stage("2/6 building the stimulus set (24 movies)");
-    build::StimulusSetOptions so = build::ActorsStimulusOptions(root / "actors");
+    stimulus_set::StimulusSetOptions so = stimulus_set::ActorsStimulusOptions(root / "actors");
     so.quiet = true;
-    const build::StimulusSetSummary ss = build::BuildStimulusSet(so, root / "stimuli");
+    const stimulus_set::StimulusSetSummary ss =
+        stimulus_set::BuildStimulusSet(so, root / "stimuli");
     std::printf("           %s\n", ss.BriefReport().c_str());
     stage("3/6 running SIMULATED participants through protocols/curio2006.toml (data-only)");
     const protocol::Protocol p = ShippedProtocol(root, "curio2006.toml", kCurio2006Toml);

@@ -9,7 +9,7 @@
 #include "runner/cli/weight_panel.h"
 #include "stimuli/mocap/marker_file.h"
 #include "stimuli/solve/evaluate.h"
-#include "stimuli/solve/technique_b.h"
+#include "stimuli/solve/solve_take.h"
 #include "stimuli/solve/weights_file.h"
 
 namespace facestudy::cli {
@@ -99,17 +99,12 @@ void RunSolve(const SolveArgs& a, const solve::AlignmentOptions& align,
     std::fprintf(stderr, "facestudy: warning: %s: marker %s frames %d-%d left missing (%s)\n",
                  a.take.c_str(), e.label.c_str(), e.gap.first, e.gap.first + e.gap.length - 1,
                  e.reason.c_str());
-  const solve::Decomposition da = solve::Decompose(basis.B, basis.aus, take, dec);
-  solve::Decomposition result = da;
-  if (a.technique == "B") {
-    const solve::TechniqueB tb = solve::MakeTechniqueB(basis, take, da);
-    result = solve::Decompose(tb.B, tb.labels, take, dec);
-  }
+  const solve::TakeSolution solved = solve::SolveTake(basis, take, dec);
+  const solve::Decomposition& da = solved.a;
+  const solve::Decomposition& result = a.technique == "B" ? solved.b : solved.a;
   if (!a.plot.empty()) {
     // The paper's Figure 5: the weights of technique A above those of technique B.
-    const solve::TechniqueB tb = solve::MakeTechniqueB(basis, take, da);
-    const solve::Decomposition db =
-        a.technique == "B" ? result : solve::Decompose(tb.B, tb.labels, take, dec);
+    const solve::Decomposition& db = solved.b;
     const std::string name = fs::path(a.take).stem().string();
     report::WriteLinePanels(
         {WeightPanel(da, take.rate_hz,

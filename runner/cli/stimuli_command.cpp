@@ -6,7 +6,7 @@
 #include "facestudy/common/input_error.h"
 #include "runner/cli/commands.h"
 #include "runner/cli/weight_panel.h"
-#include "stimuli/build/stimulus_set.h"
+#include "stimuli/stimulus_set/stimulus_set.h"
 
 namespace facestudy::cli {
 
@@ -36,9 +36,9 @@ void AddStimuliCommand(CLI::App& app) {
                 "Blinn shading per pixel instead of per vertex (61 dB apart on the subdivided "
                 "face; 1.2x slower on llvmpipe)");
   cmd->callback([a] {
-    build::StimulusSetOptions o;
+    stimulus_set::StimulusSetOptions o;
     if (!a->actors.empty()) {
-      o = build::ActorsStimulusOptions(a->actors);
+      o = stimulus_set::ActorsStimulusOptions(a->actors);
     } else {
       if (a->basis.empty() || a->takes.empty() || a->model.empty())
         throw InputError("stimuli", 0,
@@ -50,7 +50,7 @@ void AddStimuliCommand(CLI::App& app) {
       if (!item.empty()) o.aus.push_back(item);
     o.quiet = a->quiet;
     o.per_pixel_lighting = a->per_pixel;
-    const build::StimulusSetSummary s = build::BuildStimulusSet(o, a->out);
+    const stimulus_set::StimulusSetSummary s = stimulus_set::BuildStimulusSet(o, a->out);
     if (s.plot_rate_hz > 0)
       report::WriteLinePanels(
           {WeightPanel(s.plot_a, s.plot_rate_hz, o.plot_expression + ": technique A"),

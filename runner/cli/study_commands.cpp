@@ -247,10 +247,10 @@ void AddRunCommand(CLI::App& app) {
     std::vector<double> work = r.work_ms_medians;
     std::sort(work.begin(), work.end());
     std::printf(
-        "%s: %d trials recorded, %d dropped frames, %d trials repeated, timing %s (measured "
+        "%s: %d trials recorded, %d dropped refreshes, %d trials repeated, timing %s (measured "
         "%.1f Hz, %s, %s, back buffer %s), work per refresh: median %.2f ms, max %.2f ms, "
         "%s%s\n",
-        a->participant.c_str(), r.trials, r.dropped_frames, r.repeated_trials,
+        a->participant.c_str(), r.trials, r.dropped_refreshes, r.repeated_trials,
         r.timing_mode.c_str(), r.measured_refresh_hz, r.timestamp_source.c_str(),
         r.scheduling.c_str(), r.back_buffer.c_str(), work.empty() ? 0.0 : work[work.size() / 2],
         r.max_work_ms, r.driver.c_str(), r.quit_early ? ", quit early (recorded trials kept)" : "");

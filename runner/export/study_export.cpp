@@ -85,7 +85,7 @@ int ExportStudy(const store::StudyStore& s, const fs::path& out) {
       {"response_time",
        {{"Description", "from the onset of the first frame of the trial to the key press"},
         {"Units", "s"}}},
-      {"frames_dropped",
+      {"refreshes_dropped",
        {{"Description", "display refreshes that missed their deadline during the trial"}}},
       {"repeat_of",
        {{"Description",
@@ -98,7 +98,7 @@ int ExportStudy(const store::StudyStore& s, const fs::path& out) {
     const fs::path dir = out / ("sub-" + id) / "beh";
     fs::create_directories(dir);
     std::vector<std::vector<std::string>> tsv{{"expression", "block", "trial", "a_side", "response",
-                                               "chose_a", "response_time", "frames_dropped",
+                                               "chose_a", "response_time", "refreshes_dropped",
                                                "repeat_of", "superseded"}};
     for (const auto& t : all_trials) {
       if (t.participant != id) continue;
@@ -106,7 +106,7 @@ int ExportStudy(const store::StudyStore& s, const fs::path& out) {
       if (std::isfinite(t.rt_s)) std::snprintf(rt, sizeof rt, "%.4f", t.rt_s);
       tsv.push_back({t.expression, std::to_string(t.block), std::to_string(t.trial),
                      t.a_left ? "left" : "right", t.response_left ? "left" : "right",
-                     std::to_string(t.chose_a), rt, std::to_string(t.frames_dropped),
+                     std::to_string(t.chose_a), rt, std::to_string(t.refreshes_dropped),
                      t.repeat_of > 0 ? std::to_string(t.repeat_of) : "n/a",
                      t.superseded ? "1" : "0"});
     }

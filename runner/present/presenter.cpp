@@ -685,7 +685,7 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
   };
 
   const int left_key = KeyCode(p.key_left), right_key = KeyCode(p.key_right);
-  const int fpm = p.frames_per_movie_frame();
+  const int fpm = p.refreshes_per_movie_frame();
   const int first = store.FirstUnanswered(o.participant);
   std::unique_ptr<PairStreams> prefetched;
   if (first <= static_cast<int>(plan.size())) prefetched = open_pair(plan[first - 1]);
@@ -819,7 +819,7 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
       prefetched.reset();  // the next planned trial may have changed
       if (t < static_cast<int>(plan.size())) prefetched = open_pair(plan[t]);
     }
-    sum.dropped_frames += dropped;
+    sum.dropped_refreshes += dropped;
     sum.max_work_ms = std::max(sum.max_work_ms, rec.timing.work_ms_max);
     sum.work_ms_medians.push_back(rec.timing.work_ms_median);
     ++sum.trials;

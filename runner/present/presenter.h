@@ -54,7 +54,7 @@ struct SessionOptions {
 };
 
 struct SessionSummary {
-  int trials = 0, dropped_frames = 0, repeated_trials = 0;
+  int trials = 0, dropped_refreshes = 0, repeated_trials = 0;
   std::string timing_mode, driver, timestamp_source;
   std::string scheduling = "normal";    // or "SCHED_FIFO 10"
   std::string back_buffer = "redrawn";  // or "kept" (see store::SessionInfo)

@@ -42,7 +42,7 @@ struct Protocol {
   std::string instructions_start, instructions_block_break, instructions_end;
   std::vector<QuestionnaireItem> questionnaire;
 
-  int frames_per_movie_frame() const { return refresh_hz / movie_fps; }
+  int refreshes_per_movie_frame() const { return refresh_hz / movie_fps; }
 };
 
 // Parses and validates a protocol: unknown keys, wrong types, a refresh rate that is not

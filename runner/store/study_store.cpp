@@ -108,8 +108,8 @@ CREATE TABLE IF NOT EXISTS planned_trials (participant TEXT NOT NULL REFERENCES 
 CREATE TABLE IF NOT EXISTS responses (participant TEXT NOT NULL, trial INTEGER NOT NULL, session INTEGER NOT NULL REFERENCES sessions(id),
   response_left INTEGER NOT NULL, chose_a INTEGER NOT NULL, rt_s REAL NOT NULL, recorded TEXT NOT NULL DEFAULT (datetime('now')),
   PRIMARY KEY (participant, trial), FOREIGN KEY (participant, trial) REFERENCES planned_trials(participant, trial));
-CREATE TABLE IF NOT EXISTS frame_timing (participant TEXT NOT NULL, trial INTEGER NOT NULL, frames_shown INTEGER NOT NULL,
-  frames_dropped INTEGER NOT NULL, work_ms_median REAL, work_ms_max REAL, interval_ms_max REAL,
+CREATE TABLE IF NOT EXISTS frame_timing (participant TEXT NOT NULL, trial INTEGER NOT NULL, refreshes_shown INTEGER NOT NULL,
+  refreshes_dropped INTEGER NOT NULL, work_ms_median REAL, work_ms_max REAL, interval_ms_max REAL,
   decoder_underruns INTEGER, work_ms_median_new_frame REAL, PRIMARY KEY (participant, trial));
 CREATE TABLE IF NOT EXISTS answers (participant TEXT NOT NULL, item TEXT NOT NULL, value TEXT NOT NULL, PRIMARY KEY (participant, item));
 )";
@@ -137,6 +137,8 @@ UPDATE schema_version SET version = 3;
 // Schema 3 -> 4.
 const char* kMigrate3To4 = R"(
 ALTER TABLE sessions ADD COLUMN timing_policy TEXT;
+ALTER TABLE frame_timing RENAME COLUMN frames_shown TO refreshes_shown;
+ALTER TABLE frame_timing RENAME COLUMN frames_dropped TO refreshes_dropped;
 UPDATE schema_version SET version = 4;
 )";
 }  // namespace
@@ -304,13 +306,13 @@ void StudyStore::RecordTrial(long long session, const TrialRecord& t, bool repea
         .Bind(6, t.rt_s)
         .Step();
     Statement(db_,
-              "INSERT INTO frame_timing (participant, trial, frames_shown, frames_dropped, "
+              "INSERT INTO frame_timing (participant, trial, refreshes_shown, refreshes_dropped, "
               "work_ms_median, work_ms_max, interval_ms_max, decoder_underruns, "
               "work_ms_median_new_frame) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)")
         .Bind(1, t.participant)
         .Bind(2, static_cast<long long>(t.trial))
-        .Bind(3, static_cast<long long>(t.frames_shown))
-        .Bind(4, static_cast<long long>(t.frames_dropped))
+        .Bind(3, static_cast<long long>(t.refreshes_shown))
+        .Bind(4, static_cast<long long>(t.refreshes_dropped))
         .Bind(5, t.timing.work_ms_median)
         .Bind(6, t.timing.work_ms_max)
         .Bind(7, t.timing.interval_ms_max)
@@ -388,18 +390,19 @@ void StudyStore::Finish(const std::string& participant, long long session) {
 
 std::vector<TrialRecord> StudyStore::Trials(bool include_superseded) const {
   // A trial is superseded when a later planned trial repeats the same original (or it).
-  Statement s(db_,
-              "SELECT p.participant, p.expression, p.block, p.trial, p.a_left, r.response_left, "
-              "r.chose_a, r.rt_s, COALESCE(f.frames_shown, 0), COALESCE(f.frames_dropped, 0), "
-              "COALESCE(f.work_ms_median, 0), COALESCE(f.work_ms_max, 0), "
-              "COALESCE(f.interval_ms_max, 0), COALESCE(f.decoder_underruns, 0), "
-              "COALESCE(f.work_ms_median_new_frame, 0), "
-              "COALESCE(p.repeat_of, 0), EXISTS (SELECT 1 FROM planned_trials q WHERE "
-              "q.participant = p.participant AND q.trial > p.trial AND q.repeat_of = "
-              "COALESCE(p.repeat_of, p.trial)) FROM planned_trials p "
-              "JOIN responses r ON r.participant = p.participant AND r.trial = p.trial "
-              "LEFT JOIN frame_timing f ON f.participant = p.participant AND f.trial = p.trial "
-              "ORDER BY p.participant, p.trial");
+  Statement s(
+      db_,
+      "SELECT p.participant, p.expression, p.block, p.trial, p.a_left, r.response_left, "
+      "r.chose_a, r.rt_s, COALESCE(f.refreshes_shown, 0), COALESCE(f.refreshes_dropped, 0), "
+      "COALESCE(f.work_ms_median, 0), COALESCE(f.work_ms_max, 0), "
+      "COALESCE(f.interval_ms_max, 0), COALESCE(f.decoder_underruns, 0), "
+      "COALESCE(f.work_ms_median_new_frame, 0), "
+      "COALESCE(p.repeat_of, 0), EXISTS (SELECT 1 FROM planned_trials q WHERE "
+      "q.participant = p.participant AND q.trial > p.trial AND q.repeat_of = "
+      "COALESCE(p.repeat_of, p.trial)) FROM planned_trials p "
+      "JOIN responses r ON r.participant = p.participant AND r.trial = p.trial "
+      "LEFT JOIN frame_timing f ON f.participant = p.participant AND f.trial = p.trial "
+      "ORDER BY p.participant, p.trial");
   std::vector<TrialRecord> out;
   while (s.Step()) {
     TrialRecord t{s.Text(0),

@@ -18,7 +18,9 @@ namespace facestudy::store {
 // 2: planned_trials.repeat_of; per-trial work and interval figures, timestamp source and
 // decoder underruns in frame_timing; pair size, timestamp source, scheduling in sessions.
 // 3: sessions.back_buffer; frame_timing.work_ms_median_new_frame.
-// 4: sessions.timing_policy (the policy asked for, beside timing_mode, the timing got).
+// 4: sessions.timing_policy (the policy asked for, beside timing_mode, the timing got);
+//    frame_timing.frames_shown/frames_dropped renamed refreshes_shown/refreshes_dropped
+//    (they count display refreshes, not movie frames).
 inline constexpr int kSchemaVersion = 4;
 
 struct SessionInfo {
@@ -33,8 +35,8 @@ struct SessionInfo {
   std::string timing_policy = "paced-ok";  // asked for: "vsync" or "paced-ok"
 };
 
-// How the frames of one trial went, beyond TrialRecord's frames_shown (refreshes from the
-// first frame to the response) and frames_dropped (intervals > 1.5 periods, or MSC jumps).
+// How the refreshes of one trial went, beyond TrialRecord's refreshes_shown (refreshes from the
+// first frame to the response) and refreshes_dropped (intervals > 1.5 periods, or MSC jumps).
 struct FrameTiming {
   double work_ms_median = 0;  // upload + draw + swap call per refresh, without waiting
   double work_ms_max = 0;
@@ -51,7 +53,7 @@ struct TrialRecord {
   bool a_left = false, response_left = false;
   int chose_a = 0;
   double rt_s = 0;
-  int frames_shown = 0, frames_dropped = 0;
+  int refreshes_shown = 0, refreshes_dropped = 0;
   FrameTiming timing = {};  // the presenter's measurements (0 for simulated trials)
   int repeat_of = 0;        // the trial this one repeats (0: an original trial)
   bool superseded = false;  // a later repeat replaces this trial (it dropped frames)

@@ -2,6 +2,7 @@
 // The paper's stimulus measures (section 3.1).
 
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <vector>
 
 namespace facestudy::metrics {
@@ -25,5 +26,16 @@ class MeshDifference {
   double sum_ = 0;
   long steps_ = 0;
 };
+
+// Frame measures of a rendered movie frame: `rgb` is W x H x 3 bytes, rows top-down;
+// `background` the clear colour, RGB in 0..1.
+//
+// The face's share of the frame: the fraction of pixels whose summed |RGB - background|
+// exceeds 6 (of 765), in 0..1.
+double FaceCoverage(const std::vector<uint8_t>& rgb, const Eigen::Vector3f& background);
+// True when any pixel of the outermost row or column differs from the background by more
+// than 24 (summed over RGB): the face, or its neck, touches the frame's border.
+bool TouchesFrameBorder(const std::vector<uint8_t>& rgb, int width, int height,
+                        const Eigen::Vector3f& background);
 
 }  // namespace facestudy::metrics

@@ -1,5 +1,7 @@
 #include "stimuli/retarget/retarget.h"
 
+#include <cassert>
+
 #include "facestudy/common/input_error.h"
 
 namespace facestudy::retarget {
@@ -46,6 +48,19 @@ Eigen::Matrix3Xf Pose(const Rig& rig, const Eigen::VectorXd& w) {
     if (w[static_cast<Eigen::Index>(k)] != 0)
       v += static_cast<float>(w[static_cast<Eigen::Index>(k)]) * rig.deltas[k];
   return v;
+}
+
+Rig CompoundPeakRig(const Rig& rig_a, const Eigen::VectorXd& peak_weights,
+                    const Eigen::Matrix3Xf* blink) {
+  assert(static_cast<size_t>(peak_weights.size()) == rig_a.deltas.size());
+  Rig b;
+  b.neutral = rig_a.neutral;
+  Eigen::Matrix3Xf compound = Eigen::Matrix3Xf::Zero(3, rig_a.neutral.cols());
+  for (size_t k = 0; k < rig_a.deltas.size(); ++k)
+    compound += static_cast<float>(peak_weights[static_cast<Eigen::Index>(k)]) * rig_a.deltas[k];
+  b.deltas.push_back(compound);
+  if (blink) b.deltas.push_back(*blink);
+  return b;
 }
 
 }  // namespace facestudy::retarget

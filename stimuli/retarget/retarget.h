@@ -35,6 +35,12 @@ struct Rig {
 Rig RigForAus(const model::BlendshapeModel& scan, const std::vector<std::string>& aus,
               const std::string& model_name);
 
+// The rig of technique B on the scan model: one compound peak shape, the sum of
+// `peak_weights` (K, technique A's weights at the expression's peak) times rig_a's K
+// deltas, then the blink delta (3 x V, mm) when `blink` is given.
+Rig CompoundPeakRig(const Rig& rig_a, const Eigen::VectorXd& peak_weights,
+                    const Eigen::Matrix3Xf* blink);
+
 // Mesh (3 x V) of `rig` at weights `w` (one per delta).
 Eigen::Matrix3Xf Pose(const Rig& rig, const Eigen::VectorXd& w);
 

@@ -10,7 +10,7 @@
 #include "facestudy/formats/ground_truth.h"
 #include "stimuli/mocap/marker_file.h"
 #include "stimuli/model/mesh.h"
-#include "stimuli/solve/technique_b.h"
+#include "stimuli/solve/solve_take.h"
 
 namespace facestudy::solve {
 
@@ -132,10 +132,11 @@ Evaluation EvaluateOnActors(const fs::path& dir, const EvaluationOptions& option
         AlignTake(mocap::ReadMarkerFile(file), file.string(), basis.reference, options.alignment);
     CheckSameMarkers(basis, take);
     const std::string& name = r->name;
-    const Decomposition a = Decompose(basis.B, basis.aus, take, options.decompose);
+    const TakeSolution solved = SolveTake(basis, take, options.decompose);
+    const Decomposition& a = solved.a;
     const ExpressionScore sa = Score(name, "A", a.weights, a.residual_mm, basis.aus, r->weights);
-    const TechniqueB tb = MakeTechniqueB(basis, take, a);
-    const Decomposition b = Decompose(tb.B, tb.labels, take, options.decompose);
+    const TechniqueB& tb = solved.b_basis;
+    const Decomposition& b = solved.b;
     const ExpressionScore sb =
         Score(name, "B", TechniqueBAsAuWeights(tb, b, basis), b.residual_mm, basis.aus, r->weights);
     ev.expressions.push_back(sa);

@@ -369,7 +369,7 @@ assert abs(deg - 17.0) < 0.05, deg                            # degrees of visua
 machine = db.execute("SELECT machine FROM sessions").fetchone()[0]
 assert "cores)" in machine, machine                           # host, kernel, cores
 for shown, dropped, work, longest, underruns in db.execute(
-        "SELECT frames_shown, frames_dropped, work_ms_median, work_ms_max, decoder_underruns FROM frame_timing"):
+        "SELECT refreshes_shown, refreshes_dropped, work_ms_median, work_ms_max, decoder_underruns FROM frame_timing"):
     assert shown > 30 and 0 < work <= longest and underruns >= 0, (shown, work, longest)
 
 assert db.execute("SELECT finished FROM participants WHERE id = 'W1'").fetchone()[0] == 1

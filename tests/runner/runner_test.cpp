@@ -60,7 +60,7 @@ TEST_F(ProtocolTest, ShippedProtocolsAreValid) {
   const protocol::Protocol c = protocol::ReadProtocol(root / "curio2006.toml");
   EXPECT_EQ(c.blocks, 6);
   EXPECT_TRUE(c.pairs_from_manifest);
-  EXPECT_EQ(c.frames_per_movie_frame(), 3);
+  EXPECT_EQ(c.refreshes_per_movie_frame(), 3);
   EXPECT_EQ(c.questionnaire.size(), 6u);
   const protocol::Protocol q = protocol::ReadProtocol(root / "quick.toml");
   EXPECT_EQ(q.blocks, 2);
@@ -260,7 +260,7 @@ INSERT INTO frame_timing VALUES ('P01', 1, 45, 0);
   store::StudyStore s(dir_);
   const auto trials = s.Trials();
   ASSERT_EQ(trials.size(), 1u);
-  EXPECT_EQ(trials[0].frames_shown, 45);
+  EXPECT_EQ(trials[0].refreshes_shown, 45);
   EXPECT_EQ(trials[0].repeat_of, 0);
   EXPECT_NO_THROW(s.StartSession("P01", {"test", "none", "paced", "0", 60, "glFinish", 17.0}));
   sqlite3* db = nullptr;
@@ -287,7 +287,9 @@ TEST_F(StoreTest, MigratesASchemaTwoDatabaseAndKeepsTheNewFigures) {
     ASSERT_EQ(sqlite3_open((dir_ / "study.sqlite").c_str(), &db), SQLITE_OK);
     ASSERT_EQ(sqlite3_exec(db,
                            "ALTER TABLE sessions DROP COLUMN back_buffer; ALTER TABLE sessions "
-                           "DROP COLUMN timing_policy; ALTER TABLE frame_timing "
+                           "DROP COLUMN timing_policy; ALTER TABLE frame_timing RENAME COLUMN "
+                           "refreshes_shown TO frames_shown; ALTER TABLE frame_timing RENAME "
+                           "COLUMN refreshes_dropped TO frames_dropped; ALTER TABLE frame_timing "
                            "DROP COLUMN work_ms_median_new_frame; UPDATE schema_version SET "
                            "version = 2;",
                            nullptr, nullptr, nullptr),

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <set>
 
+#include "facestudy/formats/ground_truth.h"
 #include "stimuli/actors/action_units.h"
 #include "stimuli/actors/dataset.h"
 #include "stimuli/actors/mocap_actor.h"
@@ -163,30 +163,28 @@ fs::path* DatasetTest::dir_ = nullptr;
 ActorDatasetSummary DatasetTest::summary_;
 
 TEST_F(DatasetTest, EveryRecordingReadsBackWithItsGroundTruth) {
-  std::ifstream in(*dir_ / "ground_truth.json");
-  const auto gt = nlohmann::json::parse(in);
-  ASSERT_EQ(gt["recordings"].size(), 37u);
+  const formats::GroundTruth gt = formats::ReadGroundTruth(*dir_ / "ground_truth.json");
+  ASSERT_EQ(gt.recordings.size(), 37u);
   int complex = 0;
-  for (const auto& r : gt["recordings"]) {
-    const auto seq = mocap::ReadC3d(*dir_ / r["file"].get<std::string>());
+  for (const auto& r : gt.recordings) {
+    const auto seq = mocap::ReadC3d(*dir_ / r.file);
     EXPECT_EQ(seq.markers(), 72);
     EXPECT_EQ(seq.rate_hz, 120.0);
-    EXPECT_EQ(seq.frames(), r["frames"].get<int>());
+    EXPECT_EQ(seq.frames(), r.frames);
     // Missing samples are exactly the recorded dropouts, none longer than 0.3 s.
     long dropped = 0;
-    for (const auto& d : r["dropped"]) {
-      const int m = seq.Find(d["marker"].get<std::string>());
+    for (const auto& d : r.dropped) {
+      const int m = seq.Find(d.marker);
       ASSERT_GE(m, 0);
-      EXPECT_LE(d["frames"].get<int>(), 36);
-      for (int f = d["first_frame"].get<int>(), k = 0; k < d["frames"].get<int>(); ++k)
-        EXPECT_TRUE(seq.missing(f + k, m));
-      dropped += d["frames"].get<int>();
+      EXPECT_LE(d.frames, 36);
+      for (int k = 0; k < d.frames; ++k) EXPECT_TRUE(seq.missing(d.first_frame + k, m));
+      dropped += d.frames;
     }
-    EXPECT_EQ(mocap::CountMissing(seq), dropped) << r["name"];
-    EXPECT_EQ(r["head_to_lab"]["translation_mm"].size(), static_cast<size_t>(seq.frames()));
-    if (r["kind"] == "complex") {
+    EXPECT_EQ(mocap::CountMissing(seq), dropped) << r.name;
+    EXPECT_EQ(r.head_translation_mm.size(), static_cast<size_t>(seq.frames()));
+    if (!r.single_au) {
       ++complex;
-      EXPECT_TRUE(r["weights"].contains("AU45")) << "spontaneous blinks in " << r["name"];
+      EXPECT_TRUE(r.weights.count("AU45")) << "spontaneous blinks in " << r.name;
     }
   }
   EXPECT_EQ(complex, 12);

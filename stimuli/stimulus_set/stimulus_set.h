@@ -17,7 +17,7 @@
 #include "stimuli/render/offscreen_renderer.h"
 #include "stimuli/solve/decompose.h"
 
-namespace facestudy::build {
+namespace facestudy::stimulus_set {
 
 struct StimulusSetOptions {
   std::filesystem::path basis;         // folder of single-AU recordings
@@ -64,4 +64,4 @@ render::Camera StimulusCamera();
 // The options for a folder written by `facestudy actors`.
 StimulusSetOptions ActorsStimulusOptions(const std::filesystem::path& actors);
 
-}  // namespace facestudy::build
+}  // namespace facestudy::stimulus_set

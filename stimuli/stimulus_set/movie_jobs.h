@@ -1,0 +1,61 @@
+#pragma once
+// The movies of a stimulus set: two per take (technique A and B), rendered offscreen with
+// motion blur and encoded on worker threads, each worker with its own EGL context
+// (llvmpipe's vertex work runs on the thread that draws, so two contexts keep two cores
+// busy). Internal to the stimulus-set pipeline; output does not depend on which worker
+// renders a movie.
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "stimuli/model/subdivision.h"
+#include "stimuli/render/offscreen_renderer.h"
+#include "stimuli/retarget/retarget.h"
+#include "stimuli/solve/solve_take.h"
+#include "stimuli/stimulus_set/pictures.h"
+#include "stimuli/video/h264_writer.h"
+
+namespace facestudy::stimulus_set {
+
+// What every movie of a set shares.
+struct MovieScene {
+  const model::LoopSubdivision* sub = nullptr;  // the scan mesh's subdivision
+  Eigen::Matrix2Xf uv;                          // 2 x V' UVs of the subdivided mesh
+  Texture texture;
+  render::Camera camera;  // model frame, mm
+  render::RendererOptions renderer;
+  video::H264Options video;
+  retarget::Rig rig_a;  // technique A on the scan model
+};
+
+// One take, solved, with what its two movies need.
+struct TakeJob {
+  std::string stem, name;  // file stem ("happy"), expression name ("Happy")
+  solve::TakeSolution solved;
+  retarget::Rig rig_b;                    // technique B on the scan model
+  std::vector<Eigen::Isometry3d> motion;  // F sub-frames: model-frame head motion since 0
+  int frames = 0, sub_per_frame = 1;      // movie frames, sub-frames averaged per frame
+  double head_speed_mm_s = 0;             // metrics::HeadSpeedMmPerS of `motion`
+};
+
+// How one movie came out.
+struct MovieResult {
+  double coverage = 0;         // face share of the first frame, 0..1
+  double mesh_difference = 0;  // mm, technique A's movie only (A against B)
+  double residual = 0;         // rms marker residual of the decomposition, mm
+  bool touches_border = false;
+  double seconds_mesh = 0, seconds_render = 0, seconds_encode = 0;
+};
+
+// Renders movies <stem>_A.mp4 and <stem>_B.mp4 and their filmstrips for every take into
+// `root`, on `threads` workers. `done(k, a, b)` is called on the calling thread for take k,
+// in take order, as soon as both its movies are written. The first failure of any worker
+// is rethrown once all have stopped.
+void RenderMovies(const MovieScene& scene, const std::vector<TakeJob>& takes,
+                  const std::filesystem::path& root, int threads,
+                  const std::function<void(size_t, const MovieResult&, const MovieResult&)>& done);
+
+}  // namespace facestudy::stimulus_set

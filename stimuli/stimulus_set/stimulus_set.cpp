@@ -1,0 +1,264 @@
+#include "stimuli/stimulus_set/stimulus_set.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <thread>
+
+#include "facestudy/common/atomic_output.h"
+#include "facestudy/common/input_error.h"
+#include "facestudy/common/progress.h"
+#include "facestudy/common/version.h"
+#include "facestudy/formats/ground_truth.h"
+#include "facestudy/formats/stimulus_manifest.h"
+#include "stimuli/metrics/stimulus_metrics.h"
+#include "stimuli/mocap/marker_file.h"
+#include "stimuli/model/gltf_export.h"
+#include "stimuli/model/obj.h"
+#include "stimuli/solve/evaluate.h"
+#include "stimuli/solve/weights_file.h"
+#include "stimuli/stimulus_set/movie_jobs.h"
+
+namespace facestudy::stimulus_set {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double Since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// Everything read before anything is rendered, so that every problem with the inputs is
+// found first.
+struct Inputs {
+  model::BlendshapeModel scan;
+  solve::MarkerBasis basis;
+  std::vector<fs::path> takes;               // sorted
+  std::map<std::string, std::string> names;  // file stem -> expression name
+};
+
+Inputs ReadInputs(const StimulusSetOptions& o) {
+  Inputs in;
+  std::vector<std::string> warnings;
+  in.scan = model::ReadObjFolder(o.model, &warnings);
+  std::vector<std::string> mocap_aus;
+  for (const auto& [label, path] : solve::ListAuRecordings(o.basis)) mocap_aus.push_back(label);
+  solve::BasisOptions bo;
+  bo.aus = o.aus.empty() ? solve::CommonBasis(in.scan.labels, mocap_aus) : o.aus;
+  if (bo.aus.empty())
+    throw InputError(o.model.string(), 0, "shares no AU label with the basis " + o.basis.string());
+  in.basis = solve::BuildMarkerBasis(o.basis, bo);
+  if (!fs::is_directory(o.takes)) throw InputError(o.takes.string(), 0, "is not a folder");
+  for (const auto& e : fs::directory_iterator(o.takes)) {
+    try {
+      mocap::MarkerFormatOf(e.path());
+      in.takes.push_back(e.path());
+    } catch (const InputError&) {
+    }
+  }
+  std::sort(in.takes.begin(), in.takes.end());
+  if (in.takes.empty()) throw InputError(o.takes.string(), 0, "has no takes (.c3d, .trc, .csv)");
+  if (!o.ground_truth.empty())
+    for (const auto& r : formats::ReadGroundTruth(o.ground_truth).recordings)
+      in.names[fs::path(r.file).stem().string()] = r.name;
+  return in;
+}
+
+// pictures/contact_sheet.png: the neutral face and every shape at full weight. Returns
+// the renderer's driver string.
+std::string WriteContactSheet(const MovieScene& scene, const model::BlendshapeModel& scan,
+                              const fs::path& root) {
+  render::OffscreenRenderer renderer(scene.renderer);
+  renderer.SetMesh(scene.sub->faces, scene.uv, scene.texture.rgba, scene.texture.width,
+                   scene.texture.height);
+  std::vector<uint8_t> rgb;
+  auto draw = [&](const Eigen::Matrix3Xf& base) {
+    const Eigen::Matrix3Xf v = base * scene.sub->positions_t;
+    renderer.Render(v, render::VertexNormals(v, scene.sub->faces), scene.camera, &rgb);
+  };
+  std::vector<std::vector<uint8_t>> images;
+  std::vector<std::string> captions{"neutral"};
+  draw(scan.neutral.vertices.cast<float>());
+  images.push_back(rgb);
+  for (int k = 0; k < scan.shape_count(); ++k) {
+    draw((scan.neutral.vertices + scan.deltas[k]).cast<float>());
+    images.push_back(rgb);
+    captions.push_back(scan.labels[k]);
+  }
+  WriteFileAtomically(root / "pictures" / "contact_sheet.png",
+                      ImageGridPng(images, captions, scene.video.width, scene.video.height, 8, 4));
+  return renderer.driver();
+}
+
+// One take: both techniques, technique B's rig, the head motion, and the files that need
+// no rendering (weights CSVs, head pose, glTF of both techniques).
+TakeJob PrepareTake(const Inputs& in, const MovieScene& scene, const StimulusSetOptions& o,
+                    const fs::path& path, const std::string& png, const fs::path& root,
+                    StimulusSetSummary& sum) {
+  TakeJob tk;
+  tk.stem = path.stem().string();
+  const auto named = in.names.find(tk.stem);
+  tk.name = named != in.names.end() && !named->second.empty() ? named->second : tk.stem;
+  const auto t0 = Clock::now();
+  const solve::AlignedTake take =
+      solve::AlignTake(mocap::ReadMarkerFile(path), path.string(), in.basis.reference, {});
+  solve::CheckSameMarkers(in.basis, take);
+  tk.solved = solve::SolveTake(in.basis, take);
+  sum.seconds_solve += Since(t0);
+  if (tk.name == o.plot_expression)
+    sum.plot_a = tk.solved.a, sum.plot_b = tk.solved.b, sum.plot_rate_hz = take.rate_hz;
+  solve::WriteWeightsCsv(tk.solved.a, take.rate_hz, root / "weights" / (tk.stem + "_A.csv"));
+  solve::WriteWeightsCsv(tk.solved.b, take.rate_hz, root / "weights" / (tk.stem + "_B.csv"));
+  solve::WriteHeadPoseCsv(take.head_to_lab, take.rate_hz,
+                          root / "weights" / (tk.stem + "_head_pose.csv"));
+  const int blink = in.scan.Find("AU45");
+  const Eigen::Matrix3Xf blink_delta =
+      blink >= 0 ? in.scan.deltas[blink].cast<float>() : Eigen::Matrix3Xf();
+  tk.rig_b = retarget::CompoundPeakRig(
+      scene.rig_a, tk.solved.b_basis.peak_weights,
+      tk.solved.b_basis.labels.size() > 1 && blink >= 0 ? &blink_delta : nullptr);
+  // Rigid head motion: relative to frame 0, about the face centre of the neutral start.
+  Eigen::Vector3d centre_head = Eigen::Vector3d::Zero();
+  for (int m = 0; m < take.markers(); ++m)
+    centre_head += take.neutral.segment<3>(3 * m) / take.markers();
+  tk.motion = retarget::ModelHeadMotion(take.head_to_lab, take.head_to_lab.front() * centre_head);
+  tk.head_speed_mm_s = metrics::HeadSpeedMmPerS(tk.motion, take.rate_hz);
+  tk.sub_per_frame = static_cast<int>(std::lround(take.rate_hz / o.fps));
+  tk.frames = take.frames() / tk.sub_per_frame;
+  // glTF 2.0 of both techniques: mesh, morph targets, weight and head animation.
+  model::GltfAnimation ga;
+  for (int f = 0; f < take.frames(); ++f) ga.times_s.push_back(f / take.rate_hz);
+  ga.head = tk.motion;
+  ga.weights = tk.solved.a.weights;
+  model::WriteGlb(root / "gltf" / (tk.stem + "_A.glb"), in.scan.neutral, in.basis.aus,
+                  scene.rig_a.deltas, ga, png, tk.name + " (A)");
+  ga.weights = tk.solved.b.weights;
+  std::vector<std::string> b_names{"peak"};
+  if (tk.rig_b.deltas.size() > 1) b_names.push_back("AU45");
+  model::WriteGlb(root / "gltf" / (tk.stem + "_B.glb"), in.scan.neutral, b_names, tk.rig_b.deltas,
+                  ga, png, tk.name + " (B)");
+  return tk;
+}
+
+formats::ManifestExpression ManifestEntry(const TakeJob& tk, const fs::path& path,
+                                          const StimulusSetOptions& o, const MovieResult& ma,
+                                          const MovieResult& mb) {
+  formats::ManifestExpression e;
+  e.name = tk.name;
+  e.gltf_a = "gltf/" + tk.stem + "_A.glb", e.gltf_b = "gltf/" + tk.stem + "_B.glb";
+  e.take = fs::relative(path, o.takes).string();
+  e.frames = tk.frames;
+  e.duration_s = tk.frames / static_cast<double>(o.fps);
+  e.head_speed_mm_s = tk.head_speed_mm_s;
+  e.mesh_difference_mm = ma.mesh_difference;
+  e.movie_a = tk.stem + "_A.mp4", e.movie_b = tk.stem + "_B.mp4";
+  e.residual_mm_rms_a = ma.residual, e.residual_mm_rms_b = mb.residual;
+  e.face_coverage_a = ma.coverage, e.face_coverage_b = mb.coverage;
+  e.touches_border = ma.touches_border || mb.touches_border;
+  e.peak_frame_120hz = tk.solved.b_basis.peak_frame;
+  e.weights_a = "weights/" + tk.stem + "_A.csv", e.weights_b = "weights/" + tk.stem + "_B.csv";
+  e.head_pose = "weights/" + tk.stem + "_head_pose.csv";
+  return e;
+}
+
+}  // namespace
+
+std::string StimulusSetSummary::BriefReport() const {
+  char b[512];
+  std::snprintf(b, sizeof b,
+                "%d expressions, %d movies, %d frames in %.1f s (solve %.2f s; summed over %d "
+                "render threads: mesh %.2f s, render %.2f s, encode %.2f s)\n"
+                "renderer: %s",
+                expressions, movies, frames, seconds_total, seconds_solve, render_threads,
+                seconds_mesh, seconds_render, seconds_encode, renderer.c_str());
+  return b;
+}
+
+StimulusSetOptions ActorsStimulusOptions(const fs::path& actors) {
+  StimulusSetOptions o;
+  o.basis = actors / "mocap" / "basis";
+  o.takes = actors / "mocap" / "takes";
+  o.model = actors / "scan";
+  if (fs::exists(actors / "ground_truth.json")) o.ground_truth = actors / "ground_truth.json";
+  return o;
+}
+
+render::Camera StimulusCamera() {
+  render::Camera cam;
+  cam.vertical_fov_deg = 16.0f;
+  cam.target = Eigen::Vector3f(0, -4, 0);
+  return cam;
+}
+
+StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path& out_dir) {
+  const auto t_start = Clock::now();
+  StimulusSetSummary sum;
+  const Inputs in = ReadInputs(o);
+  AtomicFolder folder(out_dir);
+  const fs::path root = folder.staging();
+  for (const char* sub : {"weights", "pictures", "gltf"}) fs::create_directories(root / sub);
+
+  MovieScene scene;
+  const model::LoopSubdivision sub =
+      model::MakeLoopSubdivision(in.scan.neutral.faces, in.scan.neutral.vertex_count());
+  scene.sub = &sub;
+  scene.texture = LoadTexture(in.scan);
+  scene.uv = VertexUvs(in.scan.neutral) * sub.uvs_t;
+  scene.camera = StimulusCamera();
+  scene.renderer.width = o.width, scene.renderer.height = o.height;
+  scene.renderer.msaa_samples = o.msaa_samples;
+  scene.renderer.per_vertex_lighting = !o.per_pixel_lighting;
+  scene.video.width = o.width, scene.video.height = o.height, scene.video.fps = o.fps;
+  scene.rig_a = retarget::RigForAus(in.scan, in.basis.aus, o.model.string());
+  sum.renderer = WriteContactSheet(scene, in.scan, root);
+
+  formats::StimulusManifest manifest;
+  manifest.generator = std::string("facestudy stimuli ") + kVersion;
+  manifest.fps = o.fps, manifest.width = o.width, manifest.height = o.height;
+  manifest.renderer = sum.renderer;
+  manifest.lighting = o.per_pixel_lighting ? "Blinn per pixel" : "Blinn per vertex";
+  manifest.basis = in.basis.aus;
+  manifest.motion_blur_subframes = 4;
+
+  // Each take solved on this thread (fast); the texture as the PNG file it is, embedded in
+  // every glTF.
+  std::string png;
+  if (!in.scan.texture.empty()) {
+    std::ifstream tin(in.scan.texture, std::ios::binary);
+    png.assign(std::istreambuf_iterator<char>(tin), {});
+  }
+  std::vector<TakeJob> jobs;
+  for (const fs::path& path : in.takes)
+    jobs.push_back(PrepareTake(in, scene, o, path, png, root, sum));
+
+  // llvmpipe already rasterizes on every core: on 2 cores a second context only adds
+  // contention (measured: 10.9 s against 9.7 s for one take), so one context per two cores.
+  const int cores = static_cast<int>(std::max(2u, std::thread::hardware_concurrency()));
+  const int n_jobs = static_cast<int>(2 * jobs.size());
+  sum.render_threads =
+      std::max(1, std::min({o.render_threads > 0 ? o.render_threads : cores / 2, n_jobs, 4}));
+  Progress progress("stimuli", static_cast<int>(jobs.size()), o.quiet);
+  RenderMovies(scene, jobs, root, sum.render_threads,
+               [&](size_t k, const MovieResult& ma, const MovieResult& mb) {
+                 for (const MovieResult* m : {&ma, &mb}) {
+                   sum.seconds_mesh += m->seconds_mesh, sum.seconds_render += m->seconds_render,
+                       sum.seconds_encode += m->seconds_encode;
+                   ++sum.movies;
+                   sum.frames += jobs[k].frames;
+                 }
+                 manifest.expressions.push_back(ManifestEntry(jobs[k], in.takes[k], o, ma, mb));
+                 ++sum.expressions;
+                 progress.Step(jobs[k].name);
+               });
+  progress.Finish();
+  formats::WriteStimulusManifest(manifest, root / "manifest.json");
+  folder.Commit();
+  sum.seconds_total = Since(t_start);
+  return sum;
+}
+
+}  // namespace facestudy::stimulus_set
