@@ -3,8 +3,10 @@
 # The experiment runner's library: protocols, schedules, the session store, simulated
 # observers and exports (the presenter will join it).
 add_library(facestudy_runner
+  input/keys.cpp
   protocol/protocol.cpp
   schedule/schedule.cpp
+  store/schema.cpp
   store/study_store.cpp
   simulate/observer.cpp
   simulate/power.cpp
@@ -23,7 +25,15 @@ target_link_libraries(facestudy_playback
   PRIVATE facestudy_warnings)
 
 # The presenter: a GLFW window with OpenGL 3.3 core, playback, swap timestamps, keys.
-add_library(facestudy_present present/presenter.cpp present/swap_clock.cpp)
+add_library(facestudy_present
+  present/pair_layout.cpp
+  present/text_renderer.cpp
+  present/text_screens.cpp
+  present/trial_loop.cpp
+  present/host.cpp
+  present/glfw_display.cpp
+  present/presenter.cpp
+  present/swap_clock.cpp)
 target_include_directories(facestudy_present PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_present
   PUBLIC facestudy_runner

@@ -97,6 +97,7 @@ void RunVisualSession(const fs::path& root) {
     vs.SetStudyValue("name", q.name);
     present::SessionOptions o = VisualAutopilot(q, "V01", 1, 1);
     const present::SessionSummary r = present::RunSession(q, vs, o);
+    for (const auto& w : r.warnings) std::fprintf(stderr, "facestudy: warning: %s\n", w.c_str());
     std::printf("           %d trials in the window, %d dropped refreshes, timing %s; %s\n",
                 r.trials, r.dropped_refreshes, r.timing_mode.c_str(),
                 (root / "visual_study" / "study.sqlite").c_str());

@@ -111,7 +111,10 @@ void AddSimulateCommand(CLI::App& app) {
         present::SessionOptions o = VisualAutopilot(p, id, a->seed, i, a->full_rt);
         o.realtime = a->realtime;
         o.timing_policy = a->timing_policy.empty() ? p.timing_policy : a->timing_policy;
-        trials += present::RunSession(p, s, o).trials;
+        const present::SessionSummary r = present::RunSession(p, s, o);
+        for (const auto& w : r.warnings)
+          std::fprintf(stderr, "facestudy: warning: %s: %s\n", id, w.c_str());
+        trials += r.trials;
       }
       std::printf("SIMULATED participants (not real data) in the real window: %d trials\n", trials);
       return;
@@ -244,6 +247,7 @@ void AddRunCommand(CLI::App& app) {
     o.monitor = a->monitor;
     o.allow_finished = a->again;
     const present::SessionSummary r = present::RunSession(p, s, o);
+    for (const auto& w : r.warnings) std::fprintf(stderr, "facestudy: warning: %s\n", w.c_str());
     std::vector<double> work = r.work_ms_medians;
     std::sort(work.begin(), work.end());
     std::printf(

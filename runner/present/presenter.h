@@ -2,7 +2,11 @@
 // The presenter: a 2AFC session in a real window (GLFW, OpenGL 3.3 core, swap interval 1).
 // A start-up sync test measures the refresh (at least 50 intervals); without real vsync
 // (Xvfb, virtual machines) the presenter says so, paces the swaps by the steady clock at
-// the protocol's refresh rate, and records timing = "paced" (--strict refuses to run).
+// the protocol's refresh rate, and records timing = "paced" (a "vsync" timing policy
+// refuses to run). The parts: GlfwDisplay (window, textures, swaps, key translation),
+// pair_layout (the pair's size, pure maths), TextRenderer and TextScreens (instructions,
+// pauses, questionnaire), PlayTrial (the trial loop, against the Display interface),
+// host (machine name, real-time priority); this file ties them into a session.
 // Both clips of a pair are shown side by side in lockstep, frame k of both in the same
 // swap, each movie frame held for refresh/fps refreshes, looping with an exact wrap until
 // a left or right key. Where the back buffer keeps its content over a swap (measured at
@@ -63,10 +67,14 @@ struct SessionSummary {
   double max_work_ms = 0;     // longest upload + draw (+ swap call when paced) of a refresh
   std::vector<double> work_ms_medians;  // per trial
   bool quit_early = false;
+  // What the caller should tell the experimenter: no vsync, no real-time priority, a pair
+  // shown smaller than asked, trials repeated for dropped refreshes.
+  std::vector<std::string> warnings;
 };
 
 // Runs (or resumes) the participant's session. Throws InputError for no display, a
-// finished participant (unless allowed), or --strict without vsync.
+// finished participant (unless allowed), or a "vsync" timing policy without vsync; a
+// refused session stores nothing.
 SessionSummary RunSession(const protocol::Protocol& protocol, store::StudyStore& store,
                           const SessionOptions& options);
 

@@ -6,6 +6,7 @@
 
 #include "facestudy/common/input_error.h"
 #include "facestudy/formats/stimulus_manifest.h"
+#include "runner/input/keys.h"
 
 namespace facestudy::protocol {
 
@@ -98,6 +99,14 @@ Protocol ReadProtocol(const fs::path& path) {
   OnlyKeys(keys, file, "[keys]", {"left", "right"});
   p.key_left = Get<std::string>(keys, file, "left", "LEFT");
   p.key_right = Get<std::string>(keys, file, "right", "RIGHT");
+  for (const auto& [name, value] : {std::pair{"left", p.key_left}, std::pair{"right", p.key_right}})
+    if (!input::IsKeyName(value))
+      throw InputError(file, keys.get(name) ? Line(*keys.get(name)) : 0,
+                       std::string(name) + " = \"" + value +
+                           "\" is not a key name (LEFT, RIGHT, UP, DOWN, SPACE, A-Z, 0-9)");
+  if (p.key_left == p.key_right)
+    throw InputError(file, keys.get("right") ? Line(*keys.get("right")) : 0,
+                     "left and right are both " + p.key_left + ": every answer would be one side");
   const toml::table& display = Table(root, file, "display", false);
   OnlyKeys(display, file, "[display]",
            {"refresh_hz", "movie_fps", "fullscreen", "background", "pair_width_deg",

@@ -80,6 +80,11 @@ TEST_F(ProtocolTest, BadProtocolsNameTheLine) {
   };
   std::string p = kProtocol;
   expect(p + "\n[keys]\nleft = \"LEFT\"\ncolour = \"red\"\n", 15, "unknown key 'colour' in [keys]");
+  // A key the presenter cannot read would leave the session unanswerable; two equal keys
+  // would store every answer as one side.
+  expect(p + "\n[keys]\nleft = \"NOTAKEY\"\n", 14, "left = \"NOTAKEY\" is not a key name");
+  expect(p + "\n[keys]\nleft = \"RIGHT\"\nright = \"RIGHT\"\n", 15,
+         "left and right are both RIGHT");
   std::string ratio = kProtocol;
   ratio.replace(ratio.find("refresh_hz = 90"), 15, "refresh_hz = 75");
   expect(ratio, 10, "refresh_hz 75 is not an integer multiple of movie_fps 30");

@@ -1,0 +1,76 @@
+#pragma once
+// The real display: a GLFW window with OpenGL 3.3 core and swap interval 1 (full screen
+// on the chosen monitor, or windowed), textures for two sets of clips and the text
+// screen, swap timestamps (GLX_OML_sync_control where offered, else glFinish plus the
+// steady clock), and key presses translated to key names in the event callbacks. The one
+// file of the presenter that includes GLFW and OpenGL.
+
+#include <memory>
+#include <string>
+
+#include "runner/present/display.h"
+#include "runner/present/pair_layout.h"
+#include "runner/protocol/protocol.h"
+
+struct GLFWwindow;
+
+namespace facestudy::present {
+
+class SwapClock;
+
+class GlfwDisplay final : public Display {
+ public:
+  // clip_w x clip_h: the size of every clip (checked before), pixels. monitor_index:
+  // which of GLFW's monitors (0: the primary) shows the full-screen window and whose size
+  // the visual angle uses. Throws InputError for no display, a monitor that does not
+  // exist, no OpenGL 3.3 core context, or shaders the driver does not compile.
+  GlfwDisplay(const protocol::Protocol& p, int clip_w, int clip_h, int monitor_index);
+  ~GlfwDisplay() override;
+  GlfwDisplay(const GlfwDisplay&) = delete;
+  GlfwDisplay& operator=(const GlfwDisplay&) = delete;
+
+  void UploadClip(int set, int side, const std::vector<uint8_t>& bgra) override;
+  void UploadText(const std::vector<uint8_t>& bgra) override;
+  void SetClipBackground(const std::vector<uint8_t>& bgra) override;
+  void Draw(bool pair, bool clear, int set) override;
+  void Finish() override;
+  SwapTime Swap() override;
+  void Poll() override;
+  void WaitEventsUntil(Clock::time_point deadline) override;
+  bool Closed() const override;
+  input::InputQueue& input() override { return input_; }
+  int shown_width() const override { return layout_.shown_w; }
+  int shown_height() const override { return layout_.shown_h; }
+
+  // Measures `intervals` (>= 50) refresh intervals with swap interval 1: mean and sd, s.
+  void SyncTest(int intervals, double* mean_s, double* sd_s);
+  // Whether the back buffer keeps what was drawn over a swap (measured: eight swaps of
+  // colours one or two levels off the background, each read back at five points).
+  bool ProbeKeptBackBuffer();
+  const std::string& driver() const { return driver_; }
+  std::string timestamp_source() const;
+  const PairSize& pair_size() const { return size_; }
+  const ClipLayout& layout() const { return layout_; }
+
+ private:
+  void CreateProgram();
+  void CreateTextures();
+
+  const protocol::Protocol& p_;
+  int clip_w_, clip_h_;
+  double clip_background_[3] = {-1, -1, -1};  // RGB 0..1; -1: the protocol's
+  GLFWwindow* window_ = nullptr;
+  input::InputQueue input_;
+  // tex_: the text screen, then the clips of set 0 (left, right) and of set 1.
+  static constexpr int kTextTexture = 0;
+  static int ClipTexture(int set, int side) { return 1 + 2 * set + side; }
+  unsigned program_ = 0, vao_ = 0, vbo_ = 0, tex_[5] = {0, 0, 0, 0, 0};
+  int rect_ = -1, flip_ = -1;
+  int fb_w_ = 0, fb_h_ = 0;  // framebuffer size, pixels
+  std::string driver_;
+  std::unique_ptr<SwapClock> swap_clock_;
+  PairSize size_;
+  ClipLayout layout_;
+};
+
+}  // namespace facestudy::present

@@ -1,0 +1,128 @@
+#include "runner/present/text_screens.h"
+
+#include <algorithm>
+
+namespace facestudy::present {
+
+namespace {
+Clock::duration Duration(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+}  // namespace
+
+Clock::time_point TextScreens::Show(const std::string& text) {
+  display_.UploadText(text_.Render(text, bg_));
+  display_.Draw(false, true, 0);
+  return pacer_.Swap().time;
+}
+
+void TextScreens::Hold() {
+  display_.Draw(false, true, 0);
+  pacer_.Swap();
+}
+
+input::KeyEvent TextScreens::PollKey(const std::vector<std::string>& accepted,
+                                     std::string& auto_key, double delay, Clock::time_point shown) {
+  display_.Poll();
+  if (display_.Closed()) return {"ESCAPE", Clock::now()};
+  input::InputQueue& in = display_.input();
+  if (!auto_key.empty() && Clock::now() >= shown + Duration(delay)) {
+    in.keys.push_back({auto_key, Clock::now()});
+    auto_key.clear();
+  }
+  while (!in.keys.empty()) {
+    const input::KeyEvent k = in.keys.front();
+    in.keys.pop_front();
+    if (k.key == "ESCAPE") return k;
+    if (accepted.empty() || std::find(accepted.begin(), accepted.end(), k.key) != accepted.end())
+      return k;
+  }
+  return {"", {}};
+}
+
+std::string TextScreens::Ask(const std::string& text, const std::vector<std::string>& accepted,
+                             const std::string& item) {
+  auto shown = Show(text);
+  double delay = 0;
+  std::string auto_key =
+      autopilot_ ? autopilot_(item.empty() ? "instructions" : "question", false, item, &delay) : "";
+  while (true) {
+    const input::KeyEvent k = PollKey(accepted, auto_key, delay, shown);
+    if (k.key.empty()) {
+      Hold();
+      continue;
+    }
+    if (k.key != "ESCAPE") return k.key;
+    shown = Show(
+        "Paused. Press Escape again to quit (everything so far is saved), any other key to go on.");
+    std::string none;
+    input::KeyEvent again{"", {}};
+    while (again.key.empty()) {
+      again = PollKey({}, none, 0, shown);
+      Hold();
+    }
+    if (again.key == "ESCAPE") return "ESCAPE";
+    shown = Show(text);
+  }
+}
+
+std::string TextScreens::AskNumber(const std::string& prompt, const std::string& item) {
+  const std::string hint = "\n\n(type the number, then Enter)\n\n";
+  std::string value;
+  input::InputQueue& in = display_.input();
+  in.chars.clear();
+  auto shown = Show(prompt + hint + value);
+  double delay = 0;
+  std::string typed = autopilot_ ? autopilot_("question", false, item, &delay) : "";
+  while (true) {
+    display_.Poll();
+    if (display_.Closed()) return value;
+    if (!typed.empty() && Clock::now() >= shown + Duration(delay)) {
+      for (char c : typed) in.chars.push_back(static_cast<unsigned>(c));
+      in.keys.push_back({"ENTER", Clock::now()});
+      typed.clear();
+    }
+    bool changed = false, done = false;
+    while (!in.chars.empty()) {
+      const unsigned c = in.chars.front();
+      in.chars.pop_front();
+      if (c >= '0' && c <= '9' && value.size() < 4) value += static_cast<char>(c), changed = true;
+    }
+    while (!in.keys.empty()) {
+      const std::string k = in.keys.front().key;
+      in.keys.pop_front();
+      if (k == "ENTER" && !value.empty()) done = true;
+      if (k == "BACKSPACE" && !value.empty()) value.pop_back(), changed = true;
+    }
+    if (done) return value;
+    if (changed)
+      shown = Show(prompt + hint + value);
+    else
+      Hold();
+  }
+}
+
+std::map<std::string, std::string> RunQuestionnaire(TextScreens& screens,
+                                                    const protocol::Protocol& p) {
+  std::map<std::string, std::string> answers;
+  for (const auto& q : p.questionnaire) {
+    if (q.type == "number") {
+      answers[q.id] = screens.AskNumber(q.prompt, q.id);
+      continue;
+    }
+    std::vector<std::string> options = q.options;
+    if (q.type == "scale") options = {"1", "2", "3", "4", "5"};
+    std::string prompt = q.prompt + "\n\n";
+    std::vector<std::string> keys;
+    for (size_t i = 0; i < options.size() && i < 9; ++i) {
+      prompt += std::to_string(i + 1) + " = " + options[i] + "   ";
+      keys.push_back(std::to_string(i + 1));
+    }
+    const std::string k = screens.Ask(prompt, keys, q.id);
+    if (k == "ESCAPE") break;
+    answers[q.id] = options[static_cast<size_t>(k[0] - '1')];
+  }
+  return answers;
+}
+
+}  // namespace facestudy::present

@@ -1,0 +1,87 @@
+#include "runner/present/trial_loop.h"
+
+#include <algorithm>
+
+#include "runner/present/swap_clock.h"
+
+namespace facestudy::present {
+
+namespace {
+
+double Seconds(Clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
+
+// The first response key (or ESCAPE) pressed at or after `onset`; "" for none yet.
+input::KeyEvent TakeResponse(input::InputQueue& in, Clock::time_point onset,
+                             const std::vector<std::string>& accepted) {
+  while (!in.keys.empty()) {
+    const input::KeyEvent k = in.keys.front();
+    in.keys.pop_front();
+    if (k.time < onset) continue;  // pressed before the first frame was shown
+    if (k.key == "ESCAPE" || std::find(accepted.begin(), accepted.end(), k.key) != accepted.end())
+      return k;
+  }
+  return {"", {}};
+}
+
+}  // namespace
+
+TrialRun PlayTrial(Display& display, Pacer& pacer, FrameSource& left, FrameSource& right,
+                   const TrialPlayback& pb) {
+  const int fpm = std::max(1, pb.refreshes_per_movie_frame);
+  const bool kept = pb.kept_back_buffer;
+  TrialRun run;
+  SwapTime last{};
+  int shown_set = 0;  // the texture set on screen
+  std::string auto_key = pb.auto_key;
+  pacer.Restart();
+  display.input().keys.clear();
+  auto upload = [&](int set) {
+    const std::vector<uint8_t>& left_frame = left.Pop();
+    if (run.refreshes == 0) display.SetClipBackground(left_frame);
+    display.UploadClip(set, 0, left_frame);
+    display.UploadClip(set, 1, right.Pop());
+  };
+  while (true) {
+    const auto work_start = Clock::now();
+    const int phase = run.refreshes % fpm;
+    if (run.refreshes == 0 || (phase == 0 && fpm == 1))
+      upload(shown_set);
+    else if (phase == 0)
+      shown_set = 1 - shown_set;
+    if (fpm > 1 && phase == 1) upload(1 - shown_set);
+    if (phase == 0 || !kept) display.Draw(true, run.refreshes == 0 || !kept, shown_set);
+    display.Finish();
+    const double draw_s = Seconds(Clock::now() - work_start);
+    const SwapTime when = pacer.Swap();
+    // Work per refresh: upload, draw and, when paced, the swap call (with vsync the swap
+    // call includes the wait for the refresh and is left out).
+    run.work_ms.push_back(1e3 * (draw_s + (pacer.vsync() ? 0 : pacer.swap_call_s())));
+    if (phase == 0) run.new_frame_ms.push_back(run.work_ms.back());
+    if (run.refreshes == 0) {
+      run.onset = when;
+    } else {
+      const double dt = Seconds(when.time - last.time);
+      run.interval_max_s = std::max(run.interval_max_s, dt);
+      if (when.msc >= 0 && last.msc >= 0)
+        run.dropped += static_cast<int>(std::max<int64_t>(0, when.msc - last.msc - 1));
+      else
+        run.dropped += DroppedByInterval(dt, pacer.period_s());
+    }
+    last = when;
+    ++run.refreshes;
+    if (pacer.vsync()) display.Poll();  // paced: events were handled while waiting
+    if (!auto_key.empty() &&
+        when.time >= run.onset.time + std::chrono::duration_cast<Clock::duration>(
+                                          std::chrono::duration<double>(pb.auto_delay_s))) {
+      display.input().keys.push_back({auto_key, Clock::now()});
+      auto_key.clear();
+    }
+    run.key = TakeResponse(display.input(), run.onset.time, pb.response_keys);
+    if (display.Closed()) run.key = {"ESCAPE", Clock::now()};
+    if (!run.key.key.empty()) return run;
+  }
+}
+
+}  // namespace facestudy::present

@@ -1,0 +1,50 @@
+#pragma once
+// One trial on a Display: both clips in lockstep until a response key, with the frame
+// holds, the drop count and the work per refresh measured. Talks to the display only
+// through the Display interface, so it is tested against a fake one with no window.
+//
+// Movie frame k of both clips shows from refresh k * R on (R = refreshes per movie
+// frame), in the same swap. With R > 1, frame k + 1 goes into the other texture set on
+// the refresh after frame k first shows, so no refresh both uploads and draws; with a
+// kept back buffer the held refreshes draw nothing (a swap alone).
+
+#include <string>
+#include <vector>
+
+#include "runner/input/keys.h"
+#include "runner/present/display.h"
+#include "runner/present/pacer.h"
+
+namespace facestudy::present {
+
+// The next movie frame of one clip, in the display's layout (BGRA, rows bottom-up).
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  virtual const std::vector<uint8_t>& Pop() = 0;
+};
+
+struct TrialPlayback {
+  int refreshes_per_movie_frame = 1;       // R >= 1
+  bool kept_back_buffer = false;           // held refreshes swap without drawing
+  std::vector<std::string> response_keys;  // key names that answer (left, right)
+  std::string auto_key;                    // simulated participant: key to press,
+  double auto_delay_s = 0;                 //   this long after the first frame
+};
+
+struct TrialRun {
+  input::KeyEvent key;  // a response key, or ESCAPE (pressed, or the window closed)
+  SwapTime onset;       // the swap that showed the first frame
+  int refreshes = 0;    // swaps from the first frame to the response
+  int dropped = 0;      // refreshes missed: MSC jumps, or intervals over 1.5 periods
+  double interval_max_s = 0;
+  std::vector<double> work_ms;       // per refresh: upload + draw (+ the swap call, paced)
+  std::vector<double> new_frame_ms;  // the same, on refreshes that show a new movie frame
+};
+
+// Plays until a response. Keys pressed before the first frame's onset are ignored, so a
+// response's time is never before onset.
+TrialRun PlayTrial(Display& display, Pacer& pacer, FrameSource& left, FrameSource& right,
+                   const TrialPlayback& playback);
+
+}  // namespace facestudy::present

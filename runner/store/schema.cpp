@@ -1,0 +1,66 @@
+#include "runner/store/schema.h"
+
+namespace facestudy::store {
+
+namespace {
+
+const char* kSchema = R"(
+CREATE TABLE IF NOT EXISTS schema_version (version INTEGER NOT NULL);
+CREATE TABLE IF NOT EXISTS study (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS participants (id TEXT PRIMARY KEY, created TEXT NOT NULL DEFAULT (datetime('now')),
+  finished INTEGER NOT NULL DEFAULT 0);
+CREATE TABLE IF NOT EXISTS sessions (id INTEGER PRIMARY KEY AUTOINCREMENT, participant TEXT NOT NULL REFERENCES participants(id),
+  started TEXT NOT NULL DEFAULT (datetime('now')), ended TEXT, machine TEXT, driver TEXT, measured_refresh_hz REAL,
+  timing_mode TEXT, program_version TEXT, timestamp_source TEXT, pair_width_deg REAL, scheduling TEXT, back_buffer TEXT, timing_policy TEXT);
+CREATE TABLE IF NOT EXISTS planned_trials (participant TEXT NOT NULL REFERENCES participants(id), trial INTEGER NOT NULL,
+  block INTEGER NOT NULL, expression TEXT NOT NULL, a_left INTEGER NOT NULL, repeat_of INTEGER,
+  PRIMARY KEY (participant, trial));
+CREATE TABLE IF NOT EXISTS responses (participant TEXT NOT NULL, trial INTEGER NOT NULL, session INTEGER NOT NULL REFERENCES sessions(id),
+  response_left INTEGER NOT NULL, chose_a INTEGER NOT NULL, rt_s REAL NOT NULL, recorded TEXT NOT NULL DEFAULT (datetime('now')),
+  PRIMARY KEY (participant, trial), FOREIGN KEY (participant, trial) REFERENCES planned_trials(participant, trial));
+CREATE TABLE IF NOT EXISTS frame_timing (participant TEXT NOT NULL, trial INTEGER NOT NULL, refreshes_shown INTEGER NOT NULL,
+  refreshes_dropped INTEGER NOT NULL, work_ms_median REAL, work_ms_max REAL, interval_ms_max REAL,
+  decoder_underruns INTEGER, work_ms_median_new_frame REAL, PRIMARY KEY (participant, trial));
+CREATE TABLE IF NOT EXISTS answers (participant TEXT NOT NULL, item TEXT NOT NULL, value TEXT NOT NULL, PRIMARY KEY (participant, item));
+)";
+
+// Schema 1 -> 2: the columns schema 2 added, on a database written by an older program.
+const char* kMigrate1To2 = R"(
+ALTER TABLE sessions ADD COLUMN timestamp_source TEXT;
+ALTER TABLE sessions ADD COLUMN pair_width_deg REAL;
+ALTER TABLE sessions ADD COLUMN scheduling TEXT;
+ALTER TABLE planned_trials ADD COLUMN repeat_of INTEGER;
+ALTER TABLE frame_timing ADD COLUMN work_ms_median REAL;
+ALTER TABLE frame_timing ADD COLUMN work_ms_max REAL;
+ALTER TABLE frame_timing ADD COLUMN interval_ms_max REAL;
+ALTER TABLE frame_timing ADD COLUMN decoder_underruns INTEGER;
+UPDATE schema_version SET version = 2;
+)";
+
+// Schema 2 -> 3.
+const char* kMigrate2To3 = R"(
+ALTER TABLE sessions ADD COLUMN back_buffer TEXT;
+ALTER TABLE frame_timing ADD COLUMN work_ms_median_new_frame REAL;
+UPDATE schema_version SET version = 3;
+)";
+
+// Schema 3 -> 4.
+const char* kMigrate3To4 = R"(
+ALTER TABLE sessions ADD COLUMN timing_policy TEXT;
+ALTER TABLE frame_timing RENAME COLUMN frames_shown TO refreshes_shown;
+ALTER TABLE frame_timing RENAME COLUMN frames_dropped TO refreshes_dropped;
+UPDATE schema_version SET version = 4;
+)";
+}  // namespace
+
+const char* SchemaSql() {
+  return kSchema;
+}
+
+const std::vector<SchemaMigration>& SchemaMigrations() {
+  static const std::vector<SchemaMigration> steps{
+      {2, kMigrate1To2}, {3, kMigrate2To3}, {4, kMigrate3To4}};
+  return steps;
+}
+
+}  // namespace facestudy::store
