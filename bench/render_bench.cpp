@@ -15,10 +15,11 @@
 #include <vector>
 
 #include "bench/bench_util.h"
-#include "stimuli/stimulus_set/stimulus_set.h"
+#include "stimuli/model/mesh.h"
 #include "stimuli/model/obj.h"
 #include "stimuli/model/subdivision.h"
 #include "stimuli/render/offscreen_renderer.h"
+#include "stimuli/stimulus_set/stimulus_set.h"
 
 using facestudy::bench::Clock;
 using facestudy::bench::Median;
@@ -55,7 +56,7 @@ int main(int argc, char** argv) {
       for (int k = 0; k < scan.shape_count(); ++k)
         base += (0.5 + 0.5 * std::sin(0.05 * f + k)) / scan.shape_count() * scan.deltas[k];
       *v = base.cast<float>() * sub.positions_t;
-      *nrm = render::VertexNormals(*v, sub.faces);
+      *nrm = model::VertexNormals(*v, sub.faces);
     };
     std::vector<double> t_mesh, t_sync, t_pipe, t_vertex, t_one;
     std::vector<uint8_t> rgb;

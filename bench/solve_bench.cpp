@@ -16,6 +16,7 @@
 #include "bench/bench_util.h"
 #include "stimuli/actors/dataset.h"
 #include "stimuli/mocap/marker_file.h"
+#include "stimuli/model/obj.h"
 #include "stimuli/solve/bounded_least_squares.h"
 #include "stimuli/solve/decompose.h"
 #include "stimuli/solve/evaluate.h"
@@ -37,7 +38,7 @@ int main(int argc, char** argv) {
   for (const auto& [label, path] : solve::ListAuRecordings(dir / "mocap/basis"))
     mocap.push_back(label);
   solve::BasisOptions bo;
-  bo.aus = solve::CommonBasis(solve::ObjFolderLabels(dir / "scan"), mocap);
+  bo.aus = solve::CommonBasis(model::ObjFolderLabels(dir / "scan"), mocap);
   const solve::MarkerBasis basis = solve::BuildMarkerBasis(dir / "mocap/basis", bo);
   std::vector<solve::AlignedTake> takes;
   long frames = 0;

@@ -1,5 +1,6 @@
 #include "stimuli/model/mesh.h"
 
+#include <Eigen/Geometry>
 #include <cctype>
 
 namespace facestudy::model {
@@ -31,6 +32,23 @@ int BlendshapeModel::Find(const std::string& label) const {
   for (int i = 0; i < shape_count(); ++i)
     if (labels[i] == c) return i;
   return -1;
+}
+
+Eigen::Matrix3Xf VertexNormals(const Eigen::Matrix3Xf& v, const Eigen::Matrix3Xi& f) {
+  Eigen::Matrix3Xf n = Eigen::Matrix3Xf::Zero(3, v.cols());
+  for (Eigen::Index i = 0; i < f.cols(); ++i) {
+    const Eigen::Vector3f a = v.col(f(0, i)), b = v.col(f(1, i)), c = v.col(f(2, i));
+    const Eigen::Vector3f fn = (b - a).cross(c - a);  // length = 2 x area
+    n.col(f(0, i)) += fn, n.col(f(1, i)) += fn, n.col(f(2, i)) += fn;
+  }
+  for (Eigen::Index i = 0; i < n.cols(); ++i) {
+    const float len = n.col(i).norm();
+    if (len > 0)
+      n.col(i) /= len;
+    else
+      n.col(i) = Eigen::Vector3f::UnitZ();
+  }
+  return n;
 }
 
 }  // namespace facestudy::model

@@ -42,4 +42,9 @@ struct BlendshapeModel {
 // label (AU followed by 1-2 digits and an optional L or R side).
 std::string CanonicalAuLabel(const std::string& name);
 
+// Area-weighted vertex normals of a triangle mesh. Inputs: vertices 3 x V (any unit),
+// faces 3 x F (vertex indices, counter-clockwise seen from outside). Output: 3 x V unit
+// normals (+z for a vertex in no face or only in degenerate ones).
+Eigen::Matrix3Xf VertexNormals(const Eigen::Matrix3Xf& vertices, const Eigen::Matrix3Xi& faces);
+
 }  // namespace facestudy::model

@@ -205,4 +205,16 @@ void WriteObjFolder(const BlendshapeModel& model, const std::filesystem::path& f
   }
 }
 
+std::vector<std::string> ObjFolderLabels(const std::filesystem::path& dir) {
+  if (!std::filesystem::is_directory(dir)) throw InputError(dir.string(), 0, "is not a folder");
+  std::vector<std::string> labels;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".obj") {
+      const std::string l = CanonicalAuLabel(e.path().stem().string());
+      if (!l.empty()) labels.push_back(l);
+    }
+  std::sort(labels.begin(), labels.end());
+  return labels;
+}
+
 }  // namespace facestudy::model

@@ -31,4 +31,8 @@ BlendshapeModel ReadObjFolder(const std::filesystem::path& folder,
 void WriteObjFolder(const BlendshapeModel& model, const std::filesystem::path& folder,
                     const std::string& texture_png = {});
 
+// AU labels (canonical, sorted) of the shapes in an OBJ folder, from the file names
+// alone, without reading the meshes. Throws InputError when `dir` is not a folder.
+std::vector<std::string> ObjFolderLabels(const std::filesystem::path& dir);
+
 }  // namespace facestudy::model

@@ -68,7 +68,4 @@ class OffscreenRenderer {
   std::unique_ptr<Impl> impl_;
 };
 
-// Area-weighted vertex normals (3 x V, unit) of a triangle mesh.
-Eigen::Matrix3Xf VertexNormals(const Eigen::Matrix3Xf& vertices, const Eigen::Matrix3Xi& faces);
-
 }  // namespace facestudy::render

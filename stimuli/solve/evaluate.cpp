@@ -10,39 +10,12 @@
 #include "facestudy/formats/ground_truth.h"
 #include "stimuli/mocap/marker_file.h"
 #include "stimuli/model/mesh.h"
+#include "stimuli/model/obj.h"
 #include "stimuli/solve/solve_take.h"
 
 namespace facestudy::solve {
 
 namespace fs = std::filesystem;
-
-std::vector<std::string> CommonBasis(const std::vector<std::string>& scan,
-                                     const std::vector<std::string>& mocap) {
-  std::vector<std::string> out;
-  for (const auto& m : mocap) {
-    const std::string c = model::CanonicalAuLabel(m);
-    for (const auto& s : scan)
-      if (model::CanonicalAuLabel(s) == c) {
-        out.push_back(c);
-        break;
-      }
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
-
-std::vector<std::string> ObjFolderLabels(const fs::path& dir) {
-  if (!fs::is_directory(dir)) throw InputError(dir.string(), 0, "is not a folder");
-  std::vector<std::string> labels;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == ".obj") {
-      const std::string l = model::CanonicalAuLabel(e.path().stem().string());
-      if (!l.empty()) labels.push_back(l);
-    }
-  std::sort(labels.begin(), labels.end());
-  return labels;
-}
 
 namespace {
 
@@ -114,7 +87,7 @@ Evaluation EvaluateOnActors(const fs::path& dir, const EvaluationOptions& option
   std::vector<std::string> mocap;
   for (const auto& [label, path] : ListAuRecordings(dir / "mocap" / "basis"))
     mocap.push_back(label);
-  ev.basis = CommonBasis(ObjFolderLabels(dir / "scan"), mocap);
+  ev.basis = CommonBasis(model::ObjFolderLabels(dir / "scan"), mocap);
   BasisOptions bo;
   bo.alignment = options.alignment;
   bo.aus = ev.basis;

@@ -12,13 +12,6 @@
 
 namespace facestudy::solve {
 
-// Labels present in both lists (canonical, sorted): the paper's common basis.
-std::vector<std::string> CommonBasis(const std::vector<std::string>& scan,
-                                     const std::vector<std::string>& mocap);
-
-// AU labels of the shapes in an OBJ folder, from the file names alone.
-std::vector<std::string> ObjFolderLabels(const std::filesystem::path& dir);
-
 struct EvaluationOptions {
   AlignmentOptions alignment;
   DecomposeOptions decompose;

@@ -146,4 +146,20 @@ MarkerBasis BuildMarkerBasis(const fs::path& dir, const BasisOptions& options) {
   return basis;
 }
 
+std::vector<std::string> CommonBasis(const std::vector<std::string>& scan,
+                                     const std::vector<std::string>& mocap) {
+  std::vector<std::string> out;
+  for (const auto& m : mocap) {
+    const std::string c = model::CanonicalAuLabel(m);
+    for (const auto& s : scan)
+      if (model::CanonicalAuLabel(s) == c) {
+        out.push_back(c);
+        break;
+      }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 }  // namespace facestudy::solve

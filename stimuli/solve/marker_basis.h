@@ -55,4 +55,9 @@ MarkerBasis BuildMarkerBasis(const std::filesystem::path& dir, const BasisOption
 // the missing and the extra ones.
 void CheckSameMarkers(const MarkerBasis& basis, const AlignedTake& take);
 
+// Labels present in both lists, canonical (model::CanonicalAuLabel) and sorted: the
+// paper's common basis of the scan model's shapes and the mocap actor's recordings.
+std::vector<std::string> CommonBasis(const std::vector<std::string>& scan,
+                                     const std::vector<std::string>& mocap);
+
 }  // namespace facestudy::solve

@@ -78,7 +78,7 @@ std::string WriteContactSheet(const MovieScene& scene, const model::BlendshapeMo
   std::vector<uint8_t> rgb;
   auto draw = [&](const Eigen::Matrix3Xf& base) {
     const Eigen::Matrix3Xf v = base * scene.sub->positions_t;
-    renderer.Render(v, render::VertexNormals(v, scene.sub->faces), scene.camera, &rgb);
+    renderer.Render(v, model::VertexNormals(v, scene.sub->faces), scene.camera, &rgb);
   };
   std::vector<std::vector<uint8_t>> images;
   std::vector<std::string> captions{"neutral"};

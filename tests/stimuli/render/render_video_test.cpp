@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "facestudy/common/input_error.h"
+#include "stimuli/model/mesh.h"
 #include "stimuli/model/subdivision.h"
 #include "stimuli/render/offscreen_renderer.h"
 #include "stimuli/video/h264_writer.h"
@@ -67,7 +68,7 @@ TEST(OffscreenRenderer, SameInputsSamePixels) {
              2, 2);
   Eigen::Matrix3Xf v = p.v;
   v.row(2) << 0, 0, 40, 0;  // tilt one corner so shading varies
-  const Eigen::Matrix3Xf n = render::VertexNormals(v, p.f);
+  const Eigen::Matrix3Xf n = model::VertexNormals(v, p.f);
   std::vector<uint8_t> a, b;
   r->Render(v, n, {}, &a);
   r->Render(v, n, {}, &b);
@@ -133,7 +134,7 @@ TEST(H264Mp4Writer, EncodeThenDecodeKeepsFramesAndQuality) {
       Eigen::Matrix3Xf v = p.v;
       v.row(0) *= 0.6f + 0.01f * i;  // the plane grows: motion to encode
       v.row(2) << 0, 0, 30.0f * std::sin(i * 0.2f), 0;
-      r->Render(v, render::VertexNormals(v, p.f), {}, &rgb);
+      r->Render(v, model::VertexNormals(v, p.f), {}, &rgb);
     } else {
       for (size_t k = 0; k < rgb.size(); ++k)
         rgb[k] = static_cast<uint8_t>((k / 3 % 480 + i * 3) % 256 / 2 + 60);

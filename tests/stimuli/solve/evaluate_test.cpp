@@ -7,6 +7,7 @@
 #include "facestudy/common/input_error.h"
 #include "stimuli/actors/dataset.h"
 #include "stimuli/mocap/c3d.h"
+#include "stimuli/model/obj.h"
 #include "stimuli/solve/bounded_least_squares.h"
 #include "stimuli/solve/technique_b.h"
 
@@ -47,7 +48,7 @@ TEST_F(ActorsFixture, TechniqueAReachesTheAccuracyTargets) {
 
 TEST_F(ActorsFixture, EverySolveSatisfiesKktAndBHasTwoChannels) {
   BasisOptions bo;
-  bo.aus = CommonBasis(ObjFolderLabels(*dir_ / "scan"),
+  bo.aus = CommonBasis(model::ObjFolderLabels(*dir_ / "scan"),
                        {"AU01", "AU02", "AU04", "AU05", "AU06", "AU07", "AU09", "AU10", "AU12",
                         "AU14", "AU15", "AU17", "AU20", "AU23", "AU25", "AU26", "AU45"});
   const MarkerBasis basis = BuildMarkerBasis(*dir_ / "mocap/basis", bo);
