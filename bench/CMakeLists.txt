@@ -7,13 +7,13 @@ add_executable(analysis_bench analysis_bench.cpp)
 target_link_libraries(analysis_bench PRIVATE facestudy_analysis facestudy_warnings)
 
 add_executable(playback_bench playback_bench.cpp)
-target_link_libraries(playback_bench PRIVATE facestudy_playback facestudy_stimuli_media facestudy_warnings)
+target_link_libraries(playback_bench PRIVATE facestudy_playback facestudy_video facestudy_warnings)
 
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE facestudy_stimuli_media facestudy_warnings)
 
 add_executable(encode_bench encode_bench.cpp)
-target_link_libraries(encode_bench PRIVATE facestudy_stimuli_media facestudy_warnings)
+target_link_libraries(encode_bench PRIVATE facestudy_video facestudy_warnings)
 
 add_executable(pacing_bench pacing_bench.cpp)
 target_link_libraries(pacing_bench PRIVATE facestudy_warnings PkgConfig::GLFW PkgConfig::GL)

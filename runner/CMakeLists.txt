@@ -21,7 +21,7 @@ find_package(Threads REQUIRED)
 add_library(facestudy_playback playback/clip_stream.cpp)
 target_include_directories(facestudy_playback PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_playback
-  PUBLIC facestudy_common facestudy_stimuli_media Threads::Threads
+  PUBLIC facestudy_common facestudy_video Threads::Threads
   PRIVATE facestudy_warnings)
 
 # The presenter: a GLFW window with OpenGL 3.3 core, playback, swap timestamps, keys.
@@ -37,7 +37,7 @@ add_library(facestudy_present
 target_include_directories(facestudy_present PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_present
   PUBLIC facestudy_runner
-  PRIVATE facestudy_warnings facestudy_playback facestudy_stimuli_media PkgConfig::GLFW PkgConfig::GL
+  PRIVATE facestudy_warnings facestudy_playback facestudy_video PkgConfig::GLFW PkgConfig::GL
           PkgConfig::STB)
 
 add_library(facestudy_cli

@@ -34,17 +34,30 @@ target_link_libraries(facestudy_stimuli_core
   PUBLIC facestudy_common facestudy_formats Eigen3::Eigen
   PRIVATE facestudy_warnings nlohmann_json::nlohmann_json PkgConfig::STB)
 
-# Offscreen rendering (EGL + OpenGL 3.3 core) and H.264 encoding (FFmpeg), and the
-# stimulus-set pipeline that uses them.
-add_library(facestudy_stimuli_media
-  render/offscreen_renderer.cpp
+# H.264/MP4 encoding and decoding (FFmpeg): one target, so that playback links video
+# alone.
+find_package(Threads REQUIRED)
+add_library(facestudy_video
   video/h264_writer.cpp
   video/movie_reader.cpp
-  video/background_encoder.cpp
+  video/background_encoder.cpp)
+target_include_directories(facestudy_video PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(facestudy_video
+  PUBLIC facestudy_common Threads::Threads
+  PRIVATE facestudy_warnings PkgConfig::FFMPEG)
+
+# Offscreen rendering (EGL + OpenGL 3.3 core).
+add_library(facestudy_render render/offscreen_renderer.cpp)
+target_include_directories(facestudy_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(facestudy_render
+  PUBLIC facestudy_common Eigen3::Eigen
+  PRIVATE facestudy_warnings PkgConfig::EGL PkgConfig::OPENGL)
+
+# The stimulus-set pipeline: solving, retargeting, rendering, encoding, pictures, manifest.
+add_library(facestudy_stimuli_media
   stimulus_set/pictures.cpp
   stimulus_set/movie_jobs.cpp
   stimulus_set/stimulus_set.cpp)
 target_link_libraries(facestudy_stimuli_media
-  PUBLIC facestudy_stimuli_core
-  PRIVATE facestudy_warnings PkgConfig::EGL PkgConfig::OPENGL PkgConfig::FFMPEG PkgConfig::CAIRO PkgConfig::STB
-          nlohmann_json::nlohmann_json)
+  PUBLIC facestudy_stimuli_core facestudy_video facestudy_render
+  PRIVATE facestudy_warnings PkgConfig::CAIRO PkgConfig::STB)

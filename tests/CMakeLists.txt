@@ -54,7 +54,7 @@ target_link_libraries(present_tests PRIVATE facestudy_present facestudy_warnings
 gtest_discover_tests(present_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
 add_executable(playback_tests runner/playback/clip_stream_test.cpp)
-target_link_libraries(playback_tests PRIVATE facestudy_playback facestudy_stimuli_media facestudy_warnings
+target_link_libraries(playback_tests PRIVATE facestudy_playback facestudy_video facestudy_warnings
                       GTest::gtest_main)
 gtest_discover_tests(playback_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 

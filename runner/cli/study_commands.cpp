@@ -105,15 +105,14 @@ void AddSimulateCommand(CLI::App& app) {
     if (a->visual) {
       int trials = 0;
       for (int i = 1; i <= a->participants; ++i) {
-        char id[16];
-        std::snprintf(id, sizeof id, a->participants > 99 ? "S%03d" : "S%02d", i);
+        const std::string id = simulate::SimulatedParticipantId(i, a->participants);
         if (s.IsFinished(id)) continue;
         present::SessionOptions o = VisualAutopilot(p, id, a->seed, i, a->full_rt);
         o.realtime = a->realtime;
         o.timing_policy = a->timing_policy.empty() ? p.timing_policy : a->timing_policy;
         const present::SessionSummary r = present::RunSession(p, s, o);
         for (const auto& w : r.warnings)
-          std::fprintf(stderr, "facestudy: warning: %s: %s\n", id, w.c_str());
+          std::fprintf(stderr, "facestudy: warning: %s: %s\n", id.c_str(), w.c_str());
         trials += r.trials;
       }
       std::printf("SIMULATED participants (not real data) in the real window: %d trials\n", trials);
@@ -162,18 +161,18 @@ present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::
   const simulate::Observer obs = simulate::DrawObserver(model, seed, index);
   const std::vector<double> z = simulate::StandardisedHeadSpeeds(p);
   auto rng = std::make_shared<Random>(seed * 31 + static_cast<uint64_t>(index));
-  o.autopilot = [p, obs, z, rng, model, full_rt](const std::string& kind, bool a_left,
-                                                 const std::string& item, double* delay) {
+  auto trial = std::make_shared<int>(0);  // the trials shown so far, repeats included
+  o.autopilot = [p, obs, z, rng, trial, model, full_rt, seed, index](
+                    const std::string& kind, bool a_left, const std::string& item, double* delay) {
     *delay = 0.05;
     if (kind == "trial") {
       size_t k = 0;
       while (k < p.pairs.size() && p.pairs[k].expression != item) ++k;
-      const bool chose_a =
-          rng->Uniform() < simulate::PreferA(model, obs, k < z.size() ? z[k] : 0.0);
-      *delay = full_rt ? std::max(0.2, rng->Normal(model.rt_mu, model.rt_sigma) -
-                                           model.rt_tau * std::log(1 - rng->Uniform()))
-                       : std::min(0.4, 0.15 - 0.1 * std::log(1 - rng->Uniform()));
-      return (chose_a == a_left) ? p.key_left : p.key_right;
+      // The data-only simulation's observer: the same choice, side bias and reaction time.
+      const simulate::SimulatedResponse r = simulate::DrawResponse(
+          model, obs, k < z.size() ? z[k] : 0.0, a_left, seed, index, ++*trial);
+      *delay = full_rt ? r.rt_s : std::min(0.4, 0.15 - 0.1 * std::log(1 - rng->Uniform()));
+      return r.left ? p.key_left : p.key_right;
     }
     if (kind == "question") {
       if (item == "gender") return std::string(obs.male ? "2" : "1");

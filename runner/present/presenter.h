@@ -72,9 +72,13 @@ struct SessionSummary {
   std::vector<std::string> warnings;
 };
 
-// Runs (or resumes) the participant's session. Throws InputError for no display, a
-// finished participant (unless allowed), or a "vsync" timing policy without vsync; a
-// refused session stores nothing.
+// Runs (or resumes) the participant's session.
+// Inputs: a protocol with its pairs resolved (every movie the same size); the study's
+// store; the options.
+// Outputs: the session's trials, answers and timing in `store` (one committed
+// transaction per trial), and the summary. Throws InputError for no display, a finished
+// participant (unless allowed), or a "vsync" timing policy without vsync; a refused
+// session stores nothing.
 SessionSummary RunSession(const protocol::Protocol& protocol, store::StudyStore& store,
                           const SessionOptions& options);
 

@@ -29,6 +29,27 @@ double PreferA(const ObserverModel& m, const Observer& o, double z) {
   return m.lapse / 2 + (1 - m.lapse) / (1 + std::exp(-logit));
 }
 
+std::string SimulatedParticipantId(int index, int count) {
+  char id[16];
+  std::snprintf(id, sizeof id, count > 99 ? "S%03d" : "S%02d", index);
+  return id;
+}
+
+SimulatedResponse DrawResponse(const ObserverModel& m, const Observer& o, double z, bool a_left,
+                               uint64_t seed, int index, int trial) {
+  const double pa = PreferA(m, o, z);
+  // P(press left) from P(A) and the side of A, shifted by the side bias.
+  const double pl_raw = a_left ? pa : 1 - pa;
+  const double pl = 1 / (1 + std::exp(-(std::log(pl_raw / (1 - pl_raw)) + o.side)));
+  Random rng(seed * 1000003ull + static_cast<uint64_t>(index) * 7919ull +
+             static_cast<uint64_t>(trial) * 104729ull);
+  SimulatedResponse r;
+  r.left = rng.Uniform() < pl;
+  const double rt = rng.Normal(m.rt_mu, m.rt_sigma) - m.rt_tau * std::log(1 - rng.Uniform());
+  r.rt_s = std::max(0.2, rt);
+  return r;
+}
+
 std::vector<double> StandardisedHeadSpeeds(const protocol::Protocol& p) {
   // A pair whose expression has no head speed in the manifest counts as 0 mm/s.
   std::map<std::string, double> speed;
@@ -54,8 +75,7 @@ SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store
   SimulationSummary sum;
   double chose = 0;
   for (int i = 1; i <= n; ++i) {
-    char id[16];
-    std::snprintf(id, sizeof id, n > 99 ? "S%03d" : "S%02d", i);
+    const std::string id = SimulatedParticipantId(i, n);
     if (store.IsFinished(id)) continue;
     const Observer o = DrawObserver(m, seed, i);
     const auto plan = schedule::MakeSchedule(p, id);
@@ -64,22 +84,10 @@ SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store
         store.StartSession(id, {"simulated", "none (data-only)", "simulated", kVersion, 0});
     for (int t = store.FirstUnanswered(id); t <= static_cast<int>(plan.size()); ++t) {
       const auto& tr = plan[t - 1];
-      const double z = z_of[tr.expression];
-      const double pa = PreferA(m, o, z);
-      // P(press left) from P(A) and the side of A, shifted by the side bias.
-      const double pl_raw = tr.a_left ? pa : 1 - pa;
-      const double pl = 1 / (1 + std::exp(-(std::log(pl_raw / (1 - pl_raw)) + o.side)));
-      // Each trial draws from its own stream, so a resumed session gives the same data as
-      // an uninterrupted one.
-      Random trial_rng(seed * 1000003ull + static_cast<uint64_t>(i) * 7919ull +
-                       static_cast<uint64_t>(t) * 104729ull);
-      const bool left = trial_rng.Uniform() < pl;
-      const bool a = left == tr.a_left;
-      double rt =
-          trial_rng.Normal(m.rt_mu, m.rt_sigma) - m.rt_tau * std::log(1 - trial_rng.Uniform());
-      rt = std::max(0.2, rt);
-      store.RecordTrial(
-          session, {id, tr.expression, tr.block, tr.index, tr.a_left, left, a ? 1 : 0, rt, 0, 0});
+      const SimulatedResponse r = DrawResponse(m, o, z_of[tr.expression], tr.a_left, seed, i, t);
+      const bool a = r.left == tr.a_left;
+      store.RecordTrial(session, {id, tr.expression, tr.block, tr.index, tr.a_left, r.left,
+                                  a ? 1 : 0, r.rt_s, 0, 0});
       chose += a, ++sum.trials;
     }
     store.SaveAnswers(id, {{"gender", o.male ? "male" : "female"},

@@ -44,6 +44,21 @@ std::vector<double> StandardisedHeadSpeeds(const protocol::Protocol& protocol);
 // P(choose A) for `observer` and an expression whose standardised head speed is `z`.
 double PreferA(const ObserverModel& model, const Observer& observer, double z);
 
+// The id of simulated participant `index` (from 1) of `count`: S01 ... S99, or S001 ...
+// when there are more than 99.
+std::string SimulatedParticipantId(int index, int count);
+
+// One simulated response to trial `trial` (from 1) of participant `index`: the key side,
+// from P(A) at standardised head speed `z` and the side of A, shifted by the observer's
+// side bias; and the reaction time, s (ex-Gaussian, at least 0.2). Each trial draws from
+// its own stream, so a resumed session gives the same data as an uninterrupted one.
+struct SimulatedResponse {
+  bool left = false;
+  double rt_s = 0;
+};
+SimulatedResponse DrawResponse(const ObserverModel& model, const Observer& observer, double z,
+                               bool a_left, uint64_t seed, int index, int trial);
+
 struct SimulationSummary {
   int participants = 0, trials = 0;
   double mean_preference = 0;

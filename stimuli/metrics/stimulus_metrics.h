@@ -7,16 +7,21 @@
 
 namespace facestudy::metrics {
 
-// Average speed (mm/s) of the rigid head motion: the length of the path of the face
-// centre (the translation of each per-frame model-frame motion), divided by the duration.
-// The path is smoothed over +-smooth_frames first so that alignment jitter (about
-// 0.1 mm per frame at 120 Hz) does not add length that no head travelled.
+// Shapes are rows x columns: V vertices, F frames, W x H pixels. Units: mm, s, Hz.
+
+// Average speed of the rigid head motion.
+// Inputs: motion, F model-frame motions since frame 0 (retarget::ModelHeadMotion, mm);
+// rate_hz, their rate; smooth_frames, the half-width of a moving average.
+// Outputs: the length of the path of the face centre (each motion's translation),
+// smoothed over +-smooth_frames first so that alignment jitter (about 0.1 mm per frame at
+// 120 Hz) adds no length that no head travelled, divided by the duration F / rate_hz;
+// mm/s. 0 for fewer than 2 frames.
 double HeadSpeedMmPerS(const std::vector<Eigen::Isometry3d>& motion, double rate_hz,
                        int smooth_frames = 4);
 
-// Accumulates the mesh difference between techniques A and B: per time step, the mean
-// over vertices of |(A - neutral) - (B - neutral)| (rigid motion excluded), averaged over
-// time steps by Mean().
+// The mesh difference between techniques A and B. Add takes the two meshes of one time
+// step (3 x V each, mm, the same neutral, rigid motion excluded) and Mean() gives the mean
+// over time steps of the mean over vertices of |A - B|, mm.
 class MeshDifference {
  public:
   void Add(const Eigen::Matrix3Xf& a, const Eigen::Matrix3Xf& b);

@@ -3,11 +3,14 @@
 // is decomposed with techniques A and B, retargeted onto the scan model with the recorded
 // head motion, rendered offscreen with motion blur (each 30 Hz frame averages its four
 // 120 Hz sub-frames), encoded as H.264 MP4 and measured. Writes into one folder:
-//   manifest.json                     expressions, movies, fps, duration, head speed, mesh
-//   difference, residuals <stem>_A.mp4, <stem>_B.mp4        480 x 640, 30 fps, yuv420p, faststart
-//   weights/<stem>_A.csv, _B.csv      the weights, head pose per frame (*_head_pose.csv)
-//   pictures/contact_sheet.png        the scan actor's neutral face and every AU at its peak
-//   pictures/<stem>_A_filmstrip.png   eight frames of each movie
+//   manifest.json                    expressions, movies, fps, duration, head speed, mesh
+//                                    difference, residuals (facestudy/formats)
+//   <stem>_A.mp4, <stem>_B.mp4       480 x 640, 30 fps, yuv420p, faststart
+//   weights/<stem>_A.csv, _B.csv     the weights; the head pose per frame (*_head_pose.csv)
+//   gltf/<stem>_A.glb, _B.glb        mesh, morph targets, weight and head animation
+//   pictures/contact_sheet.png       the scan actor's neutral face and every AU at its peak
+//   pictures/<stem>_A_filmstrip.png  eight frames of each movie
+// The parts: movie_jobs (the render workers), pictures (contact sheets, textures).
 
 #include <filesystem>
 #include <functional>
@@ -32,8 +35,8 @@ struct StimulusSetOptions {
   // fixed pipeline of the paper's time did; on the subdivided face (triangles of about
   // 2 pixels) it is 61 dB from per pixel and 1.2x faster on llvmpipe (bench/render_bench).
   bool per_pixel_lighting = false;
-  int render_threads =
-      0;  // movies rendered at once, each with its own context; 0: one per two cores (max 4)
+  // Movies rendered at once, each with its own context; 0: one per two cores (at most 4).
+  int render_threads = 0;
   bool quiet = false;
   std::string plot_expression = "Happy";  // whose decompositions the summary keeps
 };
