@@ -23,13 +23,15 @@ add_executable(stimuli_tests
   stimuli/mocap/trc_test.cpp
   stimuli/mocap/marker_csv_test.cpp
   stimuli/model/obj_test.cpp
+  stimuli/model/gltf_export_test.cpp
   stimuli/actors/actors_test.cpp
   stimuli/solve/bounded_least_squares_test.cpp
   stimuli/solve/alignment_test.cpp
   stimuli/solve/evaluate_test.cpp
   stimuli/retarget/retarget_test.cpp
   stimuli/metrics/stimulus_metrics_test.cpp)
-target_link_libraries(stimuli_tests PRIVATE facestudy_stimuli_core facestudy_warnings GTest::gtest_main)
+target_link_libraries(stimuli_tests PRIVATE facestudy_stimuli_core facestudy_warnings GTest::gtest_main
+                      nlohmann_json::nlohmann_json)
 target_compile_definitions(stimuli_tests PRIVATE FACESTUDY_SHARED_DIR="${FACESTUDY_SHARED_DIR}")
 gtest_discover_tests(stimuli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
@@ -39,11 +41,13 @@ gtest_discover_tests(media_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${
 
 add_executable(analysis_tests
   analysis/stats_test.cpp
-  analysis/study_test.cpp)
-target_link_libraries(analysis_tests PRIVATE facestudy_analysis facestudy_warnings GTest::gtest_main)
+  analysis/study_test.cpp
+  analysis/line_plot_test.cpp)
+target_link_libraries(analysis_tests PRIVATE facestudy_analysis facestudy_warnings GTest::gtest_main
+                      PkgConfig::CAIRO)
 gtest_discover_tests(analysis_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
-add_executable(runner_tests runner/runner_test.cpp)
+add_executable(runner_tests runner/runner_test.cpp runner/simulate/power_test.cpp)
 target_link_libraries(runner_tests PRIVATE facestudy_runner facestudy_warnings GTest::gtest_main
                       SQLite::SQLite3)
 target_compile_definitions(runner_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
