@@ -29,10 +29,8 @@ int IndexOf(const std::vector<std::string>& v, const std::string& s) {
   return it == v.end() ? -1 : static_cast<int>(it - v.begin());
 }
 
-}  // namespace
-
-StudyResults AnalyzeStudy(const StudyTables& tables, const StudyAnalysisOptions& options) {
-  StudyResults R;
+// The participants and expressions in their orders, and the blocks.
+void Order(const StudyTables& tables, StudyResults& R) {
   R.notes = tables.notes;
   R.figure5 = tables.figure5;
   // Expressions in the metrics' order when given, then in order of appearance.
@@ -52,22 +50,31 @@ StudyResults AnalyzeStudy(const StudyTables& tables, const StudyAnalysisOptions&
     if (IndexOf(ordered, e) < 0) ordered.push_back(e);
   R.expressions = ordered;
   R.blocks.assign(blocks.begin(), blocks.end());
-  const int P = static_cast<int>(R.participants.size()), E = static_cast<int>(R.expressions.size()),
-            B = static_cast<int>(R.blocks.size());
+  const int P = static_cast<int>(R.participants.size());
   if (P < 2)
     throw InputError("trials", 0, "need at least 2 participants, found " + std::to_string(P));
+}
 
-  // Per block and per side.
-  Eigen::MatrixXd bchosen = Eigen::MatrixXd::Zero(E * B, P),
-                  bcount = Eigen::MatrixXd::Zero(E * B, P);
+// Trials counted per expression, block and participant, and per participant's side.
+struct Tallies {
+  Eigen::MatrixXd bchosen, bcount;                  // E*B x P
   std::map<std::string, std::pair<int, int>> left;  // participant -> (left responses, n)
-  for (const auto& t : tables.trials) {
-    const int p = IndexOf(R.participants, t.participant), e = IndexOf(R.expressions, t.expression);
-    const int b = static_cast<int>(std::lower_bound(R.blocks.begin(), R.blocks.end(), t.block) -
+};
+
+Tallies Tally(const StudyTables& tables, StudyResults& R) {
+  [[maybe_unused]] const int P = static_cast<int>(R.participants.size()),
+                             E = static_cast<int>(R.expressions.size()),
+                             B = static_cast<int>(R.blocks.size());
+  Tallies t;
+  t.bchosen = Eigen::MatrixXd::Zero(E * B, P), t.bcount = Eigen::MatrixXd::Zero(E * B, P);
+  for (const auto& tr : tables.trials) {
+    const int p = IndexOf(R.participants, tr.participant),
+              e = IndexOf(R.expressions, tr.expression);
+    const int b = static_cast<int>(std::lower_bound(R.blocks.begin(), R.blocks.end(), tr.block) -
                                    R.blocks.begin());
-    bchosen(e * B + b, p) += t.chose_a, bcount(e * B + b, p) += 1;
-    auto& l = left[t.participant];
-    l.first += t.response_left, l.second += 1;
+    t.bchosen(e * B + b, p) += tr.chose_a, t.bcount(e * B + b, p) += 1;
+    auto& l = t.left[tr.participant];
+    l.first += tr.response_left, l.second += 1;
   }
   // The scores as the export writes them: one computation for both.
   const formats::PreferenceScores scores =
@@ -77,6 +84,13 @@ StudyResults AnalyzeStudy(const StudyTables& tables, const StudyAnalysisOptions&
     for (int e = 0; e < E; ++e)
       R.preference(p, e) = scores.score[static_cast<size_t>(p)][static_cast<size_t>(e)];
 
+  return t;
+}
+
+void TestExpressions(const StudyAnalysisOptions& options, StudyResults& R) {
+  [[maybe_unused]] const int P = static_cast<int>(R.participants.size()),
+                             E = static_cast<int>(R.expressions.size()),
+                             B = static_cast<int>(R.blocks.size());
   // Per-expression one-tailed t tests against chance.
   std::vector<double> pvals;
   double overall = 0;
@@ -99,7 +113,12 @@ StudyResults AnalyzeStudy(const StudyTables& tables, const StudyAnalysisOptions&
   R.overall_mean = overall_n ? overall / overall_n : std::nan("");
   const std::vector<double> holm = stats::Holm(pvals);
   for (int e = 0; e < E; ++e) R.per_expression[e].p_holm = holm[e];
+}
 
+void TestRepeatedMeasures(StudyResults& R) {
+  [[maybe_unused]] const int P = static_cast<int>(R.participants.size()),
+                             E = static_cast<int>(R.expressions.size()),
+                             B = static_cast<int>(R.blocks.size());
   // Repeated-measures ANOVA over complete participants.
   std::vector<int> complete;
   for (int p = 0; p < P; ++p) {
@@ -121,7 +140,12 @@ StudyResults AnalyzeStudy(const StudyTables& tables, const StudyAnalysisOptions&
     R.rm_anova = stats::RepeatedMeasuresAnova(Y);
   else
     R.notes.push_back("repeated-measures ANOVA needs 2 complete participants and 2 expressions");
+}
 
+void Correlate(const StudyTables& tables, StudyResults& R) {
+  [[maybe_unused]] const int P = static_cast<int>(R.participants.size()),
+                             E = static_cast<int>(R.expressions.size()),
+                             B = static_cast<int>(R.blocks.size());
   R.head_speed_mm_s.assign(E, std::nan(""));
   for (int e = 0; e < E; ++e)
     for (const auto& m : tables.metrics)
@@ -177,7 +201,12 @@ StudyResults AnalyzeStudy(const StudyTables& tables, const StudyAnalysisOptions&
     for (int k = 0; k < 4; ++k) add_corr("male", kExperienceColumns[k], male, exps[k]);
     for (int k = 0; k < 4; ++k) add_corr(kExperienceColumns[k], "preference", exps[k], ppref);
   }
+}
 
+void TestBlocksAndSides(const Tallies& t, StudyResults& R) {
+  [[maybe_unused]] const int P = static_cast<int>(R.participants.size()),
+                             E = static_cast<int>(R.expressions.size()),
+                             B = static_cast<int>(R.blocks.size());
   // Learning across blocks: mean preference per expression and block, linear trend with
   // expressions as the repeated unit.
   R.block_means = Eigen::MatrixXd::Constant(E, B, std::nan(""));
@@ -186,7 +215,7 @@ StudyResults AnalyzeStudy(const StudyTables& tables, const StudyAnalysisOptions&
       double s = 0;
       int n = 0;
       for (int p = 0; p < P; ++p)
-        if (bcount(e * B + b, p) > 0) s += bchosen(e * B + b, p) / bcount(e * B + b, p), ++n;
+        if (t.bcount(e * B + b, p) > 0) s += t.bchosen(e * B + b, p) / t.bcount(e * B + b, p), ++n;
       if (n) R.block_means(e, b) = s / n;
     }
   if (B >= 2 && !R.block_means.hasNaN())
@@ -197,14 +226,20 @@ StudyResults AnalyzeStudy(const StudyTables& tables, const StudyAnalysisOptions&
   // Side bias: does a participant press one side more often than chance?
   std::vector<double> sp;
   for (const auto& name : R.participants) {
-    const auto& l = left[name];
+    const auto& l = t.left.at(name);
     SideBias s{name, l.first, l.second, stats::BinomialTestTwoSided(l.first, l.second), 1};
     R.side_bias.push_back(s);
     sp.push_back(s.p);
   }
   const auto sh = stats::Holm(sp);
   for (size_t i = 0; i < R.side_bias.size(); ++i) R.side_bias[i].p_holm = sh[i];
+}
 
+void FitMixedModel(const StudyTables& tables, const StudyAnalysisOptions& options,
+                   StudyResults& R) {
+  [[maybe_unused]] const int P = static_cast<int>(R.participants.size()),
+                             E = static_cast<int>(R.expressions.size()),
+                             B = static_cast<int>(R.blocks.size());
   // Trial-level logistic mixed model: random intercepts for participants and expressions.
   if (options.mixed_model && E >= 2) {
     stats::GlmmData d;
@@ -218,7 +253,12 @@ StudyResults AnalyzeStudy(const StudyTables& tables, const StudyAnalysisOptions&
     }
     R.glmm = stats::FitLogisticGlmm(d);
   }
+}
 
+void ComparePaper(StudyResults& R) {
+  [[maybe_unused]] const int P = static_cast<int>(R.participants.size()),
+                             E = static_cast<int>(R.expressions.size()),
+                             B = static_cast<int>(R.blocks.size());
   // The paper's statistics beside ours.
   int sig = 0;
   for (const auto& e : R.per_expression) sig += e.significant;
@@ -252,6 +292,20 @@ StudyResults AnalyzeStudy(const StudyTables& tables, const StudyAnalysisOptions&
                                         ") = " + Fmt("%.3f", R.block_trend.F) +
                                         ", p = " + Fmt("%.3g", R.block_trend.p)
                                   : "one block only"});
+}
+
+}  // namespace
+
+StudyResults AnalyzeStudy(const StudyTables& tables, const StudyAnalysisOptions& options) {
+  StudyResults R;
+  Order(tables, R);
+  const Tallies t = Tally(tables, R);
+  TestExpressions(options, R);
+  TestRepeatedMeasures(R);
+  Correlate(tables, R);
+  TestBlocksAndSides(t, R);
+  FitMixedModel(tables, options, R);
+  ComparePaper(R);
   return R;
 }
 

@@ -2,6 +2,7 @@
 
 #include <toml++/toml.h>
 #include <fstream>
+#include <limits>
 #include <set>
 
 #include "facestudy/common/input_error.h"
@@ -50,39 +51,43 @@ T Get(const toml::table& t, const std::string& file, const char* key, T fallback
   } else if constexpr (std::is_same_v<T, bool>) {
     if (n->is_boolean()) return *n->value<bool>();
   } else if constexpr (std::is_integral_v<T>) {
-    if (n->is_integer()) return static_cast<T>(*n->value<int64_t>());
+    if (n->is_integer()) {
+      const int64_t v = *n->value<int64_t>();
+      if (v < std::numeric_limits<T>::min() || v > std::numeric_limits<T>::max())
+        throw InputError(file, Line(*n),
+                         std::string("'") + key + "' = " + std::to_string(v) + " is out of range");
+      return static_cast<T>(v);
+    }
   } else {
     if (n->is_string()) return *n->value<std::string>();
   }
   throw InputError(file, Line(*n), std::string("'") + key + "' has the wrong type");
 }
 
-}  // namespace
+constexpr int kMaxBlocks = 1000;  // 1000 blocks of 12 pairs: 12,000 trials
+constexpr int kMaxRateHz = 1000;  // refresh and movie rates
 
-Protocol ReadProtocol(const fs::path& path) {
-  const std::string file = path.string();
-  toml::table root;
-  try {
-    root = toml::parse_file(file);
-  } catch (const toml::parse_error& e) {
-    throw InputError(file, static_cast<int>(e.source().begin.line), std::string(e.description()));
-  }
-  Protocol p;
-  p.file = path;
-  OnlyKeys(root, file, "the protocol",
-           {"study", "pairs", "keys", "display", "timing", "instructions", "questionnaire"});
+// [study]: name, stimuli (relative to the protocol file), blocks (even), seed.
+void ReadStudy(const toml::table& root, const std::string& file, const fs::path& path,
+               Protocol& p) {
   const toml::table& study = Table(root, file, "study", true);
   OnlyKeys(study, file, "[study]", {"name", "stimuli", "blocks", "seed"});
   p.name = Get<std::string>(study, file, "name", "", true);
   p.stimuli = path.parent_path() / Get<std::string>(study, file, "stimuli", "../results/stimuli");
   p.blocks = Get<int>(study, file, "blocks", 1, true);
   p.seed = Get<long long>(study, file, "seed", 1);
-  if (p.blocks < 1) throw InputError(file, Line(*study.get("blocks")), "blocks must be at least 1");
+  if (p.blocks < 1 || p.blocks > kMaxBlocks)
+    throw InputError(file, Line(*study.get("blocks")),
+                     "blocks must be 1 to " + std::to_string(kMaxBlocks));
   if (p.blocks % 2 != 0)
     throw InputError(
         file, Line(*study.get("blocks")),
         "pairs cannot be counterbalanced over " + std::to_string(p.blocks) +
             " blocks: A must be on the left in exactly half of them (use an even number)");
+}
+
+// [pairs]: from_manifest, or the expressions by name.
+void ReadPairs(const toml::table& root, const std::string& file, Protocol& p) {
   const toml::table& pairs = Table(root, file, "pairs", true);
   OnlyKeys(pairs, file, "[pairs]", {"from_manifest", "expressions"});
   p.pairs_from_manifest = Get<bool>(pairs, file, "from_manifest", false);
@@ -95,6 +100,10 @@ Protocol ReadProtocol(const fs::path& path) {
   }
   if (!p.pairs_from_manifest && p.expressions.empty())
     throw InputError(file, Line(pairs), "no pairs: set from_manifest = true or list expressions");
+}
+
+// [keys]: left and right, key names (runner/input/keys.h), not the same.
+void ReadKeys(const toml::table& root, const std::string& file, Protocol& p) {
   const toml::table& keys = Table(root, file, "keys", false);
   OnlyKeys(keys, file, "[keys]", {"left", "right"});
   p.key_left = Get<std::string>(keys, file, "left", "LEFT");
@@ -107,6 +116,10 @@ Protocol ReadProtocol(const fs::path& path) {
   if (p.key_left == p.key_right)
     throw InputError(file, keys.get("right") ? Line(*keys.get("right")) : 0,
                      "left and right are both " + p.key_left + ": every answer would be one side");
+}
+
+// [display]: refresh rate (a multiple of the movie rate), full screen, background, size.
+void ReadDisplay(const toml::table& root, const std::string& file, Protocol& p) {
   const toml::table& display = Table(root, file, "display", false);
   OnlyKeys(display, file, "[display]",
            {"refresh_hz", "movie_fps", "fullscreen", "background", "pair_width_deg",
@@ -126,6 +139,9 @@ Protocol ReadProtocol(const fs::path& path) {
   if ((p.pair_width_deg > 0) != (p.viewing_distance_cm > 0))
     throw InputError(file, Line(display),
                      "pair_width_deg and viewing_distance_cm go together: give both or neither");
+  if (p.refresh_hz > kMaxRateHz || p.movie_fps > kMaxRateHz)
+    throw InputError(file, Line(display),
+                     "refresh_hz and movie_fps must be at most " + std::to_string(kMaxRateHz));
   if (p.movie_fps <= 0 || p.refresh_hz <= 0 || p.refresh_hz % p.movie_fps != 0)
     throw InputError(file,
                      display.get("refresh_hz") ? Line(*display.get("refresh_hz")) : Line(display),
@@ -142,6 +158,10 @@ Protocol ReadProtocol(const fs::path& path) {
       p.background[i] = *v;
     }
   }
+}
+
+// [timing] and [instructions].
+void ReadTimingAndInstructions(const toml::table& root, const std::string& file, Protocol& p) {
   const toml::table& timing = Table(root, file, "timing", false);
   OnlyKeys(timing, file, "[timing]", {"policy", "repeat_dropped_trials"});
   p.timing_policy = Get<std::string>(timing, file, "policy", "paced-ok");
@@ -153,6 +173,10 @@ Protocol ReadProtocol(const fs::path& path) {
   p.instructions_start = Get<std::string>(ins, file, "start", "");
   p.instructions_block_break = Get<std::string>(ins, file, "block_break", "");
   p.instructions_end = Get<std::string>(ins, file, "end", "");
+}
+
+// [[questionnaire]]: id, prompt, type (choice, number, scale), options.
+void ReadQuestionnaire(const toml::table& root, const std::string& file, Protocol& p) {
   if (const toml::node* q = root.get("questionnaire")) {
     const toml::array* arr = q->as_array();
     if (!arr)
@@ -176,6 +200,28 @@ Protocol ReadProtocol(const fs::path& path) {
       p.questionnaire.push_back(qi);
     }
   }
+}
+
+}  // namespace
+
+Protocol ReadProtocol(const fs::path& path) {
+  const std::string file = path.string();
+  toml::table root;
+  try {
+    root = toml::parse_file(file);
+  } catch (const toml::parse_error& e) {
+    throw InputError(file, static_cast<int>(e.source().begin.line), std::string(e.description()));
+  }
+  Protocol p;
+  p.file = path;
+  OnlyKeys(root, file, "the protocol",
+           {"study", "pairs", "keys", "display", "timing", "instructions", "questionnaire"});
+  ReadStudy(root, file, path, p);
+  ReadPairs(root, file, p);
+  ReadKeys(root, file, p);
+  ReadDisplay(root, file, p);
+  ReadTimingAndInstructions(root, file, p);
+  ReadQuestionnaire(root, file, p);
   return p;
 }
 

@@ -59,14 +59,11 @@ class Builder {
 void Put32(std::string& s, uint32_t v) {
   s.append(reinterpret_cast<const char*>(&v), 4);
 }
-}  // namespace
+constexpr float kMetre = 0.001f;  // mm -> m
 
-void WriteGlb(const std::filesystem::path& path, const TriangleMesh& m,
-              const std::vector<std::string>& names, const std::vector<Eigen::Matrix3Xf>& deltas,
-              const GltfAnimation& anim, const std::string& texture_png, const std::string& name) {
-  constexpr float kMetre = 0.001f;
+// The primitive: positions (m), normals, UVs and indices of `m`, and the morph targets.
+json Primitive(Builder& b, const TriangleMesh& m, const std::vector<Eigen::Matrix3Xf>& deltas) {
   const int nv = m.vertex_count();
-  Builder b;
   std::vector<float> pos(3 * static_cast<size_t>(nv)), nrm(3 * static_cast<size_t>(nv), 0.0f),
       uv(2 * static_cast<size_t>(nv), 0.5f);
   for (int i = 0; i < nv; ++i)
@@ -107,14 +104,11 @@ void WriteGlb(const std::filesystem::path& path, const TriangleMesh& m,
     targets.push_back({{"POSITION", b.Floats(t, 3, "VEC3", true, kArrayBuffer)}});
   }
   if (!targets.empty()) prim["targets"] = targets;
-  json mesh = {{"name", name}, {"primitives", {prim}}, {"extras", {{"targetNames", names}}}};
-  mesh["weights"] = std::vector<float>(deltas.size(), 0.0f);
-  json doc;
-  doc["asset"] = {{"version", "2.0"}, {"generator", "facestudy"}};
-  doc["scene"] = 0;
-  doc["scenes"] = {{{"nodes", {0}}}};
-  doc["nodes"] = {{{"name", name}, {"mesh", 0}}};
-  doc["meshes"] = {mesh};
+  return prim;
+}
+
+// The skin material, with the texture (PNG bytes, may be empty) as its base colour.
+void AddMaterial(json& doc, Builder& b, const std::string& texture_png) {
   json material = {{"name", "skin"},
                    {"alphaMode", "BLEND"},
                    {"doubleSided", true},
@@ -128,6 +122,10 @@ void WriteGlb(const std::filesystem::path& path, const TriangleMesh& m,
   }
   doc["materials"] = {material};
   doc["meshes"][0]["primitives"][0]["material"] = 0;
+}
+
+// The weights and head animations of the mesh node.
+void AddAnimation(json& doc, Builder& b, const GltfAnimation& anim, const std::string& name) {
   const size_t n = anim.times_s.size();
   if (n > 0) {
     std::vector<float> times(n);
@@ -168,6 +166,10 @@ void WriteGlb(const std::filesystem::path& path, const TriangleMesh& m,
     }
     doc["animations"] = {{{"name", name}, {"samplers", samplers}, {"channels", channels}}};
   }
+}
+
+// The GLB container: header, JSON chunk and BIN chunk, each padded to 4 bytes.
+std::string Container(json& doc, Builder& b) {
   while (b.bin.size() % 4) b.bin.push_back('\0');
   doc["buffers"] = {{{"byteLength", b.bin.size()}}};
   doc["bufferViews"] = b.views;
@@ -184,7 +186,27 @@ void WriteGlb(const std::filesystem::path& path, const TriangleMesh& m,
   Put32(glb, static_cast<uint32_t>(b.bin.size()));
   Put32(glb, 0x004E4942);  // "BIN\0"
   glb += b.bin;
-  WriteFileAtomically(path, glb);
+  return glb;
+}
+
+}  // namespace
+
+void WriteGlb(const std::filesystem::path& path, const TriangleMesh& m,
+              const std::vector<std::string>& names, const std::vector<Eigen::Matrix3Xf>& deltas,
+              const GltfAnimation& anim, const std::string& texture_png, const std::string& name) {
+  Builder b;
+  json prim = Primitive(b, m, deltas);
+  json mesh = {{"name", name}, {"primitives", {prim}}, {"extras", {{"targetNames", names}}}};
+  mesh["weights"] = std::vector<float>(deltas.size(), 0.0f);
+  json doc;
+  doc["asset"] = {{"version", "2.0"}, {"generator", "facestudy"}};
+  doc["scene"] = 0;
+  doc["scenes"] = {{{"nodes", {0}}}};
+  doc["nodes"] = {{{"name", name}, {"mesh", 0}}};
+  doc["meshes"] = {mesh};
+  AddMaterial(doc, b, texture_png);
+  AddAnimation(doc, b, anim, name);
+  WriteFileAtomically(path, Container(doc, b));
 }
 
 }  // namespace facestudy::model

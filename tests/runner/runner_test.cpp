@@ -88,6 +88,13 @@ TEST_F(ProtocolTest, BadProtocolsNameTheLine) {
   std::string ratio = kProtocol;
   ratio.replace(ratio.find("refresh_hz = 90"), 15, "refresh_hz = 75");
   expect(ratio, 10, "refresh_hz 75 is not an integer multiple of movie_fps 30");
+  // Numbers that size work have limits, and a value never wraps.
+  std::string many = kProtocol;
+  many.replace(many.find("blocks = 6"), 10, "blocks = 2000000000");
+  expect(many, 3, "blocks must be 1 to 1000");
+  std::string huge = kProtocol;
+  huge.replace(huge.find("refresh_hz = 90"), 15, "refresh_hz = 3000000000");
+  expect(huge, 10, "'refresh_hz' = 3000000000 is out of range");
   std::string odd = kProtocol;
   odd.replace(odd.find("blocks = 6"), 10, "blocks = 5");
   expect(odd, 3, "cannot be counterbalanced over 5 blocks");
