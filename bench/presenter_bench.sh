@@ -2,7 +2,7 @@
 # The presenter's timing benchmark (the runner issue's figures): one full curio2006
 # session (72 trials, 90 Hz, paced: Xvfb has no vsync) of a simulated participant in the
 # real window on a fresh Xvfb, answering at the observer model's reaction times (about
-# 2.5 minutes), then, from the study database: dropped frames over the
+# 2.5 minutes), then, from the study database: dropped refreshes over the
 # session (target 0), trials repeated for drops, and the work per refresh (texture
 # upload + draw + swap call, without the pacing wait; target under 2 ms), median of the
 # trials' medians and the worst refresh. Keep the machine otherwise idle. By default the
@@ -47,7 +47,7 @@ repeats = db.execute("SELECT COUNT(*) FROM planned_trials WHERE repeat_of IS NOT
 print(f"timing {mode}, timestamps: {source}, pair shown at {deg:.1f} deg, presenter scheduling: {sched}, "
       f"back buffer {back}")
 print(f"trials shown {len(rows)} (of them repeats {repeats}), refreshes {sum(r[0] for r in rows)}, "
-      f"dropped frames {sum(r[1] for r in rows)} (target 0), decoder underruns {sum(r[5] for r in rows)}")
+      f"dropped refreshes {sum(r[1] for r in rows)} (target 0), decoder underruns {sum(r[5] for r in rows)}")
 print(f"work per refresh: median of trial medians {statistics.median(r[2] for r in rows):.2f} ms "
       f"(target < 2 ms), worst refresh {max(r[3] for r in rows):.2f} ms, "
       f"longest swap interval {max(r[4] for r in rows):.2f} ms (period {1000 / 90:.2f} ms)")

@@ -9,6 +9,7 @@
 
 #include "runner/present/presenter.h"
 #include "runner/protocol/protocol.h"
+#include "runner/store/study_store.h"
 
 namespace facestudy::cli {
 
@@ -28,6 +29,10 @@ void AddRunCommand(CLI::App& app);
 // --visual, run --simulated and the demo's visual session (study_commands.cpp).
 present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::string& id,
                                         uint64_t seed, int index, bool full_rt = false);
+
+// Records in the study's store what it was run with: the protocol's study name, its
+// stimulus set and protocol file (absolute paths) and the schedules' seed.
+void RecordStudy(store::StudyStore& store, const protocol::Protocol& p);
 
 // Prints a reader's warnings as `facestudy: warning: <file>: <warning>` on stderr.
 void PrintWarnings(const std::string& file, const std::vector<std::string>& warnings);

@@ -55,6 +55,13 @@ class OpenedStudy {
 
 }  // namespace
 
+void RecordStudy(store::StudyStore& s, const protocol::Protocol& p) {
+  s.SetStudyValue("name", p.name);
+  s.SetStudyValue("stimuli", fs::absolute(p.stimuli).string());
+  s.SetStudyValue("protocol", fs::absolute(p.file).string());
+  s.SetStudyValue("seed", std::to_string(p.seed));  // the schedules'
+}
+
 void AddSimulateCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "simulate",
@@ -97,10 +104,7 @@ void AddSimulateCommand(CLI::App& app) {
     protocol::ResolvePairs(p, a->stimuli);
     OpenedStudy opened(a->study);
     store::StudyStore& s = opened.store();
-    s.SetStudyValue("name", p.name);
-    s.SetStudyValue("stimuli", fs::absolute(p.stimuli).string());
-    s.SetStudyValue("protocol", fs::absolute(p.file).string());
-    s.SetStudyValue("seed", std::to_string(p.seed));  // the schedules'
+    RecordStudy(s, p);
     s.SetStudyValue("simulation_seed", std::to_string(a->seed));
     if (a->visual) {
       int trials = 0;
@@ -226,9 +230,7 @@ void AddRunCommand(CLI::App& app) {
     protocol::ResolvePairs(p, a->stimuli);
     OpenedStudy opened(a->study);
     store::StudyStore& s = opened.store();
-    s.SetStudyValue("name", p.name);
-    s.SetStudyValue("stimuli", fs::absolute(p.stimuli).string());
-    s.SetStudyValue("seed", std::to_string(p.seed));
+    RecordStudy(s, p);
     if (s.HasParticipant(a->participant) && !s.IsFinished(a->participant) &&
         s.FirstUnanswered(a->participant) > 1 && !a->resume)
       throw InputError(

@@ -14,78 +14,14 @@
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/text_fields.h"
 
+#include "stimuli/mocap/c3d_codec.h"
+
 namespace facestudy::mocap {
 namespace {
 
-constexpr int kBlock = 512;
-constexpr uint8_t kMagic = 0x50;
-
-// Byte-order and float-format codec for one processor type.
-class Codec {
- public:
-  explicit Codec(C3dProcessor p) : p_(p) {}
-
-  int16_t I16(const uint8_t* b) const {
-    const uint16_t u =
-        p_ == C3dProcessor::kMips ? uint16_t(b[0] << 8 | b[1]) : uint16_t(b[1] << 8 | b[0]);
-    return static_cast<int16_t>(u);
-  }
-  float F32(const uint8_t* b) const {
-    uint8_t le[4] = {0, 0, 0, 0};
-    switch (p_) {
-      case C3dProcessor::kIntel:
-        std::memcpy(le, b, 4);
-        break;
-      case C3dProcessor::kMips:
-        le[0] = b[3], le[1] = b[2], le[2] = b[1], le[3] = b[0];
-        break;
-      case C3dProcessor::kDec:
-        // VAX F-float: the two 16-bit halves are swapped relative to IEEE, and the
-        // exponent bias and hidden-bit position make the value 4x the IEEE reading.
-        le[0] = b[2], le[1] = b[3], le[2] = b[0], le[3] = b[1];
-        if ((le[3] & 0x7f) == 0 && (le[2] & 0x80) == 0) return 0.0f;
-        return LittleFloat(le) / 4.0f;
-    }
-    return LittleFloat(le);
-  }
-  void PutI16(std::string& out, int16_t v) const {
-    const auto u = static_cast<uint16_t>(v);
-    if (p_ == C3dProcessor::kMips) {
-      out.push_back(char(u >> 8)), out.push_back(char(u & 0xff));
-    } else {
-      out.push_back(char(u & 0xff)), out.push_back(char(u >> 8));
-    }
-  }
-  void PutF32(std::string& out, float v) const {
-    if (p_ == C3dProcessor::kDec) v *= 4.0f;
-    uint32_t u;
-    std::memcpy(&u, &v, 4);
-    uint8_t le[4] = {uint8_t(u), uint8_t(u >> 8), uint8_t(u >> 16), uint8_t(u >> 24)};
-    if (p_ == C3dProcessor::kDec && v == 0.0f) std::memset(le, 0, 4);
-    switch (p_) {
-      case C3dProcessor::kIntel:
-        out.append(reinterpret_cast<char*>(le), 4);
-        break;
-      case C3dProcessor::kMips:
-        for (int i = 3; i >= 0; --i) out.push_back(char(le[i]));
-        break;
-      case C3dProcessor::kDec:
-        out.push_back(char(le[2])), out.push_back(char(le[3]));
-        out.push_back(char(le[0])), out.push_back(char(le[1]));
-        break;
-    }
-  }
-
- private:
-  static float LittleFloat(const uint8_t* le) {
-    uint32_t u =
-        uint32_t(le[0]) | uint32_t(le[1]) << 8 | uint32_t(le[2]) << 16 | uint32_t(le[3]) << 24;
-    float f;
-    std::memcpy(&f, &u, 4);
-    return f;
-  }
-  C3dProcessor p_;
-};
+using c3d_detail::Codec;
+using c3d_detail::kBlock;
+using c3d_detail::kMagic;
 
 struct Parameter {
   int type = 0;  // -1 char, 1 byte, 2 int16, 4 float
@@ -113,6 +49,20 @@ class Reader {
     throw InputError(name_, 0, problem, place);
   }
   void Warn(const std::string& w) { info_->warnings.push_back(w); }
+  // Where the samples are and how many.
+  struct Layout {
+    int points = 0, first_frame = 1, analog_per_frame = 0, frames = 0;
+    double rate = 0;         // Hz
+    size_t word_size = 2;    // bytes: 2 (int16) or 4 (float)
+    size_t data_offset = 0;  // bytes
+  };
+  void ReadParameterSection();
+  Layout ReadLayout();
+  std::vector<std::string> ReadLabels(int points);
+  double UnitsToMm();
+  int AnalogWordsPerFrame(int h_analog_per_frame, int h_analog_samples, double rate);
+  int DeclaredFrames(int h_first, int h_last);
+  void WarnDisagree(const std::string& what, double header, double param);
   void ParseParameters(size_t start, int declared_blocks);
   const Parameter* Find(const std::string& group, const std::string& name) const {
     auto it = params_.find(group + ":" + name);
@@ -221,7 +171,8 @@ std::vector<std::string> Reader::Strings(const std::string& group, const std::st
   return out;
 }
 
-MarkerSequence Reader::Read() {
+// The header, the parameter section's start and processor type, and the parameters.
+void Reader::ReadParameterSection() {
   if (size_ < kBlock)
     Fail("", "truncated: " + std::to_string(size_) + " bytes, shorter than the 512-byte header");
   if (b_[1] != kMagic) {
@@ -240,56 +191,12 @@ MarkerSequence Reader::Read() {
   info_->processor = static_cast<C3dProcessor>(proc);
   codec_ = Codec(info_->processor);
   ParseParameters(pstart, b_[pstart + 2]);
+}
 
-  // Header words (1-based word numbers as in the C3D manual).
-  auto word = [&](int w) {
-    return static_cast<int>(static_cast<uint16_t>(codec_.I16(b_ + 2 * (w - 1))));
-  };
-  const int h_points = word(2);
-  const int h_analog_per_frame = word(3);
-  const int h_first = word(4);
-  const int h_last = word(5);
-  const float h_scale = codec_.F32(b_ + 12);
-  const int h_data_start = word(9);
-  const int h_analog_samples = word(10);
-  const float h_rate = codec_.F32(b_ + 20);
-
-  auto warn_disagree = [&](const std::string& what, double header, double param) {
-    std::ostringstream s;
-    s << "header says " << what << " " << header << " but the parameters say " << param;
-    Warn(s.str());
-  };
-
-  int points = h_points;
-  if (auto used = Number("POINT", "USED")) {
-    const int u = static_cast<int>(static_cast<uint16_t>(static_cast<int>(*used)));
-    if (u != h_points) warn_disagree("point count", h_points, u), points = u;
-  }
-  double rate = h_rate;
-  if (auto r = Number("POINT", "RATE"); r && *r > 0) {
-    if (std::abs(*r - h_rate) > 1e-3 * std::max(1.0, *r)) warn_disagree("rate", h_rate, *r);
-    rate = *r;
-  }
-  if (!(rate > 0) || !std::isfinite(rate)) Fail("header", "frame rate is not positive");
-  double scale = h_scale;
-  if (auto s = Number("POINT", "SCALE")) {
-    if (std::abs(*s - h_scale) > 1e-6 * std::max(1.0, std::abs(*s)))
-      warn_disagree("scale", h_scale, *s);
-    scale = *s;
-  }
-  info_->float_data = scale < 0;
-  info_->scale = std::abs(scale);
-  int data_start = h_data_start;
-  if (auto d = Number("POINT", "DATA_START")) {
-    const int ds = static_cast<int>(static_cast<uint16_t>(static_cast<int>(*d)));
-    if (ds != h_data_start) {
-      warn_disagree("data start block", h_data_start, ds);
-      if (ds >= 2) data_start = ds;
-    }
-  }
-  if (data_start < 2) Fail("header", "data section starts at block " + std::to_string(data_start));
-
-  // Analog words per frame: header word 3, or ANALOG:USED x (ANALOG:RATE / POINT:RATE).
+// Where the samples are and how many: the header, reconciled with the parameters (which
+// win where they disagree, with a warning), and the file's real length.
+// Analog words per frame: header word 3, or ANALOG:USED x (ANALOG:RATE / POINT:RATE).
+int Reader::AnalogWordsPerFrame(int h_analog_per_frame, int h_analog_samples, double rate) {
   int analog_per_frame = h_analog_per_frame;
   info_->analog_samples_per_frame = h_analog_samples;
   info_->analog_channels = h_analog_samples > 0 ? h_analog_per_frame / h_analog_samples : 0;
@@ -299,23 +206,24 @@ MarkerSequence Reader::Read() {
     if (auto ar = Number("ANALOG", "RATE"); ar && *ar > 0)
       spf = static_cast<int>(std::lround(*ar / rate));
     if (ch * spf != h_analog_per_frame)
-      warn_disagree("analog samples per frame", h_analog_per_frame, ch * spf);
+      WarnDisagree("analog samples per frame", h_analog_per_frame, ch * spf);
     info_->analog_channels = ch;
     info_->analog_samples_per_frame = spf;
     analog_per_frame = ch * spf;
   }
 
-  const size_t word_size = info_->float_data ? 4 : 2;
-  const size_t frame_bytes =
-      (static_cast<size_t>(points) * 4 + static_cast<size_t>(analog_per_frame)) * word_size;
-  const size_t data_offset = static_cast<size_t>(data_start - 1) * kBlock;
+  return analog_per_frame;
+}
 
+// The frame count the file declares: header words 4-5, POINT:FRAMES, and for files of
+// more than 65535 frames TRIAL:ACTUAL_START_FIELD / ACTUAL_END_FIELD.
+int Reader::DeclaredFrames(int h_first, int h_last) {
   int declared = h_last >= h_first ? h_last - h_first + 1 : 0;
   if (auto pf = Number("POINT", "FRAMES")) {
     int p = static_cast<int>(*pf);
     if (p < 0) p += 65536;  // stored as signed int16 by writers that mean unsigned
     if (p != declared && !(declared == 65535 || p == 65535))
-      warn_disagree("frame count", declared, p);
+      WarnDisagree("frame count", declared, p);
     if (p > declared) declared = p;
   }
   if (auto end_field = Number("TRIAL", "ACTUAL_END_FIELD", 0)) {
@@ -332,6 +240,69 @@ MarkerSequence Reader::Read() {
         declared = static_cast<int>(e - s + 1);
     }
   }
+  return declared;
+}
+
+void Reader::WarnDisagree(const std::string& what, double header, double param) {
+  std::ostringstream s;
+  s << "header says " << what << " " << header << " but the parameters say " << param;
+  Warn(s.str());
+}
+
+Reader::Layout Reader::ReadLayout() {
+  // Header words (1-based word numbers as in the C3D manual).
+  auto word = [&](int w) {
+    return static_cast<int>(static_cast<uint16_t>(codec_.I16(b_ + 2 * (w - 1))));
+  };
+  const int h_points = word(2);
+  const int h_analog_per_frame = word(3);
+  const int h_first = word(4);
+  const int h_last = word(5);
+  const float h_scale = codec_.F32(b_ + 12);
+  const int h_data_start = word(9);
+  const int h_analog_samples = word(10);
+  const float h_rate = codec_.F32(b_ + 20);
+
+  int points = h_points;
+  if (auto used = Number("POINT", "USED")) {
+    const int u = static_cast<int>(static_cast<uint16_t>(static_cast<int>(*used)));
+    if (u != h_points) WarnDisagree("point count", h_points, u), points = u;
+  }
+  double rate = h_rate;
+  if (auto r = Number("POINT", "RATE"); r && *r > 0) {
+    if (std::abs(*r - h_rate) > 1e-3 * std::max(1.0, *r)) WarnDisagree("rate", h_rate, *r);
+    rate = *r;
+  }
+  if (!(rate > 0) || !std::isfinite(rate)) Fail("header", "frame rate is not positive");
+  double scale = h_scale;
+  if (auto s = Number("POINT", "SCALE")) {
+    if (std::abs(*s - h_scale) > 1e-6 * std::max(1.0, std::abs(*s)))
+      WarnDisagree("scale", h_scale, *s);
+    scale = *s;
+  }
+  info_->float_data = scale < 0;
+  info_->scale = std::abs(scale);
+  int data_start = h_data_start;
+  if (auto d = Number("POINT", "DATA_START")) {
+    const int ds = static_cast<int>(static_cast<uint16_t>(static_cast<int>(*d)));
+    if (ds != h_data_start) {
+      WarnDisagree("data start block", h_data_start, ds);
+      if (ds >= 2) data_start = ds;
+    }
+  }
+  if (data_start < 2) Fail("header", "data section starts at block " + std::to_string(data_start));
+
+  const int analog_per_frame = AnalogWordsPerFrame(h_analog_per_frame, h_analog_samples, rate);
+  Layout l;
+  l.first_frame = h_first, l.points = points, l.rate = rate;
+  l.analog_per_frame = analog_per_frame;
+  l.word_size = info_->float_data ? 4 : 2;
+  const size_t frame_bytes =
+      (static_cast<size_t>(points) * 4 + static_cast<size_t>(analog_per_frame)) * l.word_size;
+  const size_t data_offset = static_cast<size_t>(data_start - 1) * kBlock;
+  l.data_offset = data_offset;
+
+  const int declared = DeclaredFrames(h_first, h_last);
   info_->declared_frames = declared;
 
   int frames = declared;
@@ -348,11 +319,12 @@ MarkerSequence Reader::Read() {
       frames = static_cast<int>(held);
     }
   }
+  l.frames = frames;
+  return l;
+}
 
-  MarkerSequence seq;
-  seq.rate_hz = rate;
-  seq.first_frame = h_first;
-
+// POINT:LABELS, LABELS2, ...; M001, M002, ... when a file has none.
+std::vector<std::string> Reader::ReadLabels(int points) {
   std::vector<std::string> labels = Strings("POINT", "LABELS");
   for (int k = 2; static_cast<int>(labels.size()) < points; ++k) {
     auto more = Strings("POINT", "LABELS" + std::to_string(k));
@@ -372,8 +344,12 @@ MarkerSequence Reader::Read() {
     }
   }
   if (static_cast<int>(labels.size()) > points) labels.resize(static_cast<size_t>(points));
-  seq.labels = labels;
 
+  return labels;
+}
+
+// The factor from POINT:UNITS to mm.
+double Reader::UnitsToMm() {
   std::vector<std::string> units = Strings("POINT", "UNITS");
   double to_mm = 1.0;
   info_->units = units.empty() ? "mm" : units[0];
@@ -388,8 +364,21 @@ MarkerSequence Reader::Read() {
       Warn("unknown POINT:UNITS '" + info_->units + "', read as mm");
   }
 
+  return to_mm;
+}
+
+MarkerSequence Reader::Read() {
+  ReadParameterSection();
+  const Layout l = ReadLayout();
+  MarkerSequence seq;
+  seq.rate_hz = l.rate;
+  seq.first_frame = l.first_frame;
+  seq.labels = ReadLabels(l.points);
+  const double to_mm = UnitsToMm();
+  const int frames = l.frames, points = l.points;
+  const size_t word_size = l.word_size;
   seq.Resize(frames);
-  const uint8_t* p = b_ + data_offset;
+  const uint8_t* p = b_ + l.data_offset;
   const double s16 = info_->scale * to_mm;
   for (int f = 0; f < frames; ++f) {
     for (int m = 0; m < points; ++m) {
@@ -406,72 +395,10 @@ MarkerSequence Reader::Read() {
       if (residual < 0 || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) continue;
       seq.at(f, m) = Eigen::Vector3d(x, y, z);
     }
-    p += static_cast<size_t>(analog_per_frame) * word_size;
+    p += static_cast<size_t>(l.analog_per_frame) * word_size;
   }
   return seq;
 }
-
-// Builds the parameter section for SerializeC3d.
-class ParameterWriter {
- public:
-  explicit ParameterWriter(const Codec& c) : c_(c) {}
-  void Group(int id, const std::string& name) {
-    Header(name, -id);
-    c_.PutI16(out_, 3);  // offset: 2 bytes of this word + 1 byte description length
-    out_.push_back(0);
-  }
-  void Int16(int group, const std::string& name, const std::vector<int>& values,
-             bool scalar = true) {
-    std::string data;
-    for (int v : values) c_.PutI16(data, static_cast<int16_t>(v));
-    Param(group, name, 2, scalar ? std::vector<int>{} : std::vector<int>{int(values.size())}, data);
-  }
-  void Float(int group, const std::string& name, float v) {
-    std::string data;
-    c_.PutF32(data, v);
-    Param(group, name, 4, {}, data);
-  }
-  void Chars(int group, const std::string& name, const std::vector<std::string>& values,
-             int width) {
-    std::string data;
-    for (const auto& v : values) {
-      std::string s = v.substr(0, static_cast<size_t>(width));
-      s.resize(static_cast<size_t>(width), ' ');
-      data += s;
-    }
-    std::vector<int> dims{width};
-    if (values.size() != 1 || name == "LABELS" || name == "DESCRIPTIONS")
-      dims.push_back(int(values.size()));
-    Param(group, name, -1, dims, data);
-  }
-  std::string Finish(int* blocks) {
-    out_.push_back(0), out_.push_back(0);  // terminator
-    *blocks = static_cast<int>((out_.size() + 4 + kBlock - 1) / kBlock);
-    return out_;
-  }
-
- private:
-  void Header(const std::string& name, int id) {
-    out_.push_back(static_cast<char>(name.size()));
-    out_.push_back(static_cast<char>(static_cast<int8_t>(id)));
-    out_ += name;
-  }
-  void Param(int group, const std::string& name, int type, const std::vector<int>& dims,
-             const std::string& data) {
-    Header(name, group);
-    // offset from this word to the next entry: 2 (offset) + 1 (type) + 1 (ndims) + dims
-    // + data + 1 (description length)
-    const size_t offset = 2 + 1 + 1 + dims.size() + data.size() + 1;
-    c_.PutI16(out_, static_cast<int16_t>(offset));
-    out_.push_back(static_cast<char>(static_cast<int8_t>(type)));
-    out_.push_back(static_cast<char>(dims.size()));
-    for (int d : dims) out_.push_back(static_cast<char>(d));
-    out_ += data;
-    out_.push_back(0);
-  }
-  const Codec& c_;
-  std::string out_;
-};
 
 }  // namespace
 
@@ -483,101 +410,6 @@ MarkerSequence ParseC3d(std::string_view bytes, const std::string& name, C3dInfo
 
 MarkerSequence ReadC3d(const std::filesystem::path& path, C3dInfo* info) {
   return ParseC3d(ReadWholeFile(path.string()), path.string(), info);
-}
-
-std::string SerializeC3d(const MarkerSequence& seq, const C3dWriteOptions& options) {
-  const Codec c(options.processor);
-  const int points = seq.markers();
-  const int frames = seq.frames();
-  double scale = -1.0;
-  if (!options.float_data) {
-    double maxabs = 0.0;
-    for (Eigen::Index i = 0; i < seq.positions.cols(); ++i)
-      if (!std::isnan(seq.positions(0, i)))
-        maxabs = std::max(maxabs, seq.positions.col(i).cwiseAbs().maxCoeff());
-    scale = options.int16_scale > 0 ? options.int16_scale : std::max(maxabs / 32000.0, 1e-4);
-  }
-  size_t label_width = 4;
-  for (const auto& l : seq.labels) label_width = std::max(label_width, l.size());
-  label_width = std::min<size_t>(label_width, 255);
-
-  // Parameter section; DATA_START depends on its size, so build it twice.
-  auto build = [&](int data_start, int* blocks) {
-    ParameterWriter w(c);
-    w.Group(1, "POINT");
-    w.Int16(1, "USED", {points});
-    w.Int16(1, "FRAMES", {std::min(frames, 32767)});
-    w.Int16(1, "DATA_START", {data_start});
-    w.Float(1, "SCALE", static_cast<float>(scale));
-    w.Float(1, "RATE", static_cast<float>(seq.rate_hz));
-    w.Chars(1, "UNITS", {"mm"}, 2);
-    // Up to 255 labels per LABELS parameter, as the format allows.
-    for (int k = 0; k * 255 < std::max(points, 1); ++k) {
-      std::vector<std::string> chunk(seq.labels.begin() + std::min(points, k * 255),
-                                     seq.labels.begin() + std::min(points, (k + 1) * 255));
-      w.Chars(1, k == 0 ? "LABELS" : "LABELS" + std::to_string(k + 1), chunk, int(label_width));
-    }
-    w.Group(2, "ANALOG");
-    w.Int16(2, "USED", {0});
-    w.Float(2, "RATE", static_cast<float>(seq.rate_hz));
-    w.Group(3, "TRIAL");
-    const int start = seq.first_frame, end = seq.first_frame + std::max(frames, 1) - 1;
-    w.Int16(3, "ACTUAL_START_FIELD", {start & 0xffff, start >> 16}, false);
-    w.Int16(3, "ACTUAL_END_FIELD", {end & 0xffff, end >> 16}, false);
-    w.Group(4, "MANUFACTURER");
-    w.Chars(4, "COMPANY", {"facestudy"}, 9);
-    return w.Finish(blocks);
-  };
-  int blocks = 0;
-  build(2, &blocks);
-  const int data_start = 2 + blocks;
-  std::string params = build(data_start, &blocks);
-
-  std::string out;
-  out.reserve(static_cast<size_t>(data_start - 1) * kBlock + size_t(frames) * size_t(points) * 16);
-  // Header block.
-  out.push_back(2), out.push_back(static_cast<char>(kMagic));
-  c.PutI16(out, static_cast<int16_t>(points));
-  c.PutI16(out, 0);  // analog words per frame
-  c.PutI16(out, static_cast<int16_t>(std::min(seq.first_frame, 65535)));
-  c.PutI16(out, static_cast<int16_t>(std::min(seq.first_frame + std::max(frames, 1) - 1, 65535)));
-  c.PutI16(out, 10);  // max interpolation gap
-  c.PutF32(out, static_cast<float>(scale));
-  c.PutI16(out, static_cast<int16_t>(data_start));
-  c.PutI16(out, 0);  // analog samples per frame
-  c.PutF32(out, static_cast<float>(seq.rate_hz));
-  out.resize(kBlock, '\0');
-  // Parameter section.
-  out.push_back(1), out.push_back(static_cast<char>(kMagic));
-  out.push_back(static_cast<char>(blocks));
-  out.push_back(static_cast<char>(static_cast<int>(options.processor)));
-  out += params;
-  out.resize(static_cast<size_t>(data_start - 1) * kBlock, '\0');
-  // Point data.
-  for (int f = 0; f < frames; ++f) {
-    for (int m = 0; m < points; ++m) {
-      const bool miss = seq.missing(f, m);
-      const Eigen::Vector3d v = miss ? Eigen::Vector3d::Zero() : seq.at(f, m);
-      if (options.float_data) {
-        for (int k = 0; k < 3; ++k) c.PutF32(out, static_cast<float>(v[k]));
-        c.PutF32(out, miss ? -1.0f : 0.0f);
-      } else {
-        for (int k = 0; k < 3; ++k) {
-          const double q = std::round(v[k] / scale);
-          c.PutI16(out, static_cast<int16_t>(std::clamp(q, -32767.0, 32767.0)));
-        }
-        c.PutI16(out, miss ? -1 : 0);
-      }
-    }
-  }
-  const size_t padded = (out.size() + kBlock - 1) / kBlock * kBlock;
-  out.resize(padded, '\0');
-  return out;
-}
-
-void WriteC3d(const MarkerSequence& seq, const std::filesystem::path& path,
-              const C3dWriteOptions& options) {
-  WriteFileAtomically(path, SerializeC3d(seq, options));
 }
 
 }  // namespace facestudy::mocap

@@ -77,16 +77,7 @@ std::string SerializeMarkerCsv(const MarkerSequence& seq) {
   for (const auto& l : seq.labels) o << "," << l << "_x," << l << "_y," << l << "_z";
   o << "\n";
   for (int f = 0; f < seq.frames(); ++f) {
-    o << f << "," << FormatMm(f / seq.rate_hz);
-    for (int m = 0; m < seq.markers(); ++m) {
-      if (seq.missing(f, m)) {
-        o << ",,,";
-      } else {
-        const Eigen::Vector3d v = seq.at(f, m);
-        o << "," << FormatMm(v.x()) << "," << FormatMm(v.y()) << "," << FormatMm(v.z());
-      }
-    }
-    o << "\n";
+    o << f << "," << FormatMm(f / seq.rate_hz) << MarkerRowText(seq, f, ',') << "\n";
   }
   return o.str();
 }

@@ -1,5 +1,7 @@
 #include "stimuli/mocap/marker_sequence.h"
 
+#include "facestudy/common/text_fields.h"
+
 namespace facestudy::mocap {
 
 std::vector<Gap> FindGaps(const MarkerSequence& seq) {
@@ -23,6 +25,19 @@ long CountMissing(const MarkerSequence& seq) {
   for (int f = 0; f < seq.frames(); ++f)
     for (int m = 0; m < seq.markers(); ++m) n += seq.missing(f, m);
   return n;
+}
+
+std::string MarkerRowText(const MarkerSequence& seq, int frame, char sep) {
+  std::string o;
+  for (int m = 0; m < seq.markers(); ++m) {
+    if (seq.missing(frame, m)) {
+      o.append(3, sep);
+      continue;
+    }
+    const Eigen::Vector3d v = seq.at(frame, m);
+    for (int c = 0; c < 3; ++c) o.append(1, sep).append(FormatMm(v[c]));
+  }
+  return o;
 }
 
 }  // namespace facestudy::mocap

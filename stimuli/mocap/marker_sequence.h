@@ -67,4 +67,9 @@ std::vector<Gap> FindGaps(const MarkerSequence& seq);
 // Number of missing samples (marker x frame) in the sequence.
 long CountMissing(const MarkerSequence& seq);
 
+// The coordinates of frame `frame` (0-based) as text rows of the text formats write them:
+// for each marker, `sep` then x, y and z in mm (FormatMm), each after its own `sep`; a
+// missing sample is three empty fields.
+std::string MarkerRowText(const MarkerSequence& seq, int frame, char sep);
+
 }  // namespace facestudy::mocap

@@ -127,16 +127,8 @@ std::string SerializeTrc(const MarkerSequence& seq, const std::string& file_name
   for (int m = 1; m <= seq.markers(); ++m) o << "\tX" << m << "\tY" << m << "\tZ" << m;
   o << "\n\n";
   for (int f = 0; f < frames; ++f) {
-    o << seq.first_frame + f << "\t" << FormatMm(f / seq.rate_hz);
-    for (int m = 0; m < seq.markers(); ++m) {
-      if (seq.missing(f, m)) {
-        o << "\t\t\t";
-      } else {
-        const Eigen::Vector3d v = seq.at(f, m);
-        o << "\t" << FormatMm(v.x()) << "\t" << FormatMm(v.y()) << "\t" << FormatMm(v.z());
-      }
-    }
-    o << "\n";
+    o << seq.first_frame + f << "\t" << FormatMm(f / seq.rate_hz) << MarkerRowText(seq, f, '\t')
+      << "\n";
   }
   return o.str();
 }

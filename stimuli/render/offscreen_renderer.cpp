@@ -14,100 +14,11 @@
 #include <string>
 
 #include "facestudy/common/input_error.h"
+#include "stimuli/render/stimulus_shaders.h"
 
 namespace facestudy::render {
 
 namespace {
-
-// Blinn shading: a directional light from above (and slightly in front), a weak fill
-// from below for soft shadow sides, an ambient term from the angle between the normal
-// and the view direction. Returns the factor on the texture colour and sets the
-// specular term; n and v are unit vectors in the view frame. Shared by both shaders.
-const char* kLighting = R"(
-float Shade(vec3 n, vec3 v, vec3 light_view, out float specular) {
-  if (dot(n, v) < 0.0) n = -n;
-  float diffuse = max(dot(n, light_view), 0.0);
-  float fill = 0.15 * max(dot(n, normalize(vec3(0.0, -0.3, 1.0))), 0.0);
-  float facing = max(dot(n, v), 0.0);
-  vec3 h = normalize(light_view + v);
-  specular = 0.12 * pow(max(dot(n, h), 0.0), 24.0);
-  return 0.18 + 0.62 * diffuse + fill + 0.22 * facing;
-}
-)";
-
-// What both vertex shaders take: the mesh's attributes and the camera.
-const char* kVertexInputs = R"(
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec3 normal;
-layout(location = 2) in vec2 uv;
-uniform mat4 view_projection;
-uniform mat4 view;
-)";
-
-// Per pixel: the vertex shader passes the view-frame normal and position on.
-const char* kVertexShader = R"(
-out vec3 v_normal_view;
-out vec3 v_position_view;
-out vec2 v_uv;
-void main() {
-  v_normal_view = mat3(view) * normal;
-  v_position_view = (view * vec4(position, 1.0)).xyz;
-  v_uv = uv;
-  gl_Position = view_projection * vec4(position, 1.0);
-}
-)";
-
-// The texture's alpha blends the border into the background.
-const char* kFragmentShader = R"(
-in vec3 v_normal_view;
-in vec3 v_position_view;
-in vec2 v_uv;
-uniform sampler2D skin;
-uniform vec3 light_view;
-uniform vec3 background;
-out vec4 color;
-void main() {
-  vec4 tex = texture(skin, v_uv);
-  float specular;
-  float shade = Shade(normalize(v_normal_view), normalize(-v_position_view), light_view, specular);
-  vec3 lit = tex.rgb * shade + vec3(specular);
-  color = vec4(mix(background, lit, tex.a), 1.0);
-}
-)";
-
-// The same lighting evaluated per vertex and interpolated (Gouraud): on the subdivided
-// face a triangle covers about 2 pixels at 480 x 640, so the images barely differ.
-const char* kVertexShaderPerVertex = R"(
-uniform vec3 light_view;
-out vec2 v_uv;
-out float v_shade;
-out float v_specular;
-void main() {
-  v_shade = Shade(normalize(mat3(view) * normal), normalize(-(view * vec4(position, 1.0)).xyz),
-                  light_view, v_specular);
-  v_uv = uv;
-  gl_Position = view_projection * vec4(position, 1.0);
-}
-)";
-
-const char* kFragmentShaderPerVertex = R"(
-in vec2 v_uv;
-in float v_shade;
-in float v_specular;
-uniform sampler2D skin;
-uniform vec3 background;
-out vec4 color;
-void main() {
-  vec4 tex = texture(skin, v_uv);
-  color = vec4(mix(background, tex.rgb * v_shade + vec3(v_specular), tex.a), 1.0);
-}
-)";
-
-// A shader's source: the version line, the lighting function, the vertex inputs (for a
-// vertex shader), the body.
-std::string ShaderSource(const char* body, bool vertex) {
-  return std::string("#version 330 core\n") + kLighting + (vertex ? kVertexInputs : "") + body;
-}
 
 Eigen::Matrix4f LookAt(const Eigen::Vector3f& eye, const Eigen::Vector3f& target,
                        const Eigen::Vector3f& up) {
@@ -179,6 +90,11 @@ struct OffscreenRenderer::Impl {
   GLsizei index_count = 0;
   std::string driver;
   std::vector<uint8_t> readback;
+  void OpenDisplay();
+  void CreateContext();
+  void CreateProgram();
+  void CreateSlots();
+  void Release();
   // Several renderers may share a thread: each call makes its own context current.
   void MakeCurrent() const {
     if (eglGetCurrentContext() != context)
@@ -186,11 +102,10 @@ struct OffscreenRenderer::Impl {
   }
 };
 
-OffscreenRenderer::OffscreenRenderer(const RendererOptions& options)
-    : impl_(std::make_unique<Impl>()) {
-  Impl& m = *impl_;
-  m.options = options;
-  // Surfaceless Mesa first, then the first EGL device (NVIDIA), then the default display.
+// An EGL display for offscreen rendering, counted in g_renderers: surfaceless Mesa first,
+// then the first EGL device (NVIDIA), then the default display.
+void OffscreenRenderer::Impl::OpenDisplay() {
+  Impl& m = *this;
   auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
       eglGetProcAddress("eglGetPlatformDisplayEXT"));
   auto query_devices =
@@ -220,6 +135,11 @@ OffscreenRenderer::OffscreenRenderer(const RendererOptions& options)
   if (!ok)
     throw InputError("EGL", 0,
                      std::string("no EGL display for offscreen rendering: ") + kInstallHint);
+}
+
+// An OpenGL 3.3 core context without a surface, made current.
+void OffscreenRenderer::Impl::CreateContext() {
+  Impl& m = *this;
   if (!eglBindAPI(EGL_OPENGL_API))
     throw InputError("EGL", 0, std::string("EGL has no desktop OpenGL: ") + kInstallHint);
   const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
@@ -236,21 +156,21 @@ OffscreenRenderer::OffscreenRenderer(const RendererOptions& options)
   m.context = eglCreateContext(m.display, configs > 0 ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT,
                                ctx_attribs);
   if (m.context == EGL_NO_CONTEXT ||
-      !eglMakeCurrent(m.display, EGL_NO_SURFACE, EGL_NO_SURFACE, m.context)) {
-    ReleaseDisplay(m.display);
+      !eglMakeCurrent(m.display, EGL_NO_SURFACE, EGL_NO_SURFACE, m.context))
     throw InputError("EGL", 0,
                      std::string("no OpenGL 3.3 core context without a surface: ") + kInstallHint);
-  }
   m.driver = std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))) + "; " +
              reinterpret_cast<const char*>(glGetString(GL_VERSION));
+}
 
-  const bool per_vertex = options.per_vertex_lighting;
-  const GLuint vs =
-                   Compile(GL_VERTEX_SHADER,
-                           ShaderSource(per_vertex ? kVertexShaderPerVertex : kVertexShader, true)),
-               fs = Compile(
-                   GL_FRAGMENT_SHADER,
-                   ShaderSource(per_vertex ? kFragmentShaderPerVertex : kFragmentShader, false));
+// The shader program (per-vertex or per-pixel Blinn) and its uniforms.
+void OffscreenRenderer::Impl::CreateProgram() {
+  Impl& m = *this;
+  const bool per_vertex = m.options.per_vertex_lighting;
+  const GLuint vs = Compile(GL_VERTEX_SHADER,
+                            StimulusShaderSource(ShaderStage::kVertex, per_vertex)),
+               fs = Compile(GL_FRAGMENT_SHADER,
+                            StimulusShaderSource(ShaderStage::kFragment, per_vertex));
   m.program = glCreateProgram();
   glAttachShader(m.program, vs);
   glAttachShader(m.program, fs);
@@ -259,16 +179,20 @@ OffscreenRenderer::OffscreenRenderer(const RendererOptions& options)
   glDeleteShader(fs);
   GLint linked = 0;
   glGetProgramiv(m.program, GL_LINK_STATUS, &linked);
-  if (!linked) throw std::runtime_error("shader link failed");
+  if (!linked) throw InputError("EGL", 0, "the driver does not link the stimulus shaders");
 
   m.u_view_projection = glGetUniformLocation(m.program, "view_projection");
   m.u_view = glGetUniformLocation(m.program, "view");
   m.u_light = glGetUniformLocation(m.program, "light_view");
   m.u_background = glGetUniformLocation(m.program, "background");
   m.u_skin = glGetUniformLocation(m.program, "skin");
+}
 
-  const int w = options.width, h = options.height;
-  const int samples = std::max(0, options.msaa_samples);
+// The two slots' framebuffers (and multisample ones) and vertex arrays.
+void OffscreenRenderer::Impl::CreateSlots() {
+  Impl& m = *this;
+  const int w = m.options.width, h = m.options.height;
+  const int samples = std::max(0, m.options.msaa_samples);
   for (Slot& slot : m.slots) {
     // The single-sample framebuffer that is read back; drawn into directly without
     // multisampling, else the resolve target of the multisample one.
@@ -307,26 +231,48 @@ OffscreenRenderer::OffscreenRenderer(const RendererOptions& options)
   m.readback.resize(static_cast<size_t>(w) * h * 4);
 }
 
-OffscreenRenderer::~OffscreenRenderer() {
-  Impl& m = *impl_;
+// Everything created so far deleted, and the display released once counted.
+void OffscreenRenderer::Impl::Release() {
+  Impl& m = *this;
   if (m.display == EGL_NO_DISPLAY) return;
-  m.MakeCurrent();
-  GLuint buffers[] = {m.vbo_uv, m.ebo};
-  glDeleteBuffers(2, buffers);
-  glDeleteTextures(1, &m.texture);
-  for (Slot& slot : m.slots) {
-    GLuint vbos[] = {slot.vbo_pos, slot.vbo_nrm};
-    glDeleteBuffers(2, vbos);
-    glDeleteVertexArrays(1, &slot.vao);
-    GLuint rbs[] = {slot.color_ms, slot.depth_ms, slot.color, slot.depth};
-    glDeleteRenderbuffers(4, rbs);
-    GLuint fbos[] = {slot.fbo_ms, slot.fbo};
-    glDeleteFramebuffers(2, fbos);
+  if (m.context != EGL_NO_CONTEXT) {
+    m.MakeCurrent();
+    GLuint buffers[] = {m.vbo_uv, m.ebo};
+    glDeleteBuffers(2, buffers);
+    glDeleteTextures(1, &m.texture);
+    for (Slot& slot : m.slots) {
+      GLuint vbos[] = {slot.vbo_pos, slot.vbo_nrm};
+      glDeleteBuffers(2, vbos);
+      glDeleteVertexArrays(1, &slot.vao);
+      GLuint rbs[] = {slot.color_ms, slot.depth_ms, slot.color, slot.depth};
+      glDeleteRenderbuffers(4, rbs);
+      GLuint fbos[] = {slot.fbo_ms, slot.fbo};
+      glDeleteFramebuffers(2, fbos);
+    }
+    glDeleteProgram(m.program);
+    eglMakeCurrent(m.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    eglDestroyContext(m.display, m.context);
   }
-  glDeleteProgram(m.program);
-  eglMakeCurrent(m.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-  eglDestroyContext(m.display, m.context);
   ReleaseDisplay(m.display);
+  m.display = EGL_NO_DISPLAY;
+}
+
+OffscreenRenderer::OffscreenRenderer(const RendererOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->options = options;
+  impl_->OpenDisplay();
+  try {
+    impl_->CreateContext();
+    impl_->CreateProgram();
+    impl_->CreateSlots();
+  } catch (...) {
+    impl_->Release();  // a constructor that throws runs no destructor
+    throw;
+  }
+}
+
+OffscreenRenderer::~OffscreenRenderer() {
+  impl_->Release();
 }
 
 int OffscreenRenderer::width() const {
