@@ -12,18 +12,17 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <random>
 
 #include "analysis/report/study_report.h"
 #include "analysis/study/study_analysis.h"
+#include "facestudy/common/random.h"
 
 using namespace facestudy;
 using Clock = std::chrono::steady_clock;
 
 int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::atoi(argv[1]) : 21;
-  std::mt19937 gen(1);
-  std::uniform_real_distribution<double> u(0, 1);
+  Random gen(1);
   study::StudyTables t;
   for (int p = 0; p < 19; ++p) {
     int k = 0;
@@ -34,14 +33,14 @@ int main(int argc, char** argv) {
         tr.expression = "E" + std::to_string(e + 1);
         tr.block = b + 1, tr.trial = ++k;
         tr.a_left = (b + e) % 2 == 0;
-        tr.chose_a = u(gen) < 0.4 + 0.03 * e;
+        tr.chose_a = gen.Uniform() < 0.4 + 0.03 * e;
         tr.response_left = tr.a_left == static_cast<bool>(tr.chose_a);
         t.trials.push_back(tr);
       }
     study::ParticipantInfo info;
     info.participant = "P" + std::to_string(p + 1);
     info.gender = p % 2 ? "female" : "male";
-    for (double& x : info.experience) x = 1 + static_cast<int>(u(gen) * 5);
+    for (double& x : info.experience) x = 1 + static_cast<int>(gen.Uniform() * 5);
     t.participants.push_back(info);
   }
   for (int e = 0; e < 12; ++e)

@@ -17,6 +17,7 @@ add_library(facestudy_stimuli_core
   actors/action_units.cpp
   actors/scan_actor.cpp
   actors/mocap_actor.cpp
+  actors/expression_scripts.cpp
   actors/dataset.cpp
   solve/bounded_least_squares.cpp
   solve/take_alignment.cpp

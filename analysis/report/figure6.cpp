@@ -36,6 +36,38 @@ void Text(cairo_t* cr, double x, double y, const std::string& s, double size, do
   cairo_restore(cr);
 }
 
+// The average head speed per expression as a line with dots, on the right axis (0 to
+// smax mm/s).
+void DrawHeadSpeed(cairo_t* cr, const study::StudyResults& r, double W, double left, double top,
+                   double pw, double ph, double slot, double smax) {
+  const int E = static_cast<int>(r.per_expression.size());
+  auto S = [&](double v) { return top + ph - v / smax * ph; };
+  cairo_set_source_rgb(cr, 0.85, 0.45, 0.05);
+  cairo_set_line_width(cr, 2);
+  bool pen = false;
+  for (int e = 0; e < E; ++e) {
+    const double v = r.head_speed_mm_s[e];
+    if (!std::isfinite(v)) {
+      pen = false;
+      continue;
+    }
+    const double cx = left + slot * (e + 0.5);
+    if (pen)
+      cairo_line_to(cr, cx, S(v));
+    else
+      cairo_move_to(cr, cx, S(v)), pen = true;
+  }
+  cairo_stroke(cr);
+  for (int e = 0; e < E; ++e)
+    if (std::isfinite(r.head_speed_mm_s[e])) {
+      cairo_arc(cr, left + slot * (e + 0.5), S(r.head_speed_mm_s[e]), 3.5, 0, 2 * M_PI);
+      cairo_fill(cr);
+    }
+  const double step = smax > 100 ? 50 : smax > 40 ? 20 : smax > 10 ? 5 : 1;
+  for (double v = 0; v <= smax; v += step) Text(cr, left + pw + 6, S(v), F("%g", v), 11, 0, 0.5);
+  Text(cr, W - 14, top + ph / 2, "head speed (mm/s)", 12, 0.5, 0.5, -M_PI / 2);
+}
+
 // The paper's Figure 6: bars of mean preference for A with SEM, significant ones in a
 // light colour, chance at 0.5, average head speed as a line on the right axis.
 void DrawFigure6(cairo_t* cr, const study::StudyResults& r, double W, double H) {
@@ -85,33 +117,7 @@ void DrawFigure6(cairo_t* cr, const study::StudyResults& r, double W, double H) 
   cairo_set_dash(cr, dash, 2, 0);
   cairo_move_to(cr, left, Y(0.5)), cairo_line_to(cr, left + pw, Y(0.5)), cairo_stroke(cr);
   cairo_set_dash(cr, nullptr, 0, 0);
-  if (speed) {
-    auto S = [&](double v) { return top + ph - v / smax * ph; };
-    cairo_set_source_rgb(cr, 0.85, 0.45, 0.05);
-    cairo_set_line_width(cr, 2);
-    bool pen = false;
-    for (int e = 0; e < E; ++e) {
-      const double v = r.head_speed_mm_s[e];
-      if (!std::isfinite(v)) {
-        pen = false;
-        continue;
-      }
-      const double cx = left + slot * (e + 0.5);
-      if (pen)
-        cairo_line_to(cr, cx, S(v));
-      else
-        cairo_move_to(cr, cx, S(v)), pen = true;
-    }
-    cairo_stroke(cr);
-    for (int e = 0; e < E; ++e)
-      if (std::isfinite(r.head_speed_mm_s[e])) {
-        cairo_arc(cr, left + slot * (e + 0.5), S(r.head_speed_mm_s[e]), 3.5, 0, 2 * M_PI);
-        cairo_fill(cr);
-      }
-    const double step = smax > 100 ? 50 : smax > 40 ? 20 : smax > 10 ? 5 : 1;
-    for (double v = 0; v <= smax; v += step) Text(cr, left + pw + 6, S(v), F("%g", v), 11, 0, 0.5);
-    Text(cr, W - 14, top + ph / 2, "head speed (mm/s)", 12, 0.5, 0.5, -M_PI / 2);
-  }
+  if (speed) DrawHeadSpeed(cr, r, W, left, top, pw, ph, slot, smax);
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_line_width(cr, 1);
   cairo_rectangle(cr, left, top, pw, ph);

@@ -42,6 +42,88 @@ void Text(cairo_t* cr, double x, double y, const std::string& s, double size, do
   cairo_show_text(cr, s.c_str());
 }
 
+// One panel's place on the page and its data ranges.
+struct PanelFrame {
+  double left, y0, pw, ph, xmin, xmax, ymin, ymax;
+  double X(double v) const { return left + (v - xmin) / (xmax - xmin) * pw; }
+  double Y(double v) const { return y0 + ph - (v - ymin) / (ymax - ymin) * ph; }
+};
+
+// Grid, ticks, frame, title and axis labels.
+void DrawAxes(cairo_t* cr, const Panel& p, const PanelFrame& f) {
+  const double left = f.left, y0 = f.y0, pw = f.pw, ph = f.ph, xmin = f.xmin, xmax = f.xmax,
+               ymin = f.ymin, ymax = f.ymax;
+  auto X = [&](double v) { return f.X(v); };
+  auto Y = [&](double v) { return f.Y(v); };
+  cairo_set_line_width(cr, 1);
+  const double ys = NiceStep(ymax - ymin, 5), xs = NiceStep(xmax - xmin, 10);
+  cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+  for (double v = std::ceil(ymin / ys) * ys; v <= ymax + 1e-9; v += ys) {
+    cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
+    cairo_move_to(cr, left, Y(v)), cairo_line_to(cr, left + pw, Y(v)), cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", std::abs(v) < 1e-12 ? 0.0 : v);
+    Text(cr, left - 6, Y(v), b, 11, 1.0, 0.5);
+  }
+  for (double v = std::ceil(xmin / xs) * xs; v <= xmax + 1e-9; v += xs) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", v);
+    cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+    Text(cr, X(v), y0 + ph + 6, b, 11, 0.5, 1.0);
+  }
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_rectangle(cr, left, y0, pw, ph);
+  cairo_stroke(cr);
+  Text(cr, left, y0 - 6, p.title, 13, 0.0, 0.0, true);
+  Text(cr, left + pw / 2, y0 + ph + 22, p.x_label, 12, 0.5, 1.0);
+  cairo_save(cr);
+  cairo_translate(cr, 18, y0 + ph / 2);
+  cairo_rotate(cr, -M_PI / 2);
+  Text(cr, 0, 0, p.y_label, 12, 0.5, 0.5);
+  cairo_restore(cr);
+}
+
+// The series as lines (clipped to the panel, broken at missing values), then the legend.
+void DrawSeries(cairo_t* cr, const Panel& p, const PanelFrame& f) {
+  const double left = f.left, y0 = f.y0, pw = f.pw, ph = f.ph;
+  auto X = [&](double v) { return f.X(v); };
+  auto Y = [&](double v) { return f.Y(v); };
+  cairo_save(cr);
+  cairo_rectangle(cr, left, y0, pw, ph);
+  cairo_clip(cr);
+  cairo_set_line_width(cr, 1.6);
+  for (size_t si = 0; si < p.series.size(); ++si) {
+    const auto& s = p.series[si];
+    const double* c = kPalette[si % 20];
+    cairo_set_source_rgb(cr, c[0], c[1], c[2]);
+    bool pen = false;
+    for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      if (!std::isfinite(s.y[i])) {
+        pen = false;
+        continue;
+      }
+      if (pen)
+        cairo_line_to(cr, X(s.x[i]), Y(s.y[i]));
+      else
+        cairo_move_to(cr, X(s.x[i]), Y(s.y[i])), pen = true;
+    }
+    cairo_stroke(cr);
+  }
+  cairo_restore(cr);
+  const double row = std::min(16.0, ph / std::max<size_t>(1, p.series.size()));
+  for (size_t si = 0; si < p.series.size(); ++si) {
+    const double* c = kPalette[si % 20];
+    const double ly = y0 + 6 + row * si;
+    cairo_set_source_rgb(cr, c[0], c[1], c[2]);
+    cairo_rectangle(cr, left + pw + 10, ly, 14, std::max(3.0, row - 5));
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    Text(cr, left + pw + 30, ly + std::max(3.0, row - 5) / 2, p.series[si].label,
+         std::min(11.0, row - 2), 0.0, 0.5);
+  }
+}
+
 void Draw(cairo_t* cr, const std::vector<Panel>& panels, int width, int height) {
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
@@ -63,70 +145,9 @@ void Draw(cairo_t* cr, const std::vector<Panel>& panels, int width, int height) 
         if (std::isfinite(v)) ymin = std::min(ymin, v), ymax = std::max(ymax, v);
     if (!(ymax > ymin)) ymax = ymin + 1;
     ymax += 0.05 * (ymax - ymin);
-    auto X = [&](double v) { return left + (v - xmin) / (xmax - xmin) * pw; };
-    auto Y = [&](double v) { return y0 + ph - (v - ymin) / (ymax - ymin) * ph; };
-    // Grid and ticks.
-    cairo_set_line_width(cr, 1);
-    const double ys = NiceStep(ymax - ymin, 5), xs = NiceStep(xmax - xmin, 10);
-    cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
-    for (double v = std::ceil(ymin / ys) * ys; v <= ymax + 1e-9; v += ys) {
-      cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
-      cairo_move_to(cr, left, Y(v)), cairo_line_to(cr, left + pw, Y(v)), cairo_stroke(cr);
-      cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-      char b[32];
-      std::snprintf(b, sizeof b, "%g", std::abs(v) < 1e-12 ? 0.0 : v);
-      Text(cr, left - 6, Y(v), b, 11, 1.0, 0.5);
-    }
-    for (double v = std::ceil(xmin / xs) * xs; v <= xmax + 1e-9; v += xs) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%g", v);
-      cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-      Text(cr, X(v), y0 + ph + 6, b, 11, 0.5, 1.0);
-    }
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_rectangle(cr, left, y0, pw, ph);
-    cairo_stroke(cr);
-    Text(cr, left, y0 - 6, p.title, 13, 0.0, 0.0, true);
-    Text(cr, left + pw / 2, y0 + ph + 22, p.x_label, 12, 0.5, 1.0);
-    cairo_save(cr);
-    cairo_translate(cr, 18, y0 + ph / 2);
-    cairo_rotate(cr, -M_PI / 2);
-    Text(cr, 0, 0, p.y_label, 12, 0.5, 0.5);
-    cairo_restore(cr);
-    // Series and legend.
-    cairo_save(cr);
-    cairo_rectangle(cr, left, y0, pw, ph);
-    cairo_clip(cr);
-    cairo_set_line_width(cr, 1.6);
-    for (size_t si = 0; si < p.series.size(); ++si) {
-      const auto& s = p.series[si];
-      const double* c = kPalette[si % 20];
-      cairo_set_source_rgb(cr, c[0], c[1], c[2]);
-      bool pen = false;
-      for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-        if (!std::isfinite(s.y[i])) {
-          pen = false;
-          continue;
-        }
-        if (pen)
-          cairo_line_to(cr, X(s.x[i]), Y(s.y[i]));
-        else
-          cairo_move_to(cr, X(s.x[i]), Y(s.y[i])), pen = true;
-      }
-      cairo_stroke(cr);
-    }
-    cairo_restore(cr);
-    const double row = std::min(16.0, ph / std::max<size_t>(1, p.series.size()));
-    for (size_t si = 0; si < p.series.size(); ++si) {
-      const double* c = kPalette[si % 20];
-      const double ly = y0 + 6 + row * si;
-      cairo_set_source_rgb(cr, c[0], c[1], c[2]);
-      cairo_rectangle(cr, left + pw + 10, ly, 14, std::max(3.0, row - 5));
-      cairo_fill(cr);
-      cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-      Text(cr, left + pw + 30, ly + std::max(3.0, row - 5) / 2, p.series[si].label,
-           std::min(11.0, row - 2), 0.0, 0.5);
-    }
+    const PanelFrame f{left, y0, pw, ph, xmin, xmax, ymin, ymax};
+    DrawAxes(cr, p, f);
+    DrawSeries(cr, p, f);
   }
 }
 

@@ -84,6 +84,29 @@ class ParameterWriter {
   std::string out_;
 };
 
+// The point data: per frame and marker x, y, z and the residual (-1: missing), as floats
+// or as int16 in units of `scale` mm.
+void AppendPointData(const MarkerSequence& seq, const Codec& c, bool float_data, double scale,
+                     std::string& out) {
+  const int points = seq.markers(), frames = seq.frames();
+  for (int f = 0; f < frames; ++f) {
+    for (int m = 0; m < points; ++m) {
+      const bool miss = seq.missing(f, m);
+      const Eigen::Vector3d v = miss ? Eigen::Vector3d::Zero() : seq.at(f, m);
+      if (float_data) {
+        for (int k = 0; k < 3; ++k) c.PutF32(out, static_cast<float>(v[k]));
+        c.PutF32(out, miss ? -1.0f : 0.0f);
+      } else {
+        for (int k = 0; k < 3; ++k) {
+          const double q = std::round(v[k] / scale);
+          c.PutI16(out, static_cast<int16_t>(std::clamp(q, -32767.0, 32767.0)));
+        }
+        c.PutI16(out, miss ? -1 : 0);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::string SerializeC3d(const MarkerSequence& seq, const C3dWriteOptions& options) {
@@ -154,23 +177,7 @@ std::string SerializeC3d(const MarkerSequence& seq, const C3dWriteOptions& optio
   out.push_back(static_cast<char>(static_cast<int>(options.processor)));
   out += params;
   out.resize(static_cast<size_t>(data_start - 1) * kBlock, '\0');
-  // Point data.
-  for (int f = 0; f < frames; ++f) {
-    for (int m = 0; m < points; ++m) {
-      const bool miss = seq.missing(f, m);
-      const Eigen::Vector3d v = miss ? Eigen::Vector3d::Zero() : seq.at(f, m);
-      if (options.float_data) {
-        for (int k = 0; k < 3; ++k) c.PutF32(out, static_cast<float>(v[k]));
-        c.PutF32(out, miss ? -1.0f : 0.0f);
-      } else {
-        for (int k = 0; k < 3; ++k) {
-          const double q = std::round(v[k] / scale);
-          c.PutI16(out, static_cast<int16_t>(std::clamp(q, -32767.0, 32767.0)));
-        }
-        c.PutI16(out, miss ? -1 : 0);
-      }
-    }
-  }
+  AppendPointData(seq, c, options.float_data, scale, out);
   const size_t padded = (out.size() + kBlock - 1) / kBlock * kBlock;
   out.resize(padded, '\0');
   return out;

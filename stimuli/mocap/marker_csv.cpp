@@ -1,5 +1,6 @@
 #include "stimuli/mocap/marker_csv.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -29,6 +30,8 @@ MarkerSequence ParseMarkerCsv(const std::string& text, const std::string& name) 
       throw InputError(
           name, 1,
           "columns after '" + std::string(h) + "' should be " + label + "_y, " + label + "_z");
+    if (std::find(seq.labels.begin(), seq.labels.end(), label) != seq.labels.end())
+      throw InputError(name, 1, "marker label '" + label + "' appears twice");
     seq.labels.push_back(label);
   }
   std::vector<std::vector<double>> rows;

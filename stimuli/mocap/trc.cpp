@@ -16,13 +16,13 @@ std::string Trim(std::string_view s) {
     s.remove_suffix(1);
   return std::string(s);
 }
-}  // namespace
+// Lines 2-3: the keys and values of the TRC header.
+struct TrcHeader {
+  double rate_hz = 0, to_mm = 1;  // DataRate; Units as a factor to mm
+  int declared_frames = -1, declared_markers = -1;
+};
 
-MarkerSequence ParseTrc(const std::string& text, const std::string& name,
-                        std::vector<std::string>* warnings) {
-  const auto lines = SplitLines(text);
-  if (lines.size() < 5 || lines[0].substr(0, 12) != "PathFileType")
-    throw InputError(name, 1, "not a TRC file (expected a 'PathFileType' first line)");
+TrcHeader ReadTrcHeader(const std::vector<std::string_view>& lines, const std::string& name) {
   const auto keys = SplitFields(lines[1], '\t');
   const auto vals = SplitFields(lines[2], '\t');
   double rate = 0.0;
@@ -48,6 +48,19 @@ MarkerSequence ParseTrc(const std::string& text, const std::string& name,
   else if (units != "mm")
     throw InputError(name, 3, "unknown Units '" + units + "' (mm, cm or m)");
 
+  return {rate, to_mm, declared_frames, declared_markers};
+}
+}  // namespace
+
+MarkerSequence ParseTrc(const std::string& text, const std::string& name,
+                        std::vector<std::string>* warnings) {
+  const auto lines = SplitLines(text);
+  if (lines.size() < 5 || lines[0].substr(0, 12) != "PathFileType")
+    throw InputError(name, 1, "not a TRC file (expected a 'PathFileType' first line)");
+  const TrcHeader h = ReadTrcHeader(lines, name);
+  const int declared_frames = h.declared_frames, declared_markers = h.declared_markers;
+  const double rate = h.rate_hz, to_mm = h.to_mm;
+
   // Line 4: Frame#, Time, then each label followed by two empty fields.
   const auto head = SplitFields(lines[3], '\t');
   if (head.size() < 2 || Trim(head[0]) != "Frame#")
@@ -58,6 +71,10 @@ MarkerSequence ParseTrc(const std::string& text, const std::string& name,
     const std::string l = Trim(head[i]);
     if (!l.empty()) seq.labels.push_back(l);
   }
+  for (size_t i = 0; i < seq.labels.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (seq.labels[i] == seq.labels[j])
+        throw InputError(name, 4, "marker label '" + seq.labels[i] + "' appears twice");
   if (declared_markers >= 0 && declared_markers != seq.markers())
     throw InputError(name, 4,
                      "NumMarkers is " + std::to_string(declared_markers) + " but " +
@@ -72,11 +89,7 @@ MarkerSequence ParseTrc(const std::string& text, const std::string& name,
     if (Trim(line).empty()) continue;
     auto f = SplitFields(line, '\t');
     while (f.size() > fields && Trim(f.back()).empty()) f.pop_back();
-    if (f.size() < fields)
-      throw InputError(
-          name, line_no,
-          "row has " + std::to_string(f.size()) + " fields, expected " + std::to_string(fields));
-    if (f.size() > fields)
+    if (f.size() != fields)
       throw InputError(
           name, line_no,
           "row has " + std::to_string(f.size()) + " fields, expected " + std::to_string(fields));

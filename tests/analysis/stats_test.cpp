@@ -1,9 +1,8 @@
 #include <gtest/gtest.h>
 
-#include <random>
-
 #include "analysis/stats/glmm.h"
 #include "analysis/stats/tests.h"
+#include "facestudy/common/random.h"
 
 namespace facestudy::stats {
 namespace {
@@ -24,10 +23,9 @@ TEST(OneSampleT, StudentsSleepData) {
 }
 
 TEST(OneSampleT, CohensDIntervalBracketsDAndMatchesTheLargeSampleFormula) {
-  std::mt19937 gen(3);
-  std::normal_distribution<double> n(0.3, 1.0);
+  Random gen(3);
   std::vector<double> x(2000);
-  for (auto& v : x) v = n(gen);
+  for (auto& v : x) v = gen.Normal(0.3, 1.0);
   const OneSampleT t = OneSampleTTest(x, 0.0, Tail::kTwo);
   EXPECT_LT(t.d_ci_low, t.cohen_d);
   EXPECT_GT(t.d_ci_high, t.cohen_d);
@@ -148,28 +146,25 @@ TEST(Binomial, ExactTwoSided) {
 
 TEST(LinearTrend, DetectsATrendAndNotItsAbsence) {
   Eigen::MatrixXd y(12, 6);
-  std::mt19937 gen(1);
-  std::normal_distribution<double> n(0, 0.05);
+  Random gen(1);
   for (int i = 0; i < 12; ++i)
-    for (int j = 0; j < 6; ++j) y(i, j) = 0.5 + 0.03 * j + n(gen);
+    for (int j = 0; j < 6; ++j) y(i, j) = 0.5 + 0.03 * j + gen.Normal(0, 0.05);
   const Contrast c = LinearTrend(y);
   EXPECT_EQ(c.df2, 11);
   EXPECT_LT(c.p, 0.001);
   EXPECT_GT(c.estimate, 0);
   Eigen::MatrixXd flat = y;
   for (int i = 0; i < 12; ++i)
-    for (int j = 0; j < 6; ++j) flat(i, j) = 0.5 + n(gen);
+    for (int j = 0; j < 6; ++j) flat(i, j) = 0.5 + gen.Normal(0, 0.05);
   EXPECT_GT(LinearTrend(flat).p, 0.001);
 }
 
 TEST(Glmm, RecoversSimulatedParameters) {
-  std::mt19937 gen(7);
-  std::normal_distribution<double> n(0, 1);
-  std::uniform_real_distribution<double> u(0, 1);
+  Random gen(7);
   const int P = 60, E = 30, R = 8;
   std::vector<double> up(P), ue(E);
-  for (auto& v : up) v = 0.6 * n(gen);
-  for (auto& v : ue) v = 0.4 * n(gen);
+  for (auto& v : up) v = 0.6 * gen.Normal();
+  for (auto& v : ue) v = 0.4 * gen.Normal();
   GlmmData d;
   d.levels1 = P, d.levels2 = E;
   d.x_names = {"intercept"};
@@ -177,7 +172,7 @@ TEST(Glmm, RecoversSimulatedParameters) {
     for (int e = 0; e < E; ++e)
       for (int r = 0; r < R; ++r) {
         const double eta = 0.5 + up[p] + ue[e];
-        d.y.push_back(u(gen) < 1 / (1 + std::exp(-eta)));
+        d.y.push_back(gen.Uniform() < 1 / (1 + std::exp(-eta)));
         d.group1.push_back(p), d.group2.push_back(e);
       }
   d.X = Eigen::MatrixXd::Ones(static_cast<Eigen::Index>(d.y.size()), 1);

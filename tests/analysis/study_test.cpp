@@ -2,12 +2,12 @@
 
 #include <filesystem>
 #include <fstream>
-#include <random>
 
 #include "analysis/report/study_report.h"
 #include "analysis/study/study_analysis.h"
 #include "facestudy/common/csv.h"
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/random.h"
 
 namespace facestudy::study {
 namespace {
@@ -15,8 +15,7 @@ namespace fs = std::filesystem;
 
 // P participants x E expressions x B blocks; P(choose A) = pa[e]; sides alternate by block.
 StudyTables Synthetic(int P, int E, int B, const std::vector<double>& pa, uint64_t seed = 1) {
-  std::mt19937 gen(static_cast<unsigned>(seed));
-  std::uniform_real_distribution<double> u(0, 1);
+  Random gen(seed);
   StudyTables t;
   for (int p = 0; p < P; ++p) {
     int k = 0;
@@ -27,7 +26,7 @@ StudyTables Synthetic(int P, int E, int B, const std::vector<double>& pa, uint64
         tr.expression = "E" + std::to_string(e);
         tr.block = b + 1, tr.trial = ++k;
         tr.a_left = (b + e + p) % 2 == 0;
-        tr.chose_a = u(gen) < pa[e];
+        tr.chose_a = gen.Uniform() < pa[e];
         tr.response_left = tr.a_left == static_cast<bool>(tr.chose_a);
         tr.rt_s = 1.0;
         t.trials.push_back(tr);

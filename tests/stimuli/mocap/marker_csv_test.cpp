@@ -33,5 +33,15 @@ TEST(MarkerCsvBadInput, ShortRowNamesTheLine) {
   }
 }
 
+TEST(MarkerCsvBadInput, DuplicateLabelsAreRefused) {
+  try {
+    ParseMarkerCsv("frame,time_s,A_x,A_y,A_z,A_x,A_y,A_z\n0,0,1,2,3,4,5,6\n", "x.csv");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 1);
+    EXPECT_NE(std::string(e.what()).find("marker label 'A' appears twice"), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace facestudy::mocap

@@ -67,6 +67,14 @@ TEST(TrcBadInput, RowWithTooFewFields) {
   EXPECT_NE(what.find("expected 11"), std::string::npos) << what;
 }
 
+TEST(TrcBadInput, DuplicateLabelsAreRefused) {
+  MarkerSequence seq = Small();
+  seq.labels[1] = seq.labels[0];  // two markers of one name: which is which?
+  std::string what;
+  EXPECT_EQ(ErrorLine(SerializeTrc(seq, "x.trc"), &what), 4);
+  EXPECT_NE(what.find("appears twice"), std::string::npos) << what;
+}
+
 TEST(TrcBadInput, NotATrcFile) {
   std::string what;
   EXPECT_EQ(ErrorLine("hello\n", &what), 1);
