@@ -32,61 +32,44 @@ using facestudy::bench::Clock;
 double Ms(Clock::duration d) {
   return std::chrono::duration<double, std::milli>(d).count();
 }
-}  // namespace
+// A full-screen OpenGL 3.3 core window with swap interval 1, or null (said why).
+GLFWwindow* OpenWindow() {
+  if (!glfwInit()) {
+    std::fprintf(stderr, "pacing_bench: no display\n");
+    return nullptr;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_DEPTH_BITS, 0);
+  glfwWindowHint(GLFW_STENCIL_BITS, 0);
+  GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+  const GLFWvidmode* mode = glfwGetVideoMode(monitor);
+  GLFWwindow* window =
+      glfwCreateWindow(mode->width, mode->height, "pacing_bench", monitor, nullptr);
+  if (!window) {
+    std::fprintf(stderr, "pacing_bench: no OpenGL 3.3 core window\n");
+    return nullptr;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+  return window;
+}
 
-int main(int argc, char** argv) {
-  if (argc < 3 || (std::strcmp(argv[1], "--wake") != 0 && std::strcmp(argv[1], "--swap") != 0)) {
-    std::fprintf(stderr, "usage: pacing_bench --wake|--swap SECONDS [HZ] [--realtime]\n");
-    return 2;
-  }
-  const bool swap = std::strcmp(argv[1], "--swap") == 0;
-  const double seconds = std::atof(argv[2]);
-  double hz = 90;
-  bool realtime = false;
-  for (int i = 3; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--realtime") == 0)
-      realtime = true;
-    else
-      hz = std::atof(argv[i]);
-  }
-  if (!(seconds > 0) || !(hz > 0)) {
-    std::fprintf(stderr, "pacing_bench: SECONDS and HZ must be positive\n");
-    return 2;
-  }
-  std::string sched = "normal";
-  if (realtime) {
-    sched_param rt{};
-    rt.sched_priority = 10;
-    if (sched_setscheduler(0, SCHED_FIFO, &rt) == 0)
-      sched = "SCHED_FIFO 10";
-    else
-      std::fprintf(stderr, "pacing_bench: no real-time priority (%s)\n", std::strerror(errno));
-  }
-  GLFWwindow* window = nullptr;
-  if (swap) {
-    if (!glfwInit()) {
-      std::fprintf(stderr, "pacing_bench: no display\n");
-      return 2;
-    }
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_DEPTH_BITS, 0);
-    glfwWindowHint(GLFW_STENCIL_BITS, 0);
-    GLFWmonitor* monitor = glfwGetPrimaryMonitor();
-    const GLFWvidmode* mode = glfwGetVideoMode(monitor);
-    window = glfwCreateWindow(mode->width, mode->height, "pacing_bench", monitor, nullptr);
-    if (!window) {
-      std::fprintf(stderr, "pacing_bench: no OpenGL 3.3 core window\n");
-      return 2;
-    }
-    glfwMakeContextCurrent(window);
-    glfwSwapInterval(1);
-  }
+// What pacing `refreshes` swaps by the clock looks like on this machine.
+struct Paced {
+  int refreshes = 0, dropped = 0;
+  double longest_ms = 0;
+  std::vector<double> late_ms, work_ms;  // after the deadline; clear + swap + glFinish
+};
+
+// Paces swaps (or, without a window, wake-ups alone) at `hz` for `seconds`.
+Paced Pace(GLFWwindow* window, double hz, double seconds) {
+  const bool swap = window != nullptr;
   const auto period =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1 / hz));
   const int refreshes = static_cast<int>(seconds * hz);
-  std::vector<double> late_ms, work_ms;  // after the deadline; clear + swap + glFinish
+  std::vector<double> late_ms, work_ms;
   late_ms.reserve(static_cast<size_t>(refreshes));
   int dropped = 0;
   double longest_ms = 0;
@@ -117,6 +100,45 @@ int main(int argc, char** argv) {
     }
     last = now;
   }
+  return {refreshes, dropped, longest_ms, late_ms, work_ms};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3 || (std::strcmp(argv[1], "--wake") != 0 && std::strcmp(argv[1], "--swap") != 0)) {
+    std::fprintf(stderr, "usage: pacing_bench --wake|--swap SECONDS [HZ] [--realtime]\n");
+    return 2;
+  }
+  const bool swap = std::strcmp(argv[1], "--swap") == 0;
+  const double seconds = std::atof(argv[2]);
+  double hz = 90;
+  bool realtime = false;
+  for (int i = 3; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--realtime") == 0)
+      realtime = true;
+    else
+      hz = std::atof(argv[i]);
+  }
+  if (!(seconds > 0) || !(hz > 0)) {
+    std::fprintf(stderr, "pacing_bench: SECONDS and HZ must be positive\n");
+    return 2;
+  }
+  std::string sched = "normal";
+  if (realtime) {
+    sched_param rt{};
+    rt.sched_priority = 10;
+    if (sched_setscheduler(0, SCHED_FIFO, &rt) == 0)
+      sched = "SCHED_FIFO 10";
+    else
+      std::fprintf(stderr, "pacing_bench: no real-time priority (%s)\n", std::strerror(errno));
+  }
+  GLFWwindow* window = swap ? OpenWindow() : nullptr;
+  if (swap && !window) return 2;
+  const Paced r = Pace(window, hz, seconds);
+  const int refreshes = r.refreshes, dropped = r.dropped;
+  const double longest_ms = r.longest_ms;
+  std::vector<double> late_ms = r.late_ms, work_ms = r.work_ms;
   if (window) glfwTerminate();
   std::sort(late_ms.begin(), late_ms.end());
   std::printf(

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <vector>
 
 #include "bench/bench_util.h"
@@ -23,6 +24,43 @@
 
 using facestudy::bench::Clock;
 using facestudy::bench::Median;
+
+// How far two renderers' images differ: PSNR (dB) over every tenth of n sub-frames.
+double LightingPsnr(facestudy::render::OffscreenRenderer& a,
+                    facestudy::render::OffscreenRenderer& b,
+                    const std::function<void(int, Eigen::Matrix3Xf*, Eigen::Matrix3Xf*)>& mesh,
+                    int n, const facestudy::render::Camera& cam) {
+  double se = 0;
+  long count = 0;
+  std::vector<uint8_t> rgb, other;
+  Eigen::Matrix3Xf v, nrm;
+  for (int f = 0; f < n; f += 10) {
+    mesh(f, &v, &nrm);
+    a.Render(v, nrm, cam, &rgb);
+    b.Render(v, nrm, cam, &other);
+    for (size_t i = 0; i < rgb.size(); ++i) {
+      const double d = double(rgb[i]) - double(other[i]);
+      se += d * d;
+    }
+    count += static_cast<long>(rgb.size());
+  }
+  return 10 * std::log10(255.0 * 255.0 / std::max(1e-12, se / count));
+}
+
+// The medians of the rounds, ms per sub-frame, with the ratios the README quotes.
+void PrintTimes(const std::vector<double>& t_mesh, const std::vector<double>& t_sync,
+                const std::vector<double>& t_pipe, const std::vector<double>& t_vertex,
+                const std::vector<double>& t_one, double psnr_db) {
+  std::printf("mesh only (pose + subdivide + normals): %.2f ms per sub-frame\n", Median(t_mesh));
+  std::printf("mesh + Render (draw, wait, read back):  %.2f ms per sub-frame\n", Median(t_sync));
+  std::printf("mesh + Submit/Collect (overlapped):     %.2f ms per sub-frame, %.2fx\n",
+              Median(t_pipe), Median(t_sync) / Median(t_pipe));
+  std::printf(
+      "mesh + Render, lighting per vertex:     %.2f ms per sub-frame, %.2fx; PSNR against "
+      "per pixel %.1f dB\n",
+      Median(t_vertex), Median(t_sync) / Median(t_vertex), psnr_db);
+  std::printf("mesh + Render of one triangle (floor):  %.2f ms per sub-frame\n", Median(t_one));
+}
 
 int main(int argc, char** argv) {
   if (argc < 2) {
@@ -90,30 +128,8 @@ int main(int argc, char** argv) {
     std::printf("%s; %d x %d, %ld triangles after one Loop step, %d sub-frames x 5 rounds\n",
                 renderer.driver().c_str(), renderer.width(), renderer.height(),
                 static_cast<long>(sub.faces.cols()), n);
-    std::printf("mesh only (pose + subdivide + normals): %.2f ms per sub-frame\n", Median(t_mesh));
-    std::printf("mesh + Render (draw, wait, read back):  %.2f ms per sub-frame\n", Median(t_sync));
-    std::printf("mesh + Submit/Collect (overlapped):     %.2f ms per sub-frame, %.2fx\n",
-                Median(t_pipe), Median(t_sync) / Median(t_pipe));
-    // How far the two lightings differ: PSNR over the sub-frames of one round.
-    double se = 0;
-    long count = 0;
-    std::vector<uint8_t> other;
-    for (int f = 0; f < n; f += 10) {
-      mesh(f, &v, &nrm);
-      renderer.Render(v, nrm, cam, &rgb);
-      gouraud.Render(v, nrm, cam, &other);
-      for (size_t i = 0; i < rgb.size(); ++i) {
-        const double d = double(rgb[i]) - double(other[i]);
-        se += d * d;
-      }
-      count += static_cast<long>(rgb.size());
-    }
-    std::printf(
-        "mesh + Render, lighting per vertex:     %.2f ms per sub-frame, %.2fx; PSNR against "
-        "per pixel %.1f dB\n",
-        Median(t_vertex), Median(t_sync) / Median(t_vertex),
-        10 * std::log10(255.0 * 255.0 / std::max(1e-12, se / count)));
-    std::printf("mesh + Render of one triangle (floor):  %.2f ms per sub-frame\n", Median(t_one));
+    PrintTimes(t_mesh, t_sync, t_pipe, t_vertex, t_one,
+               LightingPsnr(renderer, gouraud, mesh, n, cam));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "render_bench: %s\n", e.what());
     return 2;

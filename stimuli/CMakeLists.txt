@@ -5,6 +5,7 @@
 add_library(facestudy_stimuli_core
   mocap/marker_sequence.cpp
   mocap/c3d.cpp
+  mocap/c3d_parameters.cpp
   mocap/c3d_write.cpp
   mocap/trc.cpp
   mocap/marker_csv.cpp
@@ -49,7 +50,8 @@ target_link_libraries(facestudy_video
   PRIVATE facestudy_warnings PkgConfig::FFMPEG)
 
 # Offscreen rendering (EGL + OpenGL 3.3 core).
-add_library(facestudy_render render/offscreen_renderer.cpp render/stimulus_shaders.cpp)
+add_library(facestudy_render render/offscreen_renderer.cpp render/stimulus_shaders.cpp
+  render/camera_matrices.cpp)
 target_include_directories(facestudy_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_render
   PUBLIC facestudy_common Eigen3::Eigen

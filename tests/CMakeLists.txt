@@ -35,7 +35,8 @@ target_link_libraries(stimuli_tests PRIVATE facestudy_stimuli_core facestudy_war
 target_compile_definitions(stimuli_tests PRIVATE FACESTUDY_SHARED_DIR="${FACESTUDY_SHARED_DIR}")
 gtest_discover_tests(stimuli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
-add_executable(media_tests stimuli/render/render_video_test.cpp)
+add_executable(media_tests stimuli/render/render_video_test.cpp
+  stimuli/render/camera_matrices_test.cpp)
 target_link_libraries(media_tests PRIVATE facestudy_stimuli_media facestudy_warnings GTest::gtest_main)
 gtest_discover_tests(media_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_GL_TEST_ENV}")
 

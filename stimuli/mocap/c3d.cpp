@@ -14,162 +14,10 @@
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/text_fields.h"
 
-#include "stimuli/mocap/c3d_codec.h"
+#include "stimuli/mocap/c3d_reader.h"
 
 namespace facestudy::mocap {
-namespace {
-
-using c3d_detail::Codec;
-using c3d_detail::kBlock;
-using c3d_detail::kMagic;
-
-struct Parameter {
-  int type = 0;  // -1 char, 1 byte, 2 int16, 4 float
-  std::vector<int> dims;
-  const uint8_t* data = nullptr;
-  size_t count() const {
-    size_t n = 1;
-    for (int d : dims) n *= static_cast<size_t>(d);
-    return n;
-  }
-};
-
-class Reader {
- public:
-  Reader(std::string_view bytes, std::string name, C3dInfo* info)
-      : b_(reinterpret_cast<const uint8_t*>(bytes.data())),
-        size_(bytes.size()),
-        name_(std::move(name)),
-        info_(info) {}
-
-  MarkerSequence Read();
-
- private:
-  [[noreturn]] void Fail(const std::string& place, const std::string& problem) const {
-    throw InputError(name_, 0, problem, place);
-  }
-  void Warn(const std::string& w) { info_->warnings.push_back(w); }
-  // Where the samples are and how many.
-  struct Layout {
-    int points = 0, first_frame = 1, analog_per_frame = 0, frames = 0;
-    double rate = 0;         // Hz
-    size_t word_size = 2;    // bytes: 2 (int16) or 4 (float)
-    size_t data_offset = 0;  // bytes
-  };
-  void ReadParameterSection();
-  Layout ReadLayout();
-  std::vector<std::string> ReadLabels(int points);
-  double UnitsToMm();
-  int AnalogWordsPerFrame(int h_analog_per_frame, int h_analog_samples, double rate);
-  int DeclaredFrames(int h_first, int h_last);
-  void WarnDisagree(const std::string& what, double header, double param);
-  void ParseParameters(size_t start, int declared_blocks);
-  const Parameter* Find(const std::string& group, const std::string& name) const {
-    auto it = params_.find(group + ":" + name);
-    return it == params_.end() ? nullptr : &it->second;
-  }
-  std::optional<double> Number(const std::string& group, const std::string& name,
-                               size_t i = 0) const;
-  std::vector<std::string> Strings(const std::string& group, const std::string& name) const;
-
-  const uint8_t* b_;
-  size_t size_;
-  std::string name_;
-  C3dInfo* info_;
-  Codec codec_{C3dProcessor::kIntel};
-  std::map<std::string, Parameter> params_;
-};
-
-void Reader::ParseParameters(size_t start, int declared_blocks) {
-  const size_t declared_end = start + static_cast<size_t>(std::max(declared_blocks, 1)) * kBlock;
-  const size_t end = std::min(size_, declared_end);
-  std::map<int, std::string> groups;
-  struct Pending {
-    int group_id;
-    std::string name;
-    Parameter p;
-  };
-  std::vector<Pending> pending;
-  size_t pos = start + 4;
-  while (pos + 2 <= end) {
-    const int nchars = static_cast<int8_t>(b_[pos]);
-    const int id = static_cast<int8_t>(b_[pos + 1]);
-    if (nchars == 0 || id == 0) break;
-    const size_t len = static_cast<size_t>(std::abs(nchars));
-    const size_t name_at = pos + 2;
-    const size_t offset_at = name_at + len;
-    if (offset_at + 2 > end) Fail("byte " + std::to_string(pos), "parameter section truncated");
-    std::string name(reinterpret_cast<const char*>(b_ + name_at), len);
-    for (auto& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    const int offset = static_cast<uint16_t>(codec_.I16(b_ + offset_at));
-    size_t q = offset_at + 2;
-    if (id < 0) {
-      groups[-id] = name;
-    } else {
-      if (q + 2 > end) Fail("parameter " + name, "parameter section truncated");
-      Parameter p;
-      p.type = static_cast<int8_t>(b_[q]);
-      const int ndims = b_[q + 1];
-      q += 2;
-      if (q + static_cast<size_t>(ndims) > end) Fail("parameter " + name, "truncated dimensions");
-      for (int d = 0; d < ndims; ++d) p.dims.push_back(b_[q + d]);
-      q += static_cast<size_t>(ndims);
-      const int elem = std::abs(p.type);
-      if (elem != 1 && elem != 2 && elem != 4)
-        Fail("parameter " + name, "unknown data type " + std::to_string(p.type));
-      const size_t bytes = p.count() * static_cast<size_t>(elem);
-      if (q + bytes > size_) Fail("parameter " + name, "data runs past the end of the file");
-      p.data = b_ + q;
-      pending.push_back({id, name, p});
-    }
-    if (offset == 0) break;
-    pos = offset_at + static_cast<size_t>(offset);
-  }
-  if (pos > declared_end && declared_end < size_)
-    Warn("parameters run past the " + std::to_string(declared_blocks) +
-         " parameter blocks the header declares");
-  for (auto& e : pending) {
-    auto g = groups.find(e.group_id);
-    std::string key = g == groups.end() ? std::string("#") : g->second;
-    if (g == groups.end()) key.append(std::to_string(e.group_id));
-    key.append(":").append(e.name);
-    params_[key] = e.p;
-  }
-}
-
-std::optional<double> Reader::Number(const std::string& group, const std::string& name,
-                                     size_t i) const {
-  const Parameter* p = Find(group, name);
-  if (!p || p->count() <= i) return std::nullopt;
-  switch (p->type) {
-    case 1:
-      return static_cast<double>(p->data[i]);
-    case 2:
-      return static_cast<double>(codec_.I16(p->data + 2 * i));
-    case 4:
-      return static_cast<double>(codec_.F32(p->data + 4 * i));
-    default:
-      return std::nullopt;
-  }
-}
-
-std::vector<std::string> Reader::Strings(const std::string& group, const std::string& name) const {
-  std::vector<std::string> out;
-  const Parameter* p = Find(group, name);
-  if (!p || p->type != -1 || p->dims.empty()) return out;
-  const size_t width = static_cast<size_t>(p->dims[0]);
-  const size_t n = p->dims.size() >= 2 ? p->count() / std::max<size_t>(width, 1) : 1;
-  for (size_t i = 0; i < n && width > 0; ++i) {
-    std::string s(reinterpret_cast<const char*>(p->data + i * width), width);
-    const auto nul = s.find('\0');
-    if (nul != std::string::npos) s.resize(nul);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.pop_back();
-    size_t lead = 0;
-    while (lead < s.size() && s[lead] == ' ') ++lead;
-    out.push_back(s.substr(lead));
-  }
-  return out;
-}
+namespace c3d_detail {
 
 // The header, the parameter section's start and processor type, and the parameters.
 void Reader::ReadParameterSection() {
@@ -400,7 +248,9 @@ MarkerSequence Reader::Read() {
   return seq;
 }
 
-}  // namespace
+}  // namespace c3d_detail
+
+using c3d_detail::Reader;
 
 MarkerSequence ParseC3d(std::string_view bytes, const std::string& name, C3dInfo* info) {
   C3dInfo local;

@@ -62,11 +62,7 @@ MarkerSequence ParseMarkerCsv(const std::string& text, const std::string& name) 
   if (!(dt > 0)) throw InputError(name, 2, "time_s does not increase");
   seq.rate_hz = std::round(1.0 / dt * 1e6) / 1e6;
   seq.first_frame = 0;
-  seq.Resize(static_cast<int>(rows.size()));
-  for (size_t fr = 0; fr < rows.size(); ++fr)
-    for (int m = 0; m < seq.markers(); ++m)
-      seq.at(static_cast<int>(fr), m) =
-          Eigen::Vector3d(rows[fr][3 * m], rows[fr][3 * m + 1], rows[fr][3 * m + 2]);
+  SetPositions(seq, rows);
   return seq;
 }
 

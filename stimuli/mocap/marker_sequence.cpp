@@ -40,4 +40,12 @@ std::string MarkerRowText(const MarkerSequence& seq, int frame, char sep) {
   return o;
 }
 
+void SetPositions(MarkerSequence& seq, const std::vector<std::vector<double>>& rows) {
+  seq.Resize(static_cast<int>(rows.size()));
+  for (size_t fr = 0; fr < rows.size(); ++fr)
+    for (int m = 0; m < seq.markers(); ++m)
+      seq.at(static_cast<int>(fr), m) =
+          Eigen::Vector3d(rows[fr][3 * m], rows[fr][3 * m + 1], rows[fr][3 * m + 2]);
+}
+
 }  // namespace facestudy::mocap

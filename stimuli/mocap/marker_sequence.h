@@ -67,6 +67,10 @@ std::vector<Gap> FindGaps(const MarkerSequence& seq);
 // Number of missing samples (marker x frame) in the sequence.
 long CountMissing(const MarkerSequence& seq);
 
+// Resizes `seq` to rows.size() frames and sets each from its row of 3M coordinates (x, y,
+// z per marker, mm; NaN: missing), as the text readers collect them.
+void SetPositions(MarkerSequence& seq, const std::vector<std::vector<double>>& rows);
+
 // The coordinates of frame `frame` (0-based) as text rows of the text formats write them:
 // for each marker, `sep` then x, y and z in mm (FormatMm), each after its own `sep`; a
 // missing sample is three empty fields.

@@ -113,11 +113,7 @@ MarkerSequence ParseTrc(const std::string& text, const std::string& name,
     warnings->push_back("NumFrames is " + std::to_string(declared_frames) + " but " +
                         std::to_string(rows.size()) + " rows are present; reading the rows");
   seq.first_frame = first_frame;
-  seq.Resize(static_cast<int>(rows.size()));
-  for (size_t fr = 0; fr < rows.size(); ++fr)
-    for (int m = 0; m < seq.markers(); ++m)
-      seq.at(static_cast<int>(fr), m) =
-          Eigen::Vector3d(rows[fr][3 * m], rows[fr][3 * m + 1], rows[fr][3 * m + 2]);
+  SetPositions(seq, rows);
   return seq;
 }
 

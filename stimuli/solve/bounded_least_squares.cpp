@@ -98,6 +98,46 @@ void BoundedLsSolver::SolveFree(const Eigen::VectorXd& c, const Eigen::VectorXd&
   for (int a = 0; a < n; ++a) z_[order_[a]] = y_[a];
 }
 
+// The inner loop: moves towards the minimiser on the free set, stopping at the first
+// bound hit, until the free-set minimiser is feasible (true), or the iteration limit
+// (false).
+bool BoundedLsSolver::StepToFeasible(const Eigen::VectorXd& c, Eigen::VectorXd& w,
+                                     BoundedLsSummary& sum) {
+  const bool bounded = std::isfinite(options_.upper);
+  const double ub = options_.upper;
+  while (true) {
+    SolveFree(c, w);
+    double alpha = 1.0;
+    int hit = -1;
+    for (int i : order_) {
+      if (z_[i] <= 0 && w[i] - z_[i] > 0) {
+        const double a = w[i] / (w[i] - z_[i]);
+        if (a < alpha) alpha = a, hit = i;
+      } else if (bounded && z_[i] >= ub && z_[i] - w[i] > 0) {
+        const double a = (ub - w[i]) / (z_[i] - w[i]);
+        if (a < alpha) alpha = a, hit = i;
+      }
+    }
+    if (hit < 0) {
+      w = z_;
+      return true;
+    }
+    w += alpha * (z_ - w);
+    ++sum.iterations;
+    for (int i : order_) {
+      // The entry that stopped the step sits on the bound it hit; others may have
+      // reached a bound within rounding.
+      const bool to_lower = i == hit ? z_[i] <= 0 : w[i] <= 1e-14;
+      const bool to_upper = bounded && (i == hit ? z_[i] > 0 : w[i] >= ub - 1e-14);
+      if (to_lower)
+        w[i] = 0, state_[i] = kLower;
+      else if (to_upper)
+        w[i] = ub, state_[i] = kUpper;
+    }
+    if (sum.iterations >= options_.max_iterations) return false;
+  }
+}
+
 BoundedLsSummary BoundedLsSolver::Solve(const Eigen::VectorXd& c, Eigen::VectorXd& w) {
   const int k = static_cast<int>(c.size());
   const double ub = options_.upper;
@@ -110,39 +150,7 @@ BoundedLsSummary BoundedLsSolver::Solve(const Eigen::VectorXd& c, Eigen::VectorX
   }
   bool first_pass = true;
   while (sum.iterations < options_.max_iterations) {
-    // Inner loop: move towards the minimiser on the free set, stopping at the first
-    // bound hit, until the free-set minimiser is feasible.
-    while (true) {
-      SolveFree(c, w);
-      double alpha = 1.0;
-      int hit = -1;
-      for (int i : order_) {
-        if (z_[i] <= 0 && w[i] - z_[i] > 0) {
-          const double a = w[i] / (w[i] - z_[i]);
-          if (a < alpha) alpha = a, hit = i;
-        } else if (bounded && z_[i] >= ub && z_[i] - w[i] > 0) {
-          const double a = (ub - w[i]) / (z_[i] - w[i]);
-          if (a < alpha) alpha = a, hit = i;
-        }
-      }
-      if (hit < 0) {
-        w = z_;
-        break;
-      }
-      w += alpha * (z_ - w);
-      ++sum.iterations;
-      for (int i : order_) {
-        // The entry that stopped the step sits on the bound it hit; others may have
-        // reached a bound within rounding.
-        const bool to_lower = i == hit ? z_[i] <= 0 : w[i] <= 1e-14;
-        const bool to_upper = bounded && (i == hit ? z_[i] > 0 : w[i] >= ub - 1e-14);
-        if (to_lower)
-          w[i] = 0, state_[i] = kLower;
-        else if (to_upper)
-          w[i] = ub, state_[i] = kUpper;
-      }
-      if (sum.iterations >= options_.max_iterations) return sum;
-    }
+    if (!StepToFeasible(c, w, sum)) return sum;
     // Outer loop: release the bound entry whose gradient most wants into the box. On
     // the first pass of a warm start every such entry is released at once: from one
     // frame to the next a few weights usually leave zero together.

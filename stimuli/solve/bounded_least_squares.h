@@ -41,6 +41,7 @@ class BoundedLsSolver {
   void Append(int j);
   void Refactor(int from_row);
   void SolveFree(const Eigen::VectorXd& c, const Eigen::VectorXd& w);
+  bool StepToFeasible(const Eigen::VectorXd& c, Eigen::VectorXd& w, BoundedLsSummary& sum);
   BoundedLsOptions options_;
   Eigen::MatrixXd G_;
   std::vector<unsigned char> state_;  // 0 at lower bound, 1 free, 2 at upper bound
