@@ -32,21 +32,29 @@ namespace facestudy::cli {
 namespace fs = std::filesystem;
 
 namespace {
+constexpr int kMaxStudyParticipants = 100000;  // per simulated study
+constexpr int kMaxSampleSizes = 200;           // sample sizes in one power run
+
+// "10:40:5" (from:to:step), "19" or "10,19,30": at most kMaxSampleSizes sizes, each 2 to
+// kMaxStudyParticipants.
 std::vector<int> ParseRange(const std::string& s) {
-  // "10:40:5" (from:to:step), "19" or "10,19,30".
   std::vector<int> out;
+  const std::string limits = " (2 to " + std::to_string(kMaxStudyParticipants) + ", at most " +
+                             std::to_string(kMaxSampleSizes) + " sizes)";
   if (s.find(':') != std::string::npos) {
     int a = 0, b = 0, c = 1;
-    if (std::sscanf(s.c_str(), "%d:%d:%d", &a, &b, &c) < 2 || c <= 0 || a < 2 || b < a)
-      throw InputError("--participants", 0, "'" + s + "' is not FROM:TO:STEP with 2 <= FROM <= TO");
+    if (std::sscanf(s.c_str(), "%d:%d:%d", &a, &b, &c) < 2 || c <= 0 || a < 2 || b < a ||
+        b > kMaxStudyParticipants || (b - a) / c + 1 > kMaxSampleSizes)
+      throw InputError("--participants", 0, "'" + s + "' is not FROM:TO:STEP" + limits);
     for (int n = a; n <= b; n += c) out.push_back(n);
     return out;
   }
   std::stringstream ss(s);
   for (std::string item; std::getline(ss, item, ',');) {
-    const int n = std::atoi(item.c_str());
-    if (n < 2) throw InputError("--participants", 0, "'" + item + "' must be at least 2");
-    out.push_back(n);
+    const long n = std::atol(item.c_str());
+    if (n < 2 || n > kMaxStudyParticipants || out.size() >= kMaxSampleSizes)
+      throw InputError("--participants", 0, "'" + item + "' is out of range" + limits);
+    out.push_back(static_cast<int>(n));
   }
   return out;
 }
@@ -133,7 +141,8 @@ void AddPowerCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", a->out, "Folder for power.csv and power.png")->capture_default_str();
   cmd->callback([a] {
-    if (a->o.simulations < 1) throw InputError("--simulations", 0, "must be at least 1");
+    if (a->o.simulations < 1 || a->o.simulations > 1000000)
+      throw InputError("--simulations", 0, "must be 1 to 1000000");
     a->o.participants = ParseRange(a->participants);
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
     protocol::ResolvePairs(p, a->stimuli);
@@ -193,6 +202,8 @@ void AddDemoCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--participants", *participants, "Simulated participants")->capture_default_str();
   cmd->callback([out, seed, participants] {
+    if (*participants < 2 || *participants > 1000)
+      throw InputError("--participants", 0, "must be 2 to 1000");
     const auto t0 = std::chrono::steady_clock::now();
     auto stage = [&](const char* what) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -273,6 +273,11 @@ TOML
   "$fs" power --protocol "$tmp/two.toml" --stimuli "$tmp/set" --participants 10:20:10 --simulations 300 --out "$tmp/power" >"$tmp/power.txt" &&
     [ "$(wc -l <"$tmp/power/power.csv")" -eq 3 ] && [ -s "$tmp/power/power.png" ] && grep -q SIMULATED "$tmp/power.txt" &&
     ok "power: $(tail -3 "$tmp/power.txt" | head -1)" || bad "power"
+  # Numbers that size work are bounded: these ran forever, or were accepted below 1.
+  expect_bad_input "power: a range of 2e9 sizes" "$tmp/power_huge" "'10:2000000000:1' is not FROM:TO:STEP" -- \
+    "$fs" power --protocol "$tmp/two.toml" --stimuli "$tmp/set" --participants 10:2000000000:1 --out "$tmp/power_huge"
+  expect_bad_input "demo: a negative participant count" "$tmp/demo_neg" "--participants: must be 2 to 1000" -- \
+    "$fs" demo --participants -1 --out "$tmp/demo_neg"
   printf '[study]\nname = "x"\nblocks = 2\nspeed = 3\n[pairs]\nfrom_manifest = true\n' >"$tmp/badkey.toml"
   expect_bad_input "unknown protocol key" "$tmp/s1" "badkey.toml:4: unknown key 'speed' in \\[study\\]" -- \
     "$fs" simulate --protocol "$tmp/badkey.toml" --stimuli "$tmp/set" --study "$tmp/s1"
