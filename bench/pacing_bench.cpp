@@ -22,6 +22,7 @@
 #include <cstring>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "bench/bench_util.h"
@@ -100,7 +101,7 @@ Paced Pace(GLFWwindow* window, double hz, double seconds) {
     }
     last = now;
   }
-  return {refreshes, dropped, longest_ms, late_ms, work_ms};
+  return {refreshes, dropped, longest_ms, std::move(late_ms), std::move(work_ms)};
 }
 
 }  // namespace
@@ -135,10 +136,11 @@ int main(int argc, char** argv) {
   }
   GLFWwindow* window = swap ? OpenWindow() : nullptr;
   if (swap && !window) return 2;
-  const Paced r = Pace(window, hz, seconds);
+  Paced r = Pace(window, hz, seconds);
   const int refreshes = r.refreshes, dropped = r.dropped;
   const double longest_ms = r.longest_ms;
-  std::vector<double> late_ms = r.late_ms, work_ms = r.work_ms;
+  std::vector<double>& late_ms = r.late_ms;
+  const std::vector<double>& work_ms = r.work_ms;
   if (window) glfwTerminate();
   std::sort(late_ms.begin(), late_ms.end());
   std::printf(

@@ -1,6 +1,5 @@
 #include "analysis/study/study_tables.h"
 
-#include <charconv>
 #include <cmath>
 
 #include "facestudy/common/csv.h"
@@ -12,13 +11,8 @@ namespace facestudy::study {
 namespace {
 
 double Number(const CsvTable& t, size_t row, int column) {
-  const std::string& text = t.rows[row][static_cast<size_t>(column)];
-  double v = 0;
-  const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || ec != std::errc() || p != text.data() + text.size() || !std::isfinite(v))
-    throw InputError(t.file, t.lines[row],
-                     t.header[static_cast<size_t>(column)] + " '" + text + "' is not a number");
-  return v;
+  const auto c = static_cast<size_t>(column);
+  return CsvNumber(t.rows[row][c], t, row, t.header[c]);
 }
 
 }  // namespace

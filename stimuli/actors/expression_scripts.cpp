@@ -4,7 +4,6 @@
 
 namespace facestudy::actors {
 
-
 std::vector<ExpressionScript> ComplexExpressions() {
   using K = HeadEvent::Kind;
   // AuEvent: {au, onset, rise, hold, fall, amplitude}; HeadEvent: {kind, start, duration,

@@ -1,5 +1,7 @@
 #include "facestudy/common/csv.h"
 
+#include <charconv>
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
 
@@ -84,6 +86,19 @@ CsvTable ReadCsvTable(const std::filesystem::path& path) {
   if (!in) throw InputError(path.string(), 0, "cannot be opened");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   return ParseCsvTable(text, path.string(), path.extension() == ".tsv" ? '\t' : ',');
+}
+
+double CsvNumber(const std::string& text, const CsvTable& t, size_t row, const std::string& column,
+                 bool allow_empty) {
+  if (text.empty()) {
+    if (allow_empty) return std::nan("");
+    throw InputError(t.file, t.lines[row], column + " is empty");
+  }
+  double v = 0;
+  const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || p != text.data() + text.size() || !std::isfinite(v))
+    throw InputError(t.file, t.lines[row], column + " '" + text + "' is not a number");
+  return v;
 }
 
 std::string CsvField(const std::string& value) {

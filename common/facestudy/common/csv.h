@@ -30,6 +30,12 @@ struct CsvTable {
 CsvTable ReadCsvTable(const std::filesystem::path& path);
 CsvTable ParseCsvTable(const std::string& text, const std::string& name, char sep = ',');
 
+// The number in `text`, cell `column` of row `row` of `t` (finite; empty gives NaN when
+// allow_empty). Throws InputError(file, the row's line, "<column> '<text>' is not a number"
+// or "<column> is empty").
+double CsvNumber(const std::string& text, const CsvTable& t, size_t row, const std::string& column,
+                 bool allow_empty = false);
+
 // One CSV field, quoted when it holds a comma, a quote, a CR or a LF (RFC 4180).
 std::string CsvField(const std::string& value);
 

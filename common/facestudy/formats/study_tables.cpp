@@ -19,21 +19,8 @@ std::string Lower(std::string s) {
   return s;
 }
 
-double Number(const std::string& text, const CsvTable& t, size_t row, const std::string& column,
-              bool allow_empty) {
-  if (text.empty()) {
-    if (allow_empty) return std::nan("");
-    throw InputError(t.file, t.lines[row], column + " is empty");
-  }
-  double v = 0;
-  const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || p != text.data() + text.size() || !std::isfinite(v))
-    throw InputError(t.file, t.lines[row], column + " '" + text + "' is not a number");
-  return v;
-}
-
 int Integer(const std::string& text, const CsvTable& t, size_t row, const std::string& column) {
-  const double v = Number(text, t, row, column, false);
+  const double v = CsvNumber(text, t, row, column, false);
   if (v != std::floor(v))
     throw InputError(t.file, t.lines[row], column + " '" + text + "' is not an integer");
   if (std::fabs(v) > 1e9)
@@ -83,7 +70,7 @@ std::vector<Trial> ReadTrials(const std::filesystem::path& path) {
       throw InputError(
           t.file, t.lines[i],
           "chose_a " + r[cc] + " contradicts a_side " + r[ca] + " and response " + r[cr]);
-    tr.rt_s = Number(r[crt], t, i, "rt_s", true);
+    tr.rt_s = CsvNumber(r[crt], t, i, "rt_s", true);
     out.push_back(tr);
   }
   if (out.empty()) throw InputError(t.file, 2, "no trials");
@@ -100,10 +87,10 @@ std::vector<ParticipantInfo> ReadParticipants(const std::filesystem::path& path)
     ParticipantInfo p;
     p.participant = r[t.Column("participant")];
     p.gender = r[t.Column("gender")];
-    p.age = Number(r[t.Column("age")], t, i, "age", true);
+    p.age = CsvNumber(r[t.Column("age")], t, i, "age", true);
     for (int k = 0; k < 4; ++k)
       p.experience[k] =
-          Number(r[t.Column(kExperienceColumns[k])], t, i, kExperienceColumns[k], true);
+          CsvNumber(r[t.Column(kExperienceColumns[k])], t, i, kExperienceColumns[k], true);
     out.push_back(p);
   }
   return out;
@@ -122,10 +109,10 @@ std::vector<ExpressionMetrics> ReadMetrics(const std::filesystem::path& path) {
     const auto& r = t.rows[i];
     ExpressionMetrics m;
     m.expression = r[t.Column("expression")];
-    m.duration_s = Number(r[t.Column("duration_s")], t, i, "duration_s", true);
-    m.head_speed_mm_s = Number(r[t.Column("head_speed_mm_s")], t, i, "head_speed_mm_s", true);
+    m.duration_s = CsvNumber(r[t.Column("duration_s")], t, i, "duration_s", true);
+    m.head_speed_mm_s = CsvNumber(r[t.Column("head_speed_mm_s")], t, i, "head_speed_mm_s", true);
     m.mesh_difference_mm =
-        Number(r[t.Column("mesh_difference_mm")], t, i, "mesh_difference_mm", true);
+        CsvNumber(r[t.Column("mesh_difference_mm")], t, i, "mesh_difference_mm", true);
     out.push_back(m);
   }
   return out;
