@@ -1,11 +1,12 @@
-// The render stage of the stimulus set, by itself: the scan actor's face, subdivided once
-// (Loop), posed with changing AU weights and drawn 480 x 640 by the offscreen renderer,
-// the way `facestudy stimuli` draws its 120 Hz sub-frames. Side by side in one run, in
-// alternating rounds: Render() (draw, wait, read back) against Submit()/Collect() (the
-// next sub-frame drawn while the last one is rasterized) and against lighting evaluated
-// per vertex, the mesh work alone (pose, subdivision, normals), and the same with a single
-// triangle drawn (what a sub-frame costs however coarse the mesh). Prints medians over the
-// rounds, ms per sub-frame.
+// The render stage of the stimulus set, by itself: the scan actor's face as the stimulus
+// set draws it (stimulus_set/drawn_face.h: no eyes, transparent faces left out, split at
+// UV seams, or Loop-subdivided once for a coarse mesh), posed with changing AU weights and drawn
+// 480 x 640 by the offscreen renderer, the way `facestudy stimuli` draws its 120 Hz sub-frames.
+// Side by side in one run, in alternating rounds: Render() (draw, wait, read back) against
+// Submit()/Collect() (the next sub-frame drawn while the last one is rasterized) and against
+// lighting evaluated per vertex, the mesh work alone (pose, subdivision, normals), and the same
+// with a single triangle drawn (what a sub-frame costs however coarse the mesh). Prints medians
+// over the rounds, ms per sub-frame.
 //   render_bench SCAN_FOLDER [SUBFRAMES_PER_ROUND]
 #include <algorithm>
 #include <chrono>
@@ -18,8 +19,9 @@
 #include "bench/bench_util.h"
 #include "stimuli/model/mesh.h"
 #include "stimuli/model/obj.h"
-#include "stimuli/model/subdivision.h"
+#include "stimuli/model/render_topology.h"
 #include "stimuli/render/offscreen_renderer.h"
+#include "stimuli/stimulus_set/drawn_face.h"
 #include "stimuli/stimulus_set/stimulus_set.h"
 
 using facestudy::bench::Clock;
@@ -51,7 +53,7 @@ double LightingPsnr(facestudy::render::OffscreenRenderer& a,
 void PrintTimes(const std::vector<double>& t_mesh, const std::vector<double>& t_sync,
                 const std::vector<double>& t_pipe, const std::vector<double>& t_vertex,
                 const std::vector<double>& t_one, double psnr_db) {
-  std::printf("mesh only (pose + subdivide + normals): %.2f ms per sub-frame\n", Median(t_mesh));
+  std::printf("mesh only (pose + map + normals):        %.2f ms per sub-frame\n", Median(t_mesh));
   std::printf("mesh + Render (draw, wait, read back):  %.2f ms per sub-frame\n", Median(t_sync));
   std::printf("mesh + Submit/Collect (overlapped):     %.2f ms per sub-frame, %.2fx\n",
               Median(t_pipe), Median(t_sync) / Median(t_pipe));
@@ -71,30 +73,32 @@ int main(int argc, char** argv) {
   try {
     const int n = argc > 2 ? std::atoi(argv[2]) : 120;
     const model::BlendshapeModel scan = model::ReadObjFolder(argv[1]);
-    const model::LoopSubdivision sub =
-        model::MakeLoopSubdivision(scan.neutral.faces, scan.neutral.vertex_count());
+    const stimulus_set::Texture texture = stimulus_set::LoadTexture(scan);
+    const model::RenderTopology sub =
+        stimulus_set::DrawnTopology(scan.neutral, stimulus_set::EyeGeometry::kNone, -1, texture);
     render::RendererOptions ro;
     ro.msaa_samples = 0;
     render::OffscreenRenderer renderer(ro);
     render::RendererOptions ro_vertex = ro;
     ro_vertex.per_vertex_lighting = true;
-    Eigen::Matrix2Xf uv = Eigen::Matrix2Xf::Constant(2, scan.neutral.vertex_count(), 0.5f);
-    const Eigen::Matrix2Xf uv_sub = uv * sub.uvs_t;
-    const std::vector<uint8_t> skin = {200, 160, 140, 255};
-    renderer.SetMesh(sub.faces, uv_sub, skin, 1, 1);
+    const Eigen::Matrix2Xf& uv_sub = sub.uvs;
+    const std::vector<uint8_t>& skin = texture.rgba;
+    const int tw = texture.width, th = texture.height;
+    renderer.SetMesh(sub.faces, uv_sub, skin, tw, th);
     render::OffscreenRenderer gouraud(ro_vertex);
-    gouraud.SetMesh(sub.faces, uv_sub, skin, 1, 1);
+    gouraud.SetMesh(sub.faces, uv_sub, skin, tw, th);
     // The floor: the same vertices with one triangle drawn (clear, upload, draw call, wait,
     // read back), what a sub-frame costs however coarse the mesh.
     render::OffscreenRenderer one(ro);
-    one.SetMesh(sub.faces.leftCols(1), uv_sub, skin, 1, 1);
+    one.SetMesh(sub.faces.leftCols(1), uv_sub, skin, tw, th);
     const render::Camera cam = stimulus_set::StimulusCamera();
     auto mesh = [&](int f, Eigen::Matrix3Xf* v, Eigen::Matrix3Xf* nrm) {
       Eigen::Matrix3Xd base = scan.neutral.vertices;
       for (int k = 0; k < scan.shape_count(); ++k)
         base += (0.5 + 0.5 * std::sin(0.05 * f + k)) / scan.shape_count() * scan.deltas[k];
-      *v = base.cast<float>() * sub.positions_t;
-      *nrm = model::VertexNormals(*v, sub.faces);
+      const Eigen::Matrix3Xf posed = base.cast<float>();
+      *v = posed * sub.positions_t;
+      *nrm = sub.Normals(posed, *v);
     };
     std::vector<double> t_mesh, t_sync, t_pipe, t_vertex, t_one;
     std::vector<uint8_t> rgb;
@@ -125,9 +129,10 @@ int main(int argc, char** argv) {
       t_vertex.push_back(time_render(&gouraud));
       t_one.push_back(time_render(&one));
     }
-    std::printf("%s; %d x %d, %ld triangles after one Loop step, %d sub-frames x 5 rounds\n",
-                renderer.driver().c_str(), renderer.width(), renderer.height(),
-                static_cast<long>(sub.faces.cols()), n);
+    std::printf("%s; %d x %d, %d vertices and %ld triangles drawn (%s), %d sub-frames x 5 rounds\n",
+                renderer.driver().c_str(), renderer.width(), renderer.height(), sub.vertex_count(),
+                static_cast<long>(sub.faces.cols()),
+                sub.subdivided ? "one Loop step" : "split at UV seams", n);
     PrintTimes(t_mesh, t_sync, t_pipe, t_vertex, t_one,
                LightingPsnr(renderer, gouraud, mesh, n, cam));
   } catch (const std::exception& e) {

@@ -11,11 +11,16 @@ add_library(facestudy_stimuli_core
   mocap/marker_csv.cpp
   mocap/marker_file.cpp
   mocap/gap_fill.cpp
+  mocap/lowpass.cpp
   mocap/rigid_align.cpp
   model/mesh.cpp
   model/obj.cpp
-  actors/face_shape.cpp
-  actors/action_units.cpp
+  model/face_asset.cpp
+  model/facexmodel_convert.cpp
+  actors/facs_table.cpp
+  actors/ict_head.cpp
+  actors/skin_albedo.cpp
+  model/ambient_occlusion.cpp
   actors/scan_actor.cpp
   actors/mocap_actor.cpp
   actors/expression_scripts.cpp
@@ -28,11 +33,18 @@ add_library(facestudy_stimuli_core
   solve/weights_file.cpp
   solve/evaluate.cpp
   model/subdivision.cpp
+  model/render_topology.cpp
   model/gltf_export.cpp
   solve/solve_take.cpp
   retarget/retarget.cpp
   metrics/stimulus_metrics.cpp)
 target_include_directories(facestudy_stimuli_core PUBLIC ${PROJECT_SOURCE_DIR})
+# The built-in face (ICT-FaceKit, converted once: assets/ict_face/PROVENANCE.md) is
+# assembled into the program with .incbin; the object is rebuilt when the asset changes.
+set(FACESTUDY_FACE_ASSET ${CMAKE_CURRENT_SOURCE_DIR}/assets/ict_face/ict_face.fsface)
+set_source_files_properties(actors/ict_head.cpp PROPERTIES
+  COMPILE_DEFINITIONS "FACESTUDY_FACE_ASSET=\"${FACESTUDY_FACE_ASSET}\""
+  OBJECT_DEPENDS ${FACESTUDY_FACE_ASSET})
 target_link_libraries(facestudy_stimuli_core
   PUBLIC facestudy_common facestudy_formats Eigen3::Eigen
   PRIVATE facestudy_warnings nlohmann_json::nlohmann_json PkgConfig::STB)
@@ -61,6 +73,7 @@ target_link_libraries(facestudy_render
 add_library(facestudy_stimuli_media
   stimulus_set/pictures.cpp
   stimulus_set/movie_jobs.cpp
+  stimulus_set/drawn_face.cpp
   stimulus_set/stimulus_set.cpp)
 target_link_libraries(facestudy_stimuli_media
   PUBLIC facestudy_stimuli_core facestudy_video facestudy_render

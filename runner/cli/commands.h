@@ -14,6 +14,7 @@
 namespace facestudy::cli {
 
 void AddActorsCommand(CLI::App& app);
+void AddFaceAssetCommand(CLI::App& app);
 void AddConvertCommand(CLI::App& app);
 void AddInspectCommand(CLI::App& app);
 void AddSolveCommand(CLI::App& app);

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", facestudy::kVersion);
   app.require_subcommand(1);
   facestudy::cli::AddActorsCommand(app);
+  facestudy::cli::AddFaceAssetCommand(app);
   facestudy::cli::AddConvertCommand(app);
   facestudy::cli::AddInspectCommand(app);
   facestudy::cli::AddSolveCommand(app);

@@ -21,7 +21,8 @@ namespace fs = std::filesystem;
 struct SolveArgs {
   std::string basis, take, technique = "A", align, aus, model, out, plot, actors;
   bool upper = false, evaluate = false, json = false, quiet = false;
-  double smooth = 0, max_gap_s = 0.5;
+  double smooth = 0, max_gap_s = 0.5, lowpass_hz = solve::kDefaultLowpassHz;
+  int lowpass_order = 2;
 };
 
 std::vector<std::string> SplitList(const std::string& s) {
@@ -54,6 +55,7 @@ void RunEvaluate(const SolveArgs& a, const solve::AlignmentOptions& align,
     j["median_correlation_a"] = ev.median_correlation_a;
     j["median_rmse_a"] = ev.median_rmse_a;
     j["median_residual_mm_a"] = ev.median_residual_a;
+    j["median_jitter_ratio_a"] = ev.median_jitter_ratio_a;
     auto num = [](double v) {
       return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
     };
@@ -63,7 +65,10 @@ void RunEvaluate(const SolveArgs& a, const solve::AlignmentOptions& align,
                                   {"aus_scored", e.aus_scored},
                                   {"au_correlation_median", num(e.au_correlation_median)},
                                   {"au_rmse_median", num(e.au_rmse_median)},
-                                  {"residual_mm_rms", num(e.residual_mm_rms)}});
+                                  {"residual_mm_rms", num(e.residual_mm_rms)},
+                                  {"jitter", num(e.jitter)},
+                                  {"truth_jitter", num(e.truth_jitter)},
+                                  {"jitter_ratio", num(e.jitter_ratio)}});
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf("common basis (%zu AUs):", ev.basis.size());
@@ -147,6 +152,13 @@ void AddSolveCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--max-gap", a->max_gap_s, "Longest gap (s) filled by spline interpolation")
       ->capture_default_str();
+  cmd->add_option("--lowpass-hz", a->lowpass_hz,
+                  "Cutoff of the zero-lag Butterworth low-pass on the marker trajectories (Hz); "
+                  "0 = none")
+      ->capture_default_str();
+  cmd->add_option("--lowpass-order", a->lowpass_order,
+                  "Poles per pass of that filter (2, 4, 6, 8); run forward and backward")
+      ->capture_default_str();
   cmd->add_option("--out", a->out,
                   "Weights CSV to write (the head pose goes beside it, *_head_pose.csv)");
   cmd->add_option("--plot", a->plot,
@@ -161,6 +173,8 @@ void AddSolveCommand(CLI::App& app) {
     solve::AlignmentOptions align;
     align.align_markers = SplitList(a->align);
     align.gaps.max_gap_s = a->max_gap_s;
+    if (a->lowpass_hz < 0) throw InputError("--lowpass-hz", 0, "must be 0 (off) or positive");
+    align.lowpass = {a->lowpass_hz, a->lowpass_order};
     solve::DecomposeOptions dec;
     dec.upper_bound = a->upper;
     dec.smooth_lambda = a->smooth;

@@ -15,6 +15,8 @@ namespace fs = std::filesystem;
 
 struct StimuliArgs {
   std::string actors, basis, takes, model, out = "results/stimuli", aus;
+  std::string eyes = "none";
+  int subdivision = -1, render_threads = 0;
   bool quiet = false, per_pixel = false;
 };
 }  // namespace
@@ -31,6 +33,18 @@ void AddStimuliCommand(CLI::App& app) {
                   "Comma-separated AU labels of the basis (default: the common basis)");
   cmd->add_option("--out", a->out, "Folder to write (replaced if it exists)")
       ->capture_default_str();
+  cmd->add_option("--eyes", a->eyes,
+                  "Eye geometry: none (the paper: no eyeballs) or static (eyeballs and lashes "
+                  "looking at the camera)")
+      ->check(CLI::IsMember({"none", "static"}))
+      ->capture_default_str();
+  cmd->add_option("--subdivision", a->subdivision,
+                  "Loop subdivision steps, 0 or 1 (default: 1 for meshes under 10,000 vertices)")
+      ->check(CLI::Range(0, 1));
+  cmd->add_option("--render-threads", a->render_threads,
+                  "Movies rendered at once, each with its own EGL context (default: one per two "
+                  "cores, at most 4)")
+      ->check(CLI::Range(0, 16));
   cmd->add_flag("--quiet", a->quiet, "No progress output");
   cmd->add_flag("--per-pixel-lighting", a->per_pixel,
                 "Blinn shading per pixel instead of per vertex (61 dB apart on the subdivided "
@@ -49,6 +63,10 @@ void AddStimuliCommand(CLI::App& app) {
     for (std::string item; std::getline(ss, item, ',');)
       if (!item.empty()) o.aus.push_back(item);
     o.quiet = a->quiet;
+    o.eyes =
+        a->eyes == "static" ? stimulus_set::EyeGeometry::kStatic : stimulus_set::EyeGeometry::kNone;
+    o.subdivision = a->subdivision;
+    o.render_threads = a->render_threads;
     o.per_pixel_lighting = a->per_pixel;
     const stimulus_set::StimulusSetSummary s = stimulus_set::BuildStimulusSet(o, a->out);
     if (s.plot_rate_hz > 0)

@@ -9,7 +9,7 @@
 #include "facestudy/common/progress.h"
 #include "facestudy/common/version.h"
 #include "facestudy/formats/ground_truth.h"
-#include "stimuli/actors/action_units.h"
+#include "stimuli/actors/facs_table.h"
 #include "stimuli/actors/mocap_actor.h"
 #include "stimuli/actors/scan_actor.h"
 #include "stimuli/mocap/c3d.h"
@@ -62,11 +62,16 @@ const char* kReadme = R"(# facestudy built-in data set
 
 Written by `facestudy actors`. Two virtual actors of different identities, as in
 Curio et al. 2006, which had one actor in a 3D scanner and another in a Vicon system.
+Both are people of the ICT-FaceKit light-stage head (USC ICT, MIT licence; see
+stimuli/assets/ict_face/PROVENANCE.md in the facestudy sources).
 
 - `scan/`: the scan actor, an OBJ folder (millimetres; x to the viewer's right, y up,
-  z towards the viewer): `neutral.obj` plus one OBJ per FACS Action Unit shape, named
-  by its label (`AU12.obj`, `AU12L.obj` = actor's left side), and `texture.png` (RGBA;
-  alpha is the transparency map that blends the mesh border into the background).
+  z towards the viewer): `neutral.obj` (face, ears, neck, mouth socket, gums and
+  tongue, teeth, eye sockets, eyeballs and lashes, as OBJ groups) plus one OBJ per FACS
+  Action Unit shape, named by its label (`AU12.obj`, `AU12L.obj` = actor's left side;
+  shape files repeat positions and triangles, their UVs are neutral.obj's), and
+  `texture.png` (RGBA; alpha is the transparency map that fades neck, scalp and the back
+  of the head into the background).
 - `mocap/basis/`: the mocap actor's single-AU recordings, one C3D each (69 face markers
   + 3 head-target markers HEADL, HEADR, HEADF; 120 Hz; mm; lab frame with z up).
 - `mocap/takes/`: the 12 complex expressions of the paper's Table 1, one C3D each.
@@ -75,7 +80,22 @@ Curio et al. 2006, which had one actor in a 3D scanner and another in a Vicon sy
   mocap basis lacks (`unmodelled_intensity`), the head pose per frame (head frame ->
   lab frame, rotation vector in radians and translation in mm), and the dropped samples.
   Marker noise is Gaussian, 0.2 mm sd per coordinate.
+- `markers.csv`: each face marker's skin vertex on the mocap actor's head (ICT
+  topology, 0-based index into the built-in head's vertices) and its neutral position.
 )";
+// label,vertex,x_mm,y_mm,z_mm per marker (vertex empty for the head target).
+std::string MarkerTable(const MocapActor& actor) {
+  std::string o = "label,vertex,x_mm,y_mm,z_mm\n";
+  char buf[160];
+  for (size_t m = 0; m < actor.sites.size(); ++m) {
+    const auto& s = actor.sites[m];
+    const Eigen::Vector3d p = actor.neutral.col(static_cast<Eigen::Index>(m));
+    std::snprintf(buf, sizeof buf, "%s,%s,%.3f,%.3f,%.3f\n", s.label.c_str(),
+                  s.head_target ? "" : std::to_string(s.vertex).c_str(), p.x(), p.y(), p.z());
+    o += buf;
+  }
+  return o;
+}
 }  // namespace
 
 std::string ActorDatasetSummary::BriefReport() const {
@@ -136,7 +156,9 @@ ActorDatasetSummary WriteActorDataset(const fs::path& dir, const ActorDatasetOpt
   gt.rate_hz = kMocapRateHz;
   gt.marker_noise_mm = kMarkerNoiseMm;
   gt.head_marker_noise_mm = kHeadMarkerNoiseMm;
-  for (const auto& a : AuCatalogue()) gt.au_names[a.label] = a.name;
+  for (const auto* table : {&FacsTable(), &MocapOnlyActions()})
+    for (const auto& e : *table)
+      if (e.label.back() != 'L' && e.label.back() != 'R') gt.au_names[e.label] = e.name;
   gt.scan_vertices = sum.scan_vertices, gt.scan_triangles = sum.scan_triangles;
   gt.scan_shapes = scan.model.labels;
   for (const auto& [au, p] : actor.recorded_peak) gt.recorded_peak_intensity[au] = Round(p);
@@ -146,6 +168,7 @@ ActorDatasetSummary WriteActorDataset(const fs::path& dir, const ActorDatasetOpt
   gt.actions = labels;
   formats::WriteGroundTruth(gt, root / "ground_truth.json");
   WriteFileAtomically(root / "README.md", kReadme);
+  WriteFileAtomically(root / "markers.csv", MarkerTable(actor));
   out.Commit();
   progress.Finish();
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "stimuli/actors/action_units.h"
+#include "stimuli/actors/facs_table.h"
+#include "stimuli/actors/ict_head.h"
 
 namespace facestudy::actors {
 
@@ -22,60 +23,94 @@ double Window(double time, double start, double duration) {
   return SmoothStep01((time - start) / ramp) * SmoothStep01((start + duration - time) / ramp);
 }
 
-std::vector<MarkerSite> MakeSites() {
-  struct Site {
-    const char* name;
-    double s, t;
+// A marker's place on the face: landmark `landmark` (Multi-PIE numbering, on the actor's
+// left for sided markers) or the mean of landmarks `landmark` and `second`, moved by
+// (dx, dy) mm in the face plane. The marker sits on the front-facing skin vertex nearest
+// to that point in x-y (SnapToSkin).
+struct SiteRule {
+  const char* name;
+  int landmark, second;
+  double dx, dy;
+};
+
+// Left side of the face (x > 0, the actor's left); mirrored to R* on the right side
+// landmarks (MirrorLandmark).
+constexpr SiteRule kSided[] = {
+    {"BRO1", 22, -1, 0, 0},   {"BRO2", 23, -1, 0, 0},   {"BRO3", 24, 25, 0, 0},
+    {"BRO4", 26, -1, -2, 0},  {"ULID1", 43, -1, 0, 3},  {"ULID2", 44, -1, 0, 3},
+    {"LLID1", 47, -1, 0, -3}, {"LLID2", 46, -1, 0, -3}, {"CHK1", 47, -1, -4, -20},
+    {"CHK2", 46, -1, 6, -22}, {"CHK3", 45, -1, 8, -30}, {"CHK4", 35, -1, 14, -2},
+    {"CHK5", 54, -1, 16, 8},  {"ZYG", 45, -1, 16, -10}, {"ALA", 35, -1, 3, 3},
+    {"NAS", 28, -1, 9, 0},    {"NL1", 35, -1, 9, -8},   {"NL2", 54, -1, 4, 10},
+    {"ULIP1", 52, -1, 0, 0},  {"ULIP2", 53, -1, 0, 0},  {"LLIP1", 56, -1, 0, 0},
+    {"LLIP2", 55, -1, 0, 0},  {"MC", 54, -1, 2, 0},     {"CHIN", 8, -1, 15, 8},
+    {"JAW1", 13, -1, -6, 0},  {"JAW2", 11, -1, -5, 0},  {"JAW3", 10, -1, -4, 0},
+    {"TMP", 16, -1, -10, 10}, {"FH", 24, -1, 0, 30},
+};
+constexpr SiteRule kMid[] = {
+    {"FH0", 27, -1, 0, 60},  {"FHM", 27, -1, 0, 40},  {"GLAB", 27, -1, 0, 8},
+    {"NOSEB", 28, -1, 0, 0}, {"NOSEM", 29, -1, 0, 0}, {"NOSET", 30, -1, 0, 0},
+    {"PHIL", 33, 51, 0, 0},  {"ULIP0", 51, -1, 0, 0}, {"LLIP0", 57, -1, 0, 0},
+    {"CHIN0", 57, 8, 0, -4}, {"MENT", 8, -1, 0, 6},
+};
+
+// Multi-PIE landmark on the other side of the face (the 68-point scheme's symmetry).
+int MirrorLandmark(int k) {
+  if (k <= 16) return 16 - k;
+  if (k <= 26) return 43 - k;
+  if (k <= 30) return k;
+  if (k <= 35) return 66 - k;
+  if (k <= 47) {
+    static const int eye[12] = {45, 44, 43, 42, 47, 46, 39, 38, 37, 36, 41, 40};
+    return eye[k - 36];
+  }
+  if (k <= 59) {
+    static const int outer[12] = {54, 53, 52, 51, 50, 49, 48, 59, 58, 57, 56, 55};
+    return outer[k - 48];
+  }
+  static const int inner[8] = {64, 63, 62, 61, 60, 67, 66, 65};
+  return inner[k - 60];
+}
+
+// The face vertex (ICT's narrow face area, vertices 0-6705) nearest in x-y to `target`
+// among those whose normal faces the viewer.
+int SnapToSkin(const Person& person, const Eigen::Vector2d& target) {
+  constexpr int kNarrowFace = 6706;
+  int best = -1;
+  double best_d = 1e30;
+  for (int v = 0; v < kNarrowFace; ++v) {
+    if (person.normals(2, v) < 0.35) continue;
+    const double d = (person.neutral.col(v).head<2>() - target).squaredNorm();
+    if (d < best_d) best_d = d, best = v;
+  }
+  return best;
+}
+
+int SiteVertex(const model::FaceAsset& asset, const Person& person, const SiteRule& r,
+               bool mirror) {
+  auto lm = [&](int k) {
+    return Eigen::Vector2d(
+        person.neutral.col(Landmark(asset, mirror ? MirrorLandmark(k) : k)).head<2>());
   };
-  const double M = kMouthT, E = kEyeT;
-  // Left side of the face (s > 0, the actor's left); mirrored to R*.
-  const Site sided[] = {
-      {"BRO1", 0.12, 0.47},
-      {"BRO2", 0.26, 0.49},
-      {"BRO3", 0.40, 0.48},
-      {"BRO4", 0.55, 0.44},
-      {"ULID1", 0.33, E + 0.035},
-      {"ULID2", 0.43, E + 0.035},
-      {"LLID1", 0.33, E - 0.05},
-      {"LLID2", 0.43, E - 0.05},
-      {"CHK1", 0.30, 0.08},
-      {"CHK2", 0.45, 0.06},
-      {"CHK3", 0.58, 0.0},
-      {"CHK4", 0.38, -0.12},
-      {"CHK5", 0.52, -0.20},
-      {"ZYG", 0.62, 0.20},
-      {"ALA", 0.12, -0.16},
-      {"NAS", 0.09, 0.15},
-      {"NL1", 0.20, -0.20},
-      {"NL2", 0.27, -0.32},
-      {"ULIP1", 0.13, M + 0.035},
-      {"ULIP2", 0.23, M + 0.03},
-      {"LLIP1", 0.13, M - 0.045},
-      {"LLIP2", 0.23, M - 0.04},
-      {"MC", 0.30, M},
-      {"CHIN", 0.15, -0.78},
-      {"JAW1", 0.52, -0.45},
-      {"JAW2", 0.50, -0.66},
-      {"JAW3", 0.33, -0.86},
-      {"TMP", 0.76, 0.35},
-      {"FH", 0.30, 0.70},
-  };
-  const Site mid[] = {
-      {"FH0", 0.0, 0.76},      {"FHM", 0.0, 0.60},        {"GLAB", 0.0, 0.42},
-      {"NOSEB", 0.0, 0.25},    {"NOSEM", 0.0, 0.05},      {"NOSET", 0.0, -0.12},
-      {"PHIL", 0.0, M + 0.12}, {"ULIP0", 0.0, M + 0.035}, {"LLIP0", 0.0, M - 0.05},
-      {"CHIN0", 0.0, -0.70},   {"MENT", 0.0, -0.88},
-  };
+  Eigen::Vector2d p =
+      r.second < 0 ? lm(r.landmark) : Eigen::Vector2d(0.5 * (lm(r.landmark) + lm(r.second)));
+  p += Eigen::Vector2d(mirror ? -r.dx : r.dx, r.dy);
+  return SnapToSkin(person, p);
+}
+
+std::vector<MarkerSite> MakeSites(const model::FaceAsset& asset, const Person& person) {
   std::vector<MarkerSite> sites;
-  for (const auto& m : mid) sites.push_back({m.name, m.s, m.t, false, {}});
-  for (const auto& m : sided) {
-    sites.push_back({std::string("L") + m.name, m.s, m.t, false, {}});
-    sites.push_back({std::string("R") + m.name, -m.s, m.t, false, {}});
+  for (const auto& m : kMid)
+    sites.push_back({m.name, SiteVertex(asset, person, m, false), false, {}});
+  for (const auto& m : kSided) {
+    sites.push_back({std::string("L") + m.name, SiteVertex(asset, person, m, false), false, {}});
+    sites.push_back({std::string("R") + m.name, SiteVertex(asset, person, m, true), false, {}});
   }
   // A rigid target on a headband: two markers above the temples, one on a post in front.
-  sites.push_back({"HEADL", 0, 0, true, Eigen::Vector3d(-75, 118, -5)});
-  sites.push_back({"HEADR", 0, 0, true, Eigen::Vector3d(75, 118, -5)});
-  sites.push_back({"HEADF", 0, 0, true, Eigen::Vector3d(0, 150, 95)});
+  const double brow_y = person.neutral(1, Landmark(asset, 24));
+  sites.push_back({"HEADL", -1, true, Eigen::Vector3d(-80, brow_y + 70, -60)});
+  sites.push_back({"HEADR", -1, true, Eigen::Vector3d(80, brow_y + 70, -60)});
+  sites.push_back({"HEADF", -1, true, Eigen::Vector3d(0, brow_y + 100, 40)});
   return sites;
 }
 
@@ -89,7 +124,7 @@ Eigen::Matrix3d HeadRotation(double pitch_deg, double yaw_deg, double roll_deg) 
 
 // Head frame (x right, y up, z forward) to the lab frame of the capture system (z up,
 // the actor facing -y), and the head's pivot (near the atlas joint), mm.
-const Eigen::Vector3d kPivot(0, -70, -95);
+const Eigen::Vector3d kPivot(0, -70, -110);
 Eigen::Isometry3d LabFromSubject() {
   Eigen::Isometry3d l = Eigen::Isometry3d::Identity();
   l.linear() << 1, 0, 0, 0, 0, -1, 0, 1, 0;
@@ -204,44 +239,42 @@ double AuEvent::At(double time) const {
 }
 
 std::vector<std::string> MocapActorLabels() {
-  return {"AU01", "AU02", "AU04", "AU05", "AU06", "AU07", "AU09", "AU10", "AU11",
-          "AU12", "AU13", "AU14", "AU15", "AU17", "AU18", "AU20", "AU22", "AU23",
-          "AU25", "AU26", "AU28", "AU38", "AU39", "AU41", "AU45"};
+  return {"AU01", "AU02", "AU04", "AU05", "AU06", "AU07", "AU09", "AU10", "AU11", "AU12",
+          "AU14", "AU15", "AU17", "AU20", "AU23", "AU25", "AU26", "AU38", "AU41", "AU45"};
 }
 
 Eigen::Matrix3Xd MocapActor::Delta(const std::string& label) const {
   Eigen::Matrix3Xd d = Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(sites.size()));
+  const FacsEntry* entry = FindFacsEntry(label);
+  if (!entry) return d;
   auto g = gain.find(label);
   const double k = g == gain.end() ? 1.0 : g->second;
-  for (size_t m = 0; m < sites.size(); ++m) {
-    if (sites[m].head_target) continue;
-    d.col(static_cast<Eigen::Index>(m)) =
-        k * AuDisplacement(label, sites[m].s, sites[m].t, UpperLipWeight(sites[m].s, sites[m].t),
-                           identity);
-  }
+  const Eigen::Matrix3Xd full = EntryDelta(BuiltinFaceAsset(), *entry);
+  for (size_t m = 0; m < sites.size(); ++m)
+    if (!sites[m].head_target) d.col(static_cast<Eigen::Index>(m)) = k * full.col(sites[m].vertex);
   return d;
+}
+
+const std::vector<double>& MocapIdentity() {
+  // A longer, narrower face than the scan actor's: components 0-7 of ICT's identity space.
+  static const std::vector<double> c = {-1.0, 0.9, -0.6, 0.8, 0.5, -0.5, 0.4, -0.3};
+  return c;
 }
 
 MocapActor MakeMocapActor(uint64_t seed) {
   Random rng(seed * 7919 + 17);
   MocapActor a;
-  // A narrower, longer face with a bigger nose and a flatter profile than the scan actor.
-  a.identity.half_width_mm = 66.0;
-  a.identity.half_height_mm = 101.0;
-  a.identity.depth_mm = 72.0;
-  a.identity.nose_mm = 25.0;
-  a.identity.chin_narrowing = 0.27;
-  a.identity.brow_ridge_mm = 5.0;
-  a.identity.cheek_mm = 3.5;
-  a.identity.lip_mm = 5.0;
-  a.identity.eye_socket_mm = 8.0;
-  a.sites = MakeSites();
+  const model::FaceAsset& asset = BuiltinFaceAsset();
+  a.identity = MocapIdentity();
+  const Person person = MakePerson(asset, a.identity);
+  a.sites = MakeSites(asset, person);
   a.neutral.resize(3, static_cast<Eigen::Index>(a.sites.size()));
   for (size_t m = 0; m < a.sites.size(); ++m) {
     const auto& s = a.sites[m];
-    // Markers sit 1 mm proud of the skin (2 mm spheres).
     a.neutral.col(static_cast<Eigen::Index>(m)) =
-        s.head_target ? s.target_mm : FacePoint(a.identity, s.s, s.t) + Eigen::Vector3d(0, 0, 1.0);
+        s.head_target
+            ? s.target_mm
+            : Eigen::Vector3d(person.neutral.col(s.vertex) + 1.0 * person.normals.col(s.vertex));
   }
   for (const auto& l : MocapActorLabels()) {
     a.gain[l] = rng.Uniform(0.85, 1.15);

@@ -1,7 +1,8 @@
 #pragma once
-// The virtual mocap actor: another identity than the scan actor, 69 skin markers and 3
+// The virtual mocap actor: another person of the ICT-FaceKit head than the scan actor
+// (ict_head.h), 69 skin markers on vertices of its face and 3
 // markers on a rigid head target, recorded at 120 Hz in a lab frame with z up. It
-// performs 25 basic facial actions (one recording each: neutral, onset, peak, offset,
+// performs 20 basic facial actions (one recording each: neutral, onset, peak, offset,
 // neutral) and the paper's 12 complex expressions, with rigid head motion, spontaneous
 // blinks, 0.2 mm marker noise, dropouts up to 0.3 s, a different head pose at the start
 // of every recording, and combination effects (skin saturation, actions outside the
@@ -14,7 +15,6 @@
 #include <vector>
 
 #include "facestudy/common/random.h"
-#include "stimuli/actors/face_shape.h"
 #include "stimuli/mocap/marker_sequence.h"
 
 namespace facestudy::actors {
@@ -27,27 +27,34 @@ inline constexpr int kFaceMarkers = 69, kHeadMarkers = 3;
 
 struct MarkerSite {
   std::string label;
-  double s = 0, t = 0;        // face coordinates (face markers)
+  int vertex = -1;            // the skin vertex it sits on (face markers)
   bool head_target = false;   // on the rigid head target
   Eigen::Vector3d target_mm;  // head-frame position (head-target markers)
 };
 
 struct MocapActor {
-  Identity identity;
+  std::vector<double> identity;   // coefficients on ICT's identity components
   std::vector<MarkerSite> sites;  // 69 face markers, then the 3 head-target markers
-  // 3 x 72 neutral marker positions in the head frame (mm; x right, y up, z forward).
+  // 3 x 72 neutral marker positions in the head frame (mm; x right, y up, z forward):
+  // the skin vertex, 1 mm out along its normal (2 mm spheres).
   Eigen::Matrix3Xd neutral;
   // The actor's own amplitude of each action relative to the catalogue (identity).
   std::map<std::string, double> gain;
   // Intensity of the apex in this actor's single-AU recording of each action.
   std::map<std::string, double> recorded_peak;
-  // Marker displacement (3 x 72, head frame, mm) of action `label` at intensity 1.
+  // Marker displacement (3 x 72, head frame, mm) of action `label` at intensity 1: its
+  // FACS-table shapes at the marker vertices, times the actor's gain. Zero for a label
+  // neither table has.
   Eigen::Matrix3Xd Delta(const std::string& label) const;
 };
 
-// The 25 actions the mocap actor can perform: the 17 shared with the scan actor (1, 2,
-// 4, 5, 6, 7, 9, 10, 12, 14, 15, 17, 20, 23, 25, 26, 45) and 11, 13, 18, 22, 28, 38, 39, 41.
+// The 20 actions of the mocap actor's basis recordings: the 17 shared with the scan actor
+// (1, 2, 4, 5, 6, 7, 9, 10, 12, 14, 15, 17, 20, 23, 25, 26, 45), the paper's common
+// basis, and 11, 38, 41, which the scan model lacks (MocapOnlyActions()).
 std::vector<std::string> MocapActorLabels();
+
+// The mocap actor's identity coefficients (on ICT's identity components 0-7).
+const std::vector<double>& MocapIdentity();
 
 MocapActor MakeMocapActor(uint64_t seed);
 

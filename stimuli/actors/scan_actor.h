@@ -1,28 +1,31 @@
 #pragma once
-// The virtual scan actor: a dense textured face mesh (about 4,000 vertices, forehead to
-// chin and ear to ear, closed eyelids over empty sockets, no eyeballs or mouth interior,
-// a lip parting line) with one blendshape per basic facial action, labelled by FACS.
+// The virtual scan actor: one person of the ICT-FaceKit head (ict_head.h) with every
+// Action Unit of the FACS table (facs_table.h) as a blendshape: face, ears, neck, mouth
+// socket, gums and tongue, teeth, eye sockets, eyeballs and lashes, one topology of
+// 25,959 vertices, with the parts as named groups (so that `stimuli --eyes none` can
+// leave the eyeballs out, as the paper's scans had none), and a colour texture painted
+// in its UV space (skin_albedo.h).
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "stimuli/actors/face_shape.h"
 #include "stimuli/model/mesh.h"
 
 namespace facestudy::actors {
 
 struct ScanActor {
-  Identity identity;
-  model::BlendshapeModel model;  // neutral + one delta per label of ScanActorLabels()
-  std::string texture_png;       // 512 x 512 RGBA PNG bytes; alpha fades the mesh border
+  model::BlendshapeModel model;  // neutral (mm, model frame) + one delta per label
+  std::string texture_png;       // 2048 x 1024 RGBA PNG; alpha fades neck, scalp, back
 };
 
-// The 38 shapes of the scan actor: 20 bilateral AUs (1, 2, 4, 5, 6, 7, 9, 10, 12, 14, 15,
-// 16, 17, 20, 23, 24, 25, 26, 27, 45) and L/R variants of 2, 6, 7, 10, 12, 14, 15, 20, 45.
+// The labels of FacsTable(): 25 bilateral AUs and 32 side variants.
 std::vector<std::string> ScanActorLabels();
 
-// Builds the scan actor; `seed` varies the skin texture only.
+// The scan actor's identity coefficients (on ICT's identity components 0-7).
+const std::vector<double>& ScanIdentity();
+
+// Builds the scan actor; `seed` varies the skin's mottling only.
 ScanActor MakeScanActor(uint64_t seed);
 
 }  // namespace facestudy::actors

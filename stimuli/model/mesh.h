@@ -19,6 +19,10 @@ struct TriangleMesh {
   // (empty when uvs is empty).
   Eigen::Matrix2Xd uvs;
   Eigen::Matrix3Xi face_uvs;
+  // Named parts (OBJ groups: "face", "teeth", "eyeball_iris_left", ...): the names and,
+  // per face, the index of its part (#F entries). Both empty when the mesh has none.
+  std::vector<std::string> part_names;
+  std::vector<int> face_parts;
 
   int vertex_count() const { return static_cast<int>(vertices.cols()); }
   int face_count() const { return static_cast<int>(faces.cols()); }

@@ -49,6 +49,9 @@ TriangleMesh ParseObj(const std::string& text, const std::string& name) {
   std::vector<Eigen::Vector2d> vt;
   std::vector<Eigen::Vector3i> f, fuv;
   bool any_uv = false, all_uv = true;
+  std::vector<std::string> part_names;
+  std::vector<int> face_parts;
+  int part = -1;
   const auto lines = SplitLines(text);
   for (size_t li = 0; li < lines.size(); ++li) {
     const int ln = static_cast<int>(li) + 1;
@@ -61,6 +64,11 @@ TriangleMesh ParseObj(const std::string& text, const std::string& name) {
     } else if (w[0] == "vt") {
       if (w.size() < 3) throw InputError(name, ln, "texture coordinate needs u and v");
       vt.emplace_back(ParseNumber(w[1], name, ln, "u"), ParseNumber(w[2], name, ln, "v"));
+    } else if (w[0] == "g" || w[0] == "o") {
+      const std::string g = w.size() > 1 ? std::string(w[1]) : "default";
+      const auto it = std::find(part_names.begin(), part_names.end(), g);
+      part = static_cast<int>(it - part_names.begin());
+      if (it == part_names.end()) part_names.push_back(g);
     } else if (w[0] == "f") {
       if (w.size() < 4) throw InputError(name, ln, "face needs at least three vertices");
       std::vector<int> pv, pt;
@@ -76,6 +84,7 @@ TriangleMesh ParseObj(const std::string& text, const std::string& name) {
       all_uv &= has_uv;
       for (size_t k = 1; k + 1 < pv.size(); ++k) {
         f.emplace_back(pv[0], pv[k], pv[k + 1]);
+        face_parts.push_back(part);
         if (has_uv) fuv.emplace_back(pt[0], pt[k], pt[k + 1]);
       }
     }
@@ -87,6 +96,16 @@ TriangleMesh ParseObj(const std::string& text, const std::string& name) {
   for (size_t i = 0; i < v.size(); ++i) m.vertices.col(static_cast<Eigen::Index>(i)) = v[i];
   m.faces.resize(3, static_cast<Eigen::Index>(f.size()));
   for (size_t i = 0; i < f.size(); ++i) m.faces.col(static_cast<Eigen::Index>(i)) = f[i];
+  if (!part_names.empty()) {
+    // Faces before the first group belong to a part of their own.
+    if (std::count(face_parts.begin(), face_parts.end(), -1) > 0) {
+      part_names.push_back("default");
+      for (int& fp : face_parts)
+        if (fp < 0) fp = static_cast<int>(part_names.size()) - 1;
+    }
+    m.part_names = std::move(part_names);
+    m.face_parts = std::move(face_parts);
+  }
   if (any_uv && all_uv) {
     m.uvs.resize(2, static_cast<Eigen::Index>(vt.size()));
     for (size_t i = 0; i < vt.size(); ++i) m.uvs.col(static_cast<Eigen::Index>(i)) = vt[i];
@@ -117,7 +136,10 @@ std::string SerializeObj(const TriangleMesh& mesh, const std::string& mtl) {
     o += buf;
   }
   const bool uv = mesh.face_uvs.cols() == mesh.faces.cols() && mesh.uvs.cols() > 0;
+  const bool parts = mesh.face_parts.size() == static_cast<size_t>(mesh.face_count());
   for (int i = 0; i < mesh.face_count(); ++i) {
+    if (parts && (i == 0 || mesh.face_parts[i] != mesh.face_parts[i - 1]))
+      o += "g " + mesh.part_names[static_cast<size_t>(mesh.face_parts[i])] + "\n";
     if (uv) {
       std::snprintf(buf, sizeof buf, "f %d/%d %d/%d %d/%d\n", mesh.faces(0, i) + 1,
                     mesh.face_uvs(0, i) + 1, mesh.faces(1, i) + 1, mesh.face_uvs(1, i) + 1,
@@ -198,8 +220,12 @@ void WriteObjFolder(const BlendshapeModel& model, const std::filesystem::path& f
   WriteFileAtomically(folder / "neutral.obj",
                       SerializeObj(model.neutral, tex ? "neutral.mtl" : ""));
   for (int i = 0; i < model.shape_count(); ++i) {
+    // A shape file repeats the positions and triangles; its UVs are neutral.obj's (a
+    // shape file without vt lines keeps each file of a 26,000-vertex head under 2 MB).
     TriangleMesh s = model.neutral;
     s.vertices += model.deltas[i];
+    s.uvs.resize(2, 0);
+    s.face_uvs.resize(3, 0);
     WriteFileAtomically(folder / (model.labels[i] + ".obj"),
                         SerializeObj(s, tex ? "neutral.mtl" : ""));
   }

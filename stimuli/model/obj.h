@@ -1,7 +1,7 @@
 #pragma once
-// Wavefront OBJ meshes (v, vt, f; polygons fanned into triangles; normals and groups
-// ignored) and the OBJ-folder blendshape format: `neutral.obj` plus one OBJ per shape
-// named by its AU label (`AU01.obj`, `AU12L.obj`), all of one topology, and an optional
+// Wavefront OBJ meshes (v, vt, f, g; polygons fanned into triangles; groups kept as the
+// mesh's parts; normals ignored) and the OBJ-folder blendshape format: `neutral.obj` plus one OBJ
+// per shape named by its AU label (`AU01.obj`, `AU12L.obj`), all of one topology, and an optional
 // `texture.png`.
 
 #include <filesystem>

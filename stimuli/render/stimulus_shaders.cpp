@@ -42,7 +42,8 @@ void main() {
 }
 )";
 
-// The texture's alpha blends the border into the background.
+// The texture's alpha blends the border into the background; where it is 0 the fragment
+// is dropped, so a faded neck does not hide the head's far side behind it.
 const char* kFragmentShader = R"(
 in vec3 v_normal_view;
 in vec3 v_position_view;
@@ -53,6 +54,7 @@ uniform vec3 background;
 out vec4 color;
 void main() {
   vec4 tex = texture(skin, v_uv);
+  if (tex.a < 0.01) discard;  // fully transparent: what lies behind shows
   float specular;
   float shade = Shade(normalize(v_normal_view), normalize(-v_position_view), light_view, specular);
   vec3 lit = tex.rgb * shade + vec3(specular);
@@ -84,6 +86,7 @@ uniform vec3 background;
 out vec4 color;
 void main() {
   vec4 tex = texture(skin, v_uv);
+  if (tex.a < 0.01) discard;
   color = vec4(mix(background, tex.rgb * v_shade + vec3(v_specular), tex.a), 1.0);
 }
 )";

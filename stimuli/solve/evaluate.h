@@ -25,6 +25,10 @@ struct ExpressionScore {
   double au_correlation_median = 0;  // median over those AUs of Pearson r (recovered, truth)
   double au_rmse_median = 0;         // median RMSE, on the scale of the single-AU peaks
   double residual_mm_rms = 0;        // RMS over frames of the per-frame marker residual
+  // Jitter: the rms over frames and basis columns of the weights' second difference
+  // (w[t+1] - 2 w[t] + w[t-1], per 120 Hz frame), recovered and in the ground truth (AUs
+  // the truth lacks count as 0); ratio = recovered / truth.
+  double jitter = 0, truth_jitter = 0, jitter_ratio = 0;
 };
 
 struct Evaluation {
@@ -33,6 +37,7 @@ struct Evaluation {
   double noise_mm = 0;  // the data set's marker noise, sd per coordinate
   // Medians over the expressions, technique A.
   double median_correlation_a = 0, median_rmse_a = 0, median_residual_a = 0;
+  double median_jitter_ratio_a = 0;
   std::vector<std::string> warnings;
   std::string Table() const;
 };

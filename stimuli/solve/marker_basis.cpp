@@ -89,6 +89,7 @@ MarkerBasis BuildMarkerBasis(const fs::path& dir, const BasisOptions& options) {
     if (k == 0) {
       mocap::MarkerSequence filled = seq;
       mocap::FillGaps(filled, options.alignment.gaps);
+      mocap::LowpassMarkers(filled, options.alignment.lowpass);
       basis.reference = MakeHeadReference(filled, path.string(), options.alignment);
     }
     const AlignedTake take =

@@ -84,6 +84,7 @@ AlignedTake AlignTake(mocap::MarkerSequence seq, const std::string& file,
   t.file = file;
   t.rate_hz = seq.rate_hz;
   t.gaps = mocap::FillGaps(seq, options.gaps);
+  mocap::LowpassMarkers(seq, options.lowpass);
   for (const auto& e : t.gaps.left)
     if (e.gap.length == seq.frames())
       throw InputError(file, 0,

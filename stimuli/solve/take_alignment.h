@@ -9,15 +9,22 @@
 #include <vector>
 
 #include "stimuli/mocap/gap_fill.h"
+#include "stimuli/mocap/lowpass.h"
 #include "stimuli/mocap/marker_sequence.h"
 
 namespace facestudy::solve {
+
+// The default cutoff of the marker low-pass (Hz), chosen by `solve --evaluate` on the
+// built-in actors (README, "Marker filtering").
+inline constexpr double kDefaultLowpassHz = 8.0;
 
 struct AlignmentOptions {
   // Markers the rigid alignment uses; empty: the head-target markers, i.e. every
   // marker whose label starts with "HEAD" (case-insensitive), at least three.
   std::vector<std::string> align_markers;
   mocap::GapFillOptions gaps;
+  // Zero-lag Butterworth low-pass on the trajectories after gap filling (mocap/lowpass.h).
+  mocap::LowpassOptions lowpass = {kDefaultLowpassHz, 2};
   // Frames averaged for a take's neutral start (0.1 s at 120 Hz).
   int neutral_frames = 12;
 };

@@ -48,7 +48,7 @@ MovieResult RenderMovie(const MovieScene& scene, render::OffscreenRenderer& rend
     const Eigen::Isometry3d& m = tk.motion[static_cast<size_t>(f)];
     mesh = (m.linear().cast<float>() * mesh).colwise() + m.translation().cast<float>();
     const Eigen::Matrix3Xf v = mesh * scene.sub->positions_t;
-    const Eigen::Matrix3Xf nrm = model::VertexNormals(v, scene.sub->faces);
+    const Eigen::Matrix3Xf nrm = scene.sub->Normals(mesh, v);
     out.seconds_mesh += Since(tm);
     tm = Clock::now();
     renderer.Submit(v, nrm, scene.camera);

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "stimuli/model/subdivision.h"
+#include "stimuli/model/render_topology.h"
 #include "stimuli/render/offscreen_renderer.h"
 #include "stimuli/retarget/retarget.h"
 #include "stimuli/solve/solve_take.h"
@@ -22,8 +22,8 @@ namespace facestudy::stimulus_set {
 
 // What every movie of a set shares.
 struct MovieScene {
-  const model::LoopSubdivision* sub = nullptr;  // the scan mesh's subdivision
-  Eigen::Matrix2Xf uv;                          // 2 x V' UVs of the subdivided mesh
+  const model::RenderTopology* sub = nullptr;  // what is drawn of the scan mesh (V -> V')
+  Eigen::Matrix2Xf uv;                         // 2 x V' UVs of the drawn mesh
   Texture texture;
   render::Camera camera;  // model frame, mm
   render::RendererOptions renderer;

@@ -19,6 +19,7 @@
 #include "stimuli/model/obj.h"
 #include "stimuli/solve/evaluate.h"
 #include "stimuli/solve/weights_file.h"
+#include "stimuli/stimulus_set/drawn_face.h"
 #include "stimuli/stimulus_set/movie_jobs.h"
 
 namespace facestudy::stimulus_set {
@@ -78,7 +79,7 @@ std::string WriteContactSheet(const MovieScene& scene, const model::BlendshapeMo
   std::vector<uint8_t> rgb;
   auto draw = [&](const Eigen::Matrix3Xf& base) {
     const Eigen::Matrix3Xf v = base * scene.sub->positions_t;
-    renderer.Render(v, model::VertexNormals(v, scene.sub->faces), scene.camera, &rgb);
+    renderer.Render(v, scene.sub->Normals(base, v), scene.camera, &rgb);
   };
   std::vector<std::vector<uint8_t>> images;
   std::vector<std::string> captions{"neutral"};
@@ -203,17 +204,17 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
   for (const char* sub : {"weights", "pictures", "gltf"}) fs::create_directories(root / sub);
 
   MovieScene scene;
-  const model::LoopSubdivision sub =
-      model::MakeLoopSubdivision(in.scan.neutral.faces, in.scan.neutral.vertex_count());
-  scene.sub = &sub;
   scene.texture = LoadTexture(in.scan);
-  scene.uv = VertexUvs(in.scan.neutral) * sub.uvs_t;
-  scene.camera = StimulusCamera();
+  const model::RenderTopology sub =
+      DrawnTopology(in.scan.neutral, o.eyes, o.subdivision, scene.texture);
+  scene.sub = &sub;
+  scene.uv = sub.uvs;
   scene.renderer.width = o.width, scene.renderer.height = o.height;
   scene.renderer.msaa_samples = o.msaa_samples;
   scene.renderer.per_vertex_lighting = !o.per_pixel_lighting;
   scene.video.width = o.width, scene.video.height = o.height, scene.video.fps = o.fps;
   scene.rig_a = retarget::RigForAus(in.scan, in.basis.aus, o.model.string());
+  scene.camera = FrameFace(scene, in.scan.neutral.vertices.cast<float>(), kFaceCoverage);
   sum.renderer = WriteContactSheet(scene, in.scan, root);
 
   formats::StimulusManifest manifest;
@@ -235,12 +236,13 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
   for (const fs::path& path : in.takes)
     jobs.push_back(PrepareTake(in, scene, o, path, png, root, sum));
 
-  // llvmpipe already rasterizes on every core: on 2 cores a second context only adds
-  // contention (measured: 10.9 s against 9.7 s for one take), so one context per two cores.
-  const int cores = static_cast<int>(std::max(2u, std::thread::hardware_concurrency()));
+  // llvmpipe rasterizes on every core, but a context's vertex work runs on the thread
+  // that draws. On the ICT head (40,000 triangles drawn) that work dominates, so one
+  // context per core (at most 4) is faster: on 2 cores, 13.1 s against 15.2 s for one take.
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int n_jobs = static_cast<int>(2 * jobs.size());
   sum.render_threads =
-      std::max(1, std::min({o.render_threads > 0 ? o.render_threads : cores / 2, n_jobs, 4}));
+      std::max(1, std::min({o.render_threads > 0 ? o.render_threads : cores, n_jobs, 4}));
   Progress progress("stimuli", static_cast<int>(jobs.size()), o.quiet);
   RenderMovies(scene, jobs, root, sum.render_threads,
                [&](size_t k, const MovieResult& ma, const MovieResult& mb) {
@@ -255,6 +257,12 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
                  progress.Step(jobs[k].name);
                });
   progress.Finish();
+  for (const auto& e : manifest.expressions)
+    if (e.touches_border)
+      throw InputError(o.model.string(), 0,
+                       "the face touches the frame border in " + e.name +
+                           " (head motion carries it out of the frame at 50 % coverage); "
+                           "nothing was written");
   formats::WriteStimulusManifest(manifest, root / "manifest.json");
   folder.Commit();
   sum.seconds_total = Since(t_start);

@@ -17,10 +17,20 @@
 #include <string>
 #include <vector>
 
+#include "stimuli/model/render_topology.h"
 #include "stimuli/render/offscreen_renderer.h"
 #include "stimuli/solve/decompose.h"
 
 namespace facestudy::stimulus_set {
+
+// Which eye geometry is drawn: none (the paper: its scans had no eyeballs; the groups
+// named eyeball* and eyelashes* are left out) or the model's eyeballs and lashes,
+// looking at the camera, with the lids closing over them.
+enum class EyeGeometry { kNone, kStatic };
+
+// Meshes with fewer vertices than this are subdivided once by default (Loop); denser
+// ones (the built-in ICT head: 25,959) are drawn as they are.
+inline constexpr int kSubdivideBelowVertices = 10000;
 
 struct StimulusSetOptions {
   std::filesystem::path basis;         // folder of single-AU recordings
@@ -28,6 +38,8 @@ struct StimulusSetOptions {
   std::filesystem::path model;         // scan OBJ folder
   std::filesystem::path ground_truth;  // optional: ground_truth.json for expression names
   std::vector<std::string> aus;        // empty: the common basis of model and mocap
+  EyeGeometry eyes = EyeGeometry::kNone;
+  int subdivision = -1;  // Loop steps: 0 or 1; -1: 1 below kSubdivideBelowVertices, else 0
   int fps = 30;
   int width = 480, height = 640;
   int msaa_samples = 0;  // motion blur already averages 4 sub-frames; 4 costs 3x on llvmpipe
@@ -35,7 +47,7 @@ struct StimulusSetOptions {
   // fixed pipeline of the paper's time did; on the subdivided face (triangles of about
   // 2 pixels) it is 61 dB from per pixel and 1.2x faster on llvmpipe (bench/render_bench).
   bool per_pixel_lighting = false;
-  // Movies rendered at once, each with its own context; 0: one per two cores (at most 4).
+  // Movies rendered at once, each with its own context; 0: one per core (at most 4).
   int render_threads = 0;
   bool quiet = false;
   std::string plot_expression = "Happy";  // whose decompositions the summary keeps

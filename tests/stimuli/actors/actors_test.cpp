@@ -6,8 +6,9 @@
 #include <set>
 
 #include "facestudy/formats/ground_truth.h"
-#include "stimuli/actors/action_units.h"
 #include "stimuli/actors/dataset.h"
+#include "stimuli/actors/facs_table.h"
+#include "stimuli/actors/ict_head.h"
 #include "stimuli/actors/mocap_actor.h"
 #include "stimuli/actors/scan_actor.h"
 #include "stimuli/mocap/c3d.h"
@@ -22,12 +23,9 @@ const ScanActor& Scan() {
   return a;
 }
 
-// Index of the scan-actor vertex nearest to the face point (s, t) (upper-lip copies win).
-int Nearest(double s, double t) {
-  const Eigen::Vector3d p = FacePoint(Scan().identity, s, t);
-  Eigen::Index best;
-  (Scan().model.neutral.vertices.colwise() - p).colwise().squaredNorm().minCoeff(&best);
-  return static_cast<int>(best);
+// The scan actor's vertex of Multi-PIE landmark k (0-67).
+int Lm(int k) {
+  return Landmark(BuiltinFaceAsset(), k);
 }
 
 Eigen::Vector3d Shape(const std::string& label, int vertex) {
@@ -36,72 +34,93 @@ Eigen::Vector3d Shape(const std::string& label, int vertex) {
   return Scan().model.deltas[k].col(vertex);
 }
 
-TEST(ScanActor, MeshSizeAndShapes) {
+TEST(ScanActor, TheIctHeadWithEveryAuOfTheTable) {
   const auto& m = Scan().model;
-  EXPECT_GT(m.neutral.vertex_count(), 3900);
-  EXPECT_LT(m.neutral.vertex_count(), 4100);
-  EXPECT_GE(m.shape_count(), 30);
+  EXPECT_EQ(m.neutral.vertex_count(), 25959);
+  EXPECT_EQ(m.shape_count(), static_cast<int>(FacsTable().size()));
+  EXPECT_EQ(m.shape_count(), 57);
   for (const char* l : {"AU01", "AU02", "AU04", "AU05", "AU06",  "AU07",  "AU09",  "AU10",
                         "AU12", "AU14", "AU15", "AU16", "AU17",  "AU20",  "AU23",  "AU24",
                         "AU25", "AU26", "AU27", "AU45", "AU12L", "AU12R", "AU45L", "AU45R"})
     EXPECT_GE(m.Find(l), 0) << l;
-  EXPECT_EQ(m.neutral.uvs.cols(), m.neutral.vertex_count());
-  EXPECT_FALSE(Scan().texture_png.empty());
+  for (const char* part : {"face", "head_neck", "mouth_socket", "gums_tongue", "teeth",
+                           "eyeball_iris_left", "eyelashes_right"})
+    EXPECT_NE(std::find(m.neutral.part_names.begin(), m.neutral.part_names.end(), part),
+              m.neutral.part_names.end())
+        << part;
+  EXPECT_EQ(m.neutral.face_parts.size(), static_cast<size_t>(m.neutral.face_count()));
   EXPECT_EQ(Scan().texture_png.substr(1, 3), "PNG");
-}
-
-TEST(ScanActor, LipsHaveAPartingLine) {
-  // Between the mouth corners, upper and lower lip vertices coincide in the neutral
-  // pose and separate when the jaw drops.
-  const auto& v = Scan().model.neutral.vertices;
-  const Eigen::Matrix3Xd& jaw = Scan().model.deltas[Scan().model.Find("AU26")];
-  int pairs = 0;
-  for (Eigen::Index i = 0; i + 1 < v.cols(); ++i)
-    if ((v.col(i) - v.col(i + 1)).norm() < 1e-9 && (jaw.col(i) - jaw.col(i + 1)).norm() > 1.0)
-      ++pairs;
-  EXPECT_GE(pairs, 15);
+  // A face of adult size, in millimetres: the jaw landmarks 0 and 16 about 15 cm apart.
+  const double width = (m.neutral.vertices.col(Lm(0)) - m.neutral.vertices.col(Lm(16))).norm();
+  EXPECT_GT(width, 120.0);
+  EXPECT_LT(width, 170.0);
 }
 
 TEST(ScanActor, ShapesMoveWhereFacsSays) {
-  const double M = kMouthT;
-  EXPECT_GT(Shape("AU01", Nearest(0.14, 0.46)).y(), 5.0);   // inner brow up
-  EXPECT_GT(Shape("AU02", Nearest(0.5, 0.45)).y(), 5.0);    // outer brow up
-  EXPECT_LT(Shape("AU04", Nearest(0.18, 0.43)).y(), -3.0);  // brow down
-  const Eigen::Vector3d corner = Shape("AU12", Nearest(0.30, M));
-  EXPECT_GT(corner.x(), 3.0);  // lip corner pulled outwards (the +s corner)...
-  EXPECT_GT(corner.y(), 3.0);  // ...and up
-  EXPECT_LT(Shape("AU15", Nearest(0.30, M)).y(), -3.0);              // corner down
-  EXPECT_LT(Shape("AU26", Nearest(0.0, -0.8)).y(), -8.0);            // chin drops
-  EXPECT_GT(Shape("AU17", Nearest(0.0, -0.8)).y(), 3.0);             // chin up
-  EXPECT_LT(Shape("AU45", Nearest(kEyeS, kEyeT + 0.03)).y(), -6.0);  // upper lid down
-  EXPECT_GT(Shape("AU05", Nearest(kEyeS, kEyeT + 0.045)).y(), 2.0);  // upper lid up
-  EXPECT_GT(Shape("AU09", Nearest(0.09, 0.16)).y(), 2.0);            // nose sides up
+  EXPECT_GT(Shape("AU01", Lm(21)).y(), 3.0);             // inner brow up (right brow, inner end)
+  EXPECT_GT(Shape("AU02", Lm(26)).y(), 3.0);             // outer brow up (left brow, outer end)
+  EXPECT_LT(Shape("AU04", Lm(22)).y(), -1.5);            // brow down
+  const Eigen::Vector3d corner = Shape("AU12", Lm(54));  // the actor's left mouth corner
+  EXPECT_GT(corner.x(), 2.0);                            // pulled outwards...
+  EXPECT_GT(corner.y(), 2.0);                            // ...and up
+  EXPECT_LT(Shape("AU15", Lm(54)).y(), -2.0);            // corner down
+  EXPECT_LT(Shape("AU26", Lm(8)).y(), -8.0);             // chin drops
+  EXPECT_LT(Shape("AU27", Lm(8)).y(), Shape("AU26", Lm(8)).y());
+  EXPECT_LT(Shape("AU45", Lm(44)).y(), -4.0);  // upper lid down
+  EXPECT_GT(Shape("AU05", Lm(44)).y(), 1.0);   // upper lid up
 }
 
 TEST(ScanActor, UnilateralShapesStayOnTheirSide) {
   const auto& d = Scan().model.deltas[Scan().model.Find("AU12L")];
-  const int left = Nearest(0.30, kMouthT), right = Nearest(-0.30, kMouthT);
+  const int left = Lm(54), right = Lm(48);
   EXPECT_GT(d.col(left).norm(), 5.0);
   EXPECT_LT(d.col(right).norm(), 0.05 * d.col(left).norm());
   const auto& both = Scan().model.deltas[Scan().model.Find("AU12")];
   EXPECT_TRUE(both.isApprox(d + Scan().model.deltas[Scan().model.Find("AU12R")], 1e-6));
 }
 
+TEST(FacsTable, EveryShapeExistsAndArkitNamesMap) {
+  for (const auto* table : {&FacsTable(), &MocapOnlyActions()})
+    for (const auto& e : *table) {
+      EXPECT_FALSE(e.terms.empty()) << e.label;
+      for (const auto& t : e.terms)
+        EXPECT_NE(BuiltinFaceAsset().FindShape(t.shape), nullptr) << e.label << " " << t.shape;
+    }
+  EXPECT_EQ(IctShapeName("mouthSmileLeft"), "mouthSmile_L");
+  EXPECT_EQ(IctShapeName("eyeBlinkRight"), "eyeBlink_R");
+  EXPECT_EQ(IctShapeName("jawOpen"), "jawOpen");
+  EXPECT_EQ(IctShapeName("browInnerUp_L"), "browInnerUp_L");
+  EXPECT_EQ(IctShapeName("smile"), "");
+  // The mocap-only actions are not scan shapes.
+  for (const auto& e : MocapOnlyActions()) EXPECT_LT(Scan().model.Find(e.label), 0) << e.label;
+}
+
 TEST(MocapActor, MarkersActionsAndCommonBasis) {
   const MocapActor a = MakeMocapActor(1);
   EXPECT_EQ(a.sites.size(), 72u);
   std::set<std::string> labels;
-  for (const auto& s : a.sites) labels.insert(s.label);
+  std::set<int> vertices;
+  for (const auto& s : a.sites) {
+    labels.insert(s.label);
+    if (!s.head_target) vertices.insert(s.vertex);
+  }
   EXPECT_EQ(labels.size(), 72u);
-  EXPECT_EQ(MocapActorLabels().size(), 25u);
+  EXPECT_EQ(vertices.size(), 69u);  // every face marker on a vertex of its own
+  EXPECT_EQ(MocapActorLabels().size(), 20u);
   std::vector<std::string> common;
   const auto scan = ScanActorLabels();
   for (const auto& l : MocapActorLabels())
     if (std::find(scan.begin(), scan.end(), l) != scan.end()) common.push_back(l);
   EXPECT_EQ(common.size(), 17u);
-  // Another identity: the mocap actor's face is narrower and longer.
-  EXPECT_LT(a.identity.half_width_mm, Scan().identity.half_width_mm);
-  EXPECT_GT(a.identity.half_height_mm, Scan().identity.half_height_mm);
+  // Another person: the two heads differ by millimetres, not micrometres.
+  const Person p = MakePerson(BuiltinFaceAsset(), a.identity);
+  const double diff = (p.neutral - Scan().model.neutral.vertices).colwise().norm().mean();
+  EXPECT_GT(diff, 3.0);
+  // Markers sit on the skin they move with: LMC (mouth corner) moves with AU12.
+  const auto it = std::find_if(a.sites.begin(), a.sites.end(),
+                               [](const MarkerSite& s) { return s.label == "LMC"; });
+  ASSERT_NE(it, a.sites.end());
+  EXPECT_GT(a.Delta("AU12").col(it - a.sites.begin()).norm(), 4.0);
 }
 
 TEST(MocapActor, SingleAuRecordingPeaksInTheMiddleAndHeadTargetIsRigid) {
@@ -122,7 +141,7 @@ TEST(MocapActor, SingleAuRecordingPeaksInTheMiddleAndHeadTargetIsRigid) {
   for (double x : d) mean += x / d.size();
   for (double x : d) var += (x - mean) * (x - mean) / (d.size() - 1);
   EXPECT_NEAR(std::sqrt(var), kHeadMarkerNoiseMm * std::sqrt(2.0), 0.03);
-  EXPECT_NEAR(mean, 150.0, 0.2);
+  EXPECT_NEAR(mean, 160.0, 0.2);  // HEADL and HEADR 160 mm apart
 }
 
 TEST(MocapActor, TwelveComplexExpressionsOfTwoToEightSeconds) {
@@ -164,7 +183,7 @@ ActorDatasetSummary DatasetTest::summary_;
 
 TEST_F(DatasetTest, EveryRecordingReadsBackWithItsGroundTruth) {
   const formats::GroundTruth gt = formats::ReadGroundTruth(*dir_ / "ground_truth.json");
-  ASSERT_EQ(gt.recordings.size(), 37u);
+  ASSERT_EQ(gt.recordings.size(), 32u);
   int complex = 0;
   for (const auto& r : gt.recordings) {
     const auto seq = mocap::ReadC3d(*dir_ / r.file);
@@ -189,7 +208,8 @@ TEST_F(DatasetTest, EveryRecordingReadsBackWithItsGroundTruth) {
   }
   EXPECT_EQ(complex, 12);
   const auto model = model::ReadObjFolder(*dir_ / "scan");
-  EXPECT_EQ(model.shape_count(), 38);
+  EXPECT_EQ(model.shape_count(), 57);
+  EXPECT_EQ(model.neutral.part_names, Scan().model.neutral.part_names);
   EXPECT_FALSE(model.texture.empty());
 }
 

@@ -43,6 +43,7 @@ TEST_F(ActorsFixture, TechniqueAReachesTheAccuracyTargets) {
   EXPECT_LE(ev.median_rmse_a, 0.05);
   // Residual within twice the marker noise (0.2 mm per coordinate = 0.35 mm in 3D).
   EXPECT_LE(ev.median_residual_a, 2 * ev.noise_mm * std::sqrt(3.0));
+  EXPECT_LE(ev.median_jitter_ratio_a, 2.0);  // the marker low-pass: the figure
   for (const auto& e : ev.expressions) EXPECT_GT(e.aus_scored, 0) << e.name;
 }
 
@@ -79,7 +80,10 @@ TEST_F(ActorsFixture, EverySolveSatisfiesKktAndBHasTwoChannels) {
 TEST_F(ActorsFixture, SmoothingReducesJitter) {
   const MarkerBasis basis = BuildMarkerBasis(*dir_ / "mocap/basis", {});
   const std::string file = (*dir_ / "mocap/takes/sad.c3d").string();
-  const AlignedTake take = AlignTake(mocap::ReadC3d(file), file, basis.reference, {});
+  // Unfiltered markers: the temporal term alone against their noise.
+  AlignmentOptions raw;
+  raw.lowpass.cutoff_hz = 0;
+  const AlignedTake take = AlignTake(mocap::ReadC3d(file), file, basis.reference, raw);
   DecomposeOptions smooth;
   smooth.smooth_lambda = 50;
   auto jitter = [](const Eigen::MatrixXd& w) {
