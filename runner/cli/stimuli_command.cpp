@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 
 struct StimuliArgs {
   std::string actors, basis, takes, model, out = "results/stimuli", aus;
-  std::string eyes = "none";
+  std::string eyes = "none", units = "mm";
   int subdivision = -1, render_threads = 0;
   bool quiet = false, per_pixel = false;
 };
@@ -32,6 +32,9 @@ void AddStimuliCommand(CLI::App& app) {
   cmd->add_option("--aus", a->aus,
                   "Comma-separated AU labels of the basis (default: the common basis)");
   cmd->add_option("--out", a->out, "Folder to write (replaced if it exists)")
+      ->capture_default_str();
+  cmd->add_option("--model-units", a->units, "Length unit of the --model OBJ folder")
+      ->check(CLI::IsMember({"mm", "cm", "m"}))
       ->capture_default_str();
   cmd->add_option("--eyes", a->eyes,
                   "Eye geometry: none (the paper: no eyeballs) or static (eyeballs and lashes "
@@ -66,6 +69,9 @@ void AddStimuliCommand(CLI::App& app) {
     o.eyes =
         a->eyes == "static" ? stimulus_set::EyeGeometry::kStatic : stimulus_set::EyeGeometry::kNone;
     o.subdivision = a->subdivision;
+    o.model_units = a->units == "m"    ? model::LengthUnit::kM
+                    : a->units == "cm" ? model::LengthUnit::kCm
+                                       : model::LengthUnit::kMm;
     o.render_threads = a->render_threads;
     o.per_pixel_lighting = a->per_pixel;
     const stimulus_set::StimulusSetSummary s = stimulus_set::BuildStimulusSet(o, a->out);

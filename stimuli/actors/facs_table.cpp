@@ -97,7 +97,8 @@ const std::vector<FacsEntry>& MocapOnlyActions() {
       {"AU11", "Nasolabial Deepener", Join({{"mouthShrugUpper", 0.5}}, Pair("mouthUpperUp", 0.25)),
        "mocap only: the upper lip and the nasolabial furrow raised"},
       {"AU38", "Nostril Dilator", Pair("noseSneer", 0.35), "mocap only: the alae lifted"},
-      {"AU41", "Lid Droop", Pair("eyeBlink", 0.3), "mocap only: the upper lids a third closed"},
+      {"AU41", "Lid Droop", Join(Pair("eyeBlink", 0.3), Pair("browDown", 0.15)),
+       "mocap only: the upper lids a third closed, the brows relaxed down a little"},
   };
   return actions;
 }

@@ -34,7 +34,7 @@ Tile TileOf(const std::string& part) {
   if (part == "mouth_socket") return {Kind::kMouthSocket, 1, 0.5, 0.5, 0.25, 0.5};
   if (starts("eye_socket")) return {Kind::kEyeSocket, 1, 0.5, 0.5, 0.25, 0.5};
   if (part == "gums_tongue") return {Kind::kGums, 2, 0.75, 0.5, 0.25, 0.5};
-  if (part == "teeth") return {Kind::kTeeth, 3, 0.5, 0.0, 0.25, 0.5};
+  if (starts("teeth")) return {Kind::kTeeth, 3, 0.5, 0.0, 0.25, 0.5};
   if (starts("eyeball_sclera")) return {Kind::kSclera, 0, 0.75, 0.25, 0.125, 0.25};
   if (starts("eyeball_iris")) return {Kind::kIris, 0, 0.875, 0.25, 0.125, 0.25};
   return {Kind::kLashes, 6, 0.75, 0.0, 0.25, 0.25};

@@ -30,7 +30,15 @@ constexpr IctPart kParts[] = {
     {"eye_socket_left", 13294, 13677, 13226, 13629},
     {"eye_socket_right", 13678, 14061, 13630, 14033},
     {"gums_tongue", 14062, 17038, 14034, 17005},
-    {"teeth", 17039, 21450, 17006, 21495},
+    // The teeth in six runs, front teeth and molar groups apart (ICT's README, "Teeth
+    // Details"). Leaving the molars out of drawing was tried and refused: with the jaw
+    // open (AU25-27) they show in a few pixels.
+    {"teeth_molars_upper_left", 17039, 17606, 17006, 17592},
+    {"teeth_front_upper", 17607, 18678, 17593, 18662},
+    {"teeth_molars_upper_right", 18679, 19246, 18663, 19249},
+    {"teeth_molars_lower_left", 19247, 19813, 19250, 19831},
+    {"teeth_front_lower", 19814, 20883, 19832, 20913},
+    {"teeth_molars_lower_right", 20884, 21450, 20914, 21495},
     {"eyeball_sclera_left", 21451, 22220, 21496, 22295},
     {"eyeball_iris_left", 22221, 23020, 22296, 23093},
     {"eyeball_sclera_right", 23021, 23790, 23094, 23893},

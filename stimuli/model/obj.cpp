@@ -231,6 +231,33 @@ void WriteObjFolder(const BlendshapeModel& model, const std::filesystem::path& f
   }
 }
 
+double MillimetresPer(LengthUnit unit) {
+  return unit == LengthUnit::kM ? 1000.0 : unit == LengthUnit::kCm ? 10.0 : 1.0;
+}
+
+void ToMillimetres(BlendshapeModel& model, LengthUnit unit, const std::string& source) {
+  const double k = MillimetresPer(unit);
+  model.neutral.vertices *= k;
+  for (auto& d : model.deltas) d *= k;
+  const Eigen::Matrix3Xd& v = model.neutral.vertices;
+  const double width = v.row(0).maxCoeff() - v.row(0).minCoeff();
+  constexpr double kMinMm = 80, kMaxMm = 400;
+  if (width >= kMinMm && width <= kMaxMm) return;
+  const char* names[] = {"mm", "cm", "m"};
+  std::string hint;
+  for (LengthUnit u : {LengthUnit::kMm, LengthUnit::kCm, LengthUnit::kM}) {
+    const double w = width / k * MillimetresPer(u);
+    if (w >= kMinMm && w <= kMaxMm)
+      hint = "; with --model-units " + std::string(names[static_cast<int>(u)]) + " it would be " +
+             std::to_string(static_cast<int>(w)) + " mm";
+  }
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.1f", width);
+  throw InputError(source, 0,
+                   std::string("the face is ") + buf + " mm wide in --model-units " +
+                       names[static_cast<int>(unit)] + ", not a head's 80 to 400 mm" + hint);
+}
+
 std::vector<std::string> ObjFolderLabels(const std::filesystem::path& dir) {
   if (!std::filesystem::is_directory(dir)) throw InputError(dir.string(), 0, "is not a folder");
   std::vector<std::string> labels;

@@ -31,6 +31,18 @@ BlendshapeModel ReadObjFolder(const std::filesystem::path& folder,
 void WriteObjFolder(const BlendshapeModel& model, const std::filesystem::path& folder,
                     const std::string& texture_png = {});
 
+// The length unit of an OBJ folder: millimetres (facestudy's own), centimetres (ICT-FaceKit,
+// Maya) or metres (Blender's default).
+enum class LengthUnit { kMm, kCm, kM };
+
+// Millimetres per `unit`.
+double MillimetresPer(LengthUnit unit);
+
+// Scales `model` (positions and deltas) from `unit` to millimetres, then checks that the
+// neutral's width (x extent) is that of a head, 80 to 400 mm. Throws InputError(source)
+// for an implausible width, naming the unit that would make it plausible.
+void ToMillimetres(BlendshapeModel& model, LengthUnit unit, const std::string& source);
+
 // AU labels (canonical, sorted) of the shapes in an OBJ folder, from the file names
 // alone, without reading the meshes. Throws InputError when `dir` is not a folder.
 std::vector<std::string> ObjFolderLabels(const std::filesystem::path& dir);

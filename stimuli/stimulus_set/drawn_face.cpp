@@ -40,8 +40,9 @@ std::vector<bool> DrawnFaces(const model::TriangleMesh& mesh, EyeGeometry eyes,
   const bool parts = mesh.face_parts.size() == keep.size();
   for (int f = 0; f < mesh.face_count(); ++f) {
     const size_t i = static_cast<size_t>(f);
-    if (eyes == EyeGeometry::kNone && parts &&
-        IsEye(mesh.part_names[static_cast<size_t>(mesh.face_parts[i])]))
+    const std::string* part =
+        parts ? &mesh.part_names[static_cast<size_t>(mesh.face_parts[i])] : nullptr;
+    if (part && eyes == EyeGeometry::kNone && IsEye(*part))
       keep[i] = false;
     else if (Transparent(mesh, f, texture))
       keep[i] = false;

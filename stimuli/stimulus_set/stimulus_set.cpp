@@ -46,6 +46,7 @@ Inputs ReadInputs(const StimulusSetOptions& o) {
   Inputs in;
   std::vector<std::string> warnings;
   in.scan = model::ReadObjFolder(o.model, &warnings);
+  model::ToMillimetres(in.scan, o.model_units, o.model.string());
   std::vector<std::string> mocap_aus;
   for (const auto& [label, path] : solve::ListAuRecordings(o.basis)) mocap_aus.push_back(label);
   solve::BasisOptions bo;

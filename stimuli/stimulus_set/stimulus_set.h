@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "stimuli/model/obj.h"
 #include "stimuli/model/render_topology.h"
 #include "stimuli/render/offscreen_renderer.h"
 #include "stimuli/solve/decompose.h"
@@ -33,9 +34,10 @@ enum class EyeGeometry { kNone, kStatic };
 inline constexpr int kSubdivideBelowVertices = 10000;
 
 struct StimulusSetOptions {
-  std::filesystem::path basis;         // folder of single-AU recordings
-  std::filesystem::path takes;         // folder of complex-expression takes
-  std::filesystem::path model;         // scan OBJ folder
+  std::filesystem::path basis;                             // folder of single-AU recordings
+  std::filesystem::path takes;                             // folder of complex-expression takes
+  std::filesystem::path model;                             // scan OBJ folder
+  model::LengthUnit model_units = model::LengthUnit::kMm;  // of the OBJ folder
   std::filesystem::path ground_truth;  // optional: ground_truth.json for expression names
   std::vector<std::string> aus;        // empty: the common basis of model and mocap
   EyeGeometry eyes = EyeGeometry::kNone;

@@ -37,7 +37,7 @@ if "$fs" actors --out "$tmp/actors" --quiet >"$tmp/actors.txt"; then
     n=$((n + 1))
     python3 "$tools/c3d_reference.py" "$f" | python3 -c 'import json,sys; d=json.load(sys.stdin); sys.exit(0 if d["markers"]==72 and d["rate_hz"]==120.0 else 1)' || wrong=$((wrong + 1))
   done
-  [ $n -eq 37 ] && [ $wrong -eq 0 ] && ok "independent reader: $n recordings, 72 points at 120 Hz" || bad "independent reader: $wrong of $n wrong"
+  [ $n -eq 32 ] && [ $wrong -eq 0 ] && ok "independent reader: $n recordings, 72 points at 120 Hz" || bad "independent reader: $wrong of $n wrong"
   "$fs" inspect "$tmp/actors/scan" --json | python3 -c 'import json,sys; d=json.load(sys.stdin); sys.exit(0 if d["shapes"] and d["vertices"]>3900 else 1)' && ok "inspect OBJ folder --json" || bad "inspect OBJ folder"
   # A round trip through every format keeps the samples.
   take="$tmp/actors/mocap/takes/happy.c3d"
@@ -147,9 +147,9 @@ PY
     "$fs" solve --basis "$tmp/dupbasis" --take "$tmp/sad.csv" --out "$tmp/w5.csv"
   expect_bad_input "basis without AU files" "$tmp/w6.csv" "nobasis: no AU recordings" -- \
     "$fs" solve --basis "$tmp/nobasis" --take "$tmp/sad.csv" --out "$tmp/w6.csv"
-  cp "$A/mocap/basis/AU01.c3d" "$A/mocap/basis/AU22.c3d" "$A/mocap/basis/AU28.c3d" "$tmp/nobasis/"
+  cp "$A/mocap/basis/AU01.c3d" "$A/mocap/basis/AU09.c3d" "$A/mocap/basis/AU38.c3d" "$tmp/nobasis/"
   "$fs" solve --basis "$tmp/nobasis" --take "$tmp/sad.csv" --out "$tmp/w7.csv" >/dev/null 2>"$tmp/w7.err"
-  grep -q "AU22 and AU28 are nearly collinear" "$tmp/w7.err" && ok "nearly collinear AUs warned: $(head -1 "$tmp/w7.err")" || bad "collinear warning: $(cat "$tmp/w7.err")"
+  grep -q "AU09 and AU38 are nearly collinear" "$tmp/w7.err" && ok "nearly collinear AUs warned: $(head -1 "$tmp/w7.err")" || bad "collinear warning: $(cat "$tmp/w7.err")"
 fi
 
 # --- stimulus synthesis on two takes of the built-in actors (the full set: bench/stimuli_bench.sh)

@@ -43,7 +43,7 @@ TEST(ScanActor, TheIctHeadWithEveryAuOfTheTable) {
                         "AU12", "AU14", "AU15", "AU16", "AU17",  "AU20",  "AU23",  "AU24",
                         "AU25", "AU26", "AU27", "AU45", "AU12L", "AU12R", "AU45L", "AU45R"})
     EXPECT_GE(m.Find(l), 0) << l;
-  for (const char* part : {"face", "head_neck", "mouth_socket", "gums_tongue", "teeth",
+  for (const char* part : {"face", "head_neck", "mouth_socket", "gums_tongue", "teeth_front_upper",
                            "eyeball_iris_left", "eyelashes_right"})
     EXPECT_NE(std::find(m.neutral.part_names.begin(), m.neutral.part_names.end(), part),
               m.neutral.part_names.end())
