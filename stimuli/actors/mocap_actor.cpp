@@ -101,10 +101,12 @@ int SiteVertex(const model::FaceAsset& asset, const Person& person, const SiteRu
 std::vector<MarkerSite> MakeSites(const model::FaceAsset& asset, const Person& person) {
   std::vector<MarkerSite> sites;
   for (const auto& m : kMid)
-    sites.push_back({m.name, SiteVertex(asset, person, m, false), false, {}});
+    sites.push_back({m.name, SiteVertex(asset, person, m, false), false, Eigen::Vector3d::Zero()});
   for (const auto& m : kSided) {
-    sites.push_back({std::string("L") + m.name, SiteVertex(asset, person, m, false), false, {}});
-    sites.push_back({std::string("R") + m.name, SiteVertex(asset, person, m, true), false, {}});
+    sites.push_back({std::string("L") + m.name, SiteVertex(asset, person, m, false), false,
+                     Eigen::Vector3d::Zero()});
+    sites.push_back({std::string("R") + m.name, SiteVertex(asset, person, m, true), false,
+                     Eigen::Vector3d::Zero()});
   }
   // A rigid target on a headband: two markers above the temples, one on a post in front.
   const double brow_y = person.neutral(1, Landmark(asset, 24));
