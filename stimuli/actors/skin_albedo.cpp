@@ -181,7 +181,7 @@ Painter MakePainter(const model::FaceAsset& asset, const Person& person, uint64_
     if (iris)
       for (int f = iris->first_face; f < iris->first_face + iris->face_count; ++f)
         for (int k = 0; k < 3; ++k) sum += person.neutral.col(asset.faces(k, f)), n += 1;
-    // The iris's front point: its centre pushed to the most forward iris vertex.
+    // The iris's centre: the mean of its vertices (only x and y are used).
     pt.iris_centre[static_cast<size_t>(side)] =
         n > 0 ? V3(sum / n) : (side == 0 ? pt.eye_r : pt.eye_l);
   }

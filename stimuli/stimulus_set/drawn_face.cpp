@@ -87,8 +87,8 @@ render::Camera FrameFace(const MovieScene& scene, const Eigen::Matrix3Xf& neutra
         2.0f * distance * std::tan(cam.vertical_fov_deg * static_cast<float>(M_PI) / 360.0f) / h;
     const Eigen::Vector3f shift(static_cast<float>(sx / count) * mm_per_px,
                                 -static_cast<float>(sy / count) * mm_per_px, 0.0f);
+    const Eigen::Vector3f axis = (cam.eye - cam.target).normalized();
     cam.target += shift;
-    const Eigen::Vector3f axis = (cam.eye - cam.target + shift).normalized();
     cam.eye = cam.target + axis * distance * static_cast<float>(std::sqrt(c / coverage));
   }
   return cam;
