@@ -35,6 +35,9 @@ add_library(facestudy_stimuli_core
   model/subdivision.cpp
   model/render_topology.cpp
   model/gltf_export.cpp
+  model/gltf_document.cpp
+  model/gltf_import.cpp
+  actors/face_model_input.cpp
   solve/solve_take.cpp
   retarget/retarget.cpp
   metrics/stimulus_metrics.cpp)

@@ -24,6 +24,7 @@ add_executable(stimuli_tests
   stimuli/mocap/marker_csv_test.cpp
   stimuli/model/obj_test.cpp
   stimuli/model/gltf_export_test.cpp
+  stimuli/model/gltf_import_test.cpp
   stimuli/model/face_asset_test.cpp
   stimuli/mocap/lowpass_test.cpp
   stimuli/actors/actors_test.cpp

@@ -1,8 +1,13 @@
 #include <cstdio>
+#include <filesystem>
 
+#include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
 #include "runner/cli/commands.h"
+#include "stimuli/actors/face_model_input.h"
 #include "stimuli/mocap/marker_file.h"
+#include "stimuli/model/gltf_export.h"
+#include "stimuli/model/gltf_import.h"
 
 namespace facestudy::cli {
 
@@ -11,14 +16,53 @@ void PrintWarnings(const std::string& file, const std::vector<std::string>& warn
     std::fprintf(stderr, "facestudy: warning: %s: %s\n", file.c_str(), w.c_str());
 }
 
+namespace {
+
+// A face model, OBJ folder (mm) <-> glTF (.glb, m): the AU shapes as morph targets named
+// by label, the texture embedded; what --model reads back.
+void ConvertModel(const std::string& in, const std::string& out, const std::string& units) {
+  namespace fs = std::filesystem;
+  const model::LengthUnit u = units == "m"    ? model::LengthUnit::kM
+                              : units == "cm" ? model::LengthUnit::kCm
+                                              : model::LengthUnit::kMm;
+  if (!model::IsGltfPath(out) && fs::exists(out) && !fs::is_directory(out))
+    throw InputError(out, 0, "exists and is not a folder (an OBJ folder or a .glb is written)");
+  std::vector<std::string> warnings;
+  const model::BlendshapeModel m = actors::ReadFaceModel(in, u, &warnings);
+  for (const auto& w : warnings) std::fprintf(stderr, "facestudy: warning: %s\n", w.c_str());
+  if (model::IsGltfPath(out)) {
+    if (fs::path(out).extension() != ".glb") throw InputError(out, 0, "write a .glb (binary glTF)");
+    std::vector<Eigen::Matrix3Xf> deltas;
+    for (const auto& d : m.deltas) deltas.push_back(d.cast<float>());
+    model::WriteGlb(out, m.neutral, m.labels, deltas, {}, m.texture_png,
+                    fs::path(in).filename().string());
+  } else {
+    AtomicFolder folder(out);
+    model::WriteObjFolder(m, folder.staging(), m.texture_png);
+    folder.Commit();
+  }
+  std::printf("%s: %d vertices, %d triangles, %d AU shapes\n", out.c_str(),
+              m.neutral.vertex_count(), m.neutral.face_count(), m.shape_count());
+}
+
+}  // namespace
+
 void AddConvertCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "convert", "Convert marker data between C3D, TRC and CSV (formats by extension)");
+      "convert",
+      "Convert marker data between C3D, TRC and CSV, or a face model between an OBJ folder and "
+      "glTF (formats by extension)");
   auto in = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
-  cmd->add_option("IN", *in, "Input file (.c3d, .trc, .csv)")->required();
-  cmd->add_option("OUT", *out, "Output file (.c3d, .trc, .csv)")->required();
-  cmd->callback([in, out] {
+  auto units = std::make_shared<std::string>("mm");
+  cmd->add_option("IN", *in, "Input file (.c3d, .trc, .csv), OBJ folder or .glb/.gltf")->required();
+  cmd->add_option("OUT", *out, "Output file (.c3d, .trc, .csv), OBJ folder or .glb")->required();
+  cmd->add_option("--model-units", *units, "Length unit of an OBJ folder read")
+      ->check(CLI::IsMember({"mm", "cm", "m"}))
+      ->capture_default_str();
+  cmd->callback([in, out, units] {
+    if (std::filesystem::is_directory(*in) || model::IsGltfPath(*in))
+      return ConvertModel(*in, *out, *units);
     mocap::MarkerFormatOf(*out);  // refuse a bad output name before reading
     std::vector<std::string> warnings;
     const auto seq = mocap::ReadMarkerFile(*in, &warnings);

@@ -5,8 +5,10 @@
 
 #include "facestudy/common/input_error.h"
 #include "runner/cli/commands.h"
+#include "stimuli/actors/face_model_input.h"
 #include "stimuli/mocap/c3d.h"
 #include "stimuli/mocap/marker_file.h"
+#include "stimuli/model/gltf_import.h"
 #include "stimuli/model/obj.h"
 
 namespace facestudy::cli {
@@ -61,9 +63,13 @@ json InspectMarkers(const std::string& path) {
   return j;
 }
 
-json InspectObjFolder(const std::string& path) {
+// An OBJ folder (in mm, as written) or a glTF file (in metres, shown in mm), with the AU
+// shapes the FACS table makes of it.
+json InspectModel(const std::string& path) {
   std::vector<std::string> warnings;
-  const auto model = model::ReadObjFolder(path, &warnings);
+  const bool gltf = model::IsGltfPath(path);
+  const auto model = gltf ? actors::ReadFaceModel(path, model::LengthUnit::kM, &warnings)
+                          : model::ReadObjFolder(path, &warnings);
   json shapes = json::array();
   for (int i = 0; i < model.shape_count(); ++i)
     shapes.push_back({{"label", model.labels[i]},
@@ -72,7 +78,7 @@ json InspectObjFolder(const std::string& path) {
   const Eigen::Vector3d lo = v.rowwise().minCoeff(), hi = v.rowwise().maxCoeff();
   return {
       {"folder", path},
-      {"format", "obj-folder"},
+      {"format", gltf ? "gltf" : "obj-folder"},
       {"vertices", model.neutral.vertex_count()},
       {"triangles", model.neutral.face_count()},
       {"uvs", model.neutral.uvs.cols() > 0},
@@ -83,13 +89,14 @@ json InspectObjFolder(const std::string& path) {
 }
 
 void PrintText(const json& j) {
-  if (j["format"] == "obj-folder") {
-    std::printf(
-        "%s: OBJ folder\n  vertices   %d\n  triangles  %d\n  texture    %s\n  shapes     %zu\n",
-        j["folder"].get<std::string>().c_str(), j["vertices"].get<int>(), j["triangles"].get<int>(),
-        j["texture"].get<std::string>().empty() ? "(none)"
-                                                : j["texture"].get<std::string>().c_str(),
-        j["shapes"].size());
+  if (j["format"] == "obj-folder" || j["format"] == "gltf") {
+    std::printf("%s: %s\n  vertices   %d\n  triangles  %d\n  texture    %s\n  shapes     %zu\n",
+                j["folder"].get<std::string>().c_str(),
+                j["format"] == "gltf" ? "glTF face model" : "OBJ folder", j["vertices"].get<int>(),
+                j["triangles"].get<int>(),
+                j["texture"].get<std::string>().empty() ? "(none)"
+                                                        : j["texture"].get<std::string>().c_str(),
+                j["shapes"].size());
     for (const auto& s : j["shapes"])
       std::printf("    %-6s max %.2f mm\n", s["label"].get<std::string>().c_str(),
                   s["max_displacement_mm"].get<double>());
@@ -123,11 +130,14 @@ void AddInspectCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("inspect", "Show what a C3D/TRC/CSV file or an OBJ folder holds");
   auto path = std::make_shared<std::string>();
   auto as_json = std::make_shared<bool>(false);
-  cmd->add_option("FILE", *path, "Marker file or OBJ folder")->required();
+  cmd->add_option("FILE", *path,
+                  "Marker file (C3D, TRC, CSV), OBJ folder or glTF face (.glb, .gltf)")
+      ->required();
   cmd->add_flag("--json", *as_json, "Machine-readable output");
   cmd->callback([path, as_json] {
     if (!fs::exists(*path)) throw InputError(*path, 0, "does not exist");
-    const json j = fs::is_directory(*path) ? InspectObjFolder(*path) : InspectMarkers(*path);
+    const json j = fs::is_directory(*path) || model::IsGltfPath(*path) ? InspectModel(*path)
+                                                                       : InspectMarkers(*path);
     if (*as_json)
       std::printf("%s\n", j.dump(2).c_str());
     else

@@ -7,6 +7,7 @@
 #include "facestudy/common/input_error.h"
 #include "runner/cli/commands.h"
 #include "runner/cli/weight_panel.h"
+#include "stimuli/actors/face_model_input.h"
 #include "stimuli/mocap/marker_file.h"
 #include "stimuli/model/obj.h"
 #include "stimuli/solve/evaluate.h"
@@ -91,7 +92,7 @@ void RunSolve(const SolveArgs& a, const solve::AlignmentOptions& align,
   if (bo.aus.empty() && !a.model.empty()) {
     std::vector<std::string> mocap;
     for (const auto& [label, path] : solve::ListAuRecordings(a.basis)) mocap.push_back(label);
-    bo.aus = solve::CommonBasis(model::ObjFolderLabels(a.model), mocap);
+    bo.aus = solve::CommonBasis(actors::FaceModelLabels(a.model), mocap);
     if (bo.aus.empty())
       throw InputError(a.model, 0, "shares no AU label with the basis " + a.basis);
   }

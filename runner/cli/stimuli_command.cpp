@@ -6,6 +6,7 @@
 #include "facestudy/common/input_error.h"
 #include "runner/cli/commands.h"
 #include "runner/cli/weight_panel.h"
+#include "stimuli/model/gltf_import.h"
 #include "stimuli/stimulus_set/stimulus_set.h"
 
 namespace facestudy::cli {
@@ -28,14 +29,17 @@ void AddStimuliCommand(CLI::App& app) {
   cmd->add_option("--actors", a->actors, "A data set written by facestudy actors");
   cmd->add_option("--basis", a->basis, "Instead of --actors: folder of single-AU recordings");
   cmd->add_option("--takes", a->takes, "Instead of --actors: folder of complex-expression takes");
-  cmd->add_option("--model", a->model, "Instead of --actors: scan OBJ folder");
+  cmd->add_option("--model", a->model,
+                  "Instead of --actors: the scan face, an OBJ folder or a glTF 2.0 file (.glb, "
+                  ".gltf) with morph targets named by AU label or ARKit name");
   cmd->add_option("--aus", a->aus,
                   "Comma-separated AU labels of the basis (default: the common basis)");
   cmd->add_option("--out", a->out, "Folder to write (replaced if it exists)")
       ->capture_default_str();
-  cmd->add_option("--model-units", a->units, "Length unit of the --model OBJ folder")
-      ->check(CLI::IsMember({"mm", "cm", "m"}))
-      ->capture_default_str();
+  CLI::Option* units = cmd->add_option("--model-units", a->units,
+                                       "Length unit of the --model OBJ folder (glTF is in metres)")
+                           ->check(CLI::IsMember({"mm", "cm", "m"}))
+                           ->capture_default_str();
   cmd->add_option("--eyes", a->eyes,
                   "Eye geometry: none (the paper: no eyeballs) or static (eyeballs and lashes "
                   "looking at the camera)")
@@ -52,7 +56,7 @@ void AddStimuliCommand(CLI::App& app) {
   cmd->add_flag("--per-pixel-lighting", a->per_pixel,
                 "Blinn shading per pixel instead of per vertex (61 dB apart on the subdivided "
                 "face; 1.2x slower on llvmpipe)");
-  cmd->callback([a] {
+  cmd->callback([a, units] {
     stimulus_set::StimulusSetOptions o;
     if (!a->actors.empty()) {
       o = stimulus_set::ActorsStimulusOptions(a->actors);
@@ -61,6 +65,9 @@ void AddStimuliCommand(CLI::App& app) {
         throw InputError("stimuli", 0,
                          "needs --actors DIR, or --basis DIR --takes DIR --model DIR");
       o.basis = a->basis, o.takes = a->takes, o.model = a->model;
+      if (model::IsGltfPath(o.model) && units->count() > 0 && a->units != "m")
+        throw InputError("--model-units", 0,
+                         "is for OBJ folders; a glTF file is in metres by its specification");
     }
     std::stringstream ss(a->aus);
     for (std::string item; std::getline(ss, item, ',');)

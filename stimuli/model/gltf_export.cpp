@@ -1,6 +1,7 @@
 #include "stimuli/model/gltf_export.h"
 
 #include <cstring>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "facestudy/common/atomic_output.h"
@@ -61,35 +62,42 @@ void Put32(std::string& s, uint32_t v) {
 }
 constexpr float kMetre = 0.001f;  // mm -> m
 
-// The primitive: positions (m), normals, UVs and indices of `m`, and the morph targets.
-json Primitive(Builder& b, const TriangleMesh& m, const std::vector<Eigen::Matrix3Xf>& deltas) {
-  const int nv = m.vertex_count();
-  std::vector<float> pos(3 * static_cast<size_t>(nv)), nrm(3 * static_cast<size_t>(nv), 0.0f),
-      uv(2 * static_cast<size_t>(nv), 0.5f);
-  for (int i = 0; i < nv; ++i)
-    for (int k = 0; k < 3; ++k) pos[3 * i + k] = static_cast<float>(m.vertices(k, i)) * kMetre;
-  for (int f = 0; f < m.face_count(); ++f) {
-    const Eigen::Vector3d a = m.vertices.col(m.faces(0, f)), c1 = m.vertices.col(m.faces(1, f)),
-                          c2 = m.vertices.col(m.faces(2, f));
-    const Eigen::Vector3d n = (c1 - a).cross(c2 - a);
-    for (int k = 0; k < 3; ++k)
-      for (int d = 0; d < 3; ++d) nrm[3 * m.faces(k, f) + d] += static_cast<float>(n[d]);
-    if (m.uvs.cols() > 0)
-      for (int k = 0; k < 3; ++k) {
-        uv[2 * m.faces(k, f)] = static_cast<float>(m.uvs(0, m.face_uvs(k, f)));
-        uv[2 * m.faces(k, f) + 1] =
-            1.0f - static_cast<float>(m.uvs(1, m.face_uvs(k, f)));  // glTF v runs down
-      }
-  }
-  for (int i = 0; i < nv; ++i) {
-    const float l = std::sqrt(nrm[3 * i] * nrm[3 * i] + nrm[3 * i + 1] * nrm[3 * i + 1] +
-                              nrm[3 * i + 2] * nrm[3 * i + 2]);
-    for (int k = 0; k < 3; ++k)
-      nrm[3 * i + k] = l > 0 ? nrm[3 * i + k] / l : (k == 2 ? 1.0f : 0.0f);
-  }
-  std::vector<uint32_t> idx;
+// glTF vertices: one per (mesh vertex, UV index) pair, so that a vertex on a UV seam is
+// split as glTF needs (its attributes are per vertex). Returns, per glTF vertex, the mesh
+// vertex and the UV index (-1 without UVs), and fills the glTF corner indices (F x 3).
+std::vector<std::pair<int, int>> SplitAtSeams(const TriangleMesh& m, std::vector<uint32_t>* idx) {
+  std::map<std::pair<int, int>, uint32_t> index;
+  std::vector<std::pair<int, int>> verts;
+  const bool has_uv = m.uvs.cols() > 0;
   for (int f = 0; f < m.face_count(); ++f)
-    for (int k = 0; k < 3; ++k) idx.push_back(static_cast<uint32_t>(m.faces(k, f)));
+    for (int k = 0; k < 3; ++k) {
+      const std::pair<int, int> key{m.faces(k, f), has_uv ? m.face_uvs(k, f) : -1};
+      const auto [it, added] = index.emplace(key, static_cast<uint32_t>(verts.size()));
+      if (added) verts.push_back(key);
+      idx->push_back(it->second);
+    }
+  return verts;
+}
+
+// The primitive: positions (m), normals (smooth across seams), UVs and indices of `m`, and
+// the morph targets.
+json Primitive(Builder& b, const TriangleMesh& m, const std::vector<Eigen::Matrix3Xf>& deltas) {
+  std::vector<uint32_t> idx;
+  const std::vector<std::pair<int, int>> verts = SplitAtSeams(m, &idx);
+  const Eigen::Matrix3Xf normals = VertexNormals(m.vertices.cast<float>(), m.faces);
+  const size_t nv = verts.size();
+  std::vector<float> pos(3 * nv), nrm(3 * nv), uv(2 * nv, 0.5f);
+  for (size_t i = 0; i < nv; ++i) {
+    const auto [v, t] = verts[i];
+    for (int k = 0; k < 3; ++k) {
+      pos[3 * i + k] = static_cast<float>(m.vertices(k, v)) * kMetre;
+      nrm[3 * i + k] = normals(k, v);
+    }
+    if (t >= 0) {
+      uv[2 * i] = static_cast<float>(m.uvs(0, t));
+      uv[2 * i + 1] = 1.0f - static_cast<float>(m.uvs(1, t));  // glTF v runs down
+    }
+  }
   json prim = {{"attributes",
                 {{"POSITION", b.Floats(pos, 3, "VEC3", true, kArrayBuffer)},
                  {"NORMAL", b.Floats(nrm, 3, "VEC3", false, kArrayBuffer)},
@@ -98,9 +106,9 @@ json Primitive(Builder& b, const TriangleMesh& m, const std::vector<Eigen::Matri
                {"mode", 4}};
   json targets = json::array();
   for (const auto& d : deltas) {
-    std::vector<float> t(3 * static_cast<size_t>(nv));
-    for (int i = 0; i < nv; ++i)
-      for (int k = 0; k < 3; ++k) t[3 * i + k] = d(k, i) * kMetre;
+    std::vector<float> t(3 * nv);
+    for (size_t i = 0; i < nv; ++i)
+      for (int k = 0; k < 3; ++k) t[3 * i + k] = d(k, verts[i].first) * kMetre;
     targets.push_back({{"POSITION", b.Floats(t, 3, "VEC3", true, kArrayBuffer)}});
   }
   if (!targets.empty()) prim["targets"] = targets;

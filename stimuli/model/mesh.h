@@ -34,8 +34,10 @@ struct BlendshapeModel {
   std::vector<std::string> labels;
   // One 3 x #V delta (shape minus neutral, mm) per label.
   std::vector<Eigen::Matrix3Xd> deltas;
-  // Colour texture (PNG), empty when the folder has none.
+  // Colour texture: where it came from (a texture.png, or "model.glb: image 0"), and its
+  // PNG bytes; both empty when the model has none.
   std::filesystem::path texture;
+  std::string texture_png;
 
   int shape_count() const { return static_cast<int>(labels.size()); }
   // Index of `label` (any spelling CanonicalAuLabel accepts), or -1.

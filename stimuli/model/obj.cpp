@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -205,6 +206,11 @@ BlendshapeModel ReadObjFolder(const std::filesystem::path& folder,
     model.labels.push_back(label);
     model.deltas.push_back(s.vertices - n.vertices);
   }
+  if (!model.texture.empty()) {
+    std::ifstream in(model.texture, std::ios::binary);
+    if (!in) throw InputError(model.texture.string(), 0, "cannot be read");
+    model.texture_png.assign(std::istreambuf_iterator<char>(in), {});
+  }
   return model;
 }
 
@@ -235,7 +241,8 @@ double MillimetresPer(LengthUnit unit) {
   return unit == LengthUnit::kM ? 1000.0 : unit == LengthUnit::kCm ? 10.0 : 1.0;
 }
 
-void ToMillimetres(BlendshapeModel& model, LengthUnit unit, const std::string& source) {
+void ToMillimetres(BlendshapeModel& model, LengthUnit unit, const std::string& source,
+                   bool unit_is_option) {
   const double k = MillimetresPer(unit);
   model.neutral.vertices *= k;
   for (auto& d : model.deltas) d *= k;
@@ -248,14 +255,20 @@ void ToMillimetres(BlendshapeModel& model, LengthUnit unit, const std::string& s
   for (LengthUnit u : {LengthUnit::kMm, LengthUnit::kCm, LengthUnit::kM}) {
     const double w = width / k * MillimetresPer(u);
     if (w >= kMinMm && w <= kMaxMm)
-      hint = "; with --model-units " + std::string(names[static_cast<int>(u)]) + " it would be " +
-             std::to_string(static_cast<int>(w)) + " mm";
+      hint = (unit_is_option ? "; with --model-units " : "; read as ") +
+             std::string(names[static_cast<int>(u)]) + " it would be " +
+             std::to_string(static_cast<int>(w)) + " mm" +
+             (unit_is_option ? "" : ": export it in metres");
   }
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.1f", width);
-  throw InputError(source, 0,
-                   std::string("the face is ") + buf + " mm wide in --model-units " +
-                       names[static_cast<int>(unit)] + ", not a head's 80 to 400 mm" + hint);
+  const std::string in_unit =
+      unit_is_option ? std::string(" mm wide in --model-units ") + names[static_cast<int>(unit)]
+                     : std::string(" mm wide in ") + names[static_cast<int>(unit)] +
+                           " (the unit of the format)";
+  throw InputError(
+      source, 0,
+      std::string("the face is ") + buf + in_unit + ", not a head's 80 to 400 mm" + hint);
 }
 
 std::vector<std::string> ObjFolderLabels(const std::filesystem::path& dir) {

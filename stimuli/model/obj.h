@@ -40,8 +40,11 @@ double MillimetresPer(LengthUnit unit);
 
 // Scales `model` (positions and deltas) from `unit` to millimetres, then checks that the
 // neutral's width (x extent) is that of a head, 80 to 400 mm. Throws InputError(source)
-// for an implausible width, naming the unit that would make it plausible.
-void ToMillimetres(BlendshapeModel& model, LengthUnit unit, const std::string& source);
+// for an implausible width, naming the unit that would make it plausible: as a
+// --model-units value, or, for a format whose unit is fixed (`unit_is_option` false:
+// glTF's metres), as the unit the file was evidently written in.
+void ToMillimetres(BlendshapeModel& model, LengthUnit unit, const std::string& source,
+                   bool unit_is_option = true);
 
 // AU labels (canonical, sorted) of the shapes in an OBJ folder, from the file names
 // alone, without reading the meshes. Throws InputError when `dir` is not a folder.

@@ -9,12 +9,14 @@ namespace facestudy::stimulus_set {
 
 Texture LoadTexture(const model::BlendshapeModel& m) {
   Texture t;
-  if (m.texture.empty()) {
+  if (m.texture_png.empty()) {
     t.rgba = {200, 160, 140, 255};
     return t;
   }
   int n = 0;
-  unsigned char* p = stbi_load(m.texture.c_str(), &t.width, &t.height, &n, 4);
+  unsigned char* p =
+      stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(m.texture_png.data()),
+                            static_cast<int>(m.texture_png.size()), &t.width, &t.height, &n, 4);
   if (!p) throw InputError(m.texture.string(), 0, "is not a readable PNG");
   t.rgba.assign(p, p + static_cast<size_t>(t.width) * t.height * 4);
   stbi_image_free(p);

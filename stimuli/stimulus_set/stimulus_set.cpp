@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <thread>
@@ -13,6 +14,7 @@
 #include "facestudy/common/version.h"
 #include "facestudy/formats/ground_truth.h"
 #include "facestudy/formats/stimulus_manifest.h"
+#include "stimuli/actors/face_model_input.h"
 #include "stimuli/metrics/stimulus_metrics.h"
 #include "stimuli/mocap/marker_file.h"
 #include "stimuli/model/gltf_export.h"
@@ -40,13 +42,12 @@ struct Inputs {
   solve::MarkerBasis basis;
   std::vector<fs::path> takes;               // sorted
   std::map<std::string, std::string> names;  // file stem -> expression name
+  std::vector<std::string> warnings;         // about the model, printed once all is read
 };
 
 Inputs ReadInputs(const StimulusSetOptions& o) {
   Inputs in;
-  std::vector<std::string> warnings;
-  in.scan = model::ReadObjFolder(o.model, &warnings);
-  model::ToMillimetres(in.scan, o.model_units, o.model.string());
+  in.scan = actors::ReadFaceModel(o.model, o.model_units, &in.warnings);
   std::vector<std::string> mocap_aus;
   for (const auto& [label, path] : solve::ListAuRecordings(o.basis)) mocap_aus.push_back(label);
   solve::BasisOptions bo;
@@ -200,6 +201,8 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
   const auto t_start = Clock::now();
   StimulusSetSummary sum;
   const Inputs in = ReadInputs(o);
+  for (const std::string& w : in.warnings)
+    std::fprintf(stderr, "facestudy: warning: %s\n", w.c_str());
   AtomicFolder folder(out_dir);
   const fs::path root = folder.staging();
   for (const char* sub : {"weights", "pictures", "gltf"}) fs::create_directories(root / sub);
@@ -228,11 +231,7 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
 
   // Each take solved on this thread (fast); the texture as the PNG file it is, embedded in
   // every glTF.
-  std::string png;
-  if (!in.scan.texture.empty()) {
-    std::ifstream tin(in.scan.texture, std::ios::binary);
-    png.assign(std::istreambuf_iterator<char>(tin), {});
-  }
+  const std::string& png = in.scan.texture_png;
   std::vector<TakeJob> jobs;
   for (const fs::path& path : in.takes)
     jobs.push_back(PrepareTake(in, scene, o, path, png, root, sum));

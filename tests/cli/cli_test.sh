@@ -47,6 +47,12 @@ if "$fs" actors --out "$tmp/actors" --quiet >"$tmp/actors.txt"; then
     python3 "$tools/compare_marker_csv.py" "$tmp/happy.csv" "$tmp/happy2.csv" 1e-4 >/dev/null &&
     python3 "$tools/compare_marker_csv.py" "$tmp/happy.csv" "$tmp/happy3.csv" 0 >/dev/null &&
     ok "C3D -> TRC -> C3D -> CSV round trip" || bad "round trip"
+  # The scan face as glTF and back: the same AU shapes, the same triangles.
+  "$fs" convert "$tmp/actors/scan" "$tmp/face.glb" >/dev/null && "$fs" convert "$tmp/face.glb" "$tmp/face_obj" >/dev/null &&
+    "$fs" inspect "$tmp/face.glb" --json | python3 -c 'import json,sys; d=json.load(sys.stdin); sys.exit(0 if d["format"]=="gltf" and len(d["shapes"])==57 and d["triangles"]==50996 else 1)' &&
+    [ "$(ls "$tmp/face_obj"/AU*.obj | wc -l)" = 57 ] && ok "OBJ folder -> .glb -> OBJ folder: 57 AU shapes" || bad "glTF round trip"
+  printf '{"asset":{"version":"2.0"},"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}]}' >"$tmp/flat.gltf"
+  expect_bad_input "glTF without morph targets" "$tmp/flat_obj" "flat.gltf: meshes: no mesh has morph targets" -- "$fs" convert "$tmp/flat.gltf" "$tmp/flat_obj"
 else
   bad "actors"
 fi
@@ -203,7 +209,7 @@ PY
     bad "stimuli: $(tail -3 "$tmp/set.txt")"
   fi
   if [ -d "$tmp/set/gltf" ] && timeout 120 npm install --silent --prefix "$tmp/gv" gltf-validator >/dev/null 2>&1; then
-    NODE_PATH="$tmp/gv/node_modules" node "$tools/gltf_validate.js" "$tmp"/set/gltf/*.glb >"$tmp/gv.txt" 2>&1 &&
+    NODE_PATH="$tmp/gv/node_modules" node "$tools/gltf_validate.js" "$tmp"/set/gltf/*.glb $(ls "$tmp/face.glb" 2>/dev/null) >"$tmp/gv.txt" 2>&1 &&
       ok "Khronos glTF validator: $(tr '\n' ' ' <"$tmp/gv.txt" | sed "s|$tmp/set/gltf/||g")" || bad "glTF validator: $(cat "$tmp/gv.txt")"
   else
     echo "skip: the Khronos glTF validator (npm gltf-validator) could not be installed"
