@@ -4,6 +4,7 @@
 add_library(facestudy_common
   facestudy/common/atomic_output.cpp
   facestudy/common/csv.cpp
+  facestudy/common/names.cpp
   facestudy/common/progress.cpp
   facestudy/common/text_fields.cpp)
 target_include_directories(facestudy_common PUBLIC

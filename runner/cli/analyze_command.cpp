@@ -4,6 +4,7 @@
 
 #include "analysis/report/study_report.h"
 #include "analysis/study/study_analysis.h"
+#include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
 #include "runner/cli/commands.h"
 #include "runner/export/study_export.h"
@@ -49,7 +50,7 @@ void AddAnalyzeCommand(CLI::App& app) {
     if (!a->study.empty()) {
       if (!std::filesystem::exists(std::filesystem::path(a->study) / "study.sqlite"))
         throw InputError(a->study, 0, "has no study.sqlite");
-      const store::StudyStore s(a->study);
+      const store::StudyStore s(a->study, store::Access::kRead);
       t = exporting::StudyTablesFrom(s);
       if (t.trials.empty()) throw InputError(a->study, 0, "has no recorded trials yet");
     } else {
@@ -62,7 +63,7 @@ void AddAnalyzeCommand(CLI::App& app) {
     if (!a->metrics.empty() && std::filesystem::path(a->metrics).extension() == ".json")
       manifest = a->metrics;
     if (!a->study.empty()) {
-      const store::StudyStore s(a->study);
+      const store::StudyStore s(a->study, store::Access::kRead);
       if (!s.StudyValue("stimuli").empty())
         manifest = std::filesystem::path(s.StudyValue("stimuli")) / "manifest.json";
     }
@@ -72,7 +73,9 @@ void AddAnalyzeCommand(CLI::App& app) {
     o.alpha = a->alpha;
     o.mixed_model = !a->no_mixed;
     const study::StudyResults r = study::AnalyzeStudy(t, o);
-    const report::ReportSummary s = report::WriteStudyReport(r, a->out);
+    AtomicFolder folder(a->out, "results.json");  // whole, or not at all
+    const report::ReportSummary s = report::WriteStudyReport(r, folder.staging());
+    folder.Commit();
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::printf("%zu trials, %zu participants, %zu expressions, %zu blocks\n\n%s\n",

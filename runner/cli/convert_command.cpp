@@ -37,7 +37,7 @@ void ConvertModel(const std::string& in, const std::string& out, const std::stri
     model::WriteGlb(out, m.neutral, m.labels, deltas, {}, m.texture_png,
                     fs::path(in).filename().string());
   } else {
-    AtomicFolder folder(out);
+    AtomicFolder folder(out, "neutral.obj");
     model::WriteObjFolder(m, folder.staging(), m.texture_png);
     folder.Commit();
   }

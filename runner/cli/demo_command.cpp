@@ -147,6 +147,7 @@ void AddPowerCommand(CLI::App& app) {
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
     protocol::ResolvePairs(p, a->stimuli);
     const auto t0 = std::chrono::steady_clock::now();
+    AtomicFolder folder(a->out, "power.csv");  // refused before the work, written whole after
     const auto points = simulate::EstimatePower(p, a->o);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::string csv = "participants,anova,any_expression";
@@ -179,9 +180,9 @@ void AddPowerCommand(CLI::App& app) {
     }
     panel.series.push_back(anova);
     for (auto& e : expr) panel.series.push_back(e);
-    fs::create_directories(a->out);
-    WriteFileAtomically(fs::path(a->out) / "power.csv", csv);
-    report::WriteLinePanels({panel}, fs::path(a->out) / "power.png", 1000, 600);
+    WriteFileAtomically(folder.staging() / "power.csv", csv);
+    report::WriteLinePanels({panel}, folder.staging() / "power.png", 1000, 600);
+    folder.Commit();
     std::printf(
         "SIMULATED studies of the observer model (not real data); %d x %zu studies in %.2f "
         "s\nwrote %s\n",
@@ -210,8 +211,10 @@ void AddDemoCommand(CLI::App& app) {
       std::printf("[demo %6.1f s] %s\n", s, what);
       std::fflush(stdout);
     };
-    const fs::path root = *out;
-    fs::create_directories(root);
+    // Built under a temporary name and renamed at the end: a demo that fails half-way
+    // leaves nothing, and an earlier demo stays until the new one is whole.
+    AtomicFolder folder(*out, "report.html");
+    const fs::path root = folder.staging();
     stage("1/6 writing the built-in actors");
     actors::ActorDatasetOptions ao;
     ao.seed = *seed;
@@ -243,12 +246,14 @@ void AddDemoCommand(CLI::App& app) {
       t.figure5 = study::ReadWeightCourses(root / "stimuli" / "manifest.json", "Happy");
       const study::StudyResults r = study::AnalyzeStudy(t);
       report::WriteStudyReport(r, root);
+      st.SetStudyValue("stimuli", fs::absolute(fs::path(*out) / "stimuli").string());
       std::printf(
           "\nThe participants are SIMULATED (observer model of runner/simulate/observer.h); the "
           "paper's\n"
           "values come from 19 real observers.\n\n%s\nreport: %s\n",
-          report::PaperTable(r).c_str(), (root / "report.html").c_str());
+          report::PaperTable(r).c_str(), (fs::path(*out) / "report.html").c_str());
     }
+    folder.Commit();
     stage("done");
   });
 }

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/version.h"
@@ -42,6 +43,12 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const facestudy::InputError& e) {
     std::fprintf(stderr, "facestudy: %s\n", e.what());
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // The disk, not the program: a read-only or full folder, a path that is not a folder.
+    const std::string where = e.path1().empty() ? std::string("output") : e.path1().string();
+    std::fprintf(stderr, "facestudy: %s\n",
+                 facestudy::InputError(where, 0, e.code().message()).what());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "facestudy: internal error: %s\n", e.what());

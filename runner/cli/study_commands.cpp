@@ -4,7 +4,9 @@
 #include <filesystem>
 #include <optional>
 
+#include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/names.h"
 #include "runner/cli/commands.h"
 #include "runner/export/study_export.h"
 #include "runner/present/presenter.h"
@@ -141,8 +143,10 @@ void AddExportCommand(CLI::App& app) {
   cmd->callback([study, out] {
     if (!fs::exists(fs::path(*study) / "study.sqlite"))
       throw InputError(*study, 0, "has no study.sqlite");
-    store::StudyStore s(*study);
-    const int n = exporting::ExportStudy(s, *out);
+    const store::StudyStore s(*study, store::Access::kRead);
+    AtomicFolder folder(*out, "trials.csv");  // whole, or not at all
+    const int n = exporting::ExportStudy(s, folder.staging());
+    folder.Commit();
     std::printf("wrote %d files to %s\n", n, out->c_str());
   });
 }
@@ -226,6 +230,7 @@ void AddRunCommand(CLI::App& app) {
                 "needs root or CAP_SYS_NICE), recorded with the session");
   cmd->add_option("--seed", a->seed, "Seed of the simulated participant")->capture_default_str();
   cmd->callback([a] {
+    CheckId(a->participant, "participant id", "--participant");
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
     protocol::ResolvePairs(p, a->stimuli);
     OpenedStudy opened(a->study);

@@ -9,6 +9,7 @@
 
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/csv.h"
+#include "facestudy/common/names.h"
 #include "facestudy/formats/study_tables.h"
 
 namespace facestudy::exporting {
@@ -50,6 +51,11 @@ study::StudyTables StudyTablesFrom(const store::StudyStore& s) {
 
 int ExportStudy(const store::StudyStore& s, const fs::path& out) {
   fs::create_directories(out);
+  // The ids name files: a database written by another program, or edited, must not choose
+  // a path (sub-../../x).
+  const std::string db = s.path();
+  for (const auto& id : s.Participants()) CheckId(id, "participant id", db);
+  if (!s.StudyValue("name").empty()) CheckId(s.StudyValue("name"), "study name", db);
   int files = 0;
   const study::StudyTables tables = StudyTablesFrom(s);  // superseded trials left out
   formats::WriteTrials(tables.trials, out / "trials.csv"), ++files;

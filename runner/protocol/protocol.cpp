@@ -6,6 +6,7 @@
 #include <set>
 
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/names.h"
 #include "facestudy/formats/stimulus_manifest.h"
 #include "runner/input/keys.h"
 
@@ -73,6 +74,7 @@ void ReadStudy(const toml::table& root, const std::string& file, const fs::path&
   const toml::table& study = Table(root, file, "study", true);
   OnlyKeys(study, file, "[study]", {"name", "stimuli", "blocks", "seed"});
   p.name = Get<std::string>(study, file, "name", "", true);
+  CheckId(p.name, "study name", file, Line(*study.get("name")));
   p.stimuli = path.parent_path() / Get<std::string>(study, file, "stimuli", "../results/stimuli");
   p.blocks = Get<int>(study, file, "blocks", 1, true);
   p.seed = Get<long long>(study, file, "seed", 1);
@@ -96,6 +98,7 @@ void ReadPairs(const toml::table& root, const std::string& file, Protocol& p) {
     for (const auto& x : *e->as_array()) {
       if (!x.is_string()) throw InputError(file, Line(x), "expressions must be strings");
       p.expressions.push_back(*x.value<std::string>());
+      CheckLabel(p.expressions.back(), "expression name", file, Line(x));
     }
   }
   if (!p.pairs_from_manifest && p.expressions.empty())
@@ -188,6 +191,7 @@ void ReadQuestionnaire(const toml::table& root, const std::string& file, Protoco
       OnlyKeys(*t, file, "[[questionnaire]]", {"id", "prompt", "type", "options"});
       QuestionnaireItem qi;
       qi.id = Get<std::string>(*t, file, "id", "", true);
+      CheckLabel(qi.id, "questionnaire id", file, Line(*t->get("id")));
       qi.prompt = Get<std::string>(*t, file, "prompt", qi.id);
       qi.type = Get<std::string>(*t, file, "type", "choice");
       if (qi.type != "choice" && qi.type != "number" && qi.type != "scale")

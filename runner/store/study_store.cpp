@@ -2,9 +2,12 @@
 
 #include <sqlite3.h>
 
+#include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/names.h"
 #include "runner/store/schema.h"
 
 namespace facestudy::store {
@@ -97,37 +100,148 @@ class Statement {
 
 }  // namespace
 
-StudyStore::StudyStore(const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
+namespace {
+
+namespace fs = std::filesystem;
+
+// The first 16 bytes of every SQLite 3 database.
+void CheckHeader(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw InputError(path, 0, "cannot be opened for reading");
+  char head[16] = {};
+  const size_t n = std::fread(head, 1, sizeof head, f);
+  std::fclose(f);
+  if (n < sizeof head || std::memcmp(head, "SQLite format 3", 16) != 0)
+    throw InputError(path, 0, "is not a database (no SQLite 3 header): not a study.sqlite");
+}
+
+std::string UriPath(const std::string& path) {
+  std::string uri = "file:";
+  for (const char c : fs::absolute(path).string()) {
+    if (c == '%' || c == '?' || c == '#') {
+      char buf[4];
+      std::snprintf(buf, sizeof buf, "%%%02X", static_cast<unsigned char>(c));
+      uri += buf;
+    } else {
+      uri.push_back(c);
+    }
+  }
+  return uri;
+}
+
+constexpr const char* kRestoreHint =
+    "; restore study.sqlite from a copy (or recover what is left with sqlite3's .recover); "
+    "nothing was written";
+
+}  // namespace
+
+StudyStore::StudyStore(const fs::path& dir, Access access) {
   path_ = (dir / "study.sqlite").string();
-  if (sqlite3_open(path_.c_str(), &db_) != SQLITE_OK) {
-    const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
+  try {
+    if (access == Access::kRead)
+      OpenForReading();
+    else
+      OpenForWriting(dir);
+  } catch (...) {
     sqlite3_close(db_);
     db_ = nullptr;
+    throw;
+  }
+}
+
+long long StudyStore::CheckedVersion() const {
+  {
+    Statement q(db_, "PRAGMA quick_check");
+    std::string first;
+    if (q.Step()) first = q.Text(0);
+    if (first != "ok")
+      throw InputError(path_, 0, "is damaged (PRAGMA quick_check: " + first + ")" + kRestoreHint);
+  }
+  Statement t(db_, "SELECT count(*) FROM sqlite_master WHERE type = 'table'");
+  t.Step();
+  const long long tables = t.Int(0);
+  Statement has(db_,
+                "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'schema_version'");
+  if (!has.Step()) {
+    if (tables > 0)
+      throw InputError(path_, 0,
+                       "is an SQLite database of another program (no facestudy schema_version "
+                       "table); nothing was written");
+    return 0;
+  }
+  Statement v(db_, "SELECT version FROM schema_version");
+  if (!v.Step())
+    throw InputError(path_, 0, "has an empty schema_version table" + std::string(kRestoreHint));
+  const long long version = v.Int(0);
+  if (version > kSchemaVersion || version < 1)
+    throw InputError(path_, 0,
+                     "has schema version " + std::to_string(version) +
+                         ", not one this program knows (1 to " + std::to_string(kSchemaVersion) +
+                         ")");
+  return version;
+}
+
+void StudyStore::OpenForWriting(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(path_, ec) && fs::file_size(path_, ec) > 0) CheckHeader(path_);
+  fs::create_directories(dir, ec);
+  if (sqlite3_open(path_.c_str(), &db_) != SQLITE_OK) {
+    const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     throw InputError(path_, 0, "cannot be opened: " + msg);
   }
   sqlite3_busy_timeout(db_, 5000);
+  const long long version = CheckedVersion();  // before the first write
   Exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL; PRAGMA foreign_keys=ON;");
-  Exec(SchemaSql());
-  Statement v(db_, "SELECT version FROM schema_version");
-  if (v.Step()) {
-    const long long version = v.Int(0);
-    if (version > kSchemaVersion)
-      throw InputError(path_, 0,
-                       "has schema version " + std::to_string(version) +
-                           ", newer than this program's " + std::to_string(kSchemaVersion));
-    if (version < kSchemaVersion) {
-      Transaction tx(db_);
-      for (const SchemaMigration& m : SchemaMigrations())
-        if (version < m.to_version) Exec(m.sql);
-      tx.Commit();
-    }
-  } else {
+  Transaction tx(db_);
+  Exec(SchemaSql());  // CREATE TABLE IF NOT EXISTS: what an older version lacked, then:
+  if (version == 0)
     Statement(db_, "INSERT INTO schema_version VALUES (?)")
         .Bind(1, static_cast<long long>(kSchemaVersion))
         .Step();
+  for (const SchemaMigration& m : SchemaMigrations())
+    if (version > 0 && version < m.to_version) Exec(m.sql);
+  tx.Commit();
+}
+
+void StudyStore::OpenForReading() {
+  std::error_code ec;
+  if (!fs::exists(path_, ec)) throw InputError(path_, 0, "does not exist");
+  if (fs::file_size(path_, ec) == 0)
+    throw InputError(path_, 0, "is empty (0 bytes): no study has been stored in it");
+  CheckHeader(path_);
+  // Read-only, so nothing is written; on read-only media a WAL database cannot make its
+  // -shm file, and is then read as immutable, which is exact only without a -wal file.
+  const int flags = SQLITE_OPEN_READONLY | SQLITE_OPEN_URI;
+  if (sqlite3_open_v2((UriPath(path_) + "?mode=ro").c_str(), &db_, flags, nullptr) != SQLITE_OK ||
+      sqlite3_exec(db_, "SELECT count(*) FROM sqlite_master", nullptr, nullptr, nullptr) !=
+          SQLITE_OK) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    if (fs::exists(path_ + "-wal", ec) && fs::file_size(path_ + "-wal", ec) > 0)
+      throw InputError(path_, 0,
+                       "cannot be read here with its write-ahead log (study.sqlite-wal): copy "
+                       "the study folder to writable storage first");
+    if (sqlite3_open_v2((UriPath(path_) + "?immutable=1").c_str(), &db_, flags, nullptr) !=
+        SQLITE_OK)
+      throw InputError(path_, 0, std::string("cannot be opened: ") + sqlite3_errmsg(db_));
   }
+  sqlite3_busy_timeout(db_, 5000);
+  const long long version = CheckedVersion();
+  if (version == 0)
+    throw InputError(path_, 0, "has no facestudy tables: no study was stored in it");
+  if (version == kSchemaVersion) return;
+  // An older schema: upgraded in a copy in memory, so the file stays as it is.
+  sqlite3* mem = nullptr;
+  if (sqlite3_open(":memory:", &mem) != SQLITE_OK) Fail(mem);
+  sqlite3_backup* b = sqlite3_backup_init(mem, "main", db_, "main");
+  const int rc = b ? sqlite3_backup_step(b, -1) : SQLITE_ERROR;
+  sqlite3_backup_finish(b);
+  sqlite3_close(db_);
+  db_ = mem;
+  if (rc != SQLITE_DONE) Fail(db_);
+  Exec(SchemaSql());
+  for (const SchemaMigration& m : SchemaMigrations())
+    if (version < m.to_version) Exec(m.sql);
 }
 
 StudyStore::~StudyStore() {
@@ -167,6 +281,7 @@ bool StudyStore::IsFinished(const std::string& id) const {
 
 void StudyStore::SavePlan(const std::string& participant,
                           const std::vector<schedule::PlannedTrial>& plan) {
+  CheckId(participant, "participant id", path_);  // whoever writes: run, simulate, serve
   if (HasParticipant(participant)) {
     std::vector<schedule::PlannedTrial> old;
     for (const auto& t : Plan(participant))

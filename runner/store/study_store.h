@@ -59,11 +59,19 @@ struct TrialRecord {
   bool superseded = false;  // a later repeat replaces this trial (it dropped frames)
 };
 
+// How a command opens the store: writers (run, simulate, demo) may create and migrate it;
+// readers (export, analyze --study) never write, and work on read-only media.
+enum class Access { kWrite, kRead };
+
 class StudyStore {
  public:
-  // Opens or creates <dir>/study.sqlite. Throws InputError(dir) if it cannot, and for a
-  // database of a newer schema.
-  explicit StudyStore(const std::filesystem::path& dir);
+  // Opens <dir>/study.sqlite; a writer creates it (and dir) when absent. Before anything
+  // is written, and for readers too, the file is checked: the SQLite header, PRAGMA
+  // quick_check, a facestudy schema_version table (an empty new file excepted, for a
+  // writer) of this program's version or older. A reader upgrades an older schema in a
+  // copy in memory, never in the file. Throws InputError(path) naming the problem, with a
+  // hint to restore a damaged file from a copy.
+  explicit StudyStore(const std::filesystem::path& dir, Access access = Access::kWrite);
   ~StudyStore();
   StudyStore(const StudyStore&) = delete;
   StudyStore& operator=(const StudyStore&) = delete;
@@ -95,9 +103,15 @@ class StudyStore {
   std::vector<TrialRecord> Trials(bool include_superseded = false) const;
   std::vector<std::string> Participants() const;
   std::map<std::string, std::map<std::string, std::string>> Answers() const;
+  // <dir>/study.sqlite, for messages.
+  const std::string& path() const { return path_; }
 
  private:
   void Exec(const std::string& sql) const;
+  void OpenForWriting(const std::filesystem::path& dir);
+  void OpenForReading();
+  // quick_check, and the schema version (0 when the file has no facestudy schema).
+  long long CheckedVersion() const;
   sqlite3* db_ = nullptr;
   std::string path_;
 };

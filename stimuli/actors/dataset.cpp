@@ -113,7 +113,7 @@ std::string ActorDatasetSummary::BriefReport() const {
 
 ActorDatasetSummary WriteActorDataset(const fs::path& dir, const ActorDatasetOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  AtomicFolder out(dir);
+  AtomicFolder out(dir, "ground_truth.json");
   const fs::path root = out.staging();
   fs::create_directories(root / "scan");
   fs::create_directories(root / "mocap" / "basis");

@@ -203,7 +203,7 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
   const Inputs in = ReadInputs(o);
   for (const std::string& w : in.warnings)
     std::fprintf(stderr, "facestudy: warning: %s\n", w.c_str());
-  AtomicFolder folder(out_dir);
+  AtomicFolder folder(out_dir, "manifest.json");
   const fs::path root = folder.staging();
   for (const char* sub : {"weights", "pictures", "gltf"}) fs::create_directories(root / sub);
 

@@ -51,8 +51,17 @@ void WriteFileAtomically(const fs::path& path, const std::string& bytes) {
   f.Commit();
 }
 
-AtomicFolder::AtomicFolder(fs::path path) : path_(std::move(path)), tmp_(TempSibling(path_)) {
+AtomicFolder::AtomicFolder(fs::path path, const std::string& signature)
+    : path_(std::move(path)), tmp_(TempSibling(path_)) {
   std::error_code ec;
+  if (fs::exists(path_, ec)) {
+    if (!fs::is_directory(path_, ec))
+      throw InputError(path_.string(), 0, "exists and is not a folder; nothing was written");
+    if (!fs::is_empty(path_, ec) && !signature.empty() && !fs::exists(path_ / signature, ec))
+      throw InputError(path_.string(), 0,
+                       "exists and is not an earlier output of this command (it has no " +
+                           signature + "); nothing was written: name a new folder or empty it");
+  }
   fs::remove_all(tmp_, ec);
   fs::create_directories(tmp_, ec);
   if (ec) throw InputError(path_.string(), 0, "cannot be created: " + ec.message());

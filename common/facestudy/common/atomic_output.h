@@ -35,9 +35,13 @@ class AtomicFile {
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& bytes);
 
 // A folder built under a temporary sibling name, which replaces `path` on Commit().
+// An existing `path` is replaced only when it is an earlier output of the same kind:
+// empty, or holding the file `signature` (manifest.json for a stimulus set), so that a
+// mistyped --out never deletes a folder of the user's. Otherwise the constructor throws
+// InputError(path) before anything is written.
 class AtomicFolder {
  public:
-  explicit AtomicFolder(std::filesystem::path path);
+  explicit AtomicFolder(std::filesystem::path path, const std::string& signature = {});
   ~AtomicFolder();
   AtomicFolder(const AtomicFolder&) = delete;
   AtomicFolder& operator=(const AtomicFolder&) = delete;

@@ -33,7 +33,24 @@ class InputError : public std::runtime_error {
     if (line > 0) s.append(":").append(std::to_string(line));
     if (!place.empty()) s.append(": ").append(place);
     s.append(": ").append(problem);
-    return s;
+    return OneLine(s);
+  }
+  // Control bytes (a newline, a NUL inside a C3D parameter name) written as \xNN, so the
+  // message is always one whole line.
+  static std::string OneLine(const std::string& s) {
+    static const char* hex = "0123456789abcdef";
+    std::string out;
+    out.reserve(s.size());
+    for (const char ch : s) {
+      const unsigned char c = static_cast<unsigned char>(ch);
+      if (c >= 0x20 && c != 0x7f) {
+        out.push_back(ch);
+      } else {
+        out.append("\\x").push_back(hex[c >> 4]);
+        out.push_back(hex[c & 15]);
+      }
+    }
+    return out;
   }
   std::string file_;
   int line_;

@@ -1,6 +1,7 @@
 #include "facestudy/formats/ground_truth.h"
 
 #include "facestudy/common/atomic_output.h"
+#include "facestudy/common/names.h"
 #include "facestudy/formats/json_fields.h"
 
 namespace facestudy::formats {
@@ -36,6 +37,7 @@ std::vector<std::array<double, 3>> Triples(const JsonField& f, int frames) {
 GroundTruthRecording ReadRecording(const JsonField& r) {
   GroundTruthRecording x;
   x.name = r.At("name").String();
+  if (!x.name.empty()) CheckLabel(x.name, "expression name", r.file());
   x.file = r.At("file").String();
   const std::string kind = r.At("kind").String();
   if (kind != "single_au" && kind != "complex") r.At("kind").Fail("is not single_au or complex");

@@ -5,6 +5,7 @@
 #include <tuple>
 
 #include "facestudy/common/atomic_output.h"
+#include "facestudy/common/names.h"
 #include "facestudy/formats/json_fields.h"
 
 namespace facestudy::formats {
@@ -55,6 +56,11 @@ ManifestExpression ReadExpression(const JsonField& e) {
   std::tie(x.face_coverage_a, x.face_coverage_b) = NumberPair(e, "face_coverage_start");
   x.touches_border = e.Has("face_touches_frame_border") && e.At("face_touches_frame_border").Bool();
   x.peak_frame_120hz = OptionalInt(e, "peak_frame_120hz", -1);
+  // The name is data; the files are paths inside the stimulus set, never out of it.
+  CheckLabel(x.name, "expression name", e.file());
+  for (const std::string* rel :
+       {&x.movie_a, &x.movie_b, &x.gltf_a, &x.gltf_b, &x.weights_a, &x.weights_b, &x.head_pose})
+    if (!rel->empty()) Under(".", *rel, "the file of '" + x.name + "'", e.file());
   return x;
 }
 

@@ -1,0 +1,126 @@
+// The store opens defensively: a damaged, empty or foreign file is refused by name and
+// left exactly as it was; readers never write; ids never become paths.
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "facestudy/common/input_error.h"
+#include "facestudy/common/names.h"
+#include "runner/store/study_store.h"
+
+namespace facestudy {
+namespace {
+namespace fs = std::filesystem;
+
+class StoreOpen : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("facestudy_store_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    db_ = dir_ / "study.sqlite";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  static std::string Bytes(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  // The message of opening the store with `access`; "" when it opens.
+  std::string Refusal(store::Access access) const {
+    try {
+      store::StudyStore s(dir_, access);
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), db_.string());
+      return e.what();
+    }
+    return "";
+  }
+  // A study with one participant and its plan, closed (the WAL checkpointed).
+  void MakeStudy() const {
+    store::StudyStore s(dir_);
+    s.SetStudyValue("name", "t");
+    s.SavePlan("P01", {{1, 1, "Happy", true, 0}, {2, 1, "Sad", false, 0}});
+  }
+  fs::path dir_, db_;
+};
+
+TEST_F(StoreOpen, AReaderRefusesAnEmptyFileAndLeavesItEmpty) {
+  std::ofstream(db_, std::ios::binary).close();
+  EXPECT_NE(Refusal(store::Access::kRead).find("is empty (0 bytes)"), std::string::npos);
+  EXPECT_EQ(fs::file_size(db_), 0u);
+  EXPECT_FALSE(fs::exists(db_.string() + "-wal"));
+}
+
+TEST_F(StoreOpen, AReaderRefusesAMissingFileAndCreatesNothing) {
+  EXPECT_NE(Refusal(store::Access::kRead).find("does not exist"), std::string::npos);
+  EXPECT_FALSE(fs::exists(db_));
+}
+
+TEST_F(StoreOpen, AForeignDatabaseIsRefusedAndNotGivenASchema) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(db_.c_str(), &db), SQLITE_OK);
+  sqlite3_exec(db, "CREATE TABLE photos (id INTEGER); INSERT INTO photos VALUES (1);", nullptr,
+               nullptr, nullptr);
+  sqlite3_close(db);
+  const std::string before = Bytes(db_);
+  EXPECT_NE(Refusal(store::Access::kWrite).find("of another program"), std::string::npos);
+  EXPECT_NE(Refusal(store::Access::kRead).find("of another program"), std::string::npos);
+  EXPECT_EQ(Bytes(db_), before);
+}
+
+TEST_F(StoreOpen, ADamagedPageIsRefusedBeforeAnythingIsWritten) {
+  MakeStudy();
+  std::string bytes = Bytes(db_);
+  ASSERT_GT(bytes.size(), 3 * 4096u);
+  // Page 2 (a b-tree page of a table): scribble over its header and cells.
+  for (size_t i = 4096; i < 4096 + 600; ++i) bytes[i] = static_cast<char>(0xA5);
+  std::ofstream(db_, std::ios::binary | std::ios::trunc) << bytes;
+  for (store::Access a : {store::Access::kWrite, store::Access::kRead}) {
+    const std::string why = Refusal(a);
+    EXPECT_NE(why.find("is damaged"), std::string::npos) << why;
+    EXPECT_NE(why.find("restore study.sqlite from a copy"), std::string::npos) << why;
+  }
+  EXPECT_EQ(Bytes(db_), bytes);  // not one byte written
+}
+
+TEST_F(StoreOpen, AReaderLeavesTheFileAsItWas) {
+  MakeStudy();
+  const std::string before = Bytes(db_);
+  {
+    const store::StudyStore s(dir_, store::Access::kRead);
+    EXPECT_EQ(s.Participants(), std::vector<std::string>{"P01"});
+    EXPECT_EQ(s.StudyValue("name"), "t");
+  }
+  EXPECT_EQ(Bytes(db_), before);
+}
+
+TEST_F(StoreOpen, AnIdThatIsAPathIsRefused) {
+  store::StudyStore s(dir_);
+  for (const char* id : {"../../tmp/x/PID", "P 01", "", "P01\n", "a/b", "..", "P-01"})
+    EXPECT_THROW(s.SavePlan(id, {{1, 1, "Happy", true, 0}}), InputError) << id;
+  EXPECT_TRUE(s.Participants().empty());
+}
+
+TEST(Names, IdsAndLabelsAndPaths) {
+  EXPECT_TRUE(IsValidId("P01"));
+  EXPECT_TRUE(IsValidId("5f3c9a7be4b0a1c2d3e4f567"));  // a Prolific PID
+  EXPECT_FALSE(IsValidId(std::string(65, 'a')));
+  EXPECT_TRUE(IsValidLabel("Agreement Yes"));
+  for (const char* bad : {"", ".", "..", "a/b", "a\\b", " x", "x ", "a\tb"})
+    EXPECT_FALSE(IsValidLabel(bad)) << bad;
+  EXPECT_EQ(Under("set", "happy_A.mp4", "movie", "m.json"), fs::path("set/happy_A.mp4"));
+  EXPECT_THROW(Under("set", "../x.mp4", "movie", "m.json"), InputError);
+  EXPECT_THROW(Under("set", "a/../../x.mp4", "movie", "m.json"), InputError);
+  EXPECT_THROW(Under("set", "/etc/passwd", "movie", "m.json"), InputError);
+  EXPECT_EQ(Printable(std::string("a\0b\n", 4)), "a\\x00b\\x0a");
+  const InputError e("f.c3d", 0, std::string("name 'A\0\nB'", 11));
+  EXPECT_EQ(std::string(e.what()), "f.c3d: name 'A\\x00\\x0aB'");
+}
+
+}  // namespace
+}  // namespace facestudy
