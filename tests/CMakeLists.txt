@@ -71,6 +71,10 @@ find_program(PYTHON3 python3)
 add_test(NAME cli.end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:facestudy>
                  ${CMAKE_CURRENT_SOURCE_DIR}/tools ${FACESTUDY_SHARED_DIR})
+# The bad-input corpus: every case exit 2, one line naming the file, nothing left.
+add_test(NAME corpus.bad_input
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.py $<TARGET_FILE:facestudy>)
+set_tests_properties(corpus.bad_input PROPERTIES TIMEOUT 900)
 if(FACESTUDY_SANITIZE)
   set_tests_properties(cli.end_to_end PROPERTIES TIMEOUT 2400 ENVIRONMENT "${FACESTUDY_GL_TEST_ENV}")
 else()

@@ -35,6 +35,11 @@ present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::
 // stimulus set and protocol file (absolute paths) and the schedules' seed.
 void RecordStudy(store::StudyStore& store, const protocol::Protocol& p);
 
+// Option checks shared by the commands: a finite number (NaN and inf refused, which
+// CLI::Range lets through), and the limits of work a number may ask for.
+const CLI::Validator& FiniteNumber();
+inline constexpr int kMaxSimulatedParticipants = 10000;
+
 // Prints a reader's warnings as `facestudy: warning: <file>: <warning>` on stderr.
 void PrintWarnings(const std::string& file, const std::vector<std::string>& warnings);
 

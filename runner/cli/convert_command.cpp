@@ -1,4 +1,6 @@
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "facestudy/common/atomic_output.h"
@@ -14,6 +16,19 @@ namespace facestudy::cli {
 void PrintWarnings(const std::string& file, const std::vector<std::string>& warnings) {
   for (const auto& w : warnings)
     std::fprintf(stderr, "facestudy: warning: %s: %s\n", file.c_str(), w.c_str());
+}
+
+const CLI::Validator& FiniteNumber() {
+  static const CLI::Validator v(
+      [](std::string& s) -> std::string {
+        char* end = nullptr;
+        const double d = std::strtod(s.c_str(), &end);
+        if (end == s.c_str() || *end != '\0' || !std::isfinite(d))
+          return "'" + s + "' is not a finite number";
+        return {};
+      },
+      "FINITE");
+  return v;
 }
 
 namespace {

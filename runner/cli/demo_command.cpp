@@ -133,11 +133,15 @@ void AddPowerCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--simulations", a->o.simulations, "Simulated studies per sample size")
       ->capture_default_str();
-  cmd->add_option("--seed", a->o.seed, "Seed")->capture_default_str();
+  cmd->add_option("--seed", a->o.seed, "Seed")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--speed-slope", a->o.model.speed_slope,
                   "Observer model: logit change per SD of head speed")
+      ->check(FiniteNumber())
       ->capture_default_str();
   cmd->add_option("--intercept", a->o.model.intercept, "Observer model: logit of preferring A")
+      ->check(FiniteNumber())
       ->capture_default_str();
   cmd->add_option("--out", a->out, "Folder for power.csv and power.png")->capture_default_str();
   cmd->callback([a] {
@@ -200,6 +204,7 @@ void AddDemoCommand(CLI::App& app) {
   auto participants = std::make_shared<int>(19);
   cmd->add_option("--out", *out, "Folder to write")->capture_default_str();
   cmd->add_option("--seed", *seed, "Seed of the actors and the simulated participants")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--participants", *participants, "Simulated participants")->capture_default_str();
   cmd->callback([out, seed, participants] {

@@ -30,6 +30,18 @@ int main(int argc, char** argv) {
   facestudy::cli::AddAnalyzeCommand(app);
   facestudy::cli::AddPowerCommand(app);
   facestudy::cli::AddDemoCommand(app);
+  // A mistyped command is named, not answered with "a subcommand is required".
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    const CLI::App& all = app;
+    for (const CLI::App* sub : all.get_subcommands(nullptr)) known |= sub->get_name() == argv[1];
+    if (!known) {
+      std::fprintf(
+          stderr, "facestudy: %s\n",
+          facestudy::InputError(argv[1], 0, "unknown command (see facestudy --help)").what());
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

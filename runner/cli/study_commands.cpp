@@ -58,6 +58,14 @@ class OpenedStudy {
 }  // namespace
 
 void RecordStudy(store::StudyStore& s, const protocol::Protocol& p) {
+  // One study, one protocol: another protocol's participants would mix two schedules.
+  for (const auto& [key, value] :
+       {std::pair<std::string, std::string>{"name", p.name}, {"seed", std::to_string(p.seed)}})
+    if (const std::string old = s.StudyValue(key); !old.empty() && old != value)
+      throw InputError(s.path(), 0,
+                       "holds the study with " + key + " " + old + ", and " + p.file.string() +
+                           " has " + key + " " + value +
+                           ": use the study's own protocol, or a new --study folder");
   s.SetStudyValue("name", p.name);
   s.SetStudyValue("stimuli", fs::absolute(p.stimuli).string());
   s.SetStudyValue("protocol", fs::absolute(p.file).string());
@@ -81,14 +89,21 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->add_option("--stimuli", a->stimuli, "Stimulus set folder (default: the protocol's)");
   cmd->add_option("--study", a->study, "Study folder (study.sqlite is created there)")->required();
   cmd->add_option("--participants", a->participants, "Number of simulated participants")
+      ->check(CLI::Range(1, kMaxSimulatedParticipants))
       ->capture_default_str();
-  cmd->add_option("--seed", a->seed, "Seed of the observers")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "Seed of the observers")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--speed-slope", a->model.speed_slope,
                   "Change of the logit of preferring A per SD of head speed")
+      ->check(FiniteNumber())
       ->capture_default_str();
   cmd->add_option("--intercept", a->model.intercept, "Logit of preferring A at average head speed")
+      ->check(FiniteNumber())
       ->capture_default_str();
-  cmd->add_option("--lapse", a->model.lapse, "Lapse rate")->capture_default_str();
+  cmd->add_option("--lapse", a->model.lapse, "Lapse rate, 0 to 1")
+      ->check(FiniteNumber() & CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd->add_flag("--visual", a->visual,
                 "Drive the real window and its key handling (needs a display or Xvfb)");
   cmd->add_flag("--realtime", a->realtime,
@@ -228,7 +243,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_flag("--realtime", a->realtime,
                 "Real-time priority for the presenter (SCHED_FIFO, as Psychtoolbox's Priority; "
                 "needs root or CAP_SYS_NICE), recorded with the session");
-  cmd->add_option("--seed", a->seed, "Seed of the simulated participant")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "Seed of the simulated participant")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->callback([a] {
     CheckId(a->participant, "participant id", "--participant");
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);

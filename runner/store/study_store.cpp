@@ -209,21 +209,21 @@ void StudyStore::OpenForReading() {
   if (fs::file_size(path_, ec) == 0)
     throw InputError(path_, 0, "is empty (0 bytes): no study has been stored in it");
   CheckHeader(path_);
-  // Read-only, so nothing is written; on read-only media a WAL database cannot make its
-  // -shm file, and is then read as immutable, which is exact only without a -wal file.
+  // Without a -wal file (no session writing, every transaction in the main file) the file
+  // is read as immutable: no -shm or -wal is created, and read-only media work. With one
+  // (a session running, or killed), it is read through its log, which needs the -shm.
   const int flags = SQLITE_OPEN_READONLY | SQLITE_OPEN_URI;
-  if (sqlite3_open_v2((UriPath(path_) + "?mode=ro").c_str(), &db_, flags, nullptr) != SQLITE_OK ||
+  const bool wal = fs::exists(path_ + "-wal", ec);
+  const std::string uri = UriPath(path_) + (wal ? "?mode=ro" : "?immutable=1");
+  if (sqlite3_open_v2(uri.c_str(), &db_, flags, nullptr) != SQLITE_OK ||
       sqlite3_exec(db_, "SELECT count(*) FROM sqlite_master", nullptr, nullptr, nullptr) !=
           SQLITE_OK) {
-    sqlite3_close(db_);
-    db_ = nullptr;
-    if (fs::exists(path_ + "-wal", ec) && fs::file_size(path_ + "-wal", ec) > 0)
+    const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    if (wal)
       throw InputError(path_, 0,
-                       "cannot be read here with its write-ahead log (study.sqlite-wal): copy "
-                       "the study folder to writable storage first");
-    if (sqlite3_open_v2((UriPath(path_) + "?immutable=1").c_str(), &db_, flags, nullptr) !=
-        SQLITE_OK)
-      throw InputError(path_, 0, std::string("cannot be opened: ") + sqlite3_errmsg(db_));
+                       "cannot be read with its write-ahead log (study.sqlite-wal): " + msg +
+                           "; on read-only media, copy the study folder to writable storage");
+    throw InputError(path_, 0, "cannot be opened: " + msg);
   }
   sqlite3_busy_timeout(db_, 5000);
   const long long version = CheckedVersion();

@@ -128,6 +128,8 @@ Reader::Layout Reader::ReadLayout() {
       WarnDisagree("scale", h_scale, *s);
     scale = *s;
   }
+  if (!std::isfinite(scale) || scale == 0)
+    Fail("parameter POINT:SCALE", "is not a finite, non-zero number");
   info_->float_data = scale < 0;
   info_->scale = std::abs(scale);
   int data_start = h_data_start;
@@ -161,6 +163,9 @@ Reader::Layout Reader::ReadLayout() {
     frames = 0;
   } else if (frame_bytes > 0) {
     const size_t held = (size_ - data_offset) / frame_bytes;
+    if (held == 0 && declared > 0)
+      Fail("data", "truncated: not one of the " + std::to_string(declared) +
+                       " declared frames is in the file");
     if (held < static_cast<size_t>(declared)) {
       Warn("file declares " + std::to_string(declared) + " frames but holds " +
            std::to_string(held) + "; reading " + std::to_string(held));

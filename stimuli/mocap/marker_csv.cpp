@@ -45,6 +45,8 @@ MarkerSequence ParseMarkerCsv(const std::string& text, const std::string& name) 
                        "row has " + std::to_string(f.size()) + " fields, expected " +
                            std::to_string(head.size()));
     times.push_back(ParseNumber(f[1], name, line_no, "time_s"));
+    if (times.size() > 1 && !(times.back() > times[times.size() - 2]))
+      throw InputError(name, line_no, "time_s does not increase from the row before");
     std::vector<double> row(3 * seq.labels.size(), std::nan(""));
     for (int m = 0; m < seq.markers(); ++m) {
       const bool e0 = f[2 + 3 * m].empty(), e1 = f[3 + 3 * m].empty(), e2 = f[4 + 3 * m].empty();

@@ -109,6 +109,7 @@ MarkerSequence ParseTrc(const std::string& text, const std::string& name,
     }
     rows.push_back(std::move(row));
   }
+  if (rows.empty()) throw InputError(name, 0, "has no frames (a header without data rows)");
   if (declared_frames >= 0 && declared_frames != static_cast<int>(rows.size()) && warnings)
     warnings->push_back("NumFrames is " + std::to_string(declared_frames) + " but " +
                         std::to_string(rows.size()) + " rows are present; reading the rows");

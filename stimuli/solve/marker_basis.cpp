@@ -55,6 +55,9 @@ void CheckSameMarkers(const MarkerBasis& basis, const AlignedTake& take) {
 }
 
 namespace {
+
+constexpr double kMinAuMotionMm = 0.5;  // the largest marker motion of an AU shape
+
 // Moving average over +-half samples (shorter at the ends).
 Eigen::VectorXd Smoothed(const Eigen::VectorXd& x, int half) {
   Eigen::VectorXd y(x.size());
@@ -121,6 +124,20 @@ MarkerBasis BuildMarkerBasis(const fs::path& dir, const BasisOptions& options) {
       throw InputError(
           path.string(), 0,
           "markers missing at the peak frame " + std::to_string(peak) + " after gap filling");
+    // An action moves some marker by millimetres; a recording in which none moves by
+    // 0.5 mm (noise is about 0.2 mm) is the neutral face, not the AU, and would get weights
+    // of zero silently.
+    const double largest_mm = Eigen::Map<const Eigen::Matrix3Xd>(delta.data(), 3, delta.size() / 3)
+                                  .colwise()
+                                  .norm()
+                                  .maxCoeff();
+    if (largest_mm < kMinAuMotionMm) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.2f", largest_mm);
+      throw InputError(path.string(), 0,
+                       "has no motion: no marker moves more than " + std::string(buf) +
+                           " mm at the peak, so it cannot be the shape of " + label);
+    }
     basis.aus.push_back(label);
     basis.B.col(static_cast<Eigen::Index>(k)) = delta;
     basis.peak_frames.push_back(static_cast<int>(peak));

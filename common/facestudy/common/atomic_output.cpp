@@ -1,5 +1,6 @@
 #include "facestudy/common/atomic_output.h"
 
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <system_error>
@@ -36,9 +37,17 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::Commit() {
   out_.flush();
-  const bool ok = static_cast<bool>(out_);
   out_.close();
-  if (!ok) throw InputError(path_.string(), 0, "write failed (disk full?)");
+  if (!out_) {
+    // A stream keeps no errno; the free space of the folder tells a full disk apart.
+    struct statvfs st {};
+    const fs::path dir = tmp_.has_parent_path() ? tmp_.parent_path() : fs::path(".");
+    const bool full = ::statvfs(dir.c_str(), &st) == 0 &&
+                      static_cast<unsigned long long>(st.f_bavail) * st.f_frsize < (1u << 16);
+    throw InputError(
+        path_.string(), 0,
+        full ? "write failed: No space left on device" : "write failed (an I/O error, or a quota)");
+  }
   std::error_code ec;
   fs::rename(tmp_, path_, ec);
   if (ec) throw InputError(path_.string(), 0, "cannot rename into place: " + ec.message());

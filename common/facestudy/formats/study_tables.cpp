@@ -4,10 +4,12 @@
 #include <charconv>
 #include <cstdio>
 #include <map>
+#include <tuple>
 
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/csv.h"
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/names.h"
 #include "facestudy/formats/stimulus_manifest.h"
 
 namespace facestudy::formats {
@@ -52,6 +54,8 @@ std::vector<Trial> ReadTrials(const std::filesystem::path& path) {
             ct = t.Column("trial"), ca = t.Column("a_side"), cr = t.Column("response"),
             cc = t.Column("chose_a"), crt = t.Column("rt_s");
   std::vector<Trial> out;
+  // A trial is one row: the same participant, block and trial twice would count twice.
+  std::map<std::tuple<std::string, int, int>, int> seen;
   for (size_t i = 0; i < t.rows.size(); ++i) {
     const auto& r = t.rows[i];
     Trial tr;
@@ -59,8 +63,17 @@ std::vector<Trial> ReadTrials(const std::filesystem::path& path) {
     tr.expression = r[ce];
     if (tr.participant.empty()) throw InputError(t.file, t.lines[i], "participant is empty");
     if (tr.expression.empty()) throw InputError(t.file, t.lines[i], "expression is empty");
+    CheckLabel(tr.participant, "participant", t.file, t.lines[i]);
+    CheckLabel(tr.expression, "expression", t.file, t.lines[i]);
     tr.block = Integer(r[cb], t, i, "block");
     tr.trial = Integer(r[ct], t, i, "trial");
+    const auto [it, first] =
+        seen.emplace(std::tuple{tr.participant, tr.block, tr.trial}, t.lines[i]);
+    if (!first)
+      throw InputError(t.file, t.lines[i],
+                       "participant " + tr.participant + ", block " + std::to_string(tr.block) +
+                           ", trial " + std::to_string(tr.trial) + " again (first on line " +
+                           std::to_string(it->second) + "): a duplicate row");
     tr.a_left = Side(r[ca], t, i, "a_side");
     tr.response_left = Side(r[cr], t, i, "response");
     if (r[cc] != "0" && r[cc] != "1")

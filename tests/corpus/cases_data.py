@@ -1,0 +1,254 @@
+"""Corpus cases: protocols, stimulus manifests and the numbers on the command line."""
+
+import json
+import os
+
+import fixtures
+from corpus_case import Case, text_file
+
+P = fixtures.GOOD_PROTOCOL
+
+
+def replace(old, new):
+    def f(text):
+        assert old in text, old
+        return text.replace(old, new, 1)
+    return f
+
+
+def after(line, extra):
+    return replace(line, line + "\n" + extra)
+
+
+def simulate_with(protocol_text, world, folder, extra=()):
+    p = text_file(folder, "p.toml", protocol_text)
+    return ["simulate", "--protocol", p, "--stimuli", world.set, "--study",
+            os.path.join(folder, "study"), "--participants", "2"] + list(extra)
+
+
+PROTOCOL_CASES = [
+    ("toml syntax", lambda t: t + "\n[[[\n", r"p\.toml:\d+: "),
+    ("unknown table", lambda t: t + "\n[colour]\nx = 1\n", r"unknown key 'colour'"),
+    ("unknown study key", after('seed = 3', 'colour = 1'), r"unknown key 'colour' in \[study\]"),
+    ("name traversal", replace('name = "corpus"', 'name = "../../../tmp/x/evil"'),
+     r"study name '\.\./\.\./\.\./tmp/x/evil'"),
+    ("name with a space", replace('name = "corpus"', 'name = "my study"'), r"study name 'my study'"),
+    ("name empty", replace('name = "corpus"', 'name = ""'), r"study name ''"),
+    ("name too long", replace('name = "corpus"', 'name = "%s"' % ("a" * 65)), r"study name"),
+    ("name newline", replace('name = "corpus"', 'name = "a\\nb"'), r"study name 'a\\x0ab'"),
+    ("name NUL", replace('name = "corpus"', 'name = "a\\u0000b"'), r"p\.toml:\d+: "),
+    ("name slash", replace('name = "corpus"', 'name = "a/b"'), r"study name 'a/b'"),
+    ("name number", replace('name = "corpus"', 'name = 3'), r"'name' has the wrong type"),
+    ("name missing", replace('name = "corpus"\n', ''), r"missing key 'name'"),
+    ("blocks odd", replace('blocks = 2', 'blocks = 3'), r"counterbalanced"),
+    ("blocks zero", replace('blocks = 2', 'blocks = 0'), r"blocks must be 1 to 1000"),
+    ("blocks huge", replace('blocks = 2', 'blocks = 2000000000'), r"blocks must be 1 to 1000"),
+    ("blocks overflow", replace('blocks = 2', 'blocks = 99999999999999999999'), r"p\.toml:\d+: "),
+    ("blocks negative", replace('blocks = 2', 'blocks = -2'), r"blocks must be 1 to 1000"),
+    ("blocks string", replace('blocks = 2', 'blocks = "two"'), r"'blocks' has the wrong type"),
+    ("blocks float", replace('blocks = 2', 'blocks = 2.5'), r"'blocks' has the wrong type"),
+    ("seed string", replace('seed = 3', 'seed = "x"'), r"'seed' has the wrong type"),
+    ("no study table", replace('[study]', '[studdy]'), r"unknown key 'studdy'"),
+    ("study not a table", lambda t: 'study = 5\n' + t.replace('[study]', '[x]'), r"p\.toml:\d+: "),
+    ("no pairs table", replace('[pairs]', '[pears]'), r"unknown key 'pears'"),
+    ("no pairs", replace('expressions = ["Happy", "Sad", "Surprise", "Agreement Yes"]', ''),
+     r"no pairs"),
+    ("expressions numbers", replace('["Happy", "Sad", "Surprise", "Agreement Yes"]', '[1, 2]'),
+     r"expressions must be strings"),
+    ("expression traversal",
+     replace('["Happy", "Sad", "Surprise", "Agreement Yes"]', '["../x"]'),
+     r"expression name '\.\./x'"),
+    ("expression control", replace('["Happy", "Sad", "Surprise", "Agreement Yes"]', '["a\\tb"]'),
+     r"expression name 'a\\x09b'"),
+    ("expression unknown", replace('["Happy", "Sad", "Surprise", "Agreement Yes"]', '["Nope"]'),
+     r"manifest\.json: has no expression 'Nope'"),
+    ("expressions string", replace('["Happy", "Sad", "Surprise", "Agreement Yes"]', '"Happy"'),
+     r"expressions must be an array"),
+    ("key unknown", replace('left = "LEFT"', 'left = "NOTAKEY"'), r"is not a key name"),
+    ("key lowercase", replace('left = "LEFT"', 'left = "left"'), r"is not a key name"),
+    ("key empty", replace('left = "LEFT"', 'left = ""'), r"is not a key name"),
+    ("keys identical", replace('left = "LEFT"', 'left = "RIGHT"'), r"both RIGHT"),
+    ("key number", replace('left = "LEFT"', 'left = 5'), r"'left' has the wrong type"),
+    ("keys unknown key", after('right = "RIGHT"', 'up = "UP"'), r"unknown key 'up' in \[keys\]"),
+    ("refresh wraps", replace('refresh_hz = 60', 'refresh_hz = 3000000000'), r"out of range"),
+    ("refresh zero", replace('refresh_hz = 60', 'refresh_hz = 0'), r"integer multiple"),
+    ("refresh 75", replace('refresh_hz = 60', 'refresh_hz = 75'), r"integer multiple"),
+    ("refresh 2000", replace('refresh_hz = 60', 'refresh_hz = 2000'), r"at most 1000"),
+    ("refresh float", replace('refresh_hz = 60', 'refresh_hz = 60.5'), r"wrong type"),
+    ("fps zero", replace('movie_fps = 30', 'movie_fps = 0'), r"integer multiple"),
+    ("fps negative", replace('movie_fps = 30', 'movie_fps = -30'), r"integer multiple"),
+    ("background short", after('movie_fps = 30', 'background = [1, 2]'), r"background must be"),
+    ("background range", after('movie_fps = 30', 'background = [0.5, 0.5, 2]'),
+     r"background must be"),
+    ("background string", after('movie_fps = 30', 'background = "grey"'), r"background must be"),
+    ("width without distance", after('movie_fps = 30', 'pair_width_deg = 10.0'),
+     r"go together"),
+    ("width 200 degrees", after('movie_fps = 30', 'pair_width_deg = 200.0\nviewing_distance_cm = 60.0'),
+     r"under 180"),
+    ("distance negative", after('movie_fps = 30', 'viewing_distance_cm = -5.0'),
+     r"must not be negative"),
+    ("fullscreen string", after('movie_fps = 30', 'fullscreen = "yes"'), r"wrong type"),
+    ("display unknown key", after('movie_fps = 30', 'gamma = 2.2'), r"unknown key 'gamma'"),
+    ("policy unknown", replace('policy = "paced-ok"', 'policy = "fast"'), r"policy must be"),
+    ("repeat number", after('policy = "paced-ok"', 'repeat_dropped_trials = 1'), r"wrong type"),
+    ("instructions number", replace('start = "Which face moves more naturally?"', 'start = 5'),
+     r"'start' has the wrong type"),
+    ("questionnaire no id", replace('id = "age"\n', ''), r"missing key 'id'"),
+    ("questionnaire type", replace('type = "number"', 'type = "slider"'), r"type must be"),
+    ("questionnaire choice", replace('type = "number"', 'type = "choice"'), r"needs options"),
+    ("questionnaire id slash", replace('id = "age"', 'id = "a/b"'), r"questionnaire id 'a/b'"),
+    ("questionnaire number", lambda t: t.split("[[questionnaire]]")[0] + "questionnaire = 5\n",
+     r"p\.toml:\d+: "),
+    ("duplicate key", after('seed = 3', 'seed = 4'), r"p\.toml:\d+: "),
+    ("empty protocol", lambda t: "", r"missing \[study\]"),
+    ("binary protocol", lambda t: "\x00\x01\x02garbage\xff", r"p\.toml:\d+: "),
+]
+
+
+def protocol_cases():
+    out = []
+    for name, change, needle in PROTOCOL_CASES:
+        def make(world, folder, change=change):
+            return simulate_with(change(P), world, folder)
+        out.append(Case("protocol: " + name, make, needle))
+    out.append(Case("protocol: missing file",
+                    lambda w, f: ["simulate", "--protocol", os.path.join(f, "nope.toml"),
+                                  "--study", os.path.join(f, "s")], r"nope\.toml"))
+    out.append(Case("protocol: a folder",
+                    lambda w, f: ["simulate", "--protocol", f, "--study", os.path.join(f, "s")],
+                    r"facestudy: .+"))
+    return out
+
+
+def with_manifest(change):
+    def make(world, folder):
+        m = fixtures.manifest()
+        text = change(m)
+        setdir = os.path.join(folder, "set")
+        if isinstance(text, dict):
+            fixtures.stimulus_set(setdir, text)
+        else:
+            fixtures.stimulus_set(setdir)
+            text_file(setdir, "manifest.json", text)
+        return simulate_with(P, world, folder)[:3] + [
+            "--stimuli", setdir, "--study", os.path.join(folder, "study"), "--participants", "2"]
+    return make
+
+
+def set_expr(key, value, index=0):
+    def f(m):
+        m["expressions"][index][key] = value
+        return m
+    return f
+
+
+MANIFEST_CASES = [
+    ("not JSON", lambda m: "{ nope", r"manifest\.json: is not valid JSON"),
+    ("empty file", lambda m: "", r"manifest\.json: is not valid JSON"),
+    ("an array", lambda m: "[]", r"manifest\.json: .*has no \"expressions\""),
+    ("expressions object", lambda m: json.dumps({"expressions": {}}), r"expressions"),
+    ("head speed string", set_expr("head_speed_mm_s", "fast"), r"head_speed_mm_s"),
+    ("duration object", set_expr("duration_s", {}), r"duration_s"),
+    ("name number", set_expr("name", 5), r"name"),
+    ("name empty", set_expr("name", ""), r"name"),
+    ("name newline", set_expr("name", "Ha\nppy"), r"expression name 'Ha\\x0appy'"),
+    ("name slash", set_expr("name", "a/b"), r"expression name 'a/b'"),
+    ("movies missing", lambda m: (m["expressions"][0].pop("movies"), m)[1], r"movies"),
+    ("movie traversal", set_expr("movies", {"A": "../../x_A.mp4", "B": "happy_B.mp4"}),
+     r"leads out of"),
+    ("movie absolute", set_expr("movies", {"A": "/etc/passwd", "B": "happy_B.mp4"}),
+     r"is absolute"),
+    ("movie empty", set_expr("movies", {"A": "", "B": "happy_B.mp4"}), r"empty movie"),
+    ("weights traversal", set_expr("weights", {"A": "../../../etc/shadow", "B": "w.csv"}),
+     r"leads out of"),
+    ("frames huge", set_expr("frames", 10 ** 12), r"frames"),
+    ("frames string", set_expr("frames", "many"), r"frames"),
+    ("fps string", lambda m: (m.__setitem__("fps", "30"), m)[1], r"fps"),
+    ("duplicate name", lambda m: (m["expressions"].append(dict(m["expressions"][0])), m)[1],
+     r"Happy"),
+]
+
+
+def manifest_cases():
+    out = [Case("manifest: " + n, with_manifest(c), needle) for n, c, needle in MANIFEST_CASES]
+
+    def missing_movie(world, folder):
+        args = with_manifest(lambda m: m)(world, folder)
+        os.remove(os.path.join(folder, "set", "sad_B.mp4"))
+        return args
+    out.append(Case("manifest: movie file missing", missing_movie, r"sad_B\.mp4: movie of 'Sad'"))
+
+    def no_manifest(world, folder):
+        os.makedirs(os.path.join(folder, "set"))
+        return simulate_with(P, world, folder)[:3] + [
+            "--stimuli", os.path.join(folder, "set"), "--study", os.path.join(folder, "s")]
+    out.append(Case("manifest: none", no_manifest, r"manifest\.json: cannot be opened"))
+    return out
+
+
+def cli(args_fn, needle, name):
+    return Case("flags: " + name, args_fn, needle)
+
+
+def flag_cases():
+    def sim(*extra):
+        return lambda w, f: ["simulate", "--protocol", w.protocol, "--stimuli", w.set, "--study",
+                             os.path.join(f, "s")] + list(extra)
+
+    def power(*extra):
+        return lambda w, f: ["power", "--protocol", w.protocol, "--stimuli", w.set, "--out",
+                             os.path.join(f, "power")] + list(extra)
+
+    def run(pid):
+        return lambda w, f: ["run", "--protocol", w.protocol, "--stimuli", w.set, "--study",
+                             os.path.join(f, "s"), "--participant", pid]
+    out = [
+        cli(sim("--participants", "-1"), r"--participants", "simulate participants -1"),
+        cli(sim("--participants", "0"), r"--participants", "simulate participants 0"),
+        cli(sim("--participants", "2000000000"), r"--participants", "simulate participants 2e9"),
+        cli(sim("--participants", "abc"), r"--participants", "simulate participants abc"),
+        cli(sim("--lapse", "2"), r"--lapse", "simulate lapse 2"),
+        cli(sim("--lapse", "nan"), r"--lapse", "simulate lapse nan"),
+        cli(sim("--lapse", "-0.1"), r"--lapse", "simulate lapse negative"),
+        cli(sim("--speed-slope", "inf"), r"--speed-slope", "simulate slope inf"),
+        cli(sim("--bogus"), r"bogus", "simulate unknown flag"),
+        cli(power("--participants", "10:2000000000:1"), r"--participants", "power range huge"),
+        cli(power("--participants", "10:40:0"), r"--participants", "power step 0"),
+        cli(power("--participants", "40:10:5"), r"--participants", "power range descending"),
+        cli(power("--participants", "a:b:c"), r"--participants", "power range letters"),
+        cli(power("--participants", "1"), r"--participants", "power one participant"),
+        cli(power("--participants", "10:40:5", "--simulations", "0"), r"--simulations",
+            "power simulations 0"),
+        cli(power("--participants", "10:40:5", "--simulations", "2000000000"), r"--simulations",
+            "power simulations 2e9"),
+        cli(lambda w, f: ["demo", "--participants", "-1", "--out", os.path.join(f, "d")],
+            r"--participants", "demo participants -1"),
+        cli(lambda w, f: ["demo", "--participants", "100000", "--out", os.path.join(f, "d")],
+            r"--participants", "demo participants 1e5"),
+        cli(lambda w, f: ["analyze", "--trials", w.trials, "--alpha", "2", "--out",
+                          os.path.join(f, "a")], r"--alpha", "analyze alpha 2"),
+        cli(lambda w, f: ["analyze", "--trials", w.trials, "--alpha", "nan", "--out",
+                          os.path.join(f, "a")], r"--alpha", "analyze alpha nan"),
+        cli(lambda w, f: ["analyze", "--out", os.path.join(f, "a")], r"analyze", "analyze nothing"),
+        cli(run("../../../../tmp/x/PID"), r"participant id '\.\./\.\./\.\./\.\./tmp/x/PID'",
+            "run participant traversal"),
+        cli(run(""), r"participant id ''", "run participant empty"),
+        cli(run("P 1"), r"participant id 'P 1'", "run participant space"),
+        cli(run("P\x01"), r"participant id 'P\\x01'", "run participant control"),
+        cli(run("x" * 65), r"participant id", "run participant long"),
+        cli(lambda w, f: ["stimuli", "--actors", w.actors, "--render-threads", "99", "--out",
+                          os.path.join(f, "st")], r"render-threads", "stimuli threads 99"),
+        cli(lambda w, f: ["stimuli", "--actors", w.actors, "--subdivision", "5", "--out",
+                          os.path.join(f, "st")], r"subdivision", "stimuli subdivision 5"),
+        cli(lambda w, f: ["stimuli", "--out", os.path.join(f, "st")], r"stimuli",
+            "stimuli no inputs"),
+        cli(lambda w, f: ["solve", "--out", os.path.join(f, "w.csv")], r"solve", "solve no inputs"),
+        cli(lambda w, f: ["frobnicate"], r"frobnicate", "unknown command"),
+        cli(lambda w, f: ["actors", "--out", os.path.join(f, "a"), "--seed", "-5"], r"seed",
+            "actors negative seed"),
+    ]
+    return out
+
+
+def cases():
+    return protocol_cases() + manifest_cases() + flag_cases()

@@ -1,0 +1,193 @@
+"""Corpus cases: the study store, exported tables, output folders and a full disk."""
+
+import os
+import shutil
+import sqlite3
+import subprocess
+
+from corpus_case import Case, text_file
+
+
+def study_copy(world, folder, sql=None, raw=None):
+    """The fixture's study copied into the case, then changed by `sql` or replaced by
+    `raw` bytes."""
+    d = os.path.join(folder, "study")
+    shutil.copytree(world.study, d)
+    db_path = os.path.join(d, "study.sqlite")
+    db = sqlite3.connect(db_path)  # everything in the main file, none in a -wal
+    db.execute("PRAGMA wal_checkpoint(TRUNCATE)")
+    db.execute("PRAGMA journal_mode=DELETE")
+    db.close()
+    if sql:
+        db = sqlite3.connect(db_path)
+        db.executescript(sql)
+        db.commit()
+        db.close()
+    if raw is not None:
+        with open(db_path, "rb") as f:
+            old = f.read()
+        with open(db_path, "wb") as f:
+            f.write(raw(old) if callable(raw) else raw)
+    for suffix in ("-wal", "-shm"):
+        if os.path.exists(db_path + suffix):
+            os.remove(db_path + suffix)
+    return d
+
+
+def damage(data):
+    data = bytearray(data)
+    for i in range(4096, 4096 + 700):
+        data[i] = 0xA5
+    return bytes(data)
+
+
+STORES = [
+    ("empty file", dict(raw=b""), r"study\.sqlite: is empty"),
+    ("text file", dict(raw=b"not a database\n" * 300), r"study\.sqlite: is not a database"),
+    ("damaged page", dict(raw=damage), r"study\.sqlite: is damaged .*restore"),
+    ("cut in half", dict(raw=lambda d: d[: len(d) // 2]), r"study\.sqlite: "),
+    ("foreign database", dict(sql="DROP TABLE schema_version;"),
+     r"study\.sqlite: is an SQLite database of another program"),
+    ("newer schema", dict(sql="UPDATE schema_version SET version = 99;"),
+     r"study\.sqlite: has schema version 99"),
+    ("participant traversal", dict(sql="UPDATE participants SET id = '../../../tmp/x/PID' "
+                                    "WHERE rowid = (SELECT min(rowid) FROM participants);"),
+     r"participant id '\.\./\.\./\.\./tmp/x/PID'"),
+    ("study name traversal", dict(sql="UPDATE study SET value = '../../evil' WHERE key = 'name';"),
+     r"study name '\.\./\.\./evil'"),
+]
+
+
+def store_cases():
+    out = []
+    for name, kw, needle in STORES:
+        def export(world, folder, kw=kw):
+            return ["export", "--study", study_copy(world, folder, **kw), "--out",
+                    os.path.join(folder, "out")]
+
+        def analyze(world, folder, kw=kw):
+            return ["analyze", "--study", study_copy(world, folder, **kw), "--out",
+                    os.path.join(folder, "out")]
+
+        def simulate(world, folder, kw=kw):
+            return ["simulate", "--protocol", world.protocol, "--stimuli", world.set, "--study",
+                    study_copy(world, folder, **kw), "--participants", "6"]
+        out.append(Case("store export: " + name, export, needle))
+        if "traversal" not in name and name != "empty file":  # a writer may start in an empty file
+            out.append(Case("store analyze: " + name, analyze, needle))
+            out.append(Case("store simulate: " + name, simulate, needle))
+    out.append(Case("store export: no study.sqlite", lambda w, f: [
+        "export", "--study", f, "--out", os.path.join(f, "out")], r"has no study\.sqlite"))
+    return out
+
+
+def trials_case(name, change, needle):
+    def make(world, folder):
+        lines = open(world.trials).read().split("\n")
+        t = text_file(folder, "trials.csv", change(lines))
+        return ["analyze", "--trials", t, "--out", os.path.join(folder, "out")]
+    return Case("trials.csv: " + name, make, needle)
+
+
+def field(row, col, value):
+    def f(lines):
+        cells = lines[row].split(",")
+        cells[col] = value
+        lines[row] = ",".join(cells)
+        return "\n".join(lines)
+    return f
+
+
+def column_of(lines, name):
+    return lines[0].split(",").index(name)
+
+
+TRIALS = [
+    ("duplicate row", lambda l: "\n".join(l[:3] + [l[2]] + l[3:]), r"trials\.csv:4: .*line 3"),
+    ("missing column", lambda l: "\n".join(
+        ",".join(c for k, c in enumerate(r.split(",")) if k != column_of(l, "chose_a"))
+        for r in l), r"trials\.csv:1: .*chose_a"),
+    ("chose_a 2", lambda l: field(1, column_of(l, "chose_a"), "2")(l), r"trials\.csv:2: "),
+    ("chose_a text", lambda l: field(1, column_of(l, "chose_a"), "yes")(l), r"trials\.csv:2: "),
+    ("block text", lambda l: field(1, column_of(l, "block"), "first")(l), r"trials\.csv:2: "),
+    ("ragged row", lambda l: "\n".join(l[:2] + [l[2] + ",extra"] + l[3:]), r"trials\.csv:3: "),
+    ("header only", lambda l: l[0] + "\n", r"trials\.csv"),
+    ("empty", lambda l: "", r"trials\.csv"),
+    ("binary", lambda l: "\x00\x01\x02", r"trials\.csv"),
+    ("participant control", lambda l: field(1, column_of(l, "participant"), "S0\x011")(l),
+     r"trials\.csv:2: "),
+]
+
+
+def output_cases():
+    def user_folder(folder):
+        d = os.path.join(folder, "mine")
+        text_file(d, "thesis.tex", "three years of work")
+        return d
+    return [
+        Case("output: export over a user's folder", lambda w, f: [
+            "export", "--study", study_copy(w, f), "--out", user_folder(f)],
+            r"mine: exists and is not an earlier output"),
+        Case("output: analyze over a user's folder", lambda w, f: [
+            "analyze", "--trials", w.trials, "--out", user_folder(f)],
+            r"mine: exists and is not an earlier output"),
+        Case("output: power over a user's folder", lambda w, f: [
+            "power", "--protocol", w.protocol, "--stimuli", w.set, "--participants", "4:6:2",
+            "--simulations", "2", "--out", user_folder(f)],
+            r"mine: exists and is not an earlier output"),
+        Case("output: export into a file", lambda w, f: [
+            "export", "--study", study_copy(w, f), "--out", text_file(f, "file", "x")],
+            r"file: exists and is not a folder"),
+        Case("output: analyze under a file", lambda w, f: [
+            "analyze", "--trials", w.trials, "--out", os.path.join(text_file(f, "file", "x"), "a")],
+            r"file"),
+        Case("output: stimuli over a user's folder", lambda w, f: [
+            "stimuli", "--actors", w.actors, "--out", user_folder(f)],
+            r"mine: exists and is not an earlier output"),
+    ]
+
+
+def mount_tmpfs(folder, kib):
+    d = os.path.join(folder, "disk")
+    os.makedirs(d)
+    subprocess.run(["mount", "-t", "tmpfs", "-o", "size=%dk" % kib, "tmpfs", d], check=True)
+    return d
+
+
+def unmount(folder):
+    subprocess.run(["umount", os.path.join(folder, "disk")], capture_output=True)
+
+
+def disk_cases():
+    return [
+        Case("disk full: export", lambda w, f: [
+            "export", "--study", study_copy(w, f), "--out",
+            os.path.join(mount_tmpfs(f, 16), "out")], r"write failed: No space left on device",
+            root_only=True, cleanup=unmount),
+        Case("disk full: analyze", lambda w, f: [
+            "analyze", "--trials", w.trials, "--out", os.path.join(mount_tmpfs(f, 16), "out")],
+            r"No space left on device", root_only=True, cleanup=unmount),
+        Case("disk full: simulate", study_on_small_disk, r"study\.sqlite: .*(full|space)",
+             root_only=True, cleanup=unmount, may_change="disk/", post_check=intact),
+    ]
+
+
+def study_on_small_disk(world, folder):
+    """The study copied onto a tmpfs with a little room left, and simulate asked for many
+    more participants than fit."""
+    disk = mount_tmpfs(folder, 160)
+    d = os.path.join(disk, "study")
+    shutil.copytree(world.study, d)
+    return ["simulate", "--protocol", world.protocol, "--stimuli", world.set, "--study", d,
+            "--participants", "400"]
+
+
+def intact(folder):
+    db = sqlite3.connect(os.path.join(folder, "disk", "study", "study.sqlite"))
+    result = db.execute("PRAGMA integrity_check").fetchone()[0]
+    db.close()
+    return "" if result == "ok" else "the database is damaged afterwards: " + result
+
+
+def cases():
+    return (store_cases() + [trials_case(*t) for t in TRIALS] + output_cases() + disk_cases())
