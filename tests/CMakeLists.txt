@@ -75,6 +75,13 @@ add_test(NAME cli.end_to_end
 add_test(NAME corpus.bad_input
          COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.py $<TARGET_FILE:facestudy>)
 set_tests_properties(corpus.bad_input PROPERTIES TIMEOUT 900)
+# Every libFuzzer target for 30 s (ASan + UBSan + leaks), built with the `fuzz` preset in
+# build/fuzz; alone, so that it does not slow the timing tests. Skipped without clang.
+if(NOT FACESTUDY_SANITIZE)
+  add_test(NAME fuzz.short
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/fuzz/run.sh 30 2 $<TARGET_FILE:facestudy>)
+  set_tests_properties(fuzz.short PROPERTIES TIMEOUT 1500 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+endif()
 if(FACESTUDY_SANITIZE)
   set_tests_properties(cli.end_to_end PROPERTIES TIMEOUT 2400 ENVIRONMENT "${FACESTUDY_GL_TEST_ENV}")
 else()

@@ -28,7 +28,7 @@ json Num(const std::optional<double>& v) {
 }
 
 std::string F(const char* f, double v) {
-  if (!std::isfinite(v)) return std::isnan(v) ? "n/a" : (v > 0 ? "inf" : "-inf");
+  if (!std::isfinite(v)) return std::isnan(v) ? "undefined" : (v > 0 ? "inf" : "-inf");
   return NumberText(f, v);
 }
 // A p value for a table cell: "< .001" or "0.012".
@@ -37,6 +37,7 @@ std::string P(double p) {
 }
 // A p value in a sentence: "p < .001" or "p = 0.012".
 std::string PIs(double p) {
+  if (std::isnan(p)) return "p undefined";
   return p < 0.001 ? "p < .001" : "p = " + F("%.3f", p);
 }
 

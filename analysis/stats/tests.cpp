@@ -85,8 +85,14 @@ OneSampleT OneSampleTTest(const std::vector<double>& x, double mu, Tail tail, do
   r.sem = r.sd / std::sqrt(static_cast<double>(r.n));
   r.df = r.n - 1;
   const double diff = r.mean - mu;
+  if (r.sd == 0 && diff == 0) {
+    // 0 / 0: every value is mu. t, p and d are undefined (R's t.test refuses "essentially
+    // constant" data); NaN says so, and the reports print "undefined".
+    r.t = r.p = r.cohen_d = r.d_ci_low = r.d_ci_high = std::nan("");
+    return r;
+  }
   if (r.sd == 0) {
-    r.t = diff == 0 ? 0 : (diff > 0 ? kInf : -kInf);
+    r.t = diff > 0 ? kInf : -kInf;
     r.cohen_d = r.t;
     r.d_ci_low = diff > 0 ? kInf : -kInf, r.d_ci_high = r.d_ci_low;
     if (diff == 0) r.d_ci_low = r.d_ci_high = 0;
@@ -129,9 +135,11 @@ RmAnova RepeatedMeasuresAnova(const Eigen::MatrixXd& y) {
   r.ss_error = std::max(0.0, ss_total - r.ss_subjects - r.ss_effect);
   r.df1 = r.k - 1;
   r.df2 = (r.k - 1.0) * (r.n - 1.0);
-  r.F =
-      r.ss_error > 0 ? (r.ss_effect / r.df1) / (r.ss_error / r.df2) : (r.ss_effect > 0 ? kInf : 0);
-  r.p = FUpper(r.F, r.df1, r.df2);
+  // No error and no effect (every cell equal): F is 0 / 0, undefined.
+  r.F = r.ss_error > 0    ? (r.ss_effect / r.df1) / (r.ss_error / r.df2)
+        : r.ss_effect > 0 ? kInf
+                          : std::nan("");
+  r.p = std::isnan(r.F) ? std::nan("") : FUpper(r.F, r.df1, r.df2);
   r.partial_eta_squared =
       r.ss_effect + r.ss_error > 0 ? r.ss_effect / (r.ss_effect + r.ss_error) : 0;
 
@@ -175,8 +183,8 @@ RmAnova RepeatedMeasuresAnova(const Eigen::MatrixXd& y) {
       r.mauchly_p = r.mauchly_p_first_order = std::nan("");
     }
   }
-  r.p_gg = FUpper(r.F, r.df1 * r.gg_epsilon, r.df2 * r.gg_epsilon);
-  r.p_hf = FUpper(r.F, r.df1 * r.hf_epsilon, r.df2 * r.hf_epsilon);
+  r.p_gg = std::isnan(r.F) ? r.F : FUpper(r.F, r.df1 * r.gg_epsilon, r.df2 * r.gg_epsilon);
+  r.p_hf = std::isnan(r.F) ? r.F : FUpper(r.F, r.df1 * r.hf_epsilon, r.df2 * r.hf_epsilon);
   return r;
 }
 
@@ -263,10 +271,21 @@ Correlation Spearman(const std::vector<double>& x, const std::vector<double>& y)
   return Pearson(MidRanks(x), MidRanks(y));
 }
 
+namespace {
+// The indices of the defined (not NaN) p values, in ascending order of p.
+std::vector<size_t> DefinedAscending(const std::vector<double>& p) {
+  std::vector<size_t> idx;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (!std::isnan(p[i])) idx.push_back(i);
+  std::stable_sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return p[a] < p[b]; });
+  return idx;
+}
+}  // namespace
+
 std::vector<double> Holm(const std::vector<double>& p) {
-  const size_t m = p.size();
-  const std::vector<size_t> idx = AscendingOrder(p);
-  std::vector<double> out(m);
+  const std::vector<size_t> idx = DefinedAscending(p);  // undefined tests are not counted
+  const size_t m = idx.size();
+  std::vector<double> out(p.size(), std::nan(""));
   double running = 0;
   for (size_t i = 0; i < m; ++i) {
     running = std::max(running, std::min(1.0, (m - i) * p[idx[i]]));
@@ -276,9 +295,9 @@ std::vector<double> Holm(const std::vector<double>& p) {
 }
 
 std::vector<double> BenjaminiHochberg(const std::vector<double>& p) {
-  const size_t m = p.size();
-  const std::vector<size_t> idx = AscendingOrder(p);
-  std::vector<double> out(m);
+  const std::vector<size_t> idx = DefinedAscending(p);
+  const size_t m = idx.size();
+  std::vector<double> out(p.size(), std::nan(""));
   double running = 1.0;
   for (size_t i = m; i-- > 0;) {
     running = std::min(running, std::min(1.0, p[idx[i]] * m / (i + 1.0)));

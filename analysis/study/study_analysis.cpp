@@ -15,7 +15,7 @@ namespace facestudy::study {
 namespace {
 
 std::string Fmt(const char* f, double v) {
-  return NumberText(f, v);
+  return std::isnan(v) ? "undefined" : NumberText(f, v);
 }
 
 std::string FormatR(const CorrelationResult& c) {
@@ -106,6 +106,10 @@ void TestExpressions(const StudyAnalysisOptions& options, StudyResults& R) {
     r.cohen_d = t.cohen_d, r.d_ci_low = t.d_ci_low, r.d_ci_high = t.d_ci_high;
     r.significant = t.n >= 2 && t.p < options.alpha;
     if (t.n < 2) R.notes.push_back(r.expression + ": fewer than 2 participants, no t test");
+    if (t.n >= 2 && std::isnan(t.t))
+      R.notes.push_back(r.expression +
+                        ": t is undefined: every participant's preference is exactly 0.5 (no "
+                        "variance)");
     R.per_expression.push_back(r);
     pvals.push_back(t.p);
     for (double v : x) overall += v, ++overall_n;

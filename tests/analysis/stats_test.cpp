@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "analysis/stats/glmm.h"
 #include "analysis/stats/tests.h"
 #include "facestudy/common/random.h"
@@ -39,6 +41,22 @@ TEST(OneSampleT, CohensDIntervalBracketsDAndMatchesTheLargeSampleFormula) {
 // GG epsilon = .533 (p = .063), HF epsilon = .666 (p = .048). Mauchly's p: SPSS's
 // first-order chi-square tail of 11.41 on 5 df is 0.0439; R 4.2.2's
 // mauchly.test(lm(y ~ 1), X = ~1), with its second-order term, gives 0.0468458123.
+TEST(OneSampleT, ConstantDataAtMuIsUndefinedNotZero) {
+  const OneSampleT t = OneSampleTTest({0.5, 0.5, 0.5, 0.5}, 0.5, Tail::kGreater);
+  EXPECT_TRUE(std::isnan(t.t) && std::isnan(t.p) && std::isnan(t.cohen_d));
+  const OneSampleT above = OneSampleTTest({0.75, 0.75, 0.75}, 0.5, Tail::kGreater);
+  EXPECT_TRUE(std::isinf(above.t));  // the limit: no variance, all above mu
+  EXPECT_EQ(above.p, 0.0);
+  // An undefined test is not counted by Holm's correction, and stays undefined.
+  const std::vector<double> holm = Holm({0.01, std::nan(""), 0.04});
+  EXPECT_DOUBLE_EQ(holm[0], 0.02);
+  EXPECT_TRUE(std::isnan(holm[1]));
+  EXPECT_DOUBLE_EQ(holm[2], 0.04);
+  Eigen::MatrixXd flat = Eigen::MatrixXd::Constant(4, 3, 0.5);
+  EXPECT_TRUE(std::isnan(RepeatedMeasuresAnova(flat).F));
+  EXPECT_TRUE(std::isnan(RepeatedMeasuresAnova(flat).p));
+}
+
 TEST(RepeatedMeasuresAnova, FieldBushtuckerTrial) {
   Eigen::MatrixXd y(8, 4);
   y << 8, 7, 1, 6, 9, 5, 2, 5, 6, 2, 3, 8, 5, 3, 1, 9, 8, 4, 5, 8, 7, 5, 6, 7, 10, 2, 7, 2, 12, 6,

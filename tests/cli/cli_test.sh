@@ -258,6 +258,17 @@ TOML
   else
     bad "kill -9 resume: exports differ ($(wc -l <"$tmp/killed_out/trials.csv") lines)"
   fi
+  # A study on read-only media: export reads it without writing (a tmpfs remounted
+  # read-only, as root).
+  if [ "$(id -u)" = 0 ] && mkdir -p "$tmp/ro" && mount -t tmpfs -o size=4m tmpfs "$tmp/ro" 2>/dev/null; then
+    cp -r "$tmp/ref" "$tmp/ro/study" && mount -o remount,ro "$tmp/ro" &&
+      "$fs" export --study "$tmp/ro/study" --out "$tmp/ro_out" >/dev/null &&
+      cmp -s "$tmp/ref_out/trials.csv" "$tmp/ro_out/trials.csv" &&
+      ok "export of a study on read-only media: the same trials" || bad "export from read-only media failed"
+    umount "$tmp/ro"
+  else
+    echo "skip: read-only media (needs root for a tmpfs)"
+  fi
   [ -f "$tmp/ref_out/sub-S001/beh/sub-S001_task-two_beh.tsv" ] || [ -f "$tmp/ref_out/sub-S01/beh/sub-S01_task-two_beh.tsv" ] &&
     ok "BIDS-style export" || bad "BIDS export: $(ls "$tmp/ref_out" | head -3)"
   "$fs" analyze --study "$tmp/ref" --out "$tmp/ref_analysis" --no-mixed-model >/dev/null && [ -s "$tmp/ref_analysis/report.html" ] &&
@@ -429,6 +440,32 @@ PY
   DISPLAY=$disp "$fs" run --protocol "$tmp/window.toml" --stimuli "$tmp/set" --participant W3 --study "$tmp/never" --monitor 7 >/dev/null 2>"$tmp/monitor2.err"
   [ $? -eq 2 ] && [ ! -e "$tmp/never" ] && ok "a run that fails before its first trial leaves no new study folder" ||
     bad "failed run left $(ls -A "$tmp/never" 2>&1 | tr '\n' ' ')"
+  # kill -9 during sessions in the real window, then --resume until the participant is
+  # done: every planned trial answered once, none lost, none twice, the database intact.
+  kills=0
+  for delay in 1.5 2.5 3.5; do
+    DISPLAY=$disp "$fs" run --protocol "$tmp/window.toml" --stimuli "$tmp/set" --participant K1 --study "$tmp/killrun" --simulated --resume >/dev/null 2>&1 &
+    pid=$!
+    sleep $delay
+    kill -9 $pid 2>/dev/null && kills=$((kills + 1))
+    wait $pid 2>/dev/null
+  done
+  DISPLAY=$disp "$fs" run --protocol "$tmp/window.toml" --stimuli "$tmp/set" --participant K1 --study "$tmp/killrun" --simulated --resume >/dev/null 2>"$tmp/killrun.err"
+  rc=$?
+  if { [ $rc -eq 0 ] || grep -q "already finished" "$tmp/killrun.err"; } && python3 - "$tmp/killrun/study.sqlite" <<'PY'
+import sqlite3, sys
+db = sqlite3.connect(sys.argv[1])
+assert db.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
+planned = db.execute("SELECT COUNT(*) FROM planned_trials WHERE participant = 'K1'").fetchone()[0]
+answered = db.execute("SELECT COUNT(*), COUNT(DISTINCT trial) FROM responses WHERE participant = 'K1'").fetchone()
+assert planned >= 4 and answered[0] == answered[1] == planned, (planned, answered)
+assert db.execute("SELECT finished FROM participants WHERE id = 'K1'").fetchone()[0] == 1
+PY
+  then
+    ok "kill -9 of the window session ($kills kills) then --resume: every planned trial answered once, database intact"
+  else
+    bad "kill -9 of run: rc $rc, $(cat "$tmp/killrun.err")"
+  fi
   kill $xvfb 2>/dev/null
 else
   echo "skip: Xvfb or xdotool missing; presenter not tested"

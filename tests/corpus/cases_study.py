@@ -73,9 +73,10 @@ def store_cases():
             return ["simulate", "--protocol", world.protocol, "--stimuli", world.set, "--study",
                     study_copy(world, folder, **kw), "--participants", "6"]
         out.append(Case("store export: " + name, export, needle))
-        if "traversal" not in name and name != "empty file":  # a writer may start in an empty file
+        if "traversal" not in name:
             out.append(Case("store analyze: " + name, analyze, needle))
-            out.append(Case("store simulate: " + name, simulate, needle))
+            if name != "empty file":  # a writer may start a study in an empty file
+                out.append(Case("store simulate: " + name, simulate, needle))
     out.append(Case("store export: no study.sqlite", lambda w, f: [
         "export", "--study", f, "--out", os.path.join(f, "out")], r"has no study\.sqlite"))
     return out
