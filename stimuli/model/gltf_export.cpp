@@ -1,5 +1,6 @@
 #include "stimuli/model/gltf_export.h"
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -79,9 +80,10 @@ std::vector<std::pair<int, int>> SplitAtSeams(const TriangleMesh& m, std::vector
   return verts;
 }
 
-// The primitive: positions (m), normals (smooth across seams), UVs and indices of `m`, and
-// the morph targets.
-json Primitive(Builder& b, const TriangleMesh& m, const std::vector<Eigen::Matrix3Xf>& deltas) {
+// The primitives: one per part of `m` (its OBJ groups; one in all when it has none), each
+// with its own triangles and its material (numbered as the parts), all sharing the vertex
+// attributes (positions in m, normals smooth across seams, UVs) and the morph targets.
+json Primitives(Builder& b, const TriangleMesh& m, const std::vector<Eigen::Matrix3Xf>& deltas) {
   std::vector<uint32_t> idx;
   const std::vector<std::pair<int, int>> verts = SplitAtSeams(m, &idx);
   const Eigen::Matrix3Xf normals = VertexNormals(m.vertices.cast<float>(), m.faces);
@@ -98,12 +100,9 @@ json Primitive(Builder& b, const TriangleMesh& m, const std::vector<Eigen::Matri
       uv[2 * i + 1] = 1.0f - static_cast<float>(m.uvs(1, t));  // glTF v runs down
     }
   }
-  json prim = {{"attributes",
-                {{"POSITION", b.Floats(pos, 3, "VEC3", true, kArrayBuffer)},
-                 {"NORMAL", b.Floats(nrm, 3, "VEC3", false, kArrayBuffer)},
-                 {"TEXCOORD_0", b.Floats(uv, 2, "VEC2", false, kArrayBuffer)}}},
-               {"indices", b.Indices(idx)},
-               {"mode", 4}};
+  const json attributes = {{"POSITION", b.Floats(pos, 3, "VEC3", true, kArrayBuffer)},
+                           {"NORMAL", b.Floats(nrm, 3, "VEC3", false, kArrayBuffer)},
+                           {"TEXCOORD_0", b.Floats(uv, 2, "VEC2", false, kArrayBuffer)}};
   json targets = json::array();
   for (const auto& d : deltas) {
     std::vector<float> t(3 * nv);
@@ -111,12 +110,28 @@ json Primitive(Builder& b, const TriangleMesh& m, const std::vector<Eigen::Matri
       for (int k = 0; k < 3; ++k) t[3 * i + k] = d(k, verts[i].first) * kMetre;
     targets.push_back({{"POSITION", b.Floats(t, 3, "VEC3", true, kArrayBuffer)}});
   }
-  if (!targets.empty()) prim["targets"] = targets;
-  return prim;
+  const size_t parts = std::max<size_t>(1, m.part_names.size());
+  json prims = json::array();
+  for (size_t part = 0; part < parts; ++part) {
+    std::vector<uint32_t> part_idx;
+    for (int f = 0; f < m.face_count(); ++f)
+      if (m.part_names.empty() || m.face_parts[static_cast<size_t>(f)] == static_cast<int>(part))
+        part_idx.insert(part_idx.end(), idx.begin() + 3 * f, idx.begin() + 3 * f + 3);
+    if (part_idx.empty()) continue;
+    json prim = {{"attributes", attributes},
+                 {"indices", b.Indices(part_idx)},
+                 {"mode", 4},
+                 {"material", part}};
+    if (!targets.empty()) prim["targets"] = targets;
+    prims.push_back(prim);
+  }
+  return prims;
 }
 
-// The skin material, with the texture (PNG bytes, may be empty) as its base colour.
-void AddMaterial(json& doc, Builder& b, const std::string& texture_png) {
+// The skin material, with the texture (PNG bytes, may be empty) as its base colour; one
+// copy per part, named as the part, so that a reader gets the parts back.
+void AddMaterials(json& doc, Builder& b, const std::string& texture_png,
+                  const std::vector<std::string>& parts) {
   json material = {{"name", "skin"},
                    {"alphaMode", "BLEND"},
                    {"doubleSided", true},
@@ -128,8 +143,11 @@ void AddMaterial(json& doc, Builder& b, const std::string& texture_png) {
     doc["textures"] = {{{"sampler", 0}, {"source", 0}}};
     material["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
   }
-  doc["materials"] = {material};
-  doc["meshes"][0]["primitives"][0]["material"] = 0;
+  doc["materials"] = json::array();
+  for (const std::string& part : parts.empty() ? std::vector<std::string>{"skin"} : parts) {
+    material["name"] = part;
+    doc["materials"].push_back(material);
+  }
 }
 
 // The weights and head animations of the mesh node.
@@ -203,8 +221,9 @@ void WriteGlb(const std::filesystem::path& path, const TriangleMesh& m,
               const std::vector<std::string>& names, const std::vector<Eigen::Matrix3Xf>& deltas,
               const GltfAnimation& anim, const std::string& texture_png, const std::string& name) {
   Builder b;
-  json prim = Primitive(b, m, deltas);
-  json mesh = {{"name", name}, {"primitives", {prim}}, {"extras", {{"targetNames", names}}}};
+  json mesh = {{"name", name},
+               {"primitives", Primitives(b, m, deltas)},
+               {"extras", {{"targetNames", names}}}};
   mesh["weights"] = std::vector<float>(deltas.size(), 0.0f);
   json doc;
   doc["asset"] = {{"version", "2.0"}, {"generator", "facestudy"}};
@@ -212,7 +231,7 @@ void WriteGlb(const std::filesystem::path& path, const TriangleMesh& m,
   doc["scenes"] = {{{"nodes", {0}}}};
   doc["nodes"] = {{{"name", name}, {"mesh", 0}}};
   doc["meshes"] = {mesh};
-  AddMaterial(doc, b, texture_png);
+  AddMaterials(doc, b, texture_png, m.part_names);
   AddAnimation(doc, b, anim, name);
   WriteFileAtomically(path, Container(doc, b));
 }

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cstring>
+#include <map>
 #include <unordered_map>
 
 #include "facestudy/common/input_error.h"
@@ -112,37 +113,53 @@ struct Joined {                         // all primitives of the mesh, vertices 
   std::vector<std::string> part_names;
   bool has_uv = true;
   int material = -1;
+  // Vertex blocks read so far (first vertex, count), by their accessors (POSITION,
+  // TEXCOORD_0, the targets' POSITION).
+  std::map<std::vector<int>, std::pair<size_t, size_t>> blocks;
 };
 
-void AddPrimitive(const GltfDocument& d, const json& prim, size_t k, size_t targets, Joined& j) {
-  const std::string place = "primitives[" + std::to_string(k) + "]";
-  if (prim.value("mode", 4) != 4) d.Fail(place, "is not a triangle list (mode 4)");
-  const int pa =
-      d.IndexAt(prim.value("attributes", json::object()), "POSITION", UINT32_MAX, -1, place);
+// The vertex block of a primitive (positions, UVs, deltas) appended to `j`; returns its
+// first vertex and count. Primitives that share their accessors (one per material, as
+// facestudy writes them) share one block.
+std::pair<size_t, size_t> VertexBlock(const GltfDocument& d, const json& prim,
+                                      const std::string& place, size_t targets, Joined& j) {
+  const json& attributes = prim.value("attributes", json::object());
+  const int pa = d.IndexAt(attributes, "POSITION", UINT32_MAX, -1, place);
   if (pa < 0) d.Fail(place, "has no POSITION");
-  const std::vector<float> pos = d.Floats(pa, 3, place + " POSITION");
-  const size_t nv = pos.size() / 3, base = j.pos.size() / 3;
+  const int ua = d.IndexAt(attributes, "TEXCOORD_0", UINT32_MAX, -1, place);
   const json& tl = ArrayOf(prim, "targets");
   if (tl.size() != targets)
     d.Fail(place, std::to_string(tl.size()) + " morph targets, the first primitive has " +
                       std::to_string(targets));
+  std::vector<int> key{pa, ua};
+  for (size_t t = 0; t < targets; ++t)
+    key.push_back(d.IndexAt(tl[t], "POSITION", UINT32_MAX, -1, place));
+  if (const auto it = j.blocks.find(key); it != j.blocks.end()) return it->second;
+  const std::vector<float> pos = d.Floats(pa, 3, place + " POSITION");
+  const size_t nv = pos.size() / 3, base = j.pos.size() / 3;
   for (size_t t = 0; t < targets; ++t) {
     const std::string tp = place + " targets[" + std::to_string(t) + "]";
-    const int ta = d.IndexAt(tl[t], "POSITION", UINT32_MAX, -1, tp);
     std::vector<float> delta(3 * nv, 0.0f);
-    if (ta >= 0) delta = d.Floats(ta, 3, tp + " POSITION");
+    if (key[2 + t] >= 0) delta = d.Floats(key[2 + t], 3, tp + " POSITION");
     if (delta.size() != pos.size())
       d.Fail(tp, std::to_string(delta.size() / 3) + " vertices, but the primitive has " +
                      std::to_string(nv));
     j.tgt[t].insert(j.tgt[t].end(), delta.begin(), delta.end());
   }
-  const int ua =
-      d.IndexAt(prim.value("attributes", json::object()), "TEXCOORD_0", UINT32_MAX, -1, place);
   std::vector<float> uv(2 * nv, 0.5f);
   if (ua >= 0) uv = d.Floats(ua, 2, place + " TEXCOORD_0");
   if (ua < 0) j.has_uv = false;
   if (uv.size() != 2 * nv) d.Fail(place, "TEXCOORD_0 and POSITION differ in count");
   for (size_t i = 0; i < nv; ++i) uv[2 * i + 1] = 1.0f - uv[2 * i + 1];  // glTF v runs down
+  j.pos.insert(j.pos.end(), pos.begin(), pos.end());
+  j.uv.insert(j.uv.end(), uv.begin(), uv.end());
+  return j.blocks[key] = {base, nv};
+}
+
+void AddPrimitive(const GltfDocument& d, const json& prim, size_t k, size_t targets, Joined& j) {
+  const std::string place = "primitives[" + std::to_string(k) + "]";
+  if (prim.value("mode", 4) != 4) d.Fail(place, "is not a triangle list (mode 4)");
+  const auto [base, nv] = VertexBlock(d, prim, place, targets, j);
   std::vector<uint32_t> idx;
   const int ia = d.IndexAt(prim, "indices", UINT32_MAX, -1, place);
   if (ia >= 0) {
@@ -162,8 +179,6 @@ void AddPrimitive(const GltfDocument& d, const json& prim, size_t k, size_t targ
   j.part_names.push_back(part);
   for (size_t i = 0; i < idx.size(); ++i) j.corners.push_back(static_cast<uint32_t>(base + idx[i]));
   j.face_parts.insert(j.face_parts.end(), idx.size() / 3, static_cast<int>(k));
-  j.pos.insert(j.pos.end(), pos.begin(), pos.end());
-  j.uv.insert(j.uv.end(), uv.begin(), uv.end());
 }
 
 // One vertex per distinct (position, deltas); returns the welded index of each vertex.

@@ -130,12 +130,16 @@ TEST_F(GltfImport, OwnGlbReadsBackWithItsTopologyAndSeams) {
   m.uvs << 0, 0.5, 0.5, 0.6, 0.6, 1, 0, 0, 1, 0, 1, 1;
   m.face_uvs.resize(3, 2);
   m.face_uvs << 0, 3, 1, 4, 2, 5;
+  m.part_names = {"face", "eyeball_sclera_left"};  // one primitive and material each
+  m.face_parts = {0, 1};
   Eigen::Matrix3Xf d = Eigen::Matrix3Xf::Zero(3, 4);
   d(1, 2) = 5;  // 5 mm
   WriteGlb(dir_ / "own.glb", m, {"AU12"}, {d}, {}, "", "own");
   const GltfMorphMesh g = ReadGltfMorphMesh(dir_ / "own.glb");
   ASSERT_EQ(g.neutral.vertex_count(), 4);  // 6 glTF vertices welded back to 4
   EXPECT_EQ(g.neutral.faces, m.faces);
+  EXPECT_EQ(g.neutral.part_names, m.part_names);  // the parts come back (--eyes none needs them)
+  EXPECT_EQ(g.neutral.face_parts, m.face_parts);
   EXPECT_LT((g.neutral.vertices * 1000 - m.vertices).norm(), 1e-4);
   ASSERT_EQ(g.target_names, std::vector<std::string>{"AU12"});
   EXPECT_LT((g.deltas[0] * 1000 - d.cast<double>()).norm(), 1e-4);
