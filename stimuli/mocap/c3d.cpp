@@ -48,13 +48,18 @@ int Reader::AnalogWordsPerFrame(int h_analog_per_frame, int h_analog_samples, do
   int analog_per_frame = h_analog_per_frame;
   info_->analog_samples_per_frame = h_analog_samples;
   info_->analog_channels = h_analog_samples > 0 ? h_analog_per_frame / h_analog_samples : 0;
-  if (auto used = Number("ANALOG", "USED")) {
-    const int ch = static_cast<int>(*used);
+  if (auto used = Integer("ANALOG", "USED")) {
+    const int ch = static_cast<uint16_t>(*used);
     int spf = h_analog_samples;
-    if (auto ar = Number("ANALOG", "RATE"); ar && *ar > 0)
+    if (auto ar = Number("ANALOG", "RATE"); ar && *ar > 0) {
+      if (!(*ar / rate <= 65535)) Fail("parameter ANALOG:RATE", "is over 65535 times POINT:RATE");
       spf = static_cast<int>(std::lround(*ar / rate));
-    if (ch * spf != h_analog_per_frame)
-      WarnDisagree("analog samples per frame", h_analog_per_frame, ch * spf);
+    }
+    const long long words = static_cast<long long>(ch) * spf;
+    if (words > 1'000'000)
+      Fail("parameter ANALOG:USED", "gives over a million analog samples per frame");
+    if (words != h_analog_per_frame)
+      WarnDisagree("analog samples per frame", h_analog_per_frame, static_cast<double>(words));
     info_->analog_channels = ch;
     info_->analog_samples_per_frame = spf;
     analog_per_frame = ch * spf;
@@ -67,21 +72,19 @@ int Reader::AnalogWordsPerFrame(int h_analog_per_frame, int h_analog_samples, do
 // more than 65535 frames TRIAL:ACTUAL_START_FIELD / ACTUAL_END_FIELD.
 int Reader::DeclaredFrames(int h_first, int h_last) {
   int declared = h_last >= h_first ? h_last - h_first + 1 : 0;
-  if (auto pf = Number("POINT", "FRAMES")) {
-    int p = static_cast<int>(*pf);
+  if (auto pf = Integer("POINT", "FRAMES")) {
+    int p = *pf;
     if (p < 0) p += 65536;  // stored as signed int16 by writers that mean unsigned
     if (p != declared && !(declared == 65535 || p == 65535))
       WarnDisagree("frame count", declared, p);
     if (p > declared) declared = p;
   }
-  if (auto end_field = Number("TRIAL", "ACTUAL_END_FIELD", 0)) {
-    auto hi = Number("TRIAL", "ACTUAL_END_FIELD", 1);
-    auto lo_start = Number("TRIAL", "ACTUAL_START_FIELD", 0);
-    auto hi_start = Number("TRIAL", "ACTUAL_START_FIELD", 1);
+  if (auto end_field = Integer("TRIAL", "ACTUAL_END_FIELD", 0)) {
+    auto hi = Integer("TRIAL", "ACTUAL_END_FIELD", 1);
+    auto lo_start = Integer("TRIAL", "ACTUAL_START_FIELD", 0);
+    auto hi_start = Integer("TRIAL", "ACTUAL_START_FIELD", 1);
     if (hi && lo_start && hi_start) {
-      auto u16 = [](double v) {
-        return static_cast<long>(static_cast<uint16_t>(static_cast<int>(v)));
-      };
+      auto u16 = [](int v) { return static_cast<long>(static_cast<uint16_t>(v)); };
       const long e = u16(*end_field) + (u16(*hi) << 16);
       const long s = u16(*lo_start) + (u16(*hi_start) << 16);
       if (e >= s && e - s + 1 > declared && declared >= 65535)
@@ -112,8 +115,8 @@ Reader::Layout Reader::ReadLayout() {
   const float h_rate = codec_.F32(b_ + 20);
 
   int points = h_points;
-  if (auto used = Number("POINT", "USED")) {
-    const int u = static_cast<int>(static_cast<uint16_t>(static_cast<int>(*used)));
+  if (auto used = Integer("POINT", "USED")) {
+    const int u = static_cast<int>(static_cast<uint16_t>(*used));
     if (u != h_points) WarnDisagree("point count", h_points, u), points = u;
   }
   double rate = h_rate;
@@ -133,8 +136,8 @@ Reader::Layout Reader::ReadLayout() {
   info_->float_data = scale < 0;
   info_->scale = std::abs(scale);
   int data_start = h_data_start;
-  if (auto d = Number("POINT", "DATA_START")) {
-    const int ds = static_cast<int>(static_cast<uint16_t>(static_cast<int>(*d)));
+  if (auto d = Integer("POINT", "DATA_START")) {
+    const int ds = static_cast<int>(static_cast<uint16_t>(*d));
     if (ds != h_data_start) {
       WarnDisagree("data start block", h_data_start, ds);
       if (ds >= 2) data_start = ds;

@@ -62,6 +62,17 @@ class Reader {
   std::optional<double> Number(const std::string& group, const std::string& name,
                                size_t i = 0) const;
   std::vector<std::string> Strings(const std::string& group, const std::string& name) const;
+  // Number() as an integer of at most 16 bits, signed or not (C3D integers are int16, and
+  // writers store unsigned counts in them); a value outside -65536..65535 or a fraction
+  // (a float parameter gone wrong) fails, rather than wrapping.
+  std::optional<int> Integer(const std::string& group, const std::string& name,
+                             size_t i = 0) const {
+    const std::optional<double> v = Number(group, name, i);
+    if (!v) return std::nullopt;
+    if (!(*v >= -65536.0 && *v <= 65535.0) || *v != static_cast<double>(static_cast<int>(*v)))
+      Fail("parameter " + group + ":" + name, "is not a 16-bit integer");
+    return static_cast<int>(*v);
+  }
 
   const uint8_t* b_;
   size_t size_;

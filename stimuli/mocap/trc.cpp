@@ -33,9 +33,9 @@ TrcHeader ReadTrcHeader(const std::vector<std::string_view>& lines, const std::s
     if (k == "DataRate")
       rate = ParseNumber(vals[i], name, 3, "DataRate");
     else if (k == "NumFrames")
-      declared_frames = static_cast<int>(ParseNumber(vals[i], name, 3, "NumFrames"));
+      declared_frames = static_cast<int>(ParseInteger(vals[i], name, 3, "NumFrames", 0, 1 << 30));
     else if (k == "NumMarkers")
-      declared_markers = static_cast<int>(ParseNumber(vals[i], name, 3, "NumMarkers"));
+      declared_markers = static_cast<int>(ParseInteger(vals[i], name, 3, "NumMarkers", 0, 1 << 20));
     else if (k == "Units")
       units = Trim(vals[i]);
   }
@@ -93,7 +93,8 @@ MarkerSequence ParseTrc(const std::string& text, const std::string& name,
       throw InputError(
           name, line_no,
           "row has " + std::to_string(f.size()) + " fields, expected " + std::to_string(fields));
-    const int frame_no = static_cast<int>(ParseNumber(f[0], name, line_no, "Frame#"));
+    const int frame_no =
+        static_cast<int>(ParseInteger(f[0], name, line_no, "Frame#", -(1 << 30), 1 << 30));
     if (rows.empty()) first_frame = frame_no;
     std::vector<double> row(3 * static_cast<size_t>(seq.markers()), std::nan(""));
     for (int m = 0; m < seq.markers(); ++m) {

@@ -333,8 +333,10 @@ std::vector<float> GltfDocument::Floats(int index, int components, const std::st
 
 std::vector<uint32_t> GltfDocument::Indices(int index, const std::string& place) const {
   const json& a = ArrayAt(json_, "accessors");
-  if (Count(index, place) > 0 && a[static_cast<size_t>(index)].value("componentType", 0) == 5126)
-    Fail(place, "indices are floats");
+  const int type =
+      Count(index, place) > 0 ? a[static_cast<size_t>(index)].value("componentType", 0) : 5125;
+  if (type != 5121 && type != 5123 && type != 5125)
+    Fail(place, "indices are not unsigned integers (componentType " + std::to_string(type) + ")");
   const std::vector<double> d = Numbers(index, 1, place);
   return std::vector<uint32_t>(d.begin(), d.end());
 }

@@ -256,6 +256,7 @@ GltfMorphMesh Import(const GltfDocument& d, std::vector<std::string>* warnings) 
           world.linear() *
           Eigen::Vector3d(j.tgt[t][3 * i], j.tgt[t][3 * i + 1], j.tgt[t][3 * i + 2]);
   }
+  if (nf == 0) d.Fail("meshes[" + std::to_string(mi) + "]", "has no triangles");
   m.faces.resize(3, static_cast<Eigen::Index>(nf));
   for (size_t f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) m.faces(k, f) = weld[j.corners[3 * f + k]];

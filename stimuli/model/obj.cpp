@@ -30,11 +30,8 @@ std::vector<std::string_view> Words(std::string_view line) {
 // Resolves a 1-based (or negative, relative) OBJ index into 0-based.
 int ResolveIndex(std::string_view text, int count, const std::string& name, int line,
                  const char* what) {
-  const double v = ParseNumber(text, name, line, std::string(what) + " index");
-  const long i = static_cast<long>(v);
-  if (static_cast<double>(i) != v)
-    throw InputError(name, line,
-                     std::string(what) + " index '" + std::string(text) + "' is not an integer");
+  const long i = static_cast<long>(
+      ParseInteger(text, name, line, std::string(what) + " index", -(1LL << 31), 1LL << 31));
   const long r = i > 0 ? i - 1 : count + i;
   if (i == 0 || r < 0 || r >= count)
     throw InputError(name, line,
@@ -162,6 +159,8 @@ BlendshapeModel ReadObjFolder(const std::filesystem::path& folder,
   if (!fs::exists(neutral_path)) throw InputError(folder.string(), 0, "has no neutral.obj");
   BlendshapeModel model;
   model.neutral = ReadObj(neutral_path);
+  if (model.neutral.face_count() == 0)
+    throw InputError(neutral_path.string(), 0, "has no triangles");
   std::map<std::string, fs::path> shapes;
   std::vector<fs::path> entries;
   for (const auto& e : fs::directory_iterator(folder)) entries.push_back(e.path());
@@ -247,6 +246,8 @@ void ToMillimetres(BlendshapeModel& model, LengthUnit unit, const std::string& s
   model.neutral.vertices *= k;
   for (auto& d : model.deltas) d *= k;
   const Eigen::Matrix3Xd& v = model.neutral.vertices;
+  if (v.cols() < 3 || model.neutral.face_count() == 0)
+    throw InputError(source, 0, "the face has no triangles");
   const double width = v.row(0).maxCoeff() - v.row(0).minCoeff();
   constexpr double kMinMm = 80, kMaxMm = 400;
   if (width >= kMinMm && width <= kMaxMm) return;

@@ -111,6 +111,10 @@ TRC_CASES = [
     ("rate text", trc_field(2, 0, "fast"), r"t\.trc:3: "),
     ("marker count wrong", trc_field(2, 3, "999"), r"t\.trc:\d+: "),
     ("unit unknown", trc_field(2, 4, "furlongs"), r"t\.trc:3: .*furlongs"),
+    # Found by fuzz_trc: numbers that do not fit an int (undefined behaviour when cast).
+    ("frame count 2e99", trc_field(2, 2, "2e99"), r"t\.trc:3: NumFrames: '2e99' is not a whole"),
+    ("marker count 7e127", trc_field(2, 3, "7e127"), r"t\.trc:3: NumMarkers"),
+    ("frame number 2e118", trc_field(6, 0, "2e118"), r"t\.trc:7: Frame#"),
     ("header only", lambda l: "\n".join(l[:5]), r"t\.trc: .*no frames"),
     ("empty", lambda l: "", r"t\.trc"),
     ("binary", lambda l: "\x00\x01\x02\x03", r"t\.trc"),
@@ -189,9 +193,14 @@ def edit(name, text):
 
 OBJ_CASES = [
     ("no neutral", lambda d: os.remove(os.path.join(d, "neutral.obj")), r"scan: has no neutral"),
+    ("neutral without triangles", edit("neutral.obj", "v 0 0 0\nv 1 0 0\n"),
+     r"neutral\.obj: no faces"),
+    ("empty neutral", edit("neutral.obj", ""), r"neutral\.obj: no vertices"),
     ("no shapes", lambda d: os.remove(os.path.join(d, "AU12.obj")), r"scan: no AU shape files"),
     ("index past the end", edit("AU12.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 9\nf 1 3 4\n"),
      r"AU12\.obj:5: "),
+    ("index 5e53", edit("neutral.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 5e53\n"),
+     r"neutral\.obj:4: .*not a whole number"),
     ("index zero", edit("neutral.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 0 1 2\n"), r"neutral\.obj:4: "),
     ("two-vertex face", edit("neutral.obj", "v 0 0 0\nv 1 0 0\nf 1 2\n"), r"neutral\.obj:3: "),
     ("NaN vertex", edit("neutral.obj", "v nan 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n"), r"neutral\.obj:1: "),
@@ -318,5 +327,37 @@ def basis_cases():
     ]
 
 
+def actors_with_ground_truth(change, needle, name):
+    """`stimuli --actors` on the built-in data set whose ground_truth.json is changed
+    (the scan and mocap folders linked, not copied)."""
+    def make(world, folder):
+        a = os.path.join(folder, "actors")
+        os.makedirs(a)
+        for sub in ("scan", "mocap"):
+            os.symlink(os.path.join(world.actors, sub), os.path.join(a, sub))
+        gt = json.load(open(os.path.join(world.actors, "ground_truth.json")))
+        change(gt)
+        text_file(a, "ground_truth.json", json.dumps(gt))
+        return ["stimuli", "--actors", a, "--out", os.path.join(folder, "set"), "--quiet"]
+    return Case("ground truth: " + name, make, needle)
+
+
+def first_take(gt):
+    return next(r for r in gt["recordings"] if r["kind"] == "complex")
+
+
+def ground_truth_cases():
+    return [
+        actors_with_ground_truth(lambda g: first_take(g).update(name="../../x"),
+                                 r"ground_truth\.json: expression name '\.\./\.\./x'", "name traversal"),
+        actors_with_ground_truth(lambda g: first_take(g).update(name="a\nb"),
+                                 r"expression name 'a\\x0ab'", "name newline"),
+        actors_with_ground_truth(lambda g: first_take(g).update(frames=-3),
+                                 r"ground_truth\.json: .*frames", "frames negative"),
+        actors_with_ground_truth(lambda g: first_take(g).update(kind="other"),
+                                 r"ground_truth\.json: .*kind", "kind unknown"),
+    ]
+
+
 def cases():
-    return marker_cases() + model_cases() + basis_cases()
+    return marker_cases() + model_cases() + basis_cases() + ground_truth_cases()

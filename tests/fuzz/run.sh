@@ -20,6 +20,9 @@ trap 'rm -rf "$work"' EXIT
 for t in $targets; do mkdir -p "$work/corpus-$t"; done
 seeds=tests/fuzz/seeds
 cp $seeds/quad.gltf $seeds/quad.glb "$work/corpus-gltf/"
+for f in tests/fuzz/regressions/*; do  # what the fuzzers found once, named <target>-<what>
+  t=$(basename "$f"); t=${t%%-*}; [ -d "$work/corpus-$t" ] && cp "$f" "$work/corpus-$t/"
+done
 cp $seeds/manifest.json "$work/corpus-manifest/"
 cp $seeds/trials.csv "$work/corpus-trials/"
 cp protocols/*.toml "$work/corpus-protocol/"
@@ -40,6 +43,7 @@ run_one() {
     -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix=tests/fuzz/crash-$t- >"$work/log-$t" 2>&1
   local rc=$? execs rate
+  grep -q "runtime error:" "$work/log-$t" && rc=1  # undefined behaviour, even if recovered
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work/log-$t" | grep -o '[0-9]*$')
   rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$work/log-$t" | grep -o '[0-9]*$')
   if [ $rc -eq 0 ]; then

@@ -39,6 +39,16 @@ double ParseNumber(std::string_view text, const std::string& file, int line,
   return v;
 }
 
+long long ParseInteger(std::string_view text, const std::string& file, int line,
+                       const std::string& what, long long lo, long long hi) {
+  const double v = ParseNumber(text, file, line, what);
+  if (!(v >= static_cast<double>(lo) && v <= static_cast<double>(hi)) || v != std::floor(v))
+    throw InputError(file, line,
+                     what + ": '" + std::string(text) + "' is not a whole number from " +
+                         std::to_string(lo) + " to " + std::to_string(hi));
+  return static_cast<long long>(v);
+}
+
 std::string FormatMm(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.6f", v);

@@ -16,6 +16,11 @@ std::vector<std::string_view> SplitFields(std::string_view line, char sep);
 double ParseNumber(std::string_view text, const std::string& file, int line,
                    const std::string& what);
 
+// Parses a whole number in [lo, hi] (written as an integer or as a float with no fraction,
+// as some exporters do): "2e+99" or "3.5" is an InputError, never a value that wraps.
+long long ParseInteger(std::string_view text, const std::string& file, int line,
+                       const std::string& what, long long lo, long long hi);
+
 // Formats a coordinate in mm with 6 decimals, trailing zeros trimmed.
 std::string FormatMm(double v);
 

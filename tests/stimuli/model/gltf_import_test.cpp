@@ -206,6 +206,17 @@ TEST_F(GltfImport, BadInputIsRefusedWithOneLine) {
   lines.j["meshes"][0]["primitives"][0]["mode"] = 1;
   EXPECT_NE(Refusal(Write("lines.gltf", lines.Text())).find("not a triangle list"),
             std::string::npos);
+  // Found by fuzz_gltf: signed indices (UB when made unsigned) and a mesh of no vertices
+  // (a maximum over nothing).
+  Doc signed_idx = Quad({"AU12"});
+  signed_idx.j["accessors"][1]["componentType"] = 5122;
+  EXPECT_NE(Refusal(Write("signed.gltf", signed_idx.Text())).find("not unsigned integers"),
+            std::string::npos);
+  Doc empty = Quad({"AU12"});
+  empty.j["accessors"][0]["count"] = 0;
+  empty.j["meshes"][0]["primitives"][0].erase("indices");
+  empty.j["meshes"][0]["primitives"][0]["targets"][0]["POSITION"] = 0;
+  EXPECT_NE(Refusal(Write("empty.gltf", empty.Text())).find("has no triangles"), std::string::npos);
   Doc cm = Quad({"AU12"});
   cm.j["nodes"][0]["scale"] = {100, 100, 100};  // written in cm
   EXPECT_NE(Refusal(Write("cm.gltf", cm.Text())).find("read as cm it would be 200 mm"),
