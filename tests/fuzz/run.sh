@@ -5,13 +5,13 @@
 # and, given FACESTUDY (a built facestudy), the built-in data set's recordings and mesh.
 # Prints per target the executions, executions per second and the result; a crash, leak
 # or timeout leaves tests/fuzz/crash-<target>-* and makes the script exit 1.
-#   tests/fuzz/run.sh [SECONDS] [JOBS] [FACESTUDY]
+#   [TARGETS="c3d gltf ..."] tests/fuzz/run.sh [SECONDS] [JOBS] [FACESTUDY]
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 seconds=${1:-60}
 jobs=${2:-2}
 facestudy=${3:-}
-targets="c3d trc marker_csv obj gltf protocol manifest trials"
+targets=${TARGETS:-"c3d trc marker_csv obj gltf protocol manifest trials"}
 command -v clang++ >/dev/null || { echo "skip: clang++ is not installed (apt-get install clang)"; exit 77; }
 cmake --preset fuzz >/dev/null || exit 1
 cmake --build --preset fuzz --target fuzz_all >/dev/null || { echo "fuzz: build failed"; exit 1; }
