@@ -8,6 +8,7 @@ add_library(facestudy_runner
   schedule/schedule.cpp
   store/schema.cpp
   store/study_store.cpp
+  store/store_open.cpp
   simulate/observer.cpp
   simulate/power.cpp
   export/study_export.cpp)
