@@ -17,7 +17,7 @@ cmake --preset fuzz >/dev/null || exit 1
 cmake --build --preset fuzz --target fuzz_all >/dev/null || { echo "fuzz: build failed"; exit 1; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-for t in $targets; do mkdir -p "$work/corpus-$t"; done
+for t in c3d trc marker_csv obj gltf protocol manifest trials; do mkdir -p "$work/corpus-$t"; done
 seeds=tests/fuzz/seeds
 cp $seeds/quad.gltf $seeds/quad.glb "$work/corpus-gltf/"
 for f in tests/fuzz/regressions/*; do  # what the fuzzers found once, named <target>-<what>
