@@ -34,6 +34,7 @@ namespace fs = std::filesystem;
 namespace {
 constexpr int kMaxStudyParticipants = 100000;  // per simulated study
 constexpr int kMaxSampleSizes = 200;           // sample sizes in one power run
+constexpr long long kMaxSimulatedInPowerRun = 100'000'000;  // participants x simulations
 
 // "10:40:5" (from:to:step), "19" or "10,19,30": at most kMaxSampleSizes sizes, each 2 to
 // kMaxStudyParticipants.
@@ -148,6 +149,14 @@ void AddPowerCommand(CLI::App& app) {
     if (a->o.simulations < 1 || a->o.simulations > 1000000)
       throw InputError("--simulations", 0, "must be 1 to 1000000");
     a->o.participants = ParseRange(a->participants);
+    // The work is the simulated participants in all: bounded, so no request runs for days.
+    long long total = 0;
+    for (int n : a->o.participants) total += static_cast<long long>(n) * a->o.simulations;
+    if (total > kMaxSimulatedInPowerRun)
+      throw InputError("--simulations", 0,
+                       "asks for " + std::to_string(total) +
+                           " simulated participants in all (sample sizes x simulations), over "
+                           "the limit of 100,000,000");
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
     protocol::ResolvePairs(p, a->stimuli);
     const auto t0 = std::chrono::steady_clock::now();

@@ -221,6 +221,8 @@ def flag_cases():
             "power simulations 0"),
         cli(power("--participants", "10:40:5", "--simulations", "2000000000"), r"--simulations",
             "power simulations 2e9"),
+        cli(power("--participants", "50000:100000:10000", "--simulations", "900000"),
+            r"--simulations: asks for", "power work over the limit"),
         cli(lambda w, f: ["demo", "--participants", "-1", "--out", os.path.join(f, "d")],
             r"--participants", "demo participants -1"),
         cli(lambda w, f: ["demo", "--participants", "100000", "--out", os.path.join(f, "d")],
