@@ -32,8 +32,8 @@ namespace facestudy::cli {
 namespace fs = std::filesystem;
 
 namespace {
-constexpr int kMaxStudyParticipants = 100000;  // per simulated study
-constexpr int kMaxSampleSizes = 200;           // sample sizes in one power run
+constexpr int kMaxStudyParticipants = 100000;               // per simulated study
+constexpr int kMaxSampleSizes = 200;                        // sample sizes in one power run
 constexpr long long kMaxSimulatedInPowerRun = 100'000'000;  // participants x simulations
 
 // "10:40:5" (from:to:step), "19" or "10,19,30": at most kMaxSampleSizes sizes, each 2 to

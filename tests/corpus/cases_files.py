@@ -6,7 +6,7 @@ import os
 import shutil
 import struct
 
-from corpus_case import Case, text_file
+from corpus_case import Case, set_field, text_file
 
 SHARED_C3D = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
                           "shared", "data", "c3d")
@@ -86,12 +86,7 @@ def trc_text(change):
 
 
 def trc_field(row, col, value):
-    def f(lines):
-        fields = lines[row].split("\t")
-        fields[col] = value
-        lines[row] = "\t".join(fields)
-        return "\n".join(lines)
-    return f
+    return set_field(row, col, value, "\t")
 
 
 def trc_dup_label(lines):
@@ -129,12 +124,7 @@ def csv_text(change):
 
 
 def csv_field(row, col, value):
-    def f(lines):
-        fields = lines[row].split(",")
-        fields[col] = value
-        lines[row] = ",".join(fields)
-        return "\n".join(lines)
-    return f
+    return set_field(row, col, value, ",")
 
 
 CSV_CASES = [

@@ -5,7 +5,7 @@ import shutil
 import sqlite3
 import subprocess
 
-from corpus_case import Case, text_file
+from corpus_case import Case, set_field, text_file
 
 
 def study_copy(world, folder, sql=None, raw=None):
@@ -91,12 +91,7 @@ def trials_case(name, change, needle):
 
 
 def field(row, col, value):
-    def f(lines):
-        cells = lines[row].split(",")
-        cells[col] = value
-        lines[row] = ",".join(cells)
-        return "\n".join(lines)
-    return f
+    return set_field(row, col, value, ",")
 
 
 def column_of(lines, name):

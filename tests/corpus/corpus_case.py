@@ -38,3 +38,14 @@ def text_file(folder, name, text, mode="w"):
     with open(path, mode) as f:
         f.write(text)
     return path
+
+
+def set_field(row, col, value, sep):
+    """A change of text lines: field `col` of line `row` (split at `sep`) set to `value`;
+    returns the whole text."""
+    def f(lines):
+        cells = lines[row].split(sep)
+        cells[col] = value
+        lines[row] = sep.join(cells)
+        return "\n".join(lines)
+    return f
