@@ -9,6 +9,7 @@ add_library(facestudy_runner
   store/schema.cpp
   store/study_store.cpp
   store/store_open.cpp
+  store/record_study.cpp
   simulate/observer.cpp
   simulate/power.cpp
   export/study_export.cpp)
@@ -41,6 +42,43 @@ target_link_libraries(facestudy_present
   PRIVATE facestudy_warnings facestudy_playback facestudy_video PkgConfig::GLFW PkgConfig::GL
           PkgConfig::STB)
 
+# The web server of `facestudy serve` (cpp-httplib, OpenSSL's libcrypto) and the page it
+# serves, embedded at build time.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
+set(FACESTUDY_PAGE_DIR ${PROJECT_SOURCE_DIR}/runner/web/page)
+set(FACESTUDY_PAGE_ASSETS
+  "/|${FACESTUDY_PAGE_DIR}/index.html"
+  "/static/app.js|${FACESTUDY_PAGE_DIR}/app.js"
+  "/static/player.js|${FACESTUDY_PAGE_DIR}/player.js"
+  "/static/screens.js|${FACESTUDY_PAGE_DIR}/screens.js"
+  "/static/style.css|${FACESTUDY_PAGE_DIR}/style.css"
+  "/static/mp4box.all.min.js|${FACESTUDY_PAGE_DIR}/vendor/mp4box.all.min.js")
+set(page_files)
+foreach(entry IN LISTS FACESTUDY_PAGE_ASSETS)
+  string(REGEX REPLACE "^.*\\|" "" f "${entry}")
+  list(APPEND page_files ${f})
+endforeach()
+add_custom_command(
+  OUTPUT ${PROJECT_BINARY_DIR}/generated/page_assets.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUT=${PROJECT_BINARY_DIR}/generated/page_assets.cpp
+          "-DASSETS=${FACESTUDY_PAGE_ASSETS}" -P ${PROJECT_SOURCE_DIR}/cmake/embed_page.cmake
+  DEPENDS ${page_files} ${PROJECT_SOURCE_DIR}/cmake/embed_page.cmake
+  COMMENT "Embedding the participant's page"
+  VERBATIM)
+add_library(facestudy_web
+  web/crypto.cpp
+  web/rate_limiter.cpp
+  web/request_schema.cpp
+  web/web_study.cpp
+  web/web_server.cpp
+  ${PROJECT_BINARY_DIR}/generated/page_assets.cpp)
+target_include_directories(facestudy_web PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(facestudy_web
+  PUBLIC facestudy_runner
+  PRIVATE facestudy_warnings facestudy_video PkgConfig::HTTPLIB OpenSSL::Crypto Threads::Threads
+          nlohmann_json::nlohmann_json)
+
 add_library(facestudy_cli
   cli/actors_command.cpp
   cli/convert_command.cpp
@@ -49,10 +87,11 @@ add_library(facestudy_cli
   cli/analyze_command.cpp
   cli/stimuli_command.cpp
   cli/study_commands.cpp
+  cli/serve_command.cpp
   cli/demo_command.cpp)
 target_include_directories(facestudy_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_cli
-  PUBLIC facestudy_stimuli_core facestudy_stimuli_media facestudy_analysis facestudy_runner facestudy_present CLI11::CLI11
+  PUBLIC facestudy_stimuli_core facestudy_stimuli_media facestudy_analysis facestudy_runner facestudy_present facestudy_web CLI11::CLI11
   PRIVATE facestudy_warnings nlohmann_json::nlohmann_json)
 
 file(READ ${PROJECT_SOURCE_DIR}/protocols/curio2006.toml CURIO2006_TOML)

@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libboost-math-dev
   libglfw3-dev libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri libgbm1
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev libx264-dev ffmpeg
-  libsqlite3-dev libcairo2-dev
+  libsqlite3-dev libcairo2-dev libcpp-httplib-dev libssl-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xdotool x11-utils fonts-dejavu-core python3 bc chromium

@@ -25,15 +25,12 @@ void AddExportCommand(CLI::App& app);
 void AddPowerCommand(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
+void AddServeCommand(CLI::App& app);
 
 // Key presses of simulated participant `index` (seeded) for the presenter: simulate
 // --visual, run --simulated and the demo's visual session (study_commands.cpp).
 present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::string& id,
                                         uint64_t seed, int index, bool full_rt = false);
-
-// Records in the study's store what it was run with: the protocol's study name, its
-// stimulus set and protocol file (absolute paths) and the schedules' seed.
-void RecordStudy(store::StudyStore& store, const protocol::Protocol& p);
 
 // Option checks shared by the commands: a finite number (NaN and inf refused, which
 // CLI::Range lets through), and the limits of work a number may ask for.

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   facestudy::cli::AddSolveCommand(app);
   facestudy::cli::AddStimuliCommand(app);
   facestudy::cli::AddRunCommand(app);
+  facestudy::cli::AddServeCommand(app);
   facestudy::cli::AddSimulateCommand(app);
   facestudy::cli::AddExportCommand(app);
   facestudy::cli::AddAnalyzeCommand(app);

@@ -12,6 +12,7 @@
 #include "runner/present/presenter.h"
 #include "runner/protocol/protocol.h"
 #include "runner/simulate/observer.h"
+#include "runner/store/record_study.h"
 #include "runner/store/study_store.h"
 
 namespace facestudy::cli {
@@ -56,21 +57,6 @@ class OpenedStudy {
 };
 
 }  // namespace
-
-void RecordStudy(store::StudyStore& s, const protocol::Protocol& p) {
-  // One study, one protocol: another protocol's participants would mix two schedules.
-  for (const auto& [key, value] :
-       {std::pair<std::string, std::string>{"name", p.name}, {"seed", std::to_string(p.seed)}})
-    if (const std::string old = s.StudyValue(key); !old.empty() && old != value)
-      throw InputError(s.path(), 0,
-                       "holds the study with " + key + " " + old + ", and " + p.file.string() +
-                           " has " + key + " " + value +
-                           ": use the study's own protocol, or a new --study folder");
-  s.SetStudyValue("name", p.name);
-  s.SetStudyValue("stimuli", fs::absolute(p.stimuli).string());
-  s.SetStudyValue("protocol", fs::absolute(p.file).string());
-  s.SetStudyValue("seed", std::to_string(p.seed));  // the schedules'
-}
 
 void AddSimulateCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(

@@ -206,6 +206,35 @@ void ReadQuestionnaire(const toml::table& root, const std::string& file, Protoco
   }
 }
 
+// [online]: browser sessions (facestudy serve).
+void ReadOnline(const toml::table& root, const std::string& file, Protocol& p) {
+  const toml::table& t = Table(root, file, "online", false);
+  OnlyKeys(t, file, "[online]",
+           {"allow_browser_timing", "store_external_id", "completion_url", "completion_code",
+            "repeat_focus_lost", "card_calibration", "virtual_chinrest"});
+  OnlineOptions& o = p.online;
+  o.allow_browser_timing = Get<bool>(t, file, "allow_browser_timing", false);
+  o.store_external_id = Get<bool>(t, file, "store_external_id", false);
+  o.completion_url = Get<std::string>(t, file, "completion_url", "");
+  o.completion_code = Get<std::string>(t, file, "completion_code", "");
+  o.repeat_focus_lost = Get<bool>(t, file, "repeat_focus_lost", false);
+  o.card_calibration = Get<bool>(t, file, "card_calibration", false);
+  o.virtual_chinrest = Get<bool>(t, file, "virtual_chinrest", false);
+  const std::string& url = o.completion_url;
+  if (!url.empty() && url.rfind("https://", 0) != 0 && url.rfind("http://", 0) != 0)
+    throw InputError(file, Line(*t.get("completion_url")),
+                     "completion_url must start with https:// or http://");
+  for (const char c : url)
+    if (c <= ' ' || c == '"' || c == '<' || c == '>' || c == '\\' || c == 0x7f)
+      throw InputError(file, Line(*t.get("completion_url")),
+                       "completion_url holds a space, quote, angle bracket or control character");
+  if (!o.completion_code.empty())
+    CheckId(o.completion_code, "completion code", file, Line(*t.get("completion_code")));
+  if (o.virtual_chinrest && !o.card_calibration)
+    throw InputError(file, Line(*t.get("virtual_chinrest")),
+                     "virtual_chinrest needs card_calibration = true (it measures in mm)");
+}
+
 }  // namespace
 
 Protocol ReadProtocol(const fs::path& path) {
@@ -218,14 +247,16 @@ Protocol ReadProtocol(const fs::path& path) {
   }
   Protocol p;
   p.file = path;
-  OnlyKeys(root, file, "the protocol",
-           {"study", "pairs", "keys", "display", "timing", "instructions", "questionnaire"});
+  OnlyKeys(
+      root, file, "the protocol",
+      {"study", "pairs", "keys", "display", "timing", "instructions", "questionnaire", "online"});
   ReadStudy(root, file, path, p);
   ReadPairs(root, file, p);
   ReadKeys(root, file, p);
   ReadDisplay(root, file, p);
   ReadTimingAndInstructions(root, file, p);
   ReadQuestionnaire(root, file, p);
+  ReadOnline(root, file, p);
   return p;
 }
 

@@ -20,6 +20,19 @@ struct QuestionnaireItem {
   std::vector<std::string> options;
 };
 
+// [online]: how `facestudy serve` runs the protocol in participants' browsers.
+struct OnlineOptions {
+  // A protocol whose timing policy is "vsync" runs in browsers only with this set: a
+  // browser cannot promise vsync-locked presentation, and its sessions are marked browser.
+  bool allow_browser_timing = false;
+  bool store_external_id = false;  // keep the raw participant id beside the pseudonym
+  std::string completion_url;      // where a finished participant is sent (http or https)
+  std::string completion_code;     // shown at the end; empty: one per participant (HMAC)
+  bool repeat_focus_lost = false;  // a trial during which the page lost focus is repeated
+  bool card_calibration = false;   // pixels per mm from a credit card (85.6 mm) on screen
+  bool virtual_chinrest = false;   // viewing distance from the blind spot (needs the card)
+};
+
 struct Protocol {
   std::filesystem::path file;
   std::string name;
@@ -41,6 +54,7 @@ struct Protocol {
   bool repeat_dropped_trials = false;
   std::string instructions_start, instructions_block_break, instructions_end;
   std::vector<QuestionnaireItem> questionnaire;
+  OnlineOptions online;
 
   int refreshes_per_movie_frame() const { return refresh_hz / movie_fps; }
 };

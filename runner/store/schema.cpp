@@ -8,10 +8,10 @@ const char* kSchema = R"(
 CREATE TABLE IF NOT EXISTS schema_version (version INTEGER NOT NULL);
 CREATE TABLE IF NOT EXISTS study (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS participants (id TEXT PRIMARY KEY, created TEXT NOT NULL DEFAULT (datetime('now')),
-  finished INTEGER NOT NULL DEFAULT 0);
+  finished INTEGER NOT NULL DEFAULT 0, external_id TEXT);
 CREATE TABLE IF NOT EXISTS sessions (id INTEGER PRIMARY KEY AUTOINCREMENT, participant TEXT NOT NULL REFERENCES participants(id),
   started TEXT NOT NULL DEFAULT (datetime('now')), ended TEXT, machine TEXT, driver TEXT, measured_refresh_hz REAL,
-  timing_mode TEXT, program_version TEXT, timestamp_source TEXT, pair_width_deg REAL, scheduling TEXT, back_buffer TEXT, timing_policy TEXT);
+  timing_mode TEXT, program_version TEXT, timestamp_source TEXT, pair_width_deg REAL, scheduling TEXT, back_buffer TEXT, timing_policy TEXT, client TEXT);
 CREATE TABLE IF NOT EXISTS planned_trials (participant TEXT NOT NULL REFERENCES participants(id), trial INTEGER NOT NULL,
   block INTEGER NOT NULL, expression TEXT NOT NULL, a_left INTEGER NOT NULL, repeat_of INTEGER,
   PRIMARY KEY (participant, trial));
@@ -20,7 +20,7 @@ CREATE TABLE IF NOT EXISTS responses (participant TEXT NOT NULL, trial INTEGER N
   PRIMARY KEY (participant, trial), FOREIGN KEY (participant, trial) REFERENCES planned_trials(participant, trial));
 CREATE TABLE IF NOT EXISTS frame_timing (participant TEXT NOT NULL, trial INTEGER NOT NULL, refreshes_shown INTEGER NOT NULL,
   refreshes_dropped INTEGER NOT NULL, work_ms_median REAL, work_ms_max REAL, interval_ms_max REAL,
-  decoder_underruns INTEGER, work_ms_median_new_frame REAL, PRIMARY KEY (participant, trial));
+  decoder_underruns INTEGER, work_ms_median_new_frame REAL, focus_lost INTEGER, PRIMARY KEY (participant, trial));
 CREATE TABLE IF NOT EXISTS answers (participant TEXT NOT NULL, item TEXT NOT NULL, value TEXT NOT NULL, PRIMARY KEY (participant, item));
 )";
 
@@ -51,6 +51,14 @@ ALTER TABLE frame_timing RENAME COLUMN frames_shown TO refreshes_shown;
 ALTER TABLE frame_timing RENAME COLUMN frames_dropped TO refreshes_dropped;
 UPDATE schema_version SET version = 4;
 )";
+
+// Schema 4 -> 5: browser sessions (facestudy serve).
+const char* kMigrate4To5 = R"(
+ALTER TABLE participants ADD COLUMN external_id TEXT;
+ALTER TABLE sessions ADD COLUMN client TEXT;
+ALTER TABLE frame_timing ADD COLUMN focus_lost INTEGER;
+UPDATE schema_version SET version = 5;
+)";
 }  // namespace
 
 const char* SchemaSql() {
@@ -59,7 +67,7 @@ const char* SchemaSql() {
 
 const std::vector<SchemaMigration>& SchemaMigrations() {
   static const std::vector<SchemaMigration> steps{
-      {2, kMigrate1To2}, {3, kMigrate2To3}, {4, kMigrate3To4}};
+      {2, kMigrate1To2}, {3, kMigrate2To3}, {4, kMigrate3To4}, {5, kMigrate4To5}};
   return steps;
 }
 

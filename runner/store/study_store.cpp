@@ -113,12 +113,12 @@ int StudyStore::FirstUnanswered(const std::string& participant) const {
 }
 
 long long StudyStore::StartSession(const std::string& participant, const SessionInfo& i) {
-  Statement(
+  Statement st(
       db_,
       "INSERT INTO sessions (participant, machine, driver, measured_refresh_hz, timing_mode, "
-      "program_version, timestamp_source, pair_width_deg, scheduling, back_buffer, timing_policy) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
-      .Bind(1, participant)
+      "program_version, timestamp_source, pair_width_deg, scheduling, back_buffer, timing_policy, "
+      "client) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  st.Bind(1, participant)
       .Bind(2, i.machine)
       .Bind(3, i.driver)
       .Bind(4, i.measured_refresh_hz)
@@ -128,8 +128,9 @@ long long StudyStore::StartSession(const std::string& participant, const Session
       .Bind(8, i.pair_width_deg)
       .Bind(9, i.scheduling)
       .Bind(10, i.back_buffer)
-      .Bind(11, i.timing_policy)
-      .Step();
+      .Bind(11, i.timing_policy);
+  if (!i.client.empty()) st.Bind(12, i.client);  // NULL for the lab presenter
+  st.Step();
   return sqlite3_last_insert_rowid(db_);
 }
 
@@ -146,11 +147,12 @@ void StudyStore::RecordTrial(long long session, const TrialRecord& t, bool repea
         .Bind(5, static_cast<long long>(t.chose_a))
         .Bind(6, t.rt_s)
         .Step();
-    Statement(db_,
-              "INSERT INTO frame_timing (participant, trial, refreshes_shown, refreshes_dropped, "
-              "work_ms_median, work_ms_max, interval_ms_max, decoder_underruns, "
-              "work_ms_median_new_frame) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)")
-        .Bind(1, t.participant)
+    Statement timing(
+        db_,
+        "INSERT INTO frame_timing (participant, trial, refreshes_shown, refreshes_dropped, "
+        "work_ms_median, work_ms_max, interval_ms_max, decoder_underruns, "
+        "work_ms_median_new_frame, focus_lost) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    timing.Bind(1, t.participant)
         .Bind(2, static_cast<long long>(t.trial))
         .Bind(3, static_cast<long long>(t.refreshes_shown))
         .Bind(4, static_cast<long long>(t.refreshes_dropped))
@@ -158,8 +160,9 @@ void StudyStore::RecordTrial(long long session, const TrialRecord& t, bool repea
         .Bind(6, t.timing.work_ms_max)
         .Bind(7, t.timing.interval_ms_max)
         .Bind(8, static_cast<long long>(t.timing.decoder_underruns))
-        .Bind(9, t.timing.work_ms_median_new_frame)
-        .Step();
+        .Bind(9, t.timing.work_ms_median_new_frame);
+    if (t.focus_lost >= 0) timing.Bind(10, static_cast<long long>(t.focus_lost));
+    timing.Step();
     if (repeat) {
       // The planned trial (the source of what is repeated) and its block's last trial.
       Statement p(db_,
@@ -193,6 +196,19 @@ void StudyStore::RecordTrial(long long session, const TrialRecord& t, bool repea
     }
   }
   tx.Commit();
+}
+
+std::string StudyStore::SessionParticipant(long long session) const {
+  Statement q(db_, "SELECT participant FROM sessions WHERE id = ?");
+  q.Bind(1, session);
+  return q.Step() ? q.Text(0) : std::string();
+}
+
+void StudyStore::SetExternalId(const std::string& participant, const std::string& external_id) {
+  Statement(db_, "UPDATE participants SET external_id = ? WHERE id = ?")
+      .Bind(1, external_id)
+      .Bind(2, participant)
+      .Step();
 }
 
 int StudyStore::RepeatCount(const std::string& participant, int trial) const {

@@ -21,7 +21,9 @@ namespace facestudy::store {
 // 4: sessions.timing_policy (the policy asked for, beside timing_mode, the timing got);
 //    frame_timing.frames_shown/frames_dropped renamed refreshes_shown/refreshes_dropped
 //    (they count display refreshes, not movie frames).
-inline constexpr int kSchemaVersion = 4;
+// 5: browser sessions: participants.external_id (the raw id, kept only when the protocol
+//    asks), sessions.client (the browser's environment, JSON), frame_timing.focus_lost.
+inline constexpr int kSchemaVersion = 5;
 
 struct SessionInfo {
   std::string machine, driver, timing_mode, program_version;
@@ -33,6 +35,9 @@ struct SessionInfo {
   // hold a movie frame swap without drawing; "redrawn": every refresh is drawn whole.
   std::string back_buffer = "redrawn";
   std::string timing_policy = "paced-ok";  // asked for: "vsync" or "paced-ok"
+  // A browser session's environment as JSON (browser, OS, screen, devicePixelRatio,
+  // calibration); empty for the lab presenter.
+  std::string client = {};
 };
 
 // How the refreshes of one trial went, beyond TrialRecord's refreshes_shown (refreshes from the
@@ -57,6 +62,7 @@ struct TrialRecord {
   FrameTiming timing = {};  // the presenter's measurements (0 for simulated trials)
   int repeat_of = 0;        // the trial this one repeats (0: an original trial)
   bool superseded = false;  // a later repeat replaces this trial (it dropped frames)
+  int focus_lost = -1;      // browser: times the page lost focus or visibility; -1: not known
 };
 
 // How a command opens the store: writers (run, simulate, demo) may create and migrate it;
@@ -95,6 +101,10 @@ class StudyStore {
   void RecordTrial(long long session, const TrialRecord& t, bool repeat = false);
   // How many times the trial's original has been repeated so far (0 for none).
   int RepeatCount(const std::string& participant, int trial) const;
+  // The participant a session row belongs to ("" when there is no such session).
+  std::string SessionParticipant(long long session) const;
+  // Keeps the raw external id (a Prolific PID, say) of a pseudonymous participant.
+  void SetExternalId(const std::string& participant, const std::string& external_id);
   void SaveAnswers(const std::string& participant,
                    const std::map<std::string, std::string>& answers);
   void Finish(const std::string& participant, long long session);

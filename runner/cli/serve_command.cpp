@@ -1,0 +1,95 @@
+// facestudy serve: the protocol in participants' browsers, into the study's store.
+#include <signal.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "facestudy/common/input_error.h"
+#include "runner/cli/commands.h"
+#include "runner/protocol/protocol.h"
+#include "runner/web/web_server.h"
+
+namespace facestudy::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The study folder, made if absent; refused unless this process may write in it.
+void CheckWritable(const fs::path& study) {
+  std::error_code ec;
+  fs::create_directories(study, ec);
+  if (!fs::is_directory(study)) throw InputError(study.string(), 0, "is not a folder");
+  if (::access(study.c_str(), W_OK | X_OK) != 0)
+    throw InputError(study.string(), 0, "is not writable: the study cannot be stored there");
+}
+
+void CheckTimingPolicy(const protocol::Protocol& p) {
+  if (p.timing_policy == "vsync" && !p.online.allow_browser_timing)
+    throw InputError(p.file.string(), 0,
+                     "asks for vsync timing ([timing] policy = \"vsync\"), which a browser cannot "
+                     "promise: set [online] allow_browser_timing = true to run it online, with "
+                     "its sessions marked browser");
+}
+
+}  // namespace
+
+void AddServeCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "serve", "Run the protocol in participants' browsers (HTTP; put TLS in front of it)");
+  struct Args {
+    std::string protocol, stimuli, study;
+    web::ServeOptions o;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("--protocol", a->protocol, "Protocol TOML")->required();
+  cmd->add_option("--study", a->study, "Study folder (study.sqlite, web_secret)")->required();
+  cmd->add_option("--stimuli", a->stimuli, "Stimulus set (default: the protocol's)");
+  cmd->add_option("--bind", a->o.bind, "Address to listen on (a reverse proxy's upstream)")
+      ->capture_default_str();
+  cmd->add_option("--port", a->o.port, "Port")->check(CLI::Range(1, 65535))->capture_default_str();
+  cmd->add_option("--rate-per-address", a->o.rate_per_address,
+                  "Requests per second from one address (bursts of twice as many)")
+      ->check(FiniteNumber() & CLI::Range(1.0, 1e6))
+      ->capture_default_str();
+  cmd->add_option("--rate-per-session", a->o.rate_per_token,
+                  "API requests per second from one participant's page")
+      ->check(FiniteNumber() & CLI::Range(1.0, 1e6))
+      ->capture_default_str();
+  cmd->add_option("--threads", a->o.threads, "Connections served at once")
+      ->check(CLI::Range(2, 1024))
+      ->capture_default_str();
+  cmd->add_flag("--quiet", a->o.quiet, "No line per participant joining or finishing");
+  cmd->callback([a] {
+    protocol::Protocol p = protocol::ReadProtocol(a->protocol);
+    CheckTimingPolicy(p);
+    protocol::ResolvePairs(p, a->stimuli);
+    CheckWritable(a->study);
+    // SIGINT and SIGTERM go to one watcher thread (every thread started from here on
+    // inherits the mask), which stops the server: trials are committed before their
+    // reply, so stopping loses nothing.
+    sigset_t stop_signals;
+    sigemptyset(&stop_signals);
+    sigaddset(&stop_signals, SIGINT);
+    sigaddset(&stop_signals, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+    web::WebServer server(p, a->study, a->o);
+    std::printf("serving %s (%zu pairs) on http://%s:%d/?participant=ID  (Ctrl-C stops)\n",
+                p.name.c_str(), p.pairs.size(), a->o.bind.c_str(), server.port());
+    std::fflush(stdout);
+    std::thread watcher([&server, stop_signals] {
+      int sig = 0;
+      sigwait(&stop_signals, &sig);
+      server.Stop();
+    });
+    server.Run();
+    pthread_kill(watcher.native_handle(), SIGTERM);  // when Run ended for another reason
+    watcher.join();
+    std::printf("stopped: %d trials recorded in this run, all committed to %s\n",
+                server.trials_recorded(), (fs::path(a->study) / "study.sqlite").c_str());
+  });
+}
+
+}  // namespace facestudy::cli

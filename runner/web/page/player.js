@@ -1,0 +1,163 @@
+'use strict';
+// Lockstep playback of a stimulus pair on one canvas.
+// loadClip(): a whole MP4 (already downloaded) is demuxed by mp4box.js, and its H.264
+// samples are decoded by WebCodecs' VideoDecoder into ImageBitmaps, before the trial
+// starts. play(): every display refresh (requestAnimationFrame) draws frame k of both
+// clips side by side, k = floor(refresh / hold) mod n, where hold is refreshes per movie
+// frame; refreshes are counted from the rAF timestamps, so a late callback skips ahead
+// (and counts the refreshes it dropped) instead of slowing the movie. Both halves always
+// show the same k. Key times are event.timeStamp - onset, where onset is the timestamp of
+// the refresh that drew frame 0; both are on performance.now()'s clock.
+const Player = (() => {
+  function demux(buffer) {
+    const file = MP4Box.createFile();
+    let track = null, failure = null;
+    const samples = [];
+    file.onError = (e) => { failure = e; };
+    file.onReady = (info) => {
+      track = info.videoTracks[0] || null;
+      if (!track) return;
+      file.setExtractionOptions(track.id, null, { nbSamples: 1e7 });
+      file.start();
+    };
+    file.onSamples = (id, user, s) => { for (const x of s) samples.push(x); };
+    buffer.fileStart = 0;
+    file.appendBuffer(buffer);
+    file.flush();
+    if (failure || !track) throw new Error('not an MP4 with a video track');
+    let description = null;
+    for (const entry of file.getTrackById(track.id).mdia.minf.stbl.stsd.entries) {
+      if (!entry.avcC) continue;
+      const s = new DataStream(undefined, 0, DataStream.BIG_ENDIAN);
+      entry.avcC.write(s);
+      description = new Uint8Array(s.buffer, 8);  // the avcC box without its header
+    }
+    if (!description) throw new Error('not H.264 (no avcC box)');
+    return { codec: track.codec, width: track.video.width, height: track.video.height,
+             description, samples };
+  }
+
+  async function loadClip(buffer) {
+    const clip = demux(buffer);
+    const config = { codec: clip.codec, codedWidth: clip.width, codedHeight: clip.height,
+                     description: clip.description, optimizeForLatency: false };
+    const support = await VideoDecoder.isConfigSupported(config);
+    if (!support.supported) throw new Error('this browser cannot decode ' + clip.codec);
+    const pending = [];
+    let failure = null;
+    const decoder = new VideoDecoder({
+      output: (frame) => {
+        const ts = frame.timestamp;
+        pending.push(createImageBitmap(frame).then((b) => ({ ts, b })).finally(() => frame.close()));
+      },
+      error: (e) => { failure = e; },
+    });
+    decoder.configure(config);
+    for (const s of clip.samples) {
+      decoder.decode(new EncodedVideoChunk({
+        type: s.is_sync ? 'key' : 'delta', timestamp: (s.cts * 1e6) / s.timescale,
+        duration: (s.duration * 1e6) / s.timescale, data: s.data }));
+    }
+    await decoder.flush();
+    decoder.close();
+    if (failure) throw failure;
+    const frames = (await Promise.all(pending)).sort((a, b) => a.ts - b.ts).map((x) => x.b);
+    return { width: clip.width, height: clip.height, frames };
+  }
+
+  function release(clip) { for (const b of clip.frames) b.close(); }
+
+  // The refresh period (ms): the median of `count` rAF intervals.
+  function measureRefresh(count = 90) {
+    return new Promise((resolve) => {
+      const t = [];
+      const step = (ts) => {
+        t.push(ts);
+        if (t.length <= count) return requestAnimationFrame(step);
+        const d = t.slice(1).map((x, i) => x - t[i]).sort((a, b) => a - b);
+        resolve(d[Math.floor(d.length / 2)]);
+      };
+      requestAnimationFrame(step);
+    });
+  }
+
+  // Plays until one of `keys` (DOM key values -> answer) is pressed. Returns
+  // { answer, rt_s, refreshes_shown, refreshes_dropped, interval_ms_max, work_ms_median }.
+  function play(canvas, left, right, opt) {
+    const ctx = canvas.getContext('2d', { alpha: false });
+    const w = left.width, h = left.height, n = Math.min(left.frames.length, right.frames.length);
+    canvas.width = 2 * w;
+    canvas.height = h;
+    const stats = opt.stats;  // lockstep figures across trials: { drawn, same }
+    return new Promise((resolve) => {
+      let onset = null, last = 0, tick = 0, shown = -1, dropped = 0, maxGap = 0, raf = 0;
+      const work = [];
+      const step = (ts) => {
+        const t0 = performance.now();
+        if (onset === null) {
+          onset = ts;
+        } else {
+          const gap = ts - last;
+          const ticks = Math.max(1, Math.round(gap / opt.periodMs));
+          if (gap > 1.5 * opt.periodMs) dropped += ticks - 1;
+          tick += ticks;
+          maxGap = Math.max(maxGap, gap);
+        }
+        last = ts;
+        const kLeft = Math.floor(tick / opt.hold) % n, kRight = Math.floor(tick / opt.hold) % n;
+        if (kLeft !== shown) {
+          ctx.drawImage(left.frames[kLeft], 0, 0, w, h);
+          ctx.drawImage(right.frames[kRight], w, 0, w, h);
+          shown = kLeft;
+        }
+        stats.drawn += 1;
+        stats.same += kLeft === kRight ? 1 : 0;
+        stats.lastK = kLeft;
+        work.push(performance.now() - t0);
+        raf = requestAnimationFrame(step);
+      };
+      const onKey = (e) => {
+        if (e.repeat || onset === null) return;
+        const answer = opt.keys[e.key.length === 1 ? e.key.toUpperCase() : e.key];
+        if (!answer) return;
+        e.preventDefault();
+        cancelAnimationFrame(raf);
+        window.removeEventListener('keydown', onKey, true);
+        work.sort((a, b) => a - b);
+        resolve({ answer, rt_s: Math.max(0, (e.timeStamp - onset) / 1000),
+                  refreshes_shown: tick + 1, refreshes_dropped: dropped,
+                  interval_ms_max: maxGap, work_ms_median: work[Math.floor(work.length / 2)] || 0 });
+      };
+      window.addEventListener('keydown', onKey, true);
+      raf = requestAnimationFrame(step);
+    });
+  }
+
+  // For tests: which frame of each clip the canvas shows now (the best match by mean
+  // absolute difference on a 32-pixel-wide thumbnail), beside the frame last drawn.
+  function identifyShown(canvas, left, right, at) {
+    const side = 32, tall = Math.round((side * left.height) / left.width);
+    const c = new OffscreenCanvas(side, tall), g = c.getContext('2d', { willReadFrequently: true });
+    const thumb = (src, sx) => {
+      g.drawImage(src, sx, 0, left.width, left.height, 0, 0, side, tall);
+      return g.getImageData(0, 0, side, tall).data;
+    };
+    const best = (shown, clip, at) => {
+      let k = -1, min = Infinity, atDiff = Infinity;
+      clip.frames.forEach((f, i) => {
+        const t = thumb(f, 0);
+        let d = 0;
+        for (let j = 0; j < t.length; j += 4) d += Math.abs(t[j] - shown[j]) + Math.abs(t[j + 1] - shown[j + 1]);
+        if (d < min) { min = d; k = i; }
+        if (i === at) atDiff = d;
+      });
+      return { k, diff: min / (side * tall), atDiff: atDiff / (side * tall) };
+    };
+    const l = thumb(canvas, 0), r = thumb(canvas, left.width);
+    const bg = (px) => { let s = 0, s2 = 0; for (let j = 0; j < px.length; j += 4) { s += px[j]; s2 += px[j] * px[j]; }
+      const m = s / (px.length / 4); return Math.sqrt(s2 / (px.length / 4) - m * m); };
+    return { left: best(l, left, at), right: best(r, right, at), leftSd: bg(l), rightSd: bg(r) };
+  }
+
+  return { loadClip, release, measureRefresh, play, identifyShown };
+})();

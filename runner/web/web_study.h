@@ -1,0 +1,76 @@
+#pragma once
+// The study behind `facestudy serve`, without HTTP: what each request of a participant's
+// page does to the study's store. Every body is JSON, checked against its schema (known
+// keys only, types, ranges) before anything is stored; a rejection is a WebError with a
+// 4xx status and one line. Thread-safe: one store connection behind one mutex, each trial
+// one committed transaction before the reply (nothing acknowledged is ever lost).
+//
+// Identity: a participant arrives with an external id (?participant=ID, or Prolific's
+// PROLIFIC_PID). The store holds only the pseudonym "w" + HMAC-SHA-256(secret, id) (20
+// hex digits), unless the protocol's [online] store_external_id keeps the raw id too. The
+// secret is <study>/web_secret (32 random bytes, mode 0600, made once). The session token
+// is "<pseudonym>.<HMAC(secret, pseudonym)>": it survives a server restart, and names one
+// participant only. The schedule is MakeSchedule(protocol, pseudonym): what
+// `facestudy run --participant <pseudonym>` would show.
+
+#include <filesystem>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+#include "runner/protocol/protocol.h"
+#include "runner/store/study_store.h"
+
+namespace facestudy::web {
+
+struct WebError : std::runtime_error {
+  WebError(int http_status, const std::string& line)
+      : std::runtime_error(line), status(http_status) {}
+  int status;
+};
+
+class WebStudy {
+ public:
+  // `p` with its pairs resolved; `movie_urls[m]` is the URL the page fetches movie m
+  // (a path relative to p.stimuli) from. Opens (creates) <study>/study.sqlite for writing
+  // and records the protocol in it as `run` does.
+  WebStudy(const protocol::Protocol& p, const std::filesystem::path& study,
+           const std::map<std::string, std::string>& movie_urls);
+
+  // POST /api/join {participant | PROLIFIC_PID, STUDY_ID, SESSION_ID}: plans the
+  // participant's schedule (once) and returns {token, participant, protocol, plan, next}.
+  // A finished participant gets 409.
+  std::string Join(const std::string& body);
+  // POST /api/session {refresh_hz, client{...}}: a session row, timing "browser";
+  // returns {session}.
+  std::string StartSession(const std::string& token, const std::string& body);
+  // POST /api/trial {session, trial, expression, a_left, response, rt_s, ...}: records
+  // the next unanswered trial; the same trial again is acknowledged, not stored twice.
+  // Returns {recorded, duplicate, repeat, plan, next}.
+  std::string Trial(const std::string& token, const std::string& body);
+  // POST /api/finish {session, answers{}}: the questionnaire, and the participant is
+  // finished; returns {completion_code, completion_url}. Repeating it is harmless.
+  std::string Finish(const std::string& token, const std::string& body);
+
+  // The pseudonym a token names; WebError 401 for a token this study did not issue.
+  std::string Participant(const std::string& token) const;
+  std::string Pseudonym(const std::string& external_id) const;
+  std::string TokenFor(const std::string& pseudonym) const;
+  int trials_recorded() const { return trials_recorded_; }
+
+ private:
+  std::string PlanJson(const std::string& participant) const;  // under mutex_
+  std::string CompletionCode(const std::string& participant) const;
+  protocol::Protocol p_;
+  std::map<std::string, std::string> movie_urls_;
+  std::string secret_, protocol_json_;
+  mutable std::mutex mutex_;
+  store::StudyStore store_;
+  int trials_recorded_ = 0;
+};
+
+// Reads <study>/web_secret, or makes it (32 random bytes as hex, mode 0600, written to a
+// temporary name and renamed). Throws InputError for a file that is not 64 hex digits.
+std::string StudySecret(const std::filesystem::path& study);
+
+}  // namespace facestudy::web

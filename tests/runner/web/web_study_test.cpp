@@ -1,0 +1,251 @@
+// The online study without a browser: HMAC known answers, pseudonyms and tokens, schema
+// checks of every request, idempotent trials, token scope, repeats; then the HTTP server
+// itself (cpp-httplib client against a server on a free port): the allowlist, headers,
+// size limits and rate limits.
+#include <gtest/gtest.h>
+#include <httplib.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "facestudy/common/input_error.h"
+#include "runner/schedule/schedule.h"
+#include "runner/web/crypto.h"
+#include "runner/web/rate_limiter.h"
+#include "runner/web/web_server.h"
+#include "runner/web/web_study.h"
+#include "stimuli/video/h264_writer.h"
+
+namespace facestudy::web {
+namespace {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+TEST(Crypto, HmacSha256MatchesRfc4231Case2) {
+  EXPECT_EQ(HmacSha256Hex("Jefe", "what do ya want for nothing?"),
+            "5bdcc146bf60754e6a042426089575c75a003f089d2739839dec58b964ec3843");
+}
+
+TEST(Crypto, RandomHexIsFreshAndSameSecretComparesWhole) {
+  EXPECT_EQ(RandomHex(32).size(), 64u);
+  EXPECT_NE(RandomHex(16), RandomHex(16));
+  EXPECT_TRUE(SameSecret("abc", "abc"));
+  EXPECT_FALSE(SameSecret("abc", "abd"));
+  EXPECT_FALSE(SameSecret("abc", "abcd"));
+}
+
+TEST(RateLimiter, AllowsTheBurstThenRefuses) {
+  RateLimiter r(1, 5);
+  int allowed = 0;
+  for (int i = 0; i < 20; ++i) allowed += r.Allow("a") ? 1 : 0;
+  EXPECT_EQ(allowed, 5);
+  EXPECT_TRUE(r.Allow("b"));  // another key has its own bucket
+}
+
+class WebStudyTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("facestudy_web_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "stimuli");
+    p_.file = dir_ / "p.toml";
+    p_.name = "webtest";
+    p_.stimuli = dir_ / "stimuli";
+    p_.blocks = 2;
+    p_.seed = 3;
+    p_.repeat_dropped_trials = true;
+    p_.questionnaire = {{"age", "Age", "number", {}},
+                        {"hand", "Hand", "choice", {"left", "right"}}};
+    for (const char* e : {"Happy", "Sad"}) {
+      const std::string n = std::string(e);
+      p_.pairs.push_back({n, n + "_A.mp4", n + "_B.mp4"});
+      urls_[n + "_A.mp4"] = "/movies/" + n + "A.mp4";
+      urls_[n + "_B.mp4"] = "/movies/" + n + "B.mp4";
+    }
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  static int Status(const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const WebError& e) {
+      return e.status;
+    }
+    return 200;
+  }
+  // A trial body answering `t` of `plan` on the left.
+  static std::string Answer(long long session, const json& t, int dropped = 0) {
+    return json{{"session", session},
+                {"trial", t["trial"]},
+                {"expression", t["expression"]},
+                {"a_left", t["a_left"]},
+                {"response", "left"},
+                {"rt_s", 0.8},
+                {"refreshes_shown", 50},
+                {"refreshes_dropped", dropped},
+                {"interval_ms_max", 17.0},
+                {"work_ms_median", 0.3},
+                {"focus_lost", 0}}
+        .dump();
+  }
+  fs::path dir_;
+  protocol::Protocol p_;
+  std::map<std::string, std::string> urls_;
+};
+
+TEST_F(WebStudyTest, JoinGivesThePseudonymsScheduleAndAStableToken) {
+  WebStudy w(p_, dir_ / "study", urls_);
+  const json j = json::parse(w.Join(R"({"participant":"P01"})"));
+  const std::string id = j["participant"];
+  EXPECT_EQ(id, w.Pseudonym("P01"));
+  EXPECT_EQ(id.size(), 21u);
+  EXPECT_EQ(w.Participant(j["token"]), id);
+  const auto plan = schedule::MakeSchedule(p_, id);  // as `run --participant <id>` plans
+  ASSERT_EQ(j["plan"].size(), plan.size());
+  for (size_t i = 0; i < plan.size(); ++i)
+    EXPECT_EQ(j["plan"][i]["expression"], plan[i].expression);
+  EXPECT_EQ(j["next"], 1);
+  // Prolific's parameters name the same person by PROLIFIC_PID.
+  const json k = json::parse(w.Join(R"({"PROLIFIC_PID":"P01","STUDY_ID":"S1","SESSION_ID":"X9"})"));
+  EXPECT_EQ(k["participant"], id);
+  // A second server on the same study keeps the secret, so tokens survive a restart.
+  WebStudy again(p_, dir_ / "study", urls_);
+  EXPECT_EQ(again.Participant(j["token"]), id);
+  EXPECT_EQ(fs::status(dir_ / "study" / "web_secret").permissions() & fs::perms::others_read,
+            fs::perms::none);
+}
+
+TEST_F(WebStudyTest, MalformedRequestsAre4xxWithOneLine) {
+  WebStudy w(p_, dir_ / "study", urls_);
+  EXPECT_EQ(Status([&] { w.Join("not json"); }), 400);
+  EXPECT_EQ(Status([&] { w.Join("[1]"); }), 400);
+  EXPECT_EQ(Status([&] { w.Join(R"({"participant":"../etc"})"); }), 400);
+  EXPECT_EQ(Status([&] { w.Join(R"({"participant":"a","admin":true})"); }), 400);
+  EXPECT_EQ(Status([&] { w.Join(std::string(20000, ' ')); }), 413);
+  EXPECT_EQ(Status([&] { w.StartSession("nobody.123", R"({"refresh_hz":60,"client":{}})"); }), 401);
+  const json j = json::parse(w.Join(R"({"participant":"P02"})"));
+  const std::string forged = std::string(j["participant"]) + "." + std::string(64, '0');
+  EXPECT_EQ(Status([&] { w.StartSession(forged, R"({"refresh_hz":60,"client":{}})"); }), 401);
+  EXPECT_EQ(Status([&] { w.StartSession(j["token"], R"({"refresh_hz":1e400,"client":{}})"); }),
+            400);
+  EXPECT_EQ(
+      Status([&] { w.StartSession(j["token"], R"({"refresh_hz":60,"client":{"a":{"b":1}}})"); }),
+      400);
+  try {
+    w.Join(R"({"participant":"a","x\u0001":1})");
+    FAIL();
+  } catch (const WebError& e) {
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+  }
+}
+
+TEST_F(WebStudyTest, TrialsAreIdempotentInOrderAndScopedToTheirToken) {
+  WebStudy w(p_, dir_ / "study", urls_);
+  const json a = json::parse(w.Join(R"({"participant":"A1"})"));
+  const json b = json::parse(w.Join(R"({"participant":"B1"})"));
+  const long long sa =
+      json::parse(w.StartSession(a["token"], R"({"refresh_hz":60,"client":{}})"))["session"];
+  const long long sb =
+      json::parse(w.StartSession(b["token"], R"({"refresh_hz":60,"client":{}})"))["session"];
+  const json& plan = a["plan"];
+  EXPECT_EQ(Status([&] { w.Trial(a["token"], Answer(sa, plan[1])); }), 409);  // not the next
+  json r = json::parse(w.Trial(a["token"], Answer(sa, plan[0])));
+  EXPECT_FALSE(r["duplicate"]);
+  EXPECT_EQ(r["next"], 2);
+  r = json::parse(w.Trial(a["token"], Answer(sa, plan[0])));  // a retry
+  EXPECT_TRUE(r["duplicate"]);
+  EXPECT_EQ(w.trials_recorded(), 1);
+  EXPECT_EQ(Status([&] { w.Trial(b["token"], Answer(sa, b["plan"][0])); }), 403);  // A's session
+  json wrong = json::parse(Answer(sa, plan[1]));
+  wrong["a_left"] = !plan[1]["a_left"].get<bool>();
+  EXPECT_EQ(Status([&] { w.Trial(a["token"], wrong.dump()); }), 409);
+  EXPECT_EQ(Status([&] {
+              w.Finish(
+                  a["token"],
+                  json{{"session", sa}, {"answers", {{"age", "30"}, {"hand", "left"}}}}.dump());
+            }),
+            409);  // trials remain
+  (void)sb;
+}
+
+TEST_F(WebStudyTest, DroppedRefreshesRepeatTheTrialAndFinishingRefusesAJoin) {
+  WebStudy w(p_, dir_ / "study", urls_);
+  const json a = json::parse(w.Join(R"({"participant":"A2"})"));
+  const long long s =
+      json::parse(w.StartSession(a["token"], R"({"refresh_hz":60,"client":{}})"))["session"];
+  json r = json::parse(w.Trial(a["token"], Answer(s, a["plan"][0], /*dropped=*/3)));
+  EXPECT_TRUE(r["repeat"]);
+  EXPECT_EQ(r["plan"].size(), a["plan"].size() + 1);
+  while (r["next"].get<size_t>() <= r["plan"].size())
+    r = json::parse(w.Trial(a["token"], Answer(s, r["plan"][r["next"].get<size_t>() - 1])));
+  const std::string bad =
+      json{{"session", s}, {"answers", {{"age", "x"}, {"hand", "left"}}}}.dump();
+  EXPECT_EQ(Status([&] { w.Finish(a["token"], bad); }), 400);
+  const std::string good =
+      json{{"session", s}, {"answers", {{"age", "30"}, {"hand", "left"}}}}.dump();
+  const json done = json::parse(w.Finish(a["token"], good));
+  EXPECT_EQ(done["completion_code"].get<std::string>().size(), 10u);
+  EXPECT_EQ(json::parse(w.Finish(a["token"], good)), done);  // a retry is harmless
+  EXPECT_EQ(Status([&] { w.Join(R"({"participant":"A2"})"); }), 409);
+}
+
+// The server over HTTP, with two real (tiny) H.264 movies.
+TEST_F(WebStudyTest, ServerServesOnlyItsFilesWithSecurityHeaders) {
+  for (const auto& [movie, url] : urls_) {
+    video::H264Mp4Writer wr(p_.stimuli / movie, {64, 64, 30, 20, "ultrafast", 1});
+    for (int f = 0; f < 4; ++f)
+      wr.Add(std::vector<uint8_t>(64 * 64 * 3, static_cast<uint8_t>(40 * f)));
+    wr.Finish();
+  }
+  fs::create_symlink("/etc/passwd", p_.stimuli / "link.mp4");
+  ServeOptions o;
+  o.port = 0;
+  o.quiet = true;
+  o.rate_per_address = 1000;
+  WebServer server(p_, dir_ / "study", o);
+  std::thread t([&] { server.Run(); });
+  httplib::Client c("127.0.0.1", server.port());
+  auto page = c.Get("/");
+  ASSERT_TRUE(page);
+  EXPECT_EQ(page->status, 200);
+  EXPECT_EQ(page->get_header_value("X-Content-Type-Options"), "nosniff");
+  EXPECT_NE(page->get_header_value("Content-Security-Policy").find("default-src 'none'"),
+            std::string::npos);
+  EXPECT_EQ(c.Get("/movies/0.mp4")->status, 200);
+  EXPECT_EQ(c.Get("/movies/9.mp4")->status, 404);
+  for (const char* path :
+       {"/static/../web_secret", "/static/..%2f..%2fweb_secret", "/study.sqlite",
+        "/movies/link.mp4", "/static/app%2ejs/..", "/api/join", "/admin", "/static/appXjs"})
+    EXPECT_EQ(c.Get(path)->status, 404) << path;
+  EXPECT_EQ(c.Post("/api/join", R"({"participant":"Z1"})", "text/plain")->status, 415);
+  EXPECT_EQ(c.Post("/api/join", std::string(40000, 'x'), "application/json")->status, 413);
+  const auto join = c.Post("/api/join", R"({"participant":"Z1"})", "application/json");
+  EXPECT_EQ(join->status, 200);
+  EXPECT_EQ(join->get_header_value("Cache-Control"), "no-store");
+  std::string secret;
+  std::ifstream(dir_ / "study" / "web_secret") >> secret;
+  ASSERT_EQ(secret.size(), 64u);
+  EXPECT_EQ(join->body.find(secret), std::string::npos);
+  EXPECT_EQ(page->body.find(secret), std::string::npos);
+  server.Stop();
+  t.join();
+}
+
+TEST_F(WebStudyTest, ServerRefusesAMovieThatLeadsOutOfItsFolder) {
+  fs::create_symlink("/etc/hostname", p_.stimuli / "Happy_A.mp4");
+  ServeOptions o;
+  o.port = 0;
+  try {
+    WebServer server(p_, dir_ / "study", o);
+    FAIL() << "a link out of the stimulus folder was served";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("leads out of the stimulus folder"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace facestudy::web
