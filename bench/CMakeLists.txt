@@ -18,3 +18,8 @@ target_link_libraries(encode_bench PRIVATE facestudy_video facestudy_warnings)
 add_executable(pacing_bench pacing_bench.cpp)
 target_link_libraries(pacing_bench PRIVATE facestudy_warnings PkgConfig::GLFW PkgConfig::GL)
 target_include_directories(pacing_bench PRIVATE ${PROJECT_SOURCE_DIR})
+
+# The online study's server under load (bench/serve_bench.sh runs it against facestudy serve).
+add_executable(serve_load serve_load.cpp)
+target_link_libraries(serve_load PRIVATE facestudy_warnings PkgConfig::HTTPLIB SQLite::SQLite3
+                      nlohmann_json::nlohmann_json Threads::Threads)

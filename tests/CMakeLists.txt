@@ -80,6 +80,11 @@ add_test(NAME cli.end_to_end
 add_test(NAME corpus.bad_input
          COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.py $<TARGET_FILE:facestudy>)
 set_tests_properties(corpus.bad_input PROPERTIES TIMEOUT 900)
+# facestudy serve with real headless chromium sessions (tests/web); 77: no chromium.
+add_test(NAME web.browser
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web/browser_test.py $<TARGET_FILE:facestudy>)
+set_tests_properties(web.browser PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
+                     ENVIRONMENT "${FACESTUDY_GL_TEST_ENV}")
 # Every libFuzzer target for 30 s (ASan + UBSan + leaks), built with the `fuzz` preset in
 # build/fuzz; alone, so that it does not slow the timing tests. Skipped without clang.
 if(NOT FACESTUDY_SANITIZE)

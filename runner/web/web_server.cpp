@@ -1,6 +1,9 @@
 #include "runner/web/web_server.h"
 
+#include <arpa/inet.h>
 #include <httplib.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 
 #include <cstdio>
 #include <fstream>
@@ -74,6 +77,25 @@ void Fail(httplib::Response& res, int status, const std::string& line) {
 std::string BearerToken(const httplib::Request& req) {
   const std::string h = req.get_header_value("Authorization");
   return h.rfind("Bearer ", 0) == 0 ? h.substr(7) : std::string();
+}
+
+// Debian's cpp-httplib listens with a backlog of 5 connections: 200 participants
+// connecting at once would see refused or retried SYNs. Linux lets a listening socket's
+// backlog be raised by calling listen() again: find the socket bound to `port`.
+void RaiseBacklog(int port) {
+  for (const auto& entry : fs::directory_iterator("/proc/self/fd")) {
+    const int fd = std::atoi(entry.path().filename().c_str());
+    int listening = 0;
+    socklen_t n = sizeof listening;
+    sockaddr_storage addr{};
+    socklen_t len = sizeof addr;
+    if (getsockopt(fd, SOL_SOCKET, SO_ACCEPTCONN, &listening, &n) != 0 || !listening) continue;
+    if (getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) != 0) continue;
+    const int bound = addr.ss_family == AF_INET
+                          ? ntohs(reinterpret_cast<sockaddr_in*>(&addr)->sin_port)
+                          : ntohs(reinterpret_cast<sockaddr_in6*>(&addr)->sin6_port);
+    if (bound == port) ::listen(fd, SOMAXCONN);
+  }
 }
 
 // An exact path as cpp-httplib's route pattern (a regular expression).
@@ -216,6 +238,7 @@ WebServer::WebServer(const protocol::Protocol& p, const fs::path& study, const S
                        "cannot listen: the port is in use (or the address is not this machine's)");
     impl_->port = o.port;
   }
+  RaiseBacklog(impl_->port);
 }
 
 WebServer::~WebServer() = default;

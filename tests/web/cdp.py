@@ -181,7 +181,7 @@ class Page:
         else:
             key, code, vk = KEYS[name]
         base = {"key": key, "code": code, "windowsVirtualKeyCode": vk, "nativeVirtualKeyCode": vk}
-        text = key if len(key) == 1 else ""
+        text = key if len(key) == 1 else ("\r" if key == "Enter" else "")
         self.send("Input.dispatchKeyEvent", {"type": "keyDown" if text else "rawKeyDown",
                                              "text": text, **base})
         self.send("Input.dispatchKeyEvent", {"type": "keyUp", **base})

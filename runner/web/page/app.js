@@ -4,7 +4,7 @@
 // localStorage and POSTed with its trial number as the idempotency key, retried with
 // backoff until the server acknowledges it; the next trial starts only then, so a reload,
 // a lost connection or a server restart resumes at the first unanswered trial.
-const state = { phase: 'loading', trial: 0, stats: { drawn: 0, same: 0, lastK: -1 }, trials: [] };
+const state = { phase: 'loading', trial: 0, acked: 0, stats: { drawn: 0, same: 0, lastK: -1 }, trials: [] };
 window.facestudy = state;  // read by the browser tests
 
 const KEY_NAMES = { LEFT: 'ArrowLeft', RIGHT: 'ArrowRight', UP: 'ArrowUp', DOWN: 'ArrowDown',
@@ -95,7 +95,7 @@ async function runTrials(s) {
     Screens.show('Loading…');
     const bytes = prefetch && prefetch.trial === t.trial && prefetch.left === t.left ? prefetch
       : { left: t.left, right: t.right, a: download(t.left), b: download(t.right) };
-    const [left, right] = [await Player.loadClip(await bytes.a), await Player.loadClip(await bytes.b)];
+    const [left, right] = await Promise.all([bytes.a.then(Player.loadClip), bytes.b.then(Player.loadClip)]);
     const after = s.plan[s.next];  // downloads of the next trial while this one plays
     prefetch = after ? { trial: after.trial, left: after.left, a: download(after.left), b: download(after.right) } : null;
     s.pairWidthDeg = sizeCanvas(canvas, left.width, left.height, s.proto, s.calib);
@@ -129,6 +129,7 @@ async function runTrials(s) {
     state.phase = 'saving';
     const reply = await api('trial', body, s.token);
     localStorage.removeItem(s.key + ':pending');
+    state.acked += 1;
     s.plan = reply.plan;
     s.next = reply.next;
   }
