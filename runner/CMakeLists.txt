@@ -66,6 +66,9 @@ add_custom_command(
   DEPENDS ${page_files} ${PROJECT_SOURCE_DIR}/cmake/embed_page.cmake
   COMMENT "Embedding the participant's page"
   VERBATIM)
+# The vendored mp4box.js is one string literal of 147 kB (GCC and clang take it).
+set_source_files_properties(${PROJECT_BINARY_DIR}/generated/page_assets.cpp PROPERTIES
+  COMPILE_OPTIONS "-Wno-overlength-strings")
 add_library(facestudy_web
   web/crypto.cpp
   web/rate_limiter.cpp

@@ -62,6 +62,9 @@ void AddServeCommand(CLI::App& app) {
       ->check(CLI::Range(2, 1024))
       ->capture_default_str();
   cmd->add_flag("--quiet", a->o.quiet, "No line per participant joining or finishing");
+  cmd->add_flag("--behind-proxy", a->o.behind_proxy,
+                "Rate-limit by the X-Forwarded-For address a TLS reverse proxy sets (only "
+                "with --bind 127.0.0.1 behind that proxy)");
   cmd->callback([a] {
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
     CheckTimingPolicy(p);

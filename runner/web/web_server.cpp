@@ -74,6 +74,16 @@ void Fail(httplib::Response& res, int status, const std::string& line) {
   res.set_content(line + "\n", "text/plain; charset=utf-8");
 }
 
+// The address a rate limit counts: the peer's, or behind a proxy the last hop it names.
+std::string ClientAddress(const httplib::Request& req, bool behind_proxy) {
+  const std::string forwarded = behind_proxy ? req.get_header_value("X-Forwarded-For") : "";
+  if (forwarded.empty()) return req.remote_addr;
+  const size_t comma = forwarded.rfind(',');
+  std::string last = comma == std::string::npos ? forwarded : forwarded.substr(comma + 1);
+  last.erase(0, last.find_first_not_of(' '));
+  return last.substr(0, 64);
+}
+
 std::string BearerToken(const httplib::Request& req) {
   const std::string h = req.get_header_value("Authorization");
   return h.rfind("Bearer ", 0) == 0 ? h.substr(7) : std::string();
@@ -180,7 +190,7 @@ void WebServer::Impl::Routes() {
                               {"Cross-Origin-Opener-Policy", "same-origin"},
                               {"Cross-Origin-Resource-Policy", "same-origin"}});
   server.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-    if (!per_address.Allow(req.remote_addr)) {
+    if (!per_address.Allow(ClientAddress(req, options.behind_proxy))) {
       res.set_header("Retry-After", "1");
       Fail(res, 429, "too many requests from this address: slow down");
       return httplib::Server::HandlerResponse::Handled;

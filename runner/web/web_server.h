@@ -22,6 +22,9 @@ struct ServeOptions {
   double rate_per_token = 20;     // API requests per second per participant
   int threads = 64;               // connections served at once (keep-alive holds one)
   bool quiet = false;             // no line per joined / finished participant
+  // Behind a reverse proxy every request comes from the proxy's address: rate-limit by
+  // the last address of X-Forwarded-For instead (which the proxy sets).
+  bool behind_proxy = false;
 };
 
 class WebServer {

@@ -30,6 +30,7 @@ import serve_checks  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 QUICK = os.path.join(ROOT, "protocols", "quick.toml")
 failures = []
+HOLD = [20]  # refreshes a trial plays before its key press (--figures: 120, 2 s at 60 Hz)
 
 
 def check(ok, what):
@@ -91,7 +92,7 @@ def wait_trial_playing(page, after, timeout=60):
     """Until a trial after number `after` has drawn 20 refreshes (or a break or the end)."""
     page.wait_for("window.facestudy && (window.facestudy.phase === 'trial' && "
                   f"window.facestudy.trial > {after} && "
-                  "window.facestudy.stats.drawn > window.facestudy.drawnAtStart + 20 || "
+                  f"window.facestudy.stats.drawn > window.facestudy.drawnAtStart + {HOLD[0]} || "
                   "['break', 'end', 'questionnaire', 'refused'].includes(window.facestudy.phase))",
                   timeout)
 
@@ -173,7 +174,7 @@ def full_session(fs_server, port, study, figures):
             start_trial_watch(page)
             wait_trial_playing(page, last)
             fs_server.kill9()
-        trial = answer_trial(page, side, last, readbacks if len(pressed) < 4 else None)
+        trial = answer_trial(page, side, last, readbacks if len(pressed) < 4 or figures else None)
         if trial is None:
             break
         pressed[trial], last = side, trial
@@ -285,6 +286,8 @@ def refusals_and_prolific(port):
 def main():
     fs = os.path.abspath(sys.argv[1])
     figures = "--figures" in sys.argv
+    if figures:
+        HOLD[0] = 120
     tmp = tempfile.mkdtemp(prefix="facestudy-web-")
     # FACESTUDY_WEB_STIMULI: a set made by an earlier run (kept on failure), to iterate fast.
     stimuli = os.environ.get("FACESTUDY_WEB_STIMULI") or make_stimuli(fs, tmp)
@@ -300,6 +303,7 @@ def main():
         full_session(server, port, study, figures)
         two_browsers(port, study)
         refusals_and_prolific(port)
+        serve_checks.bad_requests(port, check)
     finally:
         rc, out = server.stop()
     check(rc == 0 and "stopped:" in out, f"SIGTERM stops the server cleanly ({out.strip()})")
@@ -307,6 +311,16 @@ def main():
     secret = open(os.path.join(study, "web_secret")).read().strip()
     check(secret not in log and "lab01" not in log and "5f1a2b3c" not in log,
           "no secret and no raw participant id in the server's log")
+    # export and analyze read a browser study as they read a lab one.
+    out = os.path.join(tmp, "export")
+    r = subprocess.run([fs, "export", "--study", study, "--out", out], capture_output=True, text=True)
+    rows = open(os.path.join(out, "trials.csv")).read().splitlines() if r.returncode == 0 else []
+    check(r.returncode == 0 and len(rows) > 8, f"export of the browser study: {len(rows) - 1} trial rows")
+    r = subprocess.run([fs, "analyze", "--study", study, "--metrics", os.path.join(stimuli, "manifest.json"),
+                        "--out", os.path.join(tmp, "analysis"), "--no-mixed-model"],
+                       capture_output=True, text=True)
+    check(r.returncode == 0 and os.path.exists(os.path.join(tmp, "analysis", "results.json")),
+          "analyze of the browser study" + ("" if r.returncode == 0 else ": " + r.stderr.strip()))
     print(f"{len(failures)} failure(s)")
     if not failures:
         subprocess.run(["rm", "-rf", tmp])

@@ -104,3 +104,87 @@ def run(fs, quick, stimuli, tmp, check):
             subprocess.run(["umount", ro])
         else:
             os.chmod(ro, 0o755)
+
+
+def _raw(port, data, timeout=10, half_close=True):
+    """Sends raw bytes (then closes the sending side, unless asked not to: cpp-httplib
+    drops a request whose client half-closed), returns the reply's status code (0: the
+    connection closed without one)."""
+    with socket.create_connection(("127.0.0.1", port), timeout=timeout) as s:
+        try:
+            s.sendall(data)
+            if half_close:
+                s.shutdown(socket.SHUT_WR)
+        except OSError:
+            pass
+        reply = b""
+        try:
+            while len(reply) < 64:
+                chunk = s.recv(4096)
+                if not chunk:
+                    break
+                reply += chunk
+        except OSError:
+            pass
+    parts = reply.split(b" ", 2)
+    return int(parts[1]) if len(parts) > 1 and parts[0].startswith(b"HTTP/") and parts[1].isdigit() else 0
+
+
+def _post(path, body, extra=b"", ctype=b"application/json"):
+    return (b"POST " + path + b" HTTP/1.1\r\nHost: x\r\nContent-Type: " + ctype + b"\r\n" + extra +
+            b"Content-Length: " + str(len(body)).encode() + b"\r\n\r\n" + body)
+
+
+def bad_requests(port, check):
+    """A corpus of malformed requests: each a 4xx or a closed connection, never a 5xx,
+    and the server answers normally afterwards."""
+    import random
+    import threading
+    rng = random.Random(11)
+    slow = socket.create_connection(("127.0.0.1", port))  # a client that never finishes
+    slow.sendall(b"GET / HTTP/1.1\r\nHost: x\r\nX-Slow: ")
+    cases = {
+        "garbage request line": b"GARBAGE\r\n\r\n",
+        "binary junk": bytes(rng.getrandbits(8) for _ in range(4096)),
+        "header of 100 kB": b"GET / HTTP/1.1\r\nHost: x\r\nX-A: " + b"a" * 100000 + b"\r\n\r\n",
+        "10,000 headers": b"GET / HTTP/1.1\r\n" + b"X-B: 1\r\n" * 10000 + b"\r\n",
+        "Content-Length of 100 MB": b"POST /api/join HTTP/1.1\r\nContent-Type: application/json\r\n"
+                                    b"Content-Length: 99999999\r\n\r\n{",
+        "negative Content-Length": b"POST /api/join HTTP/1.1\r\nContent-Length: -5\r\n\r\n",
+        "bad chunked body": b"POST /api/join HTTP/1.1\r\nContent-Type: application/json\r\n"
+                            b"Transfer-Encoding: chunked\r\n\r\nzz\r\n{}\r\n0\r\n\r\n",
+        "NUL in the path": b"GET /%00 HTTP/1.1\r\nHost: x\r\n\r\n",
+        "raw traversal": b"GET /../../etc/passwd HTTP/1.1\r\nHost: x\r\n\r\n",
+        "encoded traversal": b"GET /static/%2e%2e/%2e%2e/web_secret HTTP/1.1\r\nHost: x\r\n\r\n",
+        "double-encoded traversal": b"GET /static/%252e%252e/web_secret HTTP/1.1\r\nHost: x\r\n\r\n",
+        "movie index out of range": b"GET /movies/99999999999.mp4 HTTP/1.1\r\nHost: x\r\n\r\n",
+        "movie path traversal": b"GET /movies/0.mp4/../../study.sqlite HTTP/1.1\r\nHost: x\r\n\r\n",
+        "JSON nested 8000 deep": _post(b"/api/join", b"[" * 8000 + b"]" * 8000),
+        "invalid UTF-8 in JSON": _post(b"/api/join", b'{"participant":"\xff\xfe"}'),
+        "JSON with 2000 keys": _post(b"/api/join", b"{" + b",".join(b'"k%d":1' % i for i in range(2000)) + b"}"),
+        "participant id as a path": _post(b"/api/join", b'{"participant":"../../x"}'),
+        "number for the id": _post(b"/api/join", b'{"participant":1e999}'),
+        "form post (not JSON)": _post(b"/api/join", b"participant=a", ctype=b"application/x-www-form-urlencoded"),
+        "token of 7 kB": _post(b"/api/trial", b"{}", b"Authorization: Bearer " + b"a." * 3500 + b"\r\n"),
+        "forged token": _post(b"/api/trial", b"{}", b"Authorization: Bearer wabc." + b"0" * 64 + b"\r\n"),
+        "admin path": b"GET /admin HTTP/1.1\r\nHost: x\r\n\r\n",
+        "DELETE method": b"DELETE /api/join HTTP/1.1\r\nHost: x\r\n\r\n",
+        "HTTP/0.9": b"GET /\r\n",
+    }
+    results = {}
+    threads = [threading.Thread(target=lambda k=k, v=v: results.__setitem__(k, _raw(port, v)))
+               for k, v in cases.items()]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    slow.close()
+    no5xx = {k: v for k, v in results.items() if v >= 500}
+    check(not no5xx, f"{len(cases)} malformed requests: none answered 5xx "
+          f"({sorted(set(results.values()))} seen; 0 = closed) {no5xx or ''}")
+    traversal = [results[k] for k in results if "traversal" in k or "NUL" in k or "range" in k]
+    check(all(v in (0, 400, 404) for v in traversal), f"traversal attempts get 400/404: {traversal}")
+    alive = _raw(port, b"GET / HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n", half_close=False)
+    joined = _raw(port, _post(b"/api/join", b'{"participant":"after1"}', b"Connection: close\r\n"),
+                  half_close=False)
+    check(alive == 200 and joined == 200, "the server answers normally after them")

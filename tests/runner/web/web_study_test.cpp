@@ -193,6 +193,32 @@ TEST_F(WebStudyTest, DroppedRefreshesRepeatTheTrialAndFinishingRefusesAJoin) {
   EXPECT_EQ(Status([&] { w.Join(R"({"participant":"A2"})"); }), 409);
 }
 
+TEST_F(WebStudyTest, OnlineOptionsFocusRepeatsRawIdsAndTheCompletionLink) {
+  p_.repeat_dropped_trials = false;
+  p_.online.repeat_focus_lost = true;
+  p_.online.store_external_id = true;
+  p_.online.completion_code = "C0DE42";
+  p_.online.completion_url = "https://app.prolific.com/submissions/complete?cc=C0DE42";
+  WebStudy w(p_, dir_ / "study", urls_);
+  const json a = json::parse(w.Join(R"({"PROLIFIC_PID":"5f00aa"})"));
+  const long long s =
+      json::parse(w.StartSession(a["token"], R"({"refresh_hz":60,"client":{}})"))["session"];
+  json dropped = json::parse(Answer(s, a["plan"][0], 2));
+  json r = json::parse(w.Trial(a["token"], dropped.dump()));
+  EXPECT_FALSE(r["repeat"]);  // dropped refreshes alone: not repeated by this protocol
+  json lost = json::parse(Answer(s, r["plan"][1]));
+  lost["focus_lost"] = 1;
+  r = json::parse(w.Trial(a["token"], lost.dump()));
+  EXPECT_TRUE(r["repeat"]);
+  EXPECT_EQ(r["plan"].size(), a["plan"].size() + 1);
+  while (r["next"].get<size_t>() <= r["plan"].size())
+    r = json::parse(w.Trial(a["token"], Answer(s, r["plan"][r["next"].get<size_t>() - 1])));
+  const json done = json::parse(w.Finish(
+      a["token"], json{{"session", s}, {"answers", {{"age", "30"}, {"hand", "right"}}}}.dump()));
+  EXPECT_EQ(done["completion_code"], "C0DE42");
+  EXPECT_EQ(done["completion_url"], p_.online.completion_url);
+}
+
 // The server over HTTP, with two real (tiny) H.264 movies.
 TEST_F(WebStudyTest, ServerServesOnlyItsFilesWithSecurityHeaders) {
   for (const auto& [movie, url] : urls_) {
@@ -231,6 +257,11 @@ TEST_F(WebStudyTest, ServerServesOnlyItsFilesWithSecurityHeaders) {
   ASSERT_EQ(secret.size(), 64u);
   EXPECT_EQ(join->body.find(secret), std::string::npos);
   EXPECT_EQ(page->body.find(secret), std::string::npos);
+  // Rate limits: a burst of twice the rate, then 429.
+  int limited = 0;
+  for (int i = 0; i < 3000 && !limited; ++i)
+    if (auto r = c.Get("/"); r && r->status == 429) limited = i;
+  EXPECT_GT(limited, 0);
   server.Stop();
   t.join();
 }
