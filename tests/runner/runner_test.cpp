@@ -302,8 +302,10 @@ TEST_F(StoreTest, MigratesASchemaTwoDatabaseAndKeepsTheNewFigures) {
                            "DROP COLUMN timing_policy; ALTER TABLE frame_timing RENAME COLUMN "
                            "refreshes_shown TO frames_shown; ALTER TABLE frame_timing RENAME "
                            "COLUMN refreshes_dropped TO frames_dropped; ALTER TABLE frame_timing "
-                           "DROP COLUMN work_ms_median_new_frame; UPDATE schema_version SET "
-                           "version = 2;",
+                           "DROP COLUMN work_ms_median_new_frame; ALTER TABLE participants DROP "
+                           "COLUMN external_id; ALTER TABLE sessions DROP COLUMN client; ALTER "
+                           "TABLE frame_timing DROP COLUMN focus_lost; UPDATE schema_version "
+                           "SET version = 2;",
                            nullptr, nullptr, nullptr),
               SQLITE_OK);
     sqlite3_close(db);

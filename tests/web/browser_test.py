@@ -197,6 +197,7 @@ def full_session(fs_server, port, study, figures):
                   "reload mid-session resumes at the first unanswered trial (4)")
     code = finish_questionnaire(page)
     stats = page.eval("window.facestudy.stats")
+    load_ms = sorted(page.eval("window.facestudy.loadMs"))
     hz = page.eval("window.facestudy.refreshHz")
     page.close()
     b.close()
@@ -235,7 +236,9 @@ def full_session(fs_server, port, study, figures):
         drops = db_rows(study, "SELECT refreshes_dropped, refreshes_shown FROM frame_timing "
                                "WHERE participant = ? ORDER BY trial", (pid,))
         print(f"figures: refresh {hz:.2f} Hz; lockstep {stats['same']}/{stats['drawn']} refreshes; "
-              f"dropped refreshes per trial {[d[0] for d in drops]} of {[d[1] for d in drops]} shown")
+              f"dropped refreshes per trial {[d[0] for d in drops]} of {[d[1] for d in drops]} shown; "
+              f"loading a pair before its trial: median {load_ms[len(load_ms) // 2]:.0f} ms "
+              f"(since the reload; max {load_ms[-1]:.0f} ms)")
     return pid
 
 

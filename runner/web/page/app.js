@@ -4,7 +4,7 @@
 // localStorage and POSTed with its trial number as the idempotency key, retried with
 // backoff until the server acknowledges it; the next trial starts only then, so a reload,
 // a lost connection or a server restart resumes at the first unanswered trial.
-const state = { phase: 'loading', trial: 0, acked: 0, stats: { drawn: 0, same: 0, lastK: -1 }, trials: [] };
+const state = { phase: 'loading', trial: 0, acked: 0, stats: { drawn: 0, same: 0, lastK: -1 }, trials: [], loadMs: [] };
 window.facestudy = state;  // read by the browser tests
 
 const KEY_NAMES = { LEFT: 'ArrowLeft', RIGHT: 'ArrowRight', UP: 'ArrowUp', DOWN: 'ArrowDown',
@@ -93,11 +93,13 @@ async function runTrials(s) {
     }
     state.phase = 'loading';
     Screens.show('Loading…');
+    const loadStart = performance.now();
     const bytes = prefetch && prefetch.trial === t.trial && prefetch.left === t.left ? prefetch
       : { left: t.left, right: t.right, a: download(t.left), b: download(t.right) };
     const [left, right] = await Promise.all([bytes.a.then(Player.loadClip), bytes.b.then(Player.loadClip)]);
     const after = s.plan[s.next];  // downloads of the next trial while this one plays
     prefetch = after ? { trial: after.trial, left: after.left, a: download(after.left), b: download(after.right) } : null;
+    state.loadMs.push(performance.now() - loadStart);  // download wait + demux + decode
     s.pairWidthDeg = sizeCanvas(canvas, left.width, left.height, s.proto, s.calib);
     document.getElementById('screen').hidden = true;
     canvas.hidden = false;
