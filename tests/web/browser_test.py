@@ -221,6 +221,9 @@ def full_session(fs_server, port, study, figures):
     answers = dict(db_rows(study, "SELECT item, value FROM answers WHERE participant = ?", (pid,)))
     check(answers == {"gender": "female", "age": "31"}, f"questionnaire from the keyboard: {answers}")
     check(len(code) == 10, f"completion code shown: {code}")
+    lost = db_rows(study, "SELECT SUM(focus_lost), COUNT(focus_lost) FROM frame_timing "
+                          "WHERE participant = ?", (pid,))[0]
+    check(lost[0] == 0 and lost[1] == len(rows), f"no focus lost, recorded per trial: {lost}")
     faces = all(r["leftSd"] > 8 and r["rightSd"] > 8 for r in readbacks)
     check(len(readbacks) >= 3 and faces, "canvas read back mid-trial: a face in both halves "
           f"(pixel sd {[round(min(r['leftSd'], r['rightSd']), 1) for r in readbacks]})")
@@ -254,6 +257,14 @@ def two_browsers(port, study):
     last = [0, 0]
     for n in range(2):
         for i, p in enumerate(pages):
+            if n == 1 and i == 0:  # the participant switches to another tab and back
+                start_trial_watch(p)
+                wait_trial_playing(p, last[i])
+                other = browsers[0].send("Target.createTarget", {"url": "about:blank"})["targetId"]
+                browsers[0].send("Target.activateTarget", {"targetId": other})
+                p.wait_for("document.visibilityState === 'hidden'", 10)
+                browsers[0].send("Target.activateTarget", {"targetId": p.target})
+                p.wait_for("document.visibilityState === 'visible'", 10)
             last[i] = answer_trial(p, "left" if i == 0 else "right", last[i])
         for p in pages:
             wait_acked(p, n + 1)
@@ -267,6 +278,9 @@ def two_browsers(port, study):
                               "ON s.id = r.session WHERE r.participant = ?", (pid,))
         ok &= len(rows) == 2 and all(bool(r[0]) == (i == 0) and r[1] == pid for r in rows)
     check(ok, "two browsers at once: separate participants, sessions and answers")
+    lost = db_rows(study, "SELECT trial, focus_lost FROM frame_timing WHERE participant = ? "
+                          "ORDER BY trial", (ids[0],))
+    check([f for _, f in lost] == [0, 1], f"a switch to another tab is one focus loss: {lost}")
 
 
 def refusals_and_prolific(port):

@@ -106,12 +106,18 @@ async function runTrials(s) {
     state.phase = 'trial';
     state.trial = t.trial;
     state.clips = { left, right };
-    let focusLost = 0;
-    const lost = () => { if (document.visibilityState === 'hidden' || !document.hasFocus()) focusLost += 1; };
+    let focusLost = 0, away = false;  // losses of focus or visibility, counted once each
+    const lost = () => {
+      const now = document.visibilityState === 'hidden' || !document.hasFocus();
+      if (now && !away) focusLost += 1;
+      away = now;
+    };
     window.addEventListener('blur', lost);
+    window.addEventListener('focus', lost);
     document.addEventListener('visibilitychange', lost);
     const r = await Player.play(canvas, left, right, { hold: s.hold, periodMs: s.periodMs, keys, stats: state.stats });
     window.removeEventListener('blur', lost);
+    window.removeEventListener('focus', lost);
     document.removeEventListener('visibilitychange', lost);
     state.clips = null;
     Player.release(left);
