@@ -186,7 +186,10 @@ std::string WebStudy::StartSession(const std::string& token, const std::string& 
   info.measured_refresh_hz = NumberField(j, "refresh_hz", 10, 1000);
   info.client = FlatObjectField(j, "client", 32);
   const json client = json::parse(info.client);
-  info.driver = client.value("userAgent", std::string("unknown browser")).substr(0, 256);
+  const auto agent = client.find("userAgent");  // any type may come: only a string names it
+  info.driver = agent != client.end() && agent->is_string()
+                    ? agent->get<std::string>().substr(0, 256)
+                    : std::string("unknown browser");
   info.timing_mode = "browser";
   info.program_version = kVersion;
   info.timestamp_source = "requestAnimationFrame + performance.now()";

@@ -106,9 +106,9 @@ def run(fs, quick, stimuli, tmp, check):
             os.chmod(ro, 0o755)
 
 
-def _raw(port, data, timeout=10, half_close=True):
-    """Sends raw bytes (then closes the sending side, unless asked not to: cpp-httplib
-    drops a request whose client half-closed), returns the reply's status code (0: the
+def _raw(port, data, timeout=10, half_close=False):
+    """Sends raw bytes (then, if asked, closes the sending side; cpp-httplib may drop a
+    request whose client half-closed), returns the reply's status code (0: the
     connection closed without one)."""
     with socket.create_connection(("127.0.0.1", port), timeout=timeout) as s:
         try:
@@ -172,19 +172,20 @@ def bad_requests(port, check):
         "HTTP/0.9": b"GET /\r\n",
     }
     results = {}
-    threads = [threading.Thread(target=lambda k=k, v=v: results.__setitem__(k, _raw(port, v)))
-               for k, v in cases.items()]
+    truncated = {"Content-Length of 100 MB", "binary junk", "HTTP/0.9"}  # the rest are whole
+    threads = [threading.Thread(target=lambda k=k, v=v: results.__setitem__(
+        k, _raw(port, v, half_close=k in truncated))) for k, v in cases.items()]
     for t in threads:
         t.start()
     for t in threads:
         t.join()
     slow.close()
     no5xx = {k: v for k, v in results.items() if v >= 500}
-    check(not no5xx, f"{len(cases)} malformed requests: none answered 5xx "
+    check(len(results) == len(cases) and not no5xx, f"{len(cases)} malformed requests: none answered 5xx "
           f"({sorted(set(results.values()))} seen; 0 = closed) {no5xx or ''}")
     traversal = [results[k] for k in results if "traversal" in k or "NUL" in k or "range" in k]
-    check(all(v in (0, 400, 404) for v in traversal), f"traversal attempts get 400/404: {traversal}")
-    alive = _raw(port, b"GET / HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n", half_close=False)
+    check(all(v in (400, 404) for v in traversal), f"traversal attempts get 400/404: {traversal}")
+    alive = _raw(port, b"GET / HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n")
     joined = _raw(port, _post(b"/api/join", b'{"participant":"after1"}', b"Connection: close\r\n"),
                   half_close=False)
     check(alive == 200 and joined == 200, "the server answers normally after them")

@@ -132,6 +132,10 @@ TEST_F(WebStudyTest, MalformedRequestsAre4xxWithOneLine) {
   EXPECT_EQ(Status([&] { w.StartSession(forged, R"({"refresh_hz":60,"client":{}})"); }), 401);
   EXPECT_EQ(Status([&] { w.StartSession(j["token"], R"({"refresh_hz":1e400,"client":{}})"); }),
             400);
+  // Found by the fuzzer: a user agent that is not a string (it was a 500).
+  EXPECT_EQ(
+      Status([&] { w.StartSession(j["token"], R"({"refresh_hz":60,"client":{"userAgent":1}})"); }),
+      200);
   EXPECT_EQ(
       Status([&] { w.StartSession(j["token"], R"({"refresh_hz":60,"client":{"a":{"b":1}}})"); }),
       400);
