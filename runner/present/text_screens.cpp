@@ -110,8 +110,7 @@ std::map<std::string, std::string> RunQuestionnaire(TextScreens& screens,
       answers[q.id] = screens.AskNumber(q.prompt, q.id);
       continue;
     }
-    std::vector<std::string> options = q.options;
-    if (q.type == "scale") options = {"1", "2", "3", "4", "5"};
+    const std::vector<std::string> options = q.choices();
     std::string prompt = q.prompt + "\n\n";
     std::vector<std::string> keys;
     for (size_t i = 0; i < options.size() && i < 9; ++i) {

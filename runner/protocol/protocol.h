@@ -18,6 +18,10 @@ struct QuestionnaireItem {
   std::string id, prompt;
   std::string type = "choice";  // choice, number, scale (1-5)
   std::vector<std::string> options;
+  // The answers it takes: its options, or "1" to "5" for a scale (none for a number).
+  std::vector<std::string> choices() const {
+    return type == "scale" ? std::vector<std::string>{"1", "2", "3", "4", "5"} : options;
+  }
 };
 
 // [online]: how `facestudy serve` runs the protocol in participants' browsers.

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
 
@@ -159,9 +160,9 @@ void WebServer::Impl::Api(const std::string& name, const httplib::Request& req,
       reply = study.Finish(token, req.body);
     res.set_content(reply, "application/json");
     if (!options.quiet && (name == "join" || name == "finish")) {
-      const std::string who = name == "join"
-                                  ? reply.substr(reply.find("\"participant\":\"") + 15, 21)
-                                  : study.Participant(token);
+      const std::string who =
+          name == "join" ? nlohmann::json::parse(reply).at("participant").get<std::string>()
+                         : study.Participant(token);
       std::printf("serve: %s %s\n", who.c_str(), name == "join" ? "joined" : "finished");
       std::fflush(stdout);
     }

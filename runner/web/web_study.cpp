@@ -27,12 +27,10 @@ constexpr int kMaxRepeats = 2;  // as the lab presenter: repeats of one trial, a
 json ProtocolJson(const protocol::Protocol& p) {
   json q = json::array();
   for (const auto& item : p.questionnaire)
-    q.push_back(
-        {{"id", item.id},
-         {"prompt", item.prompt},
-         {"type", item.type},
-         {"options", item.type == "scale" ? std::vector<std::string>{"1", "2", "3", "4", "5"}
-                                          : item.options}});
+    q.push_back({{"id", item.id},
+                 {"prompt", item.prompt},
+                 {"type", item.type},
+                 {"options", item.choices()}});
   return {{"name", p.name},
           {"key_left", p.key_left},
           {"key_right", p.key_right},
@@ -75,8 +73,7 @@ std::map<std::string, std::string> CheckedAnswers(const protocol::Protocol& p, c
       if (used != v.size() || !(x >= 0 && x <= 1e6))
         throw WebError(400, "answers: '" + item.id + "' must be a number from 0 to 1000000");
     } else {
-      const std::vector<std::string> options =
-          item.type == "scale" ? std::vector<std::string>{"1", "2", "3", "4", "5"} : item.options;
+      const std::vector<std::string> options = item.choices();
       if (std::find(options.begin(), options.end(), v) == options.end())
         throw WebError(400, "answers: '" + item.id + "' is not one of its options");
     }
@@ -143,9 +140,9 @@ std::string WebStudy::CompletionCode(const std::string& participant) const {
   return code;
 }
 
-std::string WebStudy::PlanJson(const std::string& participant) const {
+std::string WebStudy::PlanJson(const std::vector<schedule::PlannedTrial>& trials) const {
   json plan = json::array();
-  for (const auto& t : store_.Plan(participant)) {
+  for (const auto& t : trials) {
     const protocol::Pair& pair = PairOf(p_, t.expression);
     plan.push_back({{"trial", t.index},
                     {"block", t.block},
@@ -174,7 +171,7 @@ std::string WebStudy::Join(const std::string& body) {
   store_.SavePlan(id, schedule::MakeSchedule(p_, id));
   if (p_.online.store_external_id) store_.SetExternalId(id, external);
   return R"({"token":")" + TokenFor(id) + R"(","participant":")" + id + R"(","protocol":)" +
-         protocol_json_ + R"(,"plan":)" + PlanJson(id) + R"(,"next":)" +
+         protocol_json_ + R"(,"plan":)" + PlanJson(store_.Plan(id)) + R"(,"next":)" +
          std::to_string(store_.FirstUnanswered(id)) + "}";
 }
 
@@ -185,7 +182,7 @@ std::string WebStudy::StartSession(const std::string& token, const std::string& 
   info.machine = "browser";
   info.measured_refresh_hz = NumberField(j, "refresh_hz", 10, 1000);
   info.client = FlatObjectField(j, "client", 32);
-  const json client = json::parse(info.client);
+  const json& client = j.at("client");
   const auto agent = client.find("userAgent");  // any type may come: only a string names it
   info.driver = agent != client.end() && agent->is_string()
                     ? agent->get<std::string>().substr(0, 256)
@@ -227,7 +224,7 @@ std::string WebStudy::Trial(const std::string& token, const std::string& body) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (store_.SessionParticipant(session) != id)
     throw WebError(403, "session " + std::to_string(session) + " is not this participant's");
-  const std::vector<schedule::PlannedTrial> plan = store_.Plan(id);
+  std::vector<schedule::PlannedTrial> plan = store_.Plan(id);
   const int next = store_.FirstUnanswered(id);
   if (t.trial > static_cast<int>(plan.size()))
     throw WebError(409, "trial " + std::to_string(t.trial) + " is not planned");
@@ -246,10 +243,13 @@ std::string WebStudy::Trial(const std::string& token, const std::string& body) {
     repeat = bad && store_.RepeatCount(id, t.trial) < kMaxRepeats;
     store_.RecordTrial(session, t, repeat);
     ++trials_recorded_;
+    if (repeat) plan = store_.Plan(id);  // the repeat goes after the block: later trials move
   }
+  // Trials are answered in order, and a repeat lands after the one just answered.
+  const int next_now = duplicate ? next : next + 1;
   return std::string(R"({"recorded":true,"duplicate":)") + (duplicate ? "true" : "false") +
-         R"(,"repeat":)" + (repeat ? "true" : "false") + R"(,"plan":)" + PlanJson(id) +
-         R"(,"next":)" + std::to_string(store_.FirstUnanswered(id)) + "}";
+         R"(,"repeat":)" + (repeat ? "true" : "false") + R"(,"plan":)" + PlanJson(plan) +
+         R"(,"next":)" + std::to_string(next_now) + "}";
 }
 
 std::string WebStudy::Finish(const std::string& token, const std::string& body) {

@@ -14,11 +14,13 @@
 // `facestudy run --participant <pseudonym>` would show.
 
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 #include <string>
 
 #include "runner/protocol/protocol.h"
+#include "runner/schedule/schedule.h"
 #include "runner/store/study_store.h"
 
 namespace facestudy::web {
@@ -59,7 +61,7 @@ class WebStudy {
   int trials_recorded() const { return trials_recorded_; }
 
  private:
-  std::string PlanJson(const std::string& participant) const;  // under mutex_
+  std::string PlanJson(const std::vector<schedule::PlannedTrial>& trials) const;
   std::string CompletionCode(const std::string& participant) const;
   protocol::Protocol p_;
   std::map<std::string, std::string> movie_urls_;

@@ -16,7 +16,6 @@ import json
 import os
 import random
 import signal
-import socket
 import sqlite3
 import subprocess
 import sys
@@ -31,18 +30,13 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 QUICK = os.path.join(ROOT, "protocols", "quick.toml")
 failures = []
 HOLD = [20]  # refreshes a trial plays before its key press (--figures: 120, 2 s at 60 Hz)
+SAMPLES = [1]  # canvas read-backs per trial, 0.1 s apart (--figures: 10)
 
 
 def check(ok, what):
     print(("ok   " if ok else "FAIL ") + what, flush=True)
     if not ok:
         failures.append(what)
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 class Server:
@@ -124,7 +118,10 @@ def answer_trial(page, side, after, readbacks=None):
             return None
         break
     if readbacks is not None:
-        readbacks.append(readback(page))
+        for i in range(SAMPLES[0]):
+            if i:
+                time.sleep(0.1)
+            readbacks.append(readback(page))
     trial = page.eval("window.facestudy.trial")
     page.key("LEFT" if side == "left" else "RIGHT")
     return trial
@@ -227,18 +224,18 @@ def full_session(fs_server, port, study, figures):
     faces = all(r["leftSd"] > 8 and r["rightSd"] > 8 for r in readbacks)
     check(len(readbacks) >= 3 and faces, "canvas read back mid-trial: a face in both halves "
           f"(pixel sd {[round(min(r['leftSd'], r['rightSd']), 1) for r in readbacks]})")
-    same = all(r["left"]["atDiff"] <= r["left"]["diff"] + 1 and
-               r["right"]["atDiff"] <= r["right"]["diff"] + 1 and
-               r["left"]["atDiff"] < 2 and r["right"]["atDiff"] < 2 for r in readbacks)
-    check(same, "both halves show the frame index last drawn "
-          f"(k {[r['lastK'] for r in readbacks]}, best matches "
-          f"{[(r['left']['k'], r['right']['k']) for r in readbacks]})")
-    check(stats["drawn"] > 0 and stats["same"] == stats["drawn"],
-          f"lockstep: {stats['same']} of {stats['drawn']} drawn refreshes show one frame index")
+    def matches(r):  # both halves show frame k (or a frame no different from it)
+        return all(r[h]["atDiff"] <= r[h]["diff"] + 1 and r[h]["atDiff"] < 2
+                   for h in ("left", "right"))
+    same = sum(1 for r in readbacks if matches(r))
+    check(same == len(readbacks), f"lockstep: {same} of {len(readbacks)} canvas read-backs show "
+          f"the frame index last drawn in both halves (k {[r['lastK'] for r in readbacks][:12]}, "
+          f"best matches {[(r['left']['k'], r['right']['k']) for r in readbacks][:12]})")
     if figures:
         drops = db_rows(study, "SELECT refreshes_dropped, refreshes_shown FROM frame_timing "
                                "WHERE participant = ? ORDER BY trial", (pid,))
-        print(f"figures: refresh {hz:.2f} Hz; lockstep {stats['same']}/{stats['drawn']} refreshes; "
+        print(f"figures: refresh {hz:.2f} Hz; lockstep in {same} of {len(readbacks)} read-backs "
+              f"({stats['drawn']} refreshes drawn since the reload); "
               f"dropped refreshes per trial {[d[0] for d in drops]} of {[d[1] for d in drops]} shown; "
               f"loading a pair before its trial: median {load_ms[len(load_ms) // 2]:.0f} ms "
               f"(since the reload; max {load_ms[-1]:.0f} ms)")
@@ -304,7 +301,7 @@ def main():
     fs = os.path.abspath(sys.argv[1])
     figures = "--figures" in sys.argv
     if figures:
-        HOLD[0] = 120
+        HOLD[0], SAMPLES[0] = 120, 10
     tmp = tempfile.mkdtemp(prefix="facestudy-web-")
     # FACESTUDY_WEB_STIMULI: a set made by an earlier run (kept on failure), to iterate fast.
     stimuli = os.environ.get("FACESTUDY_WEB_STIMULI") or make_stimuli(fs, tmp)
@@ -313,7 +310,7 @@ def main():
         print("skip: chromium is not installed (scripts/setup-debian.sh installs it)")
         return 77 if not failures else 1
     study = os.path.join(tmp, "study")
-    port = free_port()
+    port = serve_checks.free_port()
     server = Server(fs, stimuli, study, port)
     server.start()
     try:

@@ -22,8 +22,9 @@ def _one_line(rc, err, needle):
     return rc == 2 and len(lines) == 1 and needle in lines[0]
 
 
-def _protocol_with(tmp, name, replace=None, append=""):
-    text = open(QUICK_PATH[0]).read()
+def _protocol_with(quick, tmp, name, replace=None, append=""):
+    """A copy of the protocol `quick` with one text replaced and lines appended."""
+    text = open(quick).read()
     if replace:
         text = text.replace(*replace)
     path = os.path.join(tmp, name)
@@ -32,10 +33,7 @@ def _protocol_with(tmp, name, replace=None, append=""):
     return path
 
 
-QUICK_PATH = [None]
-
-
-def _free_port():
+def free_port():
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]
@@ -44,7 +42,7 @@ def _free_port():
 def _started(fs, protocol, stimuli, study):
     """True when serve starts on this protocol (then it is stopped with SIGTERM)."""
     p = subprocess.Popen([fs, "serve", "--protocol", protocol, "--stimuli", stimuli, "--study",
-                          study, "--port", str(_free_port()), "--quiet"],
+                          study, "--port", str(free_port()), "--quiet"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     line = p.stdout.readline()
     p.terminate()
@@ -53,16 +51,15 @@ def _started(fs, protocol, stimuli, study):
 
 
 def run(fs, quick, stimuli, tmp, check):
-    QUICK_PATH[0] = quick
     work = os.path.join(tmp, "checks")
     os.makedirs(work)
     study = os.path.join(work, "study")
 
-    vsync = _protocol_with(work, "vsync.toml", ('policy = "paced-ok"', 'policy = "vsync"'))
-    rc, err = _serve(fs, vsync, stimuli, study, _free_port())
+    vsync = _protocol_with(quick, work, "vsync.toml", ('policy = "paced-ok"', 'policy = "vsync"'))
+    rc, err = _serve(fs, vsync, stimuli, study, free_port())
     check(_one_line(rc, err, "allow_browser_timing") and not os.path.exists(study),
           f"a vsync protocol is refused for browsers: {err.strip()}")
-    allowed = _protocol_with(work, "allowed.toml", ('policy = "paced-ok"', 'policy = "vsync"'),
+    allowed = _protocol_with(quick, work, "allowed.toml", ('policy = "paced-ok"', 'policy = "vsync"'),
                              "\n[online]\nallow_browser_timing = true\n")
     check(_started(fs, allowed, stimuli, os.path.join(work, "allowed")),
           "a vsync protocol runs online with [online] allow_browser_timing = true")
@@ -76,7 +73,7 @@ def run(fs, quick, stimuli, tmp, check):
         src = os.path.join(stimuli, movie)
         subprocess.run(["ffmpeg", "-v", "error", "-y", "-i", src, *args, "-f", "mp4",
                         os.path.join(bad, movie)], check=True)
-        rc, err = _serve(fs, quick, bad, os.path.join(work, "s-" + kind), _free_port())
+        rc, err = _serve(fs, quick, bad, os.path.join(work, "s-" + kind), free_port())
         check(_one_line(rc, err, movie) and needle in err,
               f"a movie the browser cannot decode is refused: {err.strip()}")
 
@@ -96,7 +93,7 @@ def run(fs, quick, stimuli, tmp, check):
         if os.geteuid() == 0 and not mounted:
             print("skip: a read-only study folder (root without mount ignores permissions)")
         else:
-            rc, err = _serve(fs, quick, stimuli, ro, _free_port())
+            rc, err = _serve(fs, quick, stimuli, ro, free_port())
             check(_one_line(rc, err, ro) and "not writable" in err,
                   f"a study folder that is not writable: {err.strip()}")
     finally:

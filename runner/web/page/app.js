@@ -4,7 +4,7 @@
 // localStorage and POSTed with its trial number as the idempotency key, retried with
 // backoff until the server acknowledges it; the next trial starts only then, so a reload,
 // a lost connection or a server restart resumes at the first unanswered trial.
-const state = { phase: 'loading', trial: 0, acked: 0, stats: { drawn: 0, same: 0, lastK: -1 }, trials: [], loadMs: [] };
+const state = { phase: 'loading', trial: 0, acked: 0, stats: { drawn: 0, lastK: -1 }, loadMs: [] };
 window.facestudy = state;  // read by the browser tests
 
 const KEY_NAMES = { LEFT: 'ArrowLeft', RIGHT: 'ArrowRight', UP: 'ArrowUp', DOWN: 'ArrowDown',
@@ -57,16 +57,18 @@ function joinBody() {
   return body;
 }
 
+// The pair's width in degrees when the calibration gives its size on screen, else 0.
+function shownDegrees(proto, calib) {
+  return proto.pair_width_deg > 0 && calib.pxPerMm && calib.distanceCm ? proto.pair_width_deg : 0;
+}
+
 function sizeCanvas(canvas, clipW, clipH, proto, calib) {
   const aspect = (2 * clipW) / clipH;
   let width = Math.min(window.innerWidth * 0.96, window.innerHeight * 0.9 * aspect);
-  if (proto.pair_width_deg > 0 && calib.pxPerMm && calib.distanceCm) {
-    const mm = 2 * calib.distanceCm * 10 * Math.tan((proto.pair_width_deg * Math.PI) / 360);
-    width = mm * calib.pxPerMm;
-  }
+  const deg = shownDegrees(proto, calib);
+  if (deg > 0) width = 2 * calib.distanceCm * 10 * Math.tan((deg * Math.PI) / 360) * calib.pxPerMm;
   canvas.style.width = width + 'px';
   canvas.style.height = width / aspect + 'px';
-  return proto.pair_width_deg > 0 && calib.pxPerMm && calib.distanceCm ? proto.pair_width_deg : 0;
 }
 
 async function calibrate(proto, key) {
@@ -100,7 +102,7 @@ async function runTrials(s) {
     const after = s.plan[s.next];  // downloads of the next trial while this one plays
     prefetch = after ? { trial: after.trial, left: after.left, a: download(after.left), b: download(after.right) } : null;
     state.loadMs.push(performance.now() - loadStart);  // download wait + demux + decode
-    s.pairWidthDeg = sizeCanvas(canvas, left.width, left.height, s.proto, s.calib);
+    sizeCanvas(canvas, left.width, left.height, s.proto, s.calib);
     document.getElementById('screen').hidden = true;
     canvas.hidden = false;
     state.phase = 'trial';
@@ -132,7 +134,6 @@ async function runTrials(s) {
                    response: r.answer, rt_s: r.rt_s, refreshes_shown: r.refreshes_shown,
                    refreshes_dropped: r.refreshes_dropped, interval_ms_max: r.interval_ms_max,
                    work_ms_median: r.work_ms_median, focus_lost: focusLost };
-    state.trials.push(body);
     localStorage.setItem(s.key + ':pending', JSON.stringify(body));
     state.phase = 'saving';
     const reply = await api('trial', body, s.token);
@@ -160,7 +161,7 @@ async function main() {
   state.phase = 'instructions';
   await Screens.ask(s.next === 1 ? s.proto.instructions_start : 'Welcome back. Press any key to continue.');
   if (document.documentElement.requestFullscreen)
-    document.documentElement.requestFullscreen().catch(() => { state.fullscreen = 'refused'; });
+    document.documentElement.requestFullscreen().catch(() => {});  // stored as it stands below
   s.calib = await calibrate(s.proto, s.key);
   Screens.show('Measuring your display…');
   s.periodMs = await Player.measureRefresh();
@@ -170,10 +171,10 @@ async function main() {
                    language: navigator.language || '', screenWidth: screen.width, screenHeight: screen.height,
                    windowWidth: innerWidth, windowHeight: innerHeight, devicePixelRatio: devicePixelRatio,
                    refreshesPerMovieFrame: s.hold, movieFpsShown: hz / s.hold,
-                   fullscreen: !!document.fullscreenElement || state.fullscreen !== 'refused' };
+                   fullscreen: !!document.fullscreenElement };
   if (s.calib.pxPerMm) client.pxPerMm = s.calib.pxPerMm;
   if (s.calib.distanceCm) client.viewingDistanceCm = s.calib.distanceCm;
-  const pairDeg = s.proto.pair_width_deg > 0 && s.calib.pxPerMm && s.calib.distanceCm ? s.proto.pair_width_deg : 0;
+  const pairDeg = shownDegrees(s.proto, s.calib);
   s.session = (await api('session', { refresh_hz: hz, client, pair_width_deg: pairDeg }, s.token)).session;
   state.session = s.session;
   state.refreshHz = hz;

@@ -88,7 +88,7 @@ const Player = (() => {
     const w = left.width, h = left.height, n = Math.min(left.frames.length, right.frames.length);
     canvas.width = 2 * w;
     canvas.height = h;
-    const stats = opt.stats;  // lockstep figures across trials: { drawn, same }
+    const stats = opt.stats;  // across trials: { drawn, lastK } (read by the tests)
     return new Promise((resolve) => {
       let onset = null, last = 0, tick = 0, shown = -1, dropped = 0, maxGap = 0, raf = 0;
       const work = [];
@@ -104,15 +104,14 @@ const Player = (() => {
           maxGap = Math.max(maxGap, gap);
         }
         last = ts;
-        const kLeft = Math.floor(tick / opt.hold) % n, kRight = Math.floor(tick / opt.hold) % n;
-        if (kLeft !== shown) {
-          ctx.drawImage(left.frames[kLeft], 0, 0, w, h);
-          ctx.drawImage(right.frames[kRight], w, 0, w, h);
-          shown = kLeft;
+        const k = Math.floor(tick / opt.hold) % n;  // one index for both halves
+        if (k !== shown) {
+          ctx.drawImage(left.frames[k], 0, 0, w, h);
+          ctx.drawImage(right.frames[k], w, 0, w, h);
+          shown = k;
         }
         stats.drawn += 1;
-        stats.same += kLeft === kRight ? 1 : 0;
-        stats.lastK = kLeft;
+        stats.lastK = k;
         work.push(performance.now() - t0);
         raf = requestAnimationFrame(step);
       };
@@ -134,18 +133,20 @@ const Player = (() => {
   }
 
   // For tests: which frame of each clip the canvas shows now (the best match by mean
-  // absolute difference on a 32-pixel-wide thumbnail), beside the frame last drawn.
+  // absolute difference on a 32-pixel-wide thumbnail), beside the frame `at` (the one
+  // last drawn). Each clip's thumbnails are made once, on the first call.
+  const side = 32;
+  function thumbnail(g, src, sx, w, h, tall) {
+    g.drawImage(src, sx, 0, w, h, 0, 0, side, tall);
+    return g.getImageData(0, 0, side, tall).data;
+  }
   function identifyShown(canvas, left, right, at) {
-    const side = 32, tall = Math.round((side * left.height) / left.width);
+    const tall = Math.round((side * left.height) / left.width);
     const c = new OffscreenCanvas(side, tall), g = c.getContext('2d', { willReadFrequently: true });
-    const thumb = (src, sx) => {
-      g.drawImage(src, sx, 0, left.width, left.height, 0, 0, side, tall);
-      return g.getImageData(0, 0, side, tall).data;
-    };
-    const best = (shown, clip, at) => {
+    const thumbs = (clip) => clip.thumbs || (clip.thumbs = clip.frames.map((f) => thumbnail(g, f, 0, clip.width, clip.height, tall)));
+    const best = (shown, clip) => {
       let k = -1, min = Infinity, atDiff = Infinity;
-      clip.frames.forEach((f, i) => {
-        const t = thumb(f, 0);
+      thumbs(clip).forEach((t, i) => {
         let d = 0;
         for (let j = 0; j < t.length; j += 4) d += Math.abs(t[j] - shown[j]) + Math.abs(t[j + 1] - shown[j + 1]);
         if (d < min) { min = d; k = i; }
@@ -153,10 +154,11 @@ const Player = (() => {
       });
       return { k, diff: min / (side * tall), atDiff: atDiff / (side * tall) };
     };
-    const l = thumb(canvas, 0), r = thumb(canvas, left.width);
-    const bg = (px) => { let s = 0, s2 = 0; for (let j = 0; j < px.length; j += 4) { s += px[j]; s2 += px[j] * px[j]; }
+    const sd = (px) => { let s = 0, s2 = 0; for (let j = 0; j < px.length; j += 4) { s += px[j]; s2 += px[j] * px[j]; }
       const m = s / (px.length / 4); return Math.sqrt(s2 / (px.length / 4) - m * m); };
-    return { left: best(l, left, at), right: best(r, right, at), leftSd: bg(l), rightSd: bg(r) };
+    const l = thumbnail(g, canvas, 0, left.width, left.height, tall);
+    const r = thumbnail(g, canvas, left.width, left.width, left.height, tall);
+    return { left: best(l, left), right: best(r, right), leftSd: sd(l), rightSd: sd(r) };
   }
 
   return { loadClip, release, measureRefresh, play, identifyShown };
