@@ -49,8 +49,8 @@ void AddStimuliCommand(CLI::App& app) {
                   "Loop subdivision steps, 0 or 1 (default: 1 for meshes under 10,000 vertices)")
       ->check(CLI::Range(0, 1));
   cmd->add_option("--render-threads", a->render_threads,
-                  "Movies rendered at once, each with its own EGL context (default: one per two "
-                  "cores, at most 4)")
+                  "Movies rendered at once, each in a worker process with its own EGL context "
+                  "(default: one per core, at most 4)")
       ->check(CLI::Range(0, 16));
   cmd->add_flag("--quiet", a->quiet, "No progress output");
   cmd->add_flag("--per-pixel-lighting", a->per_pixel,

@@ -1,9 +1,11 @@
 #pragma once
 // The movies of a stimulus set: two per take (technique A and B), rendered offscreen with
-// motion blur and encoded on worker threads, each worker with its own EGL context
-// (llvmpipe's vertex work runs on the thread that draws, so two contexts keep two cores
-// busy). Internal to the stimulus-set pipeline; output does not depend on which worker
-// renders a movie.
+// motion blur and encoded in worker processes, each with its own EGL display and context.
+// Processes, not threads: the contexts of one process share one llvmpipe rasterizer, and
+// two processes each rasterizing on its drawing thread (LP_NUM_THREADS=0) finish the same
+// movies sooner than two contexts of one process on 2 cores (README, "Speed").
+// Internal to the stimulus-set pipeline; output does not depend on which worker renders a
+// movie.
 
 #include <Eigen/Geometry>
 #include <filesystem>
@@ -25,7 +27,8 @@ struct MovieScene {
   const model::RenderTopology* sub = nullptr;  // what is drawn of the scan mesh (V -> V')
   Eigen::Matrix2Xf uv;                         // 2 x V' UVs of the drawn mesh
   Texture texture;
-  render::Camera camera;  // model frame, mm
+  render::Camera camera;     // model frame, mm; RenderMovies frames it
+  Eigen::Matrix3Xf neutral;  // 3 x V, mm, model frame: the scan's neutral, which is framed
   render::RendererOptions renderer;
   video::H264Options video;
   retarget::Rig rig_a;  // technique A on the scan model
@@ -51,11 +54,14 @@ struct MovieResult {
 };
 
 // Renders movies <stem>_A.mp4 and <stem>_B.mp4 and their filmstrips for every take into
-// `root`, on `threads` workers. `done(k, a, b)` is called on the calling thread for take k,
-// in take order, as soon as both its movies are written. The first failure of any worker
-// is rethrown once all have stopped.
-void RenderMovies(const MovieScene& scene, const std::vector<TakeJob>& takes,
-                  const std::filesystem::path& root, int threads,
-                  const std::function<void(size_t, const MovieResult&, const MovieResult&)>& done);
+// `root`, in `workers` forked processes; each first frames scene.neutral
+// (FrameFace(scene, neutral, kFaceCoverage), the same camera in every worker) and returns
+// it. `done(k, a, b)` is called in the calling process for take k, in take order, as soon
+// as both its movies are written. The first failure of any worker (InputError kept as
+// such) is rethrown once all have stopped; a worker that dies is a runtime_error. The
+// calling process should not have used EGL before: a fork copies no driver threads.
+render::Camera RenderMovies(
+    const MovieScene& scene, const std::vector<TakeJob>& takes, const std::filesystem::path& root,
+    int workers, const std::function<void(size_t, const MovieResult&, const MovieResult&)>& done);
 
 }  // namespace facestudy::stimulus_set

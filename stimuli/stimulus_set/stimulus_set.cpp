@@ -174,7 +174,7 @@ std::string StimulusSetSummary::BriefReport() const {
   char b[512];
   std::snprintf(b, sizeof b,
                 "%d expressions, %d movies, %d frames in %.1f s (solve %.2f s; summed over %d "
-                "render threads: mesh %.2f s, render %.2f s, encode %.2f s)\n"
+                "render workers: mesh %.2f s, render %.2f s, encode %.2f s)\n"
                 "renderer: %s",
                 expressions, movies, frames, seconds_total, seconds_solve, render_threads,
                 seconds_mesh, seconds_render, seconds_encode, renderer.c_str());
@@ -218,13 +218,11 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
   scene.renderer.per_vertex_lighting = !o.per_pixel_lighting;
   scene.video.width = o.width, scene.video.height = o.height, scene.video.fps = o.fps;
   scene.rig_a = retarget::RigForAus(in.scan, in.basis.aus, o.model.string());
-  scene.camera = FrameFace(scene, in.scan.neutral.vertices.cast<float>(), kFaceCoverage);
-  sum.renderer = WriteContactSheet(scene, in.scan, root);
+  scene.neutral = in.scan.neutral.vertices.cast<float>();
 
   formats::StimulusManifest manifest;
   manifest.generator = std::string("facestudy stimuli ") + kVersion;
   manifest.fps = o.fps, manifest.width = o.width, manifest.height = o.height;
-  manifest.renderer = sum.renderer;
   manifest.lighting = o.per_pixel_lighting ? "Blinn per pixel" : "Blinn per vertex";
   manifest.basis = in.basis.aus;
   manifest.motion_blur_subframes = 4;
@@ -236,27 +234,30 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
   for (const fs::path& path : in.takes)
     jobs.push_back(PrepareTake(in, scene, o, path, png, root, sum));
 
-  // llvmpipe rasterizes on every core, but a context's vertex work runs on the thread
-  // that draws. On the ICT head (40,000 triangles drawn) that work dominates, so one
-  // context per core (at most 4) is faster: on 2 cores, 13.1 s against 15.2 s for one take.
+  // One worker process per core (at most 4), each drawing and rasterizing on its own
+  // thread (movie_jobs.h). No EGL is used in this process before they are forked.
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int n_jobs = static_cast<int>(2 * jobs.size());
   sum.render_threads =
       std::max(1, std::min({o.render_threads > 0 ? o.render_threads : cores, n_jobs, 4}));
   Progress progress("stimuli", static_cast<int>(jobs.size()), o.quiet);
-  RenderMovies(scene, jobs, root, sum.render_threads,
-               [&](size_t k, const MovieResult& ma, const MovieResult& mb) {
-                 for (const MovieResult* m : {&ma, &mb}) {
-                   sum.seconds_mesh += m->seconds_mesh, sum.seconds_render += m->seconds_render,
-                       sum.seconds_encode += m->seconds_encode;
-                   ++sum.movies;
-                   sum.frames += jobs[k].frames;
-                 }
-                 manifest.expressions.push_back(ManifestEntry(jobs[k], in.takes[k], o, ma, mb));
-                 ++sum.expressions;
-                 progress.Step(jobs[k].name);
-               });
+  scene.camera =
+      RenderMovies(scene, jobs, root, sum.render_threads,
+                   [&](size_t k, const MovieResult& ma, const MovieResult& mb) {
+                     for (const MovieResult* m : {&ma, &mb}) {
+                       sum.seconds_mesh += m->seconds_mesh, sum.seconds_render += m->seconds_render,
+                           sum.seconds_encode += m->seconds_encode;
+                       ++sum.movies;
+                       sum.frames += jobs[k].frames;
+                     }
+                     manifest.expressions.push_back(ManifestEntry(jobs[k], in.takes[k], o, ma, mb));
+                     ++sum.expressions;
+                     progress.Step(jobs[k].name);
+                   });
   progress.Finish();
+  if (jobs.empty()) scene.camera = FrameFace(scene, scene.neutral, kFaceCoverage);
+  sum.renderer = WriteContactSheet(scene, in.scan, root);  // the workers' camera
+  manifest.renderer = sum.renderer;
   for (const auto& e : manifest.expressions)
     if (e.touches_border)
       throw InputError(o.model.string(), 0,

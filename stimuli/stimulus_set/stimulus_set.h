@@ -49,7 +49,8 @@ struct StimulusSetOptions {
   // fixed pipeline of the paper's time did; on the subdivided face (triangles of about
   // 2 pixels) it is 61 dB from per pixel and 1.2x faster on llvmpipe (bench/render_bench).
   bool per_pixel_lighting = false;
-  // Movies rendered at once, each with its own context; 0: one per core (at most 4).
+  // Movies rendered at once, each in a worker process of its own; 0: one per core (at most
+  // 4).
   int render_threads = 0;
   bool quiet = false;
   std::string plot_expression = "Happy";  // whose decompositions the summary keeps
@@ -59,7 +60,7 @@ struct StimulusSetSummary {
   int expressions = 0, movies = 0, frames = 0;
   std::string renderer;
   int render_threads = 1;
-  // Stage times; mesh, render and encode are summed over the render threads.
+  // Stage times; mesh, render and encode are summed over the render workers.
   double seconds_solve = 0, seconds_mesh = 0, seconds_render = 0, seconds_encode = 0,
          seconds_total = 0;
   // Decompositions of options.plot_expression (for the Figure-5 plot), if present.

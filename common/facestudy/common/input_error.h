@@ -17,11 +17,13 @@ class InputError : public std::runtime_error {
       : std::runtime_error(Format(file, line, place, problem)),
         file_(std::move(file)),
         line_(line),
-        problem_(std::move(problem)) {}
+        problem_(std::move(problem)),
+        place_(std::move(place)) {}
 
   const std::string& file() const { return file_; }
   int line() const { return line_; }
   const std::string& problem() const { return problem_; }
+  const std::string& place() const { return place_; }
 
  private:
   static std::string Format(const std::string& file, int line, const std::string& place,
@@ -55,6 +57,7 @@ class InputError : public std::runtime_error {
   std::string file_;
   int line_;
   std::string problem_;
+  std::string place_;
 };
 
 }  // namespace facestudy

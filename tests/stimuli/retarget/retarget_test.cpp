@@ -67,5 +67,19 @@ TEST(MotionBlur, AveragesEachGroupOfSubframesWithRounding) {
   EXPECT_EQ(blur.frame()[0], 10);
 }
 
+TEST(MotionBlur, EverySumOfThreeRoundsToNearest) {
+  // Every byte value added three times, and the extremes: the table of means holds
+  // (s + 1) / 3 up to 765.
+  for (int v = 0; v < 256; ++v) {
+    render::MotionBlur blur(2, 3);
+    const uint8_t b = static_cast<uint8_t>(v), hi = static_cast<uint8_t>(255 - v);
+    EXPECT_FALSE(blur.Add({b, 255}));
+    EXPECT_FALSE(blur.Add({b, 255}));
+    ASSERT_TRUE(blur.Add({hi, 255}));
+    EXPECT_EQ(blur.frame()[0], (2 * v + 255 - v + 1) / 3) << v;
+    EXPECT_EQ(blur.frame()[1], 255);
+  }
+}
+
 }  // namespace
 }  // namespace facestudy::retarget
