@@ -247,16 +247,19 @@ TOML
     "$fs" simulate --protocol "$tmp/two.toml" --stimuli "$tmp/set" --study "$tmp/killed" --participants 600 --seed 9 >/dev/null 2>&1 &
     pid=$!
     sleep "0.0$(( (RANDOM % 9) + 1 ))"
-    if kill -9 $pid 2>/dev/null; then kills=$((kills + 1)); fi
+    kill -9 $pid 2>/dev/null
     wait $pid 2>/dev/null
+    [ $? -eq 137 ] && kills=$((kills + 1))  # killed, not already finished
   done
   "$fs" simulate --protocol "$tmp/two.toml" --stimuli "$tmp/set" --study "$tmp/killed" --participants 600 --seed 9 >/dev/null
   "$fs" export --study "$tmp/ref" --out "$tmp/ref_out" >/dev/null && "$fs" export --study "$tmp/killed" --out "$tmp/killed_out" >/dev/null
-  if cmp -s "$tmp/ref_out/trials.csv" "$tmp/killed_out/trials.csv" && cmp -s "$tmp/ref_out/participants.csv" "$tmp/killed_out/participants.csv" &&
+  # A run that finished before its kill would test nothing: at least one kill must land.
+  if [ "$kills" -ge 1 ] && cmp -s "$tmp/ref_out/trials.csv" "$tmp/killed_out/trials.csv" &&
+     cmp -s "$tmp/ref_out/participants.csv" "$tmp/killed_out/participants.csv" &&
      [ "$(wc -l <"$tmp/ref_out/trials.csv")" -eq $((600 * 4 + 1)) ]; then
     ok "kill -9 ($kills kills) then resume: same trials, none lost or duplicated"
   else
-    bad "kill -9 resume: exports differ ($(wc -l <"$tmp/killed_out/trials.csv") lines)"
+    bad "kill -9 resume: $kills kills; exports differ ($(wc -l <"$tmp/killed_out/trials.csv") lines)"
   fi
   # A study on read-only media: export reads it without writing (a tmpfs remounted
   # read-only, as root).
@@ -447,12 +450,13 @@ PY
     DISPLAY=$disp "$fs" run --protocol "$tmp/window.toml" --stimuli "$tmp/set" --participant K1 --study "$tmp/killrun" --simulated --resume >/dev/null 2>&1 &
     pid=$!
     sleep $delay
-    kill -9 $pid 2>/dev/null && kills=$((kills + 1))
+    kill -9 $pid 2>/dev/null
     wait $pid 2>/dev/null
+    [ $? -eq 137 ] && kills=$((kills + 1))  # killed, not already finished
   done
   DISPLAY=$disp "$fs" run --protocol "$tmp/window.toml" --stimuli "$tmp/set" --participant K1 --study "$tmp/killrun" --simulated --resume >/dev/null 2>"$tmp/killrun.err"
   rc=$?
-  if { [ $rc -eq 0 ] || grep -q "already finished" "$tmp/killrun.err"; } && python3 - "$tmp/killrun/study.sqlite" <<'PY'
+  if [ "$kills" -ge 1 ] && { [ $rc -eq 0 ] || grep -q "already finished" "$tmp/killrun.err"; } && python3 - "$tmp/killrun/study.sqlite" <<'PY'
 import sqlite3, sys
 db = sqlite3.connect(sys.argv[1])
 assert db.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
@@ -464,7 +468,7 @@ PY
   then
     ok "kill -9 of the window session ($kills kills) then --resume: every planned trial answered once, database intact"
   else
-    bad "kill -9 of run: rc $rc, $(cat "$tmp/killrun.err")"
+    bad "kill -9 of run: $kills kills, rc $rc, $(cat "$tmp/killrun.err")"
   fi
   kill $xvfb 2>/dev/null
 else
