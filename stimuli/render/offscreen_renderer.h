@@ -4,8 +4,9 @@
 // as the NVIDIA driver's). Draws a textured face mesh with the paper's look: Blinn
 // shading under a directional light from above, an ambient term from the angle between
 // normal and view direction, the texture's alpha blending the mesh border into the
-// background, optional multisampling. Reads the image back as RGB.
-// Not implemented: shadows, eyes, a mouth interior (the paper had none either).
+// background, optional multisampling. Reads the image back as RGB. It draws whatever the
+// mesh holds (eyes and mouth interior are the model's parts); the soft shadows are the
+// ambient occlusion the skin albedo bakes into the texture, not computed here.
 
 #include <Eigen/Core>
 #include <cstdint>
