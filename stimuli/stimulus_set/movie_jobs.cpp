@@ -263,7 +263,7 @@ render::Camera RenderMovies(
     const MovieScene& scene, const std::vector<TakeJob>& takes, const fs::path& root, int workers,
     const std::function<void(size_t, const MovieResult&, const MovieResult&)>& done) {
   const int n_jobs = static_cast<int>(2 * takes.size());
-  if (n_jobs == 0) return scene.camera;
+  if (n_jobs == 0) return FrameFace(scene, scene.neutral, kFaceCoverage);  // nothing to fork
   workers = std::max(1, std::min(workers, n_jobs));
   SharedCounter next_job;
   int fds[2];

@@ -27,7 +27,7 @@ struct MovieScene {
   const model::RenderTopology* sub = nullptr;  // what is drawn of the scan mesh (V -> V')
   Eigen::Matrix2Xf uv;                         // 2 x V' UVs of the drawn mesh
   Texture texture;
-  render::Camera camera;     // model frame, mm; RenderMovies frames it
+  render::Camera camera;     // model frame, mm; what RenderMovies returns
   Eigen::Matrix3Xf neutral;  // 3 x V, mm, model frame: the scan's neutral, which is framed
   render::RendererOptions renderer;
   video::H264Options video;
@@ -56,10 +56,11 @@ struct MovieResult {
 // Renders movies <stem>_A.mp4 and <stem>_B.mp4 and their filmstrips for every take into
 // `root`, in `workers` forked processes; each first frames scene.neutral
 // (FrameFace(scene, neutral, kFaceCoverage), the same camera in every worker) and returns
-// it. `done(k, a, b)` is called in the calling process for take k, in take order, as soon
-// as both its movies are written. The first failure of any worker (InputError kept as
-// such) is rethrown once all have stopped; a worker that dies is a runtime_error. The
-// calling process should not have used EGL before: a fork copies no driver threads.
+// it (framed in this process when there are no takes). `done(k, a, b)` is called in the calling
+// process for take k, in take order, as soon as both its movies are written. The first failure of
+// any worker (InputError kept as such) is rethrown once all have stopped; a worker that dies is a
+// runtime_error. The calling process should not have used EGL before: a fork copies no driver
+// threads.
 render::Camera RenderMovies(
     const MovieScene& scene, const std::vector<TakeJob>& takes, const std::filesystem::path& root,
     int workers, const std::function<void(size_t, const MovieResult&, const MovieResult&)>& done);

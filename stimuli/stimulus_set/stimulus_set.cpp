@@ -255,7 +255,6 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
                      progress.Step(jobs[k].name);
                    });
   progress.Finish();
-  if (jobs.empty()) scene.camera = FrameFace(scene, scene.neutral, kFaceCoverage);
   sum.renderer = WriteContactSheet(scene, in.scan, root);  // the workers' camera
   manifest.renderer = sum.renderer;
   for (const auto& e : manifest.expressions)
