@@ -11,6 +11,7 @@ option(FACESTUDY_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FACESTUDY_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(FACESTUDY_WERROR "Treat warnings in project code as errors (CI)" OFF)
 option(FACESTUDY_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
+option(FACESTUDY_TSAN "Build with ThreadSanitizer" OFF)
 option(FACESTUDY_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
@@ -34,6 +35,10 @@ endif()
 if(FACESTUDY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(FACESTUDY_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 configure_file(common/facestudy/common/version.h.in

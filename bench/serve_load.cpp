@@ -60,7 +60,16 @@ void Participant(int port, int index, int think_ms, Totals& totals) {
     if (!token.empty()) h.emplace("Authorization", "Bearer " + token);
     return c.Post(path.c_str(), h, body.dump(), "application/json");
   };
+  // Refused for now (a rate limit, a busy store): waits as long as Retry-After says and
+  // tries again, as the page does.
   auto join = post("/api/join", {{"participant", "load" + std::to_string(index)}}, "");
+  for (int tries = 0; tries < 120 && join && (join->status == 429 || join->status == 503);
+       ++tries) {
+    const int wait_s = std::max(1, std::atoi(join->get_header_value("Retry-After").c_str()));
+    std::this_thread::sleep_for(std::chrono::milliseconds(
+        std::uniform_int_distribution<int>(500, 1000 * wait_s)(rng)));
+    join = post("/api/join", {{"participant", "load" + std::to_string(index)}}, "");
+  }
   if (!join || join->status != 200) {
     std::fprintf(
         stderr, "join %d: %s\n", index,

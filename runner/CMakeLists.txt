@@ -72,6 +72,7 @@ set_source_files_properties(${PROJECT_BINARY_DIR}/generated/page_assets.cpp PROP
 add_library(facestudy_web
   web/crypto.cpp
   web/rate_limiter.cpp
+  web/http_server.cpp
   web/request_schema.cpp
   web/web_study.cpp
   web/web_server.cpp
@@ -79,7 +80,7 @@ add_library(facestudy_web
 target_include_directories(facestudy_web PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_web
   PUBLIC facestudy_runner
-  PRIVATE facestudy_warnings facestudy_video PkgConfig::HTTPLIB OpenSSL::Crypto Threads::Threads
+  PRIVATE facestudy_warnings facestudy_video OpenSSL::Crypto Threads::Threads
           nlohmann_json::nlohmann_json)
 
 add_library(facestudy_cli

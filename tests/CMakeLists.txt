@@ -58,7 +58,8 @@ target_link_libraries(runner_tests PRIVATE facestudy_runner facestudy_warnings G
 target_compile_definitions(runner_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(runner_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
-add_executable(web_tests runner/web/web_study_test.cpp)
+add_executable(web_tests runner/web/web_study_test.cpp runner/web/rate_limiter_test.cpp
+  runner/web/http_server_test.cpp)
 target_link_libraries(web_tests PRIVATE facestudy_web facestudy_video facestudy_warnings GTest::gtest_main
   PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 gtest_discover_tests(web_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")

@@ -58,13 +58,29 @@ void AddServeCommand(CLI::App& app) {
                   "API requests per second from one participant's page")
       ->check(FiniteNumber() & CLI::Range(1.0, 1e6))
       ->capture_default_str();
-  cmd->add_option("--threads", a->o.threads, "Connections served at once")
-      ->check(CLI::Range(2, 1024))
+  cmd->add_option("--joins-per-address", a->o.joins_per_address,
+                  "Joins per second from one address (bursts of ten times as many)")
+      ->check(FiniteNumber() & CLI::Range(0.01, 1e6))
+      ->capture_default_str();
+  cmd->add_option("--threads", a->o.io_threads,
+                  "Threads serving connections (an idle connection holds none)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  cmd->add_option("--max-connections", a->o.max_connections, "Connections open at once")
+      ->check(CLI::Range(16, 1000000))
+      ->capture_default_str();
+  cmd->add_option("--max-connections-per-address", a->o.max_connections_per_address,
+                  "Connections open at once from one address")
+      ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   cmd->add_flag("--quiet", a->o.quiet, "No line per participant joining or finishing");
   cmd->add_flag("--behind-proxy", a->o.behind_proxy,
                 "Rate-limit by the X-Forwarded-For address a TLS reverse proxy sets (only "
                 "with --bind 127.0.0.1 behind that proxy)");
+  cmd->add_option("--trusted-proxy", a->o.trusted_proxies,
+                  "With --behind-proxy: the proxy's address, whose X-Forwarded-For is believed "
+                  "(repeatable; default 127.0.0.1 and ::1)")
+      ->take_all();
   cmd->callback([a] {
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
     CheckTimingPolicy(p);

@@ -1,10 +1,7 @@
 #include "runner/web/web_server.h"
 
-#include <arpa/inet.h>
-#include <httplib.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-
+#include <algorithm>
+#include <boost/asio/ip/address.hpp>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -14,6 +11,7 @@
 #include <vector>
 
 #include "facestudy/common/input_error.h"
+#include "runner/web/http_server.h"
 #include "runner/web/page_assets.h"
 #include "runner/web/rate_limiter.h"
 #include "runner/web/request_schema.h"
@@ -70,84 +68,104 @@ Movies LoadMovies(const protocol::Protocol& p) {
   return m;
 }
 
-void Fail(httplib::Response& res, int status, const std::string& line) {
-  res.status = status;
-  res.set_content(line + "\n", "text/plain; charset=utf-8");
-}
-
-// The address a rate limit counts: the peer's, or behind a proxy the last hop it names.
-std::string ClientAddress(const httplib::Request& req, bool behind_proxy) {
-  const std::string forwarded = behind_proxy ? req.get_header_value("X-Forwarded-For") : "";
-  if (forwarded.empty()) return req.remote_addr;
+// The address a rate limit counts: the peer's or, for a request that a trusted proxy
+// forwarded, the last hop of X-Forwarded-For (the address that proxy saw) when it is an
+// IP address.
+std::string ClientAddress(const HttpRequest& req, const ServeOptions& o) {
+  if (!o.behind_proxy ||
+      std::find(o.trusted_proxies.begin(), o.trusted_proxies.end(), req.peer) ==
+          o.trusted_proxies.end())
+    return req.peer;
+  const std::string forwarded = req.Header("x-forwarded-for");
   const size_t comma = forwarded.rfind(',');
   std::string last = comma == std::string::npos ? forwarded : forwarded.substr(comma + 1);
-  last.erase(0, last.find_first_not_of(' '));
-  return last.substr(0, 64);
+  last.erase(0, last.find_first_not_of(" \t"));
+  last.erase(last.find_last_not_of(" \t") + 1);
+  boost::system::error_code ec;
+  const auto ip = boost::asio::ip::make_address(last, ec);
+  return ec ? req.peer : ip.to_string();
 }
 
-std::string BearerToken(const httplib::Request& req) {
-  const std::string h = req.get_header_value("Authorization");
+std::string BearerToken(const HttpRequest& req) {
+  const std::string h = req.Header("authorization");
   return h.rfind("Bearer ", 0) == 0 ? h.substr(7) : std::string();
 }
 
-// Debian's cpp-httplib listens with a backlog of 5 connections: 200 participants
-// connecting at once would see refused or retried SYNs. Linux lets a listening socket's
-// backlog be raised by calling listen() again: find the socket bound to `port`.
-void RaiseBacklog(int port) {
-  for (const auto& entry : fs::directory_iterator("/proc/self/fd")) {
-    const int fd = std::atoi(entry.path().filename().c_str());
-    int listening = 0;
-    socklen_t n = sizeof listening;
-    sockaddr_storage addr{};
-    socklen_t len = sizeof addr;
-    if (getsockopt(fd, SOL_SOCKET, SO_ACCEPTCONN, &listening, &n) != 0 || !listening) continue;
-    if (getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) != 0) continue;
-    const int bound = addr.ss_family == AF_INET
-                          ? ntohs(reinterpret_cast<sockaddr_in*>(&addr)->sin_port)
-                          : ntohs(reinterpret_cast<sockaddr_in6*>(&addr)->sin6_port);
-    if (bound == port) ::listen(fd, SOMAXCONN);
-  }
+// "/movies/<n>.mp4" with n of 1 to 6 digits: n; else -1.
+long MovieIndex(std::string_view path) {
+  constexpr std::string_view prefix = "/movies/", suffix = ".mp4";
+  if (path.size() <= prefix.size() + suffix.size() || path.substr(0, prefix.size()) != prefix ||
+      path.substr(path.size() - suffix.size()) != suffix)
+    return -1;
+  const std::string_view digits =
+      path.substr(prefix.size(), path.size() - prefix.size() - suffix.size());
+  if (digits.empty() || digits.size() > 6 ||
+      !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return -1;
+  return std::stol(std::string(digits));
 }
 
-// An exact path as cpp-httplib's route pattern (a regular expression).
-std::string RegexOf(std::string_view path) {
-  std::string r;
-  for (const char c : path) {
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '/' && c != '_' && c != '-') r += '\\';
-    r += c;
+// "/api/<name>" for the four requests of WebStudy: name; else "".
+std::string ApiName(std::string_view path) {
+  for (const char* name : {"join", "session", "trial", "finish"})
+    if (path == std::string("/api/") + name) return name;
+  return {};
+}
+
+void CheckOptions(const ServeOptions& o) {
+  for (const std::string& proxy : o.trusted_proxies) {
+    boost::system::error_code ec;
+    boost::asio::ip::make_address(proxy, ec);
+    if (ec) throw InputError(proxy, 0, "ServeOptions::trusted_proxies: not an IP address");
   }
-  return r;
 }
 
 }  // namespace
 
 struct WebServer::Impl {
-  Impl(const protocol::Protocol& p, const fs::path& study, const ServeOptions& o)
+  Impl(const protocol::Protocol& p, const fs::path& study_dir, const ServeOptions& o)
       : options(o),
         movies(LoadMovies(p)),
-        study(p, study, movies.urls),
-        per_address(o.rate_per_address, 2 * o.rate_per_address),
-        per_token(o.rate_per_token, 2 * o.rate_per_token) {}
-  void Routes();
-  void Api(const std::string& name, const httplib::Request& req, httplib::Response& res);
+        study(p, study_dir, movies.urls),
+        per_address(o.rate_per_address, 2 * o.rate_per_address, 100000, o.clock),
+        per_token(o.rate_per_token, 2 * o.rate_per_token, 100000, o.clock),
+        joins_per_address(o.joins_per_address, 10 * o.joins_per_address, 100000, o.clock),
+        server(o.bind, o.port, Limits(o), Handlers(), o.io_threads, 2) {}
+  static HttpLimits Limits(const ServeOptions& o) {
+    HttpLimits l;
+    l.max_body_bytes = kMaxBodyBytes;
+    l.max_connections = o.max_connections;
+    l.max_connections_per_address = o.max_connections_per_address;
+    return l;
+  }
+  HttpHandlers Handlers();
+  HttpReply Handle(const HttpRequest& req);
+  HttpReply Api(const std::string& name, const HttpRequest& req);
+  HttpReply ApiReply(const std::string& name, const HttpRequest& req);
 
   ServeOptions options;
   Movies movies;
   WebStudy study;
-  RateLimiter per_address, per_token;
-  httplib::Server server;
-  int port = 0;
+  RateLimiter per_address, per_token, joins_per_address;
+  HttpServer server;  // last: its threads go before what they use
 };
 
-void WebServer::Impl::Api(const std::string& name, const httplib::Request& req,
-                          httplib::Response& res) {
-  res.set_header("Cache-Control", "no-store");
-  const std::string type = req.get_header_value("Content-Type");
-  if (type.rfind("application/json", 0) != 0)
-    return Fail(res, 415, "requests must be application/json");
+HttpReply WebServer::Impl::Api(const std::string& name, const HttpRequest& req) {
+  HttpReply reply = ApiReply(name, req);
+  reply.headers.emplace_back("Cache-Control", "no-store");
+  return reply;
+}
+
+// One API request: the reply, or the refusal. A store that fails (locked past its busy
+// timeout, full, an I/O error) is the server's trouble, not the participant's: 503 with
+// Retry-After, which the page retries, and the full message (with the database's path)
+// only in the server's log.
+HttpReply WebServer::Impl::ApiReply(const std::string& name, const HttpRequest& req) {
+  if (req.Header("content-type").rfind("application/json", 0) != 0)
+    return HttpReply::Text(415, "requests must be application/json");
   const std::string token = BearerToken(req);
   if (name != "join" && !per_token.Allow(token.substr(0, 200)))
-    return Fail(res, 429, "too many requests for this session: slow down");
+    return HttpReply::Text(429, "too many requests for this session: slow down");
   try {
     std::string reply;
     if (name == "join")
@@ -158,7 +176,6 @@ void WebServer::Impl::Api(const std::string& name, const httplib::Request& req,
       reply = study.Trial(token, req.body);
     else
       reply = study.Finish(token, req.body);
-    res.set_content(reply, "application/json");
     if (!options.quiet && (name == "join" || name == "finish")) {
       const std::string who =
           name == "join" ? nlohmann::json::parse(reply).at("participant").get<std::string>()
@@ -166,104 +183,88 @@ void WebServer::Impl::Api(const std::string& name, const httplib::Request& req,
       std::printf("serve: %s %s\n", who.c_str(), name == "join" ? "joined" : "finished");
       std::fflush(stdout);
     }
+    return HttpReply::Owned(200, std::move(reply), "application/json");
   } catch (const WebError& e) {
-    Fail(res, e.status, e.what());
-  } catch (const InputError& e) {  // the store refused it (a plan that does not match)
-    Fail(res, 409, e.what());
+    return HttpReply::Text(e.status, e.what());
+  } catch (const InputError& e) {
+    if (e.problem().rfind("sqlite:", 0) == 0) {
+      std::fprintf(stderr, "facestudy: serve: %s failed (will be retried): %s\n", name.c_str(),
+                   e.what());
+      HttpReply r = HttpReply::Text(503, "the study's database is busy: retry shortly");
+      r.headers.emplace_back("Retry-After", "1");
+      return r;
+    }
+    return HttpReply::Text(409, e.problem());  // the store refused it (a plan that does not match)
   }
 }
 
-void WebServer::Impl::Routes() {
-  server.set_payload_max_length(kMaxBodyBytes);
-  server.set_keep_alive_timeout(3);
-  server.set_keep_alive_max_count(1000);
-  server.set_read_timeout(5);
-  server.set_write_timeout(10);
-  server.set_tcp_nodelay(true);
-  const int threads = options.threads;
-  server.new_task_queue = [threads] {
-    return new httplib::ThreadPool(static_cast<size_t>(threads));
-  };
-  server.set_default_headers({{"Content-Security-Policy", kCsp},
-                              {"X-Content-Type-Options", "nosniff"},
-                              {"Referrer-Policy", "no-referrer"},
-                              {"X-Frame-Options", "DENY"},
-                              {"Cross-Origin-Opener-Policy", "same-origin"},
-                              {"Cross-Origin-Resource-Policy", "same-origin"}});
-  server.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-    if (!per_address.Allow(ClientAddress(req, options.behind_proxy))) {
-      res.set_header("Retry-After", "1");
-      Fail(res, 429, "too many requests from this address: slow down");
-      return httplib::Server::HandlerResponse::Handled;
+HttpHandlers WebServer::Impl::Handlers() {
+  HttpHandlers h;
+  h.handle = [this](const HttpRequest& req) { return Handle(req); };
+  h.is_slow = [](const HttpRequest& req) { return req.method == "POST"; };
+  h.default_headers = {{"Content-Security-Policy", kCsp},
+                       {"X-Content-Type-Options", "nosniff"},
+                       {"Referrer-Policy", "no-referrer"},
+                       {"X-Frame-Options", "DENY"},
+                       {"Cross-Origin-Opener-Policy", "same-origin"},
+                       {"Cross-Origin-Resource-Policy", "same-origin"}};
+  return h;
+}
+
+HttpReply WebServer::Impl::Handle(const HttpRequest& req) {
+  const std::string client = ClientAddress(req, options);
+  if (!per_address.Allow(client)) {
+    HttpReply r = HttpReply::Text(429, "too many requests from this address: slow down");
+    r.headers.emplace_back("Retry-After", "1");
+    return r;
+  }
+  if (req.method == "GET") {
+    for (const PageAsset& a : PageAssets())
+      if (req.path == a.url) {
+        HttpReply r;
+        r.body = a.body;
+        r.content_type = std::string(a.content_type);
+        r.headers.emplace_back("Cache-Control", "no-cache");
+        return r;
+      }
+    const long n = MovieIndex(req.path);
+    if (n >= 0 && static_cast<size_t>(n) < movies.bytes.size()) {
+      HttpReply r;
+      r.body = movies.bytes[static_cast<size_t>(n)];
+      r.content_type = "video/mp4";
+      r.ranges = true;
+      r.headers.emplace_back("Cache-Control", "private, max-age=3600");
+      return r;
     }
-    return httplib::Server::HandlerResponse::Unhandled;
-  });
-  server.set_error_handler([](const httplib::Request&, httplib::Response& res) {
-    if (res.body.empty()) {
-      const char* line = res.status == 404   ? "not found"
-                         : res.status == 413 ? "request body too large"
-                                             : "bad request";
-      Fail(res, res.status, line);
+  } else if (req.method == "POST") {
+    if (const std::string name = ApiName(req.path); !name.empty()) {
+      if (name == "join" && !joins_per_address.Allow(client)) {
+        HttpReply r = HttpReply::Text(429, "too many joins from this address: slow down");
+        r.headers.emplace_back("Retry-After", "2");
+        r.headers.emplace_back("Cache-Control", "no-store");
+        return r;
+      }
+      return Api(name, req);
     }
-  });
-  server.set_exception_handler(
-      [](const httplib::Request& req, httplib::Response& res, std::exception_ptr e) {
-        std::string what = "unknown";
-        try {
-          std::rethrow_exception(e);
-        } catch (const std::exception& x) {
-          what = x.what();
-        } catch (...) {
-        }
-        std::fprintf(stderr, "facestudy: serve: internal error on %s %s: %s\n", req.method.c_str(),
-                     req.path.c_str(), what.c_str());
-        Fail(res, 500, "internal error");
-      });
-  for (const PageAsset& a : PageAssets())
-    server.Get(RegexOf(a.url), [a](const httplib::Request&, httplib::Response& res) {
-      res.set_content(a.body.data(), a.body.size(), std::string(a.content_type).c_str());
-      res.set_header("Cache-Control", "no-cache");
-    });
-  server.Get(R"(/movies/(\d{1,6})\.mp4)",
-             [this](const httplib::Request& req, httplib::Response& res) {
-               const size_t n = std::stoul(req.matches[1]);
-               if (n >= movies.bytes.size()) return Fail(res, 404, "not found");
-               res.set_content(movies.bytes[n], "video/mp4");
-               res.set_header("Cache-Control", "private, max-age=3600");
-             });
-  server.Post(R"(/api/(join|session|trial|finish))",
-              [this](const httplib::Request& req, httplib::Response& res) {
-                Api(req.matches[1], req, res);
-              });
+  }
+  return HttpReply::Text(404, "not found");
 }
 
 WebServer::WebServer(const protocol::Protocol& p, const fs::path& study, const ServeOptions& o)
-    : impl_(std::make_unique<Impl>(p, study, o)) {
-  impl_->Routes();
-  if (o.port == 0) {
-    impl_->port = impl_->server.bind_to_any_port(o.bind);
-    if (impl_->port <= 0) throw InputError(o.bind, 0, "cannot listen on any port");
-  } else {
-    if (!impl_->server.bind_to_port(o.bind, o.port))
-      throw InputError(o.bind + ":" + std::to_string(o.port), 0,
-                       "cannot listen: the port is in use (or the address is not this machine's)");
-    impl_->port = o.port;
-  }
-  RaiseBacklog(impl_->port);
-}
+    : impl_((CheckOptions(o), std::make_unique<Impl>(p, study, o))) {}
 
 WebServer::~WebServer() = default;
 
 int WebServer::port() const {
-  return impl_->port;
+  return impl_->server.port();
 }
 
 void WebServer::Run() {
-  impl_->server.listen_after_bind();
+  impl_->server.Run();
 }
 
 void WebServer::Stop() {
-  impl_->server.stop();
+  impl_->server.Stop();
 }
 
 int WebServer::trials_recorded() const {

@@ -1,17 +1,21 @@
 #pragma once
-// The HTTP side of `facestudy serve` (cpp-httplib): the page, its own static files and
-// the study's movies, from memory, and the four JSON requests of WebStudy. Nothing else:
-// every other path is 404, whatever its encoding. Every reply carries a Content Security
-// Policy (same origin only), nosniff, no-referrer and DENY framing; API replies are not
-// cached. Bodies over 16 KiB are refused before they are read whole (413); POSTs must be
-// application/json (415). Rate limits: per client address (every request) and per
-// session token (API requests), token buckets, 429 when empty. No admin endpoint.
+// The HTTP side of `facestudy serve` (HttpServer: Boost.Beast): the page, its own static
+// files and the study's movies, from memory, and the four JSON requests of WebStudy.
+// Nothing else: every other path is 404, whatever its encoding. Every reply carries a
+// Content Security Policy (same origin only), nosniff, no-referrer and DENY framing; API
+// replies are not cached. Bodies over 16 KiB (413), chunked or without Content-Length
+// (411) are refused before they are read; POSTs must be application/json (415); a movie
+// is served whole or by one byte range (multi-range: 416). Rate limits: per client
+// address (every request, and joins apart), per session token (API requests), token
+// buckets, 429 when empty. A failing store is 503 with Retry-After. No admin endpoint.
 
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "runner/protocol/protocol.h"
+#include "runner/web/rate_limiter.h"
 
 namespace facestudy::web {
 
@@ -20,11 +24,17 @@ struct ServeOptions {
   int port = 8080;                // 0: any free port (tests)
   double rate_per_address = 100;  // requests per second, sustained (burst: twice)
   double rate_per_token = 20;     // API requests per second per participant
-  int threads = 64;               // connections served at once (keep-alive holds one)
+  double joins_per_address = 2;   // joins per second from one address (burst: ten times)
+  int io_threads = 2;             // threads serving connections (none is held by one)
+  int max_connections = 4000;     // open at once (capped by the descriptor limit)
+  int max_connections_per_address = 512;
   bool quiet = false;             // no line per joined / finished participant
   // Behind a reverse proxy every request comes from the proxy's address: rate-limit by
-  // the last address of X-Forwarded-For instead (which the proxy sets).
+  // the last address of X-Forwarded-For instead, but only on requests whose peer is one
+  // of `trusted_proxies` (from anyone else the header is ignored).
   bool behind_proxy = false;
+  std::vector<std::string> trusted_proxies = {"127.0.0.1", "::1"};
+  SteadyClock clock;  // the rate limiters' clock (tests); steady_clock::now when empty
 };
 
 class WebServer {

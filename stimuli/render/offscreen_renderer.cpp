@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <atomic>
 #include <mutex>
 #include <string>
 
@@ -40,6 +41,7 @@ GLuint Compile(GLenum type, const std::string& source) {
 // renderers of other threads, so only the last renderer alive terminates it.
 std::mutex g_display_mu;
 int g_renderers = 0;
+std::atomic<bool> g_egl_used{false};  // any renderer was ever made in this process
 void ReleaseDisplay(EGLDisplay d) {
   std::lock_guard<std::mutex> lock(g_display_mu);
   if (--g_renderers == 0) eglTerminate(d);
@@ -88,6 +90,7 @@ struct OffscreenRenderer::Impl {
 // then the first EGL device (NVIDIA), then the default display.
 void OffscreenRenderer::Impl::OpenDisplay() {
   Impl& m = *this;
+  g_egl_used = true;
   auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
       eglGetProcAddress("eglGetPlatformDisplayEXT"));
   auto query_devices =
@@ -237,6 +240,10 @@ void OffscreenRenderer::Impl::Release() {
   }
   ReleaseDisplay(m.display);
   m.display = EGL_NO_DISPLAY;
+}
+
+bool OffscreenRenderer::UsedInThisProcess() {
+  return g_egl_used;
 }
 
 OffscreenRenderer::OffscreenRenderer(const RendererOptions& options)

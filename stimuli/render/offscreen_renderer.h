@@ -36,6 +36,10 @@ class OffscreenRenderer {
   // display or no OpenGL 3.3 core context can be had.
   explicit OffscreenRenderer(const RendererOptions& options = {});
   ~OffscreenRenderer();
+  // True once any renderer was made in this process (EGL and its driver loaded). A
+  // process that forks workers must not have: fork() copies the driver's state and
+  // locks without the threads that own them.
+  static bool UsedInThisProcess();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 

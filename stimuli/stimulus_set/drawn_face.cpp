@@ -59,9 +59,8 @@ model::RenderTopology DrawnTopology(const model::TriangleMesh& mesh, EyeGeometry
 }
 
 render::Camera FrameFace(const MovieScene& scene, const Eigen::Matrix3Xf& neutral,
-                         double coverage) {
+                         double coverage, render::OffscreenRenderer& renderer) {
   render::Camera cam = StimulusCamera();
-  render::OffscreenRenderer renderer(scene.renderer);
   renderer.SetMesh(scene.sub->faces, scene.uv, scene.texture.rgba, scene.texture.width,
                    scene.texture.height);
   const Eigen::Matrix3Xf v = neutral * scene.sub->positions_t;

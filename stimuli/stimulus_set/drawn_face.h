@@ -32,6 +32,9 @@ model::RenderTopology DrawnTopology(const model::TriangleMesh& mesh, EyeGeometry
 // A camera (model frame, mm) on the axis of StimulusCamera() that shows `neutral` (3 x V,
 // mm) centred and covering `coverage` of the frame (within 2 %): three renders, each
 // moving the camera by the measured coverage and centroid of the face.
-render::Camera FrameFace(const MovieScene& scene, const Eigen::Matrix3Xf& neutral, double coverage);
+// Draws with `renderer` (whose mesh it sets to the scene's): one renderer, and one EGL
+// display, per process at a time.
+render::Camera FrameFace(const MovieScene& scene, const Eigen::Matrix3Xf& neutral, double coverage,
+                         render::OffscreenRenderer& renderer);
 
 }  // namespace facestudy::stimulus_set

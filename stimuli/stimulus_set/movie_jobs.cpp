@@ -169,7 +169,7 @@ void WriteRecord(int fd, const WorkerRecord& r) {
     if (own_core) setenv("LP_NUM_THREADS", "0", 0);
     MovieScene scene = shared;
     render::OffscreenRenderer renderer(scene.renderer);
-    scene.camera = FrameFace(scene, scene.neutral, kFaceCoverage);
+    scene.camera = FrameFace(scene, scene.neutral, kFaceCoverage, renderer);
     PutCamera(scene.camera, &r);
     renderer.SetMesh(scene.sub->faces, scene.uv, scene.texture.rgba, scene.texture.width,
                      scene.texture.height);
@@ -257,14 +257,32 @@ class WorkerRecords {
   WorkerRecord first_error_;
 };
 
+// fork() copies only the calling thread. A lock that another thread held, or the state of
+// an EGL driver and its rasterizer threads, would be copied half-made into every worker:
+// the workers must be forked from a process with one thread that never used EGL.
+void CheckForkable() {
+  if (render::OffscreenRenderer::UsedInThisProcess())
+    throw std::logic_error("RenderMovies: EGL was used in this process before the workers are "
+                           "forked (movie_jobs.h)");
+  int threads = 0;
+  for ([[maybe_unused]] const auto& task : fs::directory_iterator("/proc/self/task")) ++threads;
+  if (threads != 1)
+    throw std::logic_error("RenderMovies: " + std::to_string(threads) +
+                           " threads in this process before the workers are forked (need 1)");
+}
+
 }  // namespace
 
 render::Camera RenderMovies(
     const MovieScene& scene, const std::vector<TakeJob>& takes, const fs::path& root, int workers,
     const std::function<void(size_t, const MovieResult&, const MovieResult&)>& done) {
   const int n_jobs = static_cast<int>(2 * takes.size());
-  if (n_jobs == 0) return FrameFace(scene, scene.neutral, kFaceCoverage);  // nothing to fork
+  if (n_jobs == 0) {  // nothing to fork
+    render::OffscreenRenderer renderer(scene.renderer);
+    return FrameFace(scene, scene.neutral, kFaceCoverage, renderer);
+  }
   workers = std::max(1, std::min(workers, n_jobs));
+  CheckForkable();
   SharedCounter next_job;
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("pipe: " + std::string(strerror(errno)));

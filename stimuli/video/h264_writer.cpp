@@ -35,6 +35,7 @@ struct H264Mp4Writer::Impl {
   AVCodecContext* enc = nullptr;
   AVStream* stream = nullptr;
   AVFrame* frame = nullptr;
+  AVFrame* rgb_frame = nullptr;  // the caller's RGB, copied to rows that swscale may overread
   AVPacket* packet = nullptr;
   SwsContext* sws = nullptr;
   int64_t next_pts = 0;
@@ -54,6 +55,7 @@ struct H264Mp4Writer::Impl {
   ~Impl() {
     sws_freeContext(sws);
     av_frame_free(&frame);
+    av_frame_free(&rgb_frame);
     av_packet_free(&packet);
     avcodec_free_context(&enc);
     if (fmt) {
@@ -106,6 +108,10 @@ H264Mp4Writer::H264Mp4Writer(const std::filesystem::path& path, const H264Option
   m.frame = av_frame_alloc();
   m.frame->format = AV_PIX_FMT_YUV420P, m.frame->width = o.width, m.frame->height = o.height;
   Check(av_frame_get_buffer(m.frame, 0), "allocating a frame");
+  m.rgb_frame = av_frame_alloc();
+  m.rgb_frame->format = AV_PIX_FMT_RGB24, m.rgb_frame->width = o.width,
+  m.rgb_frame->height = o.height;
+  Check(av_frame_get_buffer(m.rgb_frame, 0), "allocating a frame");
   m.packet = av_packet_alloc();
   m.sws = sws_getContext(o.width, o.height, AV_PIX_FMT_RGB24, o.width, o.height, AV_PIX_FMT_YUV420P,
                          SWS_BICUBIC, nullptr, nullptr, nullptr);
@@ -121,9 +127,18 @@ int H264Mp4Writer::frames() const {
 void H264Mp4Writer::Add(const std::vector<uint8_t>& rgb) {
   Impl& m = *impl_;
   Check(av_frame_make_writable(m.frame), "making a frame writable");
-  const uint8_t* src[1] = {rgb.data()};
-  const int stride[1] = {m.options.width * 3};
-  sws_scale(m.sws, src, stride, 0, m.options.height, m.frame->data, m.frame->linesize);
+  const int row = m.options.width * 3;
+  if (rgb.size() != static_cast<size_t>(row) * m.options.height)
+    throw std::logic_error("H264Mp4Writer::Add: a frame of " + std::to_string(rgb.size()) +
+                           " bytes, not width x height x 3");
+  // swscale reads and writes whole SIMD vectors, past the end of a row and of the last
+  // one: it gets frames that libavutil allocated (aligned rows, padded ends) and arrays
+  // of four planes, as its interface requires, never the caller's unpadded vector.
+  Check(av_frame_make_writable(m.rgb_frame), "making a frame writable");
+  av_image_copy_plane(m.rgb_frame->data[0], m.rgb_frame->linesize[0], rgb.data(), row, row,
+                      m.options.height);
+  sws_scale(m.sws, m.rgb_frame->data, m.rgb_frame->linesize, 0, m.options.height, m.frame->data,
+            m.frame->linesize);
   m.frame->pts = m.next_pts++;
   Check(avcodec_send_frame(m.enc, m.frame), "encoding");
   m.Drain(false);

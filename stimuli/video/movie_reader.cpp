@@ -45,8 +45,9 @@ struct MovieReader::Impl {
     // takes that and is dropped.
     constexpr size_t kSlack = 256;
     rgb->resize(bytes + kSlack);
-    uint8_t* dst[1] = {rgb->data()};
-    const int stride[1] = {w * channels};
+    // Four planes, as swscale's interface reads (one used).
+    uint8_t* dst[4] = {rgb->data(), nullptr, nullptr, nullptr};
+    const int stride[4] = {w * channels, 0, 0, 0};
     if (!bottom_up) {
       sws_scale(sws, frame->data, frame->linesize, 0, frame->height, dst, stride);
     } else {

@@ -1,8 +1,11 @@
 #include "facestudy/common/atomic_output.h"
 
+#include <fcntl.h>
 #include <sys/statvfs.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <system_error>
 
 #include "facestudy/common/input_error.h"
@@ -16,6 +19,17 @@ fs::path TempSibling(const fs::path& path) {
   tmp += ".tmp-" + std::to_string(::getpid());
   return tmp;
 }
+
+// fsync of a written file; a failure is the disk's (EIO, ENOSPC on some file systems).
+void SyncToDisk(const fs::path& file) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  const bool ok = fd >= 0 && ::fsync(fd) == 0;
+  const int err = errno;
+  if (fd >= 0) ::close(fd);
+  if (!ok)
+    throw InputError(file.string(), 0, std::string("cannot be synced to disk: ") + strerror(err));
+}
+
 }  // namespace
 
 AtomicFile::AtomicFile(fs::path path) : path_(std::move(path)), tmp_(TempSibling(path_)) {
@@ -48,6 +62,7 @@ void AtomicFile::Commit() {
         path_.string(), 0,
         full ? "write failed: No space left on device" : "write failed (an I/O error, or a quota)");
   }
+  SyncToDisk(tmp_);  // the bytes are on the disk before the name points at them
   std::error_code ec;
   fs::rename(tmp_, path_, ec);
   if (ec) throw InputError(path_.string(), 0, "cannot rename into place: " + ec.message());

@@ -14,7 +14,6 @@
 #include "facestudy/common/input_error.h"
 #include "runner/schedule/schedule.h"
 #include "runner/web/crypto.h"
-#include "runner/web/rate_limiter.h"
 #include "runner/web/web_server.h"
 #include "runner/web/web_study.h"
 #include "stimuli/video/h264_writer.h"
@@ -35,14 +34,6 @@ TEST(Crypto, RandomHexIsFreshAndSameSecretComparesWhole) {
   EXPECT_TRUE(SameSecret("abc", "abc"));
   EXPECT_FALSE(SameSecret("abc", "abd"));
   EXPECT_FALSE(SameSecret("abc", "abcd"));
-}
-
-TEST(RateLimiter, AllowsTheBurstThenRefuses) {
-  RateLimiter r(1, 5);
-  int allowed = 0;
-  for (int i = 0; i < 20; ++i) allowed += r.Allow("a") ? 1 : 0;
-  EXPECT_EQ(allowed, 5);
-  EXPECT_TRUE(r.Allow("b"));  // another key has its own bucket
 }
 
 class WebStudyTest : public ::testing::Test {
@@ -235,7 +226,10 @@ TEST_F(WebStudyTest, ServerServesOnlyItsFilesWithSecurityHeaders) {
   ServeOptions o;
   o.port = 0;
   o.quiet = true;
+  // A clock that stands still: no bucket refills, however slowly the requests run on a
+  // busy machine, so the 429 comes exactly when the burst is spent.
   o.rate_per_address = 1000;
+  o.clock = [] { return std::chrono::steady_clock::time_point{}; };
   WebServer server(p_, dir_ / "study", o);
   std::thread t([&] { server.Run(); });
   httplib::Client c("127.0.0.1", server.port());
@@ -261,11 +255,22 @@ TEST_F(WebStudyTest, ServerServesOnlyItsFilesWithSecurityHeaders) {
   ASSERT_EQ(secret.size(), 64u);
   EXPECT_EQ(join->body.find(secret), std::string::npos);
   EXPECT_EQ(page->body.find(secret), std::string::npos);
-  // Rate limits: a burst of twice the rate, then 429.
-  int limited = 0;
-  for (int i = 0; i < 3000 && !limited; ++i)
-    if (auto r = c.Get("/"); r && r->status == 429) limited = i;
-  EXPECT_GT(limited, 0);
+  // Rate limits: a burst of twice the rate (2,000 requests, of which the ones above
+  // spent some), then 429 with Retry-After.
+  int allowed = 0;
+  std::string retry_after;
+  for (int i = 0; i < 2100; ++i) {
+    auto r = c.Get("/");
+    ASSERT_TRUE(r);
+    if (r->status == 429) {
+      retry_after = r->get_header_value("Retry-After");
+      break;
+    }
+    ++allowed;
+  }
+  EXPECT_GT(allowed, 1900);
+  EXPECT_LT(allowed, 2000);
+  EXPECT_EQ(retry_after, "1");
   server.Stop();
   t.join();
 }
