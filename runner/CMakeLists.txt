@@ -92,6 +92,7 @@ add_library(facestudy_cli
   cli/stimuli_command.cpp
   cli/study_commands.cpp
   cli/serve_command.cpp
+  cli/links_command.cpp
   cli/demo_command.cpp)
 target_include_directories(facestudy_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_cli

@@ -26,6 +26,7 @@ void AddPowerCommand(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddServeCommand(CLI::App& app);
+void AddLinksCommand(CLI::App& app);
 
 // Key presses of simulated participant `index` (seeded) for the presenter: simulate
 // --visual, run --simulated and the demo's visual session (study_commands.cpp).
@@ -36,6 +37,9 @@ present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::
 // CLI::Range lets through), and the limits of work a number may ask for.
 const CLI::Validator& FiniteNumber();
 inline constexpr int kMaxSimulatedParticipants = 10000;
+
+// The study folder, made if absent; InputError unless this process may write in it.
+void CheckWritableStudy(const std::string& study);
 
 // Prints a reader's warnings as `facestudy: warning: <file>: <warning>` on stderr.
 void PrintWarnings(const std::string& file, const std::vector<std::string>& warnings);

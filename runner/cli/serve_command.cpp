@@ -17,15 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The study folder, made if absent; refused unless this process may write in it.
-void CheckWritable(const fs::path& study) {
-  std::error_code ec;
-  fs::create_directories(study, ec);
-  if (!fs::is_directory(study)) throw InputError(study.string(), 0, "is not a folder");
-  if (::access(study.c_str(), W_OK | X_OK) != 0)
-    throw InputError(study.string(), 0, "is not writable: the study cannot be stored there");
-}
-
 void CheckTimingPolicy(const protocol::Protocol& p) {
   if (p.timing_policy == "vsync" && !p.online.allow_browser_timing)
     throw InputError(p.file.string(), 0,
@@ -35,6 +26,14 @@ void CheckTimingPolicy(const protocol::Protocol& p) {
 }
 
 }  // namespace
+
+void CheckWritableStudy(const std::string& study) {
+  std::error_code ec;
+  fs::create_directories(study, ec);
+  if (!fs::is_directory(study)) throw InputError(study, 0, "is not a folder");
+  if (::access(study.c_str(), W_OK | X_OK) != 0)
+    throw InputError(study, 0, "is not writable: the study cannot be stored there");
+}
 
 void AddServeCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -85,7 +84,7 @@ void AddServeCommand(CLI::App& app) {
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
     CheckTimingPolicy(p);
     protocol::ResolvePairs(p, a->stimuli);
-    CheckWritable(a->study);
+    CheckWritableStudy(a->study);
     // SIGINT and SIGTERM go to one watcher thread (every thread started from here on
     // inherits the mask), which stops the server: trials are committed before their
     // reply, so stopping loses nothing.

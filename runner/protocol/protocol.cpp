@@ -211,8 +211,13 @@ void ReadOnline(const toml::table& root, const std::string& file, Protocol& p) {
   const toml::table& t = Table(root, file, "online", false);
   OnlyKeys(t, file, "[online]",
            {"allow_browser_timing", "store_external_id", "completion_url", "completion_code",
-            "repeat_focus_lost", "card_calibration", "virtual_chinrest"});
+            "repeat_focus_lost", "card_calibration", "virtual_chinrest", "require_signed_links",
+            "prolific_study_id"});
   OnlineOptions& o = p.online;
+  o.require_signed_links = Get<bool>(t, file, "require_signed_links", false);
+  o.prolific_study_id = Get<std::string>(t, file, "prolific_study_id", "");
+  if (!o.prolific_study_id.empty())
+    CheckId(o.prolific_study_id, "Prolific study id", file, Line(*t.get("prolific_study_id")));
   o.allow_browser_timing = Get<bool>(t, file, "allow_browser_timing", false);
   o.store_external_id = Get<bool>(t, file, "store_external_id", false);
   o.completion_url = Get<std::string>(t, file, "completion_url", "");

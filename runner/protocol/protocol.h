@@ -35,6 +35,11 @@ struct OnlineOptions {
   bool repeat_focus_lost = false;  // a trial during which the page lost focus is repeated
   bool card_calibration = false;   // pixels per mm from a credit card (85.6 mm) on screen
   bool virtual_chinrest = false;   // viewing distance from the blind spot (needs the card)
+  // Only links that `facestudy links` signed (?participant=ID&sig=HMAC) may join; an id
+  // that someone guesses or types is refused. Prolific joins then need prolific_study_id.
+  bool require_signed_links = false;
+  // Set: a Prolific join (PROLIFIC_PID) must carry this STUDY_ID, or it is refused.
+  std::string prolific_study_id;
 };
 
 struct Protocol {

@@ -1,5 +1,8 @@
 // Opening the session store: the checks before anything is written, read-only and
 // immutable opening for readers, schema creation and migration for writers.
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -100,6 +103,9 @@ void StudyStore::OpenForWriting(const fs::path& dir) {
   std::error_code ec;
   if (fs::exists(path_, ec) && fs::file_size(path_, ec) > 0) CheckHeader(path_);
   fs::create_directories(dir, ec);
+  // A new database is its owner's alone (0600); SQLite gives its -wal and -shm the same.
+  if (const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600); fd >= 0)
+    ::close(fd);
   if (sqlite3_open(path_.c_str(), &db_) != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     throw InputError(path_, 0, "cannot be opened: " + msg);

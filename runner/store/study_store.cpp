@@ -211,6 +211,13 @@ void StudyStore::SetExternalId(const std::string& participant, const std::string
       .Step();
 }
 
+std::optional<bool> StudyStore::ResponseLeft(const std::string& participant, int trial) const {
+  Statement q(db_, "SELECT response_left FROM responses WHERE participant = ? AND trial = ?");
+  q.Bind(1, participant).Bind(2, static_cast<long long>(trial));
+  if (!q.Step()) return std::nullopt;
+  return q.Int(0) != 0;
+}
+
 int StudyStore::RepeatCount(const std::string& participant, int trial) const {
   Statement o(db_,
               "SELECT COALESCE(repeat_of, trial) FROM planned_trials WHERE participant = ? AND "

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,8 @@ class StudyStore {
   void RecordTrial(long long session, const TrialRecord& t, bool repeat = false);
   // How many times the trial's original has been repeated so far (0 for none).
   int RepeatCount(const std::string& participant, int trial) const;
+  // The stored answer of an answered trial: true for the left movie; none when unanswered.
+  std::optional<bool> ResponseLeft(const std::string& participant, int trial) const;
   // The participant a session row belongs to ("" when there is no such session).
   std::string SessionParticipant(long long session) const;
   // Keeps the raw external id (a Prolific PID, say) of a pseudonymous participant.

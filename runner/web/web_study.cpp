@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -155,9 +156,39 @@ std::string WebStudy::PlanJson(const std::vector<schedule::PlannedTrial>& trials
   return plan.dump();
 }
 
+std::string SignLink(const std::string& secret, const std::string& external_id) {
+  return HmacSha256Hex(secret, "link:" + external_id).substr(0, 24);
+}
+
+std::string WebStudy::LinkSignature(const std::string& external_id) const {
+  return SignLink(secret_, external_id);
+}
+
+// Whether this join may come in by the link it came by: a Prolific join names the
+// protocol's Prolific study; with require_signed_links, a participant link carries the
+// signature `facestudy links` wrote, and a Prolific join needs the study id checked.
+void WebStudy::CheckLink(const nlohmann::json& j, bool prolific, const std::string& external) const {
+  const protocol::OnlineOptions& o = p_.online;
+  if (prolific) {
+    if (o.prolific_study_id.empty()) {
+      if (o.require_signed_links)
+        throw WebError(403, "this study takes only signed links, not Prolific ids");
+      return;
+    }
+    if (!HasField(j, "STUDY_ID") || TextField(j, "STUDY_ID", kMaxIdLength) != o.prolific_study_id)
+      throw WebError(403, "this link is for another Prolific study (STUDY_ID)");
+    return;
+  }
+  if (!o.require_signed_links) return;
+  if (!HasField(j, "sig") || !SameSecret(TextField(j, "sig", 64), LinkSignature(external)))
+    throw WebError(403, "this link is not one the study gave out: use the link you were given");
+}
+
 std::string WebStudy::Join(const std::string& body) {
-  const json j = ParseBody(body, {"participant", "PROLIFIC_PID", "STUDY_ID", "SESSION_ID"});
-  const char* key = HasField(j, "PROLIFIC_PID") ? "PROLIFIC_PID" : "participant";
+  const json j =
+      ParseBody(body, {"participant", "PROLIFIC_PID", "STUDY_ID", "SESSION_ID", "sig"});
+  const bool prolific = HasField(j, "PROLIFIC_PID");
+  const char* key = prolific ? "PROLIFIC_PID" : "participant";
   if (!HasField(j, key)) throw WebError(400, "no participant id (participant or PROLIFIC_PID)");
   const std::string external = TextField(j, key, kMaxIdLength);
   if (!IsValidId(external))
@@ -165,6 +196,7 @@ std::string WebStudy::Join(const std::string& body) {
   for (const char* k : {"STUDY_ID", "SESSION_ID"})
     if (HasField(j, k) && !IsValidId(TextField(j, k, kMaxIdLength)))
       throw WebError(400, std::string(k) + " must be 1 to 64 letters and digits");
+  CheckLink(j, prolific, external);
   const std::string id = Pseudonym(external);
   std::lock_guard<std::mutex> lock(mutex_);
   if (store_.IsFinished(id)) throw WebError(409, "this participant has already finished the study");
@@ -233,6 +265,17 @@ std::string WebStudy::Trial(const std::string& token, const std::string& body) {
     throw WebError(409, "trial " + std::to_string(t.trial) + " is planned as " +
                             planned.expression + (planned.a_left ? " (A left)" : " (A right)"));
   bool duplicate = t.trial < next, repeat = false;
+  if (duplicate) {  // a retry: acknowledged again only if it gives the same answer
+    const std::optional<bool> stored = store_.ResponseLeft(id, t.trial);
+    if (stored && *stored != t.response_left) {
+      std::fprintf(stderr,
+                   "facestudy: serve: %s sent a different answer to trial %d, which was already "
+                   "answered: refused (409), the stored answer kept\n",
+                   id.c_str(), t.trial);
+      throw WebError(409, "trial " + std::to_string(t.trial) +
+                              " was already answered differently: the first answer stands");
+    }
+  }
   if (!duplicate) {
     if (t.trial != next)
       throw WebError(409, "trial " + std::to_string(t.trial) + " is not the next one (" +

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <nlohmann/json_fwd.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -39,7 +40,7 @@ class WebStudy {
   WebStudy(const protocol::Protocol& p, const std::filesystem::path& study,
            const std::map<std::string, std::string>& movie_urls);
 
-  // POST /api/join {participant | PROLIFIC_PID, STUDY_ID, SESSION_ID}: plans the
+  // POST /api/join {participant [, sig] | PROLIFIC_PID, STUDY_ID, SESSION_ID}: plans the
   // participant's schedule (once) and returns {token, participant, protocol, plan, next}.
   // A finished participant gets 409.
   std::string Join(const std::string& body);
@@ -58,9 +59,13 @@ class WebStudy {
   std::string Participant(const std::string& token) const;
   std::string Pseudonym(const std::string& external_id) const;
   std::string TokenFor(const std::string& pseudonym) const;
+  // The signature of a participant link (?participant=ID&sig=...): 24 hex digits of
+  // HMAC-SHA-256(secret, "link:" + ID). What `facestudy links` writes.
+  std::string LinkSignature(const std::string& external_id) const;
   int trials_recorded() const { return trials_recorded_; }
 
  private:
+  void CheckLink(const nlohmann::json& join, bool prolific, const std::string& external) const;
   std::string PlanJson(const std::vector<schedule::PlannedTrial>& trials) const;
   std::string CompletionCode(const std::string& participant) const;
   protocol::Protocol p_;
@@ -74,5 +79,8 @@ class WebStudy {
 // Reads <study>/web_secret, or makes it (32 random bytes as hex, mode 0600, written to a
 // temporary name and renamed). Throws InputError for a file that is not 64 hex digits.
 std::string StudySecret(const std::filesystem::path& study);
+
+// The signature of a participant link under `secret` (see WebStudy::LinkSignature).
+std::string SignLink(const std::string& secret, const std::string& external_id);
 
 }  // namespace facestudy::web

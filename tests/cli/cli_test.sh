@@ -29,6 +29,22 @@ expect_bad_input() {
 for c in actors convert inspect solve stimuli simulate export analyze power demo; do "$fs" $c --help >/dev/null && ok "$c --help" || bad "$c --help"; done
 "$fs" frobnicate >/dev/null 2>&1; [ $? -eq 2 ] && ok "unknown command exits 2" || bad "unknown command"
 
+# --- signed participant links (serve's require_signed_links)
+protocols=$(cd "$tools/../../protocols" && pwd)
+if "$fs" links --protocol "$protocols/quick.toml" --study "$tmp/links" --count 5 \
+    --base-url "https://lab.example/study" >"$tmp/links.txt" 2>"$tmp/links.err"; then
+  csv="$tmp/links/links.csv"
+  [ "$(wc -l <"$csv")" -eq 6 ] && [ "$(cut -d, -f1 "$csv" | sort -u | wc -l)" -eq 6 ] &&
+    [ "$(grep -c '^p[0-9a-f]\{12\},https://lab.example/study?participant=p[0-9a-f]\{12\}&sig=[0-9a-f]\{24\}$' "$csv")" -eq 5 ] &&
+    [ "$(stat -c %a "$tmp/links/web_secret")" = 600 ] && grep -q "require_signed_links is not set" "$tmp/links.err" &&
+    ok "links: 5 distinct signed links, the secret 0600, a warning for a protocol that does not require them" ||
+    bad "links output: $(head -3 "$csv") $(cat "$tmp/links.err")"
+else
+  bad "links: $(cat "$tmp/links.err")"
+fi
+expect_bad_input "links: a base URL that is not http(s)" "$tmp/links2" "must start with https://" -- \
+  "$fs" links --protocol "$protocols/quick.toml" --study "$tmp/links2" --count 2 --base-url ftp://x
+
 # --- the built-in data set, read by the independent reader
 if "$fs" actors --out "$tmp/actors" --quiet >"$tmp/actors.txt"; then
   ok "actors: $(head -2 "$tmp/actors.txt" | tr '\n' ' ')"

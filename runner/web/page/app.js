@@ -53,6 +53,7 @@ function joinBody() {
     for (const k of ['PROLIFIC_PID', 'STUDY_ID', 'SESSION_ID']) if (q.get(k)) body[k] = q.get(k);
   } else if (q.get('participant')) {
     body.participant = q.get('participant');
+    if (q.get('sig')) body.sig = q.get('sig');  // a signed link (facestudy links)
   }
   return body;
 }

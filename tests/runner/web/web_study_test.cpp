@@ -110,6 +110,30 @@ TEST_F(WebStudyTest, JoinGivesThePseudonymsScheduleAndAStableToken) {
             fs::perms::none);
 }
 
+TEST_F(WebStudyTest, SignedLinksAloneJoinWhenTheProtocolRequiresThem) {
+  p_.online.require_signed_links = true;
+  WebStudy w(p_, dir_ / "study", urls_);
+  std::string secret;
+  std::ifstream(dir_ / "study" / "web_secret") >> secret;
+  const std::string sig = SignLink(secret, "p0a1b2c3d4e5");
+  EXPECT_EQ(sig, w.LinkSignature("p0a1b2c3d4e5"));
+  EXPECT_EQ(sig.size(), 24u);
+  EXPECT_EQ(Status([&] { w.Join(R"({"participant":"p0a1b2c3d4e5","sig":")" + sig + "\"}"); }), 200);
+  EXPECT_EQ(Status([&] { w.Join(R"({"participant":"p0a1b2c3d4e5"})"); }), 403);  // unsigned
+  EXPECT_EQ(Status([&] { w.Join(R"({"participant":"p0a1b2c3d4e6","sig":")" + sig + "\"}"); }),
+            403);  // another id's signature
+  EXPECT_EQ(Status([&] { w.Join(R"({"PROLIFIC_PID":"X1","STUDY_ID":"S1"})"); }), 403);
+}
+
+TEST_F(WebStudyTest, ProlificJoinsMustNameTheProtocolsStudy) {
+  p_.online.prolific_study_id = "S1";
+  WebStudy w(p_, dir_ / "study", urls_);
+  EXPECT_EQ(Status([&] { w.Join(R"({"PROLIFIC_PID":"X1","STUDY_ID":"S1"})"); }), 200);
+  EXPECT_EQ(Status([&] { w.Join(R"({"PROLIFIC_PID":"X1","STUDY_ID":"S2"})"); }), 403);
+  EXPECT_EQ(Status([&] { w.Join(R"({"PROLIFIC_PID":"X1"})"); }), 403);
+  EXPECT_EQ(Status([&] { w.Join(R"({"participant":"X1"})"); }), 200);  // links not required
+}
+
 TEST_F(WebStudyTest, MalformedRequestsAre4xxWithOneLine) {
   WebStudy w(p_, dir_ / "study", urls_);
   EXPECT_EQ(Status([&] { w.Join("not json"); }), 400);
@@ -153,6 +177,10 @@ TEST_F(WebStudyTest, TrialsAreIdempotentInOrderAndScopedToTheirToken) {
   EXPECT_EQ(r["next"], 2);
   r = json::parse(w.Trial(a["token"], Answer(sa, plan[0])));  // a retry
   EXPECT_TRUE(r["duplicate"]);
+  EXPECT_EQ(w.trials_recorded(), 1);
+  json other = json::parse(Answer(sa, plan[0]));  // a retry with the other answer
+  other["response"] = "right";
+  EXPECT_EQ(Status([&] { w.Trial(a["token"], other.dump()); }), 409);
   EXPECT_EQ(w.trials_recorded(), 1);
   EXPECT_EQ(Status([&] { w.Trial(b["token"], Answer(sa, b["plan"][0])); }), 403);  // A's session
   json wrong = json::parse(Answer(sa, plan[1]));
