@@ -20,8 +20,9 @@ trap 'kill $pid 2>/dev/null || true; rm -rf "$tmp"' EXIT
 echo "machine: $(nproc) cores, $(uname -r); server: $("$fs" --version)"
 for think in 0 1500; do
   port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])')
+  # One address for all: the limits per address are lifted (serve_attack.sh keeps them).
   "$fs" serve --protocol "$here/protocols/quick.toml" --stimuli "$stimuli" --study "$tmp/study$think" \
-    --port "$port" --rate-per-address 100000 --joins-per-address 100000 --quiet >"$tmp/serve$think.log" 2>&1 &
+    --port "$port" --rate-per-address 100000 --joins-per-address 100000 --max-connections-per-address 100000 --quiet >"$tmp/serve$think.log" 2>&1 &
   pid=$!
   for _ in $(seq 50); do grep -q serving "$tmp/serve$think.log" && break; sleep 0.1; done
   "$load" "$port" "$tmp/study$think" --participants "$n" --think-ms "$think" --server-pid "$pid" || status=1

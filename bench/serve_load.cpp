@@ -1,6 +1,7 @@
 // A load generator for `facestudy serve`: N participants at once, each a thread with its
 // own keep-alive connection, joining, starting a session and posting every trial of its
 // plan in order (with a retry of one trial in ten, which must come back as a duplicate).
+// Joins refused for now (429, 503) wait for Retry-After and try again, as the page does.
 // Prints the latency of the trial POSTs (median, p90, p99, max, ms), the server's CPU time
 // per trial (from /proc/<pid>/stat, when its pid is given) and then checks the study's
 // database: every acknowledged trial stored once, nothing lost, nothing twice.
@@ -46,6 +47,7 @@ double CpuSeconds(int pid) {  // utime + stime of a process, s
 struct Totals {
   std::mutex mutex;
   std::vector<double> latency_ms;
+  std::vector<std::string> participants;  // the pseudonyms the server gave ours
   std::atomic<int> acked{0}, duplicates_ok{0}, errors{0};
 };
 
@@ -78,6 +80,10 @@ void Participant(int port, int index, int think_ms, Totals& totals) {
   }
   const json j = json::parse(join->body);
   const std::string token = j["token"];
+  {
+    std::lock_guard<std::mutex> lock(totals.mutex);
+    totals.participants.push_back(j["participant"]);
+  }
   auto ses = post("/api/session", {{"refresh_hz", 60.0}, {"client", {{"userAgent", "serve_load"}}}},
                   token);
   if (!ses || ses->status != 200) return void(++totals.errors);
@@ -176,15 +182,18 @@ int main(int argc, char** argv) {
   std::printf("trial POST latency, ms: median %.2f, p90 %.2f, p99 %.2f, max %.2f\n", q(0.5), q(0.9),
               q(0.99), l.empty() ? 0.0 : l.back());
   if (pid)
-    std::printf("server CPU: %.3f ms per trial (all requests included)\n",
+    std::printf("server CPU: %.3f ms per trial (all requests included, any attack too)\n",
                 1e3 * cpu / std::max(1, totals.acked.load()));
   sqlite3* db = nullptr;
   sqlite3_open_v2((study + "/study.sqlite").c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
-  const long long stored = Count(
-      db, "SELECT COUNT(*) FROM responses WHERE participant IN (SELECT id FROM participants)");
-  const long long planned = Count(db, "SELECT COUNT(*) FROM planned_trials");
-  const long long distinct =
-      Count(db, "SELECT COUNT(*) FROM (SELECT DISTINCT participant, trial FROM responses)");
+  // Only our participants: other clients (serve_attack.py's join floods) may share the study.
+  long long stored = 0, planned = 0, distinct = 0;
+  for (const std::string& id : totals.participants) {
+    const std::string who = " WHERE participant = '" + id + "'";  // letters and digits
+    stored += Count(db, ("SELECT COUNT(*) FROM responses" + who).c_str());
+    planned += Count(db, ("SELECT COUNT(*) FROM planned_trials" + who).c_str());
+    distinct += Count(db, ("SELECT COUNT(DISTINCT trial) FROM responses" + who).c_str());
+  }
   sqlite3_close(db);
   const bool ok =
       stored == totals.acked && distinct == stored && planned == stored && totals.errors == 0;

@@ -284,9 +284,12 @@ void Connection::Write(HttpReply reply) {
 }  // namespace
 
 bool HttpServer::Impl::Admit(const std::string& peer) {
+  const bool capped = std::find(limits.uncapped_peers.begin(), limits.uncapped_peers.end(),
+                                peer) == limits.uncapped_peers.end();
   std::lock_guard<std::mutex> lock(peers_mutex);
   int& mine = per_peer[peer];
-  if (connections >= limits.max_connections || mine >= limits.max_connections_per_address) {
+  if (connections >= limits.max_connections ||
+      (capped && mine >= limits.max_connections_per_address)) {
     if (mine == 0) per_peer.erase(peer);
     return false;
   }

@@ -62,6 +62,9 @@ struct HttpLimits {
   int max_connections = 4000;
   int max_connections_per_address = 512;
   int max_pending_slow = 1024;
+  // Peers whose connections max_connections_per_address does not count (a reverse proxy,
+  // through which every participant comes).
+  std::vector<std::string> uncapped_peers;
 };
 
 // Fast handlers run on the I/O threads and must not block (memory only); slow ones (the

@@ -136,6 +136,7 @@ struct WebServer::Impl {
     l.max_body_bytes = kMaxBodyBytes;
     l.max_connections = o.max_connections;
     l.max_connections_per_address = o.max_connections_per_address;
+    if (o.behind_proxy) l.uncapped_peers = o.trusted_proxies;
     return l;
   }
   HttpHandlers Handlers();
