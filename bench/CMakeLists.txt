@@ -23,3 +23,7 @@ target_include_directories(pacing_bench PRIVATE ${PROJECT_SOURCE_DIR})
 add_executable(serve_load serve_load.cpp)
 target_link_libraries(serve_load PRIVATE facestudy_warnings PkgConfig::HTTPLIB SQLite::SQLite3
                       nlohmann_json::nlohmann_json Threads::Threads)
+
+# Two stimulus sets compared frame by frame (scripts/gpu_check.sh: GPU against llvmpipe).
+add_executable(movie_compare movie_compare.cpp)
+target_link_libraries(movie_compare PRIVATE facestudy_video facestudy_warnings)

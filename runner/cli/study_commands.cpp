@@ -203,7 +203,7 @@ void AddRunCommand(CLI::App& app) {
   struct Args {
     std::string protocol, stimuli, study, participant;
     std::string timing_policy;
-    bool resume = false, strict = false, again = false, visual_simulated = false, realtime = false;
+    bool resume = false, strict = false, again = false, visual_simulated = false, realtime = false, photodiode = false;
     int monitor = 0;
     uint64_t seed = 1;
   };
@@ -232,9 +232,13 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--seed", a->seed, "Seed of the simulated participant")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_flag("--photodiode", a->photodiode,
+                "A patch in the top-left corner, white on even and black on odd movie frames of "
+                "the left clip, for a photodiode (docs/timing.md); as [display] photodiode");
   cmd->callback([a] {
     CheckId(a->participant, "participant id", "--participant");
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
+    if (a->photodiode) p.photodiode = true;
     protocol::ResolvePairs(p, a->stimuli);
     OpenedStudy opened(a->study);
     store::StudyStore& s = opened.store();

@@ -15,6 +15,7 @@ namespace facestudy::present {
 using Clock = std::chrono::steady_clock;
 
 inline constexpr int kTextWidth = 960, kTextHeight = 640;  // the text screen, pixels
+inline constexpr int kPhotodiodePx = 48;  // the photodiode patch's side, framebuffer pixels
 
 struct SwapTime {
   Clock::time_point time;
@@ -35,6 +36,9 @@ class Display {
   // Draws the pair (texture set `set`) or the text. Without `clear`, only the clips are
   // drawn over what the back buffer holds.
   virtual void Draw(bool pair, bool clear, int set) = 0;
+  // Over what was drawn: the photodiode patch (kPhotodiodePx square, top-left corner),
+  // white or black. A display without one ignores it.
+  virtual void DrawPhotodiode(bool /*white*/) {}
   // Waits until the drawing issued so far is done.
   virtual void Finish() = 0;
   // Swaps and waits for the swap to complete.

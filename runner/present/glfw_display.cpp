@@ -288,6 +288,16 @@ void GlfwDisplay::Draw(bool pair, bool clear, int set) {
   glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
 }
 
+void GlfwDisplay::DrawPhotodiode(bool white) {
+  const int side = std::min({kPhotodiodePx, fb_w_, fb_h_});
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(0, fb_h_ - side, side, side);  // framebuffer rows run bottom-up
+  const float v = white ? 1.0f : 0.0f;
+  glClearColor(v, v, v, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+}
+
 void GlfwDisplay::Finish() {
   glFinish();
 }

@@ -33,6 +33,7 @@ class GlfwDisplay final : public Display {
   void UploadText(const std::vector<uint8_t>& bgra) override;
   void SetClipBackground(const std::vector<uint8_t>& bgra) override;
   void Draw(bool pair, bool clear, int set) override;
+  void DrawPhotodiode(bool white) override;
   void Finish() override;
   SwapTime Swap() override;
   void Poll() override;

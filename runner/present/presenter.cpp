@@ -204,6 +204,7 @@ bool RunTrials(Session& s) {
   TrialPlayback pb;
   pb.refreshes_per_movie_frame = s.p.refreshes_per_movie_frame();
   pb.kept_back_buffer = s.timing.kept;
+  pb.photodiode = s.p.photodiode;
   pb.response_keys = {s.p.key_left, s.p.key_right};
   for (int t = first; t <= count(); ++t) {
     const schedule::PlannedTrial tr = s.plan[static_cast<size_t>(t - 1)];  // a copy

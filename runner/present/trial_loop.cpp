@@ -51,7 +51,11 @@ TrialRun PlayTrial(Display& display, Pacer& pacer, FrameSource& left, FrameSourc
     else if (phase == 0)
       shown_set = 1 - shown_set;
     if (fpm > 1 && phase == 1) upload(1 - shown_set);
-    if (phase == 0 || !kept) display.Draw(true, run.refreshes == 0 || !kept, shown_set);
+    if (phase == 0 || !kept) {
+      display.Draw(true, run.refreshes == 0 || !kept, shown_set);
+      // The movie frame on screen is the k-th new one: k = refreshes / R.
+      if (pb.photodiode) display.DrawPhotodiode((run.refreshes / fpm) % 2 == 0);
+    }
     display.Finish();
     const double draw_s = Seconds(Clock::now() - work_start);
     const SwapTime when = pacer.Swap();

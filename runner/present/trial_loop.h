@@ -30,6 +30,7 @@ struct TrialPlayback {
   std::vector<std::string> response_keys;  // key names that answer (left, right)
   std::string auto_key;                    // simulated participant: key to press,
   double auto_delay_s = 0;                 //   this long after the first frame
+  bool photodiode = false;                 // draw the patch: white on even movie frames
 };
 
 struct TrialRun {

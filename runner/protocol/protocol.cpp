@@ -126,8 +126,9 @@ void ReadDisplay(const toml::table& root, const std::string& file, Protocol& p) 
   const toml::table& display = Table(root, file, "display", false);
   OnlyKeys(display, file, "[display]",
            {"refresh_hz", "movie_fps", "fullscreen", "background", "pair_width_deg",
-            "viewing_distance_cm", "monitor_width_mm"});
+            "viewing_distance_cm", "monitor_width_mm", "photodiode"});
   p.refresh_hz = Get<int>(display, file, "refresh_hz", 60);
+  p.photodiode = Get<bool>(display, file, "photodiode", false);
   p.movie_fps = Get<int>(display, file, "movie_fps", 30);
   p.fullscreen = Get<bool>(display, file, "fullscreen", false);
   p.pair_width_deg = Get<double>(display, file, "pair_width_deg", 0.0);

@@ -54,6 +54,9 @@ struct Protocol {
   std::string key_left = "LEFT", key_right = "RIGHT";
   int refresh_hz = 60, movie_fps = 30;
   bool fullscreen = false;
+  // A photodiode patch (kPhotodiodePx square, the window's top-left corner): white while
+  // the left clip shows an even movie frame, black on odd ones (docs/timing.md).
+  bool photodiode = false;
   double background[3] = {0.42, 0.42, 0.45};
   // Size of the pair (both clips) in degrees of visual angle at the viewing distance;
   // 0: fitted to the window. The monitor's width in mm comes from the display (EDID, via

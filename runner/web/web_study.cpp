@@ -39,6 +39,7 @@ json ProtocolJson(const protocol::Protocol& p) {
           {"movie_fps", p.movie_fps},
           {"background", {p.background[0], p.background[1], p.background[2]}},
           {"fullscreen", p.fullscreen},
+          {"photodiode", p.photodiode},
           {"pair_width_deg", p.pair_width_deg},
           {"viewing_distance_cm", p.viewing_distance_cm},
           {"instructions_start", p.instructions_start},

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <atomic>
+#include <cstdlib>
 #include <mutex>
 #include <string>
 
@@ -104,18 +105,26 @@ void OffscreenRenderer::Impl::OpenDisplay() {
     ++g_renderers;
     return true;
   };
+  // FACESTUDY_EGL_PLATFORM: "device" tries only the EGL devices (a GPU's driver),
+  // "surfaceless" only Mesa's surfaceless platform; unset or "auto": Mesa's first, then
+  // the devices, then the default display (scripts/gpu_check.sh picks each in turn).
+  const char* forced = std::getenv("FACESTUDY_EGL_PLATFORM");
+  const std::string platform = forced && *forced ? forced : "auto";
+  if (platform != "auto" && platform != "device" && platform != "surfaceless")
+    throw InputError("FACESTUDY_EGL_PLATFORM", 0,
+                     "is '" + platform + "': use auto, device or surfaceless");
   bool ok = false;
-  if (get_platform_display)
+  if (get_platform_display && platform != "device")
     ok = try_display(
         get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr));
-  if (!ok && get_platform_display && query_devices) {
+  if (!ok && get_platform_display && query_devices && platform != "surfaceless") {
     EGLDeviceEXT devices[8];
     EGLint n = 0;
     if (query_devices(8, devices, &n))
       for (EGLint i = 0; i < n && !ok; ++i)
         ok = try_display(get_platform_display(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr));
   }
-  if (!ok) ok = try_display(eglGetDisplay(EGL_DEFAULT_DISPLAY));
+  if (!ok && platform == "auto") ok = try_display(eglGetDisplay(EGL_DEFAULT_DISPLAY));
   display_lock.unlock();
   if (!ok)
     throw InputError("EGL", 0,

@@ -351,6 +351,7 @@ movie_fps = 30
 pair_width_deg = 17.0       # 239 mm at 80 cm: 765 px on a 1280 px, 400 mm wide monitor
 viewing_distance_cm = 80.0
 monitor_width_mm = 400.0
+photodiode = true           # the patch in the top-left corner (docs/timing.md)
 
 [instructions]
 start = "Which face moves more naturally? Press any key."
@@ -384,7 +385,9 @@ TOML
         sleep 0.2
         eval "$(DISPLAY=$disp xdotool getwindowgeometry --shell "$wid")"  # X Y WIDTH HEIGHT
         grab_size="${WIDTH}x${HEIGHT}"
-        ffmpeg -loglevel error -f x11grab -framerate 30 -video_size "$grab_size" -i "$disp+$X,$Y" \
+        # 45 grabs a second: not a multiple of the 30 fps movie, so the patch's two states
+        # both come up.
+        ffmpeg -loglevel error -f x11grab -framerate 45 -video_size "$grab_size" -i "$disp+$X,$Y" \
           -frames:v 8 -pix_fmt gray -f rawvideo "$tmp/grab.raw" 2>"$tmp/grab.err" || true
       fi
     done
@@ -420,7 +423,7 @@ for (new_frame,) in db.execute("SELECT work_ms_median_new_frame FROM frame_timin
     assert new_frame > 0, new_frame
 PY
   if [ -s "$tmp/grab.raw" ]; then
-    python3 - "$tmp/grab.raw" "$grab_size" <<'PY' 2>"$tmp/grab.py.err" && ok "every screen grabbed in a trial shows both clips (held refreshes are not drawn)" || bad "screen grabs: $(tail -1 "$tmp/grab.py.err") $(cat "$tmp/grab.err")"
+    python3 - "$tmp/grab.raw" "$grab_size" <<'PY' 2>"$tmp/grab.py.err" && ok "every screen grabbed in a trial shows both clips (held refreshes are not drawn), the photodiode patch toggling with the movie frames ($(tail -1 "$tmp/grab.py.err"))" || bad "screen grabs: $(tail -1 "$tmp/grab.py.err") $(cat "$tmp/grab.err")"
 import sys
 W, H = map(int, sys.argv[2].split("x"))
 raw = open(sys.argv[1], "rb").read()
@@ -434,8 +437,21 @@ for i, f in enumerate(frames):
     # below it, the uniform background.
     cx, cy = W // 2, H // 2
     s = (spread(f, cx - 350, cx - 30, cy - 200, cy + 200), spread(f, cx + 30, cx + 350, cy - 200, cy + 200),
-         spread(f, 0, W, 0, cy - 262), spread(f, 0, W, cy + 262, H))
+         spread(f, 64, W, 0, cy - 262), spread(f, 0, W, cy + 262, H))
     assert s[0] > 40 and s[1] > 40 and s[2] <= 2 and s[3] <= 2, (i, s)
+# The photodiode patch (48 px, top-left): all white or all black in every grab, and it
+# changes between two grabs exactly when the left clip's picture does (a new movie frame).
+patch = []
+for f in frames:
+    v = [f[y * W + x] for y in range(4, 44, 4) for x in range(4, 44, 4)]
+    assert max(v) - min(v) <= 2 and (min(v) >= 250 or max(v) <= 5), v
+    patch.append(v[0] >= 250)
+cx, cy = W // 2, H // 2
+for i in range(1, len(frames)):
+    clip_changed = frames[i][(cy - 250) * W:(cy + 250) * W] != frames[i - 1][(cy - 250) * W:(cy + 250) * W]
+    assert (patch[i] != patch[i - 1]) <= clip_changed, (i, patch)
+assert True in patch and False in patch, patch
+print("photodiode states:", "".join("W" if p else "B" for p in patch), file=sys.stderr)
 PY
   else
     echo "skip: ffmpeg's x11grab gave no screen grabs ($(cat "$tmp/grab.err" 2>/dev/null)); screen content not checked"

@@ -28,9 +28,10 @@ import serve_checks  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 QUICK = os.path.join(ROOT, "protocols", "quick.toml")
+PROTOCOL = [QUICK]  # the browsers' protocol: quick.toml with the photodiode patch (main)
 failures = []
 HOLD = [20]  # refreshes a trial plays before its key press (--figures: 120, 2 s at 60 Hz)
-SAMPLES = [1]  # canvas read-backs per trial, 0.1 s apart (--figures: 10)
+SAMPLES = [3]  # canvas read-backs per trial, 0.1 s apart (--figures: 10)
 
 
 def check(ok, what):
@@ -41,7 +42,7 @@ def check(ok, what):
 
 class Server:
     def __init__(self, fs, stimuli, study, port):
-        self.args = [fs, "serve", "--protocol", QUICK, "--stimuli", stimuli, "--study", study,
+        self.args = [fs, "serve", "--protocol", PROTOCOL[0], "--stimuli", stimuli, "--study", study,
                      "--port", str(port)]
         self.log = open(os.path.join(os.path.dirname(study), "serve.log"), "ab")
         self.proc = None
@@ -99,7 +100,7 @@ def readback(page):
     """Which frame each half of the canvas shows, against the frame index last drawn."""
     return page.eval("(() => { const s = window.facestudy; return Object.assign("
                      "Player.identifyShown(document.getElementById('pair'), s.clips.left, "
-                     "s.clips.right, s.stats.lastK), {lastK: s.stats.lastK}); })()")
+                     "s.clips.right, s.stats.lastK), {lastK: s.stats.lastK, lastM: s.stats.lastM}); })()")
 
 
 def answer_trial(page, side, after, readbacks=None):
@@ -228,6 +229,12 @@ def full_session(fs_server, port, study, figures):
         return all(r[h]["atDiff"] <= r[h]["diff"] + 1 and r[h]["atDiff"] < 2
                    for h in ("left", "right"))
     same = sum(1 for r in readbacks if matches(r))
+    patch = [(r["patch"], r["lastM"] % 2) for r in readbacks]
+    check(all((p > 200) if odd == 0 else (p < 50) for p, odd in patch) and
+          {odd for _, odd in patch} == {0, 1},
+          f"photodiode patch: white on even, black on odd movie frames in every read-back, "
+          f"both seen "
+          f"(patch level, frame parity: {patch[:12]})")
     check(same == len(readbacks), f"lockstep: {same} of {len(readbacks)} canvas read-backs show "
           f"the frame index last drawn in both halves (k {[r['lastK'] for r in readbacks][:12]}, "
           f"best matches {[(r['left']['k'], r['right']['k']) for r in readbacks][:12]})")
@@ -309,6 +316,11 @@ def main():
     if not cdp.find_chromium():
         print("skip: chromium is not installed (scripts/setup-debian.sh installs it)")
         return 77 if not failures else 1
+    # The browsers' protocol: quick.toml with [display] photodiode = true.
+    PROTOCOL[0] = os.path.join(tmp, "quick_photodiode.toml")
+    with open(QUICK) as src, open(PROTOCOL[0], "w") as dst:
+        dst.write(src.read().replace("[display]\n", "[display]\nphotodiode = true\n", 1)
+                  .replace('stimuli = "../results/stimuli"\n', ""))
     study = os.path.join(tmp, "study")
     port = serve_checks.free_port()
     server = Server(fs, stimuli, study, port)

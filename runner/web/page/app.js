@@ -118,7 +118,8 @@ async function runTrials(s) {
     window.addEventListener('blur', lost);
     window.addEventListener('focus', lost);
     document.addEventListener('visibilitychange', lost);
-    const r = await Player.play(canvas, left, right, { hold: s.hold, periodMs: s.periodMs, keys, stats: state.stats });
+    const r = await Player.play(canvas, left, right, { hold: s.hold, periodMs: s.periodMs, keys, stats: state.stats,
+      photodiode: s.proto.photodiode });
     window.removeEventListener('blur', lost);
     window.removeEventListener('focus', lost);
     document.removeEventListener('visibilitychange', lost);

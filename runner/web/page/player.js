@@ -83,6 +83,10 @@ const Player = (() => {
 
   // Plays until one of `keys` (DOM key values -> answer) is pressed. Returns
   // { answer, rt_s, refreshes_shown, refreshes_dropped, interval_ms_max, work_ms_median }.
+  // The photodiode patch ([display] photodiode): a square at the canvas's top-left
+  // corner, 1/12 of the clip's height (at least 16 pixels of the canvas).
+  function patchSide(h) { return Math.max(16, Math.round(h / 12)); }
+
   function play(canvas, left, right, opt) {
     const ctx = canvas.getContext('2d', { alpha: false });
     const w = left.width, h = left.height, n = Math.min(left.frames.length, right.frames.length);
@@ -90,7 +94,7 @@ const Player = (() => {
     canvas.height = h;
     const stats = opt.stats;  // across trials: { drawn, lastK } (read by the tests)
     return new Promise((resolve) => {
-      let onset = null, last = 0, tick = 0, shown = -1, dropped = 0, maxGap = 0, raf = 0;
+      let onset = null, last = 0, tick = 0, shown = -1, dropped = 0, maxGap = 0, raf = 0, patch = -1;
       const work = [];
       const step = (ts) => {
         const t0 = performance.now();
@@ -104,14 +108,22 @@ const Player = (() => {
           maxGap = Math.max(maxGap, gap);
         }
         last = ts;
-        const k = Math.floor(tick / opt.hold) % n;  // one index for both halves
+        const m = Math.floor(tick / opt.hold);  // movie frames since the first
+        const k = m % n;  // one index for both halves
         if (k !== shown) {
           ctx.drawImage(left.frames[k], 0, 0, w, h);
           ctx.drawImage(right.frames[k], w, 0, w, h);
           shown = k;
+          patch = -1;
+        }
+        if (opt.photodiode && patch !== m % 2) {  // white on even frames, black on odd
+          patch = m % 2;
+          ctx.fillStyle = patch === 0 ? '#ffffff' : '#000000';
+          ctx.fillRect(0, 0, patchSide(h), patchSide(h));
         }
         stats.drawn += 1;
         stats.lastK = k;
+        stats.lastM = m;
         work.push(performance.now() - t0);
         raf = requestAnimationFrame(step);
       };
@@ -144,11 +156,15 @@ const Player = (() => {
     const tall = Math.round((side * left.height) / left.width);
     const c = new OffscreenCanvas(side, tall), g = c.getContext('2d', { willReadFrequently: true });
     const thumbs = (clip) => clip.thumbs || (clip.thumbs = clip.frames.map((f) => thumbnail(g, f, 0, clip.width, clip.height, tall)));
+    // The photodiode patch covers the left clip's corner: its pixels are not compared.
+    const ps = Math.ceil((patchSide(left.height) * side) / left.width) + 1;
+    const skip = (j, clip) => clip === left && (j / 4) % side < ps && Math.floor(j / 4 / side) < ps;
     const best = (shown, clip) => {
       let k = -1, min = Infinity, atDiff = Infinity;
       thumbs(clip).forEach((t, i) => {
         let d = 0;
-        for (let j = 0; j < t.length; j += 4) d += Math.abs(t[j] - shown[j]) + Math.abs(t[j + 1] - shown[j + 1]);
+        for (let j = 0; j < t.length; j += 4)
+          if (!skip(j, clip)) d += Math.abs(t[j] - shown[j]) + Math.abs(t[j + 1] - shown[j + 1]);
         if (d < min) { min = d; k = i; }
         if (i === at) atDiff = d;
       });
@@ -158,7 +174,8 @@ const Player = (() => {
       const m = s / (px.length / 4); return Math.sqrt(s2 / (px.length / 4) - m * m); };
     const l = thumbnail(g, canvas, 0, left.width, left.height, tall);
     const r = thumbnail(g, canvas, left.width, left.width, left.height, tall);
-    return { left: best(l, left), right: best(r, right), leftSd: sd(l), rightSd: sd(r) };
+    const patch = canvas.getContext('2d').getImageData(1, 1, 1, 1).data[0];
+    return { left: best(l, left), right: best(r, right), leftSd: sd(l), rightSd: sd(r), patch };
   }
 
   return { loadClip, release, measureRefresh, play, identifyShown };

@@ -27,7 +27,9 @@ class FakeDisplay final : public Display {
     ASSERT_TRUE(pair);
     screen_[0] = texture_[{set, 0}], screen_[1] = texture_[{set, 1}];
     ++draws, clears += clear;
+    patch_ = -1;  // a full redraw covers the patch
   }
+  void DrawPhotodiode(bool white) override { patch_ = white ? 1 : 0; }
   void Finish() override {}
   SwapTime Swap() override {
     const int n = static_cast<int>(shown.size());
@@ -35,6 +37,7 @@ class FakeDisplay final : public Display {
         std::chrono::duration<double>(period_ * (1 + (late.count(n) ? late[n] : 0))));
     msc_ += 1 + (late.count(n) ? late[n] : 0);
     shown.push_back({screen_[0], screen_[1]});
+    patch.push_back(patch_);
     return {now_, with_msc ? msc_ : -1};
   }
   void Poll() override {
@@ -48,6 +51,7 @@ class FakeDisplay final : public Display {
   int shown_height() const override { return 2; }
 
   std::vector<std::pair<int, int>> shown;  // per refresh: the frame on each side
+  std::vector<int> patch;                  // per refresh: the photodiode patch, 1 white
   std::map<int, int> late;                 // refresh -> extra periods before its swap
   std::map<int, std::string> presses;      // refresh -> key pressed just after it
   bool with_msc = false;
@@ -59,6 +63,7 @@ class FakeDisplay final : public Display {
   int64_t msc_ = 0;
   std::map<std::pair<int, int>, int> texture_;
   int screen_[2] = {-1, -1};
+  int patch_ = -1;  // -1: not drawn
   input::InputQueue input_;
 };
 
@@ -107,6 +112,30 @@ TEST(TrialLoop, EachMovieFrameIsHeldAndBothSidesShowTheSameFrame) {
     EXPECT_EQ(run.key.key, "RIGHT");
     EXPECT_EQ(run.dropped, 0);
   }
+}
+
+TEST(TrialLoop, ThePhotodiodePatchTogglesWithEachNewMovieFrameOfTheLeftClip) {
+  for (const bool kept : {true, false}) {
+    FakeDisplay d(1.0 / 60);
+    d.presses[19] = "LEFT";
+    Pacer pacer(d, true, 1.0 / 60);
+    CountingSource left(7), right(7, 50);
+    TrialPlayback pb = Playback(2, kept);
+    pb.photodiode = true;
+    PlayTrial(d, pacer, left, right, pb);
+    ASSERT_EQ(d.patch.size(), 20u);
+    for (size_t r = 0; r < 20; ++r) {
+      const int frame = static_cast<int>(r / 2);  // the k-th movie frame shown
+      EXPECT_EQ(d.patch[r], frame % 2 == 0 ? 1 : 0) << "refresh " << r << " kept " << kept;
+      EXPECT_EQ(d.shown[r].first, frame % 7);
+    }
+  }
+  FakeDisplay d(1.0 / 60);  // without the option, no patch
+  d.presses[3] = "LEFT";
+  Pacer pacer(d, true, 1.0 / 60);
+  CountingSource left(7), right(7);
+  PlayTrial(d, pacer, left, right, Playback(2, false));
+  for (const int p : d.patch) EXPECT_EQ(p, -1);
 }
 
 TEST(TrialLoop, DropsCountByIntervalOrByTheRefreshCounter) {
