@@ -6,7 +6,10 @@
 # run. Each build is its own folder (build/debug, build/tsan). Prints a closing
 # "N passed, N failed" line; exits 1 on any sanitizer report or failure.
 #
-# usage: scripts/sanitize.sh [asan|tsan|all=all]
+# `threads` is the part CI runs (ctest sanitize.threads): the tsan build of the threaded
+# parts' unit tests, and those tests.
+#
+# usage: scripts/sanitize.sh [asan|tsan|threads|all=all]
 set -uo pipefail
 cd "$(dirname "$0")/.."
 which=${1:-all}
@@ -57,17 +60,21 @@ if [ "$which" = asan ] || [ "$which" = all ]; then
   # (ctest's web.browser ran serve with two browser sessions on this build already)
   unset ASAN_OPTIONS UBSAN_OPTIONS LSAN_OPTIONS
 fi
-if [ "$which" = tsan ] || [ "$which" = all ]; then
+if [ "$which" = tsan ] || [ "$which" = threads ] || [ "$which" = all ]; then
   export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$here/tests/tsan.supp"
-  step tsan.build bash -c "cmake --preset tsan && cmake --build --preset tsan --target facestudy web_tests playback_tests present_tests stimuli_tests"
+  targets="web_tests playback_tests present_tests video_tests"
+  [ "$which" = threads ] || targets="$targets facestudy"
+  step tsan.build bash -c "cmake --preset tsan >/dev/null && cmake --build --preset tsan --target $targets"
   step tsan.web build/tsan/tests/web_tests
   step tsan.playback build/tsan/tests/playback_tests
   step tsan.present build/tsan/tests/present_tests
-  step tsan.encoder build/tsan/tests/stimuli_tests --gtest_filter='*Encoder*:*H264*'
+  step tsan.encoder build/tsan/tests/video_tests
+fi
+if [ "$which" = tsan ] || [ "$which" = all ]; then
   step tsan.end_to_end end_to_end build/tsan/facestudy "$log/tsan_e2e"
   step tsan.serve_browsers python3 tests/web/browser_test.py build/tsan/facestudy
-  unset TSAN_OPTIONS
 fi
+unset TSAN_OPTIONS
 echo "logs: $log"
 echo "sanitize: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -64,6 +64,10 @@ target_link_libraries(web_tests PRIVATE facestudy_web facestudy_video facestudy_
   PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 gtest_discover_tests(web_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
+add_executable(video_tests stimuli/video/background_encoder_test.cpp)
+target_link_libraries(video_tests PRIVATE facestudy_video facestudy_warnings GTest::gtest_main)
+gtest_discover_tests(video_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
+
 add_executable(present_tests runner/present/trial_loop_test.cpp)
 target_link_libraries(present_tests PRIVATE facestudy_present facestudy_warnings GTest::gtest_main)
 gtest_discover_tests(present_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
@@ -92,6 +96,13 @@ if(NOT FACESTUDY_SANITIZE)
   add_test(NAME fuzz.short
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/fuzz/run.sh 30 2 $<TARGET_FILE:facestudy>)
   set_tests_properties(fuzz.short PROPERTIES TIMEOUT 1500 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+endif()
+# The threaded parts under ThreadSanitizer (preset tsan, build/tsan): the web server, the
+# encoder thread, the decoder threads, the presenter's loop. The rest of the sanitizer
+# runs (ASan + UBSan over everything, TSan end to end) is scripts/sanitize.sh.
+if(NOT FACESTUDY_SANITIZE AND NOT FACESTUDY_TSAN)
+  add_test(NAME sanitize.threads COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/sanitize.sh threads)
+  set_tests_properties(sanitize.threads PROPERTIES TIMEOUT 2400 RUN_SERIAL TRUE)
 endif()
 if(FACESTUDY_SANITIZE)
   set_tests_properties(cli.end_to_end PROPERTIES TIMEOUT 2400 ENVIRONMENT "${FACESTUDY_GL_TEST_ENV}")

@@ -211,6 +211,13 @@ void StudyStore::SetExternalId(const std::string& participant, const std::string
       .Step();
 }
 
+int StudyStore::SessionCount(const std::string& participant) const {
+  Statement q(db_, "SELECT COUNT(*) FROM sessions WHERE participant = ?");
+  q.Bind(1, participant);
+  q.Step();
+  return static_cast<int>(q.Int(0));
+}
+
 std::optional<bool> StudyStore::ResponseLeft(const std::string& participant, int trial) const {
   Statement q(db_, "SELECT response_left FROM responses WHERE participant = ? AND trial = ?");
   q.Bind(1, participant).Bind(2, static_cast<long long>(trial));

@@ -199,6 +199,8 @@ std::string WebStudy::Join(const std::string& body) {
       throw WebError(400, std::string(k) + " must be 1 to 64 letters and digits");
   CheckLink(j, prolific, external);
   const std::string id = Pseudonym(external);
+  if (!joins_per_participant_.Allow(id))
+    throw WebError(429, "too many joins for this participant: slow down");
   std::lock_guard<std::mutex> lock(mutex_);
   if (store_.IsFinished(id)) throw WebError(409, "this participant has already finished the study");
   store_.SavePlan(id, schedule::MakeSchedule(p_, id));
@@ -227,8 +229,14 @@ std::string WebStudy::StartSession(const std::string& token, const std::string& 
       HasField(j, "pair_width_deg") ? NumberField(j, "pair_width_deg", 0, 179) : 0;
   info.scheduling = "browser";
   info.timing_policy = p_.timing_policy;
+  if (!sessions_per_participant_.Allow(id))
+    throw WebError(429, "too many new sessions for this participant: slow down");
   std::lock_guard<std::mutex> lock(mutex_);
   if (store_.IsFinished(id)) throw WebError(409, "this participant has already finished the study");
+  if (store_.SessionCount(id) >= kMaxSessionsPerParticipant)
+    throw WebError(409, "this participant has started " +
+                            std::to_string(kMaxSessionsPerParticipant) +
+                            " sessions, the most one may: ask the experimenter");
   return R"({"session":)" + std::to_string(store_.StartSession(id, info)) + "}";
 }
 

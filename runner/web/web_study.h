@@ -23,8 +23,12 @@
 #include "runner/protocol/protocol.h"
 #include "runner/schedule/schedule.h"
 #include "runner/store/study_store.h"
+#include "runner/web/rate_limiter.h"
 
 namespace facestudy::web {
+
+// The most sessions one participant may start (each reload of the page starts one).
+inline constexpr int kMaxSessionsPerParticipant = 200;
 
 struct WebError : std::runtime_error {
   WebError(int http_status, const std::string& line)
@@ -74,6 +78,9 @@ class WebStudy {
   mutable std::mutex mutex_;
   store::StudyStore store_;
   int trials_recorded_ = 0;
+  // A page joins once per load and starts one session per join: bursts of 10, then one
+  // a second, per participant (a reloading page is not slowed; a script is).
+  RateLimiter joins_per_participant_{1, 10}, sessions_per_participant_{1, 10};
 };
 
 // Reads <study>/web_secret, or makes it (32 random bytes as hex, mode 0600, written to a

@@ -125,6 +125,24 @@ TEST_F(WebStudyTest, SignedLinksAloneJoinWhenTheProtocolRequiresThem) {
   EXPECT_EQ(Status([&] { w.Join(R"({"PROLIFIC_PID":"X1","STUDY_ID":"S1"})"); }), 403);
 }
 
+TEST_F(WebStudyTest, JoinsAndSessionsOfOneParticipantAreRateLimited) {
+  WebStudy w(p_, dir_ / "study", urls_);
+  int joined = 0, limited = 0;
+  for (int i = 0; i < 30; ++i)  // as fast as a script can: a burst of 10, then 1 a second
+    (Status([&] { w.Join(R"({"participant":"R1"})"); }) == 200 ? joined : limited) += 1;
+  EXPECT_GE(joined, 10);
+  EXPECT_LE(joined, 12);
+  EXPECT_EQ(joined + limited, 30);
+  EXPECT_EQ(Status([&] { w.Join(R"({"participant":"R2"})"); }), 200);  // others are not
+  const json a = json::parse(w.Join(R"({"participant":"R3"})"));
+  int sessions = 0;
+  for (int i = 0; i < 30; ++i)
+    sessions += Status([&] { w.StartSession(a["token"], R"({"refresh_hz":60,"client":{}})"); }) ==
+                200;
+  EXPECT_GE(sessions, 10);
+  EXPECT_LE(sessions, 12);
+}
+
 TEST_F(WebStudyTest, ProlificJoinsMustNameTheProtocolsStudy) {
   p_.online.prolific_study_id = "S1";
   WebStudy w(p_, dir_ / "study", urls_);
