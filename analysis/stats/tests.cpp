@@ -8,6 +8,7 @@
 #include <boost/math/distributions/non_central_t.hpp>
 #include <boost/math/distributions/normal.hpp>
 #include <boost/math/distributions/students_t.hpp>
+#include <boost/math/policies/error_handling.hpp>
 #include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <limits>
@@ -25,15 +26,30 @@ double FUpper(double F, double df1, double df2) {
   return bm::cdf(bm::complement(bm::fisher_f(df1, df2), F));
 }
 
-// Noncentrality lambda with P(T <= t; df, lambda) = target (decreasing in lambda).
+// Noncentrality lambda with P(T <= t; df, lambda) = target (decreasing in lambda); NaN
+// where Boost cannot evaluate the noncentral t that far out (|lambda| past about 6e4, as
+// from data that vary only in the last digits).
 double NoncentralityFor(double t, double df, double target) {
   auto f = [&](double lambda) { return bm::cdf(bm::non_central_t(df, lambda), t) - target; };
-  double lo = t - 10, hi = t + 10;
-  while (f(lo) < 0) lo -= 10;
-  while (f(hi) > 0) hi += 10;
-  boost::uintmax_t iters = 200;
-  const auto r = bm::tools::toms748_solve(f, lo, hi, bm::tools::eps_tolerance<double>(40), iters);
-  return 0.5 * (r.first + r.second);
+  try {
+    double lo = t - 10, hi = t + 10;
+    for (double step = 10; f(lo) < 0; step *= 2) lo -= step;
+    for (double step = 10; f(hi) > 0; step *= 2) hi += step;
+    boost::uintmax_t iters = 200;
+    const auto r = bm::tools::toms748_solve(f, lo, hi, bm::tools::eps_tolerance<double>(40), iters);
+    return 0.5 * (r.first + r.second);
+  } catch (const bm::rounding_error&) {
+    return std::nan("");
+  } catch (const bm::evaluation_error&) {
+    return std::nan("");
+  }
+}
+
+// Data whose spread is rounding error only (R's t.test: "data are essentially constant"):
+// the same values computed two ways, whose mean is off in the last digit.
+bool EssentiallyConstant(const std::vector<double>& x, double mean, double sd) {
+  const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+  return *lo == *hi || sd <= 10 * std::numeric_limits<double>::epsilon() * std::abs(mean);
 }
 
 // Orthonormal contrasts (k x (k-1)) orthogonal to the constant (Helmert, normalised).
@@ -82,9 +98,16 @@ OneSampleT OneSampleTTest(const std::vector<double>& x, double mu, Tail tail, do
   double ss = 0;
   for (double v : x) ss += (v - r.mean) * (v - r.mean);
   r.sd = std::sqrt(ss / (r.n - 1));
+  double diff = r.mean - mu;
+  if (EssentiallyConstant(x, r.mean, r.sd)) {
+    // No variance but rounding: treated as none, so that t is not rounding error over
+    // rounding error (1e16, past what the noncentral t can evaluate).
+    r.sd = 0;
+    const double scale = std::max(std::abs(r.mean), std::abs(mu));
+    if (std::abs(diff) <= 10 * std::numeric_limits<double>::epsilon() * scale) diff = 0;
+  }
   r.sem = r.sd / std::sqrt(static_cast<double>(r.n));
   r.df = r.n - 1;
-  const double diff = r.mean - mu;
   if (r.sd == 0 && diff == 0) {
     // 0 / 0: every value is mu. t, p and d are undefined (R's t.test refuses "essentially
     // constant" data); NaN says so, and the reports print "undefined".

@@ -19,9 +19,12 @@ struct OneSampleT {
   double d_ci_low = 0, d_ci_high = 0;  // 95 % CI of d (noncentral t inversion)
 };
 
-// One-sample t test of `x` (n >= 2) against `mu`; ci_level <= 0 skips the interval of d
-// (a root search on the noncentral t, the costly part). sd == 0 gives t = +-inf or 0 and the
-// CI of d as +-inf; callers report such a test as degenerate.
+// One-sample t test of `x` (n >= 2 values, any unit) against `mu` (the same unit);
+// ci_level <= 0 skips the interval of d (a root search on the noncentral t, the costly
+// part). Data without variance (all equal, or differing only by rounding: sd <= 10 eps
+// |mean|) count as sd == 0: mean == mu gives t, p and d as NaN (undefined), mean != mu
+// gives t = d = +-inf with p 0 or 1, and callers report such a test as degenerate. The CI
+// of d is NaN where the noncentral t cannot be evaluated (|t| beyond about 6e4).
 OneSampleT OneSampleTTest(const std::vector<double>& x, double mu, Tail tail,
                           double ci_level = 0.95);
 

@@ -57,6 +57,32 @@ TEST(OneSampleT, ConstantDataAtMuIsUndefinedNotZero) {
   EXPECT_TRUE(std::isnan(RepeatedMeasuresAnova(flat).p));
 }
 
+// Equal values whose mean is off in the last digit (as the linear-trend scores of block
+// means 1/3, 2/3 are): no variance, not t = 1e16 (past what the noncentral t evaluates).
+TEST(OneSampleT, RoundingErrorIsNoVarianceAndHugeTHasNoInterval) {
+  std::vector<double> same;
+  for (int i = 1; i < 1000 && same.empty(); ++i) {
+    const double v = std::sqrt(i / 7.0);
+    const std::vector<double> x(7, v);
+    double sum = 0;
+    for (double u : x) sum += u;
+    if (sum / 7 != v) same = x;
+  }
+  ASSERT_FALSE(same.empty()) << "no value whose mean rounds differently";
+  OneSampleT t;
+  ASSERT_NO_THROW(t = OneSampleTTest(same, 0.0, Tail::kTwo));
+  EXPECT_EQ(t.sd, 0.0);
+  EXPECT_TRUE(std::isinf(t.t));
+  EXPECT_EQ(t.p, 0.0);
+  ASSERT_NO_THROW(t = OneSampleTTest(same, same[0], Tail::kGreater));
+  EXPECT_TRUE(std::isnan(t.t) && std::isnan(t.p) && std::isnan(t.cohen_d));
+  // Real but tiny spread: t near 1e9 is finite, its interval of d undefined, no throw.
+  ASSERT_NO_THROW(t = OneSampleTTest({1.0, 1.0 + 1e-9, 1.0 - 1e-9, 1.0}, 0.0, Tail::kTwo));
+  EXPECT_GT(t.t, 1e8);
+  EXPECT_TRUE(std::isfinite(t.t));
+  EXPECT_TRUE(std::isnan(t.d_ci_low) && std::isnan(t.d_ci_high));
+}
+
 TEST(RepeatedMeasuresAnova, FieldBushtuckerTrial) {
   Eigen::MatrixXd y(8, 4);
   y << 8, 7, 1, 6, 9, 5, 2, 5, 6, 2, 3, 8, 5, 3, 1, 9, 8, 4, 5, 8, 7, 5, 6, 7, 10, 2, 7, 2, 12, 6,

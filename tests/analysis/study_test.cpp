@@ -105,6 +105,41 @@ TEST(StudyAnalysis, ConstantColumnGivesAnUndefinedCorrelationNeverNaN) {
   fs::remove_all(dir);
 }
 
+// Every participant prefers every expression exactly half the time, but in blocks of
+// 1 of 3, 2 of 3 and 2 of 4: the block means' trend scores equal up to rounding.
+TEST(StudyAnalysis, EveryPreferenceAtOneHalfIsUndefinedNotAnError) {
+  StudyTables t;
+  const std::vector<std::vector<int>> blocks = {{1, 0, 0}, {1, 1, 0}, {1, 0, 1, 0}};
+  for (int p = 0; p < 5; ++p) {
+    int k = 0;
+    for (int e = 0; e < 7; ++e)
+      for (int b = 0; b < 3; ++b)
+        for (int chose : blocks[static_cast<size_t>(b)]) {
+          Trial tr;
+          tr.participant = "P" + std::to_string(p);
+          tr.expression = "E" + std::to_string(e);
+          tr.block = b + 1, tr.trial = ++k, tr.a_left = true;
+          tr.chose_a = chose, tr.response_left = chose, tr.rt_s = 1.0;
+          t.trials.push_back(tr);
+        }
+  }
+  StudyResults r;
+  ASSERT_NO_THROW(r = AnalyzeStudy(t));
+  for (const auto& e : r.per_expression) {
+    EXPECT_EQ(e.mean, 0.5) << e.expression;
+    EXPECT_TRUE(std::isnan(e.t) && std::isnan(e.p)) << e.expression;
+    EXPECT_FALSE(e.significant) << e.expression;
+  }
+  EXPECT_TRUE(std::isnan(r.rm_anova.F));
+  EXPECT_FALSE(std::isfinite(r.block_trend.F));  // no variance over expressions: a limit
+  const fs::path dir = fs::temp_directory_path() / ("facestudy_half_" + std::to_string(::getpid()));
+  ASSERT_NO_THROW(report::WriteStudyReport(r, dir));
+  std::ifstream in(dir / "report.md");
+  const std::string md((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(md.find("undefined"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 void WriteText(const fs::path& p, const std::string& s) {
   std::ofstream(p) << s;
 }

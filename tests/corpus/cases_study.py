@@ -185,5 +185,27 @@ def intact(folder):
     return "" if result == "ok" else "the database is damaged afterwards: " + result
 
 
+def half_everywhere(world, folder):
+    """Every participant chooses A in exactly half the trials of every expression, in
+    blocks of 1 of 3, 2 of 3 and 2 of 4 (trend scores equal up to rounding)."""
+    rows = ["participant,expression,block,trial,a_side,response,chose_a,rt_s"]
+    for p in range(5):
+        k = 0
+        for e in ["Happy", "Sad", "Surprise", "Fear", "Anger", "Disgust", "Agreement Yes"]:
+            for b, pattern in enumerate([[1, 0, 0], [1, 1, 0], [1, 0, 1, 0]], 1):
+                for chose in pattern:
+                    k += 1
+                    rows.append("P%d,%s,%d,%d,left,%s,%d,0.8" %
+                                (p, e, b, k, "left" if chose else "right", chose))
+    t = text_file(folder, "trials.csv", "\n".join(rows) + "\n")
+    return ["analyze", "--trials", t, "--out", os.path.join(folder, "out")]
+
+
+def degenerate_cases():
+    return [Case("degenerate: analyze, every preference exactly 0.5", half_everywhere,
+                 r"F\(6, 24\) = undefined", valid=True)]
+
+
 def cases():
-    return (store_cases() + [trials_case(*t) for t in TRIALS] + output_cases() + disk_cases())
+    return (store_cases() + [trials_case(*t) for t in TRIALS] + output_cases() + disk_cases() +
+            degenerate_cases())

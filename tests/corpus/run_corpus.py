@@ -2,7 +2,8 @@
 """The bad-input corpus: hundreds of malformed and hostile inputs over every command.
 
 Each case makes its inputs in a folder of its own, runs one facestudy command on them
-(60 s limit) and asserts what the README promises for bad input:
+(60 s limit) and asserts what the README promises for bad input (a few `valid` cases are
+good but degenerate data, which must exit 0 instead):
   - exit code 2;
   - exactly one line on stderr, "facestudy: <file>[:<line>]: <problem>", naming the file
     or the flag (the case's needle, a regular expression);
@@ -55,6 +56,8 @@ def run_case(fs_bin, world, case, folder):
     except subprocess.TimeoutExpired:
         return "hang (over 60 s)"
     seconds = time.monotonic() - t0
+    if case.valid:
+        return check_valid(case, r, seconds)
     lines = r.stderr.splitlines()
     if r.returncode != 2:
         return "exit %d, expected 2: %s" % (r.returncode, r.stderr.strip()[:300])
@@ -81,6 +84,17 @@ def run_case(fs_bin, world, case, folder):
         if ".tmp-" in sibling or ".old-" in sibling:
             return "left a temporary sibling: " + sibling
     return "ok %.2f s: %s" % (seconds, lines[0])
+
+
+def check_valid(case, r, seconds):
+    """A good input (degenerate data): exit 0, a silent stderr, the needle in stdout."""
+    if r.returncode != 0:
+        return "exit %d, expected 0: %s" % (r.returncode, r.stderr.strip()[:300])
+    if r.stderr.strip():
+        return "stderr not empty: " + r.stderr.strip()[:300]
+    if not re.search(case.needle, r.stdout):
+        return "stdout lacks /%s/: %s" % (case.needle, r.stdout.strip()[-300:])
+    return "ok %.2f s: valid input, exit 0" % seconds
 
 
 def main():
