@@ -9,6 +9,7 @@ add_library(facestudy_runner
   store/schema.cpp
   store/study_store.cpp
   store/store_open.cpp
+  store/store_check.cpp
   store/record_study.cpp
   simulate/observer.cpp
   simulate/power.cpp

@@ -71,4 +71,19 @@ const std::vector<SchemaMigration>& SchemaMigrations() {
   return steps;
 }
 
+const std::vector<StoredTable>& StoredTables() {
+  static const std::vector<StoredTable> tables{
+      {"schema_version", "version"},
+      {"study", "key, value"},
+      {"participants", "id, created, finished"},
+      {"sessions",
+       "id, participant, started, ended, machine, driver, measured_refresh_hz, timing_mode, "
+       "program_version"},
+      {"planned_trials", "participant, trial, block, expression, a_left"},
+      {"responses", "participant, trial, session, response_left, chose_a, rt_s, recorded"},
+      {"frame_timing", "participant, trial"},
+      {"answers", "participant, item, value"}};
+  return tables;
+}
+
 }  // namespace facestudy::store

@@ -18,4 +18,14 @@ struct SchemaMigration {
 // Every step from version 1 up to kSchemaVersion, in order.
 const std::vector<SchemaMigration>& SchemaMigrations();
 
+// A table every schema version has, with the columns it has had since version 1 (a
+// comma-separated list; columns later renamed are left out).
+struct StoredTable {
+  const char* name;
+  const char* columns;
+};
+
+// Every table of every version: a study.sqlite without one of them is damaged.
+const std::vector<StoredTable>& StoredTables();
+
 }  // namespace facestudy::store

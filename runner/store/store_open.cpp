@@ -10,6 +10,7 @@
 #include "facestudy/common/input_error.h"
 #include "runner/store/schema.h"
 #include "runner/store/sqlite_util.h"
+#include "runner/store/store_check.h"
 #include "runner/store/study_store.h"
 
 namespace facestudy::store {
@@ -46,10 +47,6 @@ std::string UriPath(const std::string& path) {
   }
   return uri;
 }
-
-constexpr const char* kRestoreHint =
-    "; restore study.sqlite from a copy (or recover what is left with sqlite3's .recover); "
-    "nothing was written";
 
 }  // namespace
 
@@ -96,6 +93,8 @@ long long StudyStore::CheckedVersion() const {
                      "has schema version " + std::to_string(version) +
                          ", not one this program knows (1 to " + std::to_string(kSchemaVersion) +
                          ")");
+  CheckStoredTables(db_, path_);
+  CheckStoredRows(db_, path_);
   return version;
 }
 

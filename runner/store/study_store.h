@@ -75,8 +75,11 @@ class StudyStore {
   // Opens <dir>/study.sqlite; a writer creates it (and dir) when absent. Before anything
   // is written, and for readers too, the file is checked: the SQLite header, PRAGMA
   // quick_check, a facestudy schema_version table (an empty new file excepted, for a
-  // writer) of this program's version or older. A reader upgrades an older schema in a
-  // copy in memory, never in the file. Throws InputError(path) naming the problem, with a
+  // writer) of this program's version or older, every table of the schema, and values in
+  // the responses and planned trials that a writer stores (store_check.h): a response
+  // with chose_a 7 or rt_s -1, or to a trial never planned, is refused as damaged, never
+  // read nor repaired. A reader upgrades an older schema in a copy in memory, never in
+  // the file. Throws InputError(path) naming the problem (and the table and row), with a
   // hint to restore a damaged file from a copy.
   explicit StudyStore(const std::filesystem::path& dir, Access access = Access::kWrite);
   ~StudyStore();
@@ -125,7 +128,8 @@ class StudyStore {
   void Exec(const std::string& sql) const;
   void OpenForWriting(const std::filesystem::path& dir);
   void OpenForReading();
-  // quick_check, and the schema version (0 when the file has no facestudy schema).
+  // quick_check, the schema version (0 when the file has no facestudy schema) and, for a
+  // facestudy schema, its tables and rows (store_check.h).
   long long CheckedVersion() const;
   sqlite3* db_ = nullptr;
   std::string path_;

@@ -55,6 +55,19 @@ STORES = [
      r"participant id '\.\./\.\./\.\./tmp/x/PID'"),
     ("study name traversal", dict(sql="UPDATE study SET value = '../../evil' WHERE key = 'name';"),
      r"study name '\.\./\.\./evil'"),
+    # Damaged tables and rows: refused naming the table and the row, never read as data
+    # (export, analyze) nor repaired (simulate).
+    ("no responses table", dict(sql="DROP TABLE responses;"),
+     r"study\.sqlite: table responses: is missing: the database is damaged"),
+    ("chose_a 7", dict(sql="UPDATE responses SET chose_a = 7 WHERE rowid = 3;"),
+     r"study\.sqlite: table responses, row 3 \(participant 'S\d+', trial \d+\): chose_a is 7"),
+    ("reaction time -1", dict(sql="UPDATE responses SET rt_s = -1 WHERE rowid = 4;"),
+     r"study\.sqlite: table responses, row 4 .*: rt_s is -1\.0, not a reaction time"),
+    ("reaction time abc", dict(sql="UPDATE responses SET rt_s = 'abc' WHERE rowid = 5;"),
+     r"study\.sqlite: table responses, row 5 .*: rt_s is 'abc'"),
+    ("response without its planned trial", dict(
+        sql="PRAGMA foreign_keys = OFF; DELETE FROM planned_trials WHERE rowid = 2;"),
+     r"study\.sqlite: table responses, row \d+ .*: answers a trial that is not planned"),
 ]
 
 

@@ -99,6 +99,56 @@ TEST_F(StoreOpen, AReaderLeavesTheFileAsItWas) {
   EXPECT_EQ(Bytes(db_), before);
 }
 
+// Values no writer stores, a response to a trial never planned, a table dropped: each
+// refused as damaged by readers (export, analyze) and writers (simulate, run) alike,
+// naming the database, the table and the row, and the file left as it was.
+TEST_F(StoreOpen, DamagedTablesAndRowsAreRefusedNamingTableAndRow) {
+  const struct {
+    const char* sql;
+    const char* place;
+    const char* problem;
+  } cases[] = {
+      {"UPDATE responses SET chose_a = 7", "table responses, row 1 (participant 'P01', trial 1)",
+       "chose_a is 7, not 0 or 1"},
+      {"UPDATE responses SET rt_s = -1", "table responses, row 1", "rt_s is -1.0"},
+      {"UPDATE responses SET rt_s = 'abc'", "table responses, row 1", "rt_s is 'abc'"},
+      {"UPDATE responses SET rt_s = 9e999", "table responses, row 1", "rt_s is Inf"},
+      {"UPDATE responses SET response_left = 2", "table responses, row 1", "response_left is 2"},
+      {"UPDATE planned_trials SET a_left = -1 WHERE trial = 2", "table planned_trials, row 2",
+       "a_left is -1"},
+      {"UPDATE planned_trials SET block = 'x' WHERE trial = 2", "table planned_trials, row 2",
+       "block is 'x'"},
+      {"DELETE FROM planned_trials WHERE trial = 1", "table responses, row 1 (participant 'P01'",
+       "answers a trial that is not planned"},
+      {"DROP TABLE responses", "table responses", "is missing"},
+      {"ALTER TABLE responses DROP COLUMN recorded", "table responses", "no such column: recorded"},
+  };
+  for (const auto& c : cases) {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    {
+      store::StudyStore s(dir_);
+      s.SavePlan("P01", {{1, 1, "Happy", true, 0}, {2, 1, "Sad", false, 0}});
+      store::TrialRecord t;
+      t.participant = "P01", t.trial = 1, t.chose_a = 1, t.response_left = true, t.rt_s = 0.8;
+      s.RecordTrial(s.StartSession("P01", {}), t);
+    }
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(db_.c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, c.sql, nullptr, nullptr, nullptr), SQLITE_OK) << c.sql;
+    sqlite3_exec(db, "PRAGMA journal_mode=DELETE", nullptr, nullptr, nullptr);
+    sqlite3_close(db);
+    const std::string before = Bytes(db_);
+    for (store::Access a : {store::Access::kRead, store::Access::kWrite}) {
+      const std::string why = Refusal(a);
+      EXPECT_NE(why.find(db_.string() + ": " + c.place), std::string::npos) << c.sql << ": " << why;
+      EXPECT_NE(why.find(c.problem), std::string::npos) << c.sql << ": " << why;
+      EXPECT_NE(why.find("damaged"), std::string::npos) << c.sql << ": " << why;
+    }
+    EXPECT_EQ(Bytes(db_), before) << c.sql;
+  }
+}
+
 TEST_F(StoreOpen, AnIdThatIsAPathIsRefused) {
   store::StudyStore s(dir_);
   for (const char* id : {"../../tmp/x/PID", "P 01", "", "P01\n", "a/b", "..", "P-01"})

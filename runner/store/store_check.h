@@ -1,0 +1,29 @@
+#pragma once
+// The checks of a stored study's tables and rows, run when the store is opened (for
+// readers and writers alike) before anything is read or written: a study.sqlite whose
+// tables or values no facestudy writer leaves is refused as damaged, never read as data
+// nor repaired quietly. Internal to runner/store.
+
+#include <string>
+
+struct sqlite3;
+
+namespace facestudy::store {
+
+// What every refusal of a damaged study.sqlite ends with.
+inline constexpr const char* kRestoreHint =
+    "; restore study.sqlite from a copy (or recover what is left with sqlite3's .recover); "
+    "nothing was written";
+
+// Every table of StoredTables() with its columns. Throws InputError(path, 0, problem,
+// "table <name>") for the first table missing or lacking a column.
+void CheckStoredTables(sqlite3* db, const std::string& path);
+
+// Every response and planned trial: chose_a and response_left 0 or 1, rt_s a number of
+// seconds >= 0 (and finite), trial and block whole numbers from 1, a_left 0 or 1, an
+// expression name; and every response to a planned trial. Throws InputError(path, 0,
+// problem, "table <name>, row <rowid> (participant .., trial ..)") for the first row that
+// breaks one. Needs CheckStoredTables first.
+void CheckStoredRows(sqlite3* db, const std::string& path);
+
+}  // namespace facestudy::store
