@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 
 #include "facestudy/common/atomic_output.h"
@@ -23,15 +24,17 @@ namespace {
 
 // The study store of a command that may stop before it stores its first participant (no
 // display, a monitor that does not exist, a movie that does not decode): when the command
-// created the database (and the folder) and no participant was stored, both are removed
-// again, so nothing half-written is left.
+// created the database (and the folder), or gave an empty (0-byte) one its schema, and no
+// participant was stored, the database is put back as it was (removed, or empty again)
+// and a new folder removed, so nothing half-written is left.
 class OpenedStudy {
  public:
   explicit OpenedStudy(const fs::path& study)
       : study_(study),
         db_(study / "study.sqlite"),
         new_folder_(!fs::exists(study)),
-        new_db_(!fs::exists(db_)) {
+        empty_db_(fs::is_regular_file(db_) && fs::file_size(db_) == 0),
+        new_db_(!fs::exists(db_) || empty_db_) {
     store_.emplace(study);
   }
   ~OpenedStudy() {
@@ -44,6 +47,7 @@ class OpenedStudy {
     std::error_code ec;
     for (const char* suffix : {"", "-wal", "-shm", "-journal"})
       fs::remove(db_.string() + suffix, ec);
+    if (empty_db_) std::ofstream(db_, std::ios::binary).close();
     if (new_folder_ && fs::is_empty(study_, ec)) fs::remove(study_, ec);
   }
   OpenedStudy(const OpenedStudy&) = delete;
@@ -52,9 +56,28 @@ class OpenedStudy {
 
  private:
   fs::path study_, db_;
-  bool new_folder_, new_db_;
+  bool new_folder_, empty_db_, new_db_;
   std::optional<store::StudyStore> store_;
 };
+
+// What `run` checks before it opens the window, reading the study only (when it holds
+// one): the study's protocol, and the participant's earlier sessions. The study is
+// written only once the display and its timing have passed.
+void CheckRunStudy(const fs::path& study, const protocol::Protocol& p,
+                   const std::string& participant, bool resume, bool again) {
+  const fs::path db = study / "study.sqlite";
+  std::error_code ec;
+  if (!fs::is_regular_file(db, ec) || fs::file_size(db, ec) == 0) return;  // nothing stored yet
+  const store::StudyStore s(study, store::Access::kRead);
+  store::CheckStudyProtocol(s, p);
+  if (!s.HasParticipant(participant)) return;
+  if (s.IsFinished(participant) && !again)
+    throw InputError(participant, 0, "has already finished this study (pass --again to run more)");
+  if (!s.IsFinished(participant) && s.FirstUnanswered(participant) > 1 && !resume)
+    throw InputError(
+        participant, 0,
+        "has an interrupted session in " + study.string() + ": pass --resume to continue it");
+}
 
 }  // namespace
 
@@ -240,14 +263,7 @@ void AddRunCommand(CLI::App& app) {
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
     if (a->photodiode) p.photodiode = true;
     protocol::ResolvePairs(p, a->stimuli);
-    OpenedStudy opened(a->study);
-    store::StudyStore& s = opened.store();
-    RecordStudy(s, p);
-    if (s.HasParticipant(a->participant) && !s.IsFinished(a->participant) &&
-        s.FirstUnanswered(a->participant) > 1 && !a->resume)
-      throw InputError(
-          a->participant, 0,
-          "has an interrupted session in " + a->study + ": pass --resume to continue it");
+    CheckRunStudy(a->study, p, a->participant, a->resume, a->again);
     present::SessionOptions o = a->visual_simulated ? VisualAutopilot(p, a->participant, a->seed, 1)
                                                     : present::SessionOptions{};
     o.participant = a->participant;
@@ -259,7 +275,15 @@ void AddRunCommand(CLI::App& app) {
     o.realtime = a->realtime;
     o.monitor = a->monitor;
     o.allow_finished = a->again;
-    const present::SessionSummary r = present::RunSession(p, s, o);
+    std::optional<OpenedStudy> opened;  // once the display and its timing have passed
+    const present::SessionSummary r = present::RunSession(
+        p,
+        [&]() -> store::StudyStore& {
+          opened.emplace(a->study);
+          RecordStudy(opened->store(), p);
+          return opened->store();
+        },
+        o);
     for (const auto& w : r.warnings) std::fprintf(stderr, "facestudy: warning: %s\n", w.c_str());
     std::vector<double> work = r.work_ms_medians;
     std::sort(work.begin(), work.end());

@@ -249,6 +249,13 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
   if (store.IsFinished(o.participant) && !o.allow_finished)
     throw InputError(o.participant, 0,
                      "has already finished this study (pass --again to run more)");
+  return RunSession(
+      p, [&store]() -> store::StudyStore& { return store; }, o);
+}
+
+SessionSummary RunSession(const protocol::Protocol& p,
+                          const std::function<store::StudyStore&()>& open_store,
+                          const SessionOptions& o) {
   int clip_w = 0, clip_h = 0;
   std::map<std::string, int> movie_frames = ProbeMovies(p, &clip_w, &clip_h);
   // Real-time priority before the window exists, so the driver's threads inherit it.
@@ -264,7 +271,12 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
   if (!display.pair_size().note.empty())
     sum.warnings.push_back("pair size: " + display.pair_size().note);
   const DisplayTiming timing = CheckTiming(display, p, o, sum);
-  // The plan is stored only once the display is known to work and the timing allowed.
+  // The store is opened, and the plan stored, only once the display is known to work and
+  // the timing allowed.
+  store::StudyStore& store = open_store();
+  if (store.IsFinished(o.participant) && !o.allow_finished)
+    throw InputError(o.participant, 0,
+                     "has already finished this study (pass --again to run more)");
   store.SavePlan(o.participant, schedule::MakeSchedule(p, o.participant));
   const long long id = store.StartSession(
       o.participant,

@@ -82,4 +82,13 @@ struct SessionSummary {
 SessionSummary RunSession(const protocol::Protocol& protocol, store::StudyStore& store,
                           const SessionOptions& options);
 
+// The same with the store opened late: `open_store` is called once, after the movies,
+// the display and its timing have passed, and returns the study's store (opened for
+// writing, the study recorded). A session refused before then (no display, a monitor
+// that does not exist, a "vsync" policy without vsync) has not touched the study at all,
+// not even to give a new, empty study.sqlite its schema.
+SessionSummary RunSession(const protocol::Protocol& protocol,
+                          const std::function<store::StudyStore&()>& open_store,
+                          const SessionOptions& options);
+
 }  // namespace facestudy::present

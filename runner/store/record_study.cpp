@@ -8,7 +8,7 @@ namespace facestudy::store {
 
 namespace fs = std::filesystem;
 
-void RecordStudy(StudyStore& s, const protocol::Protocol& p) {
+void CheckStudyProtocol(const StudyStore& s, const protocol::Protocol& p) {
   // One study, one protocol: another protocol's participants would mix two schedules.
   for (const auto& [key, value] :
        {std::pair<std::string, std::string>{"name", p.name}, {"seed", std::to_string(p.seed)}})
@@ -17,6 +17,10 @@ void RecordStudy(StudyStore& s, const protocol::Protocol& p) {
                        "holds the study with " + key + " " + old + ", and " + p.file.string() +
                            " has " + key + " " + value +
                            ": use the study's own protocol, or a new --study folder");
+}
+
+void RecordStudy(StudyStore& s, const protocol::Protocol& p) {
+  CheckStudyProtocol(s, p);
   s.SetStudyValue("name", p.name);
   s.SetStudyValue("stimuli", fs::absolute(p.stimuli).string());
   s.SetStudyValue("protocol", fs::absolute(p.file).string());

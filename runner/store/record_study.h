@@ -6,9 +6,13 @@
 
 namespace facestudy::store {
 
-// Records the protocol's study name, its stimulus set and protocol file (absolute paths)
-// and the schedules' seed. A study holds one protocol: another name or seed is refused
-// with InputError(store path).
+// Checks, writing nothing, that the store may take the protocol's participants: a study
+// holds one protocol, and another study name or seed is refused with InputError(store
+// path). A store opened for reading will do.
+void CheckStudyProtocol(const StudyStore& store, const protocol::Protocol& p);
+
+// CheckStudyProtocol, then records the protocol's study name, its stimulus set and
+// protocol file (absolute paths) and the schedules' seed.
 void RecordStudy(StudyStore& store, const protocol::Protocol& p);
 
 }  // namespace facestudy::store

@@ -4,6 +4,9 @@ import os
 import shutil
 import sqlite3
 import subprocess
+import time
+
+import fixtures
 
 from corpus_case import Case, set_field, text_file
 
@@ -198,6 +201,78 @@ def intact(folder):
     return "" if result == "ok" else "the database is damaged afterwards: " + result
 
 
+class XServer:
+    """An Xvfb of its own for one case (started in `make`, stopped in `cleanup`): the case's
+    `env` dict gets its DISPLAY. Xvfb has no vsync, so a "vsync" policy is refused."""
+
+    def __init__(self):
+        self.env = dict(os.environ)
+        self.proc = None
+
+    def start(self):
+        for n in range(110, 140):
+            if not os.path.exists("/tmp/.X%d-lock" % n):
+                break
+        self.env["DISPLAY"] = ":%d" % n
+        self.proc = subprocess.Popen(["Xvfb", ":%d" % n, "-screen", "0", "1280x1024x24"],
+                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        for _ in range(50):
+            if os.path.exists("/tmp/.X11-unix/X%d" % n):
+                break
+            time.sleep(0.1)
+
+    def stop(self, folder):
+        if self.proc:
+            self.proc.terminate()
+            self.proc.wait()
+            self.proc = None
+
+
+def movie_set(world):
+    """The fixture's manifest over real (tiny) H.264 movies, made once with ffmpeg: `run`
+    decodes its movies before it opens the window."""
+    d = os.path.join(world.root, "movie_set")
+    if os.path.isdir(d):
+        return d
+    m = fixtures.manifest()
+    fixtures.stimulus_set(d, m)
+    for e in m["expressions"]:
+        for movie in e["movies"].values():
+            subprocess.run(["ffmpeg", "-loglevel", "error", "-y", "-f", "lavfi", "-i",
+                            "testsrc=size=64x80:rate=30", "-frames:v", "6", "-c:v", "libx264",
+                            "-pix_fmt", "yuv420p", os.path.join(d, movie)], check=True)
+    return d
+
+
+VSYNC_PROTOCOL = fixtures.GOOD_PROTOCOL.replace('policy = "paced-ok"', 'policy = "vsync"')
+
+
+def run_cases():
+    """`run` refused for lack of vsync (Xvfb) writes nothing into the study: not a schema
+    into an empty study.sqlite, not the study rows of an existing one."""
+    missing = [t for t in ("Xvfb", "ffmpeg") if not shutil.which(t)]
+    skip = ("needs %s" % " and ".join(missing)) if missing else ""
+
+    def case(name, study):
+        x = XServer()
+
+        def make(world, folder):
+            x.start()
+            p = text_file(folder, "vsync.toml", VSYNC_PROTOCOL)
+            return ["run", "--protocol", p, "--stimuli", movie_set(world), "--study",
+                    study(world, folder), "--participant", "R1"]
+        return Case("run: vsync refused, " + name, make, r"display: no real vsync",
+                    env=x.env, cleanup=x.stop, skip_reason=skip)
+
+    def empty_db(world, folder):
+        d = os.path.join(folder, "study")
+        text_file(d, "study.sqlite", "")
+        return d
+    return [case("an empty study.sqlite", empty_db),
+            case("an existing study", lambda w, f: study_copy(w, f)),
+            case("a new study folder", lambda w, f: os.path.join(f, "new"))]
+
+
 def half_everywhere(world, folder):
     """Every participant chooses A in exactly half the trials of every expression, in
     blocks of 1 of 3, 2 of 3 and 2 of 4 (trend scores equal up to rounding)."""
@@ -221,4 +296,4 @@ def degenerate_cases():
 
 def cases():
     return (store_cases() + [trials_case(*t) for t in TRIALS] + output_cases() + disk_cases() +
-            degenerate_cases())
+            run_cases() + degenerate_cases())

@@ -9,6 +9,7 @@
 
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/names.h"
+#include "runner/store/record_study.h"
 #include "runner/store/study_store.h"
 
 namespace facestudy {
@@ -147,6 +148,38 @@ TEST_F(StoreOpen, DamagedTablesAndRowsAreRefusedNamingTableAndRow) {
     }
     EXPECT_EQ(Bytes(db_), before) << c.sql;
   }
+}
+
+// `run` checks the study's protocol before it opens the window, through a reader, and
+// writes the study rows only after the display passed: the check writes nothing.
+TEST_F(StoreOpen, TheProtocolCheckReadsOnlyAndRefusesAnotherSeed) {
+  protocol::Protocol p;
+  p.file = dir_ / "p.toml", p.stimuli = dir_ / "set", p.name = "t", p.seed = 3;
+  {
+    store::StudyStore s(dir_);
+    store::RecordStudy(s, p);
+  }
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(db_.c_str(), &db), SQLITE_OK);
+  sqlite3_exec(db, "PRAGMA journal_mode=DELETE", nullptr, nullptr, nullptr);
+  sqlite3_close(db);
+  const std::string before = Bytes(db_);
+  {
+    const store::StudyStore reader(dir_, store::Access::kRead);
+    protocol::Protocol moved = p;
+    moved.file = dir_ / "elsewhere" / "p.toml";  // RecordStudy would rewrite the path
+    EXPECT_NO_THROW(store::CheckStudyProtocol(reader, moved));
+    protocol::Protocol other = p;
+    other.seed = 4;
+    try {
+      store::CheckStudyProtocol(reader, other);
+      ADD_FAILURE() << "another seed accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("seed 3"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(Bytes(db_), before);
+  EXPECT_FALSE(fs::exists(db_.string() + "-wal"));
 }
 
 TEST_F(StoreOpen, AnIdThatIsAPathIsRefused) {
