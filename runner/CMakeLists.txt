@@ -11,6 +11,7 @@ add_library(facestudy_runner
   store/store_open.cpp
   store/store_check.cpp
   store/record_study.cpp
+  store/opened_study.cpp
   simulate/observer.cpp
   simulate/power.cpp
   export/study_export.cpp)

@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 
 #include "facestudy/common/atomic_output.h"
@@ -13,6 +12,7 @@
 #include "runner/present/presenter.h"
 #include "runner/protocol/protocol.h"
 #include "runner/simulate/observer.h"
+#include "runner/store/opened_study.h"
 #include "runner/store/record_study.h"
 #include "runner/store/study_store.h"
 
@@ -21,44 +21,6 @@ namespace facestudy::cli {
 namespace fs = std::filesystem;
 
 namespace {
-
-// The study store of a command that may stop before it stores its first participant (no
-// display, a monitor that does not exist, a movie that does not decode): when the command
-// created the database (and the folder), or gave an empty (0-byte) one its schema, and no
-// participant was stored, the database is put back as it was (removed, or empty again)
-// and a new folder removed, so nothing half-written is left.
-class OpenedStudy {
- public:
-  explicit OpenedStudy(const fs::path& study)
-      : study_(study),
-        db_(study / "study.sqlite"),
-        new_folder_(!fs::exists(study)),
-        empty_db_(fs::is_regular_file(db_) && fs::file_size(db_) == 0),
-        new_db_(!fs::exists(db_) || empty_db_) {
-    store_.emplace(study);
-  }
-  ~OpenedStudy() {
-    try {
-      if (!new_db_ || !store_->Participants().empty()) return;
-    } catch (...) {
-      return;  // the database cannot even be read: leave it for the user to see
-    }
-    store_.reset();
-    std::error_code ec;
-    for (const char* suffix : {"", "-wal", "-shm", "-journal"})
-      fs::remove(db_.string() + suffix, ec);
-    if (empty_db_) std::ofstream(db_, std::ios::binary).close();
-    if (new_folder_ && fs::is_empty(study_, ec)) fs::remove(study_, ec);
-  }
-  OpenedStudy(const OpenedStudy&) = delete;
-  OpenedStudy& operator=(const OpenedStudy&) = delete;
-  store::StudyStore& store() { return *store_; }
-
- private:
-  fs::path study_, db_;
-  bool new_folder_, empty_db_, new_db_;
-  std::optional<store::StudyStore> store_;
-};
 
 // What `run` checks before it opens the window, reading the study only (when it holds
 // one): the study's protocol, and the participant's earlier sessions. The study is
@@ -128,7 +90,7 @@ void AddSimulateCommand(CLI::App& app) {
     if (a->participants < 1) throw InputError("--participants", 0, "must be at least 1");
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
     protocol::ResolvePairs(p, a->stimuli);
-    OpenedStudy opened(a->study);
+    store::OpenedStudy opened(a->study);
     store::StudyStore& s = opened.store();
     RecordStudy(s, p);
     s.SetStudyValue("simulation_seed", std::to_string(a->seed));
@@ -275,7 +237,7 @@ void AddRunCommand(CLI::App& app) {
     o.realtime = a->realtime;
     o.monitor = a->monitor;
     o.allow_finished = a->again;
-    std::optional<OpenedStudy> opened;  // once the display and its timing have passed
+    std::optional<store::OpenedStudy> opened;  // once the display and its timing have passed
     const present::SessionSummary r = present::RunSession(
         p,
         [&]() -> store::StudyStore& {

@@ -4,7 +4,9 @@
 // statement finalized on scope exit. Internal to runner/store.
 
 #include <sqlite3.h>
+#include <sys/statvfs.h>
 
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -15,11 +17,22 @@ namespace facestudy::store::sqlite_util {
 // A failure of SQLite on `db`. What the user's file or disk causes (locked, corrupt, not
 // a database, full, read-only, an I/O error) is an InputError naming the database; the
 // rest is a program error, still with the database's name.
+// An I/O error on a full disk (SQLite's shared-memory file cannot grow) says so.
 [[noreturn]] inline void Fail(sqlite3* db, const std::string& context = {}) {
   const char* name = db ? sqlite3_db_filename(db, "main") : nullptr;
   const std::string path = name && *name ? name : "study.sqlite";
-  const std::string msg = std::string("sqlite: ") + (db ? sqlite3_errmsg(db) : "out of memory");
-  switch (db ? sqlite3_errcode(db) & 0xff : SQLITE_NOMEM) {
+  std::string msg = std::string("sqlite: ") + (db ? sqlite3_errmsg(db) : "out of memory");
+  const int code = db ? sqlite3_errcode(db) & 0xff : SQLITE_NOMEM;
+  if (code == SQLITE_IOERR) {
+    const std::string dir = std::filesystem::path(path).parent_path().string();
+    struct statvfs fs {};
+    if (statvfs(dir.empty() ? "." : dir.c_str(), &fs) == 0 &&
+        static_cast<double>(fs.f_bavail) * fs.f_frsize < 64 * 1024.0)
+      msg += " (the disk is full: " +
+             std::to_string(static_cast<long long>(fs.f_bavail * fs.f_frsize / 1024)) +
+             " KiB free)";
+  }
+  switch (code) {
     case SQLITE_BUSY:
     case SQLITE_LOCKED:
     case SQLITE_CORRUPT:

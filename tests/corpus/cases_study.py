@@ -181,7 +181,46 @@ def disk_cases():
             r"No space left on device", root_only=True, cleanup=unmount),
         Case("disk full: simulate", study_on_small_disk, r"study\.sqlite: .*(full|space)",
              root_only=True, cleanup=unmount, may_change="disk/", post_check=intact),
+    ] + [
+        # A new study on a disk that fills while it is made, at each stage (the file, its
+        # WAL, the schema, the first participants): no folder, no 0-byte file, no WAL left.
+        Case("disk full: simulate into a new study, %d KiB" % kib,
+             lambda w, f, kib=kib: ["simulate", "--protocol", w.protocol, "--stimuli", w.set,
+                                    "--study", os.path.join(mount_tmpfs(f, kib), "new", "s"),
+                                    "--participants", "400"],
+             r"study\.sqlite: .*full", root_only=True, cleanup=unmount)
+        for kib in (4, 8, 16, 40, 100)
     ]
+
+
+def run_disk_cases():
+    """`run` (a simulated participant under Xvfb) on a disk that fills: a new study leaves
+    nothing, an existing one stays intact."""
+    missing = [t for t in ("Xvfb", "ffmpeg") if not shutil.which(t)]
+    skip = ("needs %s" % " and ".join(missing)) if missing else ""
+
+    def case(name, study, **kw):
+        x = XServer()
+
+        def make(world, folder):
+            x.start()
+            return ["run", "--protocol", world.protocol, "--stimuli", movie_set(world), "--study",
+                    study(world, folder), "--participant", "R1", "--simulated"]
+
+        def cleanup(folder):
+            x.stop(folder)
+            unmount(folder)
+        return Case("disk full: run into " + name, make, r"study\.sqlite: .*full", env=x.env,
+                    cleanup=cleanup, skip_reason=skip, root_only=True, **kw)
+
+    def existing(world, folder):
+        d = os.path.join(mount_tmpfs(folder, 160), "study")
+        shutil.copytree(world.study, d)
+        return d
+    return [case("a new study, %d KiB" % kib,
+                 lambda w, f, kib=kib: os.path.join(mount_tmpfs(f, kib), "new"))
+            for kib in (4, 16, 60)] + [
+        case("an existing study", existing, may_change="disk/", post_check=intact)]
 
 
 def study_on_small_disk(world, folder):
@@ -296,4 +335,4 @@ def degenerate_cases():
 
 def cases():
     return (store_cases() + [trials_case(*t) for t in TRIALS] + output_cases() + disk_cases() +
-            run_cases() + degenerate_cases())
+            run_cases() + run_disk_cases() + degenerate_cases())

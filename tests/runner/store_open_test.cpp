@@ -4,11 +4,14 @@
 #include <sqlite3.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/names.h"
+#include "runner/store/opened_study.h"
 #include "runner/store/record_study.h"
 #include "runner/store/study_store.h"
 
@@ -180,6 +183,82 @@ TEST_F(StoreOpen, TheProtocolCheckReadsOnlyAndRefusesAnotherSeed) {
   }
   EXPECT_EQ(Bytes(db_), before);
   EXPECT_FALSE(fs::exists(db_.string() + "-wal"));
+}
+
+// A writing command's study: one it created is gone again when the command fails or
+// stores nobody; an empty file it gave a schema is empty again; a made study is kept.
+TEST_F(StoreOpen, AStudyTheCommandCreatedIsPutBackWhenItFails) {
+  const fs::path deep = dir_ / "a" / "b" / "study";
+  const std::vector<schedule::PlannedTrial> plan = {{1, 1, "Happy", true, 0}};
+  try {
+    store::OpenedStudy o(deep);
+    o.store().SavePlan("P01", plan);
+    throw std::runtime_error("the session failed");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "a"));
+  { store::OpenedStudy o(deep); }  // nobody stored
+  EXPECT_FALSE(fs::exists(dir_ / "a"));
+  std::ofstream(db_, std::ios::binary).close();
+  { store::OpenedStudy o(dir_); }
+  EXPECT_EQ(fs::file_size(db_), 0u);
+  EXPECT_FALSE(fs::exists(db_.string() + "-wal"));
+  {
+    store::OpenedStudy o(deep);
+    o.store().SavePlan("P01", plan);
+  }
+  EXPECT_TRUE(fs::exists(deep / "study.sqlite"));
+  // A study that existed keeps what it held when a later command fails.
+  try {
+    store::OpenedStudy o(deep);
+    o.store().SavePlan("P02", plan);
+    throw std::runtime_error("the session failed");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_EQ(store::StudyStore(deep, store::Access::kRead).Participants().size(), 2u);
+}
+
+// A full disk (a small tmpfs; root only, else skipped): a new study leaves nothing, an
+// existing one stays intact with every participant committed before the disk filled.
+TEST_F(StoreOpen, AFullDiskLeavesNoNewStudyAndAnExistingOneIntact) {
+  const fs::path disk = dir_ / "disk";
+  fs::create_directories(disk);
+  if (::geteuid() != 0 ||
+      std::system(
+          ("mount -t tmpfs -o size=200k tmpfs " + disk.string() + " 2>/dev/null").c_str()) != 0)
+    GTEST_SKIP() << "cannot mount a small tmpfs (needs root): full disk not tested";
+  struct Unmount {
+    std::string dir;
+    ~Unmount() { EXPECT_EQ(std::system(("umount " + dir).c_str()), 0); }
+  } unmount{disk.string()};
+  std::vector<schedule::PlannedTrial> plan;
+  for (int i = 1; i <= 40; ++i) plan.push_back({i, 1 + i % 2, "Happy", i % 3 == 0, 0});
+  auto fill = [&](const fs::path& study, int first) {
+    int stored = 0;
+    try {
+      store::OpenedStudy o(study);
+      for (int i = first; i < first + 100000; ++i, ++stored)
+        o.store().SavePlan("P" + std::to_string(i), plan);
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("full"), std::string::npos) << e.what();
+      return stored;
+    }
+    ADD_FAILURE() << "the disk never filled";
+    return stored;
+  };
+  const int stored = fill(disk / "new", 0);
+  EXPECT_GT(stored, 0);
+  EXPECT_FALSE(fs::exists(disk / "new"));
+  {
+    store::OpenedStudy o(disk / "old");
+    o.store().SavePlan("K1", plan);
+  }
+  fill(disk / "old", 1);
+  {
+    const store::StudyStore s(disk / "old", store::Access::kRead);  // quick_check included
+    const std::vector<std::string> ids = s.Participants();
+    EXPECT_NE(std::find(ids.begin(), ids.end(), "K1"), ids.end());
+  }
 }
 
 TEST_F(StoreOpen, AnIdThatIsAPathIsRefused) {
