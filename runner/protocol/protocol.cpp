@@ -1,6 +1,8 @@
 #include "runner/protocol/protocol.h"
 
 #include <toml++/toml.h>
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -78,6 +80,9 @@ void ReadStudy(const toml::table& root, const std::string& file, const fs::path&
   p.stimuli = path.parent_path() / Get<std::string>(study, file, "stimuli", "../results/stimuli");
   p.blocks = Get<int>(study, file, "blocks", 1, true);
   p.seed = Get<long long>(study, file, "seed", 1);
+  if (p.seed < 0)
+    throw InputError(file, Line(*study.get("seed")),
+                     "seed " + std::to_string(p.seed) + " is negative: it must be 0 to 2^63-1");
   if (p.blocks < 1 || p.blocks > kMaxBlocks)
     throw InputError(file, Line(*study.get("blocks")),
                      "blocks must be 1 to " + std::to_string(kMaxBlocks));
@@ -95,10 +100,20 @@ void ReadPairs(const toml::table& root, const std::string& file, Protocol& p) {
   p.pairs_from_manifest = Get<bool>(pairs, file, "from_manifest", false);
   if (const toml::node* e = pairs.get("expressions")) {
     if (!e->is_array()) throw InputError(file, Line(*e), "expressions must be an array of names");
+    if (p.pairs_from_manifest)
+      throw InputError(file, Line(*e),
+                       "expressions and from_manifest = true exclude each other: list the "
+                       "expressions, or take every one of the manifest");
     for (const auto& x : *e->as_array()) {
       if (!x.is_string()) throw InputError(file, Line(x), "expressions must be strings");
-      p.expressions.push_back(*x.value<std::string>());
-      CheckLabel(p.expressions.back(), "expression name", file, Line(x));
+      const std::string name = *x.value<std::string>();
+      CheckLabel(name, "expression name", file, Line(x));
+      if (std::find(p.expressions.begin(), p.expressions.end(), name) != p.expressions.end())
+        throw InputError(file, Line(x),
+                         "expression '" + name +
+                             "' is listed twice: each pair is shown once a "
+                             "block");
+      p.expressions.push_back(name);
     }
   }
   if (!p.pairs_from_manifest && p.expressions.empty())
@@ -135,8 +150,15 @@ void ReadDisplay(const toml::table& root, const std::string& file, Protocol& p) 
   p.viewing_distance_cm = Get<double>(display, file, "viewing_distance_cm", 0.0);
   p.monitor_width_mm = Get<double>(display, file, "monitor_width_mm", 0.0);
   for (const char* k : {"pair_width_deg", "viewing_distance_cm", "monitor_width_mm"})
-    if (const toml::node* n = display.get(k); n && n->value<double>().value_or(0) < 0)
-      throw InputError(file, Line(*n), std::string(k) + " must not be negative");
+    if (const toml::node* n = display.get(k)) {
+      const double v = n->value<double>().value_or(0);
+      if (!std::isfinite(v)) throw InputError(file, Line(*n), std::string(k) + " must be finite");
+      if (v < 0) throw InputError(file, Line(*n), std::string(k) + " must not be negative");
+    }
+  if (const toml::node* n = display.get("monitor_width_mm"); n && !(p.monitor_width_mm > 0))
+    throw InputError(file, Line(*n),
+                     "monitor_width_mm must be positive (leave it out to take the width the "
+                     "display reports)");
   if (p.pair_width_deg >= 180)
     throw InputError(file, Line(*display.get("pair_width_deg")),
                      "pair_width_deg must be under 180 degrees");
@@ -193,6 +215,11 @@ void ReadQuestionnaire(const toml::table& root, const std::string& file, Protoco
       QuestionnaireItem qi;
       qi.id = Get<std::string>(*t, file, "id", "", true);
       CheckLabel(qi.id, "questionnaire id", file, Line(*t->get("id")));
+      for (const QuestionnaireItem& earlier : p.questionnaire)
+        if (earlier.id == qi.id)
+          throw InputError(
+              file, Line(*t->get("id")),
+              "questionnaire id '" + qi.id + "' is used twice: each answer is stored under its id");
       qi.prompt = Get<std::string>(*t, file, "prompt", qi.id);
       qi.type = Get<std::string>(*t, file, "type", "choice");
       if (qi.type != "choice" && qi.type != "number" && qi.type != "scale")

@@ -73,7 +73,9 @@ struct Protocol {
 
 // Parses and validates a protocol: unknown keys, wrong types, a refresh rate that is not
 // an integer multiple of the movie rate, an odd number of blocks (A cannot be on the
-// left in exactly half of them), no pairs. Throws InputError(file, line, problem).
+// left in exactly half of them), no pairs, an expression listed twice, expressions beside
+// from_manifest = true, two questionnaire items with one id, a negative seed, a display
+// size that is not finite, monitor_width_mm = 0. Throws InputError(file, line, problem).
 Protocol ReadProtocol(const std::filesystem::path& path);
 
 // Fills protocol.pairs from the stimulus set's manifest.json and checks that every movie
