@@ -51,8 +51,8 @@ target_link_libraries(analysis_tests PRIVATE facestudy_analysis facestudy_warnin
                       PkgConfig::CAIRO)
 gtest_discover_tests(analysis_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
-add_executable(runner_tests runner/runner_test.cpp runner/simulate/power_test.cpp
-  runner/store_open_test.cpp)
+add_executable(runner_tests runner/runner_test.cpp runner/protocol_test.cpp
+  runner/simulate/power_test.cpp runner/store_open_test.cpp)
 target_link_libraries(runner_tests PRIVATE facestudy_runner facestudy_warnings GTest::gtest_main
                       SQLite::SQLite3)
 target_compile_definitions(runner_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

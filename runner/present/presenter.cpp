@@ -1,11 +1,13 @@
 #include "runner/present/presenter.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <memory>
 
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/number_text.h"
 #include "facestudy/common/version.h"
 #include "runner/playback/clip_stream.h"
 #include "runner/present/glfw_display.h"
@@ -39,7 +41,8 @@ struct PairStreams {
 };
 
 // Every stimulus opened and probed before anything is shown; all clips must have one
-// size, so both sides of every pair are drawn at the same scale. Returns movie -> frames.
+// size, so both sides of every pair are drawn at the same scale, and the protocol's
+// movie_fps, so each frame is held for the refreshes it should. Returns movie -> frames.
 std::map<std::string, int> ProbeMovies(const protocol::Protocol& p, int* clip_w, int* clip_h) {
   std::map<std::string, int> frames;
   *clip_w = 0, *clip_h = 0;
@@ -47,6 +50,10 @@ std::map<std::string, int> ProbeMovies(const protocol::Protocol& p, int* clip_w,
     for (const auto& m : {pair.movie_a, pair.movie_b}) {
       const video::MovieInfo info = video::ProbeMovie(p.stimuli / m);
       if (info.frames < 1) throw InputError((p.stimuli / m).string(), 0, "has no decodable frames");
+      if (!(std::abs(info.fps - p.movie_fps) <= 1e-3 * p.movie_fps))
+        throw InputError((p.stimuli / m).string(), 0,
+                         "is " + NumberText("%g", info.fps) + " fps, and " + p.file.string() +
+                             " has movie_fps = " + std::to_string(p.movie_fps));
       if (*clip_w == 0) *clip_w = info.width, *clip_h = info.height;
       if (info.width != *clip_w || info.height != *clip_h)
         throw InputError((p.stimuli / m).string(), 0,

@@ -300,6 +300,12 @@ void ResolvePairs(Protocol& p, const fs::path& stimuli) {
     throw InputError(manifest.string(), 0,
                      "cannot be opened (build a stimulus set with facestudy stimuli)");
   const formats::StimulusManifest m = formats::ReadStimulusManifest(manifest);
+  if (m.fps != p.movie_fps)
+    throw InputError(manifest.string(), 0,
+                     "its movies are " + std::to_string(m.fps) + " fps, and " + p.file.string() +
+                         " has movie_fps = " + std::to_string(p.movie_fps) +
+                         ": every movie frame would be held for the wrong number of refreshes",
+                     "fps");
   std::vector<std::string> names = p.expressions;
   if (p.pairs_from_manifest)
     for (const auto& e : m.expressions) names.push_back(e.name);

@@ -79,8 +79,9 @@ struct Protocol {
 Protocol ReadProtocol(const std::filesystem::path& path);
 
 // Fills protocol.pairs from the stimulus set's manifest.json and checks that every movie
-// exists. `stimuli` overrides protocol.stimuli when not empty. Throws InputError naming
-// the missing expression or movie.
+// exists and that the manifest's fps is the protocol's movie_fps. `stimuli` overrides
+// protocol.stimuli when not empty. Throws InputError naming the missing expression or
+// movie, or the manifest's fps.
 void ResolvePairs(Protocol& protocol, const std::filesystem::path& stimuli = {});
 
 }  // namespace facestudy::protocol

@@ -112,6 +112,12 @@ TEST_F(FormatsTest, ABrokenManifestNamesTheFileAndTheKey) {
   EXPECT_NE(e.find("is not valid JSON"), std::string::npos) << e;
   e = error(R"({"fps": 0, "expressions": []})");
   EXPECT_NE(e.find("fps: is not a frame rate"), std::string::npos) << e;
+  // Magnitudes are never negative: a speed of -20 mm/s would turn a correlation around.
+  e = error(R"({"expressions": [{"name": "Happy", )" + movies + R"(, "head_speed_mm_s": -20}]})");
+  EXPECT_NE(e.find("expressions[0].head_speed_mm_s: is negative (-20)"), std::string::npos) << e;
+  e = error(R"({"expressions": [{"name": "Happy", )" + movies +
+            R"(, "residual_mm_rms": {"A": 0.1, "B": -0.1}}]})");
+  EXPECT_NE(e.find("expressions[0].residual_mm_rms.B: is negative"), std::string::npos) << e;
 }
 
 GroundTruth SmallTruth() {

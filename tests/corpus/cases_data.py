@@ -175,6 +175,10 @@ MANIFEST_CASES = [
     ("frames huge", set_expr("frames", 10 ** 12), r"frames"),
     ("frames string", set_expr("frames", "many"), r"frames"),
     ("fps string", lambda m: (m.__setitem__("fps", "30"), m)[1], r"fps"),
+    ("head speed negative", set_expr("head_speed_mm_s", -20.0),
+     r"manifest\.json: expressions\[0\]\.head_speed_mm_s: is negative"),
+    ("fps not the protocol's", lambda m: (m.__setitem__("fps", 25), m)[1],
+     r"manifest\.json: fps: its movies are 25 fps, and .*p\.toml has movie_fps = 30"),
     ("duplicate name", lambda m: (m["expressions"].append(dict(m["expressions"][0])), m)[1],
      r"Happy"),
 ]

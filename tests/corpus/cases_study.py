@@ -267,10 +267,10 @@ class XServer:
             self.proc = None
 
 
-def movie_set(world):
-    """The fixture's manifest over real (tiny) H.264 movies, made once with ffmpeg: `run`
-    decodes its movies before it opens the window."""
-    d = os.path.join(world.root, "movie_set")
+def movie_set(world, rate=30):
+    """The fixture's manifest (fps 30) over real (tiny) H.264 movies at `rate` fps, made
+    once with ffmpeg: `run` decodes its movies before it opens the window."""
+    d = os.path.join(world.root, "movie_set_%d" % rate)
     if os.path.isdir(d):
         return d
     m = fixtures.manifest()
@@ -278,7 +278,7 @@ def movie_set(world):
     for e in m["expressions"]:
         for movie in e["movies"].values():
             subprocess.run(["ffmpeg", "-loglevel", "error", "-y", "-f", "lavfi", "-i",
-                            "testsrc=size=64x80:rate=30", "-frames:v", "6", "-c:v", "libx264",
+                            "testsrc=size=64x80:rate=%d" % rate, "-frames:v", "6", "-c:v", "libx264",
                             "-pix_fmt", "yuv420p", os.path.join(d, movie)], check=True)
     return d
 
@@ -309,7 +309,11 @@ def run_cases():
         return d
     return [case("an empty study.sqlite", empty_db),
             case("an existing study", lambda w, f: study_copy(w, f)),
-            case("a new study folder", lambda w, f: os.path.join(f, "new"))]
+            case("a new study folder", lambda w, f: os.path.join(f, "new"))] + [
+        Case("run: movies at 25 fps for movie_fps = 30", lambda w, f: [
+            "run", "--protocol", w.protocol, "--stimuli", movie_set(w, 25), "--study",
+            os.path.join(f, "new"), "--participant", "R1"],
+            r"happy_A\.mp4: is 25 fps, and .*good\.toml has movie_fps = 30", skip_reason=skip)]
 
 
 def half_everywhere(world, folder):

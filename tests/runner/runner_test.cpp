@@ -112,43 +112,6 @@ TEST_F(ProtocolTest, BadProtocolsNameTheLine) {
   EXPECT_DOUBLE_EQ(sized.monitor_width_mm, 0.0);
 }
 
-// Protocols that parse but cannot mean what they say: each refused at its line.
-TEST_F(ProtocolTest, ContradictionsAndImpossibleValuesAreRefused) {
-  auto refusal = [&](const std::string& text) -> std::pair<int, std::string> {
-    try {
-      protocol::ReadProtocol(Write("p.toml", text));
-    } catch (const InputError& e) {
-      return {e.line(), e.what()};
-    }
-    return {0, "accepted"};
-  };
-  auto with = [](const std::string& from, const std::string& to) {
-    std::string t = kProtocol;
-    t.replace(t.find(from), from.size(), to);
-    return t;
-  };
-  const std::string q = "\n[[questionnaire]]\nid = \"age\"\ntype = \"number\"\n";
-  const struct {
-    std::string text;
-    int line;
-    const char* needle;
-  } cases[] = {
-      {with("\"A3\", \"A4\"]", "\"A3\",\n  \"A1\"]"), 8, "expression 'A1' is listed twice"},
-      {kProtocol + q + q, 18, "questionnaire id 'age' is used twice"},
-      {with("[pairs]", "[pairs]\nfrom_manifest = true"), 8, "exclude each other"},
-      {std::string(kProtocol) + "monitor_width_mm = 0\n", 12, "monitor_width_mm must be positive"},
-      {std::string(kProtocol) + "viewing_distance_cm = nan\n", 12, "must be finite"},
-      {with("seed = 11", "seed = -3"), 4, "seed -3 is negative: it must be 0 to 2^63-1"},
-  };
-  for (const auto& c : cases) {
-    const auto [line, why] = refusal(c.text);
-    EXPECT_EQ(line, c.line) << why;
-    EXPECT_NE(why.find(c.needle), std::string::npos) << why;
-  }
-  // from_manifest = false beside a list is no contradiction.
-  EXPECT_EQ(refusal(with("[pairs]", "[pairs]\nfrom_manifest = false")).second, "accepted");
-}
-
 using ScheduleTest = TempDir;
 
 TEST_F(ScheduleTest, CounterbalancedShuffledAndReproducible) {

@@ -6,6 +6,7 @@
 
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/names.h"
+#include "facestudy/common/number_text.h"
 #include "facestudy/formats/json_fields.h"
 
 namespace facestudy::formats {
@@ -54,6 +55,14 @@ ManifestExpression ReadExpression(const JsonField& e) {
   x.mesh_difference_mm = e.Number("mesh_difference_mm", std::nan(""));
   std::tie(x.residual_mm_rms_a, x.residual_mm_rms_b) = NumberPair(e, "residual_mm_rms");
   std::tie(x.face_coverage_a, x.face_coverage_b) = NumberPair(e, "face_coverage_start");
+  // Magnitudes (a duration, a speed, distances): NaN when absent, never negative.
+  for (const auto& [key, v] : {std::pair<const char*, double>{"duration_s", x.duration_s},
+                               {"head_speed_mm_s", x.head_speed_mm_s},
+                               {"mesh_difference_mm", x.mesh_difference_mm}})
+    if (v < 0) e.At(key).Fail("is negative (" + NumberText("%g", v) + "): it must be 0 or more");
+  for (const auto& [side, v] :
+       {std::pair<const char*, double>{"A", x.residual_mm_rms_a}, {"B", x.residual_mm_rms_b}})
+    if (v < 0) e.At("residual_mm_rms").At(side).Fail("is negative: it must be 0 or more");
   x.touches_border = e.Has("face_touches_frame_border") && e.At("face_touches_frame_border").Bool();
   x.peak_frame_120hz = OptionalInt(e, "peak_frame_120hz", -1);
   // The name is data; the files are paths inside the stimulus set, never out of it.

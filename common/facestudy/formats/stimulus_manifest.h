@@ -48,7 +48,8 @@ struct StimulusManifest {
 };
 
 // Throws InputError(path, 0, ..., key path) for a missing file, invalid JSON, a missing
-// name or movie, a value of the wrong type, or two expressions of one name.
+// name or movie, a value of the wrong type, a negative duration, speed or distance, or
+// two expressions of one name.
 StimulusManifest ReadStimulusManifest(const std::filesystem::path& path);
 
 // Writes `m` to `path` atomically (2-space indented JSON, keys sorted, '\n' at the end).
