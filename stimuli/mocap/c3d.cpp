@@ -119,15 +119,21 @@ Reader::Layout Reader::ReadLayout() {
     const int u = static_cast<int>(static_cast<uint16_t>(*used));
     if (u != h_points) WarnDisagree("point count", h_points, u), points = u;
   }
+  // The comparisons are written so that a NaN on either side disagrees (and warns).
   double rate = h_rate;
-  if (auto r = Number("POINT", "RATE"); r && *r > 0) {
-    if (std::abs(*r - h_rate) > 1e-3 * std::max(1.0, *r)) WarnDisagree("rate", h_rate, *r);
+  if (auto r = Number("POINT", "RATE"); r && *r > 0 && std::isfinite(*r)) {
+    if (!(std::abs(*r - h_rate) <= 1e-3 * std::max(1.0, *r))) WarnDisagree("rate", h_rate, *r);
     rate = *r;
+  } else if (r) {
+    std::ostringstream w;
+    w << "parameter POINT:RATE is " << *r << ", not a frame rate; the header's " << h_rate
+      << " is used";
+    Warn(w.str());
   }
   if (!(rate > 0) || !std::isfinite(rate)) Fail("header", "frame rate is not positive");
   double scale = h_scale;
   if (auto s = Number("POINT", "SCALE")) {
-    if (std::abs(*s - h_scale) > 1e-6 * std::max(1.0, std::abs(*s)))
+    if (!(std::abs(*s - h_scale) <= 1e-6 * std::max(1.0, std::abs(*s))))
       WarnDisagree("scale", h_scale, *s);
     scale = *s;
   }

@@ -36,6 +36,7 @@ MarkerSequence ParseMarkerCsv(const std::string& text, const std::string& name) 
   }
   std::vector<std::vector<double>> rows;
   std::vector<double> times;
+  long long last_frame = -1;
   for (size_t li = 1; li < lines.size(); ++li) {
     const int line_no = static_cast<int>(li) + 1;
     auto f = SplitFields(lines[li], ',');
@@ -44,6 +45,16 @@ MarkerSequence ParseMarkerCsv(const std::string& text, const std::string& name) 
       throw InputError(name, line_no,
                        "row has " + std::to_string(f.size()) + " fields, expected " +
                            std::to_string(head.size()));
+    // One row per frame: a frame number that jumps would put every later sample at the
+    // wrong time (a missing frame is a row of empty cells).
+    const long long frame = ParseInteger(f[0], name, line_no, "frame", 0, 1'000'000'000);
+    if (last_frame >= 0 && frame != last_frame + 1)
+      throw InputError(name, line_no,
+                       "frame " + std::to_string(frame) + " follows frame " +
+                           std::to_string(last_frame) +
+                           ": rows must be consecutive frames (a missing frame is a row of "
+                           "empty cells)");
+    last_frame = frame;
     times.push_back(ParseNumber(f[1], name, line_no, "time_s"));
     if (times.size() > 1 && !(times.back() > times[times.size() - 2]))
       throw InputError(name, line_no, "time_s does not increase from the row before");

@@ -11,7 +11,8 @@
 namespace facestudy::mocap {
 
 // Parses marker CSV; the rate comes from the time_s column (at least two rows).
-// Throws InputError(name, line, problem) for a bad header, short row or bad number.
+// Throws InputError(name, line, problem) for a bad header, short row, bad number, or a
+// frame number that is not the row before's plus one.
 MarkerSequence ParseMarkerCsv(const std::string& text, const std::string& name);
 MarkerSequence ReadMarkerCsv(const std::filesystem::path& path);
 

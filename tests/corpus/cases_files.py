@@ -141,11 +141,25 @@ CSV_CASES = [
     ("label without axis", lambda l: "\n".join([l[0].replace("FH0_x", "FH0", 1)] + l[1:]),
      r"t\.csv:1: "),
     ("time going back", csv_field(3, 1, "-5"), r"t\.csv:\d+: "),
+    ("frame number jumps", csv_field(3, 0, "7"), r"t\.csv:4: frame 7 follows frame 1: rows must"),
+    ("frame number text", csv_field(3, 0, "two"), r"t\.csv:4: frame"),
+]
+
+
+# Files that are good enough to read, with a warning each (exit 0).
+C3D_WARNINGS = [
+    ("header rate NaN", put("<f", 20, float("nan")), r"warning: .*header says rate nan"),
+    ("header rate zero", put("<f", 20, 0.0), r"warning: .*header says rate 0"),
+    ("header rate -30", put("<f", 20, -30.0), r"warning: .*header says rate -30"),
 ]
 
 
 def marker_cases():
     out = [convert("C3D " + n, c3d_bytes(c), nd) for n, c, nd in C3D_CASES]
+    for n, c, nd in C3D_WARNINGS:
+        case = convert("C3D " + n, c3d_bytes(c), nd)
+        case.valid = True
+        out.append(case)
     out += [convert("TRC " + n, trc_text(c), nd) for n, c, nd in TRC_CASES]
     out += [convert("CSV " + n, csv_text(c), nd) for n, c, nd in CSV_CASES]
     out.append(convert("missing input", lambda w, f: os.path.join(f, "nope.c3d"),

@@ -12,7 +12,8 @@ class Case:
     def __init__(self, name, make, needle, root_only=False, cleanup=None, env=None,
                  may_change="", post_check=None, skip_reason="", valid=False):
         """`valid`: the input is good (if degenerate) data: the command must exit 0, with
-        nothing on stderr, `needle` matching its stdout, and may write its outputs.
+        nothing but warnings on stderr, `needle` matching its stdout or stderr, and may
+        write its outputs.
         `may_change`: a path prefix (relative to the case folder) whose files the command
         may change (a database that took some trials before the disk filled);
         `post_check(folder)` returns "" or what is wrong afterwards."""

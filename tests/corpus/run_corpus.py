@@ -87,13 +87,15 @@ def run_case(fs_bin, world, case, folder):
 
 
 def check_valid(case, r, seconds):
-    """A good input (degenerate data): exit 0, a silent stderr, the needle in stdout."""
+    """A good input (degenerate data, or a file that only warns): exit 0, nothing but
+    warnings on stderr, the needle in stdout or stderr."""
     if r.returncode != 0:
         return "exit %d, expected 0: %s" % (r.returncode, r.stderr.strip()[:300])
-    if r.stderr.strip():
-        return "stderr not empty: " + r.stderr.strip()[:300]
-    if not re.search(case.needle, r.stdout):
-        return "stdout lacks /%s/: %s" % (case.needle, r.stdout.strip()[-300:])
+    for line in r.stderr.splitlines():
+        if not line.startswith("facestudy: warning: "):
+            return "stderr holds more than warnings: " + line[:300]
+    if not re.search(case.needle, r.stdout + r.stderr):
+        return "output lacks /%s/: %s" % (case.needle, (r.stdout + r.stderr).strip()[-300:])
     return "ok %.2f s: valid input, exit 0" % seconds
 
 

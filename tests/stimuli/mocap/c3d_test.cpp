@@ -155,6 +155,20 @@ TEST(C3dRealFiles, HeaderParameterDisagreementFollowsParameters) {
   EXPECT_NE(info.warnings[0].find("rate"), std::string::npos);
 }
 
+// A header rate that is no number disagrees with POINT:RATE as 0 and -30 do: a warning
+// (and a parameter rate that is no rate falls back to the header's, with a warning).
+TEST(C3dRealFiles, AHeaderRateOfNaNWarnsAsZeroDoes) {
+  for (const float bad : {0.0f, -30.0f, std::nanf("")}) {
+    std::string b = Serialized();
+    std::memcpy(&b[20], &bad, 4);
+    C3dInfo info;
+    const MarkerSequence r = ParseC3d(b, "mem.c3d", &info);
+    EXPECT_EQ(r.rate_hz, 120.0);
+    ASSERT_EQ(info.warnings.size(), 1u) << bad;
+    EXPECT_NE(info.warnings[0].find("header says rate"), std::string::npos) << info.warnings[0];
+  }
+}
+
 // The real files of three vendors. Expected values come from the independent reader in
 // tests/tools/c3d_reference.py and the published ezc3d test suite.
 class C3dVendorFile : public ::testing::Test {

@@ -43,5 +43,24 @@ TEST(MarkerCsvBadInput, DuplicateLabelsAreRefused) {
   }
 }
 
+// Frames counted one per row: a jump would put every later sample at the wrong time.
+TEST(MarkerCsvBadInput, FrameNumbersThatJumpAreRefused) {
+  const std::string head = "frame,time_s,A_x,A_y,A_z\n";
+  EXPECT_NO_THROW(ParseMarkerCsv(head + "0,0,1,2,3\n1,0.01,1,2,3\n2,0.02,,,\n", "x.csv"));
+  for (const char* rows :
+       {"0,0,1,2,3\n1,0.01,1,2,3\n5,0.02,1,2,3\n", "0,0,1,2,3\n1,0.01,1,2,3\n1,0.02,1,2,3\n"}) {
+    try {
+      ParseMarkerCsv(head + rows, "x.csv");
+      ADD_FAILURE() << rows;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), 4) << e.what();
+      EXPECT_NE(std::string(e.what()).find("follows frame 1: rows must be consecutive"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_THROW(ParseMarkerCsv(head + "0,0,1,2,3\nx,0.01,1,2,3\n", "x.csv"), InputError);
+}
+
 }  // namespace
 }  // namespace facestudy::mocap
