@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/regular_file.h"
 #include "runner/cli/commands.h"
 #include "stimuli/actors/face_model_input.h"
 #include "stimuli/mocap/c3d.h"
@@ -136,6 +137,7 @@ void AddInspectCommand(CLI::App& app) {
   cmd->add_flag("--json", *as_json, "Machine-readable output");
   cmd->callback([path, as_json] {
     if (!fs::exists(*path)) throw InputError(*path, 0, "does not exist");
+    if (!fs::is_directory(*path)) RequireRegularFile(*path);  // a pipe would block for ever
     const json j = fs::is_directory(*path) || model::IsGltfPath(*path) ? InspectModel(*path)
                                                                        : InspectMarkers(*path);
     if (*as_json)

@@ -9,6 +9,7 @@
 
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/names.h"
+#include "facestudy/common/regular_file.h"
 #include "facestudy/formats/stimulus_manifest.h"
 #include "runner/input/keys.h"
 
@@ -272,6 +273,7 @@ void ReadOnline(const toml::table& root, const std::string& file, Protocol& p) {
 
 Protocol ReadProtocol(const fs::path& path) {
   const std::string file = path.string();
+  RequireRegularFile(path);
   toml::table root;
   try {
     root = toml::parse_file(file);

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/regular_file.h"
 #include "runner/store/schema.h"
 #include "runner/store/sqlite_util.h"
 #include "runner/store/store_check.h"
@@ -25,6 +26,7 @@ namespace fs = std::filesystem;
 
 // The first 16 bytes of every SQLite 3 database.
 void CheckHeader(const std::string& path) {
+  RequireRegularFile(path);  // a folder or a named pipe, before fopen (which would block)
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw InputError(path, 0, "cannot be opened for reading");
   char head[16] = {};
@@ -100,6 +102,7 @@ long long StudyStore::CheckedVersion() const {
 
 void StudyStore::OpenForWriting(const fs::path& dir) {
   std::error_code ec;
+  if (fs::exists(path_, ec)) RequireRegularFile(path_);
   if (fs::exists(path_, ec) && fs::file_size(path_, ec) > 0) CheckHeader(path_);
   fs::create_directories(dir, ec);
   // A new database is its owner's alone (0600); SQLite gives its -wal and -shm the same.
@@ -126,6 +129,7 @@ void StudyStore::OpenForWriting(const fs::path& dir) {
 void StudyStore::OpenForReading() {
   std::error_code ec;
   if (!fs::exists(path_, ec)) throw InputError(path_, 0, "does not exist");
+  RequireRegularFile(path_);
   if (fs::file_size(path_, ec) == 0)
     throw InputError(path_, 0, "is empty (0 bytes): no study has been stored in it");
   CheckHeader(path_);

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/regular_file.h"
 
 namespace facestudy::model {
 
@@ -23,6 +24,7 @@ uint32_t U32(const std::string& s, size_t at) {
 }
 
 std::string ReadWhole(const fs::path& path, const std::string& source) {
+  RequireRegularFile(path);
   std::error_code ec;
   const auto size = fs::file_size(path, ec);
   if (ec) throw InputError(source, 0, "cannot be read: " + ec.message());

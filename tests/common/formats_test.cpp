@@ -1,13 +1,20 @@
 // The formats layer: every file passed between the stages reads back what was written,
 // and a broken one is an InputError naming the file and the key or line.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <thread>
 
 #include "facestudy/common/csv.h"
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/text_fields.h"
 #include "facestudy/formats/ground_truth.h"
 #include "facestudy/formats/stimulus_manifest.h"
 #include "facestudy/formats/study_tables.h"
@@ -204,6 +211,31 @@ TEST_F(FormatsTest, PreferenceScoresAreCountedOnceInTheOrdersAsked) {
   EXPECT_EQ(s.score[1][1], 0.5);
   WritePreferenceScores(s, dir_ / "scores.csv");
   EXPECT_EQ(Read("scores.csv"), "participant,Sad,Happy\nS01,1,\nS02,,0.5\n");
+}
+
+// A named pipe given as a file: refused by name before it is opened (opening it would
+// wait for a writer for ever). Should a reader open it after all, a helper thread plays
+// the writer and closes at once, so that the test fails on the message, never hangs.
+TEST_F(FormatsTest, ANamedPipeIsRefusedBeforeItIsOpened) {
+  const fs::path fifo = dir_ / "trials.csv";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::atomic<bool> done{false};
+  std::thread writer([&] {
+    while (!done) {
+      const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);  // only with a reader
+      if (fd >= 0) ::close(fd);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  for (const auto& read : std::vector<std::function<void()>>{[&] { ReadWholeFile(fifo.string()); },
+                                                             [&] { ReadCsvTable(fifo); },
+                                                             [&] { ReadStimulusManifest(fifo); }}) {
+    const std::string e = ErrorOf(read);
+    EXPECT_NE(e.find("trials.csv: is a named pipe, not a regular file"), std::string::npos) << e;
+  }
+  EXPECT_NE(ErrorOf([&] { ReadWholeFile(dir_.string()); }).find("is a folder"), std::string::npos);
+  done = true;
+  writer.join();
 }
 
 TEST(Csv, WriterQuotesWhatTheReaderNeeds) {

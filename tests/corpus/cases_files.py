@@ -363,5 +363,45 @@ def ground_truth_cases():
     ]
 
 
+def fifo(folder, name):
+    path = os.path.join(folder, name)
+    os.mkfifo(path)
+    return path
+
+
+def special_file_cases():
+    """Named pipes where files belong: refused by name, not waited on for ever."""
+    pipe = r": is a named pipe, not a regular file"
+    return [
+        Case("special: inspect a named pipe", lambda w, f: ["inspect", fifo(f, "t.c3d")],
+             r"t\.c3d" + pipe),
+        Case("special: convert from a named pipe", lambda w, f: [
+            "convert", fifo(f, "t.trc"), os.path.join(f, "out.csv")], r"t\.trc" + pipe),
+        Case("special: analyze trials from a named pipe", lambda w, f: [
+            "analyze", "--trials", fifo(f, "trials.csv"), "--out", os.path.join(f, "out")],
+            r"trials\.csv" + pipe),
+        Case("special: a protocol that is a named pipe", lambda w, f: [
+            "simulate", "--protocol", fifo(f, "p.toml"), "--stimuli", w.set, "--study",
+            os.path.join(f, "s")], r"p\.toml" + pipe),
+        Case("special: inspect a glTF that is a named pipe", lambda w, f: [
+            "inspect", fifo(f, "face.gltf")], r"face\.gltf" + pipe),
+        Case("special: export a study.sqlite that is a named pipe", lambda w, f: [
+            "export", "--study", fifo_study(f), "--out", os.path.join(f, "out")],
+            r"study\.sqlite" + pipe),
+        Case("special: simulate into a study.sqlite that is a named pipe", lambda w, f: [
+            "simulate", "--protocol", w.protocol, "--stimuli", w.set, "--study", fifo_study(f)],
+            r"study\.sqlite" + pipe),
+    ]
+
+
+def fifo_study(folder):
+    """A study folder whose study.sqlite is a named pipe."""
+    d = os.path.join(folder, "s")
+    os.makedirs(d)
+    fifo(d, "study.sqlite")
+    return d
+
+
 def cases():
-    return marker_cases() + model_cases() + basis_cases() + ground_truth_cases()
+    return (marker_cases() + model_cases() + basis_cases() + ground_truth_cases() +
+            special_file_cases())

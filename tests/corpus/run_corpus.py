@@ -18,6 +18,7 @@ import hashlib
 import os
 import re
 import shutil
+import stat
 import subprocess
 import sys
 import tempfile
@@ -37,6 +38,9 @@ def snapshot(folder):
             out[os.path.relpath(os.path.join(base, d), folder) + "/"] = "dir"
         for f in files:
             p = os.path.join(base, f)
+            if not stat.S_ISREG(os.stat(p).st_mode):  # a named pipe: opening it would block
+                out[os.path.relpath(p, folder)] = "special file"
+                continue
             with open(p, "rb") as fh:
                 out[os.path.relpath(p, folder)] = hashlib.sha256(fh.read()).hexdigest()
     return out

@@ -2,6 +2,7 @@
 // left exactly as it was; readers never write; ids never become paths.
 #include <gtest/gtest.h>
 #include <sqlite3.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -58,6 +59,19 @@ TEST_F(StoreOpen, AReaderRefusesAnEmptyFileAndLeavesItEmpty) {
   EXPECT_NE(Refusal(store::Access::kRead).find("is empty (0 bytes)"), std::string::npos);
   EXPECT_EQ(fs::file_size(db_), 0u);
   EXPECT_FALSE(fs::exists(db_.string() + "-wal"));
+}
+
+// study.sqlite that is a folder or a named pipe: said so (fopen of a pipe would block
+// for ever, and a folder has no "SQLite 3 header"), by readers and writers alike.
+TEST_F(StoreOpen, AFolderOrANamedPipeAsTheDatabaseIsCalledWhatItIs) {
+  fs::create_directories(db_);
+  for (store::Access a : {store::Access::kRead, store::Access::kWrite})
+    EXPECT_NE(Refusal(a).find("study.sqlite: is a folder, not a regular file"), std::string::npos);
+  fs::remove(db_);
+  ASSERT_EQ(::mkfifo(db_.c_str(), 0600), 0);
+  for (store::Access a : {store::Access::kRead, store::Access::kWrite})
+    EXPECT_NE(Refusal(a).find("study.sqlite: is a named pipe, not a regular file"),
+              std::string::npos);
 }
 
 TEST_F(StoreOpen, AReaderRefusesAMissingFileAndCreatesNothing) {

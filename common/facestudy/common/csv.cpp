@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/regular_file.h"
 
 namespace facestudy {
 
@@ -82,6 +83,7 @@ CsvTable ParseCsvTable(const std::string& text, const std::string& name, char se
 }
 
 CsvTable ReadCsvTable(const std::filesystem::path& path) {
+  RequireRegularFile(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), 0, "cannot be opened");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -7,6 +7,7 @@
 #include <iterator>
 
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/regular_file.h"
 
 namespace facestudy {
 
@@ -72,6 +73,7 @@ std::vector<std::string_view> SplitLines(std::string_view text) {
 }
 
 std::string ReadWholeFile(const std::string& path) {
+  RequireRegularFile(path);
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw InputError(path, 0, "cannot be opened");
   const std::streamoff size = in.tellg();

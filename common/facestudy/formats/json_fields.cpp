@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/regular_file.h"
 
 namespace facestudy::formats {
 
@@ -27,6 +28,7 @@ const char* TypeName(const nlohmann::json& v) {
 }  // namespace
 
 nlohmann::json JsonField::Parse(const std::filesystem::path& file) {
+  RequireRegularFile(file);
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), 0, "cannot be opened");
   try {
