@@ -24,8 +24,9 @@ void AddAnalyzeCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "analyze", "The paper's statistics and a report from trial tables (or a study's database)");
   auto a = std::make_shared<AnalyzeArgs>();
-  cmd->add_option("--trials", a->trials,
-                  "trials.csv: participant,expression,block,trial,a_side,response,chose_a,rt_s");
+  CLI::Option* trials = cmd->add_option(
+      "--trials", a->trials,
+      "trials.csv: participant,expression,block,trial,a_side,response,chose_a,rt_s");
   cmd->add_option(
       "--participants", a->participants,
       "participants.csv: "
@@ -34,7 +35,8 @@ void AddAnalyzeCommand(CLI::App& app) {
                   "metrics.csv (expression,duration_s,head_speed_mm_s,mesh_difference_mm) or a "
                   "stimulus manifest.json");
   cmd->add_option("--study", a->study,
-                  "A study folder with study.sqlite (written by facestudy simulate)");
+                  "A study folder with study.sqlite (written by facestudy simulate)")
+      ->excludes(trials);  // one source of trials: the other would be ignored
   cmd->add_option("--out", a->out,
                   "Folder for results.json, report.html, report.md, tables and figures")
       ->capture_default_str();

@@ -26,12 +26,18 @@ void AddStimuliCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "stimuli", "Render and encode the A/B movie pairs with their metrics and manifest.json");
   auto a = std::make_shared<StimuliArgs>();
-  cmd->add_option("--actors", a->actors, "A data set written by facestudy actors");
-  cmd->add_option("--basis", a->basis, "Instead of --actors: folder of single-AU recordings");
-  cmd->add_option("--takes", a->takes, "Instead of --actors: folder of complex-expression takes");
-  cmd->add_option("--model", a->model,
-                  "Instead of --actors: the scan face, an OBJ folder or a glTF 2.0 file (.glb, "
-                  ".gltf) with morph targets named by AU label or ARKit name");
+  CLI::Option* actors =
+      cmd->add_option("--actors", a->actors, "A data set written by facestudy actors");
+  // The data set names its own basis, takes and model: one source or the other, never a
+  // mix that would silently render the data set's.
+  for (CLI::Option* own :
+       {cmd->add_option("--basis", a->basis, "Instead of --actors: folder of single-AU recordings"),
+        cmd->add_option("--takes", a->takes,
+                        "Instead of --actors: folder of complex-expression takes"),
+        cmd->add_option("--model", a->model,
+                        "Instead of --actors: the scan face, an OBJ folder or a glTF 2.0 file "
+                        "(.glb, .gltf) with morph targets named by AU label or ARKit name")})
+    actors->excludes(own);
   cmd->add_option("--aus", a->aus,
                   "Comma-separated AU labels of the basis (default: the common basis)");
   cmd->add_option("--out", a->out, "Folder to write (replaced if it exists)")
