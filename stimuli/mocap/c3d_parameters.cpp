@@ -19,6 +19,22 @@
 
 namespace facestudy::mocap::c3d_detail {
 
+namespace {
+
+// How a message names a parameter: by its name where that is printable ASCII (the C3D
+// manual asks for A-Z, 0-9 and _), else by its place, never as the raw bytes.
+std::string ParameterPlace(const std::string& name, size_t pos) {
+  bool readable = !name.empty();
+  for (const char ch : name) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    readable = readable && c > 0x20 && c < 0x7f;
+  }
+  if (readable) return "parameter " + name;
+  return "a parameter with an unreadable name (byte " + std::to_string(pos) + ")";
+}
+
+}  // namespace
+
 void Reader::ParseParameters(size_t start, int declared_blocks) {
   const size_t declared_end = start + static_cast<size_t>(std::max(declared_blocks, 1)) * kBlock;
   const size_t end = std::min(size_, declared_end);
@@ -41,23 +57,24 @@ void Reader::ParseParameters(size_t start, int declared_blocks) {
     std::string name(reinterpret_cast<const char*>(b_ + name_at), len);
     for (auto& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     const int offset = static_cast<uint16_t>(codec_.I16(b_ + offset_at));
+    const std::string place = ParameterPlace(name, pos);
     size_t q = offset_at + 2;
     if (id < 0) {
       groups[-id] = name;
     } else {
-      if (q + 2 > end) Fail("parameter " + name, "parameter section truncated");
+      if (q + 2 > end) Fail(place, "parameter section truncated");
       Parameter p;
       p.type = static_cast<int8_t>(b_[q]);
       const int ndims = b_[q + 1];
       q += 2;
-      if (q + static_cast<size_t>(ndims) > end) Fail("parameter " + name, "truncated dimensions");
+      if (q + static_cast<size_t>(ndims) > end) Fail(place, "truncated dimensions");
       for (int d = 0; d < ndims; ++d) p.dims.push_back(b_[q + d]);
       q += static_cast<size_t>(ndims);
       const int elem = std::abs(p.type);
       if (elem != 1 && elem != 2 && elem != 4)
-        Fail("parameter " + name, "unknown data type " + std::to_string(p.type));
+        Fail(place, "unknown data type " + std::to_string(p.type));
       const size_t bytes = p.count() * static_cast<size_t>(elem);
-      if (q + bytes > size_) Fail("parameter " + name, "data runs past the end of the file");
+      if (q + bytes > size_) Fail(place, "data runs past the end of the file");
       p.data = b_ + q;
       pending.push_back({id, name, p});
     }

@@ -75,7 +75,16 @@ C3D_CASES = [
     ("points 65535", both(("<H", 2, 65535), b"USED", "<h", -1), r"t\.c3d: "),
     ("data past the end", both(("<H", 16, 30000), b"DATA_START", "<h", 30000),
      r"t\.c3d: .*truncated"),
+    ("parameter name of raw bytes", lambda d: unreadable_parameter(d),
+     r"t\.c3d: a parameter with an unreadable name \(byte \d+\): unknown data type 7$"),
 ]
+
+
+def unreadable_parameter(data):
+    """POINT:LABELS renamed to raw bytes (high bytes, an escape) and given type 7."""
+    at = data.index(b"LABELS")
+    data[at:at + 6] = b"\xff\xfe\x1b\x80\x9b["
+    data[at + 6 + 2] = 7
 
 
 def trc_text(change):

@@ -132,6 +132,29 @@ TEST(C3dBadInput, FewerLabelsThanPoints) {
   ExpectInputError(b, "2 labels for 3 points");
 }
 
+// A broken parameter whose name is raw bytes is named by its place, not by the bytes.
+TEST(C3dBadInput, AnUnreadableParameterNameIsNotPrinted) {
+  std::string b = Serialized();
+  // POINT:LABELS: [6][group][LABELS][offset:2][type][ndims]...
+  const size_t at = b.find("LABELS");
+  ASSERT_NE(at, std::string::npos);
+  b.replace(at, 6, "\xff\xfe\x01\x80\x9b[");
+  b[at + 6 + 2] = 7;  // a type that does not exist
+  try {
+    ParseC3d(b, "bad.c3d");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("bad.c3d: a parameter with an unreadable name (byte "), std::string::npos)
+        << w;
+    EXPECT_NE(w.find("unknown data type 7"), std::string::npos) << w;
+    for (const char c : w) EXPECT_TRUE(c >= 0x20 && c < 0x7f) << w;
+  }
+  b = Serialized();
+  b[b.find("LABELS") + 6 + 2] = 7;  // a readable name is named
+  ExpectInputError(b, "parameter LABELS: unknown data type 7");
+}
+
 TEST(C3dRealFiles, FewerFramesThanDeclaredIsAWarning) {
   const std::string b = Serialized();
   C3dInfo info;
