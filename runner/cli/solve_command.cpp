@@ -174,6 +174,7 @@ void AddSolveCommand(CLI::App& app) {
     solve::AlignmentOptions align;
     align.align_markers = SplitList(a->align);
     align.gaps.max_gap_s = a->max_gap_s;
+    if (std::string error; !align.gaps.IsValid(&error)) throw InputError("--max-gap", 0, error);
     if (a->lowpass_hz < 0) throw InputError("--lowpass-hz", 0, "must be 0 (off) or positive");
     align.lowpass = {a->lowpass_hz, a->lowpass_order};
     solve::DecomposeOptions dec;

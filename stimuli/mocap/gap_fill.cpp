@@ -1,7 +1,11 @@
 #include "stimuli/mocap/gap_fill.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <stdexcept>
+
+#include "facestudy/common/number_text.h"
 
 namespace facestudy::mocap {
 
@@ -59,9 +63,19 @@ std::string GapFillReport::BriefReport() const {
   return buf;
 }
 
+bool GapFillOptions::IsValid(std::string* error) const {
+  if (max_gap_s >= 0 && max_gap_s <= kMaxGapS) return true;
+  *error = "max_gap_s must be 0 to " + NumberText("%g", kMaxGapS) + " seconds, not " +
+           NumberText("%g", max_gap_s);
+  return false;
+}
+
 GapFillReport FillGaps(MarkerSequence& seq, const GapFillOptions& options) {
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument(error);
   GapFillReport report;
-  const int limit = static_cast<int>(options.max_gap_s * seq.rate_hz + 1e-9);
+  // In double until it is known to fit: a rate of 1e6 Hz times an hour is no int.
+  const double frames_limit = std::floor(options.max_gap_s * seq.rate_hz + 1e-9);
+  const int limit = frames_limit < 1e9 ? static_cast<int>(frames_limit) : 1'000'000'000;
   constexpr int kContext = 12;
   for (const Gap& g : FindGaps(seq)) {
     if (g.length == seq.frames()) {

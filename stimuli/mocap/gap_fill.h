@@ -12,7 +12,11 @@
 namespace facestudy::mocap {
 
 struct GapFillOptions {
-  double max_gap_s = 0.5;  // longer gaps are left missing
+  double max_gap_s = 0.5;  // seconds, 0 to kMaxGapS; longer gaps are left missing
+  static constexpr double kMaxGapS = 3600;
+  // False, with `error` naming the field, for a max_gap_s that is negative, not finite
+  // or over kMaxGapS.
+  bool IsValid(std::string* error) const;
 };
 
 struct GapFillReport {
@@ -28,7 +32,8 @@ struct GapFillReport {
   std::string BriefReport() const;
 };
 
-// Fills the gaps of `seq` in place (positions in mm) and says what it did.
+// Fills the gaps of `seq` in place (positions in mm) and says what it did. `options` must
+// be valid (IsValid); std::invalid_argument otherwise.
 GapFillReport FillGaps(MarkerSequence& seq, const GapFillOptions& options = {});
 
 }  // namespace facestudy::mocap

@@ -11,7 +11,7 @@ namespace facestudy::solve {
 
 bool DecomposeOptions::IsValid(std::string* error) const {
   if (!(smooth_lambda >= 0) || !std::isfinite(smooth_lambda)) {
-    *error = "--smooth must be a finite number >= 0";
+    *error = "smooth_lambda must be a finite number >= 0 (mm^2)";
     return false;
   }
   return true;

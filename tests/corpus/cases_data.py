@@ -270,6 +270,13 @@ def flag_cases():
                           w.actors, "--out", os.path.join(f, "st")], r"--actors excludes --model",
             "stimuli actors with model"),
         cli(lambda w, f: ["solve", "--out", os.path.join(f, "w.csv")], r"solve", "solve no inputs"),
+    ] + [
+        cli(lambda w, f, v=v: ["solve", "--basis", os.path.join(w.actors, "mocap", "basis"),
+                               "--take", w.take_c3d, "--out", os.path.join(f, "w.csv"),
+                               "--max-gap", v, "--quiet"],
+            r"--max-gap: max_gap_s must be 0 to 3600 seconds", "solve max-gap " + v)
+        for v in ("-1", "inf", "1e10", "nan")
+    ] + [
         cli(lambda w, f: ["frobnicate"], r"frobnicate", "unknown command"),
         cli(lambda w, f: ["actors", "--out", os.path.join(f, "a"), "--seed", "-5"], r"seed",
             "actors negative seed"),

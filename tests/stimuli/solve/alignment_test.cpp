@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <stdexcept>
+
 #include "facestudy/common/random.h"
 #include "stimuli/mocap/gap_fill.h"
 #include "stimuli/mocap/rigid_align.h"
@@ -72,6 +75,28 @@ TEST(GapFill, LeavesLongAndBoundaryGapsMissing) {
   EXPECT_NE(r.left[1].reason.find("longer than"), std::string::npos);
   EXPECT_EQ(r.left[2].reason, "at the end of the take");
   EXPECT_EQ(CountMissing(s), 80);
+}
+
+// A gap limit that is no duration (-1 s, infinite, 1e10 s, which overflowed to a negative
+// frame count and filled nothing): refused by the field's name, and FillGaps never
+// runs with it.
+TEST(GapFill, ALimitThatIsNoDurationIsRefusedByItsField) {
+  for (const double bad : {-1.0, std::numeric_limits<double>::infinity(), 1e10, std::nan("")}) {
+    GapFillOptions o;
+    o.max_gap_s = bad;
+    std::string error;
+    EXPECT_FALSE(o.IsValid(&error)) << bad;
+    EXPECT_NE(error.find("max_gap_s must be 0 to 3600 seconds"), std::string::npos) << error;
+    MarkerSequence s = Cubic(100);
+    EXPECT_THROW(FillGaps(s, o), std::invalid_argument) << bad;
+  }
+  GapFillOptions hour;
+  hour.max_gap_s = 3600;
+  std::string error;
+  EXPECT_TRUE(hour.IsValid(&error));
+  MarkerSequence s = Cubic(100);
+  for (int f = 10; f < 90; ++f) s.at(f, 0).setConstant(std::nan(""));
+  EXPECT_EQ(FillGaps(s, hour).filled.size(), 1u);  // no overflow: the long gap is filled
 }
 
 }  // namespace
