@@ -169,7 +169,12 @@ void ReadDisplay(const toml::table& root, const std::string& file, Protocol& p) 
   if (p.refresh_hz > kMaxRateHz || p.movie_fps > kMaxRateHz)
     throw InputError(file, Line(display),
                      "refresh_hz and movie_fps must be at most " + std::to_string(kMaxRateHz));
-  if (p.movie_fps <= 0 || p.refresh_hz <= 0 || p.refresh_hz % p.movie_fps != 0)
+  for (const auto& [key, v] :
+       {std::pair<const char*, int>{"refresh_hz", p.refresh_hz}, {"movie_fps", p.movie_fps}})
+    if (v <= 0)
+      throw InputError(file, display.get(key) ? Line(*display.get(key)) : Line(display),
+                       std::string(key) + " must be positive (it is " + std::to_string(v) + ")");
+  if (p.refresh_hz % p.movie_fps != 0)
     throw InputError(file,
                      display.get("refresh_hz") ? Line(*display.get("refresh_hz")) : Line(display),
                      "refresh_hz " + std::to_string(p.refresh_hz) +

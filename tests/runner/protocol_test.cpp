@@ -70,6 +70,9 @@ TEST_F(ProtocolFile, ContradictionsAndImpossibleValuesAreRefused) {
       {std::string(kProtocol) + "monitor_width_mm = 0\n", 12, "monitor_width_mm must be positive"},
       {std::string(kProtocol) + "viewing_distance_cm = nan\n", 12, "must be finite"},
       {with("seed = 11", "seed = -3"), 4, "seed -3 is negative: it must be 0 to 2^63-1"},
+      // A rate of 0 is not "not an integer multiple": it is no rate.
+      {with("movie_fps = 30", "movie_fps = 0"), 11, "movie_fps must be positive (it is 0)"},
+      {with("refresh_hz = 90", "refresh_hz = -60"), 10, "refresh_hz must be positive (it is -60)"},
   };
   for (const auto& c : cases) {
     const auto [line, why] = refusal(c.text);
