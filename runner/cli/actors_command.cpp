@@ -16,7 +16,7 @@ void AddActorsCommand(CLI::App& app) {
   auto opts = std::make_shared<actors::ActorDatasetOptions>();
   cmd->add_option("--out", *out, "Folder to write (replaced if it exists)")->capture_default_str();
   cmd->add_option("--seed", opts->seed, "Random seed (noise, dropouts, head poses, texture)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(SeedNumber())
       ->capture_default_str();
   cmd->add_flag("--quiet", opts->quiet, "No progress output");
   cmd->callback([out, opts] {

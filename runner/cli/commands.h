@@ -37,6 +37,12 @@ present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::
 // CLI::Range lets through), and the limits of work a number may ask for.
 const CLI::Validator& FiniteNumber();
 inline constexpr int kMaxSimulatedParticipants = 10000;
+// A whole number from lo to hi: "'abc' is not a whole number", "99 is not in 0 to 16"
+// (CLI::Range says "not in range" of text that is no number). number_flags.cpp.
+CLI::Validator WholeNumber(long long lo, long long hi);
+// A seed: a whole number from 0 to 2^64-1, said so in words (CLI::NonNegativeNumber
+// prints the range of a double, 309 digits).
+const CLI::Validator& SeedNumber();
 
 // The study folder, made if absent; InputError unless this process may write in it.
 void CheckWritableStudy(const std::string& study);

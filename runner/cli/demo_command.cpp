@@ -133,10 +133,9 @@ void AddPowerCommand(CLI::App& app) {
   cmd->add_option("--participants", a->participants, "Sample sizes FROM:TO:STEP or a list")
       ->capture_default_str();
   cmd->add_option("--simulations", a->o.simulations, "Simulated studies per sample size")
+      ->check(WholeNumber(1, 1000000))
       ->capture_default_str();
-  cmd->add_option("--seed", a->o.seed, "Seed")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  cmd->add_option("--seed", a->o.seed, "Seed")->check(SeedNumber())->capture_default_str();
   cmd->add_option("--speed-slope", a->o.model.speed_slope,
                   "Observer model: logit change per SD of head speed")
       ->check(FiniteNumber())
@@ -213,9 +212,11 @@ void AddDemoCommand(CLI::App& app) {
   auto participants = std::make_shared<int>(19);
   cmd->add_option("--out", *out, "Folder to write")->capture_default_str();
   cmd->add_option("--seed", *seed, "Seed of the actors and the simulated participants")
-      ->check(CLI::NonNegativeNumber)
+      ->check(SeedNumber())
       ->capture_default_str();
-  cmd->add_option("--participants", *participants, "Simulated participants")->capture_default_str();
+  cmd->add_option("--participants", *participants, "Simulated participants")
+      ->check(WholeNumber(2, 1000))
+      ->capture_default_str();
   cmd->callback([out, seed, participants] {
     if (*participants < 2 || *participants > 1000)
       throw InputError("--participants", 0, "must be 2 to 1000");

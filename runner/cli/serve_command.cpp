@@ -48,7 +48,7 @@ void AddServeCommand(CLI::App& app) {
   cmd->add_option("--stimuli", a->stimuli, "Stimulus set (default: the protocol's)");
   cmd->add_option("--bind", a->o.bind, "Address to listen on (a reverse proxy's upstream)")
       ->capture_default_str();
-  cmd->add_option("--port", a->o.port, "Port")->check(CLI::Range(1, 65535))->capture_default_str();
+  cmd->add_option("--port", a->o.port, "Port")->check(WholeNumber(1, 65535))->capture_default_str();
   cmd->add_option("--rate-per-address", a->o.rate_per_address,
                   "Requests per second from one address (bursts of twice as many)")
       ->check(FiniteNumber() & CLI::Range(1.0, 1e6))
@@ -63,14 +63,14 @@ void AddServeCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--threads", a->o.io_threads,
                   "Threads serving connections (an idle connection holds none)")
-      ->check(CLI::Range(1, 64))
+      ->check(WholeNumber(1, 64))
       ->capture_default_str();
   cmd->add_option("--max-connections", a->o.max_connections, "Connections open at once")
-      ->check(CLI::Range(16, 1000000))
+      ->check(WholeNumber(16, 1000000))
       ->capture_default_str();
   cmd->add_option("--max-connections-per-address", a->o.max_connections_per_address,
                   "Connections open at once from one address")
-      ->check(CLI::Range(1, 1000000))
+      ->check(WholeNumber(1, 1000000))
       ->capture_default_str();
   cmd->add_flag("--quiet", a->o.quiet, "No line per participant joining or finishing");
   cmd->add_flag("--behind-proxy", a->o.behind_proxy,

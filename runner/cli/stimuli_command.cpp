@@ -53,11 +53,11 @@ void AddStimuliCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--subdivision", a->subdivision,
                   "Loop subdivision steps, 0 or 1 (default: 1 for meshes under 10,000 vertices)")
-      ->check(CLI::Range(0, 1));
+      ->check(WholeNumber(0, 1));
   cmd->add_option("--render-threads", a->render_threads,
                   "Movies rendered at once, each in a worker process with its own EGL context "
                   "(default: one per core, at most 4)")
-      ->check(CLI::Range(0, 16));
+      ->check(WholeNumber(0, 16));
   cmd->add_flag("--quiet", a->quiet, "No progress output");
   cmd->add_flag("--per-pixel-lighting", a->per_pixel,
                 "Blinn shading per pixel instead of per vertex (61 dB apart on the subdivided "

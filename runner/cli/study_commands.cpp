@@ -60,10 +60,10 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->add_option("--stimuli", a->stimuli, "Stimulus set folder (default: the protocol's)");
   cmd->add_option("--study", a->study, "Study folder (study.sqlite is created there)")->required();
   cmd->add_option("--participants", a->participants, "Number of simulated participants")
-      ->check(CLI::Range(1, kMaxSimulatedParticipants))
+      ->check(WholeNumber(1, kMaxSimulatedParticipants))
       ->capture_default_str();
   cmd->add_option("--seed", a->seed, "Seed of the observers")
-      ->check(CLI::NonNegativeNumber)
+      ->check(SeedNumber())
       ->capture_default_str();
   cmd->add_option("--speed-slope", a->model.speed_slope,
                   "Change of the logit of preferring A per SD of head speed")
@@ -215,7 +215,7 @@ void AddRunCommand(CLI::App& app) {
                 "Real-time priority for the presenter (SCHED_FIFO, as Psychtoolbox's Priority; "
                 "needs root or CAP_SYS_NICE), recorded with the session");
   cmd->add_option("--seed", a->seed, "Seed of the simulated participant")
-      ->check(CLI::NonNegativeNumber)
+      ->check(SeedNumber())
       ->capture_default_str();
   cmd->add_flag("--photodiode", a->photodiode,
                 "A patch in the top-left corner, white on even and black on odd movie frames of "

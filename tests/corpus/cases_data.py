@@ -224,7 +224,18 @@ def flag_cases():
         cli(sim("--participants", "-1"), r"--participants", "simulate participants -1"),
         cli(sim("--participants", "0"), r"--participants", "simulate participants 0"),
         cli(sim("--participants", "2000000000"), r"--participants", "simulate participants 2e9"),
-        cli(sim("--participants", "abc"), r"--participants", "simulate participants abc"),
+        cli(sim("--participants", "abc"), r"--participants: 'abc' is not a whole number",
+            "simulate participants abc"),
+        cli(sim("--participants", "2.5"), r"--participants: '2\.5' is not a whole number",
+            "simulate participants 2.5"),
+        cli(sim("--seed", "-5"), r"--seed: '-5' is not a seed: a whole number from 0 to 2\^64-1 ",
+            "simulate seed negative"),
+        cli(sim("--seed", "18446744073709551616"), r"--seed: .* 0 to 2\^64-1",
+            "simulate seed 2^64"),
+        cli(power("--participants", "10:40:5", "--simulations", "abc"),
+            r"--simulations: 'abc' is not a whole number", "power simulations abc"),
+        cli(lambda w, f: ["demo", "--participants", "abc", "--out", os.path.join(f, "d")],
+            r"--participants: 'abc' is not a whole number", "demo participants abc"),
         cli(sim("--lapse", "2"), r"--lapse", "simulate lapse 2"),
         cli(sim("--lapse", "nan"), r"--lapse", "simulate lapse nan"),
         cli(sim("--lapse", "-0.1"), r"--lapse", "simulate lapse negative"),
@@ -281,8 +292,8 @@ def flag_cases():
         for v in ("-1", "inf", "1e10", "nan")
     ] + [
         cli(lambda w, f: ["frobnicate"], r"frobnicate", "unknown command"),
-        cli(lambda w, f: ["actors", "--out", os.path.join(f, "a"), "--seed", "-5"], r"seed",
-            "actors negative seed"),
+        cli(lambda w, f: ["actors", "--out", os.path.join(f, "a"), "--seed", "-5"],
+            r"--seed: '-5' is not a seed: a whole number from 0 to 2\^64-1", "actors negative seed"),
     ]
     return out
 
