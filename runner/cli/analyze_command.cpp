@@ -50,6 +50,8 @@ void AddAnalyzeCommand(CLI::App& app) {
     const auto start = std::chrono::steady_clock::now();
     study::StudyTables t;
     if (!a->study.empty()) {
+      if (std::filesystem::is_regular_file(a->study))
+        throw InputError(a->study, 0, store::kStudyIsAFolder);
       if (!std::filesystem::exists(std::filesystem::path(a->study) / "study.sqlite"))
         throw InputError(a->study, 0, "has no study.sqlite");
       const store::StudyStore s(a->study, store::Access::kRead);

@@ -127,6 +127,7 @@ void AddExportCommand(CLI::App& app) {
   cmd->add_option("--study", *study, "Study folder")->required();
   cmd->add_option("--out", *out, "Folder to write")->required();
   cmd->callback([study, out] {
+    if (fs::is_regular_file(*study)) throw InputError(*study, 0, store::kStudyIsAFolder);
     if (!fs::exists(fs::path(*study) / "study.sqlite"))
       throw InputError(*study, 0, "has no study.sqlite");
     const store::StudyStore s(*study, store::Access::kRead);

@@ -54,6 +54,8 @@ std::string UriPath(const std::string& path) {
 
 StudyStore::StudyStore(const fs::path& dir, Access access) {
   path_ = (dir / "study.sqlite").string();
+  if (std::error_code ec; fs::is_regular_file(dir, ec))
+    throw InputError(dir.string(), 0, std::string(kStudyIsAFolder));
   try {
     if (access == Access::kRead)
       OpenForReading();

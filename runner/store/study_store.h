@@ -26,6 +26,10 @@ namespace facestudy::store {
 //    asks), sessions.client (the browser's environment, JSON), frame_timing.focus_lost.
 inline constexpr int kSchemaVersion = 5;
 
+// The problem of a study given as a file (study.sqlite itself, say).
+inline constexpr const char* kStudyIsAFolder =
+    "is a file, not a study folder: a study is the folder that holds study.sqlite";
+
 struct SessionInfo {
   std::string machine, driver, timing_mode, program_version;
   double measured_refresh_hz = 0;

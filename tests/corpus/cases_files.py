@@ -6,6 +6,7 @@ import os
 import shutil
 import struct
 
+from cases_study import study_copy
 from corpus_case import Case, set_field, text_file
 
 SHARED_C3D = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
@@ -397,10 +398,30 @@ def special_file_cases():
         Case("special: export a study.sqlite that is a named pipe", lambda w, f: [
             "export", "--study", fifo_study(f), "--out", os.path.join(f, "out")],
             r"study\.sqlite" + pipe),
+        Case("special: analyze a study.sqlite that is a folder", lambda w, f: [
+            "analyze", "--study", folder_study(f), "--out", os.path.join(f, "out")],
+            r"study\.sqlite: is a folder, not a regular file"),
+        Case("special: simulate into a study.sqlite that is a folder", lambda w, f: [
+            "simulate", "--protocol", w.protocol, "--stimuli", w.set, "--study", folder_study(f)],
+            r"study\.sqlite: is a folder, not a regular file"),
+        Case("special: export --study given the database file", lambda w, f: [
+            "export", "--study", os.path.join(study_copy(w, f), "study.sqlite"), "--out",
+            os.path.join(f, "out")], r"study\.sqlite: is a file, not a study folder"),
+        Case("special: simulate --study given the database file", lambda w, f: [
+            "simulate", "--protocol", w.protocol, "--stimuli", w.set, "--study",
+            os.path.join(study_copy(w, f), "study.sqlite")],
+            r"study\.sqlite: is a file, not a study folder"),
         Case("special: simulate into a study.sqlite that is a named pipe", lambda w, f: [
             "simulate", "--protocol", w.protocol, "--stimuli", w.set, "--study", fifo_study(f)],
             r"study\.sqlite" + pipe),
     ]
+
+
+def folder_study(folder):
+    """A study folder whose study.sqlite is a folder (holding a file, so that it stays)."""
+    d = os.path.join(folder, "s")
+    text_file(os.path.join(d, "study.sqlite"), "notes.txt", "x")
+    return d
 
 
 def fifo_study(folder):

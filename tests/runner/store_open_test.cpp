@@ -72,6 +72,18 @@ TEST_F(StoreOpen, AFolderOrANamedPipeAsTheDatabaseIsCalledWhatItIs) {
   for (store::Access a : {store::Access::kRead, store::Access::kWrite})
     EXPECT_NE(Refusal(a).find("study.sqlite: is a named pipe, not a regular file"),
               std::string::npos);
+  // The database file given where its folder belongs.
+  fs::remove(db_);
+  MakeStudy();
+  for (store::Access a : {store::Access::kRead, store::Access::kWrite}) {
+    try {
+      store::StudyStore s(db_, a);
+      ADD_FAILURE() << "a file opened as a study folder";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), db_.string());
+      EXPECT_NE(std::string(e.what()).find("is a file, not a study folder"), std::string::npos);
+    }
+  }
 }
 
 TEST_F(StoreOpen, AReaderRefusesAMissingFileAndCreatesNothing) {
