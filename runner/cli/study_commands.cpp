@@ -242,7 +242,7 @@ void AddRunCommand(CLI::App& app) {
     const present::SessionSummary r = present::RunSession(
         p,
         [&]() -> store::StudyStore& {
-          opened.emplace(a->study);
+          opened.emplace(a->study, /*keep_answers=*/true);  // a person's answers stay
           RecordStudy(opened->store(), p);
           return opened->store();
         },

@@ -22,12 +22,13 @@ fs::path FirstMissing(const fs::path& p) {
 
 }  // namespace
 
-OpenedStudy::OpenedStudy(const fs::path& study)
+OpenedStudy::OpenedStudy(const fs::path& study, bool keep_answers)
     : study_(fs::absolute(study)),
       db_(study_ / "study.sqlite"),
       first_new_(FirstMissing(study)),
       empty_db_(fs::is_regular_file(db_) && fs::file_size(db_) == 0),
       new_db_(!fs::exists(db_) || empty_db_),
+      keep_answers_(keep_answers),
       exceptions_(std::uncaught_exceptions()) {
   try {
     store_.emplace(study);
@@ -39,11 +40,11 @@ OpenedStudy::OpenedStudy(const fs::path& study)
 
 OpenedStudy::~OpenedStudy() {
   if (!new_db_) return;
-  if (std::uncaught_exceptions() == exceptions_) {
-    try {
-      if (!store_->Participants().empty()) return;  // a study, made as asked
-    } catch (...) {                                 // unreadable: it is ours, and put back
-    }
+  try {
+    if (keep_answers_ && store_->ResponseCount() > 0) return;  // a participant's answers
+    if (std::uncaught_exceptions() == exceptions_ && !store_->Participants().empty())
+      return;  // a study, made as asked
+  } catch (...) {  // unreadable: it is ours, and put back
   }
   PutBack();
 }

@@ -17,11 +17,13 @@ namespace facestudy::store {
 // decoding) or with no participant stored (no display, a monitor that does not exist):
 // a study that did not exist before does not exist after. A study that existed is left
 // to SQLite's transactions: every committed trial kept, the failed one rolled back, the
-// file intact. Non-copyable; opens the store for writing (StudyStore's checks, its
-// InputErrors) and, when that fails, puts back what it made before it throws.
+// file intact. With `keep_answers` (a real participant's session: `run`), a new study
+// that holds any answered trial is kept whatever happened after it: answers are data.
+// Non-copyable; opens the store for writing (StudyStore's checks, its InputErrors) and,
+// when that fails, puts back what it made before it throws.
 class OpenedStudy {
  public:
-  explicit OpenedStudy(const std::filesystem::path& study);
+  explicit OpenedStudy(const std::filesystem::path& study, bool keep_answers = false);
   ~OpenedStudy();
   OpenedStudy(const OpenedStudy&) = delete;
   OpenedStudy& operator=(const OpenedStudy&) = delete;
@@ -30,7 +32,7 @@ class OpenedStudy {
  private:
   void PutBack();
   std::filesystem::path study_, db_, first_new_;
-  bool empty_db_, new_db_;
+  bool empty_db_, new_db_, keep_answers_;
   int exceptions_;  // std::uncaught_exceptions() when opened
   std::optional<StudyStore> store_;
 };

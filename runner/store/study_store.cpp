@@ -211,6 +211,12 @@ void StudyStore::SetExternalId(const std::string& participant, const std::string
       .Step();
 }
 
+long long StudyStore::ResponseCount() const {
+  Statement q(db_, "SELECT COUNT(*) FROM responses");
+  q.Step();
+  return q.Int(0);
+}
+
 int StudyStore::SessionCount(const std::string& participant) const {
   Statement q(db_, "SELECT COUNT(*) FROM sessions WHERE participant = ?");
   q.Bind(1, participant);

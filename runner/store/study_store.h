@@ -111,6 +111,8 @@ class StudyStore {
   int RepeatCount(const std::string& participant, int trial) const;
   // The stored answer of an answered trial: true for the left movie; none when unanswered.
   std::optional<bool> ResponseLeft(const std::string& participant, int trial) const;
+  // How many answered trials the store holds (every participant, superseded included).
+  long long ResponseCount() const;
   // How many sessions the participant has started (0 for none).
   int SessionCount(const std::string& participant) const;
   // The participant a session row belongs to ("" when there is no such session).

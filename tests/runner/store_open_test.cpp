@@ -242,6 +242,19 @@ TEST_F(StoreOpen, AStudyTheCommandCreatedIsPutBackWhenItFails) {
   } catch (const std::runtime_error&) {
   }
   EXPECT_EQ(store::StudyStore(deep, store::Access::kRead).Participants().size(), 2u);
+  // A person's session (keep_answers) that fails after an answer keeps its new study.
+  const fs::path kept = dir_ / "kept";
+  try {
+    store::OpenedStudy o(kept, /*keep_answers=*/true);
+    o.store().SavePlan("P01", plan);
+    store::TrialRecord t;
+    t.participant = "P01", t.expression = "Happy", t.block = 1, t.trial = 1, t.a_left = true;
+    t.response_left = true, t.chose_a = 1, t.rt_s = 0.9;
+    o.store().RecordTrial(o.store().StartSession("P01", {}), t);
+    throw std::runtime_error("the disk filled after the first answer");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_EQ(store::StudyStore(kept, store::Access::kRead).ResponseCount(), 1);
 }
 
 // A full disk (a small tmpfs; root only, else skipped): a new study leaves nothing, an
