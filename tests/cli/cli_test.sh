@@ -312,7 +312,7 @@ TOML
   # Numbers that size work are bounded: these ran forever, or were accepted below 1.
   expect_bad_input "power: a range of 2e9 sizes" "$tmp/power_huge" "'10:2000000000:1' is not FROM:TO:STEP" -- \
     "$fs" power --protocol "$tmp/two.toml" --stimuli "$tmp/set" --participants 10:2000000000:1 --out "$tmp/power_huge"
-  expect_bad_input "demo: a negative participant count" "$tmp/demo_neg" "--participants: must be 2 to 1000" -- \
+  expect_bad_input "demo: a negative participant count" "$tmp/demo_neg" "--participants: -1 is not in 2 to 1000" -- \
     "$fs" demo --participants -1 --out "$tmp/demo_neg"
   printf '[study]\nname = "x"\nblocks = 2\nspeed = 3\n[pairs]\nfrom_manifest = true\n' >"$tmp/badkey.toml"
   expect_bad_input "unknown protocol key" "$tmp/s1" "badkey.toml:4: unknown key 'speed' in \\[study\\]" -- \

@@ -8,40 +8,14 @@
 
 #include "facestudy/common/input_error.h"
 #include "runner/protocol/protocol.h"
+#include "tests/runner/temp_dir.h"
 
 namespace facestudy {
 namespace {
 namespace fs = std::filesystem;
 
-class ProtocolFile : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("facestudy_protocol_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path Write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-    return dir_ / name;
-  }
-  fs::path dir_;
-};
-
-const char* kProtocol = R"([study]
-name = "t"
-blocks = 6
-seed = 11
-
-[pairs]
-expressions = ["A1", "A2", "A3", "A4"]
-
-[display]
-refresh_hz = 90
-movie_fps = 30
-)";
+using test::kProtocol;
+using ProtocolFile = test::TempDir;
 
 // Protocols that parse but cannot mean what they say: each refused at its line.
 TEST_F(ProtocolFile, ContradictionsAndImpossibleValuesAreRefused) {
