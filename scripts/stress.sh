@@ -45,7 +45,7 @@ t1=$SECONDS
 # Studies of varied size and seed (and so varied degenerate cells), each analysed in turn.
 for i in $(seq "$analyses"); do
   if [ $((i % 25)) -eq 1 ]; then
-    n=$(( (i / 25) % 6 + 2 )); blocks=$(( (i / 25) % 3 + 1 ))
+    n=$(( (i / 25) % 6 + 2 )); blocks=$(( 2 * ((i / 25) % 3 + 1) ))  # even: A left in half
     cat >"$tmp/p.toml" <<TOML
 [study]
 name = "stress"
@@ -61,7 +61,8 @@ movie_fps = 30
 TOML
     rm -rf "$tmp/study"
     "$fs" simulate --protocol "$tmp/p.toml" --stimuli "$tmp/set" --study "$tmp/study" \
-      --participants "$n" --seed "$i" >/dev/null 2>&1 || { echo "simulate $i failed"; failures=$((failures + 1)); }
+      --participants "$n" --seed "$i" >/dev/null 2>"$tmp/sim.err" ||
+      { echo "simulate $i failed: $(tail -1 "$tmp/sim.err")"; failures=$((failures + 1)); }
   fi
   run "analyze #$i" "$fs" analyze --study "$tmp/study" --out "$tmp/analysis" --no-mixed-model
 done

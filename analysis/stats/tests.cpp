@@ -21,7 +21,10 @@ namespace bm = boost::math;
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// P(F' > F) for F' ~ F(df1, df2); NaN where a degree of freedom is not a positive number
+// (a Greenhouse-Geisser epsilon that is undefined, as with two participants) or F is NaN.
 double FUpper(double F, double df1, double df2) {
+  if (!(df1 > 0) || !(df2 > 0) || std::isnan(F)) return std::numeric_limits<double>::quiet_NaN();
   if (!(F > 0) || !std::isfinite(F)) return F > 0 ? 0.0 : 1.0;
   return bm::cdf(bm::complement(bm::fisher_f(df1, df2), F));
 }

@@ -83,6 +83,19 @@ TEST(OneSampleT, RoundingErrorIsNoVarianceAndHugeTHasNoInterval) {
   EXPECT_TRUE(std::isnan(t.d_ci_low) && std::isnan(t.d_ci_high));
 }
 
+// Two participants (found by scripts/stress.sh): the Huynh-Feldt epsilon has a zero or
+// negative denominator. Its p is undefined, not an exception from the F distribution.
+TEST(RepeatedMeasuresAnova, TwoParticipantsGiveAnUndefinedCorrectionNotAnError) {
+  Eigen::MatrixXd y(2, 4);
+  y << 0.50, 0.62, 0.41, 0.70, 0.55, 0.58, 0.47, 0.66;
+  RmAnova a;
+  ASSERT_NO_THROW(a = RepeatedMeasuresAnova(y));
+  EXPECT_TRUE(std::isfinite(a.F));
+  EXPECT_TRUE(std::isfinite(a.p));
+  EXPECT_TRUE(std::isnan(a.p_hf) || (a.p_hf >= 0 && a.p_hf <= 1));
+  EXPECT_TRUE(std::isnan(a.p_gg) || (a.p_gg >= 0 && a.p_gg <= 1));
+}
+
 TEST(RepeatedMeasuresAnova, FieldBushtuckerTrial) {
   Eigen::MatrixXd y(8, 4);
   y << 8, 7, 1, 6, 9, 5, 2, 5, 6, 2, 3, 8, 5, 3, 1, 9, 8, 4, 5, 8, 7, 5, 6, 7, 10, 2, 7, 2, 12, 6,
