@@ -68,8 +68,8 @@ void Participant(int port, int index, int think_ms, Totals& totals) {
   for (int tries = 0; tries < 120 && join && (join->status == 429 || join->status == 503);
        ++tries) {
     const int wait_s = std::max(1, std::atoi(join->get_header_value("Retry-After").c_str()));
-    std::this_thread::sleep_for(std::chrono::milliseconds(
-        std::uniform_int_distribution<int>(500, 1000 * wait_s)(rng)));
+    std::this_thread::sleep_for(
+        std::chrono::milliseconds(std::uniform_int_distribution<int>(500, 1000 * wait_s)(rng)));
     join = post("/api/join", {{"participant", "load" + std::to_string(index)}}, "");
   }
   if (!join || join->status != 200) {

@@ -45,8 +45,7 @@ void AddLinksCommand(CLI::App& app) {
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--protocol", a->protocol, "Protocol TOML")->required();
-  cmd->add_option("--study", a->study, "Study folder (its web_secret signs the links)")
-      ->required();
+  cmd->add_option("--study", a->study, "Study folder (its web_secret signs the links)")->required();
   cmd->add_option("--count", a->count, "How many links")->required()->check(CLI::Range(1, 100000));
   cmd->add_option("--base-url", a->base_url, "The page's public address")->capture_default_str();
   cmd->add_option("--out", a->out, "CSV of participant,link (default: <study>/links.csv)");

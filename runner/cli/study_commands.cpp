@@ -189,7 +189,8 @@ void AddRunCommand(CLI::App& app) {
   struct Args {
     std::string protocol, stimuli, study, participant;
     std::string timing_policy;
-    bool resume = false, strict = false, again = false, visual_simulated = false, realtime = false, photodiode = false;
+    bool resume = false, strict = false, again = false, visual_simulated = false, realtime = false,
+         photodiode = false;
     int monitor = 0;
     uint64_t seed = 1;
   };

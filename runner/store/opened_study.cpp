@@ -43,7 +43,7 @@ OpenedStudy::~OpenedStudy() {
   try {
     if (keep_answers_ && store_->ResponseCount() > 0) return;  // a participant's answers
     if (std::uncaught_exceptions() == exceptions_ && !store_->Participants().empty())
-      return;  // a study, made as asked
+      return;      // a study, made as asked
   } catch (...) {  // unreadable: it is ours, and put back
   }
   PutBack();

@@ -74,7 +74,8 @@ ByteRange ParseOneRange(std::string_view h, size_t size) {
   }
   if (!AllDigits(a) || (!b.empty() && !AllDigits(b))) return r;
   const size_t first = std::stoull(std::string(a));
-  const size_t last = b.empty() ? size - 1 : std::min<size_t>(std::stoull(std::string(b)), size - 1);
+  const size_t last =
+      b.empty() ? size - 1 : std::min<size_t>(std::stoull(std::string(b)), size - 1);
   if (first >= size || last < first) return r;
   return {true, first, last};
 }
@@ -128,9 +129,8 @@ class Connection : public std::enable_shared_from_this<Connection> {
   void OnHeader(beast::error_code ec, size_t) {
     if (ec == http::error::header_limit) return Refuse(431, "request headers too large");
     if (ec == http::error::body_limit) return Refuse(413, "request body too large");
-    if (ec == http::error::end_of_stream || ec == beast::error::timeout ||
-        ec == net::error::eof || ec == net::error::connection_reset ||
-        ec == http::error::buffer_overflow)
+    if (ec == http::error::end_of_stream || ec == beast::error::timeout || ec == net::error::eof ||
+        ec == net::error::connection_reset || ec == http::error::buffer_overflow)
       return Close();
     if (ec) return Refuse(400, "bad request");
     const auto& req = parser_->get();
@@ -180,11 +180,11 @@ class Connection : public std::enable_shared_from_this<Connection> {
   }
   void Drain(size_t dropped) {
     if (dropped > 256 * 1024) return Close();
-    stream_.async_read_some(net::buffer(drain_), [self = shared_from_this(), dropped](
-                                                     beast::error_code ec, size_t n) {
-      if (ec) return self->Close();
-      self->Drain(dropped + n);
-    });
+    stream_.async_read_some(net::buffer(drain_),
+                            [self = shared_from_this(), dropped](beast::error_code ec, size_t n) {
+                              if (ec) return self->Close();
+                              self->Drain(dropped + n);
+                            });
   }
   HttpReply Call(const HttpRequest& r) {
     try {
@@ -236,9 +236,8 @@ void Connection::Dispatch() {
   net::post(server_.slow_pool, [self = shared_from_this(), r = std::move(r)]() mutable {
     HttpReply reply = self->Call(r);
     self->server_.pending_slow.fetch_sub(1);
-    net::post(self->stream_.get_executor(), [self, reply = std::move(reply)]() mutable {
-      self->Write(std::move(reply));
-    });
+    net::post(self->stream_.get_executor(),
+              [self, reply = std::move(reply)]() mutable { self->Write(std::move(reply)); });
   });
 }
 
@@ -257,8 +256,8 @@ void Connection::Write(HttpReply reply) {
         body = {};
       } else {
         reply_.status = 206;
-        res_.set(http::field::content_range, "bytes " + std::to_string(br.first) + "-" +
-                                                 std::to_string(br.last) + "/" + size);
+        res_.set(http::field::content_range,
+                 "bytes " + std::to_string(br.first) + "-" + std::to_string(br.last) + "/" + size);
         body = body.substr(br.first, br.last - br.first + 1);
       }
     }
@@ -284,8 +283,8 @@ void Connection::Write(HttpReply reply) {
 }  // namespace
 
 bool HttpServer::Impl::Admit(const std::string& peer) {
-  const bool capped = std::find(limits.uncapped_peers.begin(), limits.uncapped_peers.end(),
-                                peer) == limits.uncapped_peers.end();
+  const bool capped = std::find(limits.uncapped_peers.begin(), limits.uncapped_peers.end(), peer) ==
+                      limits.uncapped_peers.end();
   std::lock_guard<std::mutex> lock(peers_mutex);
   int& mine = per_peer[peer];
   if (connections >= limits.max_connections ||
@@ -337,8 +336,9 @@ HttpServer::HttpServer(const std::string& address, int port, HttpLimits limits,
     setrlimit(RLIMIT_NOFILE, &nofile);
   }
   if (getrlimit(RLIMIT_NOFILE, &nofile) == 0 && nofile.rlim_cur != RLIM_INFINITY)
-    impl_->limits.max_connections = static_cast<int>(std::min<rlim_t>(
-        static_cast<rlim_t>(impl_->limits.max_connections), std::max<rlim_t>(nofile.rlim_cur, 128) - 64));
+    impl_->limits.max_connections =
+        static_cast<int>(std::min<rlim_t>(static_cast<rlim_t>(impl_->limits.max_connections),
+                                          std::max<rlim_t>(nofile.rlim_cur, 128) - 64));
   beast::error_code ec;
   const auto ip = net::ip::make_address(address, ec);
   if (ec) throw InputError(address, 0, "not an IP address to listen on");
