@@ -52,7 +52,7 @@ target_link_libraries(analysis_tests PRIVATE facestudy_analysis facestudy_warnin
 gtest_discover_tests(analysis_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
 add_executable(runner_tests runner/runner_test.cpp runner/protocol_test.cpp
-  runner/simulate/power_test.cpp runner/store_open_test.cpp)
+  runner/simulate/power_test.cpp runner/store_open_test.cpp runner/session/session_test.cpp)
 target_link_libraries(runner_tests PRIVATE facestudy_runner facestudy_warnings GTest::gtest_main
                       SQLite::SQLite3)
 target_compile_definitions(runner_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -78,6 +78,12 @@ target_link_libraries(playback_tests PRIVATE facestudy_playback facestudy_video 
 gtest_discover_tests(playback_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
 find_program(PYTHON3 python3)
+# The layers: no forbidden #include anywhere in the source (tests/layers/check_layers.py),
+# and the check itself catches planted ones.
+add_test(NAME layers.includes
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME layers.self_test
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py --self-test)
 add_test(NAME cli.end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:facestudy>
                  ${CMAKE_CURRENT_SOURCE_DIR}/tools ${FACESTUDY_SHARED_DIR})
@@ -85,6 +91,13 @@ add_test(NAME cli.end_to_end
 add_test(NAME corpus.bad_input
          COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.py $<TARGET_FILE:facestudy>)
 set_tests_properties(corpus.bad_input PROPERTIES TIMEOUT 900)
+# The page's pure modules under Node's own test runner (Debian's nodejs).
+find_program(NODE node nodejs)
+if(NODE)
+  add_test(NAME web.page_logic COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/page_logic_test.mjs)
+else()
+  message(STATUS "node not found: web.page_logic is not run (scripts/setup-debian.sh installs nodejs)")
+endif()
 # facestudy serve with real headless chromium sessions (tests/web); 77: no chromium.
 add_test(NAME web.browser
          COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web/browser_test.py $<TARGET_FILE:facestudy>)
