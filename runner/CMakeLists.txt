@@ -6,6 +6,7 @@ add_library(facestudy_runner
   input/keys.cpp
   protocol/protocol.cpp
   schedule/schedule.cpp
+  session/session.cpp
   store/schema.cpp
   store/study_store.cpp
   store/store_open.cpp
@@ -28,6 +29,13 @@ target_link_libraries(facestudy_playback
   PUBLIC facestudy_common facestudy_video Threads::Threads
   PRIVATE facestudy_warnings)
 
+# The session's one movie check (probing with libav), for the lab window and the page.
+add_library(facestudy_movie_check session/movie_check.cpp)
+target_include_directories(facestudy_movie_check PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(facestudy_movie_check
+  PUBLIC facestudy_runner
+  PRIVATE facestudy_warnings facestudy_video)
+
 # The presenter: a GLFW window with OpenGL 3.3 core, playback, swap timestamps, keys.
 add_library(facestudy_present
   present/pair_layout.cpp
@@ -41,7 +49,7 @@ add_library(facestudy_present
 target_include_directories(facestudy_present PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_present
   PUBLIC facestudy_runner
-  PRIVATE facestudy_warnings facestudy_playback facestudy_video PkgConfig::GLFW PkgConfig::GL
+  PRIVATE facestudy_warnings facestudy_playback facestudy_movie_check facestudy_video PkgConfig::GLFW PkgConfig::GL
           PkgConfig::STB)
 
 # The web server of `facestudy serve` (cpp-httplib, OpenSSL's libcrypto) and the page it
@@ -52,6 +60,7 @@ set(FACESTUDY_PAGE_DIR ${PROJECT_SOURCE_DIR}/runner/web/page)
 set(FACESTUDY_PAGE_ASSETS
   "/|${FACESTUDY_PAGE_DIR}/index.html"
   "/static/app.js|${FACESTUDY_PAGE_DIR}/app.js"
+  "/static/logic.js|${FACESTUDY_PAGE_DIR}/logic.js"
   "/static/player.js|${FACESTUDY_PAGE_DIR}/player.js"
   "/static/screens.js|${FACESTUDY_PAGE_DIR}/screens.js"
   "/static/style.css|${FACESTUDY_PAGE_DIR}/style.css"
@@ -82,7 +91,7 @@ add_library(facestudy_web
 target_include_directories(facestudy_web PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_web
   PUBLIC facestudy_runner
-  PRIVATE facestudy_warnings facestudy_video OpenSSL::Crypto Threads::Threads
+  PRIVATE facestudy_warnings facestudy_movie_check OpenSSL::Crypto Threads::Threads
           nlohmann_json::nlohmann_json)
 
 add_library(facestudy_cli
@@ -96,7 +105,8 @@ add_library(facestudy_cli
   cli/study_commands.cpp
   cli/serve_command.cpp
   cli/links_command.cpp
-  cli/demo_command.cpp)
+  cli/demo_command.cpp
+  cli/power_command.cpp)
 target_include_directories(facestudy_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_cli
   PUBLIC facestudy_stimuli_core facestudy_stimuli_media facestudy_analysis facestudy_runner facestudy_present facestudy_web CLI11::CLI11

@@ -1,4 +1,4 @@
-// facestudy power and facestudy demo.
+// facestudy demo: every stage on the built-in data.
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -30,36 +30,6 @@
 namespace facestudy::cli {
 
 namespace fs = std::filesystem;
-
-namespace {
-constexpr int kMaxStudyParticipants = 100000;               // per simulated study
-constexpr int kMaxSampleSizes = 200;                        // sample sizes in one power run
-constexpr long long kMaxSimulatedInPowerRun = 100'000'000;  // participants x simulations
-
-// "10:40:5" (from:to:step), "19" or "10,19,30": at most kMaxSampleSizes sizes, each 2 to
-// kMaxStudyParticipants.
-std::vector<int> ParseRange(const std::string& s) {
-  std::vector<int> out;
-  const std::string limits = " (2 to " + std::to_string(kMaxStudyParticipants) + ", at most " +
-                             std::to_string(kMaxSampleSizes) + " sizes)";
-  if (s.find(':') != std::string::npos) {
-    int a = 0, b = 0, c = 1;
-    if (std::sscanf(s.c_str(), "%d:%d:%d", &a, &b, &c) < 2 || c <= 0 || a < 2 || b < a ||
-        b > kMaxStudyParticipants || (b - a) / c + 1 > kMaxSampleSizes)
-      throw InputError("--participants", 0, "'" + s + "' is not FROM:TO:STEP" + limits);
-    for (int n = a; n <= b; n += c) out.push_back(n);
-    return out;
-  }
-  std::stringstream ss(s);
-  for (std::string item; std::getline(ss, item, ',');) {
-    const long n = std::atol(item.c_str());
-    if (n < 2 || n > kMaxStudyParticipants || out.size() >= kMaxSampleSizes)
-      throw InputError("--participants", 0, "'" + item + "' is out of range" + limits);
-    out.push_back(static_cast<int>(n));
-  }
-  return out;
-}
-}  // namespace
 
 // A shipped protocol written into the demo folder, read and resolved against its stimuli.
 protocol::Protocol ShippedProtocol(const fs::path& root, const char* file, const char* text) {
@@ -118,88 +88,6 @@ void RunVisualSession(const fs::path& root) {
     ::waitpid(xvfb, nullptr, 0);
     ::unsetenv("DISPLAY");
   }
-}
-
-void AddPowerCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "power", "Power of the per-expression t tests and the ANOVA by simulating whole studies");
-  struct Args {
-    std::string protocol, stimuli, participants = "10:40:5", out = "results/power";
-    simulate::PowerOptions o;
-  };
-  auto a = std::make_shared<Args>();
-  cmd->add_option("--protocol", a->protocol, "Protocol TOML")->required();
-  cmd->add_option("--stimuli", a->stimuli, "Stimulus set (head speeds from its manifest)");
-  cmd->add_option("--participants", a->participants, "Sample sizes FROM:TO:STEP or a list")
-      ->capture_default_str();
-  cmd->add_option("--simulations", a->o.simulations, "Simulated studies per sample size")
-      ->check(WholeNumber(1, 1000000))
-      ->capture_default_str();
-  cmd->add_option("--seed", a->o.seed, "Seed")->check(SeedNumber())->capture_default_str();
-  cmd->add_option("--speed-slope", a->o.model.speed_slope,
-                  "Observer model: logit change per SD of head speed")
-      ->check(FiniteNumber())
-      ->capture_default_str();
-  cmd->add_option("--intercept", a->o.model.intercept, "Observer model: logit of preferring A")
-      ->check(FiniteNumber())
-      ->capture_default_str();
-  cmd->add_option("--out", a->out, "Folder for power.csv and power.png")->capture_default_str();
-  cmd->callback([a] {
-    if (a->o.simulations < 1 || a->o.simulations > 1000000)
-      throw InputError("--simulations", 0, "must be 1 to 1000000");
-    a->o.participants = ParseRange(a->participants);
-    // The work is the simulated participants in all: bounded, so no request runs for days.
-    long long total = 0;
-    for (int n : a->o.participants) total += static_cast<long long>(n) * a->o.simulations;
-    if (total > kMaxSimulatedInPowerRun)
-      throw InputError("--simulations", 0,
-                       "asks for " + std::to_string(total) +
-                           " simulated participants in all (sample sizes x simulations), over "
-                           "the limit of 100,000,000");
-    protocol::Protocol p = protocol::ReadProtocol(a->protocol);
-    protocol::ResolvePairs(p, a->stimuli);
-    const auto t0 = std::chrono::steady_clock::now();
-    AtomicFolder folder(a->out, "power.csv");  // refused before the work, written whole after
-    const auto points = simulate::EstimatePower(p, a->o);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::string csv = "participants,anova,any_expression";
-    for (const auto& pair : p.pairs) csv += "," + pair.expression;
-    csv += "\n";
-    report::Panel panel{
-        "power by simulation (" + std::to_string(a->o.simulations) + " studies per n)",
-        "participants",
-        "power",
-        {}};
-    report::Series anova{"RM ANOVA", {}, {}};
-    std::vector<report::Series> expr(p.pairs.size());
-    for (size_t e = 0; e < p.pairs.size(); ++e) expr[e].label = p.pairs[e].expression;
-    std::printf("%-14s %8s %8s  per expression\n", "participants", "ANOVA", "any");
-    for (const auto& pt : points) {
-      std::printf("%-14d %8.3f %8.3f ", pt.participants, pt.anova_power, pt.any_expression_power);
-      char b[64];
-      std::snprintf(b, sizeof b, "%d,%.4f,%.4f", pt.participants, pt.anova_power,
-                    pt.any_expression_power);
-      csv += b;
-      for (size_t e = 0; e < pt.expression_power.size(); ++e) {
-        std::printf(" %.2f", pt.expression_power[e]);
-        std::snprintf(b, sizeof b, ",%.4f", pt.expression_power[e]);
-        csv += b;
-        expr[e].x.push_back(pt.participants), expr[e].y.push_back(pt.expression_power[e]);
-      }
-      csv += "\n";
-      std::printf("\n");
-      anova.x.push_back(pt.participants), anova.y.push_back(pt.anova_power);
-    }
-    panel.series.push_back(anova);
-    for (auto& e : expr) panel.series.push_back(e);
-    WriteFileAtomically(folder.staging() / "power.csv", csv);
-    report::WriteLinePanels({panel}, folder.staging() / "power.png", 1000, 600);
-    folder.Commit();
-    std::printf(
-        "SIMULATED studies of the observer model (not real data); %d x %zu studies in %.2f "
-        "s\nwrote %s\n",
-        a->o.simulations, points.size(), s, (fs::path(a->out) / "power.csv").c_str());
-  });
 }
 
 void AddDemoCommand(CLI::App& app) {
