@@ -11,7 +11,7 @@ packages=(
   libsqlite3-dev libcairo2-dev libcpp-httplib-dev libssl-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xdotool x11-utils fonts-dejavu-core python3 bc chromium
+  xvfb xdotool x11-utils fonts-dejavu-core python3 bc chromium nodejs
   clang libclang-rt-14-dev clang-format
 )
 

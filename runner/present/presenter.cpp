@@ -15,6 +15,8 @@
 #include "runner/present/text_screens.h"
 #include "runner/present/trial_loop.h"
 #include "runner/schedule/schedule.h"
+#include "runner/session/movie_check.h"
+#include "runner/session/session.h"
 #include "stimuli/video/h264_writer.h"
 #include "stimuli/video/movie_reader.h"
 
@@ -23,7 +25,6 @@ namespace facestudy::present {
 namespace {
 
 constexpr int kRingFrames = 12;  // movie frames decoded ahead of display, per clip
-constexpr int kMaxRepeats = 2;   // repeats of one trial for dropped refreshes, at most
 
 // A clip decoding ahead of display, as the trial loop takes it.
 class StreamSource final : public FrameSource {
@@ -40,44 +41,15 @@ struct PairStreams {
   std::unique_ptr<StreamSource> left, right;
 };
 
-// Every stimulus opened and probed before anything is shown; all clips must have one
-// size, so both sides of every pair are drawn at the same scale, and the protocol's
-// movie_fps, so each frame is held for the refreshes it should. Returns movie -> frames.
-std::map<std::string, int> ProbeMovies(const protocol::Protocol& p, int* clip_w, int* clip_h) {
-  std::map<std::string, int> frames;
-  *clip_w = 0, *clip_h = 0;
-  for (const auto& pair : p.pairs)
-    for (const auto& m : {pair.movie_a, pair.movie_b}) {
-      const video::MovieInfo info = video::ProbeMovie(p.stimuli / m);
-      if (info.frames < 1) throw InputError((p.stimuli / m).string(), 0, "has no decodable frames");
-      if (!(std::abs(info.fps - p.movie_fps) <= 1e-3 * p.movie_fps))
-        throw InputError((p.stimuli / m).string(), 0,
-                         "is " + NumberText("%g", info.fps) + " fps, and " + p.file.string() +
-                             " has movie_fps = " + std::to_string(p.movie_fps));
-      if (*clip_w == 0) *clip_w = info.width, *clip_h = info.height;
-      if (info.width != *clip_w || info.height != *clip_h)
-        throw InputError((p.stimuli / m).string(), 0,
-                         "is " + std::to_string(info.width) + " x " + std::to_string(info.height) +
-                             " pixels; the other clips are " + std::to_string(*clip_w) + " x " +
-                             std::to_string(*clip_h));
-      frames[m] = info.frames;
-    }
-  return frames;
-}
-
 // The clips of a planned trial, opened (decoding starts at once on two threads). Both
 // loop over the shorter clip's frames, so they stay frame-locked; the clips of one trial
 // pass their frame buffers on to those of the next through `pool`.
 std::unique_ptr<PairStreams> OpenPair(const protocol::Protocol& p,
-                                      const std::map<std::string, int>& movie_frames,
-                                      const Display& display,
+                                      const session::CheckedMovies& movies, const Display& display,
                                       const std::shared_ptr<playback::FramePool>& pool,
                                       const schedule::PlannedTrial& tr) {
-  const protocol::Pair* pair = nullptr;
-  for (const auto& q : p.pairs)
-    if (q.expression == tr.expression) pair = &q;
-  if (!pair) throw InputError(p.file.string(), 0, "no pair for expression " + tr.expression);
-  const int n = std::min(movie_frames.at(pair->movie_a), movie_frames.at(pair->movie_b));
+  const session::ShownMovies shown = session::MoviesOf(p, tr);
+  const int n = std::min(movies.movies.at(shown.left).frames, movies.movies.at(shown.right).frames);
   auto streams = std::make_unique<PairStreams>();
   streams->expression = tr.expression, streams->a_left = tr.a_left;
   auto open = [&](const std::string& movie) {
@@ -85,8 +57,8 @@ std::unique_ptr<PairStreams> OpenPair(const protocol::Protocol& p,
         p.stimuli / movie, n, kRingFrames, display.shown_width(), display.shown_height(),
         video::MovieReader::Pixels::kBgraBottomUp, pool));
   };
-  streams->left = open(tr.a_left ? pair->movie_a : pair->movie_b);
-  streams->right = open(tr.a_left ? pair->movie_b : pair->movie_a);
+  streams->left = open(shown.left);
+  streams->right = open(shown.right);
   return streams;
 }
 
@@ -164,32 +136,34 @@ struct Session {
   Pacer& pacer;
   TextScreens& screens;
   DisplayTiming timing;
-  std::map<std::string, int> movie_frames;
+  session::CheckedMovies movies;
   std::shared_ptr<playback::FramePool> pool;
   long long id = 0;  // the session's row
-  std::vector<schedule::PlannedTrial> plan;
+  session::Session core;
   SessionSummary& sum;
 
   std::unique_ptr<PairStreams> Open(int trial) {  // trial counts from 1
-    return OpenPair(p, movie_frames, display, pool, plan[static_cast<size_t>(trial - 1)]);
+    return OpenPair(p, movies, display, pool, core.trial(trial));
   }
 };
 
-// Records trial `t`'s response; plans its repeat when it dropped refreshes and the
-// protocol says so (the plan then changes).
+// Records trial `tr`'s response as the session core decides: with its repeat when it
+// dropped refreshes and the protocol says so (the plan then changes).
 void StoreTrial(Session& s, const schedule::PlannedTrial& tr, const TrialRun& run,
                 const PairStreams& streams) {
-  const store::TrialRecord rec =
-      Record(s.o.participant, tr, run, streams, run.key.key == s.p.key_left);
-  const bool repeat = s.p.repeat_dropped_trials && run.dropped > 0 &&
-                      s.store.RepeatCount(s.o.participant, tr.index) < kMaxRepeats;
-  s.store.RecordTrial(s.id, rec, repeat);
-  if (repeat) {
+  store::TrialRecord rec = Record(s.o.participant, tr, run, streams, run.key.key == s.p.key_left);
+  const session::AnswerOutcome out =
+      s.core.Answer({tr.index, tr.expression, tr.a_left, rec.response_left, {run.dropped, 0}});
+  if (out.verdict != session::Verdict::kRecord)
+    throw std::logic_error("presenter: the session refused trial " + std::to_string(tr.index) +
+                           ": " + out.message);
+  rec.repeat_of = out.repeat_of;
+  s.store.RecordTrial(s.id, rec, out.repeat);
+  if (out.repeat) {
     s.sum.warnings.push_back("trial " + std::to_string(tr.index) + " (" + tr.expression +
                              ") dropped " + std::to_string(run.dropped) +
                              " refresh(es): shown again at the end of block " +
                              std::to_string(tr.block));
-    s.plan = s.store.Plan(s.o.participant);
     ++s.sum.repeated_trials;
   }
   s.sum.dropped_refreshes += run.dropped;
@@ -198,30 +172,30 @@ void StoreTrial(Session& s, const schedule::PlannedTrial& tr, const TrialRun& ru
   ++s.sum.trials;
 }
 
-// The trials from the first unanswered one on; false when the participant quit.
+// The trials, from the first unanswered one on, as the session core steps through them;
+// false when the participant quit.
 bool RunTrials(Session& s) {
-  const int first = s.store.FirstUnanswered(s.o.participant);
-  auto count = [&] { return static_cast<int>(s.plan.size()); };
-  if (first > count()) return true;
+  session::Step step = s.core.Begin();
+  const int first = s.core.next_unanswered();
+  if (first > static_cast<int>(s.core.plan().size())) return true;  // all answered
   std::unique_ptr<PairStreams> prefetched = s.Open(first);
-  if (s.screens.Ask(
-          first == 1 ? s.p.instructions_start : "Welcome back. Press any key to continue.", {},
-          "") == "ESCAPE")
-    return false;
+  if (s.screens.Ask(step.text, {}, "") == "ESCAPE") return false;
+  step = s.core.Continue();
   TrialPlayback pb;
   pb.refreshes_per_movie_frame = s.p.refreshes_per_movie_frame();
   pb.kept_back_buffer = s.timing.kept;
   pb.photodiode = s.p.photodiode;
   pb.response_keys = {s.p.key_left, s.p.key_right};
-  for (int t = first; t <= count(); ++t) {
-    const schedule::PlannedTrial tr = s.plan[static_cast<size_t>(t - 1)];  // a copy
-    if (t > first && tr.block != s.plan[static_cast<size_t>(t - 2)].block &&
-        s.screens.Ask(s.p.instructions_block_break, {}, "") == "ESCAPE")
-      return false;
+  while (step.kind == session::StepKind::kTrial || step.kind == session::StepKind::kBlockBreak) {
+    if (step.kind == session::StepKind::kBlockBreak) {
+      if (s.screens.Ask(step.text, {}, "") == "ESCAPE") return false;
+      step = s.core.Continue();
+    }
+    const schedule::PlannedTrial tr = s.core.trial(step.trial);  // a copy
     std::unique_ptr<PairStreams> streams =
         prefetched && prefetched->expression == tr.expression && prefetched->a_left == tr.a_left
             ? std::move(prefetched)
-            : s.Open(t);
+            : s.Open(tr.index);
     prefetched.reset();
     streams->left->stream->WaitFilled(kRingFrames);
     streams->right->stream->WaitFilled(kRingFrames);
@@ -234,17 +208,18 @@ bool RunTrials(Session& s) {
                         "other key to repeat this trial.",
                         {}, "") == "ESCAPE")
         return false;
-      --t;  // the trial was not answered: show it again
-      continue;
+      continue;  // the trial was not answered: the step stays, it is shown again
     }
-    // The next trial's clips start decoding now, while this one is stored.
-    if (t < count()) prefetched = s.Open(t + 1);
-    const size_t planned = s.plan.size();
+    // The next trial's clips start decoding now, while this one is stored; a repeat
+    // planned by the answer may change which trial that is.
+    const int count = static_cast<int>(s.core.plan().size());
+    if (tr.index < count) prefetched = s.Open(tr.index + 1);
     StoreTrial(s, tr, run, *streams);
-    if (s.plan.size() != planned) {  // a repeat was planned: the next trial may differ
+    if (static_cast<int>(s.core.plan().size()) != count) {
       prefetched.reset();
-      if (t < count()) prefetched = s.Open(t + 1);
+      if (tr.index < static_cast<int>(s.core.plan().size())) prefetched = s.Open(tr.index + 1);
     }
+    step = s.core.current();
   }
   return true;
 }
@@ -263,14 +238,13 @@ SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
 SessionSummary RunSession(const protocol::Protocol& p,
                           const std::function<store::StudyStore&()>& open_store,
                           const SessionOptions& o) {
-  int clip_w = 0, clip_h = 0;
-  std::map<std::string, int> movie_frames = ProbeMovies(p, &clip_w, &clip_h);
+  session::CheckedMovies movies = session::CheckMovies(p, session::Viewer::kLab);
   // Real-time priority before the window exists, so the driver's threads inherit it.
   SessionSummary sum;
   const RealtimePriority priority(o.realtime);
   sum.scheduling = priority.scheduling();
   if (!priority.warning().empty()) sum.warnings.push_back(priority.warning());
-  GlfwDisplay display(p, clip_w, clip_h, o.monitor);
+  GlfwDisplay display(p, movies.width, movies.height, o.monitor);
   const TextRenderer text;
   sum.driver = display.driver();
   sum.timestamp_source = display.timestamp_source();
@@ -291,24 +265,23 @@ SessionSummary RunSession(const protocol::Protocol& p,
        sum.timestamp_source, sum.pair_width_deg, sum.scheduling, sum.back_buffer, o.timing_policy});
   Pacer pacer(display, timing.vsync, 1.0 / p.refresh_hz);
   TextScreens screens(display, pacer, text, p.background, o.autopilot);
-  Session s{p,
-            store,
-            o,
-            display,
-            pacer,
-            screens,
-            timing,
-            std::move(movie_frames),
-            std::make_shared<playback::FramePool>(),
-            id,
-            store.Plan(o.participant),
+  Session s{p, store, o, display, pacer, screens, timing, std::move(movies),
+            std::make_shared<playback::FramePool>(), id,
+            // A finished participant runs again only with allow_finished: as one who is not.
+            session::Session(session::SessionRules::Of(p), store.Plan(o.participant),
+                             store.Answers(o.participant), false),
             sum};
   if (!RunTrials(s)) {
     sum.quit_early = true;
     return sum;
   }
-  if (!p.instructions_end.empty()) screens.Ask(p.instructions_end, {}, "");
-  store.SaveAnswers(o.participant, RunQuestionnaire(screens, p));
+  const session::Step end = s.core.StepAfterAnswers();
+  if (end.kind == session::StepKind::kEndText) screens.Ask(end.text, {}, "");
+  const std::map<std::string, std::string> answers = RunQuestionnaire(screens, p);
+  const std::string problem = s.core.CheckAnswers(answers);
+  if (!problem.empty()) throw std::logic_error("presenter: questionnaire: " + problem);
+  if (!s.core.Finish()) throw std::logic_error("presenter: trials remain unanswered at the end");
+  store.SaveAnswers(o.participant, answers);
   store.Finish(o.participant, id);
   return sum;
 }

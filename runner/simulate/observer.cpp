@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "facestudy/common/random.h"
 #include "facestudy/common/version.h"
 #include "facestudy/formats/stimulus_manifest.h"
+#include "runner/schedule/schedule.h"
+#include "runner/session/stored_session.h"
 
 namespace facestudy::simulate {
 
@@ -78,16 +81,23 @@ SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store
     const std::string id = SimulatedParticipantId(i, n);
     if (store.IsFinished(id)) continue;
     const Observer o = DrawObserver(m, seed, i);
-    const auto plan = schedule::MakeSchedule(p, id);
-    store.SavePlan(id, plan);
+    store.SavePlan(id, schedule::MakeSchedule(p, id));
     const long long session =
         store.StartSession(id, {"simulated", "none (data-only)", "simulated", kVersion, 0});
-    for (int t = store.FirstUnanswered(id); t <= static_cast<int>(plan.size()); ++t) {
-      const auto& tr = plan[t - 1];
-      const SimulatedResponse r = DrawResponse(m, o, z_of[tr.expression], tr.a_left, seed, i, t);
+    session::Session core = session::StoredSession(store, id, session::SessionRules::Of(p));
+    for (session::Step step = core.StepAfterAnswers();
+         step.kind == session::StepKind::kTrial || step.kind == session::StepKind::kBlockBreak;
+         step = core.current()) {
+      const schedule::PlannedTrial tr = core.trial(step.trial);
+      const SimulatedResponse r =
+          DrawResponse(m, o, z_of[tr.expression], tr.a_left, seed, i, tr.index);
       const bool a = r.left == tr.a_left;
-      store.RecordTrial(session, {id, tr.expression, tr.block, tr.index, tr.a_left, r.left,
-                                  a ? 1 : 0, r.rt_s, 0, 0});
+      const session::AnswerOutcome out =
+          core.Answer({tr.index, tr.expression, tr.a_left, r.left, {}});
+      store::TrialRecord rec{id,     tr.expression, tr.block, tr.index, tr.a_left,
+                             r.left, a ? 1 : 0,     r.rt_s,   0,        0};
+      rec.repeat_of = out.repeat_of;
+      store.RecordTrial(session, rec, out.repeat);
       chose += a, ++sum.trials;
     }
     store.SaveAnswers(id, {{"gender", o.male ? "male" : "female"},
@@ -96,6 +106,7 @@ SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store
                            {"exp_graphics", std::to_string(o.graphics)},
                            {"exp_facial_animation", std::to_string(o.facial)},
                            {"exp_animated_movies", std::to_string(o.movies)}});
+    if (!core.Finish()) throw std::logic_error("simulate: trials remain unanswered at the end");
     store.Finish(id, session);
     ++sum.participants;
   }

@@ -134,7 +134,8 @@ long long StudyStore::StartSession(const std::string& participant, const Session
   return sqlite3_last_insert_rowid(db_);
 }
 
-void StudyStore::RecordTrial(long long session, const TrialRecord& t, bool repeat) {
+void StudyStore::RecordTrial(long long session, const TrialRecord& t,
+                             const std::optional<schedule::PlannedTrial>& repeat) {
   Transaction tx(db_);
   {
     Statement(db_,
@@ -164,34 +165,26 @@ void StudyStore::RecordTrial(long long session, const TrialRecord& t, bool repea
     if (t.focus_lost >= 0) timing.Bind(10, static_cast<long long>(t.focus_lost));
     timing.Step();
     if (repeat) {
-      // The planned trial (the source of what is repeated) and its block's last trial.
-      Statement p(db_,
-                  "SELECT p.block, p.expression, p.a_left, (SELECT MAX(q.trial) FROM "
-                  "planned_trials q WHERE q.participant = p.participant AND q.block = p.block) "
-                  "FROM planned_trials p WHERE p.participant = ? AND p.trial = ?");
-      p.Bind(1, t.participant).Bind(2, static_cast<long long>(t.trial));
-      if (!p.Step()) throw std::runtime_error("sqlite: trial to repeat is not planned");
-      const long long end = p.Int(3);
-      // Make room after the block's last trial; later trials are all unanswered. Two
-      // steps keep the primary key unique while it moves.
+      // Make room at the repeat's place; later trials are all unanswered. Two steps keep
+      // the primary key unique while it moves.
       Statement(
-          db_, "UPDATE planned_trials SET trial = -(trial + 1) WHERE participant = ? AND trial > ?")
+          db_,
+          "UPDATE planned_trials SET trial = -(trial + 1) WHERE participant = ? AND trial >= ?")
           .Bind(1, t.participant)
-          .Bind(2, end)
+          .Bind(2, static_cast<long long>(repeat->index))
           .Step();
       Statement(db_, "UPDATE planned_trials SET trial = -trial WHERE participant = ? AND trial < 0")
           .Bind(1, t.participant)
           .Step();
-      const int original = t.repeat_of > 0 ? t.repeat_of : t.trial;
       Statement(db_,
                 "INSERT INTO planned_trials (participant, trial, block, expression, a_left, "
                 "repeat_of) VALUES (?, ?, ?, ?, ?, ?)")
           .Bind(1, t.participant)
-          .Bind(2, end + 1)
-          .Bind(3, p.Int(0))
-          .Bind(4, p.Text(1))
-          .Bind(5, p.Int(2))
-          .Bind(6, static_cast<long long>(original))
+          .Bind(2, static_cast<long long>(repeat->index))
+          .Bind(3, static_cast<long long>(repeat->block))
+          .Bind(4, repeat->expression)
+          .Bind(5, static_cast<long long>(repeat->a_left))
+          .Bind(6, static_cast<long long>(repeat->repeat_of))
           .Step();
     }
   }
@@ -224,24 +217,12 @@ int StudyStore::SessionCount(const std::string& participant) const {
   return static_cast<int>(q.Int(0));
 }
 
-std::optional<bool> StudyStore::ResponseLeft(const std::string& participant, int trial) const {
-  Statement q(db_, "SELECT response_left FROM responses WHERE participant = ? AND trial = ?");
-  q.Bind(1, participant).Bind(2, static_cast<long long>(trial));
-  if (!q.Step()) return std::nullopt;
-  return q.Int(0) != 0;
-}
-
-int StudyStore::RepeatCount(const std::string& participant, int trial) const {
-  Statement o(db_,
-              "SELECT COALESCE(repeat_of, trial) FROM planned_trials WHERE participant = ? AND "
-              "trial = ?");
-  o.Bind(1, participant).Bind(2, static_cast<long long>(trial));
-  if (!o.Step()) return 0;
-  const long long original = o.Int(0);
-  Statement c(db_, "SELECT COUNT(*) FROM planned_trials WHERE participant = ? AND repeat_of = ?");
-  c.Bind(1, participant).Bind(2, original);
-  c.Step();
-  return static_cast<int>(c.Int(0));
+std::map<int, bool> StudyStore::Answers(const std::string& participant) const {
+  Statement q(db_, "SELECT trial, response_left FROM responses WHERE participant = ?");
+  q.Bind(1, participant);
+  std::map<int, bool> out;
+  while (q.Step()) out[static_cast<int>(q.Int(0))] = q.Int(1) != 0;
+  return out;
 }
 
 void StudyStore::SaveAnswers(const std::string& participant,

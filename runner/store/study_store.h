@@ -104,13 +104,13 @@ class StudyStore {
   int FirstUnanswered(const std::string& participant) const;
   long long StartSession(const std::string& participant, const SessionInfo& info);
   // One transaction: the response and its frame timing. Throws if already recorded.
-  // With `repeat` the same transaction plans a repeat of the trial at the end of its
-  // block (later trials move one place on); the answered trial is then superseded.
-  void RecordTrial(long long session, const TrialRecord& t, bool repeat = false);
-  // How many times the trial's original has been repeated so far (0 for none).
-  int RepeatCount(const std::string& participant, int trial) const;
-  // The stored answer of an answered trial: true for the left movie; none when unanswered.
-  std::optional<bool> ResponseLeft(const std::string& participant, int trial) const;
+  // With `repeat` (what session::Session::Answer planned) the same transaction plans it
+  // at repeat->index, and the trials from there on move one place on; the answered trial
+  // is then superseded.
+  void RecordTrial(long long session, const TrialRecord& t,
+                   const std::optional<schedule::PlannedTrial>& repeat = std::nullopt);
+  // The stored answers of a participant: trial -> true for the left movie.
+  std::map<int, bool> Answers(const std::string& participant) const;
   // How many answered trials the store holds (every participant, superseded included).
   long long ResponseCount() const;
   // How many sessions the participant has started (0 for none).

@@ -11,12 +11,12 @@
 #include <vector>
 
 #include "facestudy/common/input_error.h"
+#include "runner/session/movie_check.h"
 #include "runner/web/http_server.h"
 #include "runner/web/page_assets.h"
 #include "runner/web/rate_limiter.h"
 #include "runner/web/request_schema.h"
 #include "runner/web/web_study.h"
-#include "stimuli/video/h264_writer.h"
 
 namespace facestudy::web {
 
@@ -36,35 +36,16 @@ struct Movies {
   std::vector<std::string> bytes;           // by n
 };
 
-// Each movie once: inside the stimulus folder after resolving links, and decodable by a
-// browser (H.264 4:2:0 in an MP4 whose moov comes first, so that it can be demuxed whole).
+// Each movie once, as the session's movie check passes it for a browser (H.264 4:2:0 in
+// an MP4 whose moov comes first, so that it can be demuxed whole; inside the stimulus
+// folder once links are resolved).
 Movies LoadMovies(const protocol::Protocol& p) {
   Movies m;
-  const fs::path root = fs::canonical(p.stimuli);
-  for (const auto& pair : p.pairs)
-    for (const std::string& movie : {pair.movie_a, pair.movie_b}) {
-      if (m.urls.count(movie)) continue;
-      const fs::path path = p.stimuli / movie;
-      const fs::path real = fs::canonical(path);
-      const auto rel = real.lexically_relative(root);
-      if (rel.empty() || *rel.begin() == "..")
-        throw InputError(path.string(), 0, "leads out of the stimulus folder (a link): refused");
-      const video::MovieInfo info = video::ProbeMovie(real);
-      std::string problem;
-      if (info.codec != "h264")
-        problem = "is " + info.codec + ", not H.264";
-      else if (info.pixel_format != "yuv420p")
-        problem = "is H.264 " + info.pixel_format + ", which browsers do not decode (need yuv420p)";
-      else if (!info.faststart)
-        problem = "has its index (moov) after the media: rewrite it with faststart";
-      else if (info.frames < 1)
-        problem = "has no frames";
-      if (!problem.empty())
-        throw InputError(path.string(), 0, problem + "; a browser cannot play it in lockstep");
-      std::ifstream in(real, std::ios::binary);
-      m.urls[movie] = "/movies/" + std::to_string(m.bytes.size()) + ".mp4";
-      m.bytes.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    }
+  for (const auto& [movie, checked] : session::CheckMovies(p, session::Viewer::kBrowser).movies) {
+    std::ifstream in(checked.path, std::ios::binary);
+    m.urls[movie] = "/movies/" + std::to_string(m.bytes.size()) + ".mp4";
+    m.bytes.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
   return m;
 }
 
@@ -72,9 +53,8 @@ Movies LoadMovies(const protocol::Protocol& p) {
 // forwarded, the last hop of X-Forwarded-For (the address that proxy saw) when it is an
 // IP address.
 std::string ClientAddress(const HttpRequest& req, const ServeOptions& o) {
-  if (!o.behind_proxy ||
-      std::find(o.trusted_proxies.begin(), o.trusted_proxies.end(), req.peer) ==
-          o.trusted_proxies.end())
+  if (!o.behind_proxy || std::find(o.trusted_proxies.begin(), o.trusted_proxies.end(), req.peer) ==
+                             o.trusted_proxies.end())
     return req.peer;
   const std::string forwarded = req.Header("x-forwarded-for");
   const size_t comma = forwarded.rfind(',');

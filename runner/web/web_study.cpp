@@ -11,6 +11,7 @@
 #include "facestudy/common/names.h"
 #include "facestudy/common/version.h"
 #include "runner/schedule/schedule.h"
+#include "runner/session/stored_session.h"
 #include "runner/store/record_study.h"
 #include "runner/web/crypto.h"
 #include "runner/web/request_schema.h"
@@ -22,9 +23,8 @@ using nlohmann::json;
 
 namespace {
 
-constexpr int kMaxRepeats = 2;  // as the lab presenter: repeats of one trial, at most
-
-// What the page needs of the protocol: texts, keys, rates, colours, questions, [online].
+// What the page needs of the protocol: keys, rates, colours, questions, [online]; the
+// texts come with the steps.
 json ProtocolJson(const protocol::Protocol& p) {
   json q = json::array();
   for (const auto& item : p.questionnaire)
@@ -42,47 +42,28 @@ json ProtocolJson(const protocol::Protocol& p) {
           {"photodiode", p.photodiode},
           {"pair_width_deg", p.pair_width_deg},
           {"viewing_distance_cm", p.viewing_distance_cm},
-          {"instructions_start", p.instructions_start},
-          {"instructions_block_break", p.instructions_block_break},
-          {"instructions_end", p.instructions_end},
           {"questionnaire", q},
           {"repeat_focus_lost", p.online.repeat_focus_lost},
           {"card_calibration", p.online.card_calibration},
           {"virtual_chinrest", p.online.virtual_chinrest}};
 }
 
-const protocol::Pair& PairOf(const protocol::Protocol& p, const std::string& expression) {
-  for (const auto& pair : p.pairs)
-    if (pair.expression == expression) return pair;
-  throw std::runtime_error("no pair for expression " + expression);
+// The questionnaire's answers as text, each at most 64 characters; the session checks
+// them against the protocol.
+std::map<std::string, std::string> AnswerTexts(const json& a) {
+  if (!a.is_object()) throw WebError(400, "field 'answers' must be an object");
+  if (a.size() > 256) throw WebError(400, "answers: more items than any protocol asks");
+  std::map<std::string, std::string> out;
+  for (const auto& [k, v] : a.items()) {
+    if (k.size() > 64) throw WebError(400, "answers: an item id longer than 64 characters");
+    out[k] = TextField(a, k.c_str(), 64);
+  }
+  return out;
 }
 
-// The answers of the questionnaire: every item, each a valid option (or a number).
-std::map<std::string, std::string> CheckedAnswers(const protocol::Protocol& p, const json& a) {
-  if (!a.is_object()) throw WebError(400, "field 'answers' must be an object");
-  std::map<std::string, std::string> out;
-  for (const auto& item : p.questionnaire) {
-    if (!a.contains(item.id)) throw WebError(400, "answers: no answer to '" + item.id + "'");
-    const std::string v = TextField(a, item.id.c_str(), 64);
-    if (item.type == "number") {
-      size_t used = 0;
-      double x = 0;
-      try {
-        x = std::stod(v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != v.size() || !(x >= 0 && x <= 1e6))
-        throw WebError(400, "answers: '" + item.id + "' must be a number from 0 to 1000000");
-    } else {
-      const std::vector<std::string> options = item.choices();
-      if (std::find(options.begin(), options.end(), v) == options.end())
-        throw WebError(400, "answers: '" + item.id + "' is not one of its options");
-    }
-    out[item.id] = v;
-  }
-  if (a.size() != out.size()) throw WebError(400, "answers: an item the protocol does not ask");
-  return out;
+// What a step is on the page: {kind, text, trial}.
+json StepJson(const session::Step& s) {
+  return {{"kind", session::StepName(s.kind)}, {"text", s.text}, {"trial", s.trial}};
 }
 
 }  // namespace
@@ -111,7 +92,10 @@ std::string StudySecret(const fs::path& study) {
 
 WebStudy::WebStudy(const protocol::Protocol& p, const fs::path& study,
                    const std::map<std::string, std::string>& movie_urls)
-    : p_(p), movie_urls_(movie_urls), store_(study, store::Access::kWrite) {
+    : p_(p),
+      rules_(session::SessionRules::Of(p)),
+      movie_urls_(movie_urls),
+      store_(study, store::Access::kWrite) {
   store::RecordStudy(store_, p_);
   secret_ = StudySecret(study);
   protocol_json_ = ProtocolJson(p_).dump();
@@ -145,14 +129,14 @@ std::string WebStudy::CompletionCode(const std::string& participant) const {
 std::string WebStudy::PlanJson(const std::vector<schedule::PlannedTrial>& trials) const {
   json plan = json::array();
   for (const auto& t : trials) {
-    const protocol::Pair& pair = PairOf(p_, t.expression);
+    const session::ShownMovies shown = session::MoviesOf(p_, t);
     plan.push_back({{"trial", t.index},
                     {"block", t.block},
                     {"expression", t.expression},
                     {"a_left", t.a_left},
                     {"repeat_of", t.repeat_of},
-                    {"left", movie_urls_.at(t.a_left ? pair.movie_a : pair.movie_b)},
-                    {"right", movie_urls_.at(t.a_left ? pair.movie_b : pair.movie_a)}});
+                    {"left", movie_urls_.at(shown.left)},
+                    {"right", movie_urls_.at(shown.right)}});
   }
   return plan.dump();
 }
@@ -168,7 +152,8 @@ std::string WebStudy::LinkSignature(const std::string& external_id) const {
 // Whether this join may come in by the link it came by: a Prolific join names the
 // protocol's Prolific study; with require_signed_links, a participant link carries the
 // signature `facestudy links` wrote, and a Prolific join needs the study id checked.
-void WebStudy::CheckLink(const nlohmann::json& j, bool prolific, const std::string& external) const {
+void WebStudy::CheckLink(const nlohmann::json& j, bool prolific,
+                         const std::string& external) const {
   const protocol::OnlineOptions& o = p_.online;
   if (prolific) {
     if (o.prolific_study_id.empty()) {
@@ -186,8 +171,7 @@ void WebStudy::CheckLink(const nlohmann::json& j, bool prolific, const std::stri
 }
 
 std::string WebStudy::Join(const std::string& body) {
-  const json j =
-      ParseBody(body, {"participant", "PROLIFIC_PID", "STUDY_ID", "SESSION_ID", "sig"});
+  const json j = ParseBody(body, {"participant", "PROLIFIC_PID", "STUDY_ID", "SESSION_ID", "sig"});
   const bool prolific = HasField(j, "PROLIFIC_PID");
   const char* key = prolific ? "PROLIFIC_PID" : "participant";
   if (!HasField(j, key)) throw WebError(400, "no participant id (participant or PROLIFIC_PID)");
@@ -205,9 +189,13 @@ std::string WebStudy::Join(const std::string& body) {
   if (store_.IsFinished(id)) throw WebError(409, "this participant has already finished the study");
   store_.SavePlan(id, schedule::MakeSchedule(p_, id));
   if (p_.online.store_external_id) store_.SetExternalId(id, external);
+  session::Session s = session::StoredSession(store_, id, rules_);
+  const session::Step begin = s.Begin();
+  const session::Step then = s.Continue();
   return R"({"token":")" + TokenFor(id) + R"(","participant":")" + id + R"(","protocol":)" +
-         protocol_json_ + R"(,"plan":)" + PlanJson(store_.Plan(id)) + R"(,"next":)" +
-         std::to_string(store_.FirstUnanswered(id)) + "}";
+         protocol_json_ + R"(,"plan":)" + PlanJson(s.plan()) + R"(,"next":)" +
+         std::to_string(s.next_unanswered()) + R"(,"step":)" + StepJson(begin).dump() +
+         R"(,"then":)" + StepJson(then).dump() + "}";
 }
 
 std::string WebStudy::StartSession(const std::string& token, const std::string& body) {
@@ -265,43 +253,25 @@ std::string WebStudy::Trial(const std::string& token, const std::string& body) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (store_.SessionParticipant(session) != id)
     throw WebError(403, "session " + std::to_string(session) + " is not this participant's");
-  std::vector<schedule::PlannedTrial> plan = store_.Plan(id);
-  const int next = store_.FirstUnanswered(id);
-  if (t.trial > static_cast<int>(plan.size()))
-    throw WebError(409, "trial " + std::to_string(t.trial) + " is not planned");
-  const schedule::PlannedTrial& planned = plan[static_cast<size_t>(t.trial - 1)];
-  if (planned.expression != t.expression || planned.a_left != t.a_left)
-    throw WebError(409, "trial " + std::to_string(t.trial) + " is planned as " +
-                            planned.expression + (planned.a_left ? " (A left)" : " (A right)"));
-  bool duplicate = t.trial < next, repeat = false;
-  if (duplicate) {  // a retry: acknowledged again only if it gives the same answer
-    const std::optional<bool> stored = store_.ResponseLeft(id, t.trial);
-    if (stored && *stored != t.response_left) {
-      std::fprintf(stderr,
-                   "facestudy: serve: %s sent a different answer to trial %d, which was already "
-                   "answered: refused (409), the stored answer kept\n",
-                   id.c_str(), t.trial);
-      throw WebError(409, "trial " + std::to_string(t.trial) +
-                              " was already answered differently: the first answer stands");
-    }
-  }
+  session::Session s = session::StoredSession(store_, id, rules_);
+  const session::AnswerOutcome out = s.Answer(
+      {t.trial, t.expression, t.a_left, t.response_left, {t.refreshes_dropped, t.focus_lost}});
+  if (out.verdict == session::Verdict::kConflict)
+    std::fprintf(stderr,
+                 "facestudy: serve: %s sent a different answer to trial %d, which was already "
+                 "answered: refused (409), the stored answer kept\n",
+                 id.c_str(), t.trial);
+  const bool duplicate = out.verdict == session::Verdict::kDuplicate;
+  if (!duplicate && out.verdict != session::Verdict::kRecord) throw WebError(409, out.message);
   if (!duplicate) {
-    if (t.trial != next)
-      throw WebError(409, "trial " + std::to_string(t.trial) + " is not the next one (" +
-                              std::to_string(next) + ")");
-    t.repeat_of = planned.repeat_of;
-    const bool bad = (p_.repeat_dropped_trials && t.refreshes_dropped > 0) ||
-                     (p_.online.repeat_focus_lost && t.focus_lost > 0);
-    repeat = bad && store_.RepeatCount(id, t.trial) < kMaxRepeats;
-    store_.RecordTrial(session, t, repeat);
+    t.repeat_of = out.repeat_of;
+    store_.RecordTrial(session, t, out.repeat);
     ++trials_recorded_;
-    if (repeat) plan = store_.Plan(id);  // the repeat goes after the block: later trials move
   }
-  // Trials are answered in order, and a repeat lands after the one just answered.
-  const int next_now = duplicate ? next : next + 1;
   return std::string(R"({"recorded":true,"duplicate":)") + (duplicate ? "true" : "false") +
-         R"(,"repeat":)" + (repeat ? "true" : "false") + R"(,"plan":)" + PlanJson(plan) +
-         R"(,"next":)" + std::to_string(next_now) + "}";
+         R"(,"repeat":)" + (out.repeat ? "true" : "false") + R"(,"plan":)" + PlanJson(s.plan()) +
+         R"(,"next":)" + std::to_string(s.next_unanswered()) + R"(,"step":)" +
+         StepJson(s.StepAfterAnswers()).dump() + "}";
 }
 
 std::string WebStudy::Finish(const std::string& token, const std::string& body) {
@@ -309,13 +279,15 @@ std::string WebStudy::Finish(const std::string& token, const std::string& body) 
   const json j = ParseBody(body, {"session", "answers"});
   const long long session = IntField(j, "session", 1, 1LL << 52);
   if (!j.contains("answers")) throw WebError(400, "missing field 'answers'");
-  const std::map<std::string, std::string> answers = CheckedAnswers(p_, j.at("answers"));
+  const std::map<std::string, std::string> answers = AnswerTexts(j.at("answers"));
   std::lock_guard<std::mutex> lock(mutex_);
   if (store_.SessionParticipant(session) != id)
     throw WebError(403, "session " + std::to_string(session) + " is not this participant's");
-  if (!store_.IsFinished(id)) {
-    if (store_.FirstUnanswered(id) <= static_cast<int>(store_.Plan(id).size()))
-      throw WebError(409, "trials remain unanswered");
+  session::Session s = session::StoredSession(store_, id, rules_);
+  if (!s.finished()) {
+    const std::string problem = s.CheckAnswers(answers);
+    if (!problem.empty()) throw WebError(400, "answers: " + problem);
+    if (!s.Finish()) throw WebError(409, "trials remain unanswered");
     store_.SaveAnswers(id, answers);
     store_.Finish(id, session);
   }

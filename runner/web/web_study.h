@@ -22,6 +22,7 @@
 
 #include "runner/protocol/protocol.h"
 #include "runner/schedule/schedule.h"
+#include "runner/session/session.h"
 #include "runner/store/study_store.h"
 #include "runner/web/rate_limiter.h"
 
@@ -73,6 +74,7 @@ class WebStudy {
   std::string PlanJson(const std::vector<schedule::PlannedTrial>& trials) const;
   std::string CompletionCode(const std::string& participant) const;
   protocol::Protocol p_;
+  session::SessionRules rules_;
   std::map<std::string, std::string> movie_urls_;
   std::string secret_, protocol_json_;
   mutable std::mutex mutex_;

@@ -109,7 +109,7 @@ model::BlendshapeModel AuModelFromNamedShapes(const model::TriangleMesh& neutral
   if (shapes.empty())
     throw InputError(source, 0,
                      "no morph target maps to an AU (by AU label, ARKit or ICT name; the "
-                     "README's FACS table): " +
+                     "FACS table in docs/stimuli.md): " +
                          (unmapped.empty() ? std::string("no targets") : ListOf(unmapped)));
   std::vector<std::string> unused;
   for (const auto* m : {&ict, &bare})

@@ -8,9 +8,10 @@
 #include "runner/export/study_export.h"
 #include "runner/present/swap_clock.h"
 #include "runner/protocol/protocol.h"
-#include "tests/runner/temp_dir.h"
 #include "runner/schedule/schedule.h"
+#include "runner/session/session.h"
 #include "runner/store/study_store.h"
+#include "tests/runner/temp_dir.h"
 
 #include <sqlite3.h>
 
@@ -166,11 +167,15 @@ TEST_F(StoreTest, RepeatsATrialWithDropsAtTheEndOfItsBlock) {
   store::StudyStore s(dir_);
   s.SavePlan("P01", plan);
   const long long session = s.StartSession("P01", {"test", "none", "paced", "0", 60});
+  // The repeat goes where the session core plans it (session::PlanRepeat).
   auto record = [&](const schedule::PlannedTrial& t, int dropped, bool repeat) {
     store::TrialRecord r{"P01", t.expression,     t.block, t.index, t.a_left,
                          true,  t.a_left ? 1 : 0, 0.8,     90,      dropped};
     r.repeat_of = t.repeat_of;
-    s.RecordTrial(session, r, repeat);
+    if (repeat)
+      s.RecordTrial(session, r, session::PlanRepeat(s.Plan("P01"), t));
+    else
+      s.RecordTrial(session, r);
   };
   record(plan[0], 0, false);
   record(plan[1], 3, true);  // trial 2 dropped frames: repeated after trial 4
@@ -184,14 +189,12 @@ TEST_F(StoreTest, RepeatsATrialWithDropsAtTheEndOfItsBlock) {
   EXPECT_EQ(now[5].expression, plan[4].expression);  // block 2 moved one place on
   EXPECT_EQ(now[5].block, 2);
   EXPECT_EQ(s.FirstUnanswered("P01"), 3);
-  EXPECT_EQ(s.RepeatCount("P01", 2), 1);
   record(now[2], 0, false);
   record(now[3], 0, false);
   record(now[4], 1, true);  // the repeat dropped frames too: repeated once more
   now = s.Plan("P01");
   ASSERT_EQ(now.size(), 26u);
   EXPECT_EQ(now[5].repeat_of, 2);
-  EXPECT_EQ(s.RepeatCount("P01", 6), 2);
   record(now[5], 0, false);
   // Valid trials: 1, 3, 4 and the second repeat (6); 2 and 5 are superseded.
   const auto valid = s.Trials();

@@ -99,7 +99,7 @@ def start_trial_watch(page):
 def readback(page):
     """Which frame each half of the canvas shows, against the frame index last drawn."""
     return page.eval("(() => { const s = window.facestudy; return Object.assign("
-                     "Player.identifyShown(document.getElementById('pair'), s.clips.left, "
+                     "s.identifyShown(document.getElementById('pair'), s.clips.left, "
                      "s.clips.right, s.stats.lastK), {lastK: s.stats.lastK, lastM: s.stats.lastM}); })()")
 
 
@@ -196,6 +196,10 @@ def full_session(fs_server, port, study, figures):
     code = finish_questionnaire(page)
     stats = page.eval("window.facestudy.stats")
     load_ms = sorted(page.eval("window.facestudy.loadMs"))
+    gaps = page.eval("window.facestudy.gapMs")  # key press -> next pair's first frame
+    gap_ms = sorted(g["ms"] for g in gaps)
+    check(len(gaps) >= 3 and all(g["ms"] > 0 for g in gaps),
+          f"the gap from a key press to the next pair's first frame, per trial: {len(gaps)} gaps")
     hz = page.eval("window.facestudy.refreshHz")
     page.close()
     b.close()
@@ -245,7 +249,9 @@ def full_session(fs_server, port, study, figures):
               f"({stats['drawn']} refreshes drawn since the reload); "
               f"dropped refreshes per trial {[d[0] for d in drops]} of {[d[1] for d in drops]} shown; "
               f"loading a pair before its trial: median {load_ms[len(load_ms) // 2]:.0f} ms "
-              f"(since the reload; max {load_ms[-1]:.0f} ms)")
+              f"(since the reload; max {load_ms[-1]:.0f} ms); "
+              f"key press to the next pair's first frame: median {gap_ms[len(gap_ms) // 2]:.0f} ms, "
+              f"max {gap_ms[-1]:.0f} ms, per trial {[(g['trial'], round(g['ms'])) for g in gaps]}")
     return pid
 
 

@@ -1,15 +1,16 @@
-'use strict';
+import { backoffMs, domKey, inTrials, isFinal, pairSizePx, shownDegrees, stepText } from './logic.js';
+import { Player } from './player.js';
+import { Screens } from './screens.js';
+
 // The participant's session: join, instructions, calibration, the trials in lockstep,
 // block breaks, the questionnaire, the completion code. Each answered trial is kept in
 // localStorage and POSTed with its trial number as the idempotency key, retried with
 // backoff until the server acknowledges it; the next trial starts only then, so a reload,
 // a lost connection or a server restart resumes at the first unanswered trial.
-const state = { phase: 'loading', trial: 0, acked: 0, stats: { drawn: 0, lastK: -1 }, loadMs: [] };
-window.facestudy = state;  // read by the browser tests
+const state = { phase: 'loading', trial: 0, acked: 0, stats: { drawn: 0, lastK: -1 }, loadMs: [], gapMs: [] };
+state.identifyShown = Player.identifyShown;  // for the browser tests' canvas read-backs
+window.facestudy = state;  // the one window global: the browser tests read it
 
-const KEY_NAMES = { LEFT: 'ArrowLeft', RIGHT: 'ArrowRight', UP: 'ArrowUp', DOWN: 'ArrowDown',
-                    SPACE: ' ', ENTER: 'Enter' };
-const domKey = (name) => KEY_NAMES[name] || name.toUpperCase();
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 class Refused extends Error {}
@@ -18,7 +19,7 @@ class Refused extends Error {}
 // another 4xx is final (Refused, with the server's line).
 async function api(name, body, token) {
   const status = document.getElementById('status');
-  for (let attempt = 0, wait = 250; ; ++attempt, wait = Math.min(8000, wait * 2)) {
+  for (let attempt = 0; ; ++attempt) {
     let res = null;
     try {
       const headers = { 'Content-Type': 'application/json' };
@@ -27,23 +28,22 @@ async function api(name, body, token) {
                                           cache: 'no-store' });
     } catch (e) { res = null; }
     if (res && res.ok) { status.hidden = true; return res.json(); }
-    if (res && res.status >= 400 && res.status < 500 && res.status !== 429 && res.status !== 408)
-      throw new Refused((await res.text()).trim());
+    if (res && isFinal(res.status)) throw new Refused((await res.text()).trim());
     status.hidden = false;
     status.textContent = 'Connection to the study lost: retrying… (nothing is lost)';
     state.retries = (state.retries || 0) + 1;
-    await sleep(wait);
+    await sleep(backoffMs(attempt));
   }
 }
 
 async function download(url) {
-  for (let wait = 250; ; wait = Math.min(8000, wait * 2)) {
+  for (let attempt = 0; ; ++attempt) {
     try {
       const res = await fetch(url, { cache: 'force-cache' });
       if (res.ok) return res.arrayBuffer();
       if (res.status === 404) throw new Refused('movie ' + url + ' is not on the server');
     } catch (e) { if (e instanceof Refused) throw e; }
-    await sleep(wait);
+    await sleep(backoffMs(attempt));
   }
 }
 
@@ -58,18 +58,10 @@ function joinBody() {
   return body;
 }
 
-// The pair's width in degrees when the calibration gives its size on screen, else 0.
-function shownDegrees(proto, calib) {
-  return proto.pair_width_deg > 0 && calib.pxPerMm && calib.distanceCm ? proto.pair_width_deg : 0;
-}
-
 function sizeCanvas(canvas, clipW, clipH, proto, calib) {
-  const aspect = (2 * clipW) / clipH;
-  let width = Math.min(window.innerWidth * 0.96, window.innerHeight * 0.9 * aspect);
-  const deg = shownDegrees(proto, calib);
-  if (deg > 0) width = 2 * calib.distanceCm * 10 * Math.tan((deg * Math.PI) / 360) * calib.pxPerMm;
-  canvas.style.width = width + 'px';
-  canvas.style.height = width / aspect + 'px';
+  const size = pairSizePx(clipW, clipH, proto, calib, window.innerWidth, window.innerHeight);
+  canvas.style.width = size.width + 'px';
+  canvas.style.height = size.height + 'px';
 }
 
 async function calibrate(proto, key) {
@@ -83,26 +75,35 @@ async function calibrate(proto, key) {
   return c;
 }
 
+// Both clips of a planned trial, downloaded and decoded (a promise of [left, right]).
+function loadPair(t) {
+  return { trial: t.trial, left: t.left, clips: Promise.all([download(t.left).then(Player.loadClip),
+                                                             download(t.right).then(Player.loadClip)]) };
+}
+
+// The trials as the server steps through them: a block break or a trial, until its step
+// is the end text, the questionnaire or done. The next pair downloads and decodes while
+// the participant watches and answers this one.
 async function runTrials(s) {
   const canvas = document.getElementById('pair');
   const keys = { [domKey(s.proto.key_left)]: 'left', [domKey(s.proto.key_right)]: 'right', Escape: 'escape' };
-  const first = s.next;
-  let prefetch = null;
-  while (s.next <= s.plan.length) {
-    const t = s.plan[s.next - 1];
-    if (s.next > first && t.block !== s.plan[s.next - 2].block) {
+  let prefetch = null, lastKeyMs = null;
+  while (inTrials(s.step)) {
+    if (s.step.kind === 'break') {
       state.phase = 'break';
-      await Screens.ask(s.proto.instructions_block_break || 'Break. Press any key.');
+      await Screens.ask(stepText(s.step));
+      s.step = { kind: 'trial', text: '', trial: s.step.trial };
+      lastKeyMs = null;  // a break's wait is not a gap between pairs
     }
+    const t = s.plan[s.step.trial - 1];
     state.phase = 'loading';
     Screens.show('Loading…');
     const loadStart = performance.now();
-    const bytes = prefetch && prefetch.trial === t.trial && prefetch.left === t.left ? prefetch
-      : { left: t.left, right: t.right, a: download(t.left), b: download(t.right) };
-    const [left, right] = await Promise.all([bytes.a.then(Player.loadClip), bytes.b.then(Player.loadClip)]);
-    const after = s.plan[s.next];  // downloads of the next trial while this one plays
-    prefetch = after ? { trial: after.trial, left: after.left, a: download(after.left), b: download(after.right) } : null;
-    state.loadMs.push(performance.now() - loadStart);  // download wait + demux + decode
+    const pair = prefetch && prefetch.trial === t.trial && prefetch.left === t.left ? prefetch : loadPair(t);
+    const [left, right] = await pair.clips;
+    state.loadMs.push(performance.now() - loadStart);  // what was left of download + demux + decode
+    const after = s.plan[t.trial];  // the next planned trial, loading while this one plays
+    prefetch = after ? loadPair(after) : null;
     sizeCanvas(canvas, left.width, left.height, s.proto, s.calib);
     document.getElementById('screen').hidden = true;
     canvas.hidden = false;
@@ -123,15 +124,21 @@ async function runTrials(s) {
     window.removeEventListener('blur', lost);
     window.removeEventListener('focus', lost);
     document.removeEventListener('visibilitychange', lost);
+    // The gap from the key that ended the trial before to this pair's first frame.
+    if (lastKeyMs !== null) state.gapMs.push({ trial: t.trial, ms: r.onset_ms - lastKeyMs });
+    lastKeyMs = r.key_ms;
     state.clips = null;
-    Player.release(left);
-    Player.release(right);
     if (r.answer === 'escape') {
+      if (prefetch) prefetch.clips.then(([a, b]) => { Player.release(a); Player.release(b); }, () => {});
+      prefetch = { trial: t.trial, left: t.left, clips: Promise.resolve([left, right]) };  // shown again
+      lastKeyMs = null;
       state.phase = 'paused';
       const k = await Screens.ask('Paused. Press Escape again to stop (everything so far is saved), any other key to repeat this trial.');
       if (k === 'Escape') { Screens.show('Stopped. Open this link again to continue where you left off.'); state.phase = 'stopped'; return false; }
       continue;
     }
+    Player.release(left);
+    Player.release(right);
     const body = { session: s.session, trial: t.trial, expression: t.expression, a_left: t.a_left,
                    response: r.answer, rt_s: r.rt_s, refreshes_shown: r.refreshes_shown,
                    refreshes_dropped: r.refreshes_dropped, interval_ms_max: r.interval_ms_max,
@@ -142,8 +149,13 @@ async function runTrials(s) {
     localStorage.removeItem(s.key + ':pending');
     state.acked += 1;
     s.plan = reply.plan;
-    s.next = reply.next;
+    s.step = reply.step;
+    if (prefetch && s.step.kind === 'trial' && s.plan[s.step.trial - 1].left !== prefetch.left) {
+      prefetch.clips.then(([a, b]) => { Player.release(a); Player.release(b); }, () => {});
+      prefetch = null;  // a repeat came first: what was loaded is not what comes next
+    }
   }
+  if (prefetch) prefetch.clips.then(([a, b]) => { Player.release(a); Player.release(b); }, () => {});
   return true;
 }
 
@@ -155,13 +167,13 @@ async function main() {
     return;
   }
   const join = await api('join', body);
-  const s = { token: join.token, proto: join.protocol, plan: join.plan, next: join.next,
+  const s = { token: join.token, proto: join.protocol, plan: join.plan, step: join.then,
               key: 'facestudy:' + join.participant };
   state.participant = join.participant;
   const bg = s.proto.background.map((x) => Math.round(x * 255));
   document.body.style.background = `rgb(${bg[0]}, ${bg[1]}, ${bg[2]})`;
   state.phase = 'instructions';
-  await Screens.ask(s.next === 1 ? s.proto.instructions_start : 'Welcome back. Press any key to continue.');
+  await Screens.ask(stepText(join.step));  // the start instructions, or "welcome back"
   if (document.documentElement.requestFullscreen)
     document.documentElement.requestFullscreen().catch(() => {});  // stored as it stands below
   s.calib = await calibrate(s.proto, s.key);
@@ -185,10 +197,10 @@ async function main() {
     const reply = await api('trial', pending, s.token);
     localStorage.removeItem(s.key + ':pending');
     s.plan = reply.plan;
-    s.next = reply.next;
+    s.step = reply.step;
   }
   if (!(await runTrials(s))) return;
-  if (s.proto.instructions_end) { state.phase = 'end'; await Screens.ask(s.proto.instructions_end); }
+  if (s.step.kind === 'end') { state.phase = 'end'; await Screens.ask(stepText(s.step)); }
   state.phase = 'questionnaire';
   const answers = await Screens.questionnaire(s.proto.questionnaire);
   state.phase = 'finishing';

@@ -1,4 +1,5 @@
-'use strict';
+import { advance } from './logic.js';
+
 // Lockstep playback of a stimulus pair on one canvas.
 // loadClip(): a whole MP4 (already downloaded) is demuxed by mp4box.js, and its H.264
 // samples are decoded by WebCodecs' VideoDecoder into ImageBitmaps, before the trial
@@ -8,7 +9,7 @@
 // (and counts the refreshes it dropped) instead of slowing the movie. Both halves always
 // show the same k. Key times are event.timeStamp - onset, where onset is the timestamp of
 // the refresh that drew frame 0; both are on performance.now()'s clock.
-const Player = (() => {
+export const Player = (() => {
   function demux(buffer) {
     const file = MP4Box.createFile();
     let track = null, failure = null;
@@ -82,7 +83,8 @@ const Player = (() => {
   }
 
   // Plays until one of `keys` (DOM key values -> answer) is pressed. Returns
-  // { answer, rt_s, refreshes_shown, refreshes_dropped, interval_ms_max, work_ms_median }.
+  // { answer, rt_s, refreshes_shown, refreshes_dropped, interval_ms_max, work_ms_median,
+  //   key_ms, onset_ms } (the last two on performance.now()'s clock).
   // The photodiode patch ([display] photodiode): a square at the canvas's top-left
   // corner, 1/12 of the clip's height (at least 16 pixels of the canvas).
   function patchSide(h) { return Math.max(16, Math.round(h / 12)); }
@@ -94,22 +96,12 @@ const Player = (() => {
     canvas.height = h;
     const stats = opt.stats;  // across trials: { drawn, lastK } (read by the tests)
     return new Promise((resolve) => {
-      let onset = null, last = 0, tick = 0, shown = -1, dropped = 0, maxGap = 0, raf = 0, patch = -1;
+      let clock = { onset: null }, shown = -1, raf = 0, patch = -1;
       const work = [];
       const step = (ts) => {
         const t0 = performance.now();
-        if (onset === null) {
-          onset = ts;
-        } else {
-          const gap = ts - last;
-          const ticks = Math.max(1, Math.round(gap / opt.periodMs));
-          if (gap > 1.5 * opt.periodMs) dropped += ticks - 1;
-          tick += ticks;
-          maxGap = Math.max(maxGap, gap);
-        }
-        last = ts;
-        const m = Math.floor(tick / opt.hold);  // movie frames since the first
-        const k = m % n;  // one index for both halves
+        clock = advance(clock, ts, opt.periodMs, opt.hold, n);
+        const { m, k } = clock;
         if (k !== shown) {
           ctx.drawImage(left.frames[k], 0, 0, w, h);
           ctx.drawImage(right.frames[k], w, 0, w, h);
@@ -128,16 +120,16 @@ const Player = (() => {
         raf = requestAnimationFrame(step);
       };
       const onKey = (e) => {
-        if (e.repeat || onset === null) return;
+        if (e.repeat || clock.onset === null) return;
         const answer = opt.keys[e.key.length === 1 ? e.key.toUpperCase() : e.key];
         if (!answer) return;
         e.preventDefault();
         cancelAnimationFrame(raf);
         window.removeEventListener('keydown', onKey, true);
         work.sort((a, b) => a - b);
-        resolve({ answer, rt_s: Math.max(0, (e.timeStamp - onset) / 1000),
-                  refreshes_shown: tick + 1, refreshes_dropped: dropped,
-                  interval_ms_max: maxGap, work_ms_median: work[Math.floor(work.length / 2)] || 0 });
+        resolve({ answer, rt_s: Math.max(0, (e.timeStamp - clock.onset) / 1000), key_ms: e.timeStamp,
+                  onset_ms: clock.onset, refreshes_shown: clock.tick + 1, refreshes_dropped: clock.dropped,
+                  interval_ms_max: clock.maxGap, work_ms_median: work[Math.floor(work.length / 2)] || 0 });
       };
       window.addEventListener('keydown', onKey, true);
       raf = requestAnimationFrame(step);

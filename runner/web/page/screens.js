@@ -1,9 +1,8 @@
-'use strict';
 // The page's screens, as the lab runner's: text that waits for a key, the questionnaire
 // (an HTML form with a submit button), and the optional calibrations of the virtual
 // chinrest (Li et al. 2020): a credit card's width (85.6 mm) for CSS pixels per mm, and
 // the blind spot (13.5 degrees from fixation) for the viewing distance.
-const Screens = (() => {
+export const Screens = (() => {
   const screen = () => document.getElementById('screen');
 
   function show(text) {

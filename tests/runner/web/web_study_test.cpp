@@ -100,6 +100,11 @@ TEST_F(WebStudyTest, JoinGivesThePseudonymsScheduleAndAStableToken) {
   for (size_t i = 0; i < plan.size(); ++i)
     EXPECT_EQ(j["plan"][i]["expression"], plan[i].expression);
   EXPECT_EQ(j["next"], 1);
+  // The page shows the steps the session core gives: the start text, then trial 1.
+  EXPECT_EQ(j["step"]["kind"], "instructions");
+  EXPECT_EQ(j["then"]["kind"], "trial");
+  EXPECT_EQ(j["then"]["trial"], 1);
+  EXPECT_FALSE(j["protocol"].contains("instructions_block_break"));  // no rule on the page
   // Prolific's parameters name the same person by PROLIFIC_PID.
   const json k = json::parse(w.Join(R"({"PROLIFIC_PID":"P01","STUDY_ID":"S1","SESSION_ID":"X9"})"));
   EXPECT_EQ(k["participant"], id);
@@ -137,8 +142,8 @@ TEST_F(WebStudyTest, JoinsAndSessionsOfOneParticipantAreRateLimited) {
   const json a = json::parse(w.Join(R"({"participant":"R3"})"));
   int sessions = 0;
   for (int i = 0; i < 30; ++i)
-    sessions += Status([&] { w.StartSession(a["token"], R"({"refresh_hz":60,"client":{}})"); }) ==
-                200;
+    sessions +=
+        Status([&] { w.StartSession(a["token"], R"({"refresh_hz":60,"client":{}})"); }) == 200;
   EXPECT_GE(sessions, 10);
   EXPECT_LE(sessions, 12);
 }
@@ -193,6 +198,8 @@ TEST_F(WebStudyTest, TrialsAreIdempotentInOrderAndScopedToTheirToken) {
   json r = json::parse(w.Trial(a["token"], Answer(sa, plan[0])));
   EXPECT_FALSE(r["duplicate"]);
   EXPECT_EQ(r["next"], 2);
+  EXPECT_EQ(r["step"]["kind"], "trial");
+  EXPECT_EQ(r["step"]["trial"], 2);
   r = json::parse(w.Trial(a["token"], Answer(sa, plan[0])));  // a retry
   EXPECT_TRUE(r["duplicate"]);
   EXPECT_EQ(w.trials_recorded(), 1);

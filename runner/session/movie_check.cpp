@@ -1,0 +1,60 @@
+#include "runner/session/movie_check.h"
+
+#include <cmath>
+
+#include "facestudy/common/input_error.h"
+#include "facestudy/common/number_text.h"
+#include "stimuli/video/h264_writer.h"
+
+namespace facestudy::session {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// What a browser needs of a movie beyond what the lab needs; "" when it has it.
+std::string BrowserProblem(const video::MovieInfo& info) {
+  if (info.codec != "h264") return "is " + info.codec + ", not H.264";
+  if (info.pixel_format != "yuv420p")
+    return "is H.264 " + info.pixel_format + ", which browsers do not decode (need yuv420p)";
+  if (!info.faststart) return "has its index (moov) after the media: rewrite it with faststart";
+  return "";
+}
+
+}  // namespace
+
+CheckedMovies CheckMovies(const protocol::Protocol& p, Viewer viewer) {
+  CheckedMovies out;
+  const fs::path root = fs::weakly_canonical(p.stimuli);
+  for (const auto& pair : p.pairs)
+    for (const std::string& movie : {pair.movie_a, pair.movie_b}) {
+      if (out.movies.count(movie)) continue;
+      const fs::path path = p.stimuli / movie;
+      if (!fs::is_regular_file(path)) throw InputError(path.string(), 0, "is not a movie file");
+      const fs::path real = fs::canonical(path);
+      const auto rel = real.lexically_relative(root);
+      if (viewer == Viewer::kBrowser && (rel.empty() || *rel.begin() == ".."))
+        throw InputError(path.string(), 0, "leads out of the stimulus folder (a link): refused");
+      const video::MovieInfo info = video::ProbeMovie(real);
+      if (info.frames < 1) throw InputError(path.string(), 0, "has no decodable frames");
+      if (viewer == Viewer::kBrowser) {
+        const std::string problem = BrowserProblem(info);
+        if (!problem.empty())
+          throw InputError(path.string(), 0, problem + "; a browser cannot play it in lockstep");
+      }
+      if (!(std::abs(info.fps - p.movie_fps) <= 1e-3 * p.movie_fps))
+        throw InputError(path.string(), 0,
+                         "is " + NumberText("%g", info.fps) + " fps, and " + p.file.string() +
+                             " has movie_fps = " + std::to_string(p.movie_fps));
+      if (out.width == 0) out.width = info.width, out.height = info.height;
+      if (info.width != out.width || info.height != out.height)
+        throw InputError(path.string(), 0,
+                         "is " + std::to_string(info.width) + " x " + std::to_string(info.height) +
+                             " pixels; the other clips are " + std::to_string(out.width) + " x " +
+                             std::to_string(out.height));
+      out.movies[movie] = {real, info.frames};
+    }
+  return out;
+}
+
+}  // namespace facestudy::session

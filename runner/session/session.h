@@ -1,0 +1,154 @@
+#pragma once
+// The rules of a session, written once and without I/O: what comes next (instructions,
+// a trial, a block break, the end text, the questionnaire, done), whether an answer is
+// recorded, a retry or a refusal, when a trial is shown again, and when a session may
+// finish. The lab presenter, the web study and the simulator drive it: they hand in
+// events (continue past a text screen, an answer, the questionnaire's answers), store
+// what it decides, and show the step it returns. The page in the browser shows the steps
+// the server sends, so it holds no rule of its own.
+//
+//   Begin ─► instructions ─► trial 1 ─► … ─► block break ─► trial k ─► … ─► trial n
+//        (start text, or "welcome back" on resume)                             │
+//                               done ◄─ questionnaire ◄─ end text (if any) ◄───┘
+//
+// An answer that drops refreshes (or, online, loses focus) plans a repeat of its trial
+// after the last trial of its block, at most RepeatPolicy::max_repeats times per trial.
+// Trials count from 1 in presentation order; a repeat shifts the later ones by one.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runner/protocol/protocol.h"
+#include "runner/schedule/schedule.h"
+
+namespace facestudy::session {
+
+// When a trial is shown again: after dropped refreshes (the protocol's
+// repeat_dropped_trials), after the page lost focus ([online] repeat_focus_lost), and at
+// most `max_repeats` times per original trial.
+struct RepeatPolicy {
+  bool dropped_refreshes = false;
+  bool focus_lost = false;
+  int max_repeats = 2;
+  static RepeatPolicy Of(const protocol::Protocol& p);
+};
+
+// What a session shows between trials, and asks at the end.
+struct SessionRules {
+  RepeatPolicy repeat;
+  std::string instructions_start, instructions_block_break, instructions_end;
+  std::vector<protocol::QuestionnaireItem> questionnaire;
+  static SessionRules Of(const protocol::Protocol& p);
+};
+
+inline constexpr const char* kWelcomeBack = "Welcome back. Press any key to continue.";
+
+enum class StepKind { kInstructions, kTrial, kBlockBreak, kEndText, kQuestionnaire, kDone };
+
+// "instructions", "trial", "break", "end", "questionnaire", "done" (the page's names).
+const char* StepName(StepKind kind);
+
+struct Step {
+  StepKind kind = StepKind::kDone;
+  std::string text;  // instructions, block break and end text
+  int trial = 0;     // kTrial, and kBlockBreak (the trial after the break): 1-based
+  bool operator==(const Step& o) const {
+    return kind == o.kind && text == o.text && trial == o.trial;
+  }
+};
+
+// How a trial was shown, as far as the repeat rules care.
+struct TrialQuality {
+  int refreshes_dropped = 0;
+  int focus_lost = 0;
+};
+
+struct TrialAnswer {
+  int trial = 0;  // 1-based
+  std::string expression;
+  bool a_left = false;
+  bool response_left = false;
+  TrialQuality quality;
+};
+
+enum class Verdict {
+  kRecord,      // the next trial, answered: store it (with `repeat` if set)
+  kDuplicate,   // an answered trial, the same answer again (a retry): acknowledge
+  kConflict,    // an answered trial, a different answer: refuse, keep the first
+  kNotPlanned,  // no such trial
+  kMismatch,    // the trial is planned with another expression or side
+  kNotNext,     // a later trial than the next unanswered one
+};
+
+struct AnswerOutcome {
+  Verdict verdict = Verdict::kRecord;
+  std::string message;  // one line, for the refusals
+  // kRecord: the repeat to plan (its index is where it goes; later trials shift by one).
+  std::optional<schedule::PlannedTrial> repeat;
+  int repeat_of = 0;  // kRecord: the answered trial's repeat_of (0: an original)
+};
+
+class Session {
+ public:
+  // A participant's session as stored: `plan` in presentation order (index 1..n),
+  // `answers` the stored responses (trial -> response_left), whether they finished.
+  Session(SessionRules rules, std::vector<schedule::PlannedTrial> plan, std::map<int, bool> answers,
+          bool finished);
+
+  // The first step: the start instructions, or kWelcomeBack once a trial is answered;
+  // kDone for a finished participant. It is also the current step.
+  Step Begin();
+  // Past a text screen (instructions, block break, end text): the step after it.
+  // Throws std::logic_error at a trial or the questionnaire.
+  Step Continue();
+  // An answer to a trial. kRecord updates the plan (a repeat) and the current step, which
+  // is then the step after the answered trial; the other verdicts change nothing.
+  AnswerOutcome Answer(const TrialAnswer& a);
+  // The questionnaire's answers, checked: every item answered with one of its options
+  // (a number from 0 to 1e6 for type "number"), nothing else. Empty when they are valid,
+  // else one line naming the item.
+  std::string CheckAnswers(const std::map<std::string, std::string>& answers) const;
+  // Whether the session may finish: every planned trial answered. Then kDone is current.
+  bool Finish();
+
+  const Step& current() const { return current_; }
+  // The step a driver is at once the answered trials are behind it: the next trial, or
+  // the break before it, or the end text / questionnaire / done.
+  Step StepAfterAnswers() const;
+  int next_unanswered() const { return next_; }  // plan size + 1 when all are answered
+  const std::vector<schedule::PlannedTrial>& plan() const { return plan_; }
+  const schedule::PlannedTrial& trial(int index) const;  // 1-based
+  bool finished() const { return finished_; }
+  // How often the original of trial `index` has been planned again.
+  int RepeatCount(int index) const;
+
+ private:
+  Step TrialOrBreak(int index, bool after_answer) const;
+  Step EndSteps() const;
+  void AdvanceNext();
+  SessionRules rules_;
+  std::vector<schedule::PlannedTrial> plan_;
+  std::map<int, bool> answers_;
+  bool finished_ = false;
+  int next_ = 1;
+  Step current_;
+};
+
+// The repeat of planned trial `t` of `plan`: after the last trial of its block, with
+// repeat_of naming the original. Pure; Session::Answer uses it.
+schedule::PlannedTrial PlanRepeat(const std::vector<schedule::PlannedTrial>& plan,
+                                  const schedule::PlannedTrial& t);
+
+// The one pair lookup: the pair of `expression`; InputError naming the protocol when it
+// has none.
+const protocol::Pair& PairOf(const protocol::Protocol& p, const std::string& expression);
+
+// The movies of a planned trial, as shown: {left, right} paths relative to the set.
+struct ShownMovies {
+  std::string left, right;
+};
+ShownMovies MoviesOf(const protocol::Protocol& p, const schedule::PlannedTrial& t);
+
+}  // namespace facestudy::session

@@ -1,0 +1,237 @@
+// The session core without a window or HTTP: every step of the shipped protocols' sessions
+// in order, a resume after every answered trial, repeats and their limit, the verdicts on
+// answers, the questionnaire check, and the store keeping what the core planned.
+#include "runner/session/session.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "facestudy/common/input_error.h"
+#include "runner/session/stored_session.h"
+#include "tests/runner/temp_dir.h"
+
+namespace facestudy::session {
+namespace {
+namespace fs = std::filesystem;
+
+// A shipped protocol, with pairs named after its expressions (curio2006's come from the
+// manifest: twelve stand-ins).
+protocol::Protocol Shipped(const std::string& name) {
+  protocol::Protocol p =
+      protocol::ReadProtocol(fs::path(FACESTUDY_SOURCE_DIR) / "protocols" / name);
+  std::vector<std::string> e = p.expressions;
+  if (p.pairs_from_manifest)
+    for (int k = 1; k <= 12; ++k) e.push_back("Expression" + std::to_string(k));
+  for (const auto& x : e) p.pairs.push_back({x, x + "_A.mp4", x + "_B.mp4"});
+  return p;
+}
+
+TrialAnswer AnswerTo(const schedule::PlannedTrial& t, bool left = true, int dropped = 0,
+                     int focus = 0) {
+  return {t.index, t.expression, t.a_left, left, {dropped, focus}};
+}
+
+// The steps of a whole session answered without drops, from Begin to done.
+std::vector<Step> WholeSession(const protocol::Protocol& p) {
+  Session s(SessionRules::Of(p), schedule::MakeSchedule(p, "P01"), {}, false);
+  std::vector<Step> steps{s.Begin()};
+  for (;;) {
+    const Step& now = s.current();
+    if (now.kind == StepKind::kTrial) {
+      EXPECT_EQ(s.Answer(AnswerTo(s.trial(now.trial))).verdict, Verdict::kRecord);
+    } else if (now.kind == StepKind::kQuestionnaire) {
+      EXPECT_TRUE(s.Finish());
+    } else if (now.kind == StepKind::kDone) {
+      break;
+    } else {
+      s.Continue();
+    }
+    steps.push_back(s.current());
+  }
+  return steps;
+}
+
+class ShippedSessionTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ShippedSessionTest, StepsRunInstructionsTrialsBreaksEndQuestionnaireDone) {
+  const protocol::Protocol p = Shipped(GetParam());
+  const auto plan = schedule::MakeSchedule(p, "P01");
+  const std::vector<Step> steps = WholeSession(p);
+  ASSERT_FALSE(steps.empty());
+  EXPECT_EQ(steps.front(), (Step{StepKind::kInstructions, p.instructions_start, 0}));
+  int trials = 0, breaks = 0, expected = 1;
+  for (size_t k = 1; k < steps.size(); ++k) {
+    const Step& st = steps[k];
+    if (st.kind == StepKind::kTrial) {
+      EXPECT_EQ(st.trial, expected++);
+      ++trials;
+    } else if (st.kind == StepKind::kBlockBreak) {
+      ++breaks;
+      EXPECT_EQ(st.text, p.instructions_block_break);
+      EXPECT_EQ(st.trial, expected);  // the break names the trial after it, a new block's first
+      EXPECT_NE(plan[static_cast<size_t>(st.trial - 1)].block,
+                plan[static_cast<size_t>(st.trial - 2)].block);
+    }
+  }
+  EXPECT_EQ(trials, static_cast<int>(plan.size()));
+  EXPECT_EQ(breaks, p.blocks - 1);
+  const size_t n = steps.size();
+  ASSERT_GE(n, 3u);
+  if (p.instructions_end.empty()) {
+    EXPECT_EQ(steps[n - 2].kind, StepKind::kQuestionnaire);
+  } else {
+    EXPECT_EQ(steps[n - 3], (Step{StepKind::kEndText, p.instructions_end, 0}));
+    EXPECT_EQ(steps[n - 2].kind, StepKind::kQuestionnaire);
+  }
+  EXPECT_EQ(steps[n - 1].kind, StepKind::kDone);
+}
+
+TEST_P(ShippedSessionTest, AResumeAfterEveryAnsweredTrialWelcomesBackThenGoesOn) {
+  const protocol::Protocol p = Shipped(GetParam());
+  const auto plan = schedule::MakeSchedule(p, "P01");
+  std::map<int, bool> answered;
+  for (size_t k = 0; k <= plan.size(); ++k) {
+    if (k > 0) answered[static_cast<int>(k)] = k % 2 == 0;
+    Session s(SessionRules::Of(p), plan, answered, false);
+    EXPECT_EQ(s.next_unanswered(), static_cast<int>(k) + 1);
+    EXPECT_EQ(s.Begin().text, k == 0 ? p.instructions_start : std::string(kWelcomeBack));
+    const Step after = s.Continue();  // straight on: no break right after "welcome back"
+    if (k == plan.size()) {
+      EXPECT_EQ(after.kind,
+                p.instructions_end.empty() ? StepKind::kQuestionnaire : StepKind::kEndText);
+    } else {
+      EXPECT_EQ(after, (Step{StepKind::kTrial, "", static_cast<int>(k) + 1}));
+      // Where an uninterrupted session would be at this point: the break before a block.
+      const bool new_block = k > 0 && plan[k].block != plan[k - 1].block;
+      EXPECT_EQ(s.StepAfterAnswers().kind, new_block ? StepKind::kBlockBreak : StepKind::kTrial);
+    }
+  }
+  Session done(SessionRules::Of(p), plan, answered, true);
+  EXPECT_EQ(done.Begin().kind, StepKind::kDone);
+}
+
+INSTANTIATE_TEST_SUITE_P(Protocols, ShippedSessionTest,
+                         ::testing::Values("quick.toml", "curio2006.toml"));
+
+TEST(SessionTest, DroppedRefreshesRepeatATrialAfterItsBlockAtMostTwice) {
+  protocol::Protocol p = Shipped("quick.toml");  // 4 pairs x 2 blocks
+  p.repeat_dropped_trials = true;
+  const auto plan = schedule::MakeSchedule(p, "P01");
+  Session s(SessionRules::Of(p), plan, {}, false);
+  s.Begin();
+  EXPECT_FALSE(s.Answer(AnswerTo(s.trial(1))).repeat);
+  const AnswerOutcome first = s.Answer(AnswerTo(s.trial(2), true, 3));
+  ASSERT_TRUE(first.repeat);
+  EXPECT_EQ(first.repeat->index, 5);  // after block 1's last trial
+  EXPECT_EQ(first.repeat->block, 1);
+  EXPECT_EQ(first.repeat->repeat_of, 2);
+  ASSERT_EQ(s.plan().size(), 9u);
+  EXPECT_EQ(s.trial(6).expression, plan[4].expression);  // block 2 moved one place on
+  EXPECT_EQ(s.trial(6).index, 6);
+  EXPECT_EQ(s.RepeatCount(2), 1);
+  s.Answer(AnswerTo(s.trial(3)));
+  s.Answer(AnswerTo(s.trial(4)));
+  EXPECT_EQ(s.current(), (Step{StepKind::kTrial, "", 5}));  // the repeat, before the break
+  const AnswerOutcome second = s.Answer(AnswerTo(s.trial(5), true, 1));
+  ASSERT_TRUE(second.repeat);
+  EXPECT_EQ(second.repeat_of, 2);
+  EXPECT_EQ(second.repeat->index, 6);
+  EXPECT_EQ(second.repeat->repeat_of, 2);
+  EXPECT_EQ(s.RepeatCount(6), 2);
+  EXPECT_FALSE(s.Answer(AnswerTo(s.trial(6), true, 5)).repeat);  // the limit: twice
+  EXPECT_EQ(s.current().kind, StepKind::kBlockBreak);
+  EXPECT_EQ(s.plan().size(), 10u);
+}
+
+TEST(SessionTest, FocusLossRepeatsOnlyWhenThePolicySaysSo) {
+  protocol::Protocol p = Shipped("quick.toml");
+  p.repeat_dropped_trials = false;
+  const auto plan = schedule::MakeSchedule(p, "P01");
+  Session off(SessionRules::Of(p), plan, {}, false);
+  EXPECT_FALSE(off.Answer(AnswerTo(plan[0], true, 4, 2)).repeat);
+  p.online.repeat_focus_lost = true;
+  Session on(SessionRules::Of(p), plan, {}, false);
+  EXPECT_FALSE(on.Answer(AnswerTo(plan[0], true, 4, 0)).repeat);
+  EXPECT_TRUE(on.Answer(AnswerTo(on.trial(2), true, 0, 1)).repeat);
+}
+
+TEST(SessionTest, AnswersAreRecordedOnceInOrderAndRefusedOtherwise) {
+  const protocol::Protocol p = Shipped("quick.toml");
+  const auto plan = schedule::MakeSchedule(p, "P01");
+  Session s(SessionRules::Of(p), plan, {}, false);
+  EXPECT_EQ(s.Answer(AnswerTo(plan[1])).verdict, Verdict::kNotNext);
+  EXPECT_EQ(s.Answer({99, plan[0].expression, true, true, {}}).verdict, Verdict::kNotPlanned);
+  TrialAnswer wrong = AnswerTo(plan[0]);
+  wrong.a_left = !wrong.a_left;
+  EXPECT_EQ(s.Answer(wrong).verdict, Verdict::kMismatch);
+  EXPECT_EQ(s.next_unanswered(), 1);  // a refusal changes nothing
+  EXPECT_EQ(s.Answer(AnswerTo(plan[0], true)).verdict, Verdict::kRecord);
+  EXPECT_EQ(s.Answer(AnswerTo(plan[0], true)).verdict, Verdict::kDuplicate);
+  const AnswerOutcome conflict = s.Answer(AnswerTo(plan[0], false));
+  EXPECT_EQ(conflict.verdict, Verdict::kConflict);
+  EXPECT_NE(conflict.message.find("first answer stands"), std::string::npos);
+  EXPECT_EQ(s.next_unanswered(), 2);
+  EXPECT_FALSE(s.Finish());                      // trials remain
+  EXPECT_THROW(s.Continue(), std::logic_error);  // at a trial, not a text screen
+}
+
+TEST(SessionTest, TheQuestionnaireTakesEveryItemWithOneOfItsAnswers) {
+  const protocol::Protocol p = Shipped("quick.toml");  // gender (choice), age (number)
+  const Session s(SessionRules::Of(p), schedule::MakeSchedule(p, "P01"), {}, false);
+  EXPECT_EQ(s.CheckAnswers({{"gender", "female"}, {"age", "31"}}), "");
+  EXPECT_NE(s.CheckAnswers({{"gender", "female"}}).find("'age'"), std::string::npos);
+  EXPECT_NE(s.CheckAnswers({{"gender", "x"}, {"age", "31"}}).find("options"), std::string::npos);
+  EXPECT_NE(s.CheckAnswers({{"gender", "male"}, {"age", "-1"}}).find("number"), std::string::npos);
+  EXPECT_NE(s.CheckAnswers({{"gender", "male"}, {"age", "3x"}}).find("number"), std::string::npos);
+  EXPECT_NE(s.CheckAnswers({{"gender", "male"}, {"age", "3"}, {"extra", "1"}}), "");
+}
+
+TEST(SessionTest, ThePairLookupIsOneAndNamesTheProtocol) {
+  const protocol::Protocol p = Shipped("quick.toml");
+  schedule::PlannedTrial t{1, 1, "Happy", false, 0};
+  EXPECT_EQ(MoviesOf(p, t).left, "Happy_B.mp4");
+  t.a_left = true;
+  EXPECT_EQ(MoviesOf(p, t).left, "Happy_A.mp4");
+  try {
+    PairOf(p, "Nope");
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("quick.toml"), std::string::npos);
+  }
+}
+
+using StoredSessionTest = test::TempDir;
+
+TEST_F(StoredSessionTest, TheStoreKeepsWhatTheCorePlannedAndAReopenedSessionAgrees) {
+  protocol::Protocol p = Shipped("quick.toml");
+  p.repeat_dropped_trials = true;
+  Session core(SessionRules::Of(p), schedule::MakeSchedule(p, "P01"), {}, false);
+  {
+    store::StudyStore st(dir_);
+    st.SavePlan("P01", core.plan());
+    const long long id = st.StartSession("P01", {"test", "none", "paced", "0", 60});
+    for (int k = 1; k <= 3; ++k) {
+      const schedule::PlannedTrial t = core.trial(k);
+      const AnswerOutcome out = core.Answer(AnswerTo(t, k != 2, k == 2 ? 1 : 0));
+      store::TrialRecord r{"P01", t.expression, t.block, t.index,       t.a_left, k != 2,
+                           1,     0.5,          60,      k == 2 ? 1 : 0};
+      r.repeat_of = out.repeat_of;
+      st.RecordTrial(id, r, out.repeat);
+    }
+  }
+  const store::StudyStore st(dir_);
+  const Session again = StoredSession(st, "P01", SessionRules::Of(p));
+  ASSERT_EQ(again.plan().size(), core.plan().size());
+  for (int k = 1; k <= static_cast<int>(core.plan().size()); ++k) {
+    EXPECT_EQ(again.trial(k).expression, core.trial(k).expression) << k;
+    EXPECT_EQ(again.trial(k).a_left, core.trial(k).a_left) << k;
+    EXPECT_EQ(again.trial(k).repeat_of, core.trial(k).repeat_of) << k;
+  }
+  EXPECT_EQ(again.next_unanswered(), 4);
+  EXPECT_EQ(again.StepAfterAnswers(), core.current());
+}
+
+}  // namespace
+}  // namespace facestudy::session
