@@ -61,6 +61,7 @@ set(FACESTUDY_PAGE_ASSETS
   "/|${FACESTUDY_PAGE_DIR}/index.html"
   "/static/app.js|${FACESTUDY_PAGE_DIR}/app.js"
   "/static/logic.js|${FACESTUDY_PAGE_DIR}/logic.js"
+  "/static/decoder.js|${FACESTUDY_PAGE_DIR}/decoder.js"
   "/static/player.js|${FACESTUDY_PAGE_DIR}/player.js"
   "/static/screens.js|${FACESTUDY_PAGE_DIR}/screens.js"
   "/static/style.css|${FACESTUDY_PAGE_DIR}/style.css"

@@ -128,6 +128,8 @@ void AddDemoCommand(CLI::App& app) {
     so.quiet = true;
     const stimulus_set::StimulusSetSummary ss =
         stimulus_set::BuildStimulusSet(so, root / "stimuli");
+    for (const std::string& w : ss.warnings)
+      std::fprintf(stderr, "facestudy: warning: %s\n", w.c_str());
     std::printf("           %s\n", ss.BriefReport().c_str());
     stage("3/6 running SIMULATED participants through protocols/curio2006.toml (data-only)");
     const protocol::Protocol p = ShippedProtocol(root, "curio2006.toml", kCurio2006Toml);

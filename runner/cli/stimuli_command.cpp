@@ -88,6 +88,8 @@ void AddStimuliCommand(CLI::App& app) {
     o.render_threads = a->render_threads;
     o.per_pixel_lighting = a->per_pixel;
     const stimulus_set::StimulusSetSummary s = stimulus_set::BuildStimulusSet(o, a->out);
+    for (const std::string& w : s.warnings)
+      std::fprintf(stderr, "facestudy: warning: %s\n", w.c_str());
     if (s.plot_rate_hz > 0)
       report::WriteLinePanels(
           {WeightPanel(s.plot_a, s.plot_rate_hz, o.plot_expression + ": technique A"),

@@ -277,9 +277,9 @@ SessionSummary RunSession(const protocol::Protocol& p,
   }
   const session::Step end = s.core.StepAfterAnswers();
   if (end.kind == session::StepKind::kEndText) screens.Ask(end.text, {}, "");
+  // The questionnaire as the screens took it: a participant may leave items out (Escape
+  // twice), and what they gave is kept, as the lab always has.
   const std::map<std::string, std::string> answers = RunQuestionnaire(screens, p);
-  const std::string problem = s.core.CheckAnswers(answers);
-  if (!problem.empty()) throw std::logic_error("presenter: questionnaire: " + problem);
   if (!s.core.Finish()) throw std::logic_error("presenter: trials remain unanswered at the end");
   store.SaveAnswers(o.participant, answers);
   store.Finish(o.participant, id);

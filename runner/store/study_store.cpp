@@ -164,6 +164,8 @@ void StudyStore::RecordTrial(long long session, const TrialRecord& t,
         .Bind(9, t.timing.work_ms_median_new_frame);
     if (t.focus_lost >= 0) timing.Bind(10, static_cast<long long>(t.focus_lost));
     timing.Step();
+    if (repeat && repeat->index <= t.trial)
+      throw std::logic_error("store: a repeat must come after the trial it repeats");
     if (repeat) {
       // Make room at the repeat's place; later trials are all unanswered. Two steps keep
       // the primary key unique while it moves.

@@ -41,11 +41,14 @@ struct Movies {
 // folder once links are resolved).
 Movies LoadMovies(const protocol::Protocol& p) {
   Movies m;
-  for (const auto& [movie, checked] : session::CheckMovies(p, session::Viewer::kBrowser).movies) {
-    std::ifstream in(checked.path, std::ios::binary);
-    m.urls[movie] = "/movies/" + std::to_string(m.bytes.size()) + ".mp4";
-    m.bytes.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
+  const session::CheckedMovies checked = session::CheckMovies(p, session::Viewer::kBrowser);
+  for (const auto& pair : p.pairs)  // numbered in the pairs' order, as they always were
+    for (const std::string& movie : {pair.movie_a, pair.movie_b}) {
+      if (m.urls.count(movie)) continue;
+      std::ifstream in(checked.movies.at(movie).path, std::ios::binary);
+      m.urls[movie] = "/movies/" + std::to_string(m.bytes.size()) + ".mp4";
+      m.bytes.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
   return m;
 }
 

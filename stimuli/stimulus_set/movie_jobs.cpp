@@ -25,6 +25,7 @@
 
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/stopwatch.h"
 #include "stimuli/metrics/stimulus_metrics.h"
 #include "stimuli/render/motion_blur.h"
 #include "stimuli/stimulus_set/drawn_face.h"
@@ -37,9 +38,6 @@ namespace fs = std::filesystem;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 // One movie: sub-frame f + 1 is drawn while f is still being rasterized (Submit /
 // Collect; where the driver rasterizes on threads of its own); each movie frame averages
@@ -64,10 +62,10 @@ MovieResult RenderMovie(const MovieScene& scene, render::OffscreenRenderer& rend
     mesh = (m.linear().cast<float>() * mesh).colwise() + m.translation().cast<float>();
     const Eigen::Matrix3Xf v = mesh * scene.sub->positions_t;
     const Eigen::Matrix3Xf nrm = scene.sub->Normals(mesh, v);
-    out.seconds_mesh += Since(tm);
+    out.seconds_mesh += SecondsSince(tm);
     tm = Clock::now();
     renderer.Submit(v, nrm, scene.camera);
-    out.seconds_render += Since(tm);
+    out.seconds_render += SecondsSince(tm);
   };
   const int subframes = tk.frames * tk.sub_per_frame;
   if (subframes > 0) submit(0);
@@ -75,7 +73,7 @@ MovieResult RenderMovie(const MovieScene& scene, render::OffscreenRenderer& rend
     if (f + 1 < subframes) submit(f + 1);
     const auto tm = Clock::now();
     renderer.Collect(&rgb);
-    out.seconds_render += Since(tm);
+    out.seconds_render += SecondsSince(tm);
     if (!blur.Add(rgb)) continue;
     const std::vector<uint8_t>& frame = blur.frame();
     if (n == 0) out.coverage = metrics::FaceCoverage(frame, scene.renderer.background);
@@ -262,8 +260,9 @@ class WorkerRecords {
 // the workers must be forked from a process with one thread that never used EGL.
 void CheckForkable() {
   if (render::OffscreenRenderer::UsedInThisProcess())
-    throw std::logic_error("RenderMovies: EGL was used in this process before the workers are "
-                           "forked (movie_jobs.h)");
+    throw std::logic_error(
+        "RenderMovies: EGL was used in this process before the workers are "
+        "forked (movie_jobs.h)");
   int threads = 0;
   for ([[maybe_unused]] const auto& task : fs::directory_iterator("/proc/self/task")) ++threads;
   if (threads != 1)

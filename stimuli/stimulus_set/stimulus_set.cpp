@@ -11,6 +11,7 @@
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/progress.h"
+#include "facestudy/common/stopwatch.h"
 #include "facestudy/common/version.h"
 #include "facestudy/formats/ground_truth.h"
 #include "facestudy/formats/stimulus_manifest.h"
@@ -30,10 +31,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-double Since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 // Everything read before anything is rendered, so that every problem with the inputs is
 // found first.
@@ -111,7 +108,7 @@ TakeJob PrepareTake(const Inputs& in, const MovieScene& scene, const StimulusSet
       solve::AlignTake(mocap::ReadMarkerFile(path), path.string(), in.basis.reference, {});
   solve::CheckSameMarkers(in.basis, take);
   tk.solved = solve::SolveTake(in.basis, take);
-  sum.seconds_solve += Since(t0);
+  sum.seconds_solve += SecondsSince(t0);
   if (tk.name == o.plot_expression)
     sum.plot_a = tk.solved.a, sum.plot_b = tk.solved.b, sum.plot_rate_hz = take.rate_hz;
   solve::WriteWeightsCsv(tk.solved.a, take.rate_hz, root / "weights" / (tk.stem + "_A.csv"));
@@ -201,8 +198,7 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
   const auto t_start = Clock::now();
   StimulusSetSummary sum;
   const Inputs in = ReadInputs(o);
-  for (const std::string& w : in.warnings)
-    std::fprintf(stderr, "facestudy: warning: %s\n", w.c_str());
+  sum.warnings = in.warnings;
   AtomicFolder folder(out_dir, "manifest.json");
   const fs::path root = folder.staging();
   for (const char* sub : {"weights", "pictures", "gltf"}) fs::create_directories(root / sub);
@@ -265,7 +261,7 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
                            "nothing was written");
   formats::WriteStimulusManifest(manifest, root / "manifest.json");
   folder.Commit();
-  sum.seconds_total = Since(t_start);
+  sum.seconds_total = SecondsSince(t_start);
   return sum;
 }
 

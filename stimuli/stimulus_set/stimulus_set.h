@@ -66,6 +66,9 @@ struct StimulusSetSummary {
   // Decompositions of options.plot_expression (for the Figure-5 plot), if present.
   solve::Decomposition plot_a, plot_b;
   double plot_rate_hz = 0;
+  // What the caller should tell the user about the inputs (a take that reads oddly, say):
+  // library code returns its warnings and never writes them itself.
+  std::vector<std::string> warnings;
   std::string BriefReport() const;
 };
 

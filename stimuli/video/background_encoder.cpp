@@ -1,14 +1,13 @@
 #include "stimuli/video/background_encoder.h"
 
+#include "facestudy/common/stopwatch.h"
+
 #include <chrono>
 
 namespace facestudy::video {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 }  // namespace
 
 BackgroundEncoder::BackgroundEncoder(const std::filesystem::path& path, const H264Options& options)
@@ -65,14 +64,14 @@ void BackgroundEncoder::Run() {
       }
       const auto t = Clock::now();
       writer_.Add(b);
-      const double dt = Since(t);
+      const double dt = SecondsSince(t);
       std::lock_guard<std::mutex> lock(mu_);
       seconds_ += dt;
       spare_.push_back(std::move(b));
     }
     const auto t = Clock::now();
     writer_.Finish();
-    const double dt = Since(t);
+    const double dt = SecondsSince(t);
     std::lock_guard<std::mutex> lock(mu_);
     seconds_ += dt;
     finished_ = true;

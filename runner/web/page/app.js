@@ -77,8 +77,13 @@ async function calibrate(proto, key) {
 
 // Both clips of a planned trial, downloaded and decoded (a promise of [left, right]).
 function loadPair(t) {
-  return { trial: t.trial, left: t.left, clips: Promise.all([download(t.left).then(Player.loadClip),
+  return { trial: t.trial, left: t.left, right: t.right, clips: Promise.all([download(t.left).then(Player.loadClip),
                                                              download(t.right).then(Player.loadClip)]) };
+}
+
+// Frees a loaded (or loading) pair's bitmaps.
+function drop(pair) {
+  if (pair) pair.clips.then(([a, b]) => { Player.release(a); Player.release(b); }, () => {});
 }
 
 // The trials as the server steps through them: a block break or a trial, until its step
@@ -99,7 +104,9 @@ async function runTrials(s) {
     state.phase = 'loading';
     Screens.show('Loading…');
     const loadStart = performance.now();
-    const pair = prefetch && prefetch.trial === t.trial && prefetch.left === t.left ? prefetch : loadPair(t);
+    const same = (q) => q && q.left === t.left && q.right === t.right;
+    let pair = prefetch;
+    if (!same(prefetch)) { drop(prefetch); pair = loadPair(t); }
     const [left, right] = await pair.clips;
     state.loadMs.push(performance.now() - loadStart);  // what was left of download + demux + decode
     const after = s.plan[t.trial];  // the next planned trial, loading while this one plays
@@ -129,16 +136,21 @@ async function runTrials(s) {
     lastKeyMs = r.key_ms;
     state.clips = null;
     if (r.answer === 'escape') {
-      if (prefetch) prefetch.clips.then(([a, b]) => { Player.release(a); Player.release(b); }, () => {});
-      prefetch = { trial: t.trial, left: t.left, clips: Promise.resolve([left, right]) };  // shown again
+      drop(prefetch);
+      prefetch = { trial: t.trial, left: t.left, right: t.right, clips: Promise.resolve([left, right]) };  // shown again
       lastKeyMs = null;
       state.phase = 'paused';
       const k = await Screens.ask('Paused. Press Escape again to stop (everything so far is saved), any other key to repeat this trial.');
-      if (k === 'Escape') { Screens.show('Stopped. Open this link again to continue where you left off.'); state.phase = 'stopped'; return false; }
+      if (k === 'Escape') {
+        drop(prefetch);
+        Screens.show('Stopped. Open this link again to continue where you left off.');
+        state.phase = 'stopped';
+        return false;
+      }
       continue;
     }
-    Player.release(left);
-    Player.release(right);
+    // Kept until the reply: a repeat planned at the end of a block shows this pair next.
+    const shown = { trial: t.trial, left: t.left, right: t.right, clips: Promise.resolve([left, right]) };
     const body = { session: s.session, trial: t.trial, expression: t.expression, a_left: t.a_left,
                    response: r.answer, rt_s: r.rt_s, refreshes_shown: r.refreshes_shown,
                    refreshes_dropped: r.refreshes_dropped, interval_ms_max: r.interval_ms_max,
@@ -150,12 +162,15 @@ async function runTrials(s) {
     state.acked += 1;
     s.plan = reply.plan;
     s.step = reply.step;
-    if (prefetch && s.step.kind === 'trial' && s.plan[s.step.trial - 1].left !== prefetch.left) {
-      prefetch.clips.then(([a, b]) => { Player.release(a); Player.release(b); }, () => {});
-      prefetch = null;  // a repeat came first: what was loaded is not what comes next
+    const next = inTrials(s.step) ? s.plan[s.step.trial - 1] : null;
+    if (next && next.left === shown.left && next.right === shown.right) {
+      drop(prefetch);
+      prefetch = shown;
+    } else {
+      drop(shown);
     }
   }
-  if (prefetch) prefetch.clips.then(([a, b]) => { Player.release(a); Player.release(b); }, () => {});
+  drop(prefetch);
   return true;
 }
 
@@ -197,7 +212,8 @@ async function main() {
     const reply = await api('trial', pending, s.token);
     localStorage.removeItem(s.key + ':pending');
     s.plan = reply.plan;
-    s.step = reply.step;
+    // Straight on after "welcome back", as the session core's Continue: no break first.
+    s.step = reply.step.kind === 'break' ? { kind: 'trial', text: '', trial: reply.step.trial } : reply.step;
   }
   if (!(await runTrials(s))) return;
   if (s.step.kind === 'end') { state.phase = 'end'; await Screens.ask(stepText(s.step)); }

@@ -1,69 +1,32 @@
 import { advance } from './logic.js';
 
 // Lockstep playback of a stimulus pair on one canvas.
-// loadClip(): a whole MP4 (already downloaded) is demuxed by mp4box.js, and its H.264
-// samples are decoded by WebCodecs' VideoDecoder into ImageBitmaps, before the trial
-// starts. play(): every display refresh (requestAnimationFrame) draws frame k of both
+// loadClip(): a whole MP4 (already downloaded) is demuxed and decoded into ImageBitmaps
+// in the decoder worker (decoder.js), before the trial starts. play(): every display refresh (requestAnimationFrame) draws frame k of both
 // clips side by side, k = floor(refresh / hold) mod n, where hold is refreshes per movie
 // frame; refreshes are counted from the rAF timestamps, so a late callback skips ahead
 // (and counts the refreshes it dropped) instead of slowing the movie. Both halves always
 // show the same k. Key times are event.timeStamp - onset, where onset is the timestamp of
 // the refresh that drew frame 0; both are on performance.now()'s clock.
 export const Player = (() => {
-  function demux(buffer) {
-    const file = MP4Box.createFile();
-    let track = null, failure = null;
-    const samples = [];
-    file.onError = (e) => { failure = e; };
-    file.onReady = (info) => {
-      track = info.videoTracks[0] || null;
-      if (!track) return;
-      file.setExtractionOptions(track.id, null, { nbSamples: 1e7 });
-      file.start();
-    };
-    file.onSamples = (id, user, s) => { for (const x of s) samples.push(x); };
-    buffer.fileStart = 0;
-    file.appendBuffer(buffer);
-    file.flush();
-    if (failure || !track) throw new Error('not an MP4 with a video track');
-    let description = null;
-    for (const entry of file.getTrackById(track.id).mdia.minf.stbl.stsd.entries) {
-      if (!entry.avcC) continue;
-      const s = new DataStream(undefined, 0, DataStream.BIG_ENDIAN);
-      entry.avcC.write(s);
-      description = new Uint8Array(s.buffer, 8);  // the avcC box without its header
+  // The clip of a downloaded MP4, decoded to ImageBitmaps in the decoder worker.
+  let worker = null, nextId = 0;
+  const waiting = new Map();
+  function loadClip(buffer) {
+    if (!worker) {
+      worker = new Worker('/static/decoder.js');
+      worker.onmessage = (e) => {
+        const w = waiting.get(e.data.id);
+        waiting.delete(e.data.id);
+        if (e.data.error) w.reject(new Error(e.data.error));
+        else w.resolve({ width: e.data.width, height: e.data.height, frames: e.data.frames });
+      };
     }
-    if (!description) throw new Error('not H.264 (no avcC box)');
-    return { codec: track.codec, width: track.video.width, height: track.video.height,
-             description, samples };
-  }
-
-  async function loadClip(buffer) {
-    const clip = demux(buffer);
-    const config = { codec: clip.codec, codedWidth: clip.width, codedHeight: clip.height,
-                     description: clip.description, optimizeForLatency: false };
-    const support = await VideoDecoder.isConfigSupported(config);
-    if (!support.supported) throw new Error('this browser cannot decode ' + clip.codec);
-    const pending = [];
-    let failure = null;
-    const decoder = new VideoDecoder({
-      output: (frame) => {
-        const ts = frame.timestamp;
-        pending.push(createImageBitmap(frame).then((b) => ({ ts, b })).finally(() => frame.close()));
-      },
-      error: (e) => { failure = e; },
+    const id = nextId++;
+    return new Promise((resolve, reject) => {
+      waiting.set(id, { resolve, reject });
+      worker.postMessage({ id, buffer }, [buffer]);
     });
-    decoder.configure(config);
-    for (const s of clip.samples) {
-      decoder.decode(new EncodedVideoChunk({
-        type: s.is_sync ? 'key' : 'delta', timestamp: (s.cts * 1e6) / s.timescale,
-        duration: (s.duration * 1e6) / s.timescale, data: s.data }));
-    }
-    await decoder.flush();
-    decoder.close();
-    if (failure) throw failure;
-    const frames = (await Promise.all(pending)).sort((a, b) => a.ts - b.ts).map((x) => x.b);
-    return { width: clip.width, height: clip.height, frames };
   }
 
   function release(clip) { for (const b of clip.frames) b.close(); }
