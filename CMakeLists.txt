@@ -16,6 +16,7 @@ option(FACESTUDY_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" 
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FacestudyDependencies)
+include(IncludeRoots)
 
 # Warnings for project code only; applied per target through this interface library.
 add_library(facestudy_warnings INTERFACE)
@@ -45,6 +46,7 @@ configure_file(common/facestudy/common/version.h.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/facestudy/common/version.h @ONLY)
 
 add_subdirectory(common)
+add_subdirectory(media)
 add_subdirectory(stimuli)
 add_subdirectory(analysis)
 add_subdirectory(runner)

@@ -3,13 +3,14 @@
 add_library(facestudy_analysis
   stats/tests.cpp
   stats/glmm.cpp
+  stats/bayes_factor.cpp
   study/study_tables.cpp
   study/study_analysis.cpp
   report/line_plot.cpp
   report/report_document.cpp
   report/figure6.cpp
   report/study_report.cpp)
-target_include_directories(facestudy_analysis PUBLIC ${PROJECT_SOURCE_DIR})
+facestudy_include_root(facestudy_analysis analysis)
 target_link_libraries(facestudy_analysis
   PUBLIC facestudy_common facestudy_formats Eigen3::Eigen Boost::boost
   PRIVATE facestudy_warnings PkgConfig::CAIRO nlohmann_json::nlohmann_json)

@@ -1,3 +1,6 @@
+# Benchmarks may include anything: the project root.
+include_directories(${PROJECT_SOURCE_DIR})
+
 # Benchmarks: programs that print the figures the README quotes, each beside a
 # reference measured in the same run. Not run by ctest.
 add_executable(solve_bench solve_bench.cpp)
@@ -7,13 +10,13 @@ add_executable(analysis_bench analysis_bench.cpp)
 target_link_libraries(analysis_bench PRIVATE facestudy_analysis facestudy_warnings)
 
 add_executable(playback_bench playback_bench.cpp)
-target_link_libraries(playback_bench PRIVATE facestudy_playback facestudy_video facestudy_warnings)
+target_link_libraries(playback_bench PRIVATE facestudy_playback facestudy_media facestudy_warnings)
 
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE facestudy_stimuli_media facestudy_warnings)
 
 add_executable(encode_bench encode_bench.cpp)
-target_link_libraries(encode_bench PRIVATE facestudy_video facestudy_warnings)
+target_link_libraries(encode_bench PRIVATE facestudy_media facestudy_warnings)
 
 add_executable(pacing_bench pacing_bench.cpp)
 target_link_libraries(pacing_bench PRIVATE facestudy_warnings PkgConfig::GLFW PkgConfig::GL)
@@ -26,4 +29,4 @@ target_link_libraries(serve_load PRIVATE facestudy_warnings PkgConfig::HTTPLIB S
 
 # Two stimulus sets compared frame by frame (scripts/gpu_check.sh: GPU against llvmpipe).
 add_executable(movie_compare movie_compare.cpp)
-target_link_libraries(movie_compare PRIVATE facestudy_video facestudy_warnings)
+target_link_libraries(movie_compare PRIVATE facestudy_media facestudy_warnings)

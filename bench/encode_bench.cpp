@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "bench/bench_util.h"
-#include "stimuli/video/h264_writer.h"
+#include "media/h264_writer.h"
 
 int main(int argc, char** argv) {
   if (argc < 3) {

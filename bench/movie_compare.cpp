@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "stimuli/video/movie_reader.h"
+#include "media/movie_reader.h"
 
 namespace fs = std::filesystem;
 

@@ -12,9 +12,10 @@
 #include <vector>
 
 #include "bench/bench_util.h"
+#include "media/h264_writer.h"
+#include "media/movie_reader.h"
+#include "media/probe.h"
 #include "runner/playback/clip_stream.h"
-#include "stimuli/video/h264_writer.h"
-#include "stimuli/video/movie_reader.h"
 
 using facestudy::bench::Clock;
 using facestudy::bench::Median;

@@ -16,7 +16,8 @@ add_library(facestudy_runner
   simulate/observer.cpp
   simulate/power.cpp
   export/study_export.cpp)
-target_include_directories(facestudy_runner PUBLIC ${PROJECT_SOURCE_DIR})
+facestudy_include_root(facestudy_runner runner/input runner/protocol runner/schedule
+  runner/session runner/store runner/simulate runner/export)
 target_link_libraries(facestudy_runner
   PUBLIC facestudy_formats facestudy_analysis
   PRIVATE facestudy_warnings SQLite::SQLite3 PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
@@ -24,17 +25,16 @@ target_link_libraries(facestudy_runner
 # Playback: looping clips decoded on background threads into ring buffers (no display).
 find_package(Threads REQUIRED)
 add_library(facestudy_playback playback/clip_stream.cpp)
-target_include_directories(facestudy_playback PUBLIC ${PROJECT_SOURCE_DIR})
+facestudy_include_root(facestudy_playback runner/playback)
 target_link_libraries(facestudy_playback
-  PUBLIC facestudy_common facestudy_video Threads::Threads
+  PUBLIC facestudy_common facestudy_media Threads::Threads
   PRIVATE facestudy_warnings)
 
 # The session's one movie check (probing with libav), for the lab window and the page.
 add_library(facestudy_movie_check session/movie_check.cpp)
-target_include_directories(facestudy_movie_check PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facestudy_movie_check
   PUBLIC facestudy_runner
-  PRIVATE facestudy_warnings facestudy_video)
+  PRIVATE facestudy_warnings facestudy_media)
 
 # The presenter: a GLFW window with OpenGL 3.3 core, playback, swap timestamps, keys.
 add_library(facestudy_present
@@ -46,10 +46,10 @@ add_library(facestudy_present
   present/glfw_display.cpp
   present/presenter.cpp
   present/swap_clock.cpp)
-target_include_directories(facestudy_present PUBLIC ${PROJECT_SOURCE_DIR})
+facestudy_include_root(facestudy_present runner/present)
 target_link_libraries(facestudy_present
   PUBLIC facestudy_runner
-  PRIVATE facestudy_warnings facestudy_playback facestudy_movie_check facestudy_video PkgConfig::GLFW PkgConfig::GL
+  PRIVATE facestudy_warnings facestudy_playback facestudy_movie_check facestudy_media PkgConfig::GLFW PkgConfig::GL
           PkgConfig::STB)
 
 # The web server of `facestudy serve` (cpp-httplib, OpenSSL's libcrypto) and the page it
@@ -89,7 +89,7 @@ add_library(facestudy_web
   web/web_study.cpp
   web/web_server.cpp
   ${PROJECT_BINARY_DIR}/generated/page_assets.cpp)
-target_include_directories(facestudy_web PUBLIC ${PROJECT_SOURCE_DIR})
+facestudy_include_root(facestudy_web runner/web)
 target_link_libraries(facestudy_web
   PUBLIC facestudy_runner
   PRIVATE facestudy_warnings facestudy_movie_check OpenSSL::Crypto Threads::Threads
@@ -108,7 +108,7 @@ add_library(facestudy_cli
   cli/links_command.cpp
   cli/demo_command.cpp
   cli/power_command.cpp)
-target_include_directories(facestudy_cli PUBLIC ${PROJECT_SOURCE_DIR})
+facestudy_include_root(facestudy_cli runner/cli)
 target_link_libraries(facestudy_cli
   PUBLIC facestudy_stimuli_core facestudy_stimuli_media facestudy_analysis facestudy_runner facestudy_present facestudy_web CLI11::CLI11
   PRIVATE facestudy_warnings nlohmann_json::nlohmann_json)

@@ -41,7 +41,8 @@ add_library(facestudy_stimuli_core
   solve/solve_take.cpp
   retarget/retarget.cpp
   metrics/stimulus_metrics.cpp)
-target_include_directories(facestudy_stimuli_core PUBLIC ${PROJECT_SOURCE_DIR})
+facestudy_include_root(facestudy_stimuli_core stimuli/mocap stimuli/model stimuli/actors
+  stimuli/solve stimuli/retarget stimuli/metrics)
 # The built-in face (ICT-FaceKit, converted once: assets/ict_face/PROVENANCE.md) is
 # assembled into the program with .incbin; the object is rebuilt when the asset changes.
 set(FACESTUDY_FACE_ASSET ${CMAKE_CURRENT_SOURCE_DIR}/assets/ict_face/ict_face.fsface)
@@ -52,22 +53,10 @@ target_link_libraries(facestudy_stimuli_core
   PUBLIC facestudy_common facestudy_formats Eigen3::Eigen
   PRIVATE facestudy_warnings nlohmann_json::nlohmann_json PkgConfig::STB)
 
-# H.264/MP4 encoding and decoding (FFmpeg): one target, so that playback links video
-# alone.
-find_package(Threads REQUIRED)
-add_library(facestudy_video
-  video/h264_writer.cpp
-  video/movie_reader.cpp
-  video/background_encoder.cpp)
-target_include_directories(facestudy_video PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(facestudy_video
-  PUBLIC facestudy_common Threads::Threads
-  PRIVATE facestudy_warnings PkgConfig::FFMPEG)
-
 # Offscreen rendering (EGL + OpenGL 3.3 core).
 add_library(facestudy_render render/offscreen_renderer.cpp render/stimulus_shaders.cpp
   render/camera_matrices.cpp)
-target_include_directories(facestudy_render PUBLIC ${PROJECT_SOURCE_DIR})
+facestudy_include_root(facestudy_render stimuli/render)
 target_link_libraries(facestudy_render
   PUBLIC facestudy_common Eigen3::Eigen
   PRIVATE facestudy_warnings PkgConfig::EGL PkgConfig::OPENGL)
@@ -78,6 +67,7 @@ add_library(facestudy_stimuli_media
   stimulus_set/movie_jobs.cpp
   stimulus_set/drawn_face.cpp
   stimulus_set/stimulus_set.cpp)
+facestudy_include_root(facestudy_stimuli_media stimuli/stimulus_set)
 target_link_libraries(facestudy_stimuli_media
-  PUBLIC facestudy_stimuli_core facestudy_video facestudy_render
+  PUBLIC facestudy_stimuli_core facestudy_media facestudy_render
   PRIVATE facestudy_warnings PkgConfig::CAIRO PkgConfig::STB)

@@ -1,3 +1,7 @@
+# Tests may include anything: the project root (the libraries export only their own
+# folders, cmake/IncludeRoots.cmake).
+include_directories(${PROJECT_SOURCE_DIR})
+
 # GoogleTest suites mirroring the modules, and end-to-end tests of the command line.
 include(GoogleTest)
 
@@ -45,14 +49,23 @@ gtest_discover_tests(media_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${
 
 add_executable(analysis_tests
   analysis/stats_test.cpp
+  analysis/bayes_factor_test.cpp
   analysis/study_test.cpp
   analysis/line_plot_test.cpp)
 target_link_libraries(analysis_tests PRIVATE facestudy_analysis facestudy_warnings GTest::gtest_main
                       PkgConfig::CAIRO)
+target_compile_definitions(analysis_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(analysis_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
-add_executable(runner_tests runner/runner_test.cpp runner/protocol_test.cpp
-  runner/simulate/power_test.cpp runner/store_open_test.cpp runner/session/session_test.cpp)
+add_executable(runner_tests
+  runner/protocol/protocol_test.cpp
+  runner/protocol/shipped_protocols_test.cpp
+  runner/schedule/schedule_test.cpp
+  runner/present/swap_clock_test.cpp
+  runner/store/study_store_test.cpp
+  runner/store/store_open_test.cpp
+  runner/session/session_test.cpp
+  runner/simulate/power_test.cpp)
 target_link_libraries(runner_tests PRIVATE facestudy_runner facestudy_warnings GTest::gtest_main
                       SQLite::SQLite3)
 target_compile_definitions(runner_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -60,12 +73,12 @@ gtest_discover_tests(runner_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "$
 
 add_executable(web_tests runner/web/web_study_test.cpp runner/web/rate_limiter_test.cpp
   runner/web/http_server_test.cpp)
-target_link_libraries(web_tests PRIVATE facestudy_web facestudy_video facestudy_warnings GTest::gtest_main
+target_link_libraries(web_tests PRIVATE facestudy_web facestudy_media facestudy_warnings GTest::gtest_main
   PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 gtest_discover_tests(web_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
-add_executable(video_tests stimuli/video/background_encoder_test.cpp)
-target_link_libraries(video_tests PRIVATE facestudy_video facestudy_warnings GTest::gtest_main)
+add_executable(video_tests media/background_encoder_test.cpp)
+target_link_libraries(video_tests PRIVATE facestudy_media facestudy_warnings GTest::gtest_main)
 gtest_discover_tests(video_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
 add_executable(present_tests runner/present/trial_loop_test.cpp)
@@ -73,7 +86,7 @@ target_link_libraries(present_tests PRIVATE facestudy_present facestudy_warnings
 gtest_discover_tests(present_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
 add_executable(playback_tests runner/playback/clip_stream_test.cpp)
-target_link_libraries(playback_tests PRIVATE facestudy_playback facestudy_video facestudy_warnings
+target_link_libraries(playback_tests PRIVATE facestudy_playback facestudy_media facestudy_warnings
                       GTest::gtest_main)
 gtest_discover_tests(playback_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
@@ -82,6 +95,11 @@ find_program(PYTHON3 python3)
 # and the check itself catches planted ones.
 add_test(NAME layers.includes
          COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py ${PROJECT_SOURCE_DIR})
+# ... and the build itself refuses one: analysis' include roots hold no runner/ or stimuli/.
+add_test(NAME layers.build_refuses
+         COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
+                 "-DINCLUDES=$<TARGET_PROPERTY:facestudy_analysis,INTERFACE_INCLUDE_DIRECTORIES>"
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layers -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/build_refuses.cmake)
 add_test(NAME layers.self_test
          COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py --self-test)
 add_test(NAME cli.end_to_end

@@ -62,6 +62,8 @@ json ResultsJson(const study::StudyResults& r) {
                                 {"p_holm", Num(e.p_holm)},
                                 {"cohen_d", Num(e.cohen_d)},
                                 {"cohen_d_ci", {Num(e.d_ci_low), Num(e.d_ci_high)}},
+                                {"bf10", Num(e.bf10)},
+                                {"bf_plus0", Num(e.bf_plus0)},
                                 {"significant", e.significant}});
   const auto& a = r.rm_anova;
   j["rm_anova"] = {{"F", Num(a.F)},
@@ -142,12 +144,12 @@ void WriteTables(const study::StudyResults& r, const fs::path& dir, int* files) 
   formats::WritePreferenceScores(scores, dir / "preference_scores.csv"), ++*files;
   std::vector<std::vector<std::string>> ex{{"expression", "n", "mean", "sem", "t", "df",
                                             "p_one_tailed", "p_holm", "cohen_d", "d_ci_low",
-                                            "d_ci_high", "head_speed_mm_s"}};
+                                            "d_ci_high", "head_speed_mm_s", "bf10", "bf_plus0"}};
   for (size_t e = 0; e < r.per_expression.size(); ++e) {
     const auto& x = r.per_expression[e];
     ex.push_back({x.expression, std::to_string(x.n), G(x.mean), G(x.sem), G(x.t), G(x.df), G(x.p),
-                  G(x.p_holm), G(x.cohen_d), G(x.d_ci_low), G(x.d_ci_high),
-                  G(r.head_speed_mm_s[e])});
+                  G(x.p_holm), G(x.cohen_d), G(x.d_ci_low), G(x.d_ci_high), G(r.head_speed_mm_s[e]),
+                  G(x.bf10), G(x.bf_plus0)});
   }
   write("expressions.csv", ex);
   std::vector<std::vector<std::string>> co{
@@ -253,14 +255,19 @@ Document ReportDocument(const study::StudyResults& r, const std::string& fig6_sv
   doc.Heading("Preference per expression");
   doc.Paragraph(
       "One-tailed t tests against 0.5 (df = n - 1), Holm-corrected p, Cohen's d with "
-      "its 95 % CI; significant rows marked.");
+      "its 95 % CI; significant rows marked. BF+0 is the JZS Bayes factor for a preference "
+      "for A against chance (Cauchy prior, r = sqrt(2)/2, as R's ttestBF and JASP): above 3 "
+      "is evidence for a preference, below 1/3 evidence for chance, between them neither.");
   DocTable ex{
-      {"expression", "n", "mean", "SEM", "t", "p (one-tailed)", "p (Holm)", "d [95 % CI]"}, {}, {}};
+      {"expression", "n", "mean", "SEM", "t", "p (one-tailed)", "p (Holm)", "d [95 % CI]", "BF+0"},
+      {},
+      {}};
   for (const auto& x : r.per_expression) {
-    ex.rows.push_back({x.expression, std::to_string(x.n), F("%.3f", x.mean), F("%.3f", x.sem),
-                       F("%.2f", x.t), P(x.p), P(x.p_holm),
-                       F("%.2f", x.cohen_d) + " [" + F("%.2f", x.d_ci_low) + ", " +
-                           F("%.2f", x.d_ci_high) + "]"});
+    ex.rows.push_back(
+        {x.expression, std::to_string(x.n), F("%.3f", x.mean), F("%.3f", x.sem), F("%.2f", x.t),
+         P(x.p), P(x.p_holm),
+         F("%.2f", x.cohen_d) + " [" + F("%.2f", x.d_ci_low) + ", " + F("%.2f", x.d_ci_high) + "]",
+         F("%.3g", x.bf_plus0)});
     ex.highlight.push_back(x.significant);
   }
   doc.Table(ex);

@@ -104,6 +104,10 @@ void TestExpressions(const StudyAnalysisOptions& options, StudyResults& R) {
     r.expression = R.expressions[e];
     r.n = t.n, r.mean = t.mean, r.sem = t.sem, r.t = t.t, r.df = t.df, r.p = t.p;
     r.cohen_d = t.cohen_d, r.d_ci_low = t.d_ci_low, r.d_ci_high = t.d_ci_high;
+    if (t.n >= 2 && std::isfinite(t.t)) {
+      const stats::JzsBayesFactor bf = stats::JzsOneSample(t.t, t.n);
+      r.bf10 = bf.bf10, r.bf_plus0 = bf.bf_plus0;
+    }
     r.significant = t.n >= 2 && t.p < options.alpha;
     if (t.n < 2) R.notes.push_back(r.expression + ": fewer than 2 participants, no t test");
     if (t.n >= 2 && std::isnan(t.t))

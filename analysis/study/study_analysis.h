@@ -4,10 +4,12 @@
 // multiple-comparison corrections, side bias, and a trial-level mixed model.
 
 #include <Eigen/Core>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "analysis/stats/bayes_factor.h"
 #include "analysis/stats/glmm.h"
 #include "analysis/stats/tests.h"
 #include "analysis/study/study_tables.h"
@@ -26,6 +28,10 @@ struct ExpressionResult {
   double t = 0, df = 0, p = 1;  // one-tailed, preference for A > 0.5
   double p_holm = 1;
   double cohen_d = 0, d_ci_low = 0, d_ci_high = 0;
+  // JZS Bayes factors of the same test (Cauchy prior, r = sqrt(2)/2, as R's ttestBF):
+  // bf_plus0 for "prefers A" (delta > 0) against chance, the one beside the one-tailed p;
+  // bf10 two-sided. NaN where t is undefined or infinite.
+  double bf10 = NAN, bf_plus0 = NAN;
   bool significant = false;  // p < alpha, uncorrected (as the paper)
 };
 

@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-#include "stimuli/video/movie_reader.h"
+#include "media/movie_reader.h"
 
 namespace facestudy::playback {
 

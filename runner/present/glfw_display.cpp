@@ -87,8 +87,8 @@ GLuint CompiledShader(GLenum kind, const char* source) {
 
 }  // namespace
 
-GlfwDisplay::GlfwDisplay(const protocol::Protocol& p, int clip_w, int clip_h, int monitor_index)
-    : p_(p), clip_w_(clip_w), clip_h_(clip_h) {
+GlfwDisplay::GlfwDisplay(const DisplayConfig& p, int clip_w, int clip_h, int monitor_index)
+    : config_(p), clip_w_(clip_w), clip_h_(clip_h) {
   if (!glfwInit())
     throw InputError("display", 0,
                      "no display for the presenter: run on X11/Wayland, or under Xvfb (xvfb-run)");
@@ -138,7 +138,7 @@ GlfwDisplay::GlfwDisplay(const protocol::Protocol& p, int clip_w, int clip_h, in
     glfwGetMonitorPhysicalSize(primary, &wmm, &hmm);
     g.width_mm = wmm;
     if (const GLFWvidmode* mode = glfwGetVideoMode(primary)) g.mode_width_px = mode->width;
-    size_ = SizeFromVisualAngle(p, g, fb_w_, fb_h_, ww, 2.0 * clip_w / clip_h);
+    size_ = SizeFromVisualAngle(p.geometry, g, fb_w_, fb_h_, ww, 2.0 * clip_w / clip_h);
   }
   // Each clip is scaled to its size on screen by the decoder (bicubic), so the display
   // copies it pixel for pixel at whole-pixel positions.
@@ -212,8 +212,9 @@ void GlfwDisplay::SyncTest(int intervals, double* mean_s, double* sd_s) {
   std::vector<double> dt;
   SwapTime last{};
   for (int i = 0; i <= intervals; ++i) {
-    glClearColor(static_cast<float>(p_.background[0]), static_cast<float>(p_.background[1]),
-                 static_cast<float>(p_.background[2]), 1);
+    glClearColor(static_cast<float>(config_.background[0]),
+                 static_cast<float>(config_.background[1]),
+                 static_cast<float>(config_.background[2]), 1);
     glClear(GL_COLOR_BUFFER_BIT);
     const SwapTime now = Swap();
     if (i > 0) dt.push_back(Seconds(now.time - last.time));
@@ -229,7 +230,7 @@ bool GlfwDisplay::ProbeKeptBackBuffer() {
   glReadBuffer(GL_BACK);
   int base[3];
   for (int c = 0; c < 3; ++c)
-    base[c] = std::clamp(static_cast<int>(std::lround(p_.background[c] * 255)), 0, 239);
+    base[c] = std::clamp(static_cast<int>(std::lround(config_.background[c] * 255)), 0, 239);
   const int xs[5] = {0, fb_w_ - 1, 0, fb_w_ - 1, fb_w_ / 2};
   const int ys[5] = {0, 0, fb_h_ - 1, fb_h_ - 1, fb_h_ / 2};
   bool kept = true;
@@ -262,7 +263,7 @@ void GlfwDisplay::UploadText(const std::vector<uint8_t>& bgra) {
 void GlfwDisplay::Draw(bool pair, bool clear, int set) {
   const int fw = fb_w_, fh = fb_h_;
   glViewport(0, 0, fw, fh);
-  const double* bg = pair && clip_background_[0] >= 0 ? clip_background_ : p_.background;
+  const double* bg = pair && clip_background_[0] >= 0 ? clip_background_ : config_.background;
   glClearColor(static_cast<float>(bg[0]), static_cast<float>(bg[1]), static_cast<float>(bg[2]), 1);
   if (clear || !pair) glClear(GL_COLOR_BUFFER_BIT);
   glUseProgram(program_);

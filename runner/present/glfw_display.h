@@ -18,13 +18,24 @@ namespace facestudy::present {
 
 class SwapClock;
 
+// What the window needs of a protocol: full screen or not, the background (RGB, 0-1)
+// and the pair's geometry.
+struct DisplayConfig {
+  bool fullscreen = false;
+  double background[3] = {0.42, 0.42, 0.45};
+  PairGeometry geometry;
+  static DisplayConfig Of(const protocol::Protocol& p) {
+    return {p.fullscreen, {p.background[0], p.background[1], p.background[2]}, PairGeometry::Of(p)};
+  }
+};
+
 class GlfwDisplay final : public Display {
  public:
   // clip_w x clip_h: the size of every clip (checked before), pixels. monitor_index:
   // which of GLFW's monitors (0: the primary) shows the full-screen window and whose size
   // the visual angle uses. Throws InputError for no display, a monitor that does not
   // exist, no OpenGL 3.3 core context, or shaders the driver does not compile.
-  GlfwDisplay(const protocol::Protocol& p, int clip_w, int clip_h, int monitor_index);
+  GlfwDisplay(const DisplayConfig& config, int clip_w, int clip_h, int monitor_index);
   ~GlfwDisplay() override;
   GlfwDisplay(const GlfwDisplay&) = delete;
   GlfwDisplay& operator=(const GlfwDisplay&) = delete;
@@ -57,7 +68,7 @@ class GlfwDisplay final : public Display {
   void CreateProgram();
   void CreateTextures();
 
-  const protocol::Protocol& p_;
+  const DisplayConfig config_;
   int clip_w_, clip_h_;
   double clip_background_[3] = {-1, -1, -1};  // RGB 0..1; -1: the protocol's
   GLFWwindow* window_ = nullptr;

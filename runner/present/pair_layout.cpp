@@ -8,7 +8,7 @@
 
 namespace facestudy::present {
 
-PairSize SizeFromVisualAngle(const protocol::Protocol& p, const MonitorGeometry& monitor, int fb_w,
+PairSize SizeFromVisualAngle(const PairGeometry& p, const MonitorGeometry& monitor, int fb_w,
                              int fb_h, int win_w, double pair_aspect) {
   PairSize s;
   if (p.pair_width_deg <= 0) return s;

@@ -10,6 +10,16 @@
 
 namespace facestudy::present {
 
+// The pair's size as a protocol asks for it: pair_width_deg degrees of visual angle for
+// both clips at viewing_distance_cm; monitor_width_mm (> 0) overrides the monitor's own
+// width. pair_width_deg = 0: fitted to the window.
+struct PairGeometry {
+  double pair_width_deg = 0, viewing_distance_cm = 0, monitor_width_mm = 0;
+  static PairGeometry Of(const protocol::Protocol& p) {
+    return {p.pair_width_deg, p.viewing_distance_cm, p.monitor_width_mm};
+  }
+};
+
 // What the monitor reports; 0 where it reports nothing.
 struct MonitorGeometry {
   int mode_width_px = 0;  // the video mode's width, screen pixels
@@ -24,11 +34,11 @@ struct PairSize {
   double px_per_mm = 0, distance_mm = 0;  // to recompute shown_deg after rounding
 };
 
-// Inputs: the protocol's pair_width_deg, viewing_distance_cm and monitor_width_mm (which
-// overrides the monitor's own), the framebuffer size, the window width in screen pixels
+// Inputs: the pair's geometry (monitor_width_mm overrides the monitor's own), the
+// framebuffer size, the window width in screen pixels
 // (HiDPI: fb_w / win_w framebuffer pixels per screen pixel), and the pair's aspect (width /
 // height). A pair too wide for the window is shrunk to fit, with a note.
-PairSize SizeFromVisualAngle(const protocol::Protocol& p, const MonitorGeometry& monitor, int fb_w,
+PairSize SizeFromVisualAngle(const PairGeometry& p, const MonitorGeometry& monitor, int fb_w,
                              int fb_h, int win_w, double pair_aspect);
 
 // Each clip as shown: shown_w x shown_h framebuffer pixels, shown_w even (odd widths make

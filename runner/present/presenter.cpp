@@ -9,6 +9,8 @@
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/number_text.h"
 #include "facestudy/common/version.h"
+#include "media/h264_writer.h"
+#include "media/movie_reader.h"
 #include "runner/playback/clip_stream.h"
 #include "runner/present/glfw_display.h"
 #include "runner/present/host.h"
@@ -17,8 +19,6 @@
 #include "runner/schedule/schedule.h"
 #include "runner/session/movie_check.h"
 #include "runner/session/session.h"
-#include "stimuli/video/h264_writer.h"
-#include "stimuli/video/movie_reader.h"
 
 namespace facestudy::present {
 
@@ -244,7 +244,7 @@ SessionSummary RunSession(const protocol::Protocol& p,
   const RealtimePriority priority(o.realtime);
   sum.scheduling = priority.scheduling();
   if (!priority.warning().empty()) sum.warnings.push_back(priority.warning());
-  GlfwDisplay display(p, movies.width, movies.height, o.monitor);
+  GlfwDisplay display(DisplayConfig::Of(p), movies.width, movies.height, o.monitor);
   const TextRenderer text;
   sum.driver = display.driver();
   sum.timestamp_source = display.timestamp_source();
@@ -279,7 +279,7 @@ SessionSummary RunSession(const protocol::Protocol& p,
   if (end.kind == session::StepKind::kEndText) screens.Ask(end.text, {}, "");
   // The questionnaire as the screens took it: a participant may leave items out (Escape
   // twice), and what they gave is kept, as the lab always has.
-  const std::map<std::string, std::string> answers = RunQuestionnaire(screens, p);
+  const std::map<std::string, std::string> answers = RunQuestionnaire(screens, p.questionnaire);
   if (!s.core.Finish()) throw std::logic_error("presenter: trials remain unanswered at the end");
   store.SaveAnswers(o.participant, answers);
   store.Finish(o.participant, id);

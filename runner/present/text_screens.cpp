@@ -102,10 +102,10 @@ std::string TextScreens::AskNumber(const std::string& prompt, const std::string&
   }
 }
 
-std::map<std::string, std::string> RunQuestionnaire(TextScreens& screens,
-                                                    const protocol::Protocol& p) {
+std::map<std::string, std::string> RunQuestionnaire(
+    TextScreens& screens, const std::vector<protocol::QuestionnaireItem>& items) {
   std::map<std::string, std::string> answers;
-  for (const auto& q : p.questionnaire) {
+  for (const auto& q : items) {
     if (q.type == "number") {
       answers[q.id] = screens.AskNumber(q.prompt, q.id);
       continue;

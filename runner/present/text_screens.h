@@ -56,9 +56,9 @@ class TextScreens {
   Autopilot autopilot_;
 };
 
-// The protocol's questionnaire (choice and scale items by digit keys, number items typed):
-// item id -> answer. Stops early, keeping what was answered, at Escape twice.
-std::map<std::string, std::string> RunQuestionnaire(TextScreens& screens,
-                                                    const protocol::Protocol& p);
+// A questionnaire (choice and scale items by digit keys, number items typed): item id ->
+// answer. Stops early, keeping what was answered, at Escape twice.
+std::map<std::string, std::string> RunQuestionnaire(
+    TextScreens& screens, const std::vector<protocol::QuestionnaireItem>& items);
 
 }  // namespace facestudy::present

@@ -4,7 +4,7 @@
 
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/number_text.h"
-#include "stimuli/video/h264_writer.h"
+#include "media/probe.h"
 
 namespace facestudy::session {
 

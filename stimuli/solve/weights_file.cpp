@@ -1,50 +1,53 @@
 #include "stimuli/solve/weights_file.h"
 
-#include <cstdio>
-
-#include "facestudy/common/atomic_output.h"
+#include "facestudy/formats/weights_table.h"
 
 namespace facestudy::solve {
 
-std::string SerializeWeightsCsv(const Decomposition& d, double rate_hz) {
-  std::string o = "frame,time_s";
-  for (const auto& l : d.labels) o += "," + l;
-  o += ",residual_mm\n";
-  char buf[64];
+namespace {
+
+formats::WeightsTable TableOf(const Decomposition& d, double rate_hz) {
+  formats::WeightsTable t;
+  t.rate_hz = rate_hz;
+  t.labels = d.labels;
   for (Eigen::Index f = 0; f < d.weights.cols(); ++f) {
-    std::snprintf(buf, sizeof buf, "%ld,%.6f", static_cast<long>(f), f / rate_hz);
-    o += buf;
-    for (Eigen::Index k = 0; k < d.weights.rows(); ++k) {
-      std::snprintf(buf, sizeof buf, ",%.6f", d.weights(k, f));
-      o += buf;
-    }
-    std::snprintf(buf, sizeof buf, ",%.4f\n", d.residual_mm[f]);
-    o += buf;
+    std::vector<double> w(static_cast<size_t>(d.weights.rows()));
+    for (Eigen::Index k = 0; k < d.weights.rows(); ++k) w[static_cast<size_t>(k)] = d.weights(k, f);
+    t.weights.push_back(std::move(w));
+    t.residual_mm.push_back(d.residual_mm[f]);
   }
-  return o;
+  return t;
+}
+
+formats::HeadPoseTable TableOf(const std::vector<Eigen::Isometry3d>& poses, double rate_hz) {
+  formats::HeadPoseTable t;
+  t.rate_hz = rate_hz;
+  for (const auto& pose : poses) {
+    Eigen::Quaterniond q(pose.linear());
+    if (q.w() < 0) q.coeffs() *= -1;
+    const Eigen::Vector3d x = pose.translation();
+    t.poses.push_back({q.w(), q.x(), q.y(), q.z(), x.x(), x.y(), x.z()});
+  }
+  return t;
+}
+
+}  // namespace
+
+std::string SerializeWeightsCsv(const Decomposition& d, double rate_hz) {
+  return formats::FormatWeightsCsv(TableOf(d, rate_hz));
 }
 
 void WriteWeightsCsv(const Decomposition& d, double rate_hz, const std::filesystem::path& path) {
-  WriteFileAtomically(path, SerializeWeightsCsv(d, rate_hz));
+  formats::WriteWeightsCsv(TableOf(d, rate_hz), path);
 }
 
 std::string SerializeHeadPoseCsv(const std::vector<Eigen::Isometry3d>& poses, double rate_hz) {
-  std::string o = "frame,time_s,qw,qx,qy,qz,tx_mm,ty_mm,tz_mm\n";
-  char buf[256];
-  for (size_t f = 0; f < poses.size(); ++f) {
-    Eigen::Quaterniond q(poses[f].linear());
-    if (q.w() < 0) q.coeffs() *= -1;
-    const Eigen::Vector3d t = poses[f].translation();
-    std::snprintf(buf, sizeof buf, "%zu,%.6f,%.8f,%.8f,%.8f,%.8f,%.4f,%.4f,%.4f\n", f, f / rate_hz,
-                  q.w(), q.x(), q.y(), q.z(), t.x(), t.y(), t.z());
-    o += buf;
-  }
-  return o;
+  return formats::FormatHeadPoseCsv(TableOf(poses, rate_hz));
 }
 
 void WriteHeadPoseCsv(const std::vector<Eigen::Isometry3d>& poses, double rate_hz,
                       const std::filesystem::path& path) {
-  WriteFileAtomically(path, SerializeHeadPoseCsv(poses, rate_hz));
+  formats::WriteHeadPoseCsv(TableOf(poses, rate_hz), path);
 }
 
 }  // namespace facestudy::solve

@@ -1,8 +1,8 @@
 #pragma once
-// Files of the motion analysis: the weights CSV
-// (`frame,time_s,<one column per basis element>,residual_mm`) and the head pose CSV
-// (`frame,time_s,qw,qx,qy,qz,tx_mm,ty_mm,tz_mm`: the reference head frame -> lab frame
-// per frame, unit quaternion and translation in mm).
+// The motion analysis's results as the files that facestudy/formats/weights_table.h owns:
+// the weights CSV (`frame,time_s,<one column per basis element>,residual_mm`) and the head
+// pose CSV (`frame,time_s,qw,qx,qy,qz,tx_mm,ty_mm,tz_mm`: the reference head frame -> lab
+// frame per frame, unit quaternion and translation in mm).
 
 #include <Eigen/Geometry>
 #include <filesystem>

@@ -26,10 +26,10 @@
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/stopwatch.h"
+#include "media/background_encoder.h"
 #include "stimuli/metrics/stimulus_metrics.h"
 #include "stimuli/render/motion_blur.h"
 #include "stimuli/stimulus_set/drawn_face.h"
-#include "stimuli/video/background_encoder.h"
 
 namespace facestudy::stimulus_set {
 

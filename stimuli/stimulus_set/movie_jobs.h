@@ -13,12 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "media/h264_writer.h"
 #include "stimuli/model/render_topology.h"
 #include "stimuli/render/offscreen_renderer.h"
 #include "stimuli/retarget/retarget.h"
 #include "stimuli/solve/solve_take.h"
 #include "stimuli/stimulus_set/pictures.h"
-#include "stimuli/video/h264_writer.h"
 
 namespace facestudy::stimulus_set {
 
@@ -55,13 +55,13 @@ struct MovieResult {
 
 // Renders movies <stem>_A.mp4 and <stem>_B.mp4 and their filmstrips for every take into
 // `root`, in `workers` forked processes; each first frames scene.neutral
-// (FrameFace(scene, neutral, kFaceCoverage, its renderer), the same camera in every worker) and returns
-// it (framed in this process when there are no takes). `done(k, a, b)` is called in the calling
-// process for take k, in take order, as soon as both its movies are written. The first failure of
-// any worker (InputError kept as such) is rethrown once all have stopped; a worker that dies is a
-// runtime_error. The calling process must have one thread and must never have used EGL
-// (a fork copies no driver threads and no other thread's locks): RenderMovies checks both
-// and throws std::logic_error otherwise, before anything is forked.
+// (FrameFace(scene, neutral, kFaceCoverage, its renderer), the same camera in every worker) and
+// returns it (framed in this process when there are no takes). `done(k, a, b)` is called in the
+// calling process for take k, in take order, as soon as both its movies are written. The first
+// failure of any worker (InputError kept as such) is rethrown once all have stopped; a worker that
+// dies is a runtime_error. The calling process must have one thread and must never have used EGL (a
+// fork copies no driver threads and no other thread's locks): RenderMovies checks both and throws
+// std::logic_error otherwise, before anything is forked.
 render::Camera RenderMovies(
     const MovieScene& scene, const std::vector<TakeJob>& takes, const std::filesystem::path& root,
     int workers, const std::function<void(size_t, const MovieResult&, const MovieResult&)>& done);

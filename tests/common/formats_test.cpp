@@ -18,6 +18,7 @@
 #include "facestudy/formats/ground_truth.h"
 #include "facestudy/formats/stimulus_manifest.h"
 #include "facestudy/formats/study_tables.h"
+#include "facestudy/formats/weights_table.h"
 
 namespace facestudy::formats {
 namespace {
@@ -198,6 +199,34 @@ TEST_F(FormatsTest, TrialAndParticipantTablesRoundTripWithQuotes) {
   EXPECT_EQ(ps[0].age, 27);
   EXPECT_EQ(ps[0].experience[2], 3);
   EXPECT_TRUE(std::isnan(ps[0].experience[0]));
+}
+
+TEST_F(FormatsTest, WeightsTablesRoundTripAndRefuseFramesOutOfOrder) {
+  WeightsTable t;
+  t.rate_hz = 120;
+  t.labels = {"AU01", "AU12"};
+  t.weights = {{0.0, 0.5}, {0.25, 1.0}, {0.125, 0.75}};
+  t.residual_mm = {0.1, NAN, 0.3};
+  WriteWeightsCsv(t, dir_ / "w.csv");
+  const std::string text = FormatWeightsCsv(t);
+  EXPECT_EQ(text.substr(0, text.find('\n')), "frame,time_s,AU01,AU12,residual_mm");
+  EXPECT_NE(text.find("1,0.008333,0.250000,1.000000,\n"), std::string::npos);  // no residual
+  const WeightsTable back = ReadWeightsCsv(dir_ / "w.csv");
+  EXPECT_NEAR(back.rate_hz, 120, 0.2);  // from time_s as written (%.6f)
+  EXPECT_EQ(back.labels, t.labels);
+  EXPECT_EQ(back.weights, t.weights);
+  EXPECT_DOUBLE_EQ(back.residual_mm[0], 0.1);
+  EXPECT_TRUE(std::isnan(back.residual_mm[1]));
+  EXPECT_EQ(FormatWeightsCsv(ReadWeightsCsv(dir_ / "w.csv", 120)), text);  // the same bytes
+  std::ofstream(dir_ / "bad.csv") << "frame,time_s,AU01\n0,0,0.1\n2,0.1,0.2\n";
+  try {
+    ReadWeightsCsv(dir_ / "bad.csv");
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.csv:3"), std::string::npos) << e.what();
+  }
+  std::ofstream(dir_ / "none.csv") << "frame,time_s\n0,0\n";
+  EXPECT_THROW(ReadWeightsCsv(dir_ / "none.csv"), InputError);
 }
 
 TEST_F(FormatsTest, PreferenceScoresAreCountedOnceInTheOrdersAsked) {

@@ -2,7 +2,9 @@
 """The layers, checked: every #include in the source tree against the rules below.
 
 Dependencies run one way (docs/architecture.md): analysis and common include nothing of
-runner/ or stimuli/; stimuli includes nothing of runner/; the session core
+runner/, stimuli/ or media/; media includes nothing of the other modules; stimuli includes
+nothing of runner/, and its numeric core (mocap, model, actors, solve, retarget, metrics)
+nothing of media/, render/ or the stimulus set; the session core
 (runner/session/session.*) includes no I/O (no store, window, web, video, SQLite); the
 store, protocol, schedule and simulator know nothing of the window, the web server or the
 CLI; the window and the web server know nothing of each other; only the CLI includes the
@@ -24,6 +26,10 @@ RULES = [
                       "GLFW", "boost/asio", "boost/beast"), ()),
     (("common/",), ("runner/", "stimuli/", "analysis/", "media/"), ()),
     (("stimuli/",), ("runner/",), ()),
+    (("media/",), ("runner/", "stimuli/", "analysis/"), ()),
+    (("stimuli/mocap/", "stimuli/model/", "stimuli/actors/", "stimuli/solve/", "stimuli/retarget/",
+      "stimuli/metrics/"), ("media/", "stimuli/render/", "stimuli/stimulus_set/", "GL", "EGL",
+                            "libav", "libswscale"), ()),
     (("runner/session/session.",), ("runner/", "stimuli/", "sqlite3.h", "GL", "libav",
                                     "boost/asio", "boost/beast", "fstream", "iostream", "cstdio"),
      ("runner/protocol/", "runner/schedule/", "runner/session/session.h")),
@@ -38,7 +44,7 @@ SOURCE = (".h", ".hpp", ".cpp", ".cc")
 
 def problems(root):
     found = []
-    for top in ("analysis", "common", "stimuli", "runner"):
+    for top in ("analysis", "common", "media", "stimuli", "runner"):
         for d, _, files in os.walk(os.path.join(root, top)):
             for f in sorted(files):
                 if not f.endswith(SOURCE):

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <string>
 
+#include "runner/protocol/protocol.h"
+
 namespace facestudy::test {
 
 class TempDir : public ::testing::Test {
@@ -43,5 +45,13 @@ expressions = ["A1", "A2", "A3", "A4"]
 refresh_hz = 90
 movie_fps = 30
 )";
+
+// A protocol read from `file`, its pairs named after its expressions with stand-in
+// movies <expression>_A.mp4 and _B.mp4 (nothing is opened).
+inline protocol::Protocol ResolvedWithStandIns(const std::filesystem::path& file) {
+  protocol::Protocol p = protocol::ReadProtocol(file);
+  for (const auto& e : p.expressions) p.pairs.push_back({e, e + "_A.mp4", e + "_B.mp4"});
+  return p;
+}
 
 }  // namespace facestudy::test

@@ -9,8 +9,8 @@
 #include <fstream>
 
 #include "facestudy/common/input_error.h"
-#include "stimuli/video/h264_writer.h"
-#include "stimuli/video/movie_reader.h"
+#include "media/h264_writer.h"
+#include "media/movie_reader.h"
 
 namespace facestudy {
 namespace {

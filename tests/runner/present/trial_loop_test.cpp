@@ -180,7 +180,7 @@ TEST(TrialLoop, TheAutopilotPressesAfterItsDelay) {
 }
 
 TEST(PairLayout, VisualAngleGivesTheWidthAndWholeEvenPixels) {
-  protocol::Protocol p;
+  PairGeometry p;
   p.pair_width_deg = 17.0, p.viewing_distance_cm = 80.0, p.monitor_width_mm = 400.0;
   // 1280 px over 400 mm: 3.2 px/mm; 2 * 800 * tan(8.5 deg) = 239.1 mm = 765.2 px.
   const PairSize s = SizeFromVisualAngle(p, {1280, 0}, 1280, 1024, 1280, 2 * 480.0 / 640);

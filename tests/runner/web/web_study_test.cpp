@@ -12,11 +12,11 @@
 #include <thread>
 
 #include "facestudy/common/input_error.h"
+#include "media/h264_writer.h"
 #include "runner/schedule/schedule.h"
 #include "runner/web/crypto.h"
 #include "runner/web/web_server.h"
 #include "runner/web/web_study.h"
-#include "stimuli/video/h264_writer.h"
 
 namespace facestudy::web {
 namespace {

@@ -4,10 +4,11 @@
 #include <filesystem>
 
 #include "facestudy/common/input_error.h"
+#include "media/h264_writer.h"
+#include "media/probe.h"
 #include "stimuli/model/mesh.h"
 #include "stimuli/model/subdivision.h"
 #include "stimuli/render/offscreen_renderer.h"
-#include "stimuli/video/h264_writer.h"
 
 namespace facestudy {
 namespace {

@@ -1,4 +1,7 @@
+// The study store: resume, never twice, repeats where the session core plans them,
+// migrations of old schemas, and a file that is no database.
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <filesystem>
 #include <fstream>
@@ -6,136 +9,23 @@
 
 #include "facestudy/common/input_error.h"
 #include "runner/export/study_export.h"
-#include "runner/present/swap_clock.h"
-#include "runner/protocol/protocol.h"
 #include "runner/schedule/schedule.h"
 #include "runner/session/session.h"
 #include "runner/store/study_store.h"
 #include "tests/runner/temp_dir.h"
-
-#include <sqlite3.h>
 
 namespace facestudy {
 namespace {
 namespace fs = std::filesystem;
 
 using test::kProtocol;
+using test::ResolvedWithStandIns;
 using test::TempDir;
-
-protocol::Protocol Resolved(const fs::path& file) {
-  protocol::Protocol p = protocol::ReadProtocol(file);
-  for (const auto& e : p.expressions) p.pairs.push_back({e, e + "_A.mp4", e + "_B.mp4"});
-  return p;
-}
-
-using ProtocolTest = TempDir;
-
-TEST_F(ProtocolTest, ShippedProtocolsAreValid) {
-  const fs::path root = fs::path(FACESTUDY_SOURCE_DIR) / "protocols";
-  const protocol::Protocol c = protocol::ReadProtocol(root / "curio2006.toml");
-  EXPECT_EQ(c.blocks, 6);
-  EXPECT_TRUE(c.pairs_from_manifest);
-  EXPECT_EQ(c.refreshes_per_movie_frame(), 3);
-  EXPECT_EQ(c.questionnaire.size(), 6u);
-  const protocol::Protocol q = protocol::ReadProtocol(root / "quick.toml");
-  EXPECT_EQ(q.blocks, 2);
-  EXPECT_EQ(q.expressions.size(), 4u);
-}
-
-TEST_F(ProtocolTest, BadProtocolsNameTheLine) {
-  auto expect = [&](const std::string& text, int line, const std::string& needle) {
-    const fs::path f = Write("p.toml", text);
-    try {
-      protocol::ReadProtocol(f);
-      ADD_FAILURE() << needle;
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.line(), line) << e.what();
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
-  };
-  std::string p = kProtocol;
-  expect(p + "\n[keys]\nleft = \"LEFT\"\ncolour = \"red\"\n", 15, "unknown key 'colour' in [keys]");
-  // A key the presenter cannot read would leave the session unanswerable; two equal keys
-  // would store every answer as one side.
-  expect(p + "\n[keys]\nleft = \"NOTAKEY\"\n", 14, "left = \"NOTAKEY\" is not a key name");
-  expect(p + "\n[keys]\nleft = \"RIGHT\"\nright = \"RIGHT\"\n", 15,
-         "left and right are both RIGHT");
-  std::string ratio = kProtocol;
-  ratio.replace(ratio.find("refresh_hz = 90"), 15, "refresh_hz = 75");
-  expect(ratio, 10, "refresh_hz 75 is not an integer multiple of movie_fps 30");
-  // Numbers that size work have limits, and a value never wraps.
-  std::string many = kProtocol;
-  many.replace(many.find("blocks = 6"), 10, "blocks = 2000000000");
-  expect(many, 3, "blocks must be 1 to 1000");
-  std::string huge = kProtocol;
-  huge.replace(huge.find("refresh_hz = 90"), 15, "refresh_hz = 3000000000");
-  expect(huge, 10, "'refresh_hz' = 3000000000 is out of range");
-  std::string odd = kProtocol;
-  odd.replace(odd.find("blocks = 6"), 10, "blocks = 5");
-  expect(odd, 3, "cannot be counterbalanced over 5 blocks");
-  expect("[study\nname = 1\n", 1, "");
-  std::string size = kProtocol;  // [display] is lines 9-11
-  expect(size + "pair_width_deg = 17.0\n", 9, "give both or neither");
-  expect(size + "pair_width_deg = 17.0\nviewing_distance_cm = 80.0\nmonitor_width_mm = -5.0\n", 14,
-         "monitor_width_mm must not be negative");
-  expect(size + "pair_width_deg = 200.0\nviewing_distance_cm = 80.0\n", 12,
-         "pair_width_deg must be under 180 degrees");
-  const protocol::Protocol sized = protocol::ReadProtocol(
-      Write("sized.toml", size + "pair_width_deg = 17.0\nviewing_distance_cm = 80.0\n"));
-  EXPECT_DOUBLE_EQ(sized.pair_width_deg, 17.0);
-  EXPECT_DOUBLE_EQ(sized.viewing_distance_cm, 80.0);
-  EXPECT_DOUBLE_EQ(sized.monitor_width_mm, 0.0);
-}
-
-using ScheduleTest = TempDir;
-
-TEST_F(ScheduleTest, CounterbalancedShuffledAndReproducible) {
-  const protocol::Protocol p = Resolved(Write("p.toml", kProtocol));
-  const auto a = schedule::MakeSchedule(p, "P01");
-  ASSERT_EQ(a.size(), 24u);
-  std::map<std::string, int> left;
-  for (int b = 1; b <= 6; ++b) {
-    std::map<std::string, int> in_block;
-    for (const auto& t : a)
-      if (t.block == b) ++in_block[t.expression];
-    EXPECT_EQ(in_block.size(), 4u);  // every pair once per block
-  }
-  for (const auto& t : a) left[t.expression] += t.a_left;
-  for (const auto& [e, n] : left) EXPECT_EQ(n, 3) << e;  // A left in exactly 3 of 6 blocks
-  for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].index, static_cast<int>(i) + 1);
-  const auto again = schedule::MakeSchedule(p, "P01");
-  const auto other = schedule::MakeSchedule(p, "P02");
-  bool same = true, differs = false;
-  for (size_t i = 0; i < a.size(); ++i) {
-    same &= a[i].expression == again[i].expression && a[i].a_left == again[i].a_left;
-    differs |= a[i].expression != other[i].expression || a[i].a_left != other[i].a_left;
-  }
-  EXPECT_TRUE(same);
-  EXPECT_TRUE(differs);
-}
-
-// The paced presenter's rules, shared with bench/pacing_bench: an interval counts as
-// dropped refreshes beyond 1.5 periods; a presenter a whole period behind restarts from now.
-TEST(PacingTest, DropsAndDeadlinesFollowThePeriod) {
-  const double period = 1.0 / 90;
-  EXPECT_EQ(present::DroppedByInterval(period, period), 0);
-  EXPECT_EQ(present::DroppedByInterval(1.49 * period, period), 0);
-  EXPECT_EQ(present::DroppedByInterval(1.51 * period, period), 1);
-  EXPECT_EQ(present::DroppedByInterval(3.2 * period, period), 2);
-  using std::chrono::milliseconds;
-  const std::chrono::steady_clock::time_point t0{};
-  EXPECT_EQ(present::NextPacedDeadline(t0, milliseconds(10), t0 + milliseconds(5)),
-            t0 + milliseconds(10));
-  EXPECT_EQ(present::NextPacedDeadline(t0, milliseconds(10), t0 + milliseconds(19)),
-            t0 + milliseconds(10));  // late, but less than a period behind: catches up
-  EXPECT_EQ(present::NextPacedDeadline(t0, milliseconds(10), t0 + milliseconds(25)),
-            t0 + milliseconds(25));
-}
 
 using StoreTest = TempDir;
 
 TEST_F(StoreTest, ResumesAtTheFirstUnansweredTrialAndNeverRecordsTwice) {
-  const protocol::Protocol p = Resolved(Write("p.toml", kProtocol));
+  const protocol::Protocol p = ResolvedWithStandIns(Write("p.toml", kProtocol));
   const auto plan = schedule::MakeSchedule(p, "P01");
   {
     store::StudyStore s(dir_);
@@ -162,7 +52,7 @@ TEST_F(StoreTest, ResumesAtTheFirstUnansweredTrialAndNeverRecordsTwice) {
 }
 
 TEST_F(StoreTest, RepeatsATrialWithDropsAtTheEndOfItsBlock) {
-  const protocol::Protocol p = Resolved(Write("p.toml", kProtocol));
+  const protocol::Protocol p = ResolvedWithStandIns(Write("p.toml", kProtocol));
   const auto plan = schedule::MakeSchedule(p, "P01");  // 6 blocks x 4 pairs
   store::StudyStore s(dir_);
   s.SavePlan("P01", plan);

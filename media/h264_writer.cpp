@@ -1,4 +1,4 @@
-#include "stimuli/video/h264_writer.h"
+#include "media/h264_writer.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -13,7 +13,7 @@ extern "C" {
 #include <stdexcept>
 
 #include "facestudy/common/input_error.h"
-#include "stimuli/video/movie_reader.h"
+#include "media/movie_reader.h"
 
 namespace facestudy::video {
 
@@ -153,27 +153,6 @@ void H264Mp4Writer::Finish() {
   std::filesystem::rename(m.tmp, m.path, ec);
   if (ec) throw InputError(m.path.string(), 0, "cannot rename into place: " + ec.message());
   m.finished = true;
-}
-
-MovieInfo ProbeMovie(const std::filesystem::path& path, std::vector<std::vector<uint8_t>>* frames) {
-  MovieInfo info;
-  MovieReader reader(path);
-  info.width = reader.width(), info.height = reader.height();
-  info.codec = reader.codec();
-  info.pixel_format = reader.pixel_format();
-  info.fps = reader.fps();
-  std::vector<uint8_t> rgb;
-  while (reader.Next(frames ? &rgb : nullptr)) {
-    ++info.frames;
-    if (frames) frames->push_back(std::move(rgb));
-  }
-  // faststart: the moov box comes before mdat in the file.
-  std::ifstream in(path, std::ios::binary);
-  std::string head(64 * 1024, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  const size_t moov = head.find("moov"), mdat = head.find("mdat");
-  info.faststart = moov != std::string::npos && (mdat == std::string::npos || moov < mdat);
-  return info;
 }
 
 }  // namespace facestudy::video

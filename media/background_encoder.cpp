@@ -1,4 +1,4 @@
-#include "stimuli/video/background_encoder.h"
+#include "media/background_encoder.h"
 
 #include "facestudy/common/stopwatch.h"
 

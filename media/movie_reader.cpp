@@ -1,4 +1,4 @@
-#include "stimuli/video/movie_reader.h"
+#include "media/movie_reader.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>

@@ -2,7 +2,7 @@
 // order and intact (decoded again), a wrong frame size comes back to the caller, and an
 // encoder destroyed without Finish leaves no movie. Run under ThreadSanitizer by
 // scripts/sanitize.sh and ctest's sanitize.threads.
-#include "stimuli/video/background_encoder.h"
+#include "media/background_encoder.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "stimuli/video/movie_reader.h"
+#include "media/movie_reader.h"
 
 namespace facestudy::video {
 namespace {

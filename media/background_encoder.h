@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "stimuli/video/h264_writer.h"
+#include "media/h264_writer.h"
 
 namespace facestudy::video {
 

@@ -1,0 +1,79 @@
+// The shipped protocols parse, and a bad protocol names its line.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "facestudy/common/input_error.h"
+#include "runner/protocol/protocol.h"
+#include "tests/runner/temp_dir.h"
+
+namespace facestudy {
+namespace {
+namespace fs = std::filesystem;
+
+using test::kProtocol;
+using test::ResolvedWithStandIns;
+using test::TempDir;
+
+using ProtocolTest = TempDir;
+
+TEST_F(ProtocolTest, ShippedProtocolsAreValid) {
+  const fs::path root = fs::path(FACESTUDY_SOURCE_DIR) / "protocols";
+  const protocol::Protocol c = protocol::ReadProtocol(root / "curio2006.toml");
+  EXPECT_EQ(c.blocks, 6);
+  EXPECT_TRUE(c.pairs_from_manifest);
+  EXPECT_EQ(c.refreshes_per_movie_frame(), 3);
+  EXPECT_EQ(c.questionnaire.size(), 6u);
+  const protocol::Protocol q = protocol::ReadProtocol(root / "quick.toml");
+  EXPECT_EQ(q.blocks, 2);
+  EXPECT_EQ(q.expressions.size(), 4u);
+}
+
+TEST_F(ProtocolTest, BadProtocolsNameTheLine) {
+  auto expect = [&](const std::string& text, int line, const std::string& needle) {
+    const fs::path f = Write("p.toml", text);
+    try {
+      protocol::ReadProtocol(f);
+      ADD_FAILURE() << needle;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), line) << e.what();
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  std::string p = kProtocol;
+  expect(p + "\n[keys]\nleft = \"LEFT\"\ncolour = \"red\"\n", 15, "unknown key 'colour' in [keys]");
+  // A key the presenter cannot read would leave the session unanswerable; two equal keys
+  // would store every answer as one side.
+  expect(p + "\n[keys]\nleft = \"NOTAKEY\"\n", 14, "left = \"NOTAKEY\" is not a key name");
+  expect(p + "\n[keys]\nleft = \"RIGHT\"\nright = \"RIGHT\"\n", 15,
+         "left and right are both RIGHT");
+  std::string ratio = kProtocol;
+  ratio.replace(ratio.find("refresh_hz = 90"), 15, "refresh_hz = 75");
+  expect(ratio, 10, "refresh_hz 75 is not an integer multiple of movie_fps 30");
+  // Numbers that size work have limits, and a value never wraps.
+  std::string many = kProtocol;
+  many.replace(many.find("blocks = 6"), 10, "blocks = 2000000000");
+  expect(many, 3, "blocks must be 1 to 1000");
+  std::string huge = kProtocol;
+  huge.replace(huge.find("refresh_hz = 90"), 15, "refresh_hz = 3000000000");
+  expect(huge, 10, "'refresh_hz' = 3000000000 is out of range");
+  std::string odd = kProtocol;
+  odd.replace(odd.find("blocks = 6"), 10, "blocks = 5");
+  expect(odd, 3, "cannot be counterbalanced over 5 blocks");
+  expect("[study\nname = 1\n", 1, "");
+  std::string size = kProtocol;  // [display] is lines 9-11
+  expect(size + "pair_width_deg = 17.0\n", 9, "give both or neither");
+  expect(size + "pair_width_deg = 17.0\nviewing_distance_cm = 80.0\nmonitor_width_mm = -5.0\n", 14,
+         "monitor_width_mm must not be negative");
+  expect(size + "pair_width_deg = 200.0\nviewing_distance_cm = 80.0\n", 12,
+         "pair_width_deg must be under 180 degrees");
+  const protocol::Protocol sized = protocol::ReadProtocol(
+      Write("sized.toml", size + "pair_width_deg = 17.0\nviewing_distance_cm = 80.0\n"));
+  EXPECT_DOUBLE_EQ(sized.pair_width_deg, 17.0);
+  EXPECT_DOUBLE_EQ(sized.viewing_distance_cm, 80.0);
+  EXPECT_DOUBLE_EQ(sized.monitor_width_mm, 0.0);
+}
+
+}  // namespace
+}  // namespace facestudy
