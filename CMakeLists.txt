@@ -21,7 +21,9 @@ include(IncludeRoots)
 # Warnings for project code only; applied per target through this interface library.
 add_library(facestudy_warnings INTERFACE)
 # -Wno-restrict: GCC 12 reports false overlaps in std::string's operator+ (GCC PR 105329).
-target_compile_options(facestudy_warnings INTERFACE -Wall -Wextra -Wpedantic
+# -Wmissing-declarations: no exported function without a declaration in a header (a
+# helper of one file goes in its anonymous namespace).
+target_compile_options(facestudy_warnings INTERFACE -Wall -Wextra -Wpedantic -Wmissing-declarations
                        $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local -Wno-restrict>)
 if(FACESTUDY_WERROR)
   target_compile_options(facestudy_warnings INTERFACE -Werror)

@@ -27,6 +27,8 @@
 using facestudy::bench::Clock;
 using facestudy::bench::Median;
 
+namespace {
+
 // How far two renderers' images differ: PSNR (dB) over every tenth of n sub-frames.
 double LightingPsnr(facestudy::render::OffscreenRenderer& a,
                     facestudy::render::OffscreenRenderer& b,
@@ -63,6 +65,8 @@ void PrintTimes(const std::vector<double>& t_mesh, const std::vector<double>& t_
       Median(t_vertex), Median(t_sync) / Median(t_vertex), psnr_db);
   std::printf("mesh + Render of one triangle (floor):  %.2f ms per sub-frame\n", Median(t_one));
 }
+
+}  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2) {

@@ -50,4 +50,8 @@ void CheckWritableStudy(const std::string& study);
 // Prints a reader's warnings as `facestudy: warning: <file>: <warning>` on stderr.
 void PrintWarnings(const std::string& file, const std::vector<std::string>& warnings);
 
+// A library message with each Options field it names (`lowpass_hz`, OptionField) as the
+// command line's flag (--lowpass-hz).
+std::string WithFlags(const std::string& text);
+
 }  // namespace facestudy::cli

@@ -31,6 +31,8 @@ namespace facestudy::cli {
 
 namespace fs = std::filesystem;
 
+namespace {
+
 // A shipped protocol written into the demo folder, read and resolved against its stimuli.
 protocol::Protocol ShippedProtocol(const fs::path& root, const char* file, const char* text) {
   WriteFileAtomically(root / file, text);
@@ -89,6 +91,8 @@ void RunVisualSession(const fs::path& root) {
     ::unsetenv("DISPLAY");
   }
 }
+
+}  // namespace
 
 void AddDemoCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(

@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "facestudy: %s (see facestudy --help)\n", e.what());
     return 2;
   } catch (const facestudy::InputError& e) {
-    std::fprintf(stderr, "facestudy: %s\n", e.what());
+    std::fprintf(stderr, "facestudy: %s\n", facestudy::cli::WithFlags(e.what()).c_str());
     return 2;
   } catch (const std::filesystem::filesystem_error& e) {
     // The disk, not the program: a read-only or full folder, a path that is not a folder.

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/option_field.h"
 #include "runner/present/swap_clock.h"
 
 namespace facestudy::present {
@@ -104,7 +105,7 @@ GlfwDisplay::GlfwDisplay(const DisplayConfig& p, int clip_w, int clip_h, int mon
   GLFWmonitor** monitors = glfwGetMonitors(&count);
   if (monitor_index < 0 || (monitor_index > 0 && monitor_index >= count)) {
     glfwTerminate();
-    throw InputError("--monitor", 0,
+    throw InputError(OptionField("monitor"), 0,
                      "monitor " + std::to_string(monitor_index) + " does not exist (" +
                          std::to_string(count) + " connected, counted from 0)");
   }

@@ -8,6 +8,7 @@
 
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/number_text.h"
+#include "facestudy/common/option_field.h"
 #include "facestudy/common/version.h"
 #include "media/h264_writer.h"
 #include "media/movie_reader.h"
@@ -109,9 +110,11 @@ DisplayTiming CheckTiming(GlfwDisplay& display, const protocol::Protocol& p,
   if (!t.vsync && o.timing_policy == "vsync")
     throw InputError("display", 0,
                      "no real vsync (measured interval " + std::to_string(mean * 1e3) +
-                         " ms) and the timing policy is \"vsync\" (the protocol's [timing] "
-                         "policy, or --strict): refusing to run the study; --timing-policy "
-                         "paced-ok runs it with paced timing, recorded as such");
+                         " ms) and the timing policy is \"vsync\" (strict: the protocol's "
+                         "[timing] policy, or " +
+                         OptionField("timing_policy") + "): refusing to run the study; " +
+                         OptionField("timing_policy") +
+                         " paced-ok runs it with paced timing, recorded as such");
   if (!t.vsync) {
     char b[256];
     std::snprintf(b, sizeof b,
@@ -229,8 +232,9 @@ bool RunTrials(Session& s) {
 SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
                           const SessionOptions& o) {
   if (store.IsFinished(o.participant) && !o.allow_finished)
-    throw InputError(o.participant, 0,
-                     "has already finished this study (pass --again to run more)");
+    throw InputError(
+        o.participant, 0,
+        "has already finished this study (pass " + OptionField("allow_finished") + " to run more)");
   return RunSession(
       p, [&store]() -> store::StudyStore& { return store; }, o);
 }
@@ -256,8 +260,9 @@ SessionSummary RunSession(const protocol::Protocol& p,
   // the timing allowed.
   store::StudyStore& store = open_store();
   if (store.IsFinished(o.participant) && !o.allow_finished)
-    throw InputError(o.participant, 0,
-                     "has already finished this study (pass --again to run more)");
+    throw InputError(
+        o.participant, 0,
+        "has already finished this study (pass " + OptionField("allow_finished") + " to run more)");
   store.SavePlan(o.participant, schedule::MakeSchedule(p, o.participant));
   const long long id = store.StartSession(
       o.participant,

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/option_field.h"
 
 namespace facestudy::store {
 
@@ -16,7 +17,8 @@ void CheckStudyProtocol(const StudyStore& s, const protocol::Protocol& p) {
       throw InputError(s.path(), 0,
                        "holds the study with " + key + " " + old + ", and " + p.file.string() +
                            " has " + key + " " + value +
-                           ": use the study's own protocol, or a new --study folder");
+                           ": use the study's own protocol, or a new " + OptionField("study") +
+                           " folder");
 }
 
 void RecordStudy(StudyStore& s, const protocol::Protocol& p) {

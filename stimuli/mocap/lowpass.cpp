@@ -5,6 +5,7 @@
 #include <string>
 
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/option_field.h"
 
 namespace facestudy::mocap {
 
@@ -68,11 +69,11 @@ void FilterForwardBackward(const std::vector<Biquad>& sections, std::vector<doub
 void LowpassMarkers(MarkerSequence& seq, const LowpassOptions& o) {
   if (o.cutoff_hz <= 0) return;
   if (!(o.cutoff_hz < seq.rate_hz / 2))
-    throw InputError("--lowpass-hz", 0,
+    throw InputError(OptionField("lowpass_hz"), 0,
                      "cutoff " + std::to_string(o.cutoff_hz) + " Hz is not below half the " +
                          std::to_string(seq.rate_hz) + " Hz sampling rate");
   if (o.order < 2 || o.order > 8 || o.order % 2 != 0)
-    throw InputError("--lowpass-order", 0, "must be 2, 4, 6 or 8");
+    throw InputError(OptionField("lowpass_order"), 0, "must be 2, 4, 6 or 8");
   const auto sections = ButterworthLowpass(o.order, o.cutoff_hz, seq.rate_hz);
   std::vector<double> piece;
   for (int m = 0; m < seq.markers(); ++m)

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/option_field.h"
 
 namespace facestudy::model {
 
@@ -238,7 +239,7 @@ const std::vector<std::string>& FaceXModelExpressionNames() {
 FaceAsset ConvertFaceXModel(const fs::path& dir, const FaceXModelOptions& options) {
   if (!fs::is_directory(dir)) throw InputError(dir.string(), 0, "is not a folder");
   if (options.identities < 0 || options.identities > 100)
-    throw InputError("--identities", 0, "must be 0 to 100 (FaceXModel has 100)");
+    throw InputError(OptionField("identities"), 0, "must be 0 to 100 (FaceXModel has 100)");
   const std::vector<int> keep = KeptVertices();
   int kept = 0;
   for (int k : keep) kept += k >= 0;

@@ -8,6 +8,7 @@
 
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/option_field.h"
 #include "facestudy/common/text_fields.h"
 
 namespace facestudy::model {
@@ -256,7 +257,7 @@ void ToMillimetres(BlendshapeModel& model, LengthUnit unit, const std::string& s
   for (LengthUnit u : {LengthUnit::kMm, LengthUnit::kCm, LengthUnit::kM}) {
     const double w = width / k * MillimetresPer(u);
     if (w >= kMinMm && w <= kMaxMm)
-      hint = (unit_is_option ? "; with --model-units " : "; read as ") +
+      hint = (unit_is_option ? "; with " + OptionField("model_units") + " " : "; read as ") +
              std::string(names[static_cast<int>(u)]) + " it would be " +
              std::to_string(static_cast<int>(w)) + " mm" +
              (unit_is_option ? "" : ": export it in metres");
@@ -264,9 +265,10 @@ void ToMillimetres(BlendshapeModel& model, LengthUnit unit, const std::string& s
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.1f", width);
   const std::string in_unit =
-      unit_is_option ? std::string(" mm wide in --model-units ") + names[static_cast<int>(unit)]
-                     : std::string(" mm wide in ") + names[static_cast<int>(unit)] +
-                           " (the unit of the format)";
+      unit_is_option
+          ? " mm wide in " + OptionField("model_units") + " " + names[static_cast<int>(unit)]
+          : std::string(" mm wide in ") + names[static_cast<int>(unit)] +
+                " (the unit of the format)";
   throw InputError(
       source, 0,
       std::string("the face is ") + buf + in_unit + ", not a head's 80 to 400 mm" + hint);

@@ -3,6 +3,7 @@
 #include <cassert>
 
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/option_field.h"
 
 namespace facestudy::retarget {
 
@@ -36,7 +37,7 @@ Rig RigForAus(const model::BlendshapeModel& scan, const std::vector<std::string>
     if (k < 0)
       throw InputError(model_name, 0,
                        "the scan model has no shape for " + a + " of the basis (add " + a +
-                           ".obj or leave it out with --aus)");
+                           ".obj or leave it out with " + OptionField("aus") + ")");
     rig.deltas.push_back(scan.deltas[k].cast<float>());
   }
   return rig;

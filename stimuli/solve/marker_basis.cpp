@@ -7,6 +7,7 @@
 #include <set>
 
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/option_field.h"
 #include "stimuli/mocap/marker_file.h"
 #include "stimuli/model/mesh.h"
 
@@ -152,7 +153,8 @@ MarkerBasis BuildMarkerBasis(const fs::path& dir, const BasisOptions& options) {
         throw InputError(
             dir.string(), 0,
             basis.aus[i] + " and " + basis.aus[j] +
-                " have the same marker displacements (cosine > 0.999): leave one out with --aus");
+                " have the same marker displacements (cosine > 0.999): leave one out with " +
+                OptionField("aus"));
       if (std::abs(c) > options.collinear_cosine) {
         char buf[160];
         std::snprintf(buf, sizeof buf,

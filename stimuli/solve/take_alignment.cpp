@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/option_field.h"
 #include "stimuli/mocap/rigid_align.h"
 
 namespace facestudy::solve {
@@ -28,10 +29,10 @@ std::vector<int> AlignmentIndices(const mocap::MarkerSequence& seq, const std::s
     for (int m = 0; m < seq.markers(); ++m)
       if (IsHeadTargetLabel(seq.labels[m])) idx.push_back(m);
     if (idx.size() < 3)
-      throw InputError(
-          file, 0,
-          "found " + std::to_string(idx.size()) +
-              " head-target markers (HEAD...), need 3: name stable markers with --align-markers");
+      throw InputError(file, 0,
+                       "found " + std::to_string(idx.size()) +
+                           " head-target markers (HEAD...), need 3: name stable markers with " +
+                           OptionField("align_markers"));
     return idx;
   }
   std::string absent;
@@ -73,8 +74,9 @@ HeadReference MakeHeadReference(const mocap::MarkerSequence& seq, const std::str
     ref.positions += p / n;
   }
   if (mocap::IsCollinear(ref.positions))
-    throw InputError(file, 0,
-                     "alignment markers are collinear; choose others with --align-markers");
+    throw InputError(
+        file, 0,
+        "alignment markers are collinear; choose others with " + OptionField("align_markers"));
   return ref;
 }
 
