@@ -45,26 +45,30 @@ std::string G(double v) {
   return formats::FormatNumber(v);
 }
 
+// One expression's t test, effect size and Bayes factors in results.json.
+json ExpressionJson(const study::ExpressionResult& e) {
+  return json({{"expression", e.expression},
+               {"n", e.n},
+               {"mean", Num(e.mean)},
+               {"sem", Num(e.sem)},
+               {"t", Num(e.t)},
+               {"df", Num(e.df)},
+               {"p", Num(e.p)},
+               {"p_one_tailed", Num(e.p)},
+               {"p_holm", Num(e.p_holm)},
+               {"cohen_d", Num(e.cohen_d)},
+               {"cohen_d_ci", {Num(e.d_ci_low), Num(e.d_ci_high)}},
+               {"bf10", Num(e.bf10)},
+               {"bf_plus0", Num(e.bf_plus0)},
+               {"significant", e.significant}});
+}
+
 json ResultsJson(const study::StudyResults& r) {
   json j;
   j["generator"] = std::string("facestudy analyze ") + kVersion;
   j["participants"] = r.participants.size();
   j["overall_preference"] = Num(r.overall_mean);
-  for (const auto& e : r.per_expression)
-    j["expressions"].push_back({{"expression", e.expression},
-                                {"n", e.n},
-                                {"mean", Num(e.mean)},
-                                {"sem", Num(e.sem)},
-                                {"t", Num(e.t)},
-                                {"df", Num(e.df)},
-                                {"p", Num(e.p)},
-                                {"p_one_tailed", Num(e.p)},
-                                {"p_holm", Num(e.p_holm)},
-                                {"cohen_d", Num(e.cohen_d)},
-                                {"cohen_d_ci", {Num(e.d_ci_low), Num(e.d_ci_high)}},
-                                {"bf10", Num(e.bf10)},
-                                {"bf_plus0", Num(e.bf_plus0)},
-                                {"significant", e.significant}});
+  for (const auto& e : r.per_expression) j["expressions"].push_back(ExpressionJson(e));
   const auto& a = r.rm_anova;
   j["rm_anova"] = {{"F", Num(a.F)},
                    {"df1", Num(a.df1)},

@@ -44,6 +44,44 @@ std::vector<int> ParseRange(const std::string& s) {
   }
   return out;
 }
+
+// The power curve as a table (printed and as power.csv) and its figure (power.png) in
+// `dir`.
+void WritePowerCurve(const protocol::Protocol& p, const std::vector<simulate::PowerPoint>& points,
+                     int simulations, const fs::path& dir) {
+  std::string csv = "participants,anova,any_expression";
+  for (const auto& pair : p.pairs) csv += "," + pair.expression;
+  csv += "\n";
+  report::Panel panel{"power by simulation (" + std::to_string(simulations) + " studies per n)",
+                      "participants",
+                      "power",
+                      {}};
+  report::Series anova{"RM ANOVA", {}, {}};
+  std::vector<report::Series> expr(p.pairs.size());
+  for (size_t e = 0; e < p.pairs.size(); ++e) expr[e].label = p.pairs[e].expression;
+  std::printf("%-14s %8s %8s  per expression\n", "participants", "ANOVA", "any");
+  for (const auto& pt : points) {
+    std::printf("%-14d %8.3f %8.3f ", pt.participants, pt.anova_power, pt.any_expression_power);
+    char b[64];
+    std::snprintf(b, sizeof b, "%d,%.4f,%.4f", pt.participants, pt.anova_power,
+                  pt.any_expression_power);
+    csv += b;
+    for (size_t e = 0; e < pt.expression_power.size(); ++e) {
+      std::printf(" %.2f", pt.expression_power[e]);
+      std::snprintf(b, sizeof b, ",%.4f", pt.expression_power[e]);
+      csv += b;
+      expr[e].x.push_back(pt.participants), expr[e].y.push_back(pt.expression_power[e]);
+    }
+    csv += "\n";
+    std::printf("\n");
+    anova.x.push_back(pt.participants), anova.y.push_back(pt.anova_power);
+  }
+  panel.series.push_back(anova);
+  for (auto& e : expr) panel.series.push_back(e);
+  WriteFileAtomically(dir / "power.csv", csv);
+  report::WriteLinePanels({panel}, dir / "power.png", 1000, 600);
+}
+
 }  // namespace
 
 void AddPowerCommand(CLI::App& app) {
@@ -88,38 +126,7 @@ void AddPowerCommand(CLI::App& app) {
     AtomicFolder folder(a->out, "power.csv");  // refused before the work, written whole after
     const auto points = simulate::EstimatePower(p, a->o);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::string csv = "participants,anova,any_expression";
-    for (const auto& pair : p.pairs) csv += "," + pair.expression;
-    csv += "\n";
-    report::Panel panel{
-        "power by simulation (" + std::to_string(a->o.simulations) + " studies per n)",
-        "participants",
-        "power",
-        {}};
-    report::Series anova{"RM ANOVA", {}, {}};
-    std::vector<report::Series> expr(p.pairs.size());
-    for (size_t e = 0; e < p.pairs.size(); ++e) expr[e].label = p.pairs[e].expression;
-    std::printf("%-14s %8s %8s  per expression\n", "participants", "ANOVA", "any");
-    for (const auto& pt : points) {
-      std::printf("%-14d %8.3f %8.3f ", pt.participants, pt.anova_power, pt.any_expression_power);
-      char b[64];
-      std::snprintf(b, sizeof b, "%d,%.4f,%.4f", pt.participants, pt.anova_power,
-                    pt.any_expression_power);
-      csv += b;
-      for (size_t e = 0; e < pt.expression_power.size(); ++e) {
-        std::printf(" %.2f", pt.expression_power[e]);
-        std::snprintf(b, sizeof b, ",%.4f", pt.expression_power[e]);
-        csv += b;
-        expr[e].x.push_back(pt.participants), expr[e].y.push_back(pt.expression_power[e]);
-      }
-      csv += "\n";
-      std::printf("\n");
-      anova.x.push_back(pt.participants), anova.y.push_back(pt.anova_power);
-    }
-    panel.series.push_back(anova);
-    for (auto& e : expr) panel.series.push_back(e);
-    WriteFileAtomically(folder.staging() / "power.csv", csv);
-    report::WriteLinePanels({panel}, folder.staging() / "power.png", 1000, 600);
+    WritePowerCurve(p, points, a->o.simulations, folder.staging());
     folder.Commit();
     std::printf(
         "SIMULATED studies of the observer model (not real data); %d x %zu studies in %.2f "

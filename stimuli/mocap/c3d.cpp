@@ -164,6 +164,13 @@ Reader::Layout Reader::ReadLayout() {
   const int declared = DeclaredFrames(h_first, h_last);
   info_->declared_frames = declared;
 
+  l.frames = FramesHeld(declared, data_offset, frame_bytes);
+  return l;
+}
+
+// The frames the file holds: the declared count, fewer (with a warning) when the file
+// ends early; Fail when not one declared frame is there.
+int Reader::FramesHeld(int declared, size_t data_offset, size_t frame_bytes) {
   int frames = declared;
   if (data_offset > size_) {
     if (declared > 0)
@@ -181,8 +188,7 @@ Reader::Layout Reader::ReadLayout() {
       frames = static_cast<int>(held);
     }
   }
-  l.frames = frames;
-  return l;
+  return frames;
 }
 
 // POINT:LABELS, LABELS2, ...; M001, M002, ... when a file has none.

@@ -53,6 +53,7 @@ class Reader {
   double UnitsToMm();
   int AnalogWordsPerFrame(int h_analog_per_frame, int h_analog_samples, double rate);
   int DeclaredFrames(int h_first, int h_last);
+  int FramesHeld(int declared, size_t data_offset, size_t frame_bytes);
   void WarnDisagree(const std::string& what, double header, double param);
   void ParseParameters(size_t start, int declared_blocks);
   const Parameter* Find(const std::string& group, const std::string& name) const {

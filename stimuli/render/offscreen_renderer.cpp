@@ -8,10 +8,10 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <cmath>
-#include <cstring>
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
 #include <string>
 
@@ -22,21 +22,6 @@
 namespace facestudy::render {
 
 namespace {
-
-GLuint Compile(GLenum type, const std::string& source) {
-  const GLuint s = glCreateShader(type);
-  const char* src = source.c_str();
-  glShaderSource(s, 1, &src, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    throw std::runtime_error(std::string("shader compile failed: ") + log);
-  }
-  return s;
-}
 
 // EGL displays are per process: eglTerminate would pull the display from under the
 // renderers of other threads, so only the last renderer alive terminates it.
@@ -160,21 +145,7 @@ void OffscreenRenderer::Impl::CreateContext() {
 // The shader program (per-vertex or per-pixel Blinn) and its uniforms.
 void OffscreenRenderer::Impl::CreateProgram() {
   Impl& m = *this;
-  const bool per_vertex = m.options.per_vertex_lighting;
-  const GLuint vs = Compile(GL_VERTEX_SHADER,
-                            StimulusShaderSource(ShaderStage::kVertex, per_vertex)),
-               fs = Compile(GL_FRAGMENT_SHADER,
-                            StimulusShaderSource(ShaderStage::kFragment, per_vertex));
-  m.program = glCreateProgram();
-  glAttachShader(m.program, vs);
-  glAttachShader(m.program, fs);
-  glLinkProgram(m.program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint linked = 0;
-  glGetProgramiv(m.program, GL_LINK_STATUS, &linked);
-  if (!linked) throw InputError("EGL", 0, "the driver does not link the stimulus shaders");
-
+  m.program = LinkStimulusProgram(m.options.per_vertex_lighting);
   m.u_view_projection = glGetUniformLocation(m.program, "view_projection");
   m.u_view = glGetUniformLocation(m.program, "view");
   m.u_light = glGetUniformLocation(m.program, "light_view");

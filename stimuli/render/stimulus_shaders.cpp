@@ -1,8 +1,30 @@
 #include "stimuli/render/stimulus_shaders.h"
 
+#define GL_GLEXT_PROTOTYPES
+#include <GL/glcorearb.h>
+
+#include <stdexcept>
+
+#include "facestudy/common/input_error.h"
+
 namespace facestudy::render {
 
 namespace {
+
+GLuint Compile(GLenum type, const std::string& source) {
+  const GLuint s = glCreateShader(type);
+  const char* src = source.c_str();
+  glShaderSource(s, 1, &src, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("shader compile failed: ") + log);
+  }
+  return s;
+}
 
 // Blinn shading: a directional light from above (and slightly in front), a weak fill
 // from below for soft shadow sides, an ambient term from the angle between the normal
@@ -104,6 +126,23 @@ std::string StimulusShaderSource(ShaderStage stage, bool per_vertex) {
   const char* body = vertex ? (per_vertex ? kVertexShaderPerVertex : kVertexShader)
                             : (per_vertex ? kFragmentShaderPerVertex : kFragmentShader);
   return ShaderSource(body, vertex);
+}
+
+unsigned LinkStimulusProgram(bool per_vertex_lighting) {
+  const GLuint vs = Compile(GL_VERTEX_SHADER,
+                            StimulusShaderSource(ShaderStage::kVertex, per_vertex_lighting)),
+               fs = Compile(GL_FRAGMENT_SHADER,
+                            StimulusShaderSource(ShaderStage::kFragment, per_vertex_lighting));
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint linked = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &linked);
+  if (!linked) throw InputError("EGL", 0, "the driver does not link the stimulus shaders");
+  return program;
 }
 
 }  // namespace facestudy::render

@@ -14,4 +14,9 @@ enum class ShaderStage { kVertex, kFragment };
 // inputs (vertex stage), the body.
 std::string StimulusShaderSource(ShaderStage stage, bool per_vertex_lighting);
 
+// Both stages compiled and linked in the current OpenGL context: the program's name
+// (a GLuint). Throws std::runtime_error with the compiler's log for a shader that does
+// not compile, InputError("EGL") when the driver does not link them.
+unsigned LinkStimulusProgram(bool per_vertex_lighting);
+
 }  // namespace facestudy::render

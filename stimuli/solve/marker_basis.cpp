@@ -69,13 +69,14 @@ Eigen::VectorXd Smoothed(const Eigen::VectorXd& x, int half) {
   }
   return y;
 }
-}  // namespace
 
-MarkerBasis BuildMarkerBasis(const fs::path& dir, const BasisOptions& options) {
+// The AU recordings of `dir`, or those `aus` names (in label order).
+std::vector<std::pair<std::string, fs::path>> SelectedRecordings(
+    const fs::path& dir, const std::vector<std::string>& aus) {
   auto recordings = ListAuRecordings(dir);
-  if (!options.aus.empty()) {
+  if (!aus.empty()) {
     std::vector<std::pair<std::string, fs::path>> keep;
-    for (const auto& a : options.aus) {
+    for (const auto& a : aus) {
       const std::string label = model::CanonicalAuLabel(a);
       if (label.empty()) throw InputError(dir.string(), 0, "'" + a + "' is not an AU label");
       auto it = std::find_if(recordings.begin(), recordings.end(),
@@ -86,6 +87,36 @@ MarkerBasis BuildMarkerBasis(const fs::path& dir, const BasisOptions& options) {
     std::sort(keep.begin(), keep.end());
     recordings = keep;
   }
+  return recordings;
+}
+
+// Nearly collinear AUs make their weights trade against each other: the same
+// displacements are refused, nearly the same are a warning.
+void CheckCollinearity(const fs::path& dir, double warn_cosine, MarkerBasis& basis) {
+  for (int i = 0; i < basis.size(); ++i)
+    for (int j = i + 1; j < basis.size(); ++j) {
+      const double c =
+          basis.B.col(i).dot(basis.B.col(j)) / (basis.B.col(i).norm() * basis.B.col(j).norm());
+      if (c > 0.999)
+        throw InputError(
+            dir.string(), 0,
+            basis.aus[i] + " and " + basis.aus[j] +
+                " have the same marker displacements (cosine > 0.999): leave one out with " +
+                OptionField("aus"));
+      if (std::abs(c) > warn_cosine) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf,
+                      "%s and %s are nearly collinear in the marker basis (cosine %.3f)",
+                      basis.aus[i].c_str(), basis.aus[j].c_str(), c);
+        basis.warnings.push_back(buf);
+      }
+    }
+}
+
+}  // namespace
+
+MarkerBasis BuildMarkerBasis(const fs::path& dir, const BasisOptions& options) {
+  const auto recordings = SelectedRecordings(dir, options.aus);
   MarkerBasis basis;
   for (size_t k = 0; k < recordings.size(); ++k) {
     const auto& [label, path] = recordings[k];
@@ -144,25 +175,7 @@ MarkerBasis BuildMarkerBasis(const fs::path& dir, const BasisOptions& options) {
     basis.peak_frames.push_back(static_cast<int>(peak));
     basis.peak_displacement_mm.push_back(disp[peak]);
   }
-  // Nearly collinear AUs make their weights trade against each other.
-  for (int i = 0; i < basis.size(); ++i)
-    for (int j = i + 1; j < basis.size(); ++j) {
-      const double c =
-          basis.B.col(i).dot(basis.B.col(j)) / (basis.B.col(i).norm() * basis.B.col(j).norm());
-      if (c > 0.999)
-        throw InputError(
-            dir.string(), 0,
-            basis.aus[i] + " and " + basis.aus[j] +
-                " have the same marker displacements (cosine > 0.999): leave one out with " +
-                OptionField("aus"));
-      if (std::abs(c) > options.collinear_cosine) {
-        char buf[160];
-        std::snprintf(buf, sizeof buf,
-                      "%s and %s are nearly collinear in the marker basis (cosine %.3f)",
-                      basis.aus[i].c_str(), basis.aus[j].c_str(), c);
-        basis.warnings.push_back(buf);
-      }
-    }
+  CheckCollinearity(dir, options.collinear_cosine, basis);
   return basis;
 }
 

@@ -10,6 +10,7 @@
 
 #include "analysis/report/line_plot.h"
 #include "facestudy/common/input_error.h"
+#include "tests/temp_dir.h"
 
 namespace facestudy::report {
 namespace {
@@ -17,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(LinePlot, WritesPngAndSvgAndRefusesOtherExtensions) {
-  const fs::path dir = fs::temp_directory_path() / ("facestudy_plot_" + std::to_string(::getpid()));
+  const fs::path dir = test::TempPath("plot");
   fs::create_directories(dir);
   Panel p{"Happy: technique A", "time (s)", "morph weight", {}};
   p.series.push_back({"AU12", {0, 1, 2, 3}, {0, 1, 1, 0}});

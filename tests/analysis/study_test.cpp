@@ -8,6 +8,7 @@
 #include "facestudy/common/csv.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/random.h"
+#include "tests/temp_dir.h"
 
 namespace facestudy::study {
 namespace {
@@ -89,8 +90,7 @@ TEST(StudyAnalysis, ConstantColumnGivesAnUndefinedCorrelationNeverNaN) {
     if (c.x == "male" && c.y == "exp_games") games = &c;
   ASSERT_NE(games, nullptr);
   EXPECT_FALSE(games->r.has_value());
-  const fs::path dir =
-      fs::temp_directory_path() / ("facestudy_report_" + std::to_string(::getpid()));
+  const fs::path dir = test::TempPath("report");
   report::WriteStudyReport(r, dir);
   for (const char* f :
        {"results.json", "report.md", "report.html", "correlations.csv", "expressions.csv"}) {
@@ -132,7 +132,7 @@ TEST(StudyAnalysis, EveryPreferenceAtOneHalfIsUndefinedNotAnError) {
   }
   EXPECT_TRUE(std::isnan(r.rm_anova.F));
   EXPECT_FALSE(std::isfinite(r.block_trend.F));  // no variance over expressions: a limit
-  const fs::path dir = fs::temp_directory_path() / ("facestudy_half_" + std::to_string(::getpid()));
+  const fs::path dir = test::TempPath("half");
   ASSERT_NO_THROW(report::WriteStudyReport(r, dir));
   std::ifstream in(dir / "report.md");
   const std::string md((std::istreambuf_iterator<char>(in)), {});
@@ -145,8 +145,7 @@ void WriteText(const fs::path& p, const std::string& s) {
 }
 
 TEST(StudyTables, BadInputNamesFileLineAndProblem) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("facestudy_tables_" + std::to_string(::getpid()));
+  const fs::path dir = test::TempPath("tables");
   fs::create_directories(dir);
   auto expect = [&](const std::string& text, const std::string& needle, int line) {
     WriteText(dir / "t.csv", text);

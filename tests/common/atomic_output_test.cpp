@@ -8,6 +8,7 @@
 
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
+#include "tests/temp_dir.h"
 
 namespace facestudy {
 namespace {
@@ -19,17 +20,11 @@ std::string Read(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-class AtomicOutputTest : public ::testing::Test {
+class AtomicOutputTest : public test::TempDir {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("facestudy_atomic_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   size_t Entries() const {
     return static_cast<size_t>(std::distance(fs::directory_iterator(dir_), {}));
   }
-  fs::path dir_;
 };
 
 TEST_F(AtomicOutputTest, AFileIsReplacedWholeOrNotAtAll) {

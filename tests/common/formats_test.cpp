@@ -19,22 +19,15 @@
 #include "facestudy/formats/stimulus_manifest.h"
 #include "facestudy/formats/study_tables.h"
 #include "facestudy/formats/weights_table.h"
+#include "tests/temp_dir.h"
 
 namespace facestudy::formats {
 namespace {
 
 namespace fs = std::filesystem;
 
-class FormatsTest : public ::testing::Test {
+class FormatsTest : public test::TempDir {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("facestudy_formats_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  void Write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-  }
   std::string Read(const std::string& name) {
     std::ifstream in(dir_ / name, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
@@ -50,7 +43,6 @@ class FormatsTest : public ::testing::Test {
     ADD_FAILURE() << "no InputError";
     return "";
   }
-  fs::path dir_;
 };
 
 StimulusManifest TwoExpressions() {

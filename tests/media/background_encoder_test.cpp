@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "media/movie_reader.h"
+#include "tests/temp_dir.h"
 
 namespace facestudy::video {
 namespace {
@@ -19,8 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path TempMovie(const char* name) {
-  return fs::temp_directory_path() /
-         ("facestudy_encoder_" + std::to_string(::getpid()) + "_" + name + ".mp4");
+  return test::TempPath(std::string("encoder_") + name + ".mp4");
 }
 
 TEST(BackgroundEncoder, FramesQueuedFromTheCallerComeOutInOrder) {

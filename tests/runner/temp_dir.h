@@ -1,36 +1,15 @@
 #pragma once
-// What the runner's tests share: a folder of their own per test (under the system's
-// temporary folder, named after the process and the test, removed afterwards) with a
-// helper that writes a file in it, and a small valid protocol.
-
-#include <gtest/gtest.h>
-#include <unistd.h>
+// What the runner's tests share beside the temporary-folder fixture (tests/temp_dir.h):
+// a small valid protocol, and a protocol with stand-in movies.
 
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "runner/protocol/protocol.h"
+#include "tests/temp_dir.h"
 
 namespace facestudy::test {
-
-class TempDir : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("facestudy_runner_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  // Writes `text` to dir_/name and returns that path.
-  std::filesystem::path Write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-    return dir_ / name;
-  }
-  std::filesystem::path dir_;
-};
 
 // Four expressions, six blocks, 90 Hz for 30 fps movies.
 inline constexpr const char* kProtocol = R"([study]

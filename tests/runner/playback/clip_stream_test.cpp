@@ -11,6 +11,7 @@
 #include "facestudy/common/input_error.h"
 #include "media/h264_writer.h"
 #include "media/movie_reader.h"
+#include "tests/temp_dir.h"
 
 namespace facestudy {
 namespace {
@@ -38,17 +39,7 @@ int IndexOf(const std::vector<uint8_t>& bgra, int channels) {
   return static_cast<int>(std::lround((mean - 20) / 10));
 }
 
-class PlaybackTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("facestudy_playback_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+using PlaybackTest = test::TempDir;
 
 TEST_F(PlaybackTest, ReaderRewindsToTheFirstFrame) {
   const fs::path clip = MakeClip(dir_, 7);

@@ -7,17 +7,17 @@
 
 #include "facestudy/formats/stimulus_manifest.h"
 #include "runner/simulate/power.h"
+#include "tests/temp_dir.h"
 
 namespace facestudy::simulate {
 namespace {
 
 namespace fs = std::filesystem;
 
-class PowerTest : public ::testing::Test {
+class PowerTest : public test::TempDir {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("facestudy_power_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
+    TempDir::SetUp();
     formats::StimulusManifest m;
     for (int e = 0; e < 4; ++e) {
       formats::ManifestExpression x;
@@ -31,8 +31,6 @@ class PowerTest : public ::testing::Test {
     p_.stimuli = dir_;
     p_.blocks = 6;
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
   protocol::Protocol p_;
 };
 

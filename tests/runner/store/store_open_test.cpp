@@ -15,22 +15,18 @@
 #include "runner/store/opened_study.h"
 #include "runner/store/record_study.h"
 #include "runner/store/study_store.h"
+#include "tests/temp_dir.h"
 
 namespace facestudy {
 namespace {
 namespace fs = std::filesystem;
 
-class StoreOpen : public ::testing::Test {
+class StoreOpen : public test::TempDir {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("facestudy_store_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    TempDir::SetUp();
     db_ = dir_ / "study.sqlite";
   }
-  void TearDown() override { fs::remove_all(dir_); }
   static std::string Bytes(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
@@ -51,7 +47,7 @@ class StoreOpen : public ::testing::Test {
     s.SetStudyValue("name", "t");
     s.SavePlan("P01", {{1, 1, "Happy", true, 0}, {2, 1, "Sad", false, 0}});
   }
-  fs::path dir_, db_;
+  fs::path db_;
 };
 
 TEST_F(StoreOpen, AReaderRefusesAnEmptyFileAndLeavesItEmpty) {

@@ -17,6 +17,7 @@
 #include "runner/web/crypto.h"
 #include "runner/web/web_server.h"
 #include "runner/web/web_study.h"
+#include "tests/temp_dir.h"
 
 namespace facestudy::web {
 namespace {
@@ -36,13 +37,10 @@ TEST(Crypto, RandomHexIsFreshAndSameSecretComparesWhole) {
   EXPECT_FALSE(SameSecret("abc", "abcd"));
 }
 
-class WebStudyTest : public ::testing::Test {
+class WebStudyTest : public test::TempDir {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("facestudy_web_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    TempDir::SetUp();
     fs::create_directories(dir_ / "stimuli");
     p_.file = dir_ / "p.toml";
     p_.name = "webtest";
@@ -59,7 +57,6 @@ class WebStudyTest : public ::testing::Test {
       urls_[n + "_B.mp4"] = "/movies/" + n + "B.mp4";
     }
   }
-  void TearDown() override { fs::remove_all(dir_); }
   static int Status(const std::function<void()>& f) {
     try {
       f();
@@ -83,7 +80,6 @@ class WebStudyTest : public ::testing::Test {
                 {"focus_lost", 0}}
         .dump();
   }
-  fs::path dir_;
   protocol::Protocol p_;
   std::map<std::string, std::string> urls_;
 };

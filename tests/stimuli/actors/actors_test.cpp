@@ -13,6 +13,7 @@
 #include "stimuli/actors/scan_actor.h"
 #include "stimuli/mocap/c3d.h"
 #include "stimuli/model/obj.h"
+#include "tests/temp_dir.h"
 
 namespace facestudy::actors {
 namespace {
@@ -165,8 +166,7 @@ TEST(MocapActor, TwelveComplexExpressionsOfTwoToEightSeconds) {
 class DatasetTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new fs::path(fs::temp_directory_path() /
-                        ("facestudy_actors_" + std::to_string(::getpid())));
+    dir_ = new fs::path(test::TempPath("actors"));
     ActorDatasetOptions o;
     o.quiet = true;
     summary_ = WriteActorDataset(*dir_, o);

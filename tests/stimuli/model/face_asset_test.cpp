@@ -9,6 +9,7 @@
 #include "stimuli/model/facexmodel_convert.h"
 #include "stimuli/model/obj.h"
 #include "stimuli/model/render_topology.h"
+#include "tests/temp_dir.h"
 
 namespace facestudy::model {
 namespace {
@@ -72,7 +73,7 @@ TEST(FaceAsset, TruncatedOrForeignBytesAreRefusedWithThePlace) {
 }
 
 TEST(FaceXModelConverter, AnIncompleteFolderNamesTheFile) {
-  const fs::path dir = fs::temp_directory_path() / ("facexmodel_" + std::to_string(::getpid()));
+  const fs::path dir = test::TempPath("facexmodel");
   fs::create_directories(dir);
   try {
     ConvertFaceXModel(dir, {});

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "stimuli/model/gltf_export.h"
+#include "tests/temp_dir.h"
 
 namespace facestudy::model {
 namespace {
@@ -47,8 +48,7 @@ TEST(GltfExport, AnAnimatedTriangleReadsBackInMetres) {
   anim.weights << 0.0, 1.0;
   anim.head.assign(2, Eigen::Isometry3d::Identity());
   anim.head[1].translation() = Eigen::Vector3d(0, 20, 0);  // 20 mm up
-  const fs::path path =
-      fs::temp_directory_path() / ("facestudy_gltf_" + std::to_string(::getpid()) + ".glb");
+  const fs::path path = test::TempPath("gltf.glb");
   WriteGlb(path, m, {"AU12"}, {delta}, anim, "", "test (A)");
   std::ifstream in(path, std::ios::binary);
   const std::string glb((std::istreambuf_iterator<char>(in)), {});

@@ -13,6 +13,7 @@
 #include "stimuli/actors/face_model_input.h"
 #include "stimuli/model/gltf_export.h"
 #include "stimuli/model/gltf_import.h"
+#include "tests/temp_dir.h"
 
 namespace facestudy::model {
 namespace {
@@ -95,17 +96,8 @@ Doc Quad(const std::vector<std::string>& names) {
   return d;
 }
 
-class GltfImport : public ::testing::Test {
+class GltfImport : public test::TempDir {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("facestudy_gltf_in_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path Write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-    return dir_ / name;
-  }
   // The message of the InputError that reading `path` as --model throws ("" if none).
   static std::string Refusal(const fs::path& path) {
     try {
@@ -117,7 +109,6 @@ class GltfImport : public ::testing::Test {
     }
     return "";
   }
-  fs::path dir_;
 };
 
 TEST_F(GltfImport, OwnGlbReadsBackWithItsTopologyAndSeams) {

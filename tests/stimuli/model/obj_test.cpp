@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "facestudy/common/input_error.h"
+#include "tests/temp_dir.h"
 
 namespace facestudy::model {
 namespace {
@@ -54,19 +55,7 @@ TEST(ObjBadInput, BadNumber) {
   }
 }
 
-class ObjFolderTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("facestudy_obj_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  void Write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-  }
-  fs::path dir_;
-};
+using ObjFolderTest = test::TempDir;
 
 TEST_F(ObjFolderTest, ShapesByLabelAsDeltas) {
   Write("neutral.obj", kQuad);

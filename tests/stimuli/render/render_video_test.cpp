@@ -9,6 +9,7 @@
 #include "stimuli/model/mesh.h"
 #include "stimuli/model/subdivision.h"
 #include "stimuli/render/offscreen_renderer.h"
+#include "tests/temp_dir.h"
 
 namespace facestudy {
 namespace {
@@ -123,8 +124,7 @@ double Psnr(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
 
 TEST(H264Mp4Writer, EncodeThenDecodeKeepsFramesAndQuality) {
   auto r = MakeRenderer();
-  const fs::path path =
-      fs::temp_directory_path() / ("facestudy_video_" + std::to_string(::getpid()) + ".mp4");
+  const fs::path path = test::TempPath("video.mp4");
   video::H264Options o;
   std::vector<std::vector<uint8_t>> frames;
   const Plane p;

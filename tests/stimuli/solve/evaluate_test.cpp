@@ -10,6 +10,7 @@
 #include "stimuli/model/obj.h"
 #include "stimuli/solve/bounded_least_squares.h"
 #include "stimuli/solve/technique_b.h"
+#include "tests/temp_dir.h"
 
 namespace facestudy::solve {
 namespace {
@@ -18,8 +19,7 @@ namespace fs = std::filesystem;
 class ActorsFixture : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ =
-        new fs::path(fs::temp_directory_path() / ("facestudy_solve_" + std::to_string(::getpid())));
+    dir_ = new fs::path(test::TempPath("solve"));
     actors::ActorDatasetOptions o;
     o.quiet = true;
     actors::WriteActorDataset(*dir_, o);
