@@ -13,10 +13,6 @@ namespace facestudy::report {
 
 namespace {
 
-std::string F(const char* f, double v) {
-  return NumberText(f, v);
-}
-
 cairo_status_t Append(void* closure, const unsigned char* data, unsigned int length) {
   static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
   return CAIRO_STATUS_SUCCESS;
@@ -64,7 +60,8 @@ void DrawHeadSpeed(cairo_t* cr, const study::StudyResults& r, double W, double l
       cairo_fill(cr);
     }
   const double step = smax > 100 ? 50 : smax > 40 ? 20 : smax > 10 ? 5 : 1;
-  for (double v = 0; v <= smax; v += step) Text(cr, left + pw + 6, S(v), F("%g", v), 11, 0, 0.5);
+  for (double v = 0; v <= smax; v += step)
+    Text(cr, left + pw + 6, S(v), ReportNumber("%g", v), 11, 0, 0.5);
   Text(cr, W - 14, top + ph / 2, "head speed (mm/s)", 12, 0.5, 0.5, -M_PI / 2);
 }
 
@@ -89,7 +86,7 @@ void DrawFigure6(cairo_t* cr, const study::StudyResults& r, double W, double H) 
     cairo_set_source_rgb(cr, 0.92, 0.92, 0.92);
     cairo_move_to(cr, left, Y(v)), cairo_line_to(cr, left + pw, Y(v)), cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-    if (i % 2 == 0) Text(cr, left - 6, Y(v), F("%.1f", v), 11, 1, 0.5);
+    if (i % 2 == 0) Text(cr, left - 6, Y(v), ReportNumber("%.1f", v), 11, 1, 0.5);
   }
   const double slot = pw / std::max(1, E), bw = slot * 0.62;
   for (int e = 0; e < E; ++e) {

@@ -27,18 +27,14 @@ json Num(const std::optional<double>& v) {
   return v && std::isfinite(*v) ? json(*v) : json(nullptr);
 }
 
-std::string F(const char* f, double v) {
-  if (!std::isfinite(v)) return std::isnan(v) ? "undefined" : (v > 0 ? "inf" : "-inf");
-  return NumberText(f, v);
-}
 // A p value for a table cell: "< .001" or "0.012".
 std::string P(double p) {
-  return p < 0.001 ? "< .001" : F("%.3f", p);
+  return p < 0.001 ? "< .001" : ReportNumber("%.3f", p);
 }
 // A p value in a sentence: "p < .001" or "p = 0.012".
 std::string PIs(double p) {
   if (std::isnan(p)) return "p undefined";
-  return p < 0.001 ? "p < .001" : "p = " + F("%.3f", p);
+  return p < 0.001 ? "p < .001" : "p = " + ReportNumber("%.3f", p);
 }
 
 std::string G(double v) {
@@ -197,32 +193,35 @@ std::string WriteFigure5(const study::WeightCourses& w, const fs::path& dir, int
 void AnovaSection(const study::StudyResults& r, Document& doc) {
   const auto& a = r.rm_anova;
   doc.Heading("Repeated-measures ANOVA (expression)");
-  doc.Paragraph("F(" + F("%g", a.df1) + ", " + F("%g", a.df2) + ") = " + F("%.3f", a.F) + ", " +
-                PIs(a.p) + ", partial η² = " + F("%.3f", a.partial_eta_squared) +
-                ". Mauchly's W = " + F("%.3g", a.mauchly_w) + ", χ²(" + F("%g", a.mauchly_df) +
-                ") = " + F("%.2f", a.mauchly_chi2) + ": " + PIs(a.mauchly_p) +
-                " with the second-order term (R's mauchly.test), " + PIs(a.mauchly_p_first_order) +
-                " first-order (SPSS, pingouin). Greenhouse-Geisser ε = " + F("%.3f", a.gg_epsilon) +
-                " (" + PIs(a.p_gg) + "), Huynh-Feldt ε = " + F("%.3f", a.hf_epsilon) + " (" +
-                PIs(a.p_hf) + ").");
+  doc.Paragraph(
+      "ReportNumber(" + ReportNumber("%g", a.df1) + ", " + ReportNumber("%g", a.df2) +
+      ") = " + ReportNumber("%.3f", a.F) + ", " + PIs(a.p) +
+      ", partial η² = " + ReportNumber("%.3f", a.partial_eta_squared) +
+      ". Mauchly's W = " + ReportNumber("%.3g", a.mauchly_w) + ", χ²(" +
+      ReportNumber("%g", a.mauchly_df) + ") = " + ReportNumber("%.2f", a.mauchly_chi2) + ": " +
+      PIs(a.mauchly_p) + " with the second-order term (R's mauchly.test), " +
+      PIs(a.mauchly_p_first_order) + " first-order (SPSS, pingouin). Greenhouse-Geisser ε = " +
+      ReportNumber("%.3f", a.gg_epsilon) + " (" + PIs(a.p_gg) +
+      "), Huynh-Feldt ε = " + ReportNumber("%.3f", a.hf_epsilon) + " (" + PIs(a.p_hf) + ").");
 }
 
 void ModelSections(const study::StudyResults& r, Document& doc) {
   doc.Heading("Correlations");
   DocTable co{{"x", "y", "n", "r [95 % CI]", "p", "Spearman rho"}, {}, {}};
   for (const auto& c : r.correlations)
-    co.rows.push_back(
-        {c.x, c.y, std::to_string(c.n),
-         c.r ? F("%.3f", *c.r) + " [" + F("%.2f", c.ci_low) + ", " + F("%.2f", c.ci_high) + "]"
-             : std::string("undefined"),
-         c.r ? P(c.p) : "", c.spearman ? F("%.3f", *c.spearman) : "undefined"});
+    co.rows.push_back({c.x, c.y, std::to_string(c.n),
+                       c.r ? ReportNumber("%.3f", *c.r) + " [" + ReportNumber("%.2f", c.ci_low) +
+                                 ", " + ReportNumber("%.2f", c.ci_high) + "]"
+                           : std::string("undefined"),
+                       c.r ? P(c.p) : "",
+                       c.spearman ? ReportNumber("%.3f", *c.spearman) : "undefined"});
   doc.Table(co);
   doc.Heading("Learning across blocks");
   doc.Paragraph(
       "Linear trend of the mean preference over blocks, expressions as the repeated unit: "
-      "F(1, " +
-      F("%g", r.block_trend.df2) + ") = " + F("%.3f", r.block_trend.F) + ", " +
-      PIs(r.block_trend.p) + ".");
+      "ReportNumber(1, " +
+      ReportNumber("%g", r.block_trend.df2) + ") = " + ReportNumber("%.3f", r.block_trend.F) +
+      ", " + PIs(r.block_trend.p) + ".");
   int biased = 0;
   for (const auto& s : r.side_bias) biased += s.p_holm < 0.05;
   doc.Heading("Side bias");
@@ -235,10 +234,11 @@ void ModelSections(const study::StudyResults& r, Document& doc) {
     doc.Paragraph(
         "`chose_a ~ 1 + (1 | participant) + (1 | expression)`, Laplace approximation. "
         "Intercept " +
-        F("%.3f", g.beta[0]) + " (SE " + F("%.3f", g.se[0]) + ", z = " + F("%.2f", g.z[0]) + ", " +
-        PIs(g.p[0]) + "), odds ratio for A " + F("%.2f", std::exp(g.beta[0])) +
-        "; SD of participant intercepts " + F("%.3f", g.sd1) + ", of expression intercepts " +
-        F("%.3f", g.sd2) + (g.converged ? "" : " (optimiser did not converge)") + ".");
+        ReportNumber("%.3f", g.beta[0]) + " (SE " + ReportNumber("%.3f", g.se[0]) +
+        ", z = " + ReportNumber("%.2f", g.z[0]) + ", " + PIs(g.p[0]) + "), odds ratio for A " +
+        ReportNumber("%.2f", std::exp(g.beta[0])) + "; SD of participant intercepts " +
+        ReportNumber("%.3f", g.sd1) + ", of expression intercepts " + ReportNumber("%.3f", g.sd2) +
+        (g.converged ? "" : " (optimiser did not converge)") + ".");
   }
 }
 
@@ -246,10 +246,10 @@ void ModelSections(const study::StudyResults& r, Document& doc) {
 Document ReportDocument(const study::StudyResults& r, const std::string& fig6_svg,
                         const std::string& fig5_svg) {
   Document doc("Study analysis");
-  doc.Paragraph(std::to_string(r.participants.size()) + " participants, " +
-                std::to_string(r.expressions.size()) + " expressions, " +
-                std::to_string(r.blocks.size()) +
-                " blocks. Overall preference for technique A: " + F("%.3f", r.overall_mean) + ".");
+  doc.Paragraph(
+      std::to_string(r.participants.size()) + " participants, " +
+      std::to_string(r.expressions.size()) + " expressions, " + std::to_string(r.blocks.size()) +
+      " blocks. Overall preference for technique A: " + ReportNumber("%.3f", r.overall_mean) + ".");
   doc.Figure({"figure6.png", fig6_svg,
               "Figure 6: mean preference for A (±SEM); light bars p < .05 one-tailed; "
               "line: head speed"});
@@ -267,11 +267,11 @@ Document ReportDocument(const study::StudyResults& r, const std::string& fig6_sv
       {},
       {}};
   for (const auto& x : r.per_expression) {
-    ex.rows.push_back(
-        {x.expression, std::to_string(x.n), F("%.3f", x.mean), F("%.3f", x.sem), F("%.2f", x.t),
-         P(x.p), P(x.p_holm),
-         F("%.2f", x.cohen_d) + " [" + F("%.2f", x.d_ci_low) + ", " + F("%.2f", x.d_ci_high) + "]",
-         F("%.3g", x.bf_plus0)});
+    ex.rows.push_back({x.expression, std::to_string(x.n), ReportNumber("%.3f", x.mean),
+                       ReportNumber("%.3f", x.sem), ReportNumber("%.2f", x.t), P(x.p), P(x.p_holm),
+                       ReportNumber("%.2f", x.cohen_d) + " [" + ReportNumber("%.2f", x.d_ci_low) +
+                           ", " + ReportNumber("%.2f", x.d_ci_high) + "]",
+                       ReportNumber("%.3g", x.bf_plus0)});
     ex.highlight.push_back(x.significant);
   }
   doc.Table(ex);

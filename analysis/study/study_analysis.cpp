@@ -14,14 +14,10 @@ namespace facestudy::study {
 
 namespace {
 
-std::string Fmt(const char* f, double v) {
-  return std::isnan(v) ? "undefined" : NumberText(f, v);
-}
-
 std::string FormatR(const CorrelationResult& c) {
   if (!c.r) return "undefined (constant)";
-  return "r = " + Fmt("%.3f", *c.r) + " (n = " + std::to_string(c.n) + ", p = " + Fmt("%.3g", c.p) +
-         ")";
+  return "r = " + ReportNumber("%.3f", *c.r) + " (n = " + std::to_string(c.n) +
+         ", p = " + ReportNumber("%.3g", c.p) + ")";
 }
 
 int IndexOf(const std::vector<std::string>& v, const std::string& s) {
@@ -273,9 +269,10 @@ void ComparePaper(StudyResults& R) {
   R.paper_table.push_back({"expressions preferring A (one-tailed t, p < .05)", "6 of 12",
                            std::to_string(sig) + " of " + std::to_string(E)});
   R.paper_table.push_back({"RM ANOVA, expression", "F(11, 198) = 2.4",
-                           "F(" + Fmt("%g", R.rm_anova.df1) + ", " + Fmt("%g", R.rm_anova.df2) +
-                               ") = " + Fmt("%.3g", R.rm_anova.F) +
-                               ", p = " + Fmt("%.3g", R.rm_anova.p)});
+                           "F(" + ReportNumber("%g", R.rm_anova.df1) + ", " +
+                               ReportNumber("%g", R.rm_anova.df2) +
+                               ") = " + ReportNumber("%.3g", R.rm_anova.F) +
+                               ", p = " + ReportNumber("%.3g", R.rm_anova.p)});
   auto find_corr = [&](const std::string& x, const std::string& y) -> const CorrelationResult* {
     for (const auto& c : R.correlations)
       if (c.x == x && c.y == y) return &c;
@@ -296,9 +293,9 @@ void ComparePaper(StudyResults& R) {
     R.paper_table.push_back({row.label, row.paper, c ? FormatR(*c) : "not available (no table)"});
   }
   R.paper_table.push_back({"linear trend over blocks", "F(1, 11) = 3.328 (n.s.)",
-                           B >= 2 ? "F(1, " + Fmt("%g", R.block_trend.df2) +
-                                        ") = " + Fmt("%.3f", R.block_trend.F) +
-                                        ", p = " + Fmt("%.3g", R.block_trend.p)
+                           B >= 2 ? "F(1, " + ReportNumber("%g", R.block_trend.df2) +
+                                        ") = " + ReportNumber("%.3f", R.block_trend.F) +
+                                        ", p = " + ReportNumber("%.3g", R.block_trend.p)
                                   : "one block only"});
 }
 

@@ -93,6 +93,13 @@ void AddServeCommand(CLI::App& app) {
     sigaddset(&stop_signals, SIGINT);
     sigaddset(&stop_signals, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+    a->o.info = [](const std::string& line) {
+      std::printf("serve: %s\n", line.c_str());
+      std::fflush(stdout);
+    };
+    a->o.problem = [](const std::string& line) {
+      std::fprintf(stderr, "facestudy: serve: %s\n", line.c_str());
+    };
     web::WebServer server(p, a->study, a->o);
     std::printf("serving %s (%zu pairs) on http://%s:%d/?participant=ID  (Ctrl-C stops)\n",
                 p.name.c_str(), p.pairs.size(), a->o.bind.c_str(), server.port());

@@ -10,6 +10,7 @@
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/csv.h"
 #include "facestudy/common/names.h"
+#include "facestudy/formats/bids_beh.h"
 #include "facestudy/formats/study_tables.h"
 
 namespace facestudy::exporting {
@@ -72,53 +73,15 @@ int ExportStudy(const store::StudyStore& s, const fs::path& out) {
                                  out / "preference_scores.csv"),
       ++files;
   const auto all_trials = s.Trials(true);
-  // BIDS-style behavioural files.
+  // BIDS behavioural files, every trial shown (facestudy/formats/bids_beh.h).
   const std::string task = s.StudyValue("name").empty() ? "preference" : s.StudyValue("name");
-  const nlohmann::json sidecar = {
-      {"TaskName", task},
-      {"expression", {{"Description", "facial expression of the A/B pair shown"}}},
-      {"block", {{"Description", "block number, from 1"}}},
-      {"trial", {{"Description", "trial number in presentation order, from 1"}}},
-      {"a_side",
-       {{"Description", "screen side of the technique-A movie"},
-        {"Levels", {{"left", "A on the left"}, {"right", "A on the right"}}}}},
-      {"response",
-       {{"Description", "key pressed: the side chosen as more natural"},
-        {"Levels", {{"left", "left"}, {"right", "right"}}}}},
-      {"chose_a",
-       {{"Description", "1 if the technique-A movie was chosen"},
-        {"Levels", {{"0", "chose B"}, {"1", "chose A"}}}}},
-      {"response_time",
-       {{"Description", "from the onset of the first frame of the trial to the key press"},
-        {"Units", "s"}}},
-      {"refreshes_dropped",
-       {{"Description", "display refreshes that missed their deadline during the trial"}}},
-      {"repeat_of",
-       {{"Description",
-         "n/a, or the trial number this trial repeats (a trial with dropped frames is shown "
-         "again at the end of its block when the protocol says so)"}}},
-      {"superseded",
-       {{"Description", "1 if a later repeat replaces this trial; trials.csv leaves it out"},
-        {"Levels", {{"0", "valid"}, {"1", "replaced by its repeat"}}}}}};
   for (const auto& id : s.Participants()) {
-    const fs::path dir = out / ("sub-" + id) / "beh";
-    fs::create_directories(dir);
-    std::vector<std::vector<std::string>> tsv{{"expression", "block", "trial", "a_side", "response",
-                                               "chose_a", "response_time", "refreshes_dropped",
-                                               "repeat_of", "superseded"}};
-    for (const auto& t : all_trials) {
-      if (t.participant != id) continue;
-      char rt[32] = "n/a";
-      if (std::isfinite(t.rt_s)) std::snprintf(rt, sizeof rt, "%.4f", t.rt_s);
-      tsv.push_back({t.expression, std::to_string(t.block), std::to_string(t.trial),
-                     t.a_left ? "left" : "right", t.response_left ? "left" : "right",
-                     std::to_string(t.chose_a), rt, std::to_string(t.refreshes_dropped),
-                     t.repeat_of > 0 ? std::to_string(t.repeat_of) : "n/a",
-                     t.superseded ? "1" : "0"});
-    }
-    const std::string stem = "sub-" + id + "_task-" + task + "_beh";
-    WriteFileAtomically(dir / (stem + ".tsv"), FormatTsv(tsv)), ++files;
-    WriteFileAtomically(dir / (stem + ".json"), sidecar.dump(2) + "\n"), ++files;
+    std::vector<formats::BehRow> rows;
+    for (const auto& t : all_trials)
+      if (t.participant == id)
+        rows.push_back({t.expression, t.block, t.trial, t.a_left, t.response_left, t.chose_a,
+                        t.rt_s, t.refreshes_dropped, t.repeat_of, t.superseded});
+    files += formats::WriteBehFiles(rows, id, task, out);
   }
   return files;
 }

@@ -190,8 +190,9 @@ class Connection : public std::enable_shared_from_this<Connection> {
     try {
       return server_.handlers.handle(r);
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "facestudy: serve: internal error on %s %s: %s\n", r.method.c_str(),
-                   r.path.c_str(), e.what());
+      if (server_.handlers.on_internal_error)
+        server_.handlers.on_internal_error("internal error on " + r.method + " " + r.path + ": " +
+                                           e.what());
       return HttpReply::Text(500, "internal error");
     }
   }

@@ -74,6 +74,8 @@ struct HttpHandlers {
   std::function<HttpReply(const HttpRequest&)> handle;
   std::function<bool(const HttpRequest&)> is_slow;
   std::vector<std::pair<std::string, std::string>> default_headers;  // on every reply
+  // Told one line for each handler that threw (the reply is a 500); empty: dropped.
+  std::function<void(const std::string&)> on_internal_error;
 };
 
 class HttpServer {

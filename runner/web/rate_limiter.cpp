@@ -8,7 +8,8 @@ RateLimiter::RateLimiter(double rate, double burst, size_t max_keys, SteadyClock
     : rate_(rate),
       burst_(std::max(1.0, burst)),
       max_keys_(std::max<size_t>(1, max_keys)),
-      clock_(clock ? std::move(clock) : SteadyClock([] { return std::chrono::steady_clock::now(); })) {}
+      clock_(clock ? std::move(clock)
+                   : SteadyClock([] { return std::chrono::steady_clock::now(); })) {}
 
 bool RateLimiter::Allow(const std::string& key) {
   const auto now = clock_();

@@ -109,7 +109,7 @@ struct WebServer::Impl {
   Impl(const protocol::Protocol& p, const fs::path& study_dir, const ServeOptions& o)
       : options(o),
         movies(LoadMovies(p)),
-        study(p, study_dir, movies.urls),
+        study(p, study_dir, movies.urls, o.problem),
         per_address(o.rate_per_address, 2 * o.rate_per_address, 100000, o.clock),
         per_token(o.rate_per_token, 2 * o.rate_per_token, 100000, o.clock),
         joins_per_address(o.joins_per_address, 10 * o.joins_per_address, 100000, o.clock),
@@ -164,16 +164,14 @@ HttpReply WebServer::Impl::ApiReply(const std::string& name, const HttpRequest& 
       const std::string who =
           name == "join" ? nlohmann::json::parse(reply).at("participant").get<std::string>()
                          : study.Participant(token);
-      std::printf("serve: %s %s\n", who.c_str(), name == "join" ? "joined" : "finished");
-      std::fflush(stdout);
+      if (options.info) options.info(who + (name == "join" ? " joined" : " finished"));
     }
     return HttpReply::Owned(200, std::move(reply), "application/json");
   } catch (const WebError& e) {
     return HttpReply::Text(e.status, e.what());
   } catch (const InputError& e) {
     if (e.problem().rfind("sqlite:", 0) == 0) {
-      std::fprintf(stderr, "facestudy: serve: %s failed (will be retried): %s\n", name.c_str(),
-                   e.what());
+      if (options.problem) options.problem(name + " failed (will be retried): " + e.what());
       HttpReply r = HttpReply::Text(503, "the study's database is busy: retry shortly");
       r.headers.emplace_back("Retry-After", "1");
       return r;
@@ -186,6 +184,7 @@ HttpHandlers WebServer::Impl::Handlers() {
   HttpHandlers h;
   h.handle = [this](const HttpRequest& req) { return Handle(req); };
   h.is_slow = [](const HttpRequest& req) { return req.method == "POST"; };
+  h.on_internal_error = options.problem;
   h.default_headers = {{"Content-Security-Policy", kCsp},
                        {"X-Content-Type-Options", "nosniff"},
                        {"Referrer-Policy", "no-referrer"},

@@ -10,6 +10,7 @@
 // buckets, 429 when empty. A failing store is 503 with Retry-After. No admin endpoint.
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,13 +29,17 @@ struct ServeOptions {
   int io_threads = 2;             // threads serving connections (none is held by one)
   int max_connections = 4000;     // open at once (capped by the descriptor limit)
   int max_connections_per_address = 512;
-  bool quiet = false;             // no line per joined / finished participant
+  bool quiet = false;  // no line per joined / finished participant
   // Behind a reverse proxy every request comes from the proxy's address: rate-limit by
   // the last address of X-Forwarded-For instead, but only on requests whose peer is one
   // of `trusted_proxies` (from anyone else the header is ignored).
   bool behind_proxy = false;
   std::vector<std::string> trusted_proxies = {"127.0.0.1", "::1"};
   SteadyClock clock;  // the rate limiters' clock (tests); steady_clock::now when empty
+  // Where the server's lines go (the library writes none itself): `info` a participant
+  // joining or finishing (unless quiet), `problem` what an operator should see (a busy
+  // database, a refused second answer, an internal error). Empty: dropped.
+  std::function<void(const std::string&)> info, problem;
 };
 
 class WebServer {

@@ -91,10 +91,12 @@ std::string StudySecret(const fs::path& study) {
 }
 
 WebStudy::WebStudy(const protocol::Protocol& p, const fs::path& study,
-                   const std::map<std::string, std::string>& movie_urls)
+                   const std::map<std::string, std::string>& movie_urls,
+                   std::function<void(const std::string&)> problem)
     : p_(p),
       rules_(session::SessionRules::Of(p)),
       movie_urls_(movie_urls),
+      problem_(std::move(problem)),
       store_(study, store::Access::kWrite) {
   store::RecordStudy(store_, p_);
   secret_ = StudySecret(study);
@@ -256,11 +258,9 @@ std::string WebStudy::Trial(const std::string& token, const std::string& body) {
   session::Session s = session::StoredSession(store_, id, rules_);
   const session::AnswerOutcome out = s.Answer(
       {t.trial, t.expression, t.a_left, t.response_left, {t.refreshes_dropped, t.focus_lost}});
-  if (out.verdict == session::Verdict::kConflict)
-    std::fprintf(stderr,
-                 "facestudy: serve: %s sent a different answer to trial %d, which was already "
-                 "answered: refused (409), the stored answer kept\n",
-                 id.c_str(), t.trial);
+  if (out.verdict == session::Verdict::kConflict && problem_)
+    problem_(id + " sent a different answer to trial " + std::to_string(t.trial) +
+             ", which was already answered: refused (409), the stored answer kept");
   const bool duplicate = out.verdict == session::Verdict::kDuplicate;
   if (!duplicate && out.verdict != session::Verdict::kRecord) throw WebError(409, out.message);
   if (!duplicate) {

@@ -14,6 +14,7 @@
 // `facestudy run --participant <pseudonym>` would show.
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <nlohmann/json_fwd.hpp>
@@ -42,8 +43,11 @@ class WebStudy {
   // `p` with its pairs resolved; `movie_urls[m]` is the URL the page fetches movie m
   // (a path relative to p.stimuli) from. Opens (creates) <study>/study.sqlite for writing
   // and records the protocol in it as `run` does.
+  // `problem` is told what an operator should see (a participant's second, different
+  // answer to a trial); empty: dropped.
   WebStudy(const protocol::Protocol& p, const std::filesystem::path& study,
-           const std::map<std::string, std::string>& movie_urls);
+           const std::map<std::string, std::string>& movie_urls,
+           std::function<void(const std::string&)> problem = {});
 
   // POST /api/join {participant [, sig] | PROLIFIC_PID, STUDY_ID, SESSION_ID}: plans the
   // participant's schedule (once) and returns {token, participant, protocol, plan, next}.
@@ -76,6 +80,7 @@ class WebStudy {
   protocol::Protocol p_;
   session::SessionRules rules_;
   std::map<std::string, std::string> movie_urls_;
+  std::function<void(const std::string&)> problem_;
   std::string secret_, protocol_json_;
   mutable std::mutex mutex_;
   store::StudyStore store_;
