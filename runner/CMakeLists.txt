@@ -98,8 +98,7 @@ target_link_libraries(facestudy_web
 add_library(facestudy_cli
   cli/actors_command.cpp
   cli/convert_command.cpp
-  cli/number_flags.cpp
-  cli/option_flags.cpp
+  cli/shared_helpers.cpp
   cli/inspect_command.cpp
   cli/solve_command.cpp
   cli/analyze_command.cpp

@@ -14,6 +14,7 @@ set -uo pipefail
 cd "$(dirname "$0")/.."
 which=${1:-all}
 here=$(pwd)
+source scripts/four_takes.sh
 passed=0 failed=0
 step() {  # step NAME command...: one line, counted
   local name=$1; shift
@@ -31,22 +32,10 @@ end_to_end() {
   local fs=$1 out=$2
   rm -rf "$out"; mkdir -p "$out/four"
   "$fs" actors --out "$out/actors" --quiet || return 1
-  for t in happy sad agreement_yes disgust; do cp "$out/actors/mocap/takes/$t.c3d" "$out/four/"; done
+  four_takes "$out/actors" "$out/four"
   "$fs" stimuli --basis "$out/actors/mocap/basis" --takes "$out/four" --model "$out/actors/scan" \
     --out "$out/set" --quiet || return 1
-  cat >"$out/p.toml" <<TOML
-[study]
-name = "sanitize"
-blocks = 2
-seed = 4
-
-[pairs]
-expressions = ["happy", "sad", "agreement_yes", "disgust"]
-
-[display]
-refresh_hz = 60
-movie_fps = 30
-TOML
+  four_take_protocol "$out/p.toml" sanitize 2 4
   "$fs" simulate --protocol "$out/p.toml" --stimuli "$out/set" --study "$out/study" --participants 6 --seed 3 || return 1
   "$fs" export --study "$out/study" --out "$out/export" || return 1
   "$fs" analyze --study "$out/study" --out "$out/analysis" || return 1

@@ -9,6 +9,7 @@
 # usage: scripts/stress.sh [BUILD=build/release] [DEMOS=20] [ANALYSES=500] [STIMULI=20]
 set -uo pipefail
 cd "$(dirname "$0")/.."
+source scripts/four_takes.sh
 build=${1:-build/release}
 demos=${2:-20}
 analyses=${3:-500}
@@ -32,8 +33,7 @@ run() {
 }
 t0=$SECONDS
 "$fs" actors --out "$tmp/actors" >/dev/null
-mkdir -p "$tmp/four"
-for t in happy sad agreement_yes disgust; do cp "$tmp/actors/mocap/takes/$t.c3d" "$tmp/four/"; done
+four_takes "$tmp/actors" "$tmp/four"
 for i in $(seq "$stimuli"); do
   run "stimuli #$i" "$fs" stimuli --basis "$tmp/actors/mocap/basis" --takes "$tmp/four" \
     --model "$tmp/actors/scan" --out "$tmp/set" --quiet
@@ -46,19 +46,7 @@ t1=$SECONDS
 for i in $(seq "$analyses"); do
   if [ $((i % 25)) -eq 1 ]; then
     n=$(( (i / 25) % 6 + 2 )); blocks=$(( 2 * ((i / 25) % 3 + 1) ))  # even: A left in half
-    cat >"$tmp/p.toml" <<TOML
-[study]
-name = "stress"
-blocks = $blocks
-seed = $i
-
-[pairs]
-expressions = ["happy", "sad", "agreement_yes", "disgust"]
-
-[display]
-refresh_hz = 60
-movie_fps = 30
-TOML
+    four_take_protocol "$tmp/p.toml" stress "$blocks" "$i"
     rm -rf "$tmp/study"
     "$fs" simulate --protocol "$tmp/p.toml" --stimuli "$tmp/set" --study "$tmp/study" \
       --participants "$n" --seed "$i" >/dev/null 2>"$tmp/sim.err" ||

@@ -30,6 +30,7 @@ add_executable(stimuli_tests
   stimuli/model/gltf_export_test.cpp
   stimuli/model/gltf_import_test.cpp
   stimuli/model/face_asset_test.cpp
+  stimuli/model/subdivision_test.cpp
   stimuli/mocap/lowpass_test.cpp
   stimuli/actors/actors_test.cpp
   stimuli/solve/bounded_least_squares_test.cpp
@@ -42,7 +43,7 @@ target_link_libraries(stimuli_tests PRIVATE facestudy_stimuli_core facestudy_war
 target_compile_definitions(stimuli_tests PRIVATE FACESTUDY_SHARED_DIR="${FACESTUDY_SHARED_DIR}")
 gtest_discover_tests(stimuli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
-add_executable(media_tests stimuli/render/render_video_test.cpp
+add_executable(media_tests stimuli/render/offscreen_renderer_test.cpp
   stimuli/render/camera_matrices_test.cpp)
 target_link_libraries(media_tests PRIVATE facestudy_stimuli_media facestudy_warnings GTest::gtest_main)
 gtest_discover_tests(media_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_GL_TEST_ENV}")
@@ -77,7 +78,7 @@ target_link_libraries(web_tests PRIVATE facestudy_web facestudy_media facestudy_
   PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 gtest_discover_tests(web_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
-add_executable(video_tests media/background_encoder_test.cpp)
+add_executable(video_tests media/background_encoder_test.cpp media/h264_writer_test.cpp)
 target_link_libraries(video_tests PRIVATE facestudy_media facestudy_warnings GTest::gtest_main)
 gtest_discover_tests(video_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 

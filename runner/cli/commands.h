@@ -38,7 +38,7 @@ present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::
 const CLI::Validator& FiniteNumber();
 inline constexpr int kMaxSimulatedParticipants = 10000;
 // A whole number from lo to hi: "'abc' is not a whole number", "99 is not in 0 to 16"
-// (CLI::Range says "not in range" of text that is no number). number_flags.cpp.
+// (CLI::Range says "not in range" of text that is no number). shared_helpers.cpp.
 CLI::Validator WholeNumber(long long lo, long long hi);
 // A seed: a whole number from 0 to 2^64-1, said so in words (CLI::NonNegativeNumber
 // prints the range of a double, 309 digits).

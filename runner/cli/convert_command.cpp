@@ -13,24 +13,6 @@
 
 namespace facestudy::cli {
 
-void PrintWarnings(const std::string& file, const std::vector<std::string>& warnings) {
-  for (const auto& w : warnings)
-    std::fprintf(stderr, "facestudy: warning: %s: %s\n", file.c_str(), w.c_str());
-}
-
-const CLI::Validator& FiniteNumber() {
-  static const CLI::Validator v(
-      [](std::string& s) -> std::string {
-        char* end = nullptr;
-        const double d = std::strtod(s.c_str(), &end);
-        if (end == s.c_str() || *end != '\0' || !std::isfinite(d))
-          return "'" + s + "' is not a finite number";
-        return {};
-      },
-      "FINITE");
-  return v;
-}
-
 namespace {
 
 // A face model, OBJ folder (mm) <-> glTF (.glb, m): the AU shapes as morph targets named
@@ -42,9 +24,8 @@ void ConvertModel(const std::string& in, const std::string& out, const std::stri
                                               : model::LengthUnit::kMm;
   if (!model::IsGltfPath(out) && fs::exists(out) && !fs::is_directory(out))
     throw InputError(out, 0, "exists and is not a folder (an OBJ folder or a .glb is written)");
-  std::vector<std::string> warnings;
-  const model::BlendshapeModel m = actors::ReadFaceModel(in, u, &warnings);
-  for (const auto& w : warnings) std::fprintf(stderr, "facestudy: warning: %s\n", w.c_str());
+  const model::BlendshapeModel m = actors::ReadFaceModel(in, u);
+  for (const auto& w : m.warnings) std::fprintf(stderr, "facestudy: warning: %s\n", w.c_str());
   if (model::IsGltfPath(out)) {
     if (fs::path(out).extension() != ".glb") throw InputError(out, 0, "write a .glb (binary glTF)");
     std::vector<Eigen::Matrix3Xf> deltas;
@@ -79,9 +60,8 @@ void AddConvertCommand(CLI::App& app) {
     if (std::filesystem::is_directory(*in) || model::IsGltfPath(*in))
       return ConvertModel(*in, *out, *units);
     mocap::MarkerFormatOf(*out);  // refuse a bad output name before reading
-    std::vector<std::string> warnings;
-    const auto seq = mocap::ReadMarkerFile(*in, &warnings);
-    PrintWarnings(*in, warnings);
+    const auto seq = mocap::ReadMarkerFile(*in);
+    PrintWarnings(*in, seq.warnings);
     mocap::WriteMarkerFile(seq, *out);
     std::printf("%s: %d markers x %d frames at %g Hz, %ld missing samples\n", out->c_str(),
                 seq.markers(), seq.frames(), seq.rate_hz, mocap::CountMissing(seq));

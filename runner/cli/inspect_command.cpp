@@ -37,7 +37,8 @@ json InspectMarkers(const std::string& path) {
                 {"declared_frames", info.declared_frames}};
     j["units"] = info.units;
   } else {
-    seq = mocap::ReadMarkerFile(path, &warnings);
+    seq = mocap::ReadMarkerFile(path);
+    warnings = seq.warnings;
     j["units"] = "mm";
   }
   j["file"] = path;
@@ -67,10 +68,10 @@ json InspectMarkers(const std::string& path) {
 // An OBJ folder (in mm, as written) or a glTF file (in metres, shown in mm), with the AU
 // shapes the FACS table makes of it.
 json InspectModel(const std::string& path) {
-  std::vector<std::string> warnings;
   const bool gltf = model::IsGltfPath(path);
-  const auto model = gltf ? actors::ReadFaceModel(path, model::LengthUnit::kM, &warnings)
-                          : model::ReadObjFolder(path, &warnings);
+  const auto model =
+      gltf ? actors::ReadFaceModel(path, model::LengthUnit::kM) : model::ReadObjFolder(path);
+  const std::vector<std::string>& warnings = model.warnings;
   json shapes = json::array();
   for (int i = 0; i < model.shape_count(); ++i)
     shapes.push_back({{"label", model.labels[i]},

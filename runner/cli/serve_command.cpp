@@ -25,15 +25,19 @@ void CheckTimingPolicy(const protocol::Protocol& p) {
                      "its sessions marked browser");
 }
 
-}  // namespace
-
-void CheckWritableStudy(const std::string& study) {
-  std::error_code ec;
-  fs::create_directories(study, ec);
-  if (!fs::is_directory(study)) throw InputError(study, 0, "is not a folder");
-  if (::access(study.c_str(), W_OK | X_OK) != 0)
-    throw InputError(study, 0, "is not writable: the study cannot be stored there");
+// The server's lines on the console: participants joining and finishing on stdout,
+// problems on stderr.
+void LogToConsole(web::ServeOptions& o) {
+  o.info = [](const std::string& line) {
+    std::printf("serve: %s\n", line.c_str());
+    std::fflush(stdout);
+  };
+  o.problem = [](const std::string& line) {
+    std::fprintf(stderr, "facestudy: serve: %s\n", line.c_str());
+  };
 }
+
+}  // namespace
 
 void AddServeCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -93,13 +97,7 @@ void AddServeCommand(CLI::App& app) {
     sigaddset(&stop_signals, SIGINT);
     sigaddset(&stop_signals, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
-    a->o.info = [](const std::string& line) {
-      std::printf("serve: %s\n", line.c_str());
-      std::fflush(stdout);
-    };
-    a->o.problem = [](const std::string& line) {
-      std::fprintf(stderr, "facestudy: serve: %s\n", line.c_str());
-    };
+    LogToConsole(a->o);
     web::WebServer server(p, a->study, a->o);
     std::printf("serving %s (%zu pairs) on http://%s:%d/?participant=ID  (Ctrl-C stops)\n",
                 p.name.c_str(), p.pairs.size(), a->o.bind.c_str(), server.port());

@@ -77,8 +77,7 @@ bool BuildEntry(const FacsEntry& e, const std::map<std::string, size_t>& ict,
 model::BlendshapeModel AuModelFromNamedShapes(const model::TriangleMesh& neutral,
                                               const std::vector<std::string>& names,
                                               const std::vector<Eigen::Matrix3Xd>& deltas,
-                                              const std::string& source,
-                                              std::vector<std::string>* warnings) {
+                                              const std::string& source) {
   std::map<std::string, size_t> by_label, ict, bare;
   std::vector<std::string> unmapped;
   for (size_t i = 0; i < names.size(); ++i) {
@@ -115,13 +114,13 @@ model::BlendshapeModel AuModelFromNamedShapes(const model::TriangleMesh& neutral
   for (const auto* m : {&ict, &bare})
     for (const auto& [name, i] : *m)
       if (!used.count(i)) unused.push_back(names[i]);
-  if (warnings && !unmapped.empty())
-    warnings->push_back(source +
-                        ": morph targets that map to no AU, left out: " + ListOf(unmapped));
-  if (warnings && !unused.empty())
-    warnings->push_back(source +
-                        ": shapes no AU of the FACS table uses, left out: " + ListOf(unused));
   model::BlendshapeModel m;
+  if (!unmapped.empty())
+    m.warnings.push_back(source +
+                         ": morph targets that map to no AU, left out: " + ListOf(unmapped));
+  if (!unused.empty())
+    m.warnings.push_back(source +
+                         ": shapes no AU of the FACS table uses, left out: " + ListOf(unused));
   m.neutral = neutral;
   for (auto& [label, d] : shapes) {  // std::map: sorted by label
     m.labels.push_back(label);
@@ -130,16 +129,17 @@ model::BlendshapeModel AuModelFromNamedShapes(const model::TriangleMesh& neutral
   return m;
 }
 
-model::BlendshapeModel ReadFaceModel(const std::filesystem::path& path, model::LengthUnit obj_units,
-                                     std::vector<std::string>* warnings) {
+model::BlendshapeModel ReadFaceModel(const std::filesystem::path& path,
+                                     model::LengthUnit obj_units) {
   if (!model::IsGltfPath(path)) {
-    model::BlendshapeModel m = model::ReadObjFolder(path, warnings);
+    model::BlendshapeModel m = model::ReadObjFolder(path);
     model::ToMillimetres(m, obj_units, path.string());
     return m;
   }
-  model::GltfMorphMesh g = model::ReadGltfMorphMesh(path, warnings);
+  model::GltfMorphMesh g = model::ReadGltfMorphMesh(path);
   model::BlendshapeModel m =
-      AuModelFromNamedShapes(g.neutral, g.target_names, g.deltas, path.string(), warnings);
+      AuModelFromNamedShapes(g.neutral, g.target_names, g.deltas, path.string());
+  m.warnings.insert(m.warnings.begin(), g.warnings.begin(), g.warnings.end());
   if (!g.texture_png.empty()) {
     m.texture = path.string() + ": base colour image";
     m.texture_png = std::move(g.texture_png);

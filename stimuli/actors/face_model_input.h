@@ -24,17 +24,17 @@ namespace facestudy::actors {
 // The AU model of named shapes: `deltas` (3 x V each, in the unit of `neutral`) named by
 // `names`. Throws InputError(source) when no name maps to an AU, listing them, or when two
 // targets carry one AU label. Names that map to nothing, and ARKit shapes that no AU uses,
-// are listed in `warnings`.
+// are listed in the result's `warnings`.
 model::BlendshapeModel AuModelFromNamedShapes(const model::TriangleMesh& neutral,
                                               const std::vector<std::string>& names,
                                               const std::vector<Eigen::Matrix3Xd>& deltas,
-                                              const std::string& source,
-                                              std::vector<std::string>* warnings);
+                                              const std::string& source);
 
 // Reads `path`: an OBJ folder in `obj_units`, or a .glb / .gltf file (metres by the glTF
 // specification), in millimetres, with the plausibility check of ToMillimetres.
-model::BlendshapeModel ReadFaceModel(const std::filesystem::path& path, model::LengthUnit obj_units,
-                                     std::vector<std::string>* warnings = nullptr);
+// The reader's warnings are the result's `warnings`.
+model::BlendshapeModel ReadFaceModel(const std::filesystem::path& path,
+                                     model::LengthUnit obj_units);
 
 // The AU labels (canonical, sorted) of the model at `path`, without the cost of reading an
 // OBJ folder's meshes.

@@ -274,8 +274,11 @@ using c3d_detail::Reader;
 
 MarkerSequence ParseC3d(std::string_view bytes, const std::string& name, C3dInfo* info) {
   C3dInfo local;
-  Reader r(bytes, name, info ? info : &local);
-  return r.Read();
+  C3dInfo* report = info ? info : &local;
+  Reader r(bytes, name, report);
+  MarkerSequence seq = r.Read();
+  seq.warnings = report->warnings;  // the reader's warnings, as every reader gives them
+  return seq;
 }
 
 MarkerSequence ReadC3d(const std::filesystem::path& path, C3dInfo* info) {

@@ -20,17 +20,13 @@ MarkerFormat MarkerFormatOf(const std::filesystem::path& path) {
                    "unknown marker file extension '" + ext + "' (use .c3d, .trc or .csv)");
 }
 
-MarkerSequence ReadMarkerFile(const std::filesystem::path& path,
-                              std::vector<std::string>* warnings) {
+MarkerSequence ReadMarkerFile(const std::filesystem::path& path) {
   switch (MarkerFormatOf(path)) {
     case MarkerFormat::kC3d: {
-      C3dInfo info;
-      MarkerSequence s = ReadC3d(path, &info);
-      if (warnings) warnings->insert(warnings->end(), info.warnings.begin(), info.warnings.end());
-      return s;
+      return ReadC3d(path);
     }
     case MarkerFormat::kTrc:
-      return ReadTrc(path, warnings);
+      return ReadTrc(path);
     case MarkerFormat::kCsv:
       return ReadMarkerCsv(path);
   }

@@ -14,9 +14,8 @@ enum class MarkerFormat { kC3d, kTrc, kCsv };
 // The format named by the extension of `path`; throws InputError for any other.
 MarkerFormat MarkerFormatOf(const std::filesystem::path& path);
 
-// Reads any supported marker file into mm; warnings of the reader go to `warnings`.
-MarkerSequence ReadMarkerFile(const std::filesystem::path& path,
-                              std::vector<std::string>* warnings = nullptr);
+// Reads any supported marker file into mm; the reader's warnings are the result's.
+MarkerSequence ReadMarkerFile(const std::filesystem::path& path);
 
 // Writes `seq` in the format named by the extension of `path`, atomically.
 void WriteMarkerFile(const MarkerSequence& seq, const std::filesystem::path& path);

@@ -21,6 +21,9 @@ struct MarkerSequence {
   // 3 x (frames * markers), millimetres, column f * markers() + m is marker m at frame f,
   // in the capture system's lab frame. A missing sample is NaN in all three rows.
   Eigen::Matrix3Xd positions;
+  // What the reader found odd but read anyway (one line each, without the file name):
+  // the report of reading the file, for the caller to show.
+  std::vector<std::string> warnings;
 
   int markers() const { return static_cast<int>(labels.size()); }
   int frames() const { return labels.empty() ? 0 : static_cast<int>(positions.cols() / markers()); }

@@ -52,8 +52,7 @@ TrcHeader ReadTrcHeader(const std::vector<std::string_view>& lines, const std::s
 }
 }  // namespace
 
-MarkerSequence ParseTrc(const std::string& text, const std::string& name,
-                        std::vector<std::string>* warnings) {
+MarkerSequence ParseTrc(const std::string& text, const std::string& name) {
   const auto lines = SplitLines(text);
   if (lines.size() < 5 || lines[0].substr(0, 12) != "PathFileType")
     throw InputError(name, 1, "not a TRC file (expected a 'PathFileType' first line)");
@@ -111,16 +110,16 @@ MarkerSequence ParseTrc(const std::string& text, const std::string& name,
     rows.push_back(std::move(row));
   }
   if (rows.empty()) throw InputError(name, 0, "has no frames (a header without data rows)");
-  if (declared_frames >= 0 && declared_frames != static_cast<int>(rows.size()) && warnings)
-    warnings->push_back("NumFrames is " + std::to_string(declared_frames) + " but " +
-                        std::to_string(rows.size()) + " rows are present; reading the rows");
+  if (declared_frames >= 0 && declared_frames != static_cast<int>(rows.size()))
+    seq.warnings.push_back("NumFrames is " + std::to_string(declared_frames) + " but " +
+                           std::to_string(rows.size()) + " rows are present; reading the rows");
   seq.first_frame = first_frame;
   SetPositions(seq, rows);
   return seq;
 }
 
-MarkerSequence ReadTrc(const std::filesystem::path& path, std::vector<std::string>* warnings) {
-  return ParseTrc(ReadWholeFile(path.string()), path.string(), warnings);
+MarkerSequence ReadTrc(const std::filesystem::path& path) {
+  return ParseTrc(ReadWholeFile(path.string()), path.string());
 }
 
 std::string SerializeTrc(const MarkerSequence& seq, const std::string& file_name) {

@@ -13,13 +13,11 @@ namespace facestudy::mocap {
 
 // Reads a TRC file into millimetres. Throws InputError(path, line, problem) for a header
 // that is not TRC, a row with too few fields, a NaN or unparsable coordinate.
-// Warnings (NumFrames disagreeing with the rows present, ...) go to `warnings` if given.
-MarkerSequence ReadTrc(const std::filesystem::path& path,
-                       std::vector<std::string>* warnings = nullptr);
+// Warnings (NumFrames disagreeing with the rows present, ...) are the result's `warnings`.
+MarkerSequence ReadTrc(const std::filesystem::path& path);
 
 // Parses TRC text; `name` is used in errors.
-MarkerSequence ParseTrc(const std::string& text, const std::string& name,
-                        std::vector<std::string>* warnings = nullptr);
+MarkerSequence ParseTrc(const std::string& text, const std::string& name);
 
 // TRC text for `seq` (mm, 6 decimals, frame numbers from seq.first_frame).
 std::string SerializeTrc(const MarkerSequence& seq, const std::string& file_name);

@@ -231,8 +231,9 @@ std::string TexturePng(const GltfDocument& d, int material, std::vector<std::str
   return bytes;
 }
 
-GltfMorphMesh Import(const GltfDocument& d, std::vector<std::string>* warnings) {
-  const int mi = PickMesh(d, warnings);
+GltfMorphMesh Import(const GltfDocument& d) {
+  std::vector<std::string> warnings;
+  const int mi = PickMesh(d, &warnings);
   const json& mesh = ArrayOf(d.doc(), "meshes")[static_cast<size_t>(mi)];
   const json& prims = ArrayOf(mesh, "primitives");
   const size_t targets = ArrayOf(First(prims), "targets").size();
@@ -271,7 +272,8 @@ GltfMorphMesh Import(const GltfDocument& d, std::vector<std::string>* warnings) 
   }
   m.part_names = j.part_names;
   m.face_parts = j.face_parts;
-  out.texture_png = TexturePng(d, j.material, warnings);
+  out.texture_png = TexturePng(d, j.material, &warnings);
+  out.warnings = std::move(warnings);
   return out;
 }
 
@@ -284,11 +286,11 @@ bool IsGltfPath(const fs::path& path) {
   return ext == ".glb" || ext == ".gltf";
 }
 
-GltfMorphMesh ReadGltfMorphMesh(const fs::path& path, std::vector<std::string>* warnings) {
+GltfMorphMesh ReadGltfMorphMesh(const fs::path& path) {
   if (!fs::is_regular_file(path)) throw InputError(path.string(), 0, "is not a file");
   try {
     const GltfDocument d = GltfDocument::Read(path);
-    return Import(d, warnings);
+    return Import(d);
   } catch (const json::exception& e) {  // a value of the wrong JSON type
     throw InputError(path.string(), 0, std::string("malformed glTF: ") + e.what());
   }

@@ -27,6 +27,7 @@ struct GltfMorphMesh {
   std::vector<std::string> target_names;  // one per delta, as written
   std::vector<Eigen::Matrix3Xd> deltas;   // 3 x V each, metres
   std::string texture_png;                // PNG bytes, empty when there is none
+  std::vector<std::string> warnings;      // the report of reading it, one line each
 };
 
 // True for a path ending in .glb or .gltf (any case).
@@ -35,7 +36,6 @@ bool IsGltfPath(const std::filesystem::path& path);
 // Reads `path`. Throws InputError(path, 0, problem, place) for a broken file, no mesh with
 // morph targets, unnamed targets, a target whose vertex count differs from its
 // primitive's positions, or primitives that are not triangles.
-GltfMorphMesh ReadGltfMorphMesh(const std::filesystem::path& path,
-                                std::vector<std::string>* warnings = nullptr);
+GltfMorphMesh ReadGltfMorphMesh(const std::filesystem::path& path);
 
 }  // namespace facestudy::model

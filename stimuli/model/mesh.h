@@ -38,6 +38,8 @@ struct BlendshapeModel {
   // PNG bytes; both empty when the model has none.
   std::filesystem::path texture;
   std::string texture_png;
+  // What the reader left out or found odd (one line each): the report of reading it.
+  std::vector<std::string> warnings;
 
   int shape_count() const { return static_cast<int>(labels.size()); }
   // Index of `label` (any spelling CanonicalAuLabel accepts), or -1.

@@ -152,8 +152,7 @@ std::string SerializeObj(const TriangleMesh& mesh, const std::string& mtl) {
   return o;
 }
 
-BlendshapeModel ReadObjFolder(const std::filesystem::path& folder,
-                              std::vector<std::string>* warnings) {
+BlendshapeModel ReadObjFolder(const std::filesystem::path& folder) {
   namespace fs = std::filesystem;
   if (!fs::is_directory(folder)) throw InputError(folder.string(), 0, "is not a folder");
   const fs::path neutral_path = folder / "neutral.obj";
@@ -174,9 +173,8 @@ BlendshapeModel ReadObjFolder(const std::filesystem::path& folder,
     if (ext != ".obj" || p.filename() == "neutral.obj") continue;
     const std::string label = CanonicalAuLabel(p.stem().string());
     if (label.empty()) {
-      if (warnings)
-        warnings->push_back(p.string() +
-                            ": not named as an AU label (AU01.obj, AU12L.obj); skipped");
+      model.warnings.push_back(p.string() +
+                               ": not named as an AU label (AU01.obj, AU12L.obj); skipped");
       continue;
     }
     if (shapes.count(label))

@@ -23,8 +23,8 @@ std::string SerializeObj(const TriangleMesh& mesh, const std::string& mtl = {});
 // Reads an OBJ folder. Files that are not OBJ or not named as AUs are skipped with a
 // warning. Throws InputError for a missing neutral.obj, a shape of another topology
 // (naming the file and what differs), or a folder without shapes.
-BlendshapeModel ReadObjFolder(const std::filesystem::path& folder,
-                              std::vector<std::string>* warnings = nullptr);
+// The skipped files are the result's `warnings`.
+BlendshapeModel ReadObjFolder(const std::filesystem::path& folder);
 
 // Writes neutral.obj, one <label>.obj per shape (neutral + delta), neutral.mtl and, when
 // `texture_png` is not empty, texture.png, into `folder` (which must exist).

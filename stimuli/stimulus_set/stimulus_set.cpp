@@ -44,7 +44,8 @@ struct Inputs {
 
 Inputs ReadInputs(const StimulusSetOptions& o) {
   Inputs in;
-  in.scan = actors::ReadFaceModel(o.model, o.model_units, &in.warnings);
+  in.scan = actors::ReadFaceModel(o.model, o.model_units);
+  in.warnings = in.scan.warnings;
   std::vector<std::string> mocap_aus;
   for (const auto& [label, path] : solve::ListAuRecordings(o.basis)) mocap_aus.push_back(label);
   solve::BasisOptions bo;

@@ -144,9 +144,8 @@ TEST_F(GltfImport, ArkitNamesBuildTheFacsTableEntries) {
   Doc d = Quad({"Face.mouthSmileLeft", "mouthSmileRight", "jawOpen", "cheekPuff", "eyeLookUpLeft",
                 "tongueOut"});
   d.j["nodes"][0]["scale"] = {1.5, 1.5, 1.5};  // 300 mm wide in the scene
-  std::vector<std::string> warnings;
-  const BlendshapeModel m =
-      actors::ReadFaceModel(Write("a.gltf", d.Text()), LengthUnit::kMm, &warnings);
+  const BlendshapeModel m = actors::ReadFaceModel(Write("a.gltf", d.Text()), LengthUnit::kMm);
+  const std::vector<std::string>& warnings = m.warnings;
   EXPECT_NEAR(m.neutral.vertices(0, 1), 150.0, 1e-4);  // the node's scale, in mm
   const std::vector<std::string> want{"AU12", "AU12L", "AU12R", "AU13", "AU26", "AU27"};
   EXPECT_EQ(m.labels, want);

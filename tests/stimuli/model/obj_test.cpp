@@ -62,8 +62,8 @@ TEST_F(ObjFolderTest, ShapesByLabelAsDeltas) {
   Write("AU1.obj",
         "v 0 0 1\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n");
   Write("notes.obj", kQuad);
-  std::vector<std::string> warnings;
-  const BlendshapeModel m = ReadObjFolder(dir_, &warnings);
+  const BlendshapeModel m = ReadObjFolder(dir_);
+  const std::vector<std::string>& warnings = m.warnings;
   ASSERT_EQ(m.labels, std::vector<std::string>{"AU01"});
   EXPECT_EQ(m.deltas[0](2, 0), 1.0);
   EXPECT_EQ(m.Find("au1"), 0);

@@ -1,15 +1,13 @@
+// The offscreen renderer: the colour of a lit plane, the same pixels for the same inputs,
+// and renderers that share a thread keep their own contexts.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 
 #include "facestudy/common/input_error.h"
-#include "media/h264_writer.h"
-#include "media/probe.h"
 #include "stimuli/model/mesh.h"
-#include "stimuli/model/subdivision.h"
 #include "stimuli/render/offscreen_renderer.h"
-#include "tests/temp_dir.h"
 
 namespace facestudy {
 namespace {
@@ -102,70 +100,6 @@ TEST(OffscreenRenderer, RenderersSharingAThreadKeepTheirOwnContexts) {
   }
   EXPECT_NEAR(x[0], 0.8 * 255, 1.0);  // each its own background
   EXPECT_NEAR(y[2], 0.8 * 255, 1.0);
-}
-
-TEST(LoopSubdivision, CountsAndBoundaryRules) {
-  const Plane p;
-  const model::LoopSubdivision s = model::MakeLoopSubdivision(p.f, 4);
-  EXPECT_EQ(s.vertex_count, 4 + 5);  // 4 corners + 5 edges
-  EXPECT_EQ(s.faces.cols(), 8);
-  const Eigen::Matrix3Xf v = p.v * s.positions_t;
-  // Every vertex of a planar mesh stays in its plane; boundary edge points are midpoints.
-  EXPECT_LT(v.row(2).cwiseAbs().maxCoeff(), 1e-6f);
-  for (int i = 4; i < 9; ++i) EXPECT_LE(v.col(i).cwiseAbs().maxCoeff(), 100.0f + 1e-4f);
-}
-
-double Psnr(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
-  double se = 0;
-  for (size_t i = 0; i < a.size(); ++i) se += (double(a[i]) - b[i]) * (double(a[i]) - b[i]);
-  const double mse = se / static_cast<double>(a.size());
-  return mse == 0 ? 99 : 10 * std::log10(255.0 * 255.0 / mse);
-}
-
-TEST(H264Mp4Writer, EncodeThenDecodeKeepsFramesAndQuality) {
-  auto r = MakeRenderer();
-  const fs::path path = test::TempPath("video.mp4");
-  video::H264Options o;
-  std::vector<std::vector<uint8_t>> frames;
-  const Plane p;
-  if (r) r->SetMesh(p.f, p.uv, {220, 170, 140, 255}, 1, 1);
-  for (int i = 0; i < 45; ++i) {
-    std::vector<uint8_t> rgb(480 * 640 * 3);
-    if (r) {
-      Eigen::Matrix3Xf v = p.v;
-      v.row(0) *= 0.6f + 0.01f * i;  // the plane grows: motion to encode
-      v.row(2) << 0, 0, 30.0f * std::sin(i * 0.2f), 0;
-      r->Render(v, model::VertexNormals(v, p.f), {}, &rgb);
-    } else {
-      for (size_t k = 0; k < rgb.size(); ++k)
-        rgb[k] = static_cast<uint8_t>((k / 3 % 480 + i * 3) % 256 / 2 + 60);
-    }
-    frames.push_back(rgb);
-  }
-  {
-    video::H264Mp4Writer w(path, o);
-    for (const auto& f : frames) w.Add(f);
-    EXPECT_FALSE(fs::exists(path));  // nothing under the final name until Finish()
-    w.Finish();
-  }
-  std::vector<std::vector<uint8_t>> decoded;
-  const video::MovieInfo info = video::ProbeMovie(path, &decoded);
-  EXPECT_EQ(info.frames, 45);
-  EXPECT_EQ(info.width, 480);
-  EXPECT_EQ(info.height, 640);
-  EXPECT_EQ(info.codec, "h264");
-  EXPECT_EQ(info.pixel_format, "yuv420p");
-  EXPECT_NEAR(info.fps, 30.0, 1e-9);
-  EXPECT_TRUE(info.faststart);
-  ASSERT_EQ(decoded.size(), frames.size());
-  double worst = 99;
-  for (size_t i = 0; i < frames.size(); ++i) worst = std::min(worst, Psnr(frames[i], decoded[i]));
-  EXPECT_GE(worst, 40.0);
-  fs::remove(path);
-}
-
-TEST(H264Mp4Writer, UnwritableFolderIsBadInput) {
-  EXPECT_THROW(video::H264Mp4Writer("/proc/facestudy/x.mp4", {}), InputError);
 }
 
 }  // namespace

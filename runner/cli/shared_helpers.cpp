@@ -1,0 +1,102 @@
+// What the commands share: the checks of number flags (finite numbers, counts, ranges and
+// seeds, with messages in words), the study folder check, warnings on stderr, and the
+// flags for the Options fields that library messages name.
+#include <unistd.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <system_error>
+
+#include "facestudy/common/input_error.h"
+#include "runner/cli/commands.h"
+
+namespace facestudy::cli {
+
+namespace fs = std::filesystem;
+
+CLI::Validator WholeNumber(long long lo, long long hi) {
+  const std::string range = std::to_string(lo) + " to " + std::to_string(hi);
+  return CLI::Validator(
+      [lo, hi, range](std::string& s) -> std::string {
+        long long v = 0;
+        const char* end = s.data() + s.size();
+        const auto [at, ec] = std::from_chars(s.data(), end, v);
+        if (s.empty() || ec == std::errc::invalid_argument || at != end)
+          return "'" + s + "' is not a whole number (" + range + ")";
+        if (ec == std::errc::result_out_of_range || v < lo || v > hi)
+          return s + " is not in " + range;
+        return {};
+      },
+      "INT " + range);
+}
+
+const CLI::Validator& SeedNumber() {
+  static const CLI::Validator v(
+      [](std::string& s) -> std::string {
+        uint64_t seed = 0;
+        const char* end = s.data() + s.size();
+        const auto [at, ec] = std::from_chars(s.data(), end, seed);
+        if (s.empty() || ec != std::errc() || at != end)
+          return "'" + s + "' is not a seed: a whole number from 0 to 2^64-1";
+        return {};
+      },
+      "SEED 0 to 2^64-1");
+  return v;
+}
+
+void PrintWarnings(const std::string& file, const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings)
+    std::fprintf(stderr, "facestudy: warning: %s: %s\n", file.c_str(), w.c_str());
+}
+
+const CLI::Validator& FiniteNumber() {
+  static const CLI::Validator v(
+      [](std::string& s) -> std::string {
+        char* end = nullptr;
+        const double d = std::strtod(s.c_str(), &end);
+        if (end == s.c_str() || *end != '\0' || !std::isfinite(d))
+          return "'" + s + "' is not a finite number";
+        return {};
+      },
+      "FINITE");
+  return v;
+}
+
+void CheckWritableStudy(const std::string& study) {
+  std::error_code ec;
+  fs::create_directories(study, ec);
+  if (!fs::is_directory(study)) throw InputError(study, 0, "is not a folder");
+  if (::access(study.c_str(), W_OK | X_OK) != 0)
+    throw InputError(study, 0, "is not writable: the study cannot be stored there");
+}
+
+// The command line's names for the Options fields that library messages name.
+std::string WithFlags(const std::string& text) {
+  std::string out;
+  for (size_t i = 0; i < text.size();) {
+    const size_t open = text.find('`', i);
+    const size_t close = open == std::string::npos ? open : text.find('`', open + 1);
+    if (close == std::string::npos) {
+      out.append(text, i, std::string::npos);
+      break;
+    }
+    out.append(text, i, open - i);
+    std::string field = text.substr(open + 1, close - open - 1);
+    if (field == "allow_finished") {
+      field = "again";  // the one field whose flag is not its name
+    } else {
+      for (char& c : field)
+        if (c == '_') c = '-';
+    }
+    out += "--" + field;
+    i = close + 1;
+  }
+  return out;
+}
+
+}  // namespace facestudy::cli
