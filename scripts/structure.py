@@ -21,7 +21,8 @@ NOT_FUNCTION = re.compile(r"^(namespace|struct|class|enum|union|extern|typedef|u
 
 def tracked():
     out = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True).stdout
-    return [f for f in out.split() if f.endswith(SOURCE) and "/vendor/" not in f]
+    return [f for f in out.split() if f.endswith(SOURCE) and "/vendor/" not in f
+            and os.path.isfile(os.path.join(ROOT, f))]
 
 
 def long_functions(path, limit=80):
