@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/progress.h"
 #include "facestudy/common/version.h"
 #include "runner/cli/commands.h"
 
@@ -17,6 +18,11 @@ int main(int argc, char** argv) {
       "facial animation (after Curio et al. 2006)",
       "facestudy"};
   app.set_version_flag("--version", facestudy::kVersion);
+  // The libraries' progress of long work, on stderr (they write nothing themselves).
+  facestudy::SetProgressSink([](const std::string& text) {
+    std::fputs(text.c_str(), stderr);
+    std::fflush(stderr);
+  });
   app.require_subcommand(1);
   facestudy::cli::AddActorsCommand(app);
   facestudy::cli::AddFaceAssetCommand(app);

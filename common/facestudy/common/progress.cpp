@@ -6,6 +6,23 @@
 
 namespace facestudy {
 
+namespace {
+
+ProgressSink& Sink() {
+  static ProgressSink sink;
+  return sink;
+}
+
+void Emit(const std::string& text) {
+  if (Sink()) Sink()(text);
+}
+
+}  // namespace
+
+void SetProgressSink(ProgressSink sink) {
+  Sink() = std::move(sink);
+}
+
 Progress::Progress(std::string stage, int total, bool quiet)
     : stage_(std::move(stage)),
       total_(total > 0 ? total : 1),
@@ -28,12 +45,15 @@ void Progress::Step(const std::string& what) {
     const int filled = done_ * kWidth / total_;
     std::string bar(filled, '#');
     bar.resize(kWidth, '.');
-    std::fprintf(stderr, "\r%s [%s] %d/%d %5.1fs %-28.28s", stage_.c_str(), bar.c_str(), done_,
-                 total_, elapsed, what.c_str());
-    std::fflush(stderr);
+    char line[256];
+    std::snprintf(line, sizeof line, "\r%s [%s] %d/%d %5.1fs %-28.28s", stage_.c_str(), bar.c_str(),
+                  done_, total_, elapsed, what.c_str());
+    Emit(line);
   } else if (done_ == total_ || now - last_log_ > std::chrono::seconds(2) || done_ == 1) {
-    std::fprintf(stderr, "%s: %d/%d %s (%.1f s)\n", stage_.c_str(), done_, total_, what.c_str(),
-                 elapsed);
+    char line[512];
+    std::snprintf(line, sizeof line, "%s: %d/%d %s (%.1f s)\n", stage_.c_str(), done_, total_,
+                  what.c_str(), elapsed);
+    Emit(line);
     last_log_ = now;
   }
 }
@@ -41,7 +61,7 @@ void Progress::Step(const std::string& what) {
 void Progress::Finish() {
   if (finished_) return;
   finished_ = true;
-  if (!quiet_ && tty_ && done_ > 0) std::fprintf(stderr, "\n");
+  if (!quiet_ && tty_ && done_ > 0) Emit("\n");
 }
 
 }  // namespace facestudy

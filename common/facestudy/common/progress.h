@@ -1,11 +1,19 @@
 #pragma once
 // Progress of long work: a bar redrawn in place when stderr is a terminal, plain log
-// lines ("actors: 12/37 recordings") otherwise, so logs of CI runs stay readable.
+// lines ("actors: 12/37 recordings") otherwise, so logs of CI runs stay readable. Library
+// code writes nothing itself: the text goes to the process's progress sink, which the
+// command line sets to stderr (SetProgressSink); without one, progress is not shown.
 
 #include <chrono>
+#include <functional>
 #include <string>
 
 namespace facestudy {
+
+// Where progress text goes (written as given: "\r" redraws the bar on a terminal).
+// Set once at start-up, before any work; empty: progress is dropped.
+using ProgressSink = std::function<void(const std::string& text)>;
+void SetProgressSink(ProgressSink sink);
 
 class Progress {
  public:
