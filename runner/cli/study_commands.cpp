@@ -35,7 +35,7 @@ void CheckRunStudy(const fs::path& study, const protocol::Protocol& p,
   if (!s.HasParticipant(participant)) return;
   if (s.IsFinished(participant) && !again)
     throw InputError(participant, 0, "has already finished this study (pass --again to run more)");
-  if (!s.IsFinished(participant) && s.FirstUnanswered(participant) > 1 && !resume)
+  if (!s.IsFinished(participant) && !s.Answers(participant).empty() && !resume)
     throw InputError(
         participant, 0,
         "has an interrupted session in " + study.string() + ": pass --resume to continue it");

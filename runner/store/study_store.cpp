@@ -98,20 +98,6 @@ std::vector<schedule::PlannedTrial> StudyStore::Plan(const std::string& particip
   return out;
 }
 
-int StudyStore::FirstUnanswered(const std::string& participant) const {
-  Statement c(db_, "SELECT COUNT(*) FROM planned_trials WHERE participant = ?");
-  c.Bind(1, participant);
-  c.Step();
-  const long long total = c.Int(0);
-  Statement m(db_,
-              "SELECT COALESCE(MIN(p.trial), ?) FROM planned_trials p LEFT JOIN responses r ON "
-              "r.participant = p.participant "
-              "AND r.trial = p.trial WHERE p.participant = ? AND r.trial IS NULL");
-  m.Bind(1, total + 1).Bind(2, participant);
-  m.Step();
-  return static_cast<int>(m.Int(0));
-}
-
 long long StudyStore::StartSession(const std::string& participant, const SessionInfo& i) {
   Statement st(
       db_,

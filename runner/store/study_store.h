@@ -100,8 +100,6 @@ class StudyStore {
   // without the repeats added during sessions, is identical.
   void SavePlan(const std::string& participant, const std::vector<schedule::PlannedTrial>& plan);
   std::vector<schedule::PlannedTrial> Plan(const std::string& participant) const;
-  // 1-based index of the first planned trial without a response, or plan size + 1.
-  int FirstUnanswered(const std::string& participant) const;
   long long StartSession(const std::string& participant, const SessionInfo& info);
   // One transaction: the response and its frame timing. Throws if already recorded.
   // With `repeat` (what session::Session::Answer planned) the same transaction plans it

@@ -163,9 +163,9 @@ PY
     "$fs" solve --basis "$A/mocap/basis" --take "$tmp/sad_allmissing.csv" --out "$tmp/w2.csv"
   expect_bad_input "absent alignment markers" "$tmp/w3.csv" "alignment markers absent: FOO, BAR" -- \
     "$fs" solve --basis "$A/mocap/basis" --take "$tmp/sad.csv" --align-markers FOO,NOSEB,BAR --out "$tmp/w3.csv"
-  expect_bad_input "collinear alignment markers" "$tmp/w4.csv" "alignment markers are collinear" -- \
+  expect_bad_input "collinear alignment markers" "$tmp/w4.csv" "alignment markers are collinear; choose others with --align-markers" -- \
     "$fs" solve --basis "$A/mocap/basis" --take "$tmp/sad.csv" --align-markers NOSEB,NOSET,NOSEB --out "$tmp/w4.csv"
-  expect_bad_input "duplicate AUs in the basis" "$tmp/w5.csv" "AU01 and AU02 have the same marker displacements" -- \
+  expect_bad_input "duplicate AUs in the basis" "$tmp/w5.csv" "AU01 and AU02 have the same marker displacements (cosine > 0.999): leave one out with --aus" -- \
     "$fs" solve --basis "$tmp/dupbasis" --take "$tmp/sad.csv" --out "$tmp/w5.csv"
   expect_bad_input "basis without AU files" "$tmp/w6.csv" "nobasis: no AU recordings" -- \
     "$fs" solve --basis "$tmp/nobasis" --take "$tmp/sad.csv" --out "$tmp/w6.csv"

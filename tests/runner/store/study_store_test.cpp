@@ -10,7 +10,7 @@
 #include "facestudy/common/input_error.h"
 #include "runner/export/study_export.h"
 #include "runner/schedule/schedule.h"
-#include "runner/session/session.h"
+#include "runner/session/stored_session.h"
 #include "runner/store/study_store.h"
 #include "tests/runner/temp_dir.h"
 
@@ -42,7 +42,7 @@ TEST_F(StoreTest, ResumesAtTheFirstUnansweredTrialAndNeverRecordsTwice) {
     EXPECT_NO_THROW(s.Finish("P02", session));
   }
   store::StudyStore s(dir_);  // reopened, as after a crash
-  EXPECT_EQ(s.FirstUnanswered("P01"), 6);
+  EXPECT_EQ(session::StoredSession(s, "P01", {}).next_unanswered(), 6);
   EXPECT_EQ(s.Trials().size(), 5u);
   EXPECT_FALSE(s.IsFinished("P01"));
   EXPECT_NO_THROW(s.SavePlan("P01", plan));  // the same list again is fine
@@ -78,7 +78,7 @@ TEST_F(StoreTest, RepeatsATrialWithDropsAtTheEndOfItsBlock) {
   EXPECT_EQ(now[4].a_left, plan[1].a_left);
   EXPECT_EQ(now[5].expression, plan[4].expression);  // block 2 moved one place on
   EXPECT_EQ(now[5].block, 2);
-  EXPECT_EQ(s.FirstUnanswered("P01"), 3);
+  EXPECT_EQ(session::StoredSession(s, "P01", {}).next_unanswered(), 3);
   record(now[2], 0, false);
   record(now[3], 0, false);
   record(now[4], 1, true);  // the repeat dropped frames too: repeated once more
