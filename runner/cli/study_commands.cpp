@@ -72,7 +72,7 @@ void AddSimulateCommand(CLI::App& app) {
       "Run simulated participants (a seeded observer model) through a protocol's real schedule "
       "and store (data-only)");
   struct Args {
-    std::string protocol, stimuli, study, timing_policy;
+    std::string protocol, stimuli, study, timing_policy, observer;
     int participants = 19;
     uint64_t seed = 1;
     bool visual = false, full_rt = false, realtime = false;
@@ -99,6 +99,9 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->add_option("--lapse", a->model.lapse, "Lapse rate, 0 to 1")
       ->check(FiniteNumber() & CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  cmd->add_option("--observer", a->observer,
+                  "Observer model TOML (docs/observer.md; `facestudy observer fit` writes one); "
+                  "--intercept, --speed-slope and --lapse given beside it override its values");
   cmd->add_option("--worth", a->worths,
                   "NAME=LOGODDS, repeatable: a condition's worth for designs of other conditions "
                   "than A against B (the Bradley-Terry observer; 0 for a condition not named)");
@@ -113,11 +116,12 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->add_flag("--full-rt", a->full_rt,
                 "With --visual: answer after the observer model's reaction times (about 1.7 s), "
                 "not after 0.15-0.4 s");
-  cmd->callback([a] {
+  cmd->callback([a, cmd] {
     if (a->participants < 1) throw InputError("--participants", 0, "must be at least 1");
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
     protocol::ResolvePairs(p, a->stimuli);
     a->model.worth = ParseWorths(a->worths, p);
+    a->model = ObserverFromOptions(*cmd, a->observer, a->model);
     store::OpenedStudy opened(a->study);
     store::StudyStore& s = opened.store();
     RecordStudy(s, p);
@@ -185,7 +189,7 @@ present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::
   o.participant = id;
   const simulate::ObserverModel model;
   const simulate::Observer obs = simulate::DrawObserver(model, seed, index);
-  const std::vector<double> z = simulate::StandardisedHeadSpeeds(p);
+  const std::vector<simulate::ItemZ> z = simulate::StandardisedMetrics(p);
   auto rng = std::make_shared<Random>(seed * 31 + static_cast<uint64_t>(index));
   auto trial = std::make_shared<int>(0);  // the trials shown so far, repeats included
   o.autopilot = [p, obs, z, rng, trial, model, full_rt, seed, index](
@@ -196,7 +200,7 @@ present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::
       while (k < p.pairs.size() && p.pairs[k].expression != item) ++k;
       // The data-only simulation's observer: the same choice, side bias and reaction time.
       const simulate::SimulatedResponse r = simulate::DrawResponse(
-          model, obs, k < z.size() ? z[k] : 0.0, a_left, seed, index, ++*trial);
+          model, obs, k < z.size() ? z[k] : simulate::ItemZ{}, a_left, seed, index, ++*trial);
       *delay = full_rt ? r.rt_s : std::min(0.4, 0.15 - 0.1 * std::log(1 - rng->Uniform()));
       return r.left ? p.key_left : p.key_right;
     }

@@ -21,14 +21,17 @@ Observer DrawObserver(const ObserverModel& m, uint64_t seed, int index) {
   auto rating = [&](double centre) {
     return std::clamp(static_cast<int>(std::lround(rng.Normal(centre, 1.0))), 1, 5);
   };
-  o.games = rating(o.male ? 3.3 : 2.0), o.graphics = rating(o.male ? 3.0 : 2.0),
+  o.games = rating(2.0 + (o.male ? m.games_gap : 0.0)),
+  o.graphics = rating(2.0 + (o.male ? m.graphics_gap : 0.0));
   o.facial = rating(1.6), o.movies = rating(3.0);
   o.bias = rng.Normal(0, m.bias_sd), o.side = rng.Normal(0, m.side_sd);
   return o;
 }
 
-double PreferA(const ObserverModel& m, const Observer& o, double z) {
-  const double logit = m.intercept + o.bias + m.movies_slope * (o.movies - 3) + m.speed_slope * z;
+double PreferA(const ObserverModel& m, const Observer& o, const ItemZ& z) {
+  const double logit = m.intercept + o.bias + m.movies_slope * (o.movies - 3) +
+                       m.speed_slope * z.head_speed + m.duration_slope * z.duration +
+                       m.mesh_slope * z.mesh_difference;
   return m.lapse / 2 + (1 - m.lapse) / (1 + std::exp(-logit));
 }
 
@@ -39,15 +42,15 @@ std::string SimulatedParticipantId(int index, int count) {
 }
 
 double PreferFirst(const ObserverModel& m, const Observer& o, const std::string& a,
-                   const std::string& b, double z) {
+                   const std::string& b, const ItemZ& z) {
   if (a == "A" && b == "B") return PreferA(m, o, z);
   if (a == "B" && b == "A") return 1 - PreferA(m, o, z);
   auto worth = [&](const std::string& c) { return m.worth.count(c) ? m.worth.at(c) : 0.0; };
-  return m.lapse / 2 + (1 - m.lapse) / (1 + std::exp(-(worth(a) - worth(b))));
+  return m.lapse / 2 + (1 - m.lapse) / (1 + std::exp(-(worth(a) - worth(b) + o.bias)));
 }
 
-SimulatedResponse DrawResponse(const ObserverModel& m, const Observer& o, double z, bool a_left,
-                               uint64_t seed, int index, int trial) {
+SimulatedResponse DrawResponse(const ObserverModel& m, const Observer& o, const ItemZ& z,
+                               bool a_left, uint64_t seed, int index, int trial) {
   return DrawResponseFrom(m, o, PreferA(m, o, z), a_left, seed, index, trial);
 }
 
@@ -65,28 +68,43 @@ SimulatedResponse DrawResponseFrom(const ObserverModel& m, const Observer& o, do
   return r;
 }
 
-std::vector<double> StandardisedHeadSpeeds(const protocol::Protocol& p) {
-  // A pair whose expression has no head speed in the manifest counts as 0 mm/s.
-  std::map<std::string, double> speed;
-  for (const auto& e : formats::ReadStimulusManifest(p.stimuli / "manifest.json").expressions)
-    if (std::isfinite(e.head_speed_mm_s)) speed[e.name] = e.head_speed_mm_s;
-  const size_t n = p.pairs.size();
-  std::vector<double> z(n, 0.0);
+namespace {
+
+// `value[k]` standardised over k (sample SD); a missing value (NaN) counts as 0, as a
+// pair whose expression the manifest lacks always has.
+std::vector<double> Standardise(std::vector<double> value) {
+  const size_t n = value.size();
+  for (double& v : value)
+    if (!std::isfinite(v)) v = 0;
   double mean = 0, var = 0;
-  for (const auto& pair : p.pairs) mean += speed[pair.expression] / static_cast<double>(n);
-  for (const auto& pair : p.pairs)
-    var += std::pow(speed[pair.expression] - mean, 2) /
-           static_cast<double>(std::max<size_t>(1, n - 1));
+  for (double v : value) mean += v / static_cast<double>(n);
+  for (double v : value)
+    var += std::pow(v - mean, 2) / static_cast<double>(std::max<size_t>(1, n - 1));
   const double sd = std::sqrt(var);
-  for (size_t k = 0; k < n; ++k) z[k] = sd > 0 ? (speed[p.pairs[k].expression] - mean) / sd : 0.0;
+  for (double& v : value) v = sd > 0 ? (v - mean) / sd : 0.0;
+  return value;
+}
+
+}  // namespace
+
+std::vector<ItemZ> StandardisedMetrics(const protocol::Protocol& p) {
+  const formats::StimulusManifest m = formats::ReadStimulusManifest(p.stimuli / "manifest.json");
+  const size_t n = p.pairs.size();
+  std::vector<double> speed(n, NAN), duration(n, NAN), mesh(n, NAN);
+  for (size_t k = 0; k < n; ++k)
+    if (const formats::ManifestExpression* e = m.Find(p.pairs[k].expression))
+      speed[k] = e->head_speed_mm_s, duration[k] = e->duration_s, mesh[k] = e->mesh_difference_mm;
+  speed = Standardise(speed), duration = Standardise(duration), mesh = Standardise(mesh);
+  std::vector<ItemZ> z(n);
+  for (size_t k = 0; k < n; ++k) z[k] = {speed[k], duration[k], mesh[k]};
   return z;
 }
 
 SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store, int n,
                            uint64_t seed, const ObserverModel& m) {
-  const std::vector<double> z_speed = StandardisedHeadSpeeds(p);
-  std::map<std::string, double> z_of;
-  for (size_t k = 0; k < p.pairs.size(); ++k) z_of[p.pairs[k].expression] = z_speed[k];
+  const std::vector<ItemZ> z = StandardisedMetrics(p);
+  std::map<std::string, ItemZ> z_of;
+  for (size_t k = 0; k < p.pairs.size(); ++k) z_of[p.pairs[k].expression] = z[k];
   SimulationSummary sum;
   double chose = 0;
   for (int i = 1; i <= n; ++i) {

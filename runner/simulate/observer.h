@@ -5,16 +5,25 @@
 //
 // Observer i prefers A with probability
 //   P(A) = lapse / 2 + (1 - lapse) * logistic(intercept + bias_i
-//            + movies_slope * (exp_animated_movies_i - 3) + speed_slope * z(head speed))
-// where z is the expression's head speed standardised over the stimulus set (the
-// paper's finding: head motion masks the difference) and bias_i ~ N(0, bias_sd). A side
-// bias s_i ~ N(0, side_sd) adds to the logit of pressing left. Reaction times are
-// ex-Gaussian: N(rt_mu, rt_sigma) + Exp(rt_tau) seconds.
+//            + movies_slope * (exp_animated_movies_i - 3) + speed_slope * z(head speed)
+//            + duration_slope * z(duration) + mesh_slope * z(mesh difference))
+// where each z is the expression's metric standardised over the protocol's pairs (the
+// paper's findings: head motion masks the difference, a longer clip shows it for longer)
+// and bias_i ~ N(0, bias_sd). A side bias s_i ~ N(0, side_sd) adds to the logit of
+// pressing left. Reaction times are ex-Gaussian: N(rt_mu, rt_sigma) + Exp(rt_tau) s.
+// The questionnaire: ratings 1-5 are rounded N(centre, 1), the centre 2 for women and
+// 2 + games_gap (3D games) or 2 + graphics_gap (computer graphics) for men; facial
+// animation N(1.6, 1) and animated movies N(3, 1) for both.
 //
-// In a design of other conditions, observer i prefers condition a to condition b with
-//   P(a) = lapse / 2 + (1 - lapse) * logistic(worth_a - worth_b)
-// (a Bradley-Terry observer; worth in log-odds, 0 for a condition the model does not
-// name), except for the pair A against B, which keeps the model above.
+// The defaults are fitted to the paper's statistics by simulated moments
+// (`facestudy observer fit`, runner/simulate/observer_fit.h; docs/observer.md).
+//
+// In a design of other conditions, observer i prefers condition a (the pair's first) to
+// condition b with
+//   P(a) = lapse / 2 + (1 - lapse) * logistic(worth_a - worth_b + bias_i)
+// (a Bradley-Terry observer as the Bradley-Terry GLMM has it, bias_i its participant
+// intercept; worth in log-odds, 0 for a condition the model does not name), except for
+// the pair A against B, which keeps the model above.
 
 #include <cstdint>
 #include <map>
@@ -27,10 +36,21 @@
 namespace facestudy::simulate {
 
 struct ObserverModel {
-  double intercept = 0.45, speed_slope = -0.45, movies_slope = -0.12;
-  double bias_sd = 0.3, side_sd = 0.1, lapse = 0.04;
+  // Fitted to the paper (protocols/observer_curio2006.toml, written by `facestudy observer
+  // fit --protocol protocols/curio2006.toml --stimuli results/demo/stimuli`, run twice,
+  // the second from the first's fit; a test holds these equal to that file).
+  double intercept = 0.351539, speed_slope = -0.104569, movies_slope = -0.186793;
+  double duration_slope = 0.196203, mesh_slope = 0.00580092;  // log-odds per SD of the metric
+  double bias_sd = 0.15508, side_sd = 0.1, lapse = 0.04;
+  double games_gap = 1.42663, graphics_gap = 1.65581;  // rating points, men over women
   double rt_mu = 0.9, rt_sigma = 0.15, rt_tau = 0.8;
   std::map<std::string, double> worth;  // condition -> log-odds worth (other designs)
+};
+
+// An expression's stimulus metrics, each standardised over the protocol's pairs (0 where
+// the manifest has no value or the metric does not vary).
+struct ItemZ {
+  double head_speed = 0, duration = 0, mesh_difference = 0;
 };
 
 // One simulated participant: questionnaire answers and response parameters.
@@ -43,31 +63,31 @@ struct Observer {
 // Draws participant `index` (1-based) of a simulation with `seed`.
 Observer DrawObserver(const ObserverModel& model, uint64_t seed, int index);
 
-// Per pair of `protocol` (pairs resolved), the head speed of its expression from the
-// stimulus manifest, standardised over the pairs (zeros when the manifest has none).
-std::vector<double> StandardisedHeadSpeeds(const protocol::Protocol& protocol);
+// Per pair of `protocol` (pairs resolved), its expression's metrics from the stimulus
+// manifest, standardised over the pairs (zeros when the manifest has none).
+std::vector<ItemZ> StandardisedMetrics(const protocol::Protocol& protocol);
 
-// P(choose A) for `observer` and an expression whose standardised head speed is `z`.
-double PreferA(const ObserverModel& model, const Observer& observer, double z);
+// P(choose A) for `observer` and an expression of standardised metrics `z`.
+double PreferA(const ObserverModel& model, const Observer& observer, const ItemZ& z);
 
-// P(prefer condition `a` to condition `b`) for `observer` at standardised head speed `z`:
+// P(prefer condition `a` to condition `b`) for `observer` at standardised metrics `z`:
 // PreferA for A against B (1 - it for B against A), else the Bradley-Terry observer.
 double PreferFirst(const ObserverModel& model, const Observer& observer, const std::string& a,
-                   const std::string& b, double z);
+                   const std::string& b, const ItemZ& z);
 
 // The id of simulated participant `index` (from 1) of `count`: S01 ... S99, or S001 ...
 // when there are more than 99.
 std::string SimulatedParticipantId(int index, int count);
 
 // One simulated response to trial `trial` (from 1) of participant `index`: the key side,
-// from P(A) at standardised head speed `z` and the side of A, shifted by the observer's
+// from P(A) at standardised metrics `z` and the side of A, shifted by the observer's
 // side bias; and the reaction time, s (ex-Gaussian, at least 0.2). Each trial draws from
 // its own stream, so a resumed session gives the same data as an uninterrupted one.
 struct SimulatedResponse {
   bool left = false;
   double rt_s = 0;
 };
-SimulatedResponse DrawResponse(const ObserverModel& model, const Observer& observer, double z,
+SimulatedResponse DrawResponse(const ObserverModel& model, const Observer& observer, const ItemZ& z,
                                bool a_left, uint64_t seed, int index, int trial);
 // The same from P(prefer the pair's first condition), `p_a`, in (0, 1).
 SimulatedResponse DrawResponseFrom(const ObserverModel& model, const Observer& observer, double p_a,

@@ -12,7 +12,7 @@ namespace facestudy::simulate {
 
 std::vector<PowerPoint> EstimatePower(const protocol::Protocol& p, const PowerOptions& o) {
   const int E = static_cast<int>(p.pairs.size());
-  const std::vector<double> z = StandardisedHeadSpeeds(p);
+  const std::vector<ItemZ> z = StandardisedMetrics(p);
   std::vector<PowerPoint> out;
   for (int n : o.participants) {
     PowerPoint pt;
