@@ -1,0 +1,129 @@
+#include "runner/simulate/observer_file.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "facestudy/common/atomic_output.h"
+#include "facestudy/common/input_error.h"
+#include "runner/protocol/toml_fields.h"
+
+namespace facestudy::simulate {
+
+namespace {
+
+using protocol::fields::Line;
+
+struct Field {
+  const char* key;
+  double ObserverModel::*value;
+  double low, high;  // the allowed range, inclusive
+};
+
+struct Section {
+  const char* name;
+  std::vector<Field> fields;
+};
+
+const std::vector<Section>& Sections() {
+  constexpr double kInf = INFINITY;
+  static const std::vector<Section> kSections = {
+      {"preference",
+       {{"intercept", &ObserverModel::intercept, -kInf, kInf},
+        {"speed_slope", &ObserverModel::speed_slope, -kInf, kInf},
+        {"duration_slope", &ObserverModel::duration_slope, -kInf, kInf},
+        {"mesh_slope", &ObserverModel::mesh_slope, -kInf, kInf},
+        {"movies_slope", &ObserverModel::movies_slope, -kInf, kInf},
+        {"bias_sd", &ObserverModel::bias_sd, 0, kInf},
+        {"lapse", &ObserverModel::lapse, 0, 1}}},
+      {"side", {{"side_sd", &ObserverModel::side_sd, 0, kInf}}},
+      {"questionnaire",
+       {{"games_gap", &ObserverModel::games_gap, -4, 4},
+        {"graphics_gap", &ObserverModel::graphics_gap, -4, 4}}},
+      {"reaction_time",
+       {{"mu", &ObserverModel::rt_mu, -kInf, kInf},
+        {"sigma", &ObserverModel::rt_sigma, 0, kInf},
+        {"tau", &ObserverModel::rt_tau, 0, kInf}}},
+  };
+  return kSections;
+}
+
+double Number(const toml::node& n, const std::string& file, const std::string& key) {
+  const std::optional<double> v = n.value<double>();
+  if (!v || !std::isfinite(*v))
+    throw InputError(file, Line(n), "'" + key + "' must be a finite number");
+  return *v;
+}
+
+void ReadSection(const toml::table& t, const Section& s, const std::string& file,
+                 ObserverModel& m) {
+  for (auto&& [k, v] : t) {
+    const std::string key(k.str());
+    const Field* f = nullptr;
+    for (const Field& field : s.fields)
+      if (key == field.key) f = &field;
+    if (!f) throw InputError(file, Line(v), "unknown key '" + key + "' in [" + s.name + "]");
+    const double x = Number(v, file, key);
+    if (x < f->low || x > f->high)
+      throw InputError(file, Line(v), "'" + key + "' = " + std::to_string(x) + " is out of range");
+    m.*(f->value) = x;
+  }
+}
+
+}  // namespace
+
+ObserverModel ReadObserverModel(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  if (!std::filesystem::is_regular_file(path)) throw InputError(file, 0, "no such observer file");
+  toml::table root;
+  try {
+    root = toml::parse_file(file);
+  } catch (const toml::parse_error& e) {
+    throw InputError(file, static_cast<int>(e.source().begin.line), std::string(e.description()));
+  }
+  ObserverModel m;
+  for (auto&& [k, v] : root) {
+    const std::string name(k.str());
+    if (!v.is_table()) throw InputError(file, Line(v), "'" + name + "' must be a table");
+    if (name == "worth") {
+      for (auto&& [c, w] : *v.as_table())
+        m.worth[std::string(c.str())] = Number(w, file, std::string(c.str()));
+      continue;
+    }
+    const Section* s = nullptr;
+    for (const Section& section : Sections())
+      if (name == section.name) s = &section;
+    if (!s) throw InputError(file, Line(v), "unknown table [" + name + "]");
+    ReadSection(*v.as_table(), *s, file, m);
+  }
+  return m;
+}
+
+void WriteObserverModel(const ObserverModel& m, const std::filesystem::path& path,
+                        const std::string& comment) {
+  std::ostringstream out;
+  std::istringstream lines(comment);
+  for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
+  out << "# The observer model of facestudy's simulated participants "
+         "(runner/simulate/observer.h).\n";
+  char b[96];
+  for (const Section& s : Sections()) {
+    out << "\n[" << s.name << "]\n";
+    for (const Field& f : s.fields) {
+      std::snprintf(b, sizeof b, "%s = %.6g\n", f.key, m.*(f.value));
+      out << b;
+    }
+  }
+  if (!m.worth.empty()) {
+    out << "\n[worth]  # log-odds, designs other than A against B\n";
+    for (const auto& [name, w] : m.worth) {
+      std::snprintf(b, sizeof b, " = %.6g\n", w);
+      out << toml::value<std::string>(name) << b;
+    }
+  }
+  WriteFileAtomically(path, out.str());
+}
+
+}  // namespace facestudy::simulate
