@@ -15,6 +15,7 @@ add_library(facestudy_analysis
   report/figure6.cpp
   report/cairo_canvas.cpp
   report/ranking_report.cpp
+  report/model_check_report.cpp
   report/study_report.cpp)
 facestudy_include_root(facestudy_analysis analysis)
 target_link_libraries(facestudy_analysis

@@ -18,6 +18,10 @@ add_library(facestudy_runner
   simulate/observer.cpp
   simulate/power.cpp
   simulate/pilot_power.cpp
+  simulate/paper_moments.cpp
+  simulate/observer_fit.cpp
+  simulate/observer_file.cpp
+  simulate/pilot_observer.cpp
   export/study_export.cpp)
 facestudy_include_root(facestudy_runner runner/input runner/protocol runner/schedule
   runner/session runner/store runner/simulate runner/export)
@@ -112,7 +116,8 @@ add_library(facestudy_cli
   cli/serve_command.cpp
   cli/links_command.cpp
   cli/demo_command.cpp
-  cli/power_command.cpp)
+  cli/power_command.cpp
+  cli/observer_command.cpp)
 facestudy_include_root(facestudy_cli runner/cli)
 target_link_libraries(facestudy_cli
   PUBLIC facestudy_stimuli_core facestudy_stimuli_media facestudy_analysis facestudy_runner facestudy_present facestudy_web CLI11::CLI11

@@ -80,7 +80,10 @@ add_executable(runner_tests
   runner/export/study_export_test.cpp
   runner/session/session_test.cpp
   runner/simulate/power_test.cpp
-  runner/simulate/pilot_power_test.cpp)
+  runner/simulate/pilot_power_test.cpp
+  runner/simulate/paper_moments_test.cpp
+  runner/simulate/observer_file_test.cpp
+  runner/simulate/pilot_observer_test.cpp)
 target_link_libraries(runner_tests PRIVATE facestudy_runner facestudy_warnings GTest::gtest_main
                       SQLite::SQLite3)
 target_compile_definitions(runner_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

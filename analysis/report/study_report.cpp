@@ -299,10 +299,13 @@ std::string PaperTable(const study::StudyResults& r) {
   return o;
 }
 
-ReportSummary WriteStudyReport(const study::StudyResults& r, const fs::path& dir) {
+ReportSummary WriteStudyReport(const study::StudyResults& r, const fs::path& dir,
+                               const ModelCheck* check) {
   fs::create_directories(dir);
   ReportSummary sum;
-  WriteFileAtomically(dir / "results.json", ResultsJson(r).dump(2) + "\n"), ++sum.files;
+  json results = ResultsJson(r);
+  if (check) results["observer_check"] = ModelCheckJson(*check);
+  WriteFileAtomically(dir / "results.json", results.dump(2) + "\n"), ++sum.files;
   WriteTables(r, dir, &sum.files);
   const std::string svg = Figure6(r, true);
   WriteFileAtomically(dir / "figure6.svg", svg), ++sum.files;
@@ -310,6 +313,7 @@ ReportSummary WriteStudyReport(const study::StudyResults& r, const fs::path& dir
   const std::string fig5 = r.figure5 ? WriteFigure5(*r.figure5, dir, &sum.files) : "";
   Document doc = ReportDocument(r, svg, fig5);
   if (r.ranking) AddRankingReport(*r.ranking, dir, doc, &sum.files);
+  if (check) AddModelCheckReport(*check, dir, doc, &sum.files);
   if (!r.notes.empty()) {
     doc.Heading("Notes");
     doc.List(r.notes);

@@ -6,10 +6,13 @@
 //   *.csv               the tables: preference scores, expressions, correlations, blocks, side bias
 //   figure6.svg/.png    mean preference +- SEM per expression, significant bars highlighted,
 //                       head speed on a second axis (the paper's Figure 6)
+//   model_check.svg/.png  with a model check (the demo's): the paper's statistics
+//                       beside the simulated studies' 95 % ranges (model_check_report.h)
 
 #include <filesystem>
 #include <string>
 
+#include "analysis/report/model_check_report.h"
 #include "analysis/study/study_analysis.h"
 
 namespace facestudy::report {
@@ -19,9 +22,10 @@ struct ReportSummary {
   int files = 0;
 };
 
-// Writes the report into `dir` (created if needed; each file written atomically).
-ReportSummary WriteStudyReport(const study::StudyResults& results,
-                               const std::filesystem::path& dir);
+// Writes the report into `dir` (created if needed; each file written atomically), with
+// the section and `observer_check` key of `check` when given.
+ReportSummary WriteStudyReport(const study::StudyResults& results, const std::filesystem::path& dir,
+                               const ModelCheck* check = nullptr);
 
 // The plain-text paper-versus-ours table (also printed by the CLI).
 std::string PaperTable(const study::StudyResults& results);

@@ -7,8 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "analysis/report/model_check_report.h"
 #include "runner/present/presenter.h"
 #include "runner/protocol/protocol.h"
+#include "runner/simulate/paper_moments.h"
 #include "runner/store/study_store.h"
 
 namespace facestudy::cli {
@@ -25,6 +27,7 @@ void AddPlanCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);
 void AddExportCommand(CLI::App& app);
 void AddPowerCommand(CLI::App& app);
+void AddObserverCommand(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddServeCommand(CLI::App& app);
@@ -34,6 +37,19 @@ void AddLinksCommand(CLI::App& app);
 // --visual, run --simulated and the demo's visual session (study_commands.cpp).
 present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::string& id,
                                         uint64_t seed, int index, bool full_rt = false);
+
+// The paper's statistics (runner/simulate/paper_moments.h) of `studies` simulated studies
+// of `model` beside the paper's, and the study of seed `our_seed` as "ours";
+// `model_text` says in a sentence what was simulated (observer_command.cpp).
+report::ModelCheck PaperModelCheck(const simulate::PaperStudySimulator& simulator,
+                                   const simulate::ObserverModel& model, int studies,
+                                   uint64_t our_seed, const std::string& model_text);
+
+// The observer model of a command: read from `file` (--observer) when given, else the
+// built-in one, with each of --intercept, --speed-slope and --lapse that `cmd` was given,
+// and each worth of `flags` (--worth), taken from `flags` over it (shared_helpers.cpp).
+simulate::ObserverModel ObserverFromOptions(const CLI::App& cmd, const std::string& file,
+                                            const simulate::ObserverModel& flags);
 
 // Option checks shared by the commands: a finite number (NaN and inf refused, which
 // CLI::Range lets through), and the limits of work a number may ask for.

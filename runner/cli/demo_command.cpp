@@ -22,6 +22,7 @@
 #include "runner/present/presenter.h"
 #include "runner/protocol/protocol.h"
 #include "runner/simulate/observer.h"
+#include "runner/simulate/paper_moments.h"
 #include "runner/simulate/power.h"
 #include "runner/store/record_study.h"
 #include "runner/store/study_store.h"
@@ -156,13 +157,20 @@ void AddDemoCommand(CLI::App& app) {
       study::StudyTables t = exporting::StudyTablesFrom(st);
       t.figure5 = study::ReadWeightCourses(root / "stimuli" / "manifest.json", "Happy");
       const study::StudyResults r = study::AnalyzeStudy(t);
-      report::WriteStudyReport(r, root);
+      // The observer model against the paper: 200 simulated studies of the same design.
+      const report::ModelCheck check = PaperModelCheck(
+          simulate::PaperStudySimulator(p, *participants), simulate::ObserverModel{}, 200, *seed,
+          "The built-in observer model (runner/simulate/observer.h), fitted to the paper by "
+          "simulated moments (`facestudy observer fit`, docs/observer.md).");
+      report::WriteStudyReport(r, root, &check);
       st.SetStudyValue("stimuli", fs::absolute(fs::path(*out) / "stimuli").string());
       std::printf(
           "\nThe participants are SIMULATED (observer model of runner/simulate/observer.h); the "
           "paper's\n"
-          "values come from 19 real observers.\n\n%s\nreport: %s\n",
-          report::PaperTable(r).c_str(), (fs::path(*out) / "report.html").c_str());
+          "values come from 19 real observers.\n\n%s\nThe observer model beside the paper: "
+          "200 simulated studies of this design (docs/observer.md)\n\n%s\nreport: %s\n",
+          report::PaperTable(r).c_str(), report::ModelCheckText(check).c_str(),
+          (fs::path(*out) / "report.html").c_str());
     }
     folder.Commit();
     stage("done");

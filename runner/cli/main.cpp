@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   facestudy::cli::AddExportCommand(app);
   facestudy::cli::AddAnalyzeCommand(app);
   facestudy::cli::AddPowerCommand(app);
+  facestudy::cli::AddObserverCommand(app);
   facestudy::cli::AddDemoCommand(app);
   // A mistyped command is named, not answered with "a subcommand is required".
   if (argc > 1 && argv[1][0] != '-') {

@@ -11,6 +11,8 @@
 #include "facestudy/formats/study_tables.h"
 #include "runner/cli/commands.h"
 #include "runner/protocol/protocol.h"
+#include "runner/simulate/observer_file.h"
+#include "runner/simulate/pilot_observer.h"
 #include "runner/simulate/pilot_power.h"
 #include "runner/simulate/power.h"
 
@@ -87,12 +89,13 @@ void WritePowerCurve(const protocol::Protocol& p, const std::vector<simulate::Po
 // Power from a pilot: the table (printed and power.csv) and its figure (power.png).
 void WritePilotPowerCurve(const simulate::PilotModel& m,
                           const std::vector<simulate::PilotPowerPoint>& points, int simulations,
-                          const fs::path& dir) {
+                          const fs::path& dir, const std::string& source = "the pilot") {
   std::string csv = "participants,all_pairs";
-  report::Panel panel{"power from the pilot (" + std::to_string(simulations) + " studies per n)",
-                      "participants",
-                      "power",
-                      {}};
+  report::Panel panel{
+      "power from " + source + " (" + std::to_string(simulations) + " studies per n)",
+      "participants",
+      "power",
+      {}};
   std::vector<report::Series> pair(m.condition_pairs.size());
   std::printf("%-14s %8s  per pair of conditions (", "participants", "all");
   for (size_t k = 0; k < m.condition_pairs.size(); ++k) {
@@ -125,13 +128,43 @@ void WritePilotPowerCurve(const simulate::PilotModel& m,
   report::WriteLinePanels({panel}, dir / "power.png", 1000, 600);
 }
 
+// Power from a pilot's trials (its per-item model), and the observer model fitted to them
+// written beside as observer.toml, its values printed beside the built-in ones.
+void PilotPower(const protocol::Protocol& p, const std::string& pilot_file,
+                const simulate::PowerOptions& o, const fs::path& dir) {
+  const std::vector<formats::Trial> pilot = formats::ReadTrials(pilot_file);
+  const simulate::PilotModel m = simulate::FitPilot(pilot, p, pilot_file);
+  std::printf(
+      "pilot: %d participants, %d trials of the design; spread between participants "
+      "%.3f log-odds (SD)\n",
+      m.participants, m.trials, m.participant_sd);
+  const simulate::PilotObserverFit fit = simulate::FitPilotObserver(pilot, p, pilot_file);
+  const simulate::ObserverModel built_in;
+  std::printf("\nthe observer model fitted to the pilot (observer.toml; %s)\n%-22s %10s %10s\n",
+              fit.glmm.BriefReport().c_str(), "parameter", "built-in", "pilot");
+  for (const std::string& c : fit.conditions)
+    std::printf("%-22s %10.4f %10.4f\n", ("worth " + c).c_str(), 0.0, fit.model.worth.at(c));
+  std::printf("%-22s %10.4f %10.4f\n%-22s %10.4f %10.4f\n%-22s %10.4f %10s\n\n", "bias_sd",
+              built_in.bias_sd, fit.model.bias_sd, "side_sd", built_in.side_sd, fit.model.side_sd,
+              "lapse", built_in.lapse, "(kept)");
+  char comment[512];
+  std::snprintf(comment, sizeof comment,
+                "Fitted by `facestudy power --pilot %s`: %d participants, %d trials.\n"
+                "Worths and bias_sd (participant SD) from the Bradley-Terry GLMM (%s);\n"
+                "side_sd from the spread of left presses; lapse and reaction times are the\n"
+                "built-in values (a pilot cannot tell them apart from the worths).",
+                pilot_file.c_str(), fit.participants, fit.trials, fit.glmm.BriefReport().c_str());
+  simulate::WriteObserverModel(fit.model, dir / "observer.toml", comment);
+  WritePilotPowerCurve(m, simulate::EstimatePilotPower(p, m, o), o.simulations, dir);
+}
+
 }  // namespace
 
 void AddPowerCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "power", "Power of the per-expression t tests and the ANOVA by simulating whole studies");
   struct Args {
-    std::string protocol, stimuli, participants = "10:40:5", out = "results/power", pilot;
+    std::string protocol, stimuli, participants = "10:40:5", out = "results/power", pilot, observer;
     simulate::PowerOptions o;
   };
   auto a = std::make_shared<Args>();
@@ -150,11 +183,15 @@ void AddPowerCommand(CLI::App& app) {
   cmd->add_option("--intercept", a->o.model.intercept, "Observer model: logit of preferring A")
       ->check(FiniteNumber())
       ->capture_default_str();
+  cmd->add_option("--observer", a->observer,
+                  "Observer model TOML (docs/observer.md); --intercept and --speed-slope beside "
+                  "it override its values");
   cmd->add_option("--pilot", a->pilot,
                   "A pilot's trials.csv: power of every condition pair of the protocol's design "
                   "from the pilot's preferences and their spread between participants");
   cmd->add_option("--out", a->out, "Folder for power.csv and power.png")->capture_default_str();
-  cmd->callback([a] {
+  cmd->callback([a, cmd] {
+    a->o.model = ObserverFromOptions(*cmd, a->observer, a->o.model);
     if (a->o.simulations < 1 || a->o.simulations > 1000000)
       throw InputError("--simulations", 0, "must be 1 to 1000000");
     a->o.participants = ParseRange(a->participants);
@@ -169,32 +206,24 @@ void AddPowerCommand(CLI::App& app) {
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
     protocol::ResolvePairs(p, a->stimuli);
     const auto t0 = std::chrono::steady_clock::now();
-    if (!a->pilot.empty()) {
-      const simulate::PilotModel m = simulate::FitPilot(formats::ReadTrials(a->pilot), p, a->pilot);
-      AtomicFolder folder(a->out, "power.csv");
-      std::printf(
-          "pilot: %d participants, %d trials of the design; spread between participants "
-          "%.3f log-odds (SD)\n",
-          m.participants, m.trials, m.participant_sd);
-      const auto points = simulate::EstimatePilotPower(p, m, a->o);
-      WritePilotPowerCurve(m, points, a->o.simulations, folder.staging());
-      folder.Commit();
-      std::printf(
-          "SIMULATED studies from the pilot (not real data): %d per size, %.2f s\nwrote %s\n",
-          a->o.simulations,
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-          (fs::path(a->out) / "power.csv").c_str());
-      return;
-    }
+    auto seconds = [&] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
     AtomicFolder folder(a->out, "power.csv");  // refused before the work, written whole after
-    const auto points = simulate::EstimatePower(p, a->o);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    WritePowerCurve(p, points, a->o.simulations, folder.staging());
+    if (!a->pilot.empty()) {
+      PilotPower(p, a->pilot, a->o, folder.staging());
+    } else if (p.condition_pairs != std::vector<std::pair<std::string, std::string>>{{"A", "B"}}) {
+      // Other conditions than the paper's: the Bradley-Terry observer of the model.
+      const auto points =
+          simulate::EstimatePilotPower(p, simulate::ObserverPowerModel(a->o.model, p), a->o);
+      WritePilotPowerCurve(simulate::ObserverPowerModel(a->o.model, p), points, a->o.simulations,
+                           folder.staging(), "the observer model");
+    } else {
+      WritePowerCurve(p, simulate::EstimatePower(p, a->o), a->o.simulations, folder.staging());
+    }
     folder.Commit();
-    std::printf(
-        "SIMULATED studies of the observer model (not real data); %d x %zu studies in %.2f "
-        "s\nwrote %s\n",
-        a->o.simulations, points.size(), s, (fs::path(a->out) / "power.csv").c_str());
+    std::printf("SIMULATED studies (not real data): %d per sample size, %.2f s\nwrote %s\n",
+                a->o.simulations, seconds(), (fs::path(a->out) / "power.csv").c_str());
   });
 }
 

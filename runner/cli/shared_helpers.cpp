@@ -1,6 +1,6 @@
 // What the commands share: the checks of number flags (finite numbers, counts, ranges and
-// seeds, with messages in words), the study folder check, warnings on stderr, and the
-// flags for the Options fields that library messages name.
+// seeds, with messages in words), the study folder check, warnings on stderr, the
+// flags for the Options fields that library messages name, and the observer model's flags.
 #include <unistd.h>
 
 #include <charconv>
@@ -14,6 +14,7 @@
 
 #include "facestudy/common/input_error.h"
 #include "runner/cli/commands.h"
+#include "runner/simulate/observer_file.h"
 
 namespace facestudy::cli {
 
@@ -97,6 +98,17 @@ std::string WithFlags(const std::string& text) {
     i = close + 1;
   }
   return out;
+}
+
+simulate::ObserverModel ObserverFromOptions(const CLI::App& cmd, const std::string& file,
+                                            const simulate::ObserverModel& flags) {
+  if (file.empty()) return flags;
+  simulate::ObserverModel m = simulate::ReadObserverModel(file);
+  if (cmd.count("--intercept")) m.intercept = flags.intercept;
+  if (cmd.count("--speed-slope")) m.speed_slope = flags.speed_slope;
+  if (cmd.count("--lapse")) m.lapse = flags.lapse;
+  for (const auto& [name, w] : flags.worth) m.worth[name] = w;
+  return m;
 }
 
 }  // namespace facestudy::cli

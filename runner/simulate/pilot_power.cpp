@@ -111,7 +111,7 @@ std::vector<PilotPowerPoint> EstimatePilotPower(const protocol::Protocol& p, con
           const double u = rng.Normal(0, m.participant_sd);
           int wins = 0;
           for (Eigen::Index e = 0; e < E; ++e) {
-            const double pa = 1 / (1 + std::exp(-(m.logit(e, k) + u)));
+            const double pa = m.lapse / 2 + (1 - m.lapse) / (1 + std::exp(-(m.logit(e, k) + u)));
             for (int b = 0; b < p.blocks; ++b) wins += rng.Uniform() < pa;
           }
           share[static_cast<size_t>(k)][static_cast<size_t>(i)] =

@@ -26,8 +26,9 @@ namespace facestudy::simulate {
 struct PilotModel {
   std::vector<std::string> items;                                    // E, the protocol's
   std::vector<std::pair<std::string, std::string>> condition_pairs;  // K, the protocol's
-  Eigen::MatrixXd logit;             // E x K: L(e, ab), log-odds of preferring the pair's first
-  double participant_sd = 0;         // sd of u, log-odds
+  Eigen::MatrixXd logit;      // E x K: L(e, ab), log-odds of preferring the pair's first
+  double participant_sd = 0;  // sd of u, log-odds
+  double lapse = 0;           // P(first) = lapse / 2 + (1 - lapse) logistic(L + u); 0 for a pilot's
   int participants = 0, trials = 0;  // of the pilot that the model used
 };
 

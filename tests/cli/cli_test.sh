@@ -26,7 +26,7 @@ expect_bad_input() {
 
 # --- help and exit codes
 "$fs" --help >/dev/null && ok "--help" || bad "--help"
-for c in actors convert inspect solve stimuli import plan simulate export analyze power demo; do "$fs" $c --help >/dev/null && ok "$c --help" || bad "$c --help"; done
+for c in actors convert inspect solve stimuli import plan simulate export analyze power observer demo; do "$fs" $c --help >/dev/null && ok "$c --help" || bad "$c --help"; done
 "$fs" frobnicate >/dev/null 2>&1; [ $? -eq 2 ] && ok "unknown command exits 2" || bad "unknown command"
 
 # --- signed participant links (serve's require_signed_links)
@@ -324,6 +324,7 @@ TOML
     [ "$(wc -l <"$tmp/power/power.csv")" -eq 3 ] && [ -s "$tmp/power/power.png" ] && grep -q SIMULATED "$tmp/power.txt" &&
     ok "power: $(tail -3 "$tmp/power.txt" | head -1)" || bad "power"
   # Numbers that size work are bounded: these ran forever, or were accepted below 1.
+  source "$(dirname "${BASH_SOURCE[0]}")/cli_observer.sh"
   expect_bad_input "power: a range of 2e9 sizes" "$tmp/power_huge" "'10:2000000000:1' is not FROM:TO:STEP" -- \
     "$fs" power --protocol "$tmp/two.toml" --stimuli "$tmp/set" --participants 10:2000000000:1 --out "$tmp/power_huge"
   expect_bad_input "demo: a negative participant count" "$tmp/demo_neg" "--participants: -1 is not in 2 to 1000" -- \
