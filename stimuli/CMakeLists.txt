@@ -40,6 +40,7 @@ add_library(facestudy_stimuli_core
   actors/face_model_input.cpp
   solve/solve_take.cpp
   retarget/retarget.cpp
+  retarget/eye_gaze.cpp
   metrics/stimulus_metrics.cpp
   capture/capture_rows.cpp
   capture/arkit_aus.cpp
@@ -76,8 +77,9 @@ add_library(facestudy_stimuli_media
   stimulus_set/movie_jobs.cpp
   stimulus_set/drawn_face.cpp
   stimulus_set/stimulus_set.cpp
-  stimulus_set/movie_import.cpp)
+  stimulus_set/movie_import.cpp
+  stimulus_set/shards.cpp)
 facestudy_include_root(facestudy_stimuli_media stimuli/stimulus_set)
 target_link_libraries(facestudy_stimuli_media
   PUBLIC facestudy_stimuli_core facestudy_media facestudy_render
-  PRIVATE facestudy_warnings PkgConfig::CAIRO PkgConfig::STB)
+  PRIVATE facestudy_warnings PkgConfig::CAIRO PkgConfig::STB nlohmann_json::nlohmann_json)

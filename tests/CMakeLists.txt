@@ -37,6 +37,7 @@ add_executable(stimuli_tests
   stimuli/solve/alignment_test.cpp
   stimuli/solve/evaluate_test.cpp
   stimuli/retarget/retarget_test.cpp
+  stimuli/retarget/eye_gaze_test.cpp
   stimuli/metrics/stimulus_metrics_test.cpp
   stimuli/capture/capture_take_test.cpp
   stimuli/capture/capture_bad_input_test.cpp

@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 struct StimuliArgs {
   std::string actors, basis, takes, model, out = "results/stimuli", aus;
-  std::string eyes = "none", units = "mm", techniques = "A,B";
+  std::string eyes = "auto", units = "mm", techniques = "A,B", shard;
   int subdivision = -1, render_threads = 0;
   bool quiet = false, per_pixel = false;
 };
@@ -39,16 +39,37 @@ stimulus_set::StimulusSetOptions OptionsOf(const StimuliArgs& a, bool units_give
     if (!item.empty()) o.aus.push_back(item);
   o.techniques = stimulus_set::ParseTechniques(a.techniques);
   o.quiet = a.quiet;
-  o.eyes =
-      a.eyes == "static" ? stimulus_set::EyeGeometry::kStatic : stimulus_set::EyeGeometry::kNone;
+  using stimulus_set::EyeGeometry;
+  o.eyes = a.eyes == "static"    ? EyeGeometry::kStatic
+           : a.eyes == "tracked" ? EyeGeometry::kTracked
+           : a.eyes == "none"    ? EyeGeometry::kNone
+                                 : EyeGeometry::kAuto;
   o.subdivision = a.subdivision;
   o.model_units = a.units == "m"    ? model::LengthUnit::kM
                   : a.units == "cm" ? model::LengthUnit::kCm
                                     : model::LengthUnit::kMm;
   o.render_threads = a.render_threads;
   o.per_pixel_lighting = a.per_pixel;
+  if (!a.shard.empty()) o.shard = stimulus_set::ParseShard(a.shard);
   return o;
 }
+// `facestudy stimuli merge SHARD_DIR... --out DIR` (shards.h).
+CLI::App* AddMergeCommand(CLI::App& stimuli) {
+  auto* merge = stimuli.add_subcommand(
+      "merge", "Assemble the shard folders of `stimuli --shard K/N` into the stimulus set");
+  auto dirs = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>();
+  merge->add_option("shards", *dirs, "The shard folders, all N of them, in any order")->required();
+  merge->add_option("--out", *out, "The stimulus set to write (replaced if it exists)")->required();
+  merge->callback([dirs, out] {
+    const stimulus_set::MergeSummary s =
+        stimulus_set::MergeShards({dirs->begin(), dirs->end()}, *out);
+    std::printf("merged %d shards: %d expressions, %d files\nwrote %s\n", s.shards, s.expressions,
+                s.files, (fs::path(*out) / "manifest.json").c_str());
+  });
+  return merge;
+}
+
 }  // namespace
 
 void AddStimuliCommand(CLI::App& app) {
@@ -85,9 +106,10 @@ void AddStimuliCommand(CLI::App& app) {
                            ->check(CLI::IsMember({"mm", "cm", "m"}))
                            ->capture_default_str();
   cmd->add_option("--eyes", a->eyes,
-                  "Eye geometry: none (the paper: no eyeballs) or static (eyeballs and lashes "
-                  "looking at the camera)")
-      ->check(CLI::IsMember({"none", "static"}))
+                  "Eye geometry: none (the paper: no eyeballs), static (eyeballs and lashes "
+                  "looking at the camera), tracked (the eyeballs follow each take's gaze), or "
+                  "auto: tracked when a take has gaze and the face has eyeballs, else none")
+      ->check(CLI::IsMember({"none", "static", "tracked", "auto"}))
       ->capture_default_str();
   cmd->add_option("--subdivision", a->subdivision,
                   "Loop subdivision steps, 0 or 1 (default: 1 for meshes under 10,000 vertices)")
@@ -100,7 +122,13 @@ void AddStimuliCommand(CLI::App& app) {
   cmd->add_flag("--per-pixel-lighting", a->per_pixel,
                 "Blinn shading per pixel instead of per vertex (61 dB apart on the subdivided "
                 "face; 1.2x slower on llvmpipe)");
-  cmd->callback([a, units] {
+  cmd->add_option("--shard", a->shard,
+                  "K/N: render only share K of N of the takes (take k when k mod N = K - 1), "
+                  "as a shard folder for `stimuli merge` (a Slurm job array: "
+                  "--shard $((SLURM_ARRAY_TASK_ID))/N)");
+  CLI::App* merge = AddMergeCommand(*cmd);
+  cmd->callback([a, units, merge] {
+    if (merge->parsed()) return;  // `stimuli merge` ran
     const stimulus_set::StimulusSetOptions o = OptionsOf(*a, units->count() > 0);
     const stimulus_set::StimulusSetSummary s = stimulus_set::BuildStimulusSet(o, a->out);
     for (const std::string& w : s.warnings)
@@ -111,8 +139,12 @@ void AddStimuliCommand(CLI::App& app) {
            WeightPanel(s.plot_b, s.plot_rate_hz,
                        o.plot_expression + ": technique B (peak shape + blink)")},
           fs::path(a->out) / "pictures" / "figure5_happy.png");
-    std::printf("wrote %s\n%s\n", (fs::path(a->out) / "manifest.json").c_str(),
-                s.BriefReport().c_str());
+    if (o.shard.active())
+      std::printf("wrote shard %d of %d (%d of the takes) to %s\n%s\n", o.shard.index,
+                  o.shard.count, s.expressions, a->out.c_str(), s.BriefReport().c_str());
+    else
+      std::printf("wrote %s\n%s\n", (fs::path(a->out) / "manifest.json").c_str(),
+                  s.BriefReport().c_str());
   });
 }
 

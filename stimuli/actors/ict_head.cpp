@@ -1,5 +1,7 @@
 #include "stimuli/actors/ict_head.h"
 
+#include "stimuli/retarget/eye_gaze.h"
+
 #include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <cmath>
@@ -81,25 +83,14 @@ std::set<int> PartVertices(const model::FaceAsset& asset, const std::string& nam
 Eigen::Vector3d EyeballCentre(const model::FaceAsset& asset, const Eigen::Matrix3Xd& positions,
                               const std::string& name) {
   const std::set<int> vs = PartVertices(asset, name);
-  // |p|^2 = 2 c . p + (r^2 - |c|^2): linear in c and the constant.
-  Eigen::MatrixX4d a(static_cast<Eigen::Index>(vs.size()), 4);
-  Eigen::VectorXd b(a.rows());
-  Eigen::Index i = 0;
-  for (int v : vs) {
-    const Eigen::Vector3d p = positions.col(v);
-    a.row(i) << 2 * p.x(), 2 * p.y(), 2 * p.z(), 1;
-    b[i++] = p.squaredNorm();
-  }
-  return a.colPivHouseholderQr().solve(b).head<3>();
+  return retarget::SphereCentre(positions, std::vector<int>(vs.begin(), vs.end()));
 }
 
 Eigen::Matrix3Xd GazeRotated(const model::FaceAsset& asset, const Eigen::Matrix3Xd& positions,
                              const Gaze& gaze) {
   Eigen::Matrix3Xd out = positions;
   const Eigen::Matrix3d r =
-      (Eigen::AngleAxisd(gaze.yaw_deg * M_PI / 180, Eigen::Vector3d::UnitY()) *
-       Eigen::AngleAxisd(gaze.pitch_deg * M_PI / 180, -Eigen::Vector3d::UnitX()))
-          .toRotationMatrix();
+      retarget::GazeRotation(gaze.yaw_deg * M_PI / 180, gaze.pitch_deg * M_PI / 180);
   for (const char* side : {"left", "right"}) {
     const std::string sclera = std::string("eyeball_sclera_") + side;
     const Eigen::Vector3d c = EyeballCentre(asset, positions, sclera);

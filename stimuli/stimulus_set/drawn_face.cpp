@@ -42,7 +42,7 @@ std::vector<bool> DrawnFaces(const model::TriangleMesh& mesh, EyeGeometry eyes,
     const size_t i = static_cast<size_t>(f);
     const std::string* part =
         parts ? &mesh.part_names[static_cast<size_t>(mesh.face_parts[i])] : nullptr;
-    if (part && eyes == EyeGeometry::kNone && IsEye(*part))
+    if (part && (eyes == EyeGeometry::kNone || eyes == EyeGeometry::kAuto) && IsEye(*part))
       keep[i] = false;
     else if (Transparent(mesh, f, texture))
       keep[i] = false;
@@ -58,8 +58,8 @@ model::RenderTopology DrawnTopology(const model::TriangleMesh& mesh, EyeGeometry
   return subdivide ? model::SubdividedTopology(mesh, keep) : model::SeamSplitTopology(mesh, keep);
 }
 
-render::Camera FrameFace(const MovieScene& scene, const Eigen::Matrix3Xf& neutral,
-                         double coverage, render::OffscreenRenderer& renderer) {
+render::Camera FrameFace(const MovieScene& scene, const Eigen::Matrix3Xf& neutral, double coverage,
+                         render::OffscreenRenderer& renderer) {
   render::Camera cam = StimulusCamera();
   renderer.SetMesh(scene.sub->faces, scene.uv, scene.texture.rgba, scene.texture.width,
                    scene.texture.height);

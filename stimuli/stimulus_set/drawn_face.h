@@ -19,7 +19,8 @@ namespace facestudy::stimulus_set {
 // The share of the first frame the face covers (the paper: 50 %).
 inline constexpr double kFaceCoverage = 0.5;
 
-// #F flags: false for a face of an eyeball* or eyelashes* group under EyeGeometry::kNone,
+// #F flags: false for a face of an eyeball* or eyelashes* group under EyeGeometry::kNone
+// (and kAuto, which the pipeline resolves first),
 // and for a face whose texture alpha is 0 at its corners, edge midpoints and centre.
 std::vector<bool> DrawnFaces(const model::TriangleMesh& mesh, EyeGeometry eyes,
                              const Texture& texture);

@@ -61,6 +61,8 @@ MovieResult RenderMovie(const MovieScene& scene, render::OffscreenRenderer& rend
     auto tm = Clock::now();
     Eigen::Matrix3Xf mesh = retarget::Pose(rig, d.weights.col(f));
     if (is_a) diff.Add(mesh, retarget::Pose(tk.rig_b, tk.solved.b.weights.col(f)));
+    if (scene.eye_rig.valid() && f < tk.gaze.cols())
+      RotateEyes(scene.eye_rig, tk.gaze.col(f), mesh);
     const Eigen::Isometry3d& m = tk.motion[static_cast<size_t>(f)];
     mesh = (m.linear().cast<float>() * mesh).colwise() + m.translation().cast<float>();
     const Eigen::Matrix3Xf v = mesh * scene.sub->positions_t;

@@ -16,6 +16,7 @@
 #include "media/h264_writer.h"
 #include "stimuli/model/render_topology.h"
 #include "stimuli/render/offscreen_renderer.h"
+#include "stimuli/retarget/eye_gaze.h"
 #include "stimuli/retarget/retarget.h"
 #include "stimuli/solve/solve_take.h"
 #include "stimuli/stimulus_set/pictures.h"
@@ -34,6 +35,7 @@ struct MovieScene {
   video::H264Options video;
   retarget::Rig rig_a;  // technique A on the scan model (A-raw poses it too)
   std::vector<Technique> techniques = {Technique::kA, Technique::kB};  // a movie each, in order
+  retarget::EyeRig eye_rig;  // valid: the eyes follow each take's gaze (EyeGeometry::kTracked)
 };
 
 // One take, solved, with what its movies need.
@@ -47,6 +49,9 @@ struct TakeJob {
   int frames = 0, sub_per_frame = 1;      // movie frames, sub-frames averaged per frame
   double head_speed_mm_s = 0;             // metrics::HeadSpeedMmPerS of `motion`
   std::string capture_format, capture_mapping;  // a blendshape capture's; empty for markers
+  // 4 x F sub-frames: the eyes' gaze in the head (retarget/eye_gaze.h, radians); empty
+  // when the take has none (the eyes look at the camera).
+  Eigen::Matrix4Xd gaze;
 
   // The weights technique `t` animates: solved.a, solved.b or a_raw.
   const solve::Decomposition& Weights(Technique t) const;

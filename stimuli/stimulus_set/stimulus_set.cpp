@@ -22,6 +22,7 @@
 #include "stimuli/mocap/marker_file.h"
 #include "stimuli/model/gltf_export.h"
 #include "stimuli/model/obj.h"
+#include "stimuli/retarget/eye_gaze.h"
 #include "stimuli/solve/evaluate.h"
 #include "stimuli/solve/weights_file.h"
 #include "stimuli/stimulus_set/drawn_face.h"
@@ -141,6 +142,20 @@ bool Renders(const StimulusSetOptions& o, Technique t) {
   return std::find(o.techniques.begin(), o.techniques.end(), t) != o.techniques.end();
 }
 
+// A capture's gaze as the eyes have it in the head (4 x F, retarget/eye_gaze.h); empty
+// when the capture has none.
+Eigen::Matrix4Xd HeadGaze(const capture::CaptureTake& take,
+                          const std::vector<Eigen::Isometry3d>& head_pose) {
+  if (take.gaze_frame == capture::GazeFrame::kNone) return {};
+  Eigen::Matrix4Xd g(4, take.gaze_rad.cols());
+  for (Eigen::Index f = 0; f < g.cols(); ++f)
+    g.col(f) = take.gaze_frame == capture::GazeFrame::kHead
+                   ? retarget::HeadGazeFromHead(take.gaze_rad.col(f))
+                   : retarget::HeadGazeFromCamera(take.gaze_rad.col(f),
+                                                  head_pose[static_cast<size_t>(f)].linear());
+  return g;
+}
+
 // A take from a blendshape capture (stimuli/capture/): its AU weights on the basis are
 // technique A, B the peak shape and the blink (capture_solution.h), with the markers'
 // zero-lag low-pass; the head motion since frame 0 in the model frame (the capture's face
@@ -176,6 +191,7 @@ void SolveCaptureTake(const Inputs& in, const MovieScene& scene, const StimulusS
   sum.seconds_solve += SecondsSince(t0);
   tk.motion = retarget::ModelHeadMotion(s.head_pose, s.head_pose.front().translation(),
                                         Eigen::Matrix3d::Identity());
+  tk.gaze = HeadGaze(take, s.head_pose);
   FinishTake(in, scene, o, png, root, take.rate_hz, take.frames(), s.head_pose, tk, sum);
 }
 
@@ -240,7 +256,40 @@ formats::ManifestExpression ManifestEntry(const TakeJob& tk, const fs::path& pat
   return e;
 }
 
+// o.eyes with kAuto resolved; tracked eyes need the model's eyeballs (InputError without).
+// A shard resolves auto from its own takes: give --eyes to shards of a set whose takes
+// differ in having gaze.
+EyeGeometry ResolveEyes(const StimulusSetOptions& o, const Inputs& in,
+                        const std::vector<TakeJob>& jobs, StimulusSetSummary& sum) {
+  const bool eyeballs = retarget::EyeRigOf(in.scan.neutral).valid();
+  bool gaze = false;
+  for (const TakeJob& tk : jobs) gaze |= tk.gaze.cols() > 0;
+  if (o.eyes == EyeGeometry::kAuto)
+    return eyeballs && gaze ? EyeGeometry::kTracked : EyeGeometry::kNone;
+  if (o.eyes == EyeGeometry::kTracked && !eyeballs)
+    throw InputError(o.model.string(), 0,
+                     "has no eyeballs to track (no parts eyeball*_left and eyeball*_right): "
+                     "use --eyes none");
+  if (o.eyes == EyeGeometry::kTracked && !gaze)
+    sum.warnings.push_back("--eyes tracked: no take has gaze; the eyes look at the camera");
+  return o.eyes;
+}
+
 }  // namespace
+
+const char* EyeGeometryName(EyeGeometry eyes) {
+  switch (eyes) {
+    case EyeGeometry::kNone:
+      return "none";
+    case EyeGeometry::kStatic:
+      return "static";
+    case EyeGeometry::kTracked:
+      return "tracked";
+    case EyeGeometry::kAuto:
+      break;
+  }
+  return "auto";
+}
 
 std::string StimulusSetSummary::BriefReport() const {
   char b[512];
@@ -275,16 +324,17 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
   StimulusSetSummary sum;
   const Inputs in = ReadInputs(o);
   sum.warnings = in.warnings;
-  AtomicFolder folder(out_dir, "manifest.json");
+  if (o.shard.count > static_cast<int>(in.takes.size()))
+    throw InputError("--shard", 0,
+                     std::to_string(o.shard.count) + " shards of " + o.takes.string() +
+                         ", which has " + std::to_string(in.takes.size()) +
+                         " takes: at most one shard per take");
+  AtomicFolder folder(out_dir, o.shard.active() ? kShardFile : "manifest.json");
   const fs::path root = folder.staging();
   for (const char* sub : {"weights", "pictures", "gltf"}) fs::create_directories(root / sub);
 
   MovieScene scene;
   scene.texture = LoadTexture(in.scan);
-  const model::RenderTopology sub =
-      DrawnTopology(in.scan.neutral, o.eyes, o.subdivision, scene.texture);
-  scene.sub = &sub;
-  scene.uv = sub.uvs;
   scene.renderer.width = o.width, scene.renderer.height = o.height;
   scene.renderer.msaa_samples = o.msaa_samples;
   scene.renderer.per_vertex_lighting = !o.per_pixel_lighting;
@@ -306,8 +356,19 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
   // every glTF.
   const std::string& png = in.scan.texture_png;
   std::vector<TakeJob> jobs;
-  for (const fs::path& path : in.takes)
-    jobs.push_back(PrepareTake(in, scene, o, path, png, root, sum));
+  std::vector<fs::path> paths;  // of the jobs: every take, or the shard's share
+  for (size_t k = 0; k < in.takes.size(); ++k)
+    if (InShard(o.shard, k))
+      paths.push_back(in.takes[k]),
+          jobs.push_back(PrepareTake(in, scene, o, in.takes[k], png, root, sum));
+  // What is drawn, now that the takes say whether they have gaze.
+  const EyeGeometry eyes = ResolveEyes(o, in, jobs, sum);
+  manifest.eyes = EyeGeometryName(eyes);
+  const model::RenderTopology sub =
+      DrawnTopology(in.scan.neutral, eyes, o.subdivision, scene.texture);
+  scene.sub = &sub;
+  scene.uv = sub.uvs;
+  if (eyes == EyeGeometry::kTracked) scene.eye_rig = retarget::EyeRigOf(in.scan.neutral);
 
   // One worker process per core (at most 4), each drawing and rasterizing on its own
   // thread (movie_jobs.h). No EGL is used in this process before they are forked.
@@ -316,19 +377,19 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
   sum.render_threads =
       std::max(1, std::min({o.render_threads > 0 ? o.render_threads : cores, n_jobs, 4}));
   Progress progress("stimuli", static_cast<int>(jobs.size()), o.quiet);
-  scene.camera = RenderMovies(
-      scene, jobs, root, sum.render_threads,
-      [&](size_t k, const std::vector<MovieResult>& results) {
-        for (const MovieResult& m : results) {
-          sum.seconds_mesh += m.seconds_mesh, sum.seconds_render += m.seconds_render,
-              sum.seconds_encode += m.seconds_encode;
-          ++sum.movies;
-          sum.frames += jobs[k].frames;
-        }
-        manifest.expressions.push_back(ManifestEntry(jobs[k], in.takes[k], o, results));
-        ++sum.expressions;
-        progress.Step(jobs[k].name);
-      });
+  scene.camera =
+      RenderMovies(scene, jobs, root, sum.render_threads,
+                   [&](size_t k, const std::vector<MovieResult>& results) {
+                     for (const MovieResult& m : results) {
+                       sum.seconds_mesh += m.seconds_mesh, sum.seconds_render += m.seconds_render,
+                           sum.seconds_encode += m.seconds_encode;
+                       ++sum.movies;
+                       sum.frames += jobs[k].frames;
+                     }
+                     manifest.expressions.push_back(ManifestEntry(jobs[k], paths[k], o, results));
+                     ++sum.expressions;
+                     progress.Step(jobs[k].name);
+                   });
   progress.Finish();
   sum.renderer = WriteContactSheet(scene, in.scan, root);  // the workers' camera
   manifest.renderer = sum.renderer;
@@ -341,7 +402,13 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
   for (auto& e : manifest.expressions)
     for (const auto& [condition, movie] : e.movies)
       e.sha256[condition] = video::FileSha256Hex(root / movie);
-  formats::WriteStimulusManifest(manifest, root / "manifest.json");
+  formats::WriteStimulusManifest(manifest,
+                                 root / (o.shard.active() ? kShardManifest : "manifest.json"));
+  if (o.shard.active()) {
+    std::vector<std::string> takes;
+    for (const fs::path& path : in.takes) takes.push_back(fs::relative(path, o.takes).string());
+    WriteShardFile(root, o.shard, takes);
+  }
   folder.Commit();
   sum.seconds_total = SecondsSince(t_start);
   return sum;

@@ -23,14 +23,21 @@
 #include "stimuli/model/render_topology.h"
 #include "stimuli/render/offscreen_renderer.h"
 #include "stimuli/solve/decompose.h"
+#include "stimuli/stimulus_set/shards.h"
 #include "stimuli/stimulus_set/technique.h"
 
 namespace facestudy::stimulus_set {
 
 // Which eye geometry is drawn: none (the paper: its scans had no eyeballs; the groups
-// named eyeball* and eyelashes* are left out) or the model's eyeballs and lashes,
-// looking at the camera, with the lids closing over them.
-enum class EyeGeometry { kNone, kStatic };
+// named eyeball* and eyelashes* are left out), the model's eyeballs and lashes looking
+// at the camera (static), with the lids closing over them, or the eyeballs rotating with
+// each take's gaze (tracked; a take without gaze looks at the camera). Auto is tracked
+// when the model has eyeballs of both sides (retarget/eye_gaze.h) and a take has gaze,
+// else none (the paper's set).
+enum class EyeGeometry { kNone, kStatic, kTracked, kAuto };
+
+// "none", "static", "tracked" ("auto" for kAuto).
+const char* EyeGeometryName(EyeGeometry eyes);
 
 // Meshes with fewer vertices than this are subdivided once by default (Loop); denser
 // ones (the built-in ICT head: 25,959) are drawn as they are.
@@ -43,7 +50,7 @@ struct StimulusSetOptions {
   model::LengthUnit model_units = model::LengthUnit::kMm;  // of the OBJ folder
   std::filesystem::path ground_truth;  // optional: ground_truth.json for expression names
   std::vector<std::string> aus;        // empty: the common basis of model and mocap
-  EyeGeometry eyes = EyeGeometry::kNone;
+  EyeGeometry eyes = EyeGeometry::kAuto;
   // The techniques rendered, the set's conditions in this order (CheckTechniques: A
   // required, two or more, none twice); {A, B} is the paper's set.
   std::vector<Technique> techniques = {Technique::kA, Technique::kB};
@@ -60,6 +67,8 @@ struct StimulusSetOptions {
   int render_threads = 0;
   bool quiet = false;
   std::string plot_expression = "Happy";  // whose decompositions the summary keeps
+  // A share of the takes only, written as a shard folder for MergeShards (shards.h).
+  ShardSpec shard;
 };
 
 struct StimulusSetSummary {
@@ -78,10 +87,11 @@ struct StimulusSetSummary {
   std::string BriefReport() const;
 };
 
-// Builds the set into `out` (replacing an earlier one; nothing half-written is left).
-// Throws InputError for an AU the scan model lacks, meshes of differing topology, an
-// output folder that cannot be written, a list of techniques CheckTechniques refuses, or no
-// EGL display.
+// Builds the set into `out` (replacing an earlier one; nothing half-written is left), or
+// with options.shard its share as a shard folder (shards.h). Throws InputError for an AU
+// the scan model lacks, meshes of differing topology, an output folder that cannot be
+// written, a list of techniques CheckTechniques refuses, more shards than takes, or no EGL
+// display.
 StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& options,
                                     const std::filesystem::path& out);
 

@@ -24,6 +24,49 @@ if python3 "$root/scripts/capture_samples.py" "$tmp/cap" >/dev/null; then
       [ -s "$tmp/capset/live_link_face_A.mp4" ] && [ -s "$tmp/capset/openface_B.mp4" ] &&
       ok "stimuli --takes of captures: both techniques' movies, 60 fps Live Link Face at 30 fps" ||
       bad "stimuli --takes of captures"
+    # The eyes follow the capture's gaze (auto: the takes have gaze, the face eyeballs):
+    # against the same set with static eyes, the frames before the gaze step (at 60 %) are
+    # the same and those after differ, in the eyes only.
+    "$fs" stimuli --basis "$tmp/actors/mocap/basis" --takes "$tmp/captakes" --model "$tmp/actors/scan" \
+      --eyes static --out "$tmp/capset_static" --quiet >/dev/null 2>&1 &&
+      python3 - "$tmp/capset" "$tmp/capset_static" <<'PY' >"$tmp/gaze.txt" 2>&1 &&
+import json, subprocess, sys
+tracked, static = sys.argv[1], sys.argv[2]
+assert json.load(open(tracked + "/manifest.json"))["eyes"] == "tracked"
+assert json.load(open(static + "/manifest.json"))["eyes"] == "static"
+W, H = 480, 640
+def frames(path):
+    raw = subprocess.run(["ffmpeg", "-v", "error", "-i", path, "-f", "rawvideo", "-pix_fmt", "gray", "-"],
+                         capture_output=True, check=True).stdout
+    return [raw[i:i + W * H] for i in range(0, len(raw), W * H)]
+a, b = frames(tracked + "/live_link_face_A.mp4"), frames(static + "/live_link_face_A.mp4")
+assert len(a) == len(b) == 90, (len(a), len(b))
+def diff(x, y):
+    d = [abs(p - q) for p, q in zip(x, y)]
+    changed = [i for i, v in enumerate(d) if v > 40]
+    rows = sorted({i // W for i in changed})
+    return sum(d) / len(d), len(changed), (rows[0], rows[-1]) if rows else None
+before, after = diff(a[40], b[40]), diff(a[80], b[80])
+assert before[0] < 0.3 and before[1] < 20, before
+assert after[1] > 100, after
+lo, hi = after[2]
+assert hi - lo < H * 0.15, after  # one band of rows: the eyes
+# The blink (centred at 0.9 s: frame 27) still closes the lids over the moving eyes: the
+# sclera's grey pixels in the eyes' box all but vanish.
+def grey(f):
+    return sum(1 for y in range(215, 265) for x in range(140, 340)
+               if max(f[(y * W + x) * 3:(y * W + x) * 3 + 3]) - min(f[(y * W + x) * 3:(y * W + x) * 3 + 3]) < 15
+               and 45 < max(f[(y * W + x) * 3:(y * W + x) * 3 + 3]) < 220)
+raw = subprocess.run(["ffmpeg", "-v", "error", "-i", tracked + "/live_link_face_A.mp4", "-f", "rawvideo",
+                      "-pix_fmt", "rgb24", "-"], capture_output=True, check=True).stdout
+rgb = [raw[i:i + W * H * 3] for i in range(0, len(raw), W * H * 3)]
+open_eyes, closed = grey(rgb[10]), grey(rgb[27])
+assert closed < 0.1 * open_eyes, (open_eyes, closed)
+print("gaze: frame 40 mean |d| %.3f, frame 80 %d pixels changed in rows %d-%d; sclera pixels %d open, %d in the blink"
+      % (before[0], after[1], lo, hi, open_eyes, closed))
+PY
+      ok "stimuli: tracked eyes follow the capture's gaze ($(cat "$tmp/gaze.txt"))" ||
+      bad "tracked eyes: $(tail -3 "$tmp/gaze.txt")"
   fi
 fi
 printf 'a,b\n1,2\n3,4\n' >"$tmp/nocap.csv"

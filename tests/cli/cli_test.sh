@@ -243,6 +243,7 @@ PY
     "$fs" stimuli --basis "$A/mocap/basis" --takes "$tmp/two" --model "$A/scan" --out "$tmp/set4" --quiet
   # A third technique beside the paper's two (tests/cli/cli_techniques.sh).
   source "$(dirname "${BASH_SOURCE[0]}")/cli_techniques.sh"
+  source "$(dirname "${BASH_SOURCE[0]}")/cli_shards.sh"
 fi
 
 # --- simulated participants, the session store, exports (on the two-take set above)

@@ -147,6 +147,7 @@ StimulusManifest ReadStimulusManifest(const std::filesystem::path& path) {
   m.pixel_format = top.String("pixel_format", m.pixel_format);
   m.renderer = top.String("renderer", "");
   m.lighting = top.String("lighting", "");
+  m.eyes = top.String("eyes", "");
   m.fps = OptionalInt(top, "fps", m.fps);
   if (m.fps <= 0 || m.fps > 1000) top.At("fps").Fail("is not a frame rate in 1..1000");
   m.width = OptionalInt(top, "width", 0);
@@ -175,6 +176,7 @@ void WriteStimulusManifest(const StimulusManifest& m, const std::filesystem::pat
   j["pixel_format"] = m.pixel_format;
   j["renderer"] = m.renderer;
   j["lighting"] = m.lighting;
+  if (!m.eyes.empty()) j["eyes"] = m.eyes;
   j["basis"] = m.basis;
   j["motion_blur_subframes"] = m.motion_blur_subframes;
   j["expressions"] = json::array();

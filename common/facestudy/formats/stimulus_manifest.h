@@ -68,6 +68,9 @@ struct StimulusManifest {
   int schema = 2;  // as read (1: an older manifest); always written as 2
   std::vector<std::string> conditions = {"A", "B"};
   std::string generator, codec = "h264", pixel_format = "yuv420p", renderer, lighting;
+  // The eyes drawn: "none" (the paper's), "static" (looking at the camera), "tracked" (the
+  // takes' gaze); empty for a set of a lab's own movies (not written then).
+  std::string eyes;
   int fps = 30, width = 0, height = 0, motion_blur_subframes = 1;
   std::vector<std::string> basis;  // the AU labels of technique A
   std::vector<ManifestExpression> expressions;

@@ -6,6 +6,8 @@
 // FACESTUDY_TEST_PICTURES=DIR writes the frames rendered (grey | green) there as PNGs.
 #include <gtest/gtest.h>
 
+#include "stimuli/retarget/eye_gaze.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -330,6 +332,23 @@ TEST(ScanFaceRender, AGazeStepMovesTheIrisByTheExpectedPixels) {
       std::cout << "gaze (" << gaze.yaw_deg << ", " << gaze.pitch_deg << "): pupil moved "
                 << step.transpose() << " px, apex " << expected.transpose() << " px\n";
     }
+  }
+}
+
+// The pipeline's tracked eyes (retarget/eye_gaze.h on the scan model's named parts) turn
+// the eyeballs as actors::GazeRotated does, so the pixel test above holds for the movies.
+TEST(ScanFaceRender, TheTrackedEyesRigRotatesAsGazeRotated) {
+  const model::FaceAsset& asset = actors::BuiltinFaceAsset();
+  const Eigen::Matrix3Xd& neutral = Scan().model.neutral.vertices;
+  const retarget::EyeRig rig = retarget::EyeRigOf(Scan().model.neutral);
+  ASSERT_TRUE(rig.valid());
+  for (const actors::Gaze gaze : {actors::Gaze{12, 0}, actors::Gaze{0, -6}, actors::Gaze{-8, 5}}) {
+    const Eigen::Matrix3Xd expected = actors::GazeRotated(asset, neutral, gaze);
+    Eigen::Matrix3Xf moved = neutral.cast<float>();
+    const double y = gaze.yaw_deg * M_PI / 180, p = gaze.pitch_deg * M_PI / 180;
+    retarget::RotateEyes(rig, Eigen::Vector4d(y, p, y, p), moved);
+    EXPECT_LT((moved.cast<double>() - expected).cwiseAbs().maxCoeff(), 1e-3)
+        << gaze.yaw_deg << ", " << gaze.pitch_deg;
   }
 }
 
