@@ -104,9 +104,13 @@ simulate::ObserverModel ObserverFromOptions(const CLI::App& cmd, const std::stri
                                             const simulate::ObserverModel& flags) {
   if (file.empty()) return flags;
   simulate::ObserverModel m = simulate::ReadObserverModel(file);
-  if (cmd.count("--intercept")) m.intercept = flags.intercept;
-  if (cmd.count("--speed-slope")) m.speed_slope = flags.speed_slope;
-  if (cmd.count("--lapse")) m.lapse = flags.lapse;
+  auto given = [&](const char* flag) {
+    const CLI::Option* o = cmd.get_option_no_throw(flag);
+    return o && o->count() > 0;
+  };
+  if (given("--intercept")) m.intercept = flags.intercept;
+  if (given("--speed-slope")) m.speed_slope = flags.speed_slope;
+  if (given("--lapse")) m.lapse = flags.lapse;
   for (const auto& [name, w] : flags.worth) m.worth[name] = w;
   return m;
 }

@@ -84,6 +84,16 @@ PY
          --participants 5:20:5 --simulations 200 --out "$own/power" >"$own/power.txt"; then
       python3 -c 'import csv,sys; r=list(csv.DictReader(open(sys.argv[1]))); sys.exit(0 if len(r)==4 and float(r[-1]["ours_vs_lowres"])>=float(r[0]["ours_vs_lowres"]) else 1)' "$own/power/power.csv" &&
         ok "power --pilot: $(head -1 "$own/power.txt")" || bad "power --pilot table"
+      # The observer fitted to the pilot, written beside the power, read back: the simulated
+      # ranking has its order (the example's worths: ours > baseline > lowres).
+      python3 -c 'import sys,tomllib; w=tomllib.load(open(sys.argv[1],"rb"))["worth"]; sys.exit(0 if w["ours"]==0 and w["ours"]>w["baseline"]>w["lowres"] else 1)' "$own/power/observer.toml" &&
+        "$fs" simulate --protocol "$ex/own_movies.toml" --stimuli "$own/set" --study "$tmp/from_pilot" \
+          --observer "$own/power/observer.toml" --participants 20 >/dev/null &&
+        "$fs" power --protocol "$ex/own_movies.toml" --stimuli "$own/set" --observer "$own/power/observer.toml" \
+          --participants 5:20:5 --simulations 200 --out "$tmp/power_obs" >"$tmp/power_obs.txt" &&
+        python3 -c 'import csv,sys; r=list(csv.DictReader(open(sys.argv[1]))); sys.exit(0 if len(r)==4 and "ours_vs_lowres" in r[0] else 1)' "$tmp/power_obs/power.csv" &&
+        ok "power --pilot writes the fitted observer; simulate and power --observer read it ($(grep -m1 '^bias_sd' "$own/power/observer.toml"))" ||
+        bad "the pilot's observer.toml: $(tail -2 "$tmp/power_obs.txt" 2>/dev/null)"
       (head -1 "$trials"; grep -m 12 "^S01," "$trials") >"$tmp/pilot1.csv"
       expect_bad_input "power: a pilot of one participant" "$tmp/pw1" "pilot1.csv: holds 1 participant" -- \
         "$fs" power --protocol "$ex/own_movies.toml" --stimuli "$own/set" --pilot "$tmp/pilot1.csv" --out "$tmp/pw1"
