@@ -238,12 +238,7 @@ void ReadOnline(const toml::table& root, const std::string& file, Protocol& p) {
 Protocol ReadProtocol(const fs::path& path) {
   const std::string file = path.string();
   RequireRegularFile(path);
-  toml::table root;
-  try {
-    root = toml::parse_file(file);
-  } catch (const toml::parse_error& e) {
-    throw InputError(file, static_cast<int>(e.source().begin.line), std::string(e.description()));
-  }
+  const toml::table root = fields::ParseFile(file);
   Protocol p;
   p.file = path;
   OnlyKeys(root, file, "the protocol",

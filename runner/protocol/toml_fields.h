@@ -1,6 +1,7 @@
 #pragma once
-// The protocol reader's TOML fields, shared by its files (protocol.cpp, design.cpp): a
-// node's line, the keys a table may have, a table, and a typed value with its fallback.
+// The protocol reader's TOML fields, shared by its files (protocol.cpp, design.cpp) and
+// the observer file (simulate/observer_file.cpp): a file parsed, a node's line, the keys a
+// table may have, a table, and a typed value with its fallback.
 // Every problem is an InputError(file, line, problem).
 
 #include <toml++/toml.h>
@@ -17,6 +18,15 @@ namespace facestudy::protocol::fields {
 
 inline int Line(const toml::node& n) {
   return static_cast<int>(n.source().begin.line);
+}
+
+// The TOML file `file`, parsed; a syntax error is InputError(file, its line, ...).
+inline toml::table ParseFile(const std::string& file) {
+  try {
+    return toml::parse_file(file);
+  } catch (const toml::parse_error& e) {
+    throw InputError(file, static_cast<int>(e.source().begin.line), std::string(e.description()));
+  }
 }
 
 inline void OnlyKeys(const toml::table& t, const std::string& file, const std::string& where,

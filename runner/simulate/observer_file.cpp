@@ -77,12 +77,7 @@ void ReadSection(const toml::table& t, const Section& s, const std::string& file
 ObserverModel ReadObserverModel(const std::filesystem::path& path) {
   const std::string file = path.string();
   if (!std::filesystem::is_regular_file(path)) throw InputError(file, 0, "no such observer file");
-  toml::table root;
-  try {
-    root = toml::parse_file(file);
-  } catch (const toml::parse_error& e) {
-    throw InputError(file, static_cast<int>(e.source().begin.line), std::string(e.description()));
-  }
+  const toml::table root = protocol::fields::ParseFile(file);
   ObserverModel m;
   for (auto&& [k, v] : root) {
     const std::string name(k.str());

@@ -32,7 +32,7 @@ Shard ReadShard(const fs::path& dir) {
   if (!fs::is_regular_file(dir / kShardFile))
     throw InputError(dir.string(), 0,
                      std::string("is not a stimulus shard (no ") + kShardFile +
-                         "; `facestudy stimuli ... --shard K/N` writes one)");
+                         "; facestudy stimuli ... --shard K/N writes one)");
   Shard s;
   s.dir = dir;
   try {
