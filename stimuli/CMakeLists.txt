@@ -24,6 +24,7 @@ add_library(facestudy_stimuli_core
   actors/scan_actor.cpp
   actors/mocap_actor.cpp
   actors/expression_scripts.cpp
+  actors/gaze_script.cpp
   actors/dataset.cpp
   solve/bounded_least_squares.cpp
   solve/take_alignment.cpp

@@ -33,6 +33,7 @@ add_executable(stimuli_tests
   stimuli/model/subdivision_test.cpp
   stimuli/mocap/lowpass_test.cpp
   stimuli/actors/actors_test.cpp
+  stimuli/actors/gaze_script_test.cpp
   stimuli/solve/bounded_least_squares_test.cpp
   stimuli/solve/alignment_test.cpp
   stimuli/solve/evaluate_test.cpp

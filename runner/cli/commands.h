@@ -33,10 +33,11 @@ void AddRunCommand(CLI::App& app);
 void AddServeCommand(CLI::App& app);
 void AddLinksCommand(CLI::App& app);
 
-// Key presses of simulated participant `index` (seeded) for the presenter: simulate
-// --visual, run --simulated and the demo's visual session (study_commands.cpp).
+// Key presses of simulated participant `index` (seeded) of `model` for the presenter:
+// simulate --visual, run --simulated and the demo's visual session (study_commands.cpp).
 present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::string& id,
-                                        uint64_t seed, int index, bool full_rt = false);
+                                        uint64_t seed, int index, bool full_rt = false,
+                                        const simulate::ObserverModel& model = {});
 
 // The paper's statistics (runner/simulate/paper_moments.h) of `studies` simulated studies
 // of `model` beside the paper's, and the study of seed `our_seed` as "ours";

@@ -15,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct StimuliArgs {
-  std::string actors, basis, takes, model, out = "results/stimuli", aus;
+  std::string actors, basis, takes, model, out = "results/stimuli", aus, ground_truth;
   std::string eyes = "auto", units = "mm", techniques = "A,B", shard;
   int subdivision = -1, render_threads = 0;
   bool quiet = false, per_pixel = false;
@@ -30,6 +30,7 @@ stimulus_set::StimulusSetOptions OptionsOf(const StimuliArgs& a, bool units_give
     if (a.basis.empty() || a.takes.empty() || a.model.empty())
       throw InputError("stimuli", 0, "needs --actors DIR, or --basis DIR --takes DIR --model DIR");
     o.basis = a.basis, o.takes = a.takes, o.model = a.model;
+    o.ground_truth = a.ground_truth;
     if (model::IsGltfPath(o.model) && units_given && a.units != "m")
       throw InputError("--model-units", 0,
                        "is for OBJ folders; a glTF file is in metres by its specification");
@@ -92,6 +93,9 @@ void AddStimuliCommand(CLI::App& app) {
                         "Instead of --actors: the scan face, an OBJ folder or a glTF 2.0 file "
                         "(.glb, .gltf) with morph targets named by AU label or ARKit name")})
     actors->excludes(own);
+  cmd->add_option("--ground-truth", a->ground_truth,
+                  "With --takes: a ground_truth.json of `facestudy actors` for the takes' "
+                  "expression names and gaze (--actors reads its own)");
   cmd->add_option("--aus", a->aus,
                   "Comma-separated AU labels of the basis (default: the common basis)");
   cmd->add_option("--techniques", a->techniques,

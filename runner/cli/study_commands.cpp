@@ -131,7 +131,7 @@ void AddSimulateCommand(CLI::App& app) {
       for (int i = 1; i <= a->participants; ++i) {
         const std::string id = simulate::SimulatedParticipantId(i, a->participants);
         if (s.IsFinished(id)) continue;
-        present::SessionOptions o = VisualAutopilot(p, id, a->seed, i, a->full_rt);
+        present::SessionOptions o = VisualAutopilot(p, id, a->seed, i, a->full_rt, a->model);
         o.realtime = a->realtime;
         o.timing_policy = a->timing_policy.empty() ? p.timing_policy : a->timing_policy;
         const present::SessionSummary r = present::RunSession(p, s, o);
@@ -184,10 +184,10 @@ namespace facestudy::cli {
 // Reaction times are short (0.15-0.4 s) for a quick run, or, with full_rt, drawn from the
 // observer model's ex-Gaussian as in a data-only simulation.
 present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::string& id,
-                                        uint64_t seed, int index, bool full_rt) {
+                                        uint64_t seed, int index, bool full_rt,
+                                        const simulate::ObserverModel& model) {
   present::SessionOptions o;
   o.participant = id;
-  const simulate::ObserverModel model;
   const simulate::Observer obs = simulate::DrawObserver(model, seed, index);
   const std::vector<simulate::ItemZ> z = simulate::StandardisedMetrics(p);
   auto rng = std::make_shared<Random>(seed * 31 + static_cast<uint64_t>(index));

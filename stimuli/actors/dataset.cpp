@@ -10,10 +10,12 @@
 #include "facestudy/common/version.h"
 #include "facestudy/formats/ground_truth.h"
 #include "stimuli/actors/facs_table.h"
+#include "stimuli/actors/gaze_script.h"
 #include "stimuli/actors/mocap_actor.h"
 #include "stimuli/actors/scan_actor.h"
 #include "stimuli/mocap/c3d.h"
 #include "stimuli/model/obj.h"
+#include "stimuli/retarget/retarget.h"
 
 namespace facestudy::actors {
 
@@ -32,6 +34,21 @@ std::map<std::string, std::vector<double>> Rounded(
     for (double v : c) course.push_back(Round(v));
   }
   return out;
+}
+
+// The head's rotation since frame 0 in the model frame, per frame.
+std::vector<Eigen::Matrix3d> HeadInModel(const std::vector<Eigen::Isometry3d>& head_to_lab) {
+  const Eigen::Matrix3d l = retarget::DefaultLabToModel();
+  std::vector<Eigen::Matrix3d> out;
+  for (const auto& h : head_to_lab)
+    out.push_back(l * h.linear() * head_to_lab.front().linear().transpose() * l.transpose());
+  return out;
+}
+
+std::vector<std::array<double, 4>> RoundedGaze(std::vector<std::array<double, 4>> g) {
+  for (auto& q : g)
+    for (double& v : q) v = Round(v, 1e4);
+  return g;
 }
 
 formats::GroundTruthRecording RecordingTruth(const Recording& r, const std::string& file,
@@ -145,8 +162,13 @@ ActorDatasetSummary WriteActorDataset(const fs::path& dir, const ActorDatasetOpt
     add(PerformSingleAu(actor, l, rng), "mocap/basis/" + l + ".c3d", "");
     ++sum.basis_recordings;
   }
-  for (const auto& s : scripts) {
-    add(PerformExpression(actor, s, rng), "mocap/takes/" + s.file_stem + ".c3d", s.recipe);
+  for (size_t k = 0; k < scripts.size(); ++k) {
+    const Recording r = PerformExpression(actor, scripts[k], rng);
+    add(r, "mocap/takes/" + scripts[k].file_stem + ".c3d", scripts[k].recipe);
+    // The gaze from a stream of its own, so that the recordings stay as they were.
+    Random gaze_rng(options.seed * 2654435761ull + 101 + k);
+    gt.recordings.back().gaze_in_head_deg =
+        RoundedGaze(ScriptedGaze(HeadInModel(r.head_to_lab), kMocapRateHz, gaze_rng));
     ++sum.expression_recordings;
   }
   sum.markers = static_cast<int>(actor.sites.size());

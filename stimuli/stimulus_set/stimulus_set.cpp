@@ -40,9 +40,10 @@ namespace {
 struct Inputs {
   model::BlendshapeModel scan;
   solve::MarkerBasis basis;
-  std::vector<fs::path> takes;               // sorted
-  std::map<std::string, std::string> names;  // file stem -> expression name
-  std::vector<std::string> warnings;         // about the model, printed once all is read
+  std::vector<fs::path> takes;                   // sorted
+  std::map<std::string, std::string> names;      // file stem -> expression name
+  std::map<std::string, Eigen::Matrix4Xd> gaze;  // file stem -> 4 x F, rad (ground truth)
+  std::vector<std::string> warnings;             // about the model, printed once all is read
 };
 
 Inputs ReadInputs(const StimulusSetOptions& o) {
@@ -67,8 +68,16 @@ Inputs ReadInputs(const StimulusSetOptions& o) {
   std::sort(in.takes.begin(), in.takes.end());
   if (in.takes.empty()) throw InputError(o.takes.string(), 0, "has no takes (.c3d, .trc, .csv)");
   if (!o.ground_truth.empty())
-    for (const auto& r : formats::ReadGroundTruth(o.ground_truth).recordings)
-      in.names[fs::path(r.file).stem().string()] = r.name;
+    for (const auto& r : formats::ReadGroundTruth(o.ground_truth).recordings) {
+      const std::string stem = fs::path(r.file).stem().string();
+      in.names[stem] = r.name;
+      if (r.gaze_in_head_deg.empty()) continue;
+      Eigen::Matrix4Xd& g = in.gaze[stem];
+      g.resize(4, static_cast<Eigen::Index>(r.gaze_in_head_deg.size()));
+      for (Eigen::Index f = 0; f < g.cols(); ++f)
+        for (int k = 0; k < 4; ++k)
+          g(k, f) = r.gaze_in_head_deg[static_cast<size_t>(f)][k] * M_PI / 180;
+    }
   return in;
 }
 
@@ -226,6 +235,10 @@ TakeJob PrepareTake(const Inputs& in, const MovieScene& scene, const StimulusSet
   for (int m = 0; m < take.markers(); ++m)
     centre_head += take.neutral.segment<3>(3 * m) / take.markers();
   tk.motion = retarget::ModelHeadMotion(take.head_to_lab, take.head_to_lab.front() * centre_head);
+  // The ground truth's gaze of a built-in take, where it has one for every frame.
+  if (const auto g = in.gaze.find(tk.stem);
+      g != in.gaze.end() && g->second.cols() == static_cast<Eigen::Index>(tk.motion.size()))
+    tk.gaze = g->second;
   FinishTake(in, scene, o, png, root, take.rate_hz, take.frames(), take.head_to_lab, tk, sum);
   return tk;
 }
@@ -262,10 +275,13 @@ formats::ManifestExpression ManifestEntry(const TakeJob& tk, const fs::path& pat
 EyeGeometry ResolveEyes(const StimulusSetOptions& o, const Inputs& in,
                         const std::vector<TakeJob>& jobs, StimulusSetSummary& sum) {
   const bool eyeballs = retarget::EyeRigOf(in.scan.neutral).valid();
-  bool gaze = false;
-  for (const TakeJob& tk : jobs) gaze |= tk.gaze.cols() > 0;
+  bool gaze = false, captured_gaze = false;
+  for (const TakeJob& tk : jobs)
+    gaze |= tk.gaze.cols() > 0, captured_gaze |= tk.gaze.cols() > 0 && !tk.capture_format.empty();
+  // Auto follows a capture's gaze only: the built-in takes' scripted gaze (ground truth)
+  // moves the eyes with --eyes tracked, and the paper's set keeps none.
   if (o.eyes == EyeGeometry::kAuto)
-    return eyeballs && gaze ? EyeGeometry::kTracked : EyeGeometry::kNone;
+    return eyeballs && captured_gaze ? EyeGeometry::kTracked : EyeGeometry::kNone;
   if (o.eyes == EyeGeometry::kTracked && !eyeballs)
     throw InputError(o.model.string(), 0,
                      "has no eyeballs to track (no parts eyeball*_left and eyeball*_right): "

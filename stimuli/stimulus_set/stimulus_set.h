@@ -31,9 +31,10 @@ namespace facestudy::stimulus_set {
 // Which eye geometry is drawn: none (the paper: its scans had no eyeballs; the groups
 // named eyeball* and eyelashes* are left out), the model's eyeballs and lashes looking
 // at the camera (static), with the lids closing over them, or the eyeballs rotating with
-// each take's gaze (tracked; a take without gaze looks at the camera). Auto is tracked
-// when the model has eyeballs of both sides (retarget/eye_gaze.h) and a take has gaze,
-// else none (the paper's set).
+// each take's gaze (tracked: a capture's, or a built-in take's from the ground truth; a
+// take without gaze looks at the camera). Auto is tracked when the model has eyeballs of
+// both sides (retarget/eye_gaze.h) and a capture take has gaze, else none (so the paper's
+// set, of the built-in takes, keeps none).
 enum class EyeGeometry { kNone, kStatic, kTracked, kAuto };
 
 // "none", "static", "tracked" ("auto" for kAuto).
@@ -48,7 +49,7 @@ struct StimulusSetOptions {
   std::filesystem::path takes;                             // folder of complex-expression takes
   std::filesystem::path model;                             // scan OBJ folder
   model::LengthUnit model_units = model::LengthUnit::kMm;  // of the OBJ folder
-  std::filesystem::path ground_truth;  // optional: ground_truth.json for expression names
+  std::filesystem::path ground_truth;  // optional: ground_truth.json for names and gaze
   std::vector<std::string> aus;        // empty: the common basis of model and mocap
   EyeGeometry eyes = EyeGeometry::kAuto;
   // The techniques rendered, the set's conditions in this order (CheckTechniques: A

@@ -44,7 +44,10 @@ assert len(a) == len(b) == 90, (len(a), len(b))
 def diff(x, y):
     d = [abs(p - q) for p, q in zip(x, y)]
     changed = [i for i, v in enumerate(d) if v > 40]
-    rows = sorted({i // W for i in changed})
+    per_row = {}
+    for i in changed:
+        per_row[i // W] = per_row.get(i // W, 0) + 1
+    rows = sorted(r for r, n in per_row.items() if n >= 3)  # a lone pixel is the encoder's
     return sum(d) / len(d), len(changed), (rows[0], rows[-1]) if rows else None
 before, after = diff(a[40], b[40]), diff(a[80], b[80])
 assert before[0] < 0.3 and before[1] < 20, before

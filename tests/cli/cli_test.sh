@@ -244,6 +244,7 @@ PY
   # A third technique beside the paper's two (tests/cli/cli_techniques.sh).
   source "$(dirname "${BASH_SOURCE[0]}")/cli_techniques.sh"
   source "$(dirname "${BASH_SOURCE[0]}")/cli_shards.sh"
+  source "$(dirname "${BASH_SOURCE[0]}")/cli_gaze.sh"
 fi
 
 # --- simulated participants, the session store, exports (on the two-take set above)

@@ -34,6 +34,19 @@ std::vector<std::array<double, 3>> Triples(const JsonField& f, int frames) {
   return out;
 }
 
+std::vector<std::array<double, 4>> Quads(const JsonField& f, int frames) {
+  std::vector<std::array<double, 4>> out;
+  for (const JsonField& t : f.Items()) {
+    const std::vector<double> v = t.Numbers();
+    if (v.size() != 4) t.Fail("is not 4 numbers");
+    out.push_back({v[0], v[1], v[2], v[3]});
+  }
+  if (static_cast<int>(out.size()) != frames)
+    f.Fail("has " + std::to_string(out.size()) + " entries for " + std::to_string(frames) +
+           " frames");
+  return out;
+}
+
 GroundTruthRecording ReadRecording(const JsonField& r) {
   GroundTruthRecording x;
   x.name = r.At("name").String();
@@ -54,6 +67,7 @@ GroundTruthRecording ReadRecording(const JsonField& r) {
     x.head_rotation_vector_rad = Triples(h.At("rotation_vector_rad"), x.frames);
     x.head_translation_mm = Triples(h.At("translation_mm"), x.frames);
   }
+  if (r.Has("gaze_in_head_deg")) x.gaze_in_head_deg = Quads(r.At("gaze_in_head_deg"), x.frames);
   if (r.Has("dropped"))
     for (const JsonField& d : r.At("dropped").Items()) {
       Dropout g{d.At("marker").String(), static_cast<int>(d.At("first_frame").Integer()),
@@ -140,6 +154,7 @@ void WriteGroundTruth(const GroundTruth& gt, const std::filesystem::path& path) 
     e["unmodelled_intensity"] = Courses(r.unmodelled);
     e["head_to_lab"] = {{"rotation_vector_rad", r.head_rotation_vector_rad},
                         {"translation_mm", r.head_translation_mm}};
+    if (!r.gaze_in_head_deg.empty()) e["gaze_in_head_deg"] = r.gaze_in_head_deg;
     json d = json::array();
     for (const auto& g : r.dropped)
       d.push_back({{"marker", g.marker}, {"first_frame", g.first_frame}, {"frames", g.frames}});

@@ -6,7 +6,7 @@
 // Units: rate in Hz, noise in mm (sd per coordinate), AU courses on the scale of the
 // actor's own single-AU peaks (1 = as strong as in that AU's single recording), head
 // pose per 120 Hz frame as head frame -> lab frame (rotation vector in rad, translation
-// in mm). Frames are 0-based.
+// in mm), gaze in the head in degrees. Frames are 0-based.
 
 #include <array>
 #include <cstdint>
@@ -34,6 +34,10 @@ struct GroundTruthRecording {
   std::map<std::string, std::vector<double>> unmodelled;  // actions outside the basis
   std::vector<std::array<double, 3>> head_rotation_vector_rad;  // F
   std::vector<std::array<double, 3>> head_translation_mm;       // F
+  // F (complex expressions; empty for single-AU recordings): where the eyes look in the
+  // head, degrees, left yaw, left pitch, right yaw, right pitch; yaw > 0 toward the
+  // actor's left, pitch > 0 up (stimuli/actors/gaze_script.h).
+  std::vector<std::array<double, 4>> gaze_in_head_deg;
   std::vector<Dropout> dropped;
 };
 
