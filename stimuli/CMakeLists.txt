@@ -78,6 +78,7 @@ add_library(facestudy_stimuli_media
   stimulus_set/movie_jobs.cpp
   stimulus_set/drawn_face.cpp
   stimulus_set/stimulus_set.cpp
+  stimulus_set/set_inputs.cpp
   stimulus_set/movie_import.cpp
   stimulus_set/shards.cpp)
 facestudy_include_root(facestudy_stimuli_media stimuli/stimulus_set)

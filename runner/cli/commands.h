@@ -49,6 +49,11 @@ report::ModelCheck PaperModelCheck(const simulate::PaperStudySimulator& simulato
 // The observer model of a command: read from `file` (--observer) when given, else the
 // built-in one, with each of --intercept, --speed-slope and --lapse that `cmd` was given,
 // and each worth of `flags` (--worth), taken from `flags` over it (shared_helpers.cpp).
+// --speed-slope, --intercept, --lapse (with `lapse`) into `model` and --observer FILE into
+// `observer`, on `cmd` (shared_helpers.cpp).
+void AddObserverOptions(CLI::App* cmd, simulate::ObserverModel& model, std::string& observer,
+                        bool lapse);
+
 simulate::ObserverModel ObserverFromOptions(const CLI::App& cmd, const std::string& file,
                                             const simulate::ObserverModel& flags);
 

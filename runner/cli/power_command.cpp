@@ -176,16 +176,7 @@ void AddPowerCommand(CLI::App& app) {
       ->check(WholeNumber(1, 1000000))
       ->capture_default_str();
   cmd->add_option("--seed", a->o.seed, "Seed")->check(SeedNumber())->capture_default_str();
-  cmd->add_option("--speed-slope", a->o.model.speed_slope,
-                  "Observer model: logit change per SD of head speed")
-      ->check(FiniteNumber())
-      ->capture_default_str();
-  cmd->add_option("--intercept", a->o.model.intercept, "Observer model: logit of preferring A")
-      ->check(FiniteNumber())
-      ->capture_default_str();
-  cmd->add_option("--observer", a->observer,
-                  "Observer model TOML (docs/observer.md); --intercept and --speed-slope beside "
-                  "it override its values");
+  AddObserverOptions(cmd, a->o.model, a->observer, false);
   cmd->add_option("--pilot", a->pilot,
                   "A pilot's trials.csv: power of every condition pair of the protocol's design "
                   "from the pilot's preferences and their spread between participants");

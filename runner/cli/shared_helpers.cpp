@@ -100,6 +100,25 @@ std::string WithFlags(const std::string& text) {
   return out;
 }
 
+void AddObserverOptions(CLI::App* cmd, simulate::ObserverModel& model, std::string& observer,
+                        bool lapse) {
+  cmd->add_option("--speed-slope", model.speed_slope,
+                  "Observer model: change of the logit of preferring A per SD of head speed")
+      ->check(FiniteNumber())
+      ->capture_default_str();
+  cmd->add_option("--intercept", model.intercept,
+                  "Observer model: logit of preferring A at average metrics")
+      ->check(FiniteNumber())
+      ->capture_default_str();
+  if (lapse)
+    cmd->add_option("--lapse", model.lapse, "Observer model: lapse rate, 0 to 1")
+        ->check(FiniteNumber() & CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+  cmd->add_option("--observer", observer,
+                  "Observer model TOML (docs/observer.md; `facestudy observer fit` and `power "
+                  "--pilot` write one); the model's flags given beside it override its values");
+}
+
 simulate::ObserverModel ObserverFromOptions(const CLI::App& cmd, const std::string& file,
                                             const simulate::ObserverModel& flags) {
   if (file.empty()) return flags;

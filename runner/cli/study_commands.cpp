@@ -89,19 +89,7 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->add_option("--seed", a->seed, "Seed of the observers")
       ->check(SeedNumber())
       ->capture_default_str();
-  cmd->add_option("--speed-slope", a->model.speed_slope,
-                  "Change of the logit of preferring A per SD of head speed")
-      ->check(FiniteNumber())
-      ->capture_default_str();
-  cmd->add_option("--intercept", a->model.intercept, "Logit of preferring A at average head speed")
-      ->check(FiniteNumber())
-      ->capture_default_str();
-  cmd->add_option("--lapse", a->model.lapse, "Lapse rate, 0 to 1")
-      ->check(FiniteNumber() & CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-  cmd->add_option("--observer", a->observer,
-                  "Observer model TOML (docs/observer.md; `facestudy observer fit` writes one); "
-                  "--intercept, --speed-slope and --lapse given beside it override its values");
+  AddObserverOptions(cmd, a->model, a->observer, true);
   cmd->add_option("--worth", a->worths,
                   "NAME=LOGODDS, repeatable: a condition's worth for designs of other conditions "
                   "than A against B (the Bradley-Terry observer; 0 for a condition not named)");

@@ -27,6 +27,7 @@
 #include "stimuli/solve/weights_file.h"
 #include "stimuli/stimulus_set/drawn_face.h"
 #include "stimuli/stimulus_set/movie_jobs.h"
+#include "stimuli/stimulus_set/set_inputs.h"
 
 namespace facestudy::stimulus_set {
 
@@ -34,52 +35,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-// Everything read before anything is rendered, so that every problem with the inputs is
-// found first.
-struct Inputs {
-  model::BlendshapeModel scan;
-  solve::MarkerBasis basis;
-  std::vector<fs::path> takes;                   // sorted
-  std::map<std::string, std::string> names;      // file stem -> expression name
-  std::map<std::string, Eigen::Matrix4Xd> gaze;  // file stem -> 4 x F, rad (ground truth)
-  std::vector<std::string> warnings;             // about the model, printed once all is read
-};
-
-Inputs ReadInputs(const StimulusSetOptions& o) {
-  Inputs in;
-  in.scan = actors::ReadFaceModel(o.model, o.model_units);
-  in.warnings = in.scan.warnings;
-  std::vector<std::string> mocap_aus;
-  for (const auto& [label, path] : solve::ListAuRecordings(o.basis)) mocap_aus.push_back(label);
-  solve::BasisOptions bo;
-  bo.aus = o.aus.empty() ? solve::CommonBasis(in.scan.labels, mocap_aus) : o.aus;
-  if (bo.aus.empty())
-    throw InputError(o.model.string(), 0, "shares no AU label with the basis " + o.basis.string());
-  in.basis = solve::BuildMarkerBasis(o.basis, bo);
-  if (!fs::is_directory(o.takes)) throw InputError(o.takes.string(), 0, "is not a folder");
-  for (const auto& e : fs::directory_iterator(o.takes)) {
-    try {
-      mocap::MarkerFormatOf(e.path());
-      in.takes.push_back(e.path());
-    } catch (const InputError&) {
-    }
-  }
-  std::sort(in.takes.begin(), in.takes.end());
-  if (in.takes.empty()) throw InputError(o.takes.string(), 0, "has no takes (.c3d, .trc, .csv)");
-  if (!o.ground_truth.empty())
-    for (const auto& r : formats::ReadGroundTruth(o.ground_truth).recordings) {
-      const std::string stem = fs::path(r.file).stem().string();
-      in.names[stem] = r.name;
-      if (r.gaze_in_head_deg.empty()) continue;
-      Eigen::Matrix4Xd& g = in.gaze[stem];
-      g.resize(4, static_cast<Eigen::Index>(r.gaze_in_head_deg.size()));
-      for (Eigen::Index f = 0; f < g.cols(); ++f)
-        for (int k = 0; k < 4; ++k)
-          g(k, f) = r.gaze_in_head_deg[static_cast<size_t>(f)][k] * M_PI / 180;
-    }
-  return in;
-}
 
 // pictures/contact_sheet.png: the neutral face and every shape at full weight. Returns
 // the renderer's driver string.
@@ -291,6 +246,33 @@ EyeGeometry ResolveEyes(const StimulusSetOptions& o, const Inputs& in,
   return o.eyes;
 }
 
+// What every movie shares but what is drawn of the model (which waits for ResolveEyes).
+MovieScene SceneOf(const StimulusSetOptions& o, const Inputs& in) {
+  MovieScene scene;
+  scene.texture = LoadTexture(in.scan);
+  scene.renderer.width = o.width, scene.renderer.height = o.height;
+  scene.renderer.msaa_samples = o.msaa_samples;
+  scene.renderer.per_vertex_lighting = !o.per_pixel_lighting;
+  scene.video.width = o.width, scene.video.height = o.height, scene.video.fps = o.fps;
+  scene.rig_a = retarget::RigForAus(in.scan, in.basis.aus, o.model.string());
+  scene.neutral = in.scan.neutral.vertices.cast<float>();
+  scene.techniques = o.techniques;
+  return scene;
+}
+
+// The manifest's fields other than the expressions, the renderer and the eyes.
+formats::StimulusManifest ManifestHeader(const StimulusSetOptions& o, const Inputs& in) {
+  formats::StimulusManifest manifest;
+  manifest.generator = std::string("facestudy stimuli ") + kVersion;
+  manifest.conditions.clear();
+  for (const Technique t : o.techniques) manifest.conditions.push_back(TechniqueName(t));
+  manifest.fps = o.fps, manifest.width = o.width, manifest.height = o.height;
+  manifest.lighting = o.per_pixel_lighting ? "Blinn per pixel" : "Blinn per vertex";
+  manifest.basis = in.basis.aus;
+  manifest.motion_blur_subframes = 4;
+  return manifest;
+}
+
 }  // namespace
 
 const char* EyeGeometryName(EyeGeometry eyes) {
@@ -349,24 +331,8 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
   const fs::path root = folder.staging();
   for (const char* sub : {"weights", "pictures", "gltf"}) fs::create_directories(root / sub);
 
-  MovieScene scene;
-  scene.texture = LoadTexture(in.scan);
-  scene.renderer.width = o.width, scene.renderer.height = o.height;
-  scene.renderer.msaa_samples = o.msaa_samples;
-  scene.renderer.per_vertex_lighting = !o.per_pixel_lighting;
-  scene.video.width = o.width, scene.video.height = o.height, scene.video.fps = o.fps;
-  scene.rig_a = retarget::RigForAus(in.scan, in.basis.aus, o.model.string());
-  scene.neutral = in.scan.neutral.vertices.cast<float>();
-  scene.techniques = o.techniques;
-
-  formats::StimulusManifest manifest;
-  manifest.generator = std::string("facestudy stimuli ") + kVersion;
-  manifest.conditions.clear();
-  for (const Technique t : o.techniques) manifest.conditions.push_back(TechniqueName(t));
-  manifest.fps = o.fps, manifest.width = o.width, manifest.height = o.height;
-  manifest.lighting = o.per_pixel_lighting ? "Blinn per pixel" : "Blinn per vertex";
-  manifest.basis = in.basis.aus;
-  manifest.motion_blur_subframes = 4;
+  MovieScene scene = SceneOf(o, in);
+  formats::StimulusManifest manifest = ManifestHeader(o, in);
 
   // Each take solved on this thread (fast); the texture as the PNG file it is, embedded in
   // every glTF.

@@ -29,16 +29,14 @@ if python3 "$root/scripts/capture_samples.py" "$tmp/cap" >/dev/null; then
     # the same and those after differ, in the eyes only.
     "$fs" stimuli --basis "$tmp/actors/mocap/basis" --takes "$tmp/captakes" --model "$tmp/actors/scan" \
       --eyes static --out "$tmp/capset_static" --quiet >/dev/null 2>&1 &&
-      python3 - "$tmp/capset" "$tmp/capset_static" <<'PY' >"$tmp/gaze.txt" 2>&1 &&
-import json, subprocess, sys
+      python3 - "$tmp/capset" "$tmp/capset_static" "$tools" <<'PY' >"$tmp/gaze.txt" 2>&1 &&
+import json, sys
 tracked, static = sys.argv[1], sys.argv[2]
+sys.path.insert(0, sys.argv[3])
+from movie_frames import frames
 assert json.load(open(tracked + "/manifest.json"))["eyes"] == "tracked"
 assert json.load(open(static + "/manifest.json"))["eyes"] == "static"
 W, H = 480, 640
-def frames(path):
-    raw = subprocess.run(["ffmpeg", "-v", "error", "-i", path, "-f", "rawvideo", "-pix_fmt", "gray", "-"],
-                         capture_output=True, check=True).stdout
-    return [raw[i:i + W * H] for i in range(0, len(raw), W * H)]
 a, b = frames(tracked + "/live_link_face_A.mp4"), frames(static + "/live_link_face_A.mp4")
 assert len(a) == len(b) == 90, (len(a), len(b))
 def diff(x, y):
@@ -60,9 +58,7 @@ def grey(f):
     return sum(1 for y in range(215, 265) for x in range(140, 340)
                if max(f[(y * W + x) * 3:(y * W + x) * 3 + 3]) - min(f[(y * W + x) * 3:(y * W + x) * 3 + 3]) < 15
                and 45 < max(f[(y * W + x) * 3:(y * W + x) * 3 + 3]) < 220)
-raw = subprocess.run(["ffmpeg", "-v", "error", "-i", tracked + "/live_link_face_A.mp4", "-f", "rawvideo",
-                      "-pix_fmt", "rgb24", "-"], capture_output=True, check=True).stdout
-rgb = [raw[i:i + W * H * 3] for i in range(0, len(raw), W * H * 3)]
+rgb = frames(tracked + "/live_link_face_A.mp4", "rgb24")
 open_eyes, closed = grey(rgb[10]), grey(rgb[27])
 assert closed < 0.1 * open_eyes, (open_eyes, closed)
 print("gaze: frame 40 mean |d| %.3f, frame 80 %d pixels changed in rows %d-%d; sclera pixels %d open, %d in the blink"

@@ -19,16 +19,14 @@ one=(--basis "$A/mocap/basis" --takes "$tmp/one" --model "$A/scan" --ground-trut
 if "$fs" stimuli "${one[@]}" --eyes tracked --out "$tmp/one_tracked" >/dev/null 2>&1 &&
   "$fs" stimuli "${one[@]}" --eyes static --out "$tmp/one_static" >/dev/null 2>&1 &&
   "$fs" stimuli "${one[@]}" --out "$tmp/one_auto" >/dev/null 2>&1; then
-  python3 - "$tmp" <<'PY' >"$tmp/gaze_one.txt" 2>&1 &&
-import json, subprocess, sys
+  python3 - "$tmp" "$(dirname "${BASH_SOURCE[0]}")/../tools" <<'PY' >"$tmp/gaze_one.txt" 2>&1 &&
+import json, sys
 t = sys.argv[1]
+sys.path.insert(0, sys.argv[2])
+from movie_frames import frames
 assert json.load(open(t + "/one_tracked/manifest.json"))["eyes"] == "tracked"
 assert json.load(open(t + "/one_auto/manifest.json"))["eyes"] == "none"  # the paper's
 W, H = 480, 640
-def frames(path):
-    raw = subprocess.run(["ffmpeg", "-v", "error", "-i", path, "-f", "rawvideo", "-pix_fmt", "gray", "-"],
-                         capture_output=True, check=True).stdout
-    return [raw[i:i + W * H] for i in range(0, len(raw), W * H)]
 a, b = frames(t + "/one_tracked/happy_A.mp4"), frames(t + "/one_static/happy_A.mp4")
 # Rows with 3 or more pixels changed: a lone pixel elsewhere is the encoder's, whose bits
 # the moving eyes shift.
