@@ -144,15 +144,15 @@ void PilotPower(const protocol::Protocol& p, const std::string& pilot_file,
               fit.glmm.BriefReport().c_str(), "parameter", "built-in", "pilot");
   for (const std::string& c : fit.conditions)
     std::printf("%-22s %10.4f %10.4f\n", ("worth " + c).c_str(), 0.0, fit.model.worth.at(c));
-  std::printf("%-22s %10.4f %10.4f\n%-22s %10.4f %10.4f\n%-22s %10.4f %10s\n\n", "bias_sd",
+  std::printf("%-22s %10.4f %10.4f\n%-22s %10.4f %10.4f\n%-22s %10.4f %s\n\n", "bias_sd",
               built_in.bias_sd, fit.model.bias_sd, "side_sd", built_in.side_sd, fit.model.side_sd,
-              "lapse", built_in.lapse, "(kept)");
+              "lapse", built_in.lapse, "0 (in the worths)");
   char comment[512];
   std::snprintf(comment, sizeof comment,
                 "Fitted by `facestudy power --pilot %s`: %d participants, %d trials.\n"
                 "Worths and bias_sd (participant SD) from the Bradley-Terry GLMM (%s);\n"
-                "side_sd from the spread of left presses; lapse and reaction times are the\n"
-                "built-in values (a pilot cannot tell them apart from the worths).",
+                "side_sd from the spread of left presses; lapse 0 (the GLMM's worths hold the\n"
+                "pilot's lapses already); reaction times are the built-in values.",
                 pilot_file.c_str(), fit.participants, fit.trials, fit.glmm.BriefReport().c_str());
   simulate::WriteObserverModel(fit.model, dir / "observer.toml", comment);
   WritePilotPowerCurve(m, simulate::EstimatePilotPower(p, m, o), o.simulations, dir);

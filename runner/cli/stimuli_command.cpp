@@ -111,8 +111,10 @@ void AddStimuliCommand(CLI::App& app) {
                            ->capture_default_str();
   cmd->add_option("--eyes", a->eyes,
                   "Eye geometry: none (the paper: no eyeballs), static (eyeballs and lashes "
-                  "looking at the camera), tracked (the eyeballs follow each take's gaze), or "
-                  "auto: tracked when a take has gaze and the face has eyeballs, else none")
+                  "looking at the camera), tracked (the eyeballs follow each take's gaze: a "
+                  "capture's, or a built-in take's from the ground truth), or auto: tracked "
+                  "when a capture take has gaze and the face has eyeballs, else none (with "
+                  "--shard, give --eyes: each shard resolves auto from its own takes)")
       ->check(CLI::IsMember({"none", "static", "tracked", "auto"}))
       ->capture_default_str();
   cmd->add_option("--subdivision", a->subdivision,

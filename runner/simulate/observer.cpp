@@ -70,18 +70,17 @@ SimulatedResponse DrawResponseFrom(const ObserverModel& m, const Observer& o, do
 
 namespace {
 
-// `value[k]` standardised over k (sample SD); a missing value (NaN) counts as 0, as a
-// pair whose expression the manifest lacks always has.
+// `value[k]` standardised over its finite values (sample SD); a missing value (NaN) and
+// every value of a metric that does not vary get z = 0.
 std::vector<double> Standardise(std::vector<double> value) {
-  const size_t n = value.size();
-  for (double& v : value)
-    if (!std::isfinite(v)) v = 0;
-  double mean = 0, var = 0;
-  for (double v : value) mean += v / static_cast<double>(n);
+  double n = 0, mean = 0, var = 0;
   for (double v : value)
-    var += std::pow(v - mean, 2) / static_cast<double>(std::max<size_t>(1, n - 1));
+    if (std::isfinite(v)) mean += v, ++n;
+  mean = n > 0 ? mean / n : 0;
+  for (double v : value)
+    if (std::isfinite(v)) var += std::pow(v - mean, 2) / std::max(1.0, n - 1);
   const double sd = std::sqrt(var);
-  for (double& v : value) v = sd > 0 ? (v - mean) / sd : 0.0;
+  for (double& v : value) v = std::isfinite(v) && sd > 0 ? (v - mean) / sd : 0.0;
   return value;
 }
 

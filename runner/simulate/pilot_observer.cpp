@@ -20,8 +20,8 @@ int IndexOf(std::vector<std::string>& v, const std::string& s) {
 // side_sd by the method of moments. Without a side bias participant i presses left on
 // trial t with q_t = P(the left clip's condition preferred), from the fitted worths; the
 // variance of the participants' shares of left presses beyond the binomial one
-// (sum_t q_t (1 - q_t) / n_i^2), divided by the slope of the share in the logit, mean_t
-// q_t (1 - q_t), is side_sd^2 to first order.
+// (sum_t q_t (1 - q_t) / n_i^2), divided by the square of the share's slope in the logit,
+// mean_t q_t (1 - q_t), is side_sd^2 to first order.
 double SideSpread(const std::vector<stats::ItemComparison>& comparisons,
                   const std::vector<bool>& left_shown_a, const std::vector<bool>& pressed_left,
                   const Eigen::VectorXd& worth, int participants) {
@@ -87,6 +87,12 @@ PilotObserverFit FitPilotObserver(const std::vector<formats::Trial>& pilot,
   for (size_t k = 0; k < fit.conditions.size(); ++k)
     fit.model.worth[fit.conditions[k]] = fit.glmm.log_worth[static_cast<Eigen::Index>(k)];
   fit.model.bias_sd = fit.glmm.sd_participant;
+  fit.model.lapse = 0;  // inside the worths already
+  if (p.condition_pairs == std::vector<std::pair<std::string, std::string>>{{"A", "B"}}) {
+    fit.model.intercept = fit.model.worth.at("A") - fit.model.worth.at("B");
+    fit.model.speed_slope = fit.model.duration_slope = fit.model.mesh_slope = 0;
+    fit.model.movies_slope = 0;
+  }
   fit.model.side_sd =
       SideSpread(comparisons, left_shown_a, pressed_left, fit.glmm.log_worth, fit.participants);
   return fit;

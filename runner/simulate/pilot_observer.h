@@ -8,9 +8,13 @@
 //   - the side bias, side_sd: the spread of the participants' shares of left presses
 //     beyond the binomial one, on the logit scale (method of moments, to first order;
 //     0 when none shows);
-//   - the lapse, the reaction times and the paper's A-against-B terms keep the built-in
-//     values: a pilot's choices cannot tell a lapse from a weaker preference, and the
-//     item SD has no place in the observer model (it is reported, not simulated).
+//   - the lapse is 0: the GLMM has no lapse term, so a pilot's lapses are inside its
+//     worths already (a lapse of its own would count them twice); the reaction times keep
+//     the built-in values; the item SD has no place in the observer model (it is
+//     reported, not simulated);
+//   - for the paper's design (A against B, which the observer answers with its paper
+//     model, not with worths) also intercept = worth_A - worth_B and the metric and
+//     experience slopes 0: the pilot's preference, the same for every item.
 // And the other way: the power model (pilot_power.h) of an observer for a design.
 
 #include <string>

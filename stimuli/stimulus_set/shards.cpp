@@ -6,6 +6,7 @@
 #include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
@@ -39,6 +40,8 @@ Shard ReadShard(const fs::path& dir) {
     std::ifstream in(dir / kShardFile);
     const json j = json::parse(in);
     if (j.at("format").get<std::string>() != kFormat) throw InputError(file, 0, "is no shard file");
+    if (!j.at("shard").is_number_integer() || !j.at("of").is_number_integer())
+      throw InputError(file, 0, "\"shard\" and \"of\" must be whole numbers");
     s.spec.index = j.at("shard").get<int>(), s.spec.count = j.at("of").get<int>();
     s.takes = j.at("takes").get<std::vector<std::string>>();
   } catch (const json::exception& e) {
@@ -79,7 +82,7 @@ void CheckShards(std::vector<Shard>& shards) {
     if (Header(s.manifest) != Header(first.manifest))
       throw InputError(where, 0,
                        "was rendered with other settings than " + first.dir.string() +
-                           " (generator, renderer, size, rate or conditions differ: "
+                           " (generator, renderer, size, rate, conditions or eyes differ: "
                            "merged, it would not be the set one machine renders)");
     if (!seen.emplace(s.spec.index, s.dir).second)
       throw InputError(where, 0,
@@ -90,6 +93,15 @@ void CheckShards(std::vector<Shard>& shards) {
       if (at == s.takes.end() || !InShard(s.spec, static_cast<size_t>(at - s.takes.begin())))
         throw InputError(where, 0, "holds take '" + e.take + "', which is not its share");
     }
+  }
+  std::set<std::string> held;
+  for (const Shard& s : shards)
+    for (const auto& e : s.manifest.expressions) held.insert(e.take);
+  for (size_t k = 0; k < first.takes.size(); ++k) {
+    const int owner = static_cast<int>(k % static_cast<size_t>(first.spec.count)) + 1;
+    if (!held.count(first.takes[k]) && seen.count(owner))
+      throw InputError(seen[owner].string(), 0,
+                       "lacks take '" + first.takes[k] + "' of its share (an incomplete shard)");
   }
   for (int k = 1; k <= first.spec.count; ++k)
     if (!seen.count(k))

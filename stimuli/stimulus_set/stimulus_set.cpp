@@ -191,9 +191,14 @@ TakeJob PrepareTake(const Inputs& in, const MovieScene& scene, const StimulusSet
     centre_head += take.neutral.segment<3>(3 * m) / take.markers();
   tk.motion = retarget::ModelHeadMotion(take.head_to_lab, take.head_to_lab.front() * centre_head);
   // The ground truth's gaze of a built-in take, where it has one for every frame.
-  if (const auto g = in.gaze.find(tk.stem);
-      g != in.gaze.end() && g->second.cols() == static_cast<Eigen::Index>(tk.motion.size()))
-    tk.gaze = g->second;
+  if (const auto g = in.gaze.find(tk.stem); g != in.gaze.end()) {
+    if (g->second.cols() == static_cast<Eigen::Index>(tk.motion.size()))
+      tk.gaze = g->second;
+    else
+      sum.warnings.push_back(path.string() + ": the ground truth's gaze has " +
+                             std::to_string(g->second.cols()) + " frames for the take's " +
+                             std::to_string(tk.motion.size()) + ": not used");
+  }
   FinishTake(in, scene, o, png, root, take.rate_hz, take.frames(), take.head_to_lab, tk, sum);
   return tk;
 }

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "facestudy/common/input_error.h"
 
 namespace facestudy::simulate {
@@ -56,13 +58,35 @@ TEST(PilotObserverTest, ALargePilotGivesItsObserverBack) {
   EXPECT_NEAR(fit.model.worth.at("low"), -1.4, 0.12);
   EXPECT_NEAR(fit.model.bias_sd, 0.5, 0.12);
   EXPECT_NEAR(fit.model.side_sd, 0.4, 0.12);
-  EXPECT_EQ(fit.model.lapse, ObserverModel{}.lapse);  // not fitted: kept
+  EXPECT_EQ(fit.model.lapse, 0.0);  // inside the worths
 
   ObserverModel flat = truth;
   flat.bias_sd = 0, flat.side_sd = 0;
   const PilotObserverFit none = FitPilotObserver(Pilot(flat, 300, 4), Design(), "pilot.csv");
   EXPECT_LT(none.model.bias_sd, 0.15);
   EXPECT_LT(none.model.side_sd, 0.15);
+}
+
+TEST(PilotObserverTest, APilotOfThePapersDesignSetsTheIntercept) {
+  // A against B is answered by the paper's model, so the pilot's preference goes into the
+  // intercept, with no slopes it cannot know.
+  protocol::Protocol p;
+  p.file = "paper.toml";
+  p.condition_pairs = {{"A", "B"}};
+  std::vector<formats::Trial> pilot;
+  for (int i = 1; i <= 40; ++i)
+    for (int t = 1; t <= 24; ++t) {
+      formats::Trial x;
+      x.participant = "P" + std::to_string(i), x.expression = "E" + std::to_string(t % 3);
+      x.trial = t, x.a_left = t % 2 == 0, x.response_left = x.a_left == (t % 4 != 0);
+      x.chose_a = t % 4 != 0;  // A in 3 of 4: log-odds ln 3
+      pilot.push_back(x);
+    }
+  const PilotObserverFit fit = FitPilotObserver(pilot, p, "pilot.csv");
+  EXPECT_NEAR(fit.model.intercept, std::log(3.0), 0.05);
+  EXPECT_EQ(fit.model.speed_slope, 0.0);
+  EXPECT_EQ(fit.model.duration_slope, 0.0);
+  EXPECT_EQ(fit.model.movies_slope, 0.0);
 }
 
 TEST(PilotObserverTest, ThePowerModelCarriesTheObserver) {
