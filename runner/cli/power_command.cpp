@@ -205,9 +205,8 @@ void AddPowerCommand(CLI::App& app) {
       PilotPower(p, a->pilot, a->o, folder.staging());
     } else if (p.condition_pairs != std::vector<std::pair<std::string, std::string>>{{"A", "B"}}) {
       // Other conditions than the paper's: the Bradley-Terry observer of the model.
-      const auto points =
-          simulate::EstimatePilotPower(p, simulate::ObserverPowerModel(a->o.model, p), a->o);
-      WritePilotPowerCurve(simulate::ObserverPowerModel(a->o.model, p), points, a->o.simulations,
+      const simulate::PilotModel model = simulate::ObserverPowerModel(a->o.model, p);
+      WritePilotPowerCurve(model, simulate::EstimatePilotPower(p, model, a->o), a->o.simulations,
                            folder.staging(), "the observer model");
     } else {
       WritePowerCurve(p, simulate::EstimatePower(p, a->o), a->o.simulations, folder.staging());

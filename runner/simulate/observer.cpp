@@ -87,7 +87,11 @@ std::vector<double> Standardise(std::vector<double> value) {
 }  // namespace
 
 std::vector<ItemZ> StandardisedMetrics(const protocol::Protocol& p) {
-  const formats::StimulusManifest m = formats::ReadStimulusManifest(p.stimuli / "manifest.json");
+  return StandardisedMetrics(p, formats::ReadStimulusManifest(p.stimuli / "manifest.json"));
+}
+
+std::vector<ItemZ> StandardisedMetrics(const protocol::Protocol& p,
+                                       const formats::StimulusManifest& m) {
   const size_t n = p.pairs.size();
   std::vector<double> speed(n, NAN), duration(n, NAN), mesh(n, NAN);
   for (size_t k = 0; k < n; ++k)

@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "facestudy/formats/stimulus_manifest.h"
 #include "runner/protocol/protocol.h"
 #include "runner/store/study_store.h"
 
@@ -66,6 +67,9 @@ Observer DrawObserver(const ObserverModel& model, uint64_t seed, int index);
 // Per pair of `protocol` (pairs resolved), its expression's metrics from the stimulus
 // manifest, standardised over the pairs (zeros when the manifest has none).
 std::vector<ItemZ> StandardisedMetrics(const protocol::Protocol& protocol);
+// The same from `manifest`, already read.
+std::vector<ItemZ> StandardisedMetrics(const protocol::Protocol& protocol,
+                                       const formats::StimulusManifest& manifest);
 
 // P(choose A) for `observer` and an expression of standardised metrics `z`.
 double PreferA(const ObserverModel& model, const Observer& observer, const ItemZ& z);

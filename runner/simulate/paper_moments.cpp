@@ -29,7 +29,7 @@ const std::array<PaperStatistic, kPaperStatisticCount>& PaperStatistics() {
 }
 
 PaperStudySimulator::PaperStudySimulator(const protocol::Protocol& p, int participants)
-    : participants_(participants), blocks_(p.blocks), z_(StandardisedMetrics(p)) {
+    : participants_(participants), blocks_(p.blocks) {
   for (const auto& [a, b] : p.condition_pairs)
     if (a != "A" || b != "B")
       throw InputError(p.file.string(), 0,
@@ -38,6 +38,7 @@ PaperStudySimulator::PaperStudySimulator(const protocol::Protocol& p, int partic
                            a + " with " + b);
   if (participants < 2) throw InputError("--participants", 0, "the paper's tests need at least 2");
   const formats::StimulusManifest m = formats::ReadStimulusManifest(p.stimuli / "manifest.json");
+  z_ = StandardisedMetrics(p, m);  // the manifest read once for the metrics and their z
   for (const protocol::Pair& pair : p.pairs) {
     const formats::ManifestExpression* e = m.Find(pair.expression);
     duration_.push_back(e ? e->duration_s : NAN), speed_.push_back(e ? e->head_speed_mm_s : NAN),

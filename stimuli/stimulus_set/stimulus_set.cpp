@@ -229,12 +229,12 @@ formats::ManifestExpression ManifestEntry(const TakeJob& tk, const fs::path& pat
   return e;
 }
 
-// o.eyes with kAuto resolved; tracked eyes need the model's eyeballs (InputError without).
+// o.eyes with kAuto resolved; tracked eyes need the model's eyeballs (`eyeballs`: its eye
+// rig is valid; InputError without).
 // A shard resolves auto from its own takes: give --eyes to shards of a set whose takes
 // differ in having gaze.
-EyeGeometry ResolveEyes(const StimulusSetOptions& o, const Inputs& in,
+EyeGeometry ResolveEyes(const StimulusSetOptions& o, bool eyeballs,
                         const std::vector<TakeJob>& jobs, StimulusSetSummary& sum) {
-  const bool eyeballs = retarget::EyeRigOf(in.scan.neutral).valid();
   bool gaze = false, captured_gaze = false;
   for (const TakeJob& tk : jobs)
     gaze |= tk.gaze.cols() > 0, captured_gaze |= tk.gaze.cols() > 0 && !tk.capture_format.empty();
@@ -349,13 +349,14 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
       paths.push_back(in.takes[k]),
           jobs.push_back(PrepareTake(in, scene, o, in.takes[k], png, root, sum));
   // What is drawn, now that the takes say whether they have gaze.
-  const EyeGeometry eyes = ResolveEyes(o, in, jobs, sum);
+  const retarget::EyeRig eye_rig = retarget::EyeRigOf(in.scan.neutral);
+  const EyeGeometry eyes = ResolveEyes(o, eye_rig.valid(), jobs, sum);
   manifest.eyes = EyeGeometryName(eyes);
   const model::RenderTopology sub =
       DrawnTopology(in.scan.neutral, eyes, o.subdivision, scene.texture);
   scene.sub = &sub;
   scene.uv = sub.uvs;
-  if (eyes == EyeGeometry::kTracked) scene.eye_rig = retarget::EyeRigOf(in.scan.neutral);
+  if (eyes == EyeGeometry::kTracked) scene.eye_rig = eye_rig;
 
   // One worker process per core (at most 4), each drawing and rasterizing on its own
   // thread (movie_jobs.h). No EGL is used in this process before they are forked.
