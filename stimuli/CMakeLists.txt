@@ -42,6 +42,7 @@ add_library(facestudy_stimuli_core
   solve/solve_take.cpp
   retarget/retarget.cpp
   retarget/eye_gaze.cpp
+  retarget/lid_follow.cpp
   metrics/stimulus_metrics.cpp
   capture/capture_rows.cpp
   capture/arkit_aus.cpp
@@ -79,6 +80,7 @@ add_library(facestudy_stimuli_media
   stimulus_set/drawn_face.cpp
   stimulus_set/stimulus_set.cpp
   stimulus_set/set_inputs.cpp
+  stimulus_set/set_eyes.cpp
   stimulus_set/movie_import.cpp
   stimulus_set/shards.cpp)
 facestudy_include_root(facestudy_stimuli_media stimuli/stimulus_set)

@@ -39,6 +39,7 @@ add_executable(stimuli_tests
   stimuli/solve/evaluate_test.cpp
   stimuli/retarget/retarget_test.cpp
   stimuli/retarget/eye_gaze_test.cpp
+  stimuli/retarget/lid_follow_test.cpp
   stimuli/metrics/stimulus_metrics_test.cpp
   stimuli/capture/capture_take_test.cpp
   stimuli/capture/capture_bad_input_test.cpp
@@ -53,7 +54,8 @@ gtest_discover_tests(stimuli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "
 
 add_executable(media_tests stimuli/render/offscreen_renderer_test.cpp
   stimuli/render/camera_matrices_test.cpp stimuli/stimulus_set/movie_import_test.cpp
-  stimuli/stimulus_set/scan_face_render_test.cpp stimuli/stimulus_set/shards_test.cpp)
+  stimuli/stimulus_set/scan_face_frames.cpp stimuli/stimulus_set/scan_face_render_test.cpp
+  stimuli/stimulus_set/lid_follow_render_test.cpp stimuli/stimulus_set/shards_test.cpp)
 target_link_libraries(media_tests PRIVATE facestudy_stimuli_media facestudy_warnings GTest::gtest_main)
 gtest_discover_tests(media_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_GL_TEST_ENV}")
 

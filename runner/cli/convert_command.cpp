@@ -31,17 +31,22 @@ void ConvertModel(const std::string& in, const std::string& out, const std::stri
   for (const auto& w : m.warnings) std::fprintf(stderr, "facestudy: warning: %s\n", w.c_str());
   if (model::IsGltfPath(out)) {
     if (fs::path(out).extension() != ".glb") throw InputError(out, 0, "write a .glb (binary glTF)");
+    // The AU shapes, then the look shapes by their ICT names (which --model reads back).
     std::vector<Eigen::Matrix3Xf> deltas;
     for (const auto& d : m.deltas) deltas.push_back(d.cast<float>());
-    model::WriteGlb(out, m.neutral, m.labels, deltas, {}, m.texture_png,
+    for (const auto& d : m.look_deltas) deltas.push_back(d.cast<float>());
+    std::vector<std::string> names = m.labels;
+    names.insert(names.end(), m.look_labels.begin(), m.look_labels.end());
+    model::WriteGlb(out, m.neutral, names, deltas, {}, m.texture_png,
                     fs::path(in).filename().string());
   } else {
     AtomicFolder folder(out, "neutral.obj");
     model::WriteObjFolder(m, folder.staging(), m.texture_png);
     folder.Commit();
   }
-  std::printf("%s: %d vertices, %d triangles, %d AU shapes\n", out.c_str(),
-              m.neutral.vertex_count(), m.neutral.face_count(), m.shape_count());
+  std::printf("%s: %d vertices, %d triangles, %d AU shapes, %zu look shapes\n", out.c_str(),
+              m.neutral.vertex_count(), m.neutral.face_count(), m.shape_count(),
+              m.look_labels.size());
 }
 
 // A blendshape capture -> the weights CSV (its AU channels) and, beside it,

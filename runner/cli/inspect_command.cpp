@@ -132,6 +132,10 @@ json InspectModel(const std::string& path) {
   for (int i = 0; i < model.shape_count(); ++i)
     shapes.push_back({{"label", model.labels[i]},
                       {"max_displacement_mm", model.deltas[i].colwise().norm().maxCoeff()}});
+  json looks = json::array();
+  for (size_t i = 0; i < model.look_labels.size(); ++i)
+    looks.push_back({{"label", model.look_labels[i]},
+                     {"max_displacement_mm", model.look_deltas[i].colwise().norm().maxCoeff()}});
   const auto& v = model.neutral.vertices;
   const Eigen::Vector3d lo = v.rowwise().minCoeff(), hi = v.rowwise().maxCoeff();
   return {
@@ -143,6 +147,7 @@ json InspectModel(const std::string& path) {
       {"texture", model.texture.empty() ? "" : model.texture.filename().string()},
       {"bounding_box_mm", {{"min", {lo.x(), lo.y(), lo.z()}}, {"max", {hi.x(), hi.y(), hi.z()}}}},
       {"shapes", shapes},
+      {"look_shapes", looks},
       {"warnings", warnings}};
 }
 
@@ -158,6 +163,10 @@ void PrintText(const json& j) {
                 j["shapes"].size());
     for (const auto& s : j["shapes"])
       std::printf("    %-6s max %.2f mm\n", s["label"].get<std::string>().c_str(),
+                  s["max_displacement_mm"].get<double>());
+    std::printf("  look shapes %zu (the lids follow the eyes)\n", j["look_shapes"].size());
+    for (const auto& s : j["look_shapes"])
+      std::printf("    %-13s max %.2f mm\n", s["label"].get<std::string>().c_str(),
                   s["max_displacement_mm"].get<double>());
     return;
   }

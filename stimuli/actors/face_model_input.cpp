@@ -110,6 +110,11 @@ model::BlendshapeModel AuModelFromNamedShapes(const model::TriangleMesh& neutral
                      "no morph target maps to an AU (by AU label, ARKit or ICT name; the "
                      "FACS table in docs/stimuli.md): " +
                          (unmapped.empty() ? std::string("no targets") : ListOf(unmapped)));
+  // The lids' look shapes, which no AU uses: kept beside the AUs (mesh.h).
+  std::map<std::string, size_t> looks;
+  for (size_t i = 0; i < names.size(); ++i)
+    if (const std::string l = model::CanonicalLookLabel(WithoutPrefix(names[i])); !l.empty())
+      if (looks.emplace(l, i).second) used.insert(i);
   std::vector<std::string> unused;
   for (const auto* m : {&ict, &bare})
     for (const auto& [name, i] : *m)
@@ -125,6 +130,10 @@ model::BlendshapeModel AuModelFromNamedShapes(const model::TriangleMesh& neutral
   for (auto& [label, d] : shapes) {  // std::map: sorted by label
     m.labels.push_back(label);
     m.deltas.push_back(std::move(d));
+  }
+  for (const auto& [label, i] : looks) {
+    m.look_labels.push_back(label);
+    m.look_deltas.push_back(deltas[i]);
   }
   return m;
 }

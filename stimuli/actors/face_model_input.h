@@ -10,7 +10,9 @@
 //   pair of sided ICT shapes in a bilateral entry;
 // - a prefix up to the last '.' or ':' is ignored ("Face.jawOpen", "blendShape1:jawOpen",
 //   as Maya and some exporters write them).
-// An AU given by label wins over the same AU built from ARKit names.
+// An AU given by label wins over the same AU built from ARKit names. Targets named as the
+// eight look shapes ("eyeLookDownLeft", "eyeLookDown_L") become the model's look shapes,
+// which let the lids follow the eyes (mesh.h, retarget/eye_gaze.h).
 
 #include <filesystem>
 #include <string>

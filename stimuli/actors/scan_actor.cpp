@@ -1,5 +1,7 @@
 #include "stimuli/actors/scan_actor.h"
 
+#include <stdexcept>
+
 #include "stimuli/actors/facs_table.h"
 #include "stimuli/actors/ict_head.h"
 #include "stimuli/actors/skin_albedo.h"
@@ -37,6 +39,17 @@ ScanActor MakeScanActor(uint64_t seed) {
     a.model.labels.push_back(e.label);
     a.model.deltas.push_back(EntryDelta(asset, e));
   }
+  // The lids' look shapes, as ICT made them (they leave the eyeballs in place).
+  for (const char* dir : {"Down", "In", "Out", "Up"})
+    for (const char* side : {"_L", "_R"}) {
+      const std::string name = std::string("eyeLook") + dir + side;
+      const model::SparseDelta* shape = asset.FindShape(name);
+      if (!shape) throw std::logic_error("the face asset has no shape " + name);
+      Eigen::Matrix3Xf d = Eigen::Matrix3Xf::Zero(3, asset.vertex_count());
+      shape->AddTo(d, 1.0f);
+      a.model.look_labels.push_back(name);
+      a.model.look_deltas.push_back(d.cast<double>());
+    }
   a.texture_png = PaintSkinAlbedo(asset, person, mesh.uvs, seed);
   return a;
 }

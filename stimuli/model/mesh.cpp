@@ -27,6 +27,23 @@ std::string CanonicalAuLabel(const std::string& name) {
   return buf + side;
 }
 
+std::string CanonicalLookLabel(const std::string& name) {
+  std::string low;
+  for (const char c : name) low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string prefix = "eyelook";
+  if (low.rfind(prefix, 0) != 0) return "";
+  for (const char* dir : {"Down", "In", "Out", "Up"}) {
+    std::string d = dir;
+    for (char& c : d) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const std::string rest = low.substr(prefix.size());
+    if (rest.rfind(d, 0) != 0) continue;
+    const std::string side = rest.substr(d.size());
+    if (side == "_l" || side == "left") return std::string("eyeLook") + dir + "_L";
+    if (side == "_r" || side == "right") return std::string("eyeLook") + dir + "_R";
+  }
+  return "";
+}
+
 int BlendshapeModel::Find(const std::string& label) const {
   const std::string c = CanonicalAuLabel(label);
   for (int i = 0; i < shape_count(); ++i)

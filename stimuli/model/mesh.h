@@ -34,6 +34,12 @@ struct BlendshapeModel {
   std::vector<std::string> labels;
   // One 3 x #V delta (shape minus neutral, mm) per label.
   std::vector<Eigen::Matrix3Xd> deltas;
+  // The lids' shapes for the gaze, which are not Action Units and never enter the solve:
+  // labels in the form of CanonicalLookLabel ("eyeLookDown_L", the actor's left eye),
+  // sorted, and one 3 x #V delta (mm) each, the pose at a look of kLookShapeDeg
+  // (retarget/eye_gaze.h). Empty for a model without them.
+  std::vector<std::string> look_labels;
+  std::vector<Eigen::Matrix3Xd> look_deltas;
   // Colour texture: where it came from (a texture.png, or "model.glb: image 0"), and its
   // PNG bytes; both empty when the model has none.
   std::filesystem::path texture;
@@ -49,6 +55,11 @@ struct BlendshapeModel {
 // "AU1", "au01", "AU12l" -> "AU01", "AU01", "AU12L"; returns "" when `name` is not an AU
 // label (AU followed by 1-2 digits and an optional L or R side).
 std::string CanonicalAuLabel(const std::string& name);
+
+// The eight look shapes, by ICT-FaceKit's names: eyeLook{Down,In,Out,Up}_{L,R}.
+// "eyeLookDown_L", "eyelookdown_l", ARKit's "eyeLookDownLeft" -> "eyeLookDown_L"; "" for
+// any other name. L is the actor's own left eye (ICT's and ARKit's convention).
+std::string CanonicalLookLabel(const std::string& name);
 
 // Area-weighted vertex normals of a triangle mesh. Inputs: vertices 3 x V (any unit),
 // faces 3 x F (vertex indices, counter-clockwise seen from outside). Output: 3 x V unit

@@ -152,6 +152,29 @@ std::string SerializeObj(const TriangleMesh& mesh, const std::string& mtl) {
   return o;
 }
 
+namespace {
+
+// The delta (3 x V) of shape file `path` against `n`; InputError for another topology.
+Eigen::Matrix3Xd ShapeDelta(const std::filesystem::path& path, const TriangleMesh& n) {
+  const TriangleMesh s = ReadObj(path);
+  if (s.vertex_count() != n.vertex_count())
+    throw InputError(path.string(), 0,
+                     std::to_string(s.vertex_count()) + " vertices, but neutral.obj has " +
+                         std::to_string(n.vertex_count()));
+  if (s.face_count() != n.face_count())
+    throw InputError(path.string(), 0,
+                     std::to_string(s.face_count()) + " triangles, but neutral.obj has " +
+                         std::to_string(n.face_count()));
+  for (int fi = 0; fi < n.face_count(); ++fi)
+    if (s.faces.col(fi) != n.faces.col(fi))
+      throw InputError(
+          path.string(), 0,
+          "triangle " + std::to_string(fi + 1) + " connects other vertices than in neutral.obj");
+  return s.vertices - n.vertices;
+}
+
+}  // namespace
+
 BlendshapeModel ReadObjFolder(const std::filesystem::path& folder) {
   namespace fs = std::filesystem;
   if (!fs::is_directory(folder)) throw InputError(folder.string(), 0, "is not a folder");
@@ -161,7 +184,7 @@ BlendshapeModel ReadObjFolder(const std::filesystem::path& folder) {
   model.neutral = ReadObj(neutral_path);
   if (model.neutral.face_count() == 0)
     throw InputError(neutral_path.string(), 0, "has no triangles");
-  std::map<std::string, fs::path> shapes;
+  std::map<std::string, fs::path> shapes, looks;
   std::vector<fs::path> entries;
   for (const auto& e : fs::directory_iterator(folder)) entries.push_back(e.path());
   std::sort(entries.begin(), entries.end());
@@ -172,37 +195,30 @@ BlendshapeModel ReadObjFolder(const std::filesystem::path& folder) {
     if (ext == ".png" && p.stem() == "texture") model.texture = p;
     if (ext != ".obj" || p.filename() == "neutral.obj") continue;
     const std::string label = CanonicalAuLabel(p.stem().string());
-    if (label.empty()) {
+    const std::string look = CanonicalLookLabel(p.stem().string());
+    if (label.empty() && look.empty()) {
       model.warnings.push_back(p.string() +
-                               ": not named as an AU label (AU01.obj, AU12L.obj); skipped");
+                               ": not named as an AU label (AU01.obj, AU12L.obj) or a look "
+                               "shape (eyeLookDown_L.obj); skipped");
       continue;
     }
-    if (shapes.count(label))
+    auto& into = label.empty() ? looks : shapes;
+    const std::string& key = label.empty() ? look : label;
+    if (into.count(key))
       throw InputError(p.string(), 0,
-                       "a second file for " + label + " (also " + shapes[label].string() + ")");
-    shapes[label] = p;
+                       "a second file for " + key + " (also " + into[key].string() + ")");
+    into[key] = p;
   }
   if (shapes.empty())
     throw InputError(folder.string(), 0,
                      "no AU shape files (AU01.obj, AU12L.obj, ...) beside neutral.obj");
-  const TriangleMesh& n = model.neutral;
   for (const auto& [label, path] : shapes) {
-    const TriangleMesh s = ReadObj(path);
-    if (s.vertex_count() != n.vertex_count())
-      throw InputError(path.string(), 0,
-                       std::to_string(s.vertex_count()) + " vertices, but neutral.obj has " +
-                           std::to_string(n.vertex_count()));
-    if (s.face_count() != n.face_count())
-      throw InputError(path.string(), 0,
-                       std::to_string(s.face_count()) + " triangles, but neutral.obj has " +
-                           std::to_string(n.face_count()));
-    for (int fi = 0; fi < n.face_count(); ++fi)
-      if (s.faces.col(fi) != n.faces.col(fi))
-        throw InputError(
-            path.string(), 0,
-            "triangle " + std::to_string(fi + 1) + " connects other vertices than in neutral.obj");
     model.labels.push_back(label);
-    model.deltas.push_back(s.vertices - n.vertices);
+    model.deltas.push_back(ShapeDelta(path, model.neutral));
+  }
+  for (const auto& [label, path] : looks) {
+    model.look_labels.push_back(label);
+    model.look_deltas.push_back(ShapeDelta(path, model.neutral));
   }
   if (!model.texture.empty()) {
     std::ifstream in(model.texture, std::ios::binary);
@@ -223,16 +239,18 @@ void WriteObjFolder(const BlendshapeModel& model, const std::filesystem::path& f
   }
   WriteFileAtomically(folder / "neutral.obj",
                       SerializeObj(model.neutral, tex ? "neutral.mtl" : ""));
-  for (int i = 0; i < model.shape_count(); ++i) {
-    // A shape file repeats the positions and triangles; its UVs are neutral.obj's (a
-    // shape file without vt lines keeps each file of a 26,000-vertex head under 2 MB).
+  // A shape file repeats the positions and triangles; its UVs are neutral.obj's (a shape
+  // file without vt lines keeps each file of a 26,000-vertex head under 2 MB).
+  auto write_shape = [&](const std::string& label, const Eigen::Matrix3Xd& delta) {
     TriangleMesh s = model.neutral;
-    s.vertices += model.deltas[i];
+    s.vertices += delta;
     s.uvs.resize(2, 0);
     s.face_uvs.resize(3, 0);
-    WriteFileAtomically(folder / (model.labels[i] + ".obj"),
-                        SerializeObj(s, tex ? "neutral.mtl" : ""));
-  }
+    WriteFileAtomically(folder / (label + ".obj"), SerializeObj(s, tex ? "neutral.mtl" : ""));
+  };
+  for (int i = 0; i < model.shape_count(); ++i) write_shape(model.labels[i], model.deltas[i]);
+  for (size_t i = 0; i < model.look_labels.size(); ++i)
+    write_shape(model.look_labels[i], model.look_deltas[i]);
 }
 
 double MillimetresPer(LengthUnit unit) {
@@ -244,6 +262,7 @@ void ToMillimetres(BlendshapeModel& model, LengthUnit unit, const std::string& s
   const double k = MillimetresPer(unit);
   model.neutral.vertices *= k;
   for (auto& d : model.deltas) d *= k;
+  for (auto& d : model.look_deltas) d *= k;
   const Eigen::Matrix3Xd& v = model.neutral.vertices;
   if (v.cols() < 3 || model.neutral.face_count() == 0)
     throw InputError(source, 0, "the face has no triangles");

@@ -1,8 +1,8 @@
 #pragma once
 // Wavefront OBJ meshes (v, vt, f, g; polygons fanned into triangles; groups kept as the
 // mesh's parts; normals ignored) and the OBJ-folder blendshape format: `neutral.obj` plus one OBJ
-// per shape named by its AU label (`AU01.obj`, `AU12L.obj`), all of one topology, and an optional
-// `texture.png`.
+// per shape named by its AU label (`AU01.obj`, `AU12L.obj`), all of one topology, an optional
+// `texture.png`, and optional look shapes for the lids (`eyeLookDown_L.obj`: mesh.h).
 
 #include <filesystem>
 #include <string>
@@ -20,13 +20,14 @@ TriangleMesh ReadObj(const std::filesystem::path& path);
 // OBJ text: v (mm, 5 decimals), vt, f v/vt; `mtl` names a material library when not empty.
 std::string SerializeObj(const TriangleMesh& mesh, const std::string& mtl = {});
 
-// Reads an OBJ folder. Files that are not OBJ or not named as AUs are skipped with a
-// warning. Throws InputError for a missing neutral.obj, a shape of another topology
-// (naming the file and what differs), or a folder without shapes.
-// The skipped files are the result's `warnings`.
+// Reads an OBJ folder. Files that are not OBJ, or named neither as AUs nor as look shapes,
+// are skipped with a warning. Throws InputError for a missing neutral.obj, a shape of another
+// topology (naming the file and what differs), or a folder without shapes. The skipped files are
+// the result's `warnings`.
 BlendshapeModel ReadObjFolder(const std::filesystem::path& folder);
 
-// Writes neutral.obj, one <label>.obj per shape (neutral + delta), neutral.mtl and, when
+// Writes neutral.obj, one <label>.obj per shape and per look shape (neutral + delta),
+// neutral.mtl and, when
 // `texture_png` is not empty, texture.png, into `folder` (which must exist).
 void WriteObjFolder(const BlendshapeModel& model, const std::filesystem::path& folder,
                     const std::string& texture_png = {});

@@ -40,6 +40,17 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// How far each eye is shut at sub-frame f (2, 0..1): its blink's weight in `w` (K x F,
+// technique t's weights).
+Eigen::Vector2d Closure(const MovieScene& scene, Technique t, const Eigen::MatrixXd& w, int f) {
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (int s = 0; s < 2; ++s) {
+    const int row = t == Technique::kB ? (w.rows() > 1 ? 1 : -1) : scene.blink_rows_a[s];
+    if (row >= 0 && row < w.rows()) c[s] = w(row, f);
+  }
+  return c;
+}
+
 // One movie: sub-frame f + 1 is drawn while f is still being rasterized (Submit /
 // Collect; where the driver rasterizes on threads of its own); each movie frame averages
 // its sub-frames and is encoded on its own thread.
@@ -61,8 +72,11 @@ MovieResult RenderMovie(const MovieScene& scene, render::OffscreenRenderer& rend
     auto tm = Clock::now();
     Eigen::Matrix3Xf mesh = retarget::Pose(rig, d.weights.col(f));
     if (is_a) diff.Add(mesh, retarget::Pose(tk.rig_b, tk.solved.b.weights.col(f)));
-    if (scene.eye_rig.valid() && f < tk.gaze.cols())
+    if (scene.eye_rig.valid() && f < tk.gaze.cols()) {
+      if (scene.lids.valid())
+        FollowLids(scene.lids, tk.gaze.col(f), Closure(scene, t, d.weights, f), mesh);
       RotateEyes(scene.eye_rig, tk.gaze.col(f), mesh);
+    }
     const Eigen::Isometry3d& m = tk.motion[static_cast<size_t>(f)];
     mesh = (m.linear().cast<float>() * mesh).colwise() + m.translation().cast<float>();
     const Eigen::Matrix3Xf v = mesh * scene.sub->positions_t;

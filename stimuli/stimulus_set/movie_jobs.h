@@ -8,6 +8,7 @@
 // movie.
 
 #include <Eigen/Geometry>
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -17,6 +18,7 @@
 #include "stimuli/model/render_topology.h"
 #include "stimuli/render/offscreen_renderer.h"
 #include "stimuli/retarget/eye_gaze.h"
+#include "stimuli/retarget/lid_follow.h"
 #include "stimuli/retarget/retarget.h"
 #include "stimuli/solve/solve_take.h"
 #include "stimuli/stimulus_set/pictures.h"
@@ -36,6 +38,12 @@ struct MovieScene {
   retarget::Rig rig_a;  // technique A on the scan model (A-raw poses it too)
   std::vector<Technique> techniques = {Technique::kA, Technique::kB};  // a movie each, in order
   retarget::EyeRig eye_rig;  // valid: the eyes follow each take's gaze (EyeGeometry::kTracked)
+  // With the eye rig: the lids follow the gaze by the model's look shapes (none: they stay).
+  retarget::LidRig lids;
+  // Per eye (the actor's left, right): the row of its blink (AU45, or AU45L / AU45R) in
+  // technique A's weights, -1 without one; a blink lets the lids' look shapes go
+  // (retarget::LookWeights). Technique B's blink is its second weight.
+  std::array<int, 2> blink_rows_a{-1, -1};
 };
 
 // One take, solved, with what its movies need.

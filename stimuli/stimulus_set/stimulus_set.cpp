@@ -22,11 +22,11 @@
 #include "stimuli/mocap/marker_file.h"
 #include "stimuli/model/gltf_export.h"
 #include "stimuli/model/obj.h"
-#include "stimuli/retarget/eye_gaze.h"
 #include "stimuli/solve/evaluate.h"
 #include "stimuli/solve/weights_file.h"
 #include "stimuli/stimulus_set/drawn_face.h"
 #include "stimuli/stimulus_set/movie_jobs.h"
+#include "stimuli/stimulus_set/set_eyes.h"
 #include "stimuli/stimulus_set/set_inputs.h"
 
 namespace facestudy::stimulus_set {
@@ -229,28 +229,6 @@ formats::ManifestExpression ManifestEntry(const TakeJob& tk, const fs::path& pat
   return e;
 }
 
-// o.eyes with kAuto resolved; tracked eyes need the model's eyeballs (`eyeballs`: its eye
-// rig is valid; InputError without).
-// A shard resolves auto from its own takes: give --eyes to shards of a set whose takes
-// differ in having gaze.
-EyeGeometry ResolveEyes(const StimulusSetOptions& o, bool eyeballs,
-                        const std::vector<TakeJob>& jobs, StimulusSetSummary& sum) {
-  bool gaze = false, captured_gaze = false;
-  for (const TakeJob& tk : jobs)
-    gaze |= tk.gaze.cols() > 0, captured_gaze |= tk.gaze.cols() > 0 && !tk.capture_format.empty();
-  // Auto follows a capture's gaze only: the built-in takes' scripted gaze (ground truth)
-  // moves the eyes with --eyes tracked, and the paper's set keeps none.
-  if (o.eyes == EyeGeometry::kAuto)
-    return eyeballs && captured_gaze ? EyeGeometry::kTracked : EyeGeometry::kNone;
-  if (o.eyes == EyeGeometry::kTracked && !eyeballs)
-    throw InputError(o.model.string(), 0,
-                     "has no eyeballs to track (no parts eyeball*_left and eyeball*_right): "
-                     "use --eyes none");
-  if (o.eyes == EyeGeometry::kTracked && !gaze)
-    sum.warnings.push_back("--eyes tracked: no take has gaze; the eyes look at the camera");
-  return o.eyes;
-}
-
 // What every movie shares but what is drawn of the model (which waits for ResolveEyes).
 MovieScene SceneOf(const StimulusSetOptions& o, const Inputs& in) {
   MovieScene scene;
@@ -262,6 +240,7 @@ MovieScene SceneOf(const StimulusSetOptions& o, const Inputs& in) {
   scene.rig_a = retarget::RigForAus(in.scan, in.basis.aus, o.model.string());
   scene.neutral = in.scan.neutral.vertices.cast<float>();
   scene.techniques = o.techniques;
+  scene.blink_rows_a = retarget::BlinkRows(in.basis.aus);
   return scene;
 }
 
@@ -279,20 +258,6 @@ formats::StimulusManifest ManifestHeader(const StimulusSetOptions& o, const Inpu
 }
 
 }  // namespace
-
-const char* EyeGeometryName(EyeGeometry eyes) {
-  switch (eyes) {
-    case EyeGeometry::kNone:
-      return "none";
-    case EyeGeometry::kStatic:
-      return "static";
-    case EyeGeometry::kTracked:
-      return "tracked";
-    case EyeGeometry::kAuto:
-      break;
-  }
-  return "auto";
-}
 
 std::string StimulusSetSummary::BriefReport() const {
   char b[512];
@@ -349,14 +314,12 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
       paths.push_back(in.takes[k]),
           jobs.push_back(PrepareTake(in, scene, o, in.takes[k], png, root, sum));
   // What is drawn, now that the takes say whether they have gaze.
-  const retarget::EyeRig eye_rig = retarget::EyeRigOf(in.scan.neutral);
-  const EyeGeometry eyes = ResolveEyes(o, eye_rig.valid(), jobs, sum);
+  const EyeGeometry eyes = UseEyes(o, in.scan, jobs, scene, sum);
   manifest.eyes = EyeGeometryName(eyes);
   const model::RenderTopology sub =
       DrawnTopology(in.scan.neutral, eyes, o.subdivision, scene.texture);
   scene.sub = &sub;
   scene.uv = sub.uvs;
-  if (eyes == EyeGeometry::kTracked) scene.eye_rig = eye_rig;
 
   // One worker process per core (at most 4), each drawing and rasterizing on its own
   // thread (movie_jobs.h). No EGL is used in this process before they are forked.

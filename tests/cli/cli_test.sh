@@ -54,7 +54,7 @@ if "$fs" actors --out "$tmp/actors" --quiet >"$tmp/actors.txt"; then
     python3 "$tools/c3d_reference.py" "$f" | python3 -c 'import json,sys; d=json.load(sys.stdin); sys.exit(0 if d["markers"]==72 and d["rate_hz"]==120.0 else 1)' || wrong=$((wrong + 1))
   done
   [ $n -eq 32 ] && [ $wrong -eq 0 ] && ok "independent reader: $n recordings, 72 points at 120 Hz" || bad "independent reader: $wrong of $n wrong"
-  "$fs" inspect "$tmp/actors/scan" --json | python3 -c 'import json,sys; d=json.load(sys.stdin); sys.exit(0 if d["shapes"] and d["vertices"]>3900 else 1)' && ok "inspect OBJ folder --json" || bad "inspect OBJ folder"
+  "$fs" inspect "$tmp/actors/scan" --json | python3 -c 'import json,sys; d=json.load(sys.stdin); sys.exit(0 if d["shapes"] and d["vertices"]>3900 and len(d["look_shapes"])==8 and d["look_shapes"][0]["label"]=="eyeLookDown_L" else 1)' && ok "inspect OBJ folder --json: AU shapes and the 8 look shapes" || bad "inspect OBJ folder"
   # A round trip through every format keeps the samples.
   take="$tmp/actors/mocap/takes/happy.c3d"
   "$fs" convert "$take" "$tmp/happy.trc" >/dev/null && "$fs" convert "$tmp/happy.trc" "$tmp/happy2.c3d" >/dev/null &&
@@ -63,10 +63,11 @@ if "$fs" actors --out "$tmp/actors" --quiet >"$tmp/actors.txt"; then
     python3 "$tools/compare_marker_csv.py" "$tmp/happy.csv" "$tmp/happy2.csv" 1e-4 >/dev/null &&
     python3 "$tools/compare_marker_csv.py" "$tmp/happy.csv" "$tmp/happy3.csv" 0 >/dev/null &&
     ok "C3D -> TRC -> C3D -> CSV round trip" || bad "round trip"
-  # The scan face as glTF and back: the same AU shapes, the same triangles.
+  # The scan face as glTF and back: the same AU shapes and look shapes, the same triangles.
   "$fs" convert "$tmp/actors/scan" "$tmp/face.glb" >/dev/null && "$fs" convert "$tmp/face.glb" "$tmp/face_obj" >/dev/null &&
-    "$fs" inspect "$tmp/face.glb" --json | python3 -c 'import json,sys; d=json.load(sys.stdin); sys.exit(0 if d["format"]=="gltf" and len(d["shapes"])==57 and d["triangles"]==50996 else 1)' &&
-    [ "$(ls "$tmp/face_obj"/AU*.obj | wc -l)" = 57 ] && ok "OBJ folder -> .glb -> OBJ folder: 57 AU shapes" || bad "glTF round trip"
+    "$fs" inspect "$tmp/face.glb" --json | python3 -c 'import json,sys; d=json.load(sys.stdin); sys.exit(0 if d["format"]=="gltf" and len(d["shapes"])==57 and len(d["look_shapes"])==8 and d["triangles"]==50996 and not d["warnings"] else 1)' &&
+    [ "$(ls "$tmp/face_obj"/AU*.obj | wc -l)" = 57 ] && [ "$(ls "$tmp/face_obj"/eyeLook*.obj | wc -l)" = 8 ] &&
+    ok "OBJ folder -> .glb -> OBJ folder: 57 AU shapes, 8 look shapes" || bad "glTF round trip"
   printf '{"asset":{"version":"2.0"},"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}]}' >"$tmp/flat.gltf"
   expect_bad_input "glTF without morph targets" "$tmp/flat_obj" "flat.gltf: meshes: no mesh has morph targets" -- "$fs" convert "$tmp/flat.gltf" "$tmp/flat_obj"
 else

@@ -155,9 +155,11 @@ TEST_F(GltfImport, ArkitNamesBuildTheFacsTableEntries) {
   EXPECT_NEAR(at("AU12L")(1, 1), 0.0, 1e-9);
   EXPECT_NEAR(at("AU26")(1, 2), 0.4 * 15.0, 1e-4);  // a relaxed jaw drop: jawOpen at 0.4
   EXPECT_NEAR(at("AU13")(1, 3), 15.0, 1e-4);        // ARKit's bilateral cheekPuff
-  ASSERT_EQ(warnings.size(), 2u);
+  ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("tongueOut"), std::string::npos);
-  EXPECT_NE(warnings[1].find("eyeLookUpLeft"), std::string::npos);
+  // eyeLookUpLeft is no AU: a look shape for the lids (mesh.h), in mm as the AUs are.
+  ASSERT_EQ(m.look_labels, std::vector<std::string>{"eyeLookUp_L"});
+  EXPECT_NEAR(m.look_deltas[0].cwiseAbs().maxCoeff(), 15.0, 1e-4);
 }
 
 TEST_F(GltfImport, ASparseTargetIsRead) {
