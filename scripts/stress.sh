@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Runs the program's long paths again and again under glibc's heap checks
-# (GLIBC_TUNABLES=glibc.malloc.check=3, a fresh MALLOC_PERTURB_ each run), so that heap
-# corruption that a single run survives ends a run instead: `facestudy demo` DEMOS times,
+# (GLIBC_TUNABLES=glibc.malloc.check=3 with glibc's libc_malloc_debug.so preloaded, which
+# since glibc 2.34 is what makes the tunable do anything; a fresh MALLOC_PERTURB_ each run),
+# so that heap corruption that a single run survives ends a run instead. A canary first
+# overruns a heap block under the same settings: if that does not abort, the checks are
+# off and the script stops (exit 2) rather than report runs that checked nothing. Then: `facestudy demo` DEMOS times,
 # `analyze` ANALYSES times over studies of varied size, design and seed, and `stimuli` on
 # four takes STIMULI times. Ends with a count of runs and crashes (a signal, or glibc's
 # abort); exits 1 if any run crashed or failed.
@@ -19,11 +22,28 @@ fs="$build/facestudy"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 runs=0 crashes=0 failures=0
+# glibc's malloc debugging library (libc6 ships it); without it glibc.malloc.check is ignored.
+debug_lib=$(ldconfig -p | awk '/libc_malloc_debug\.so\.0 .*x86-64|libc_malloc_debug\.so\.0 \(libc6,/{print $NF; exit}')
+[ -n "$debug_lib" ] && [ -f "$debug_lib" ] ||
+  { echo "stress: no libc_malloc_debug.so.0 (glibc's heap checks): ldconfig -p lists none"; exit 2; }
+heap_checked() {
+  LD_PRELOAD="$debug_lib" GLIBC_TUNABLES=glibc.malloc.check=3 \
+    MALLOC_PERTURB_=$((RANDOM % 255 + 1)) "$@"
+}
+# The canary: one byte written past a 24-byte block, then freed. Checked, free() aborts.
+printf '#include <stdlib.h>\n#include <string.h>\nint main(int c, char** v) { char* p = malloc(24);
+memset(p, 120, 24 + c); free(p); return v[0][0] == 0; }\n' | cc -x c - -o "$tmp/canary" ||
+  { echo "stress: cannot build the canary (cc)"; exit 2; }
+heap_checked "$tmp/canary" >/dev/null 2>&1
+canary=$?
+[ $canary -gt 128 ] ||
+  { echo "stress: a heap overrun went unnoticed (exit $canary): the heap checks are off"; exit 2; }
+echo "heap checks on: $debug_lib, glibc.malloc.check=3 (the canary's overrun aborted: $canary)"
 # One run under the heap checks; a status above 128 is a signal (glibc aborts are 134).
 run() {
   local what=$1; shift
   runs=$((runs + 1))
-  GLIBC_TUNABLES=glibc.malloc.check=3 MALLOC_PERTURB_=$((RANDOM % 255 + 1)) "$@" >"$tmp/out" 2>&1
+  heap_checked "$@" >"$tmp/out" 2>&1
   local rc=$?
   if [ $rc -gt 128 ]; then
     crashes=$((crashes + 1)); echo "CRASH ($rc) in $what:"; tail -5 "$tmp/out"
