@@ -44,7 +44,16 @@ if [ "$which" = asan ] || [ "$which" = all ]; then
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   export LSAN_OPTIONS=suppressions=$here/tests/lsan.supp:print_suppressions=0
   step asan.build bash -c "cmake --preset debug && cmake --build --preset debug"
-  step asan.ctest ctest --preset debug
+  # Mesa unloads its DRI driver when a window's X display closes. The driver, or a library
+  # it brings in (LLVM among them), holds process-lifetime allocations whose only pointers
+  # lie in its own globals; once it is unmapped, LeakSanitizer reports them as leaked (112
+  # bytes in 2 callocs, frames past the program's end, in every `run` that opens a
+  # window). Preloaded, the driver stays mapped until the leak check and nothing is
+  # reported; a leak of facestudy's own is reported as before.
+  dri=$(ls /usr/lib/*/dri/swrast_dri.so 2>/dev/null | head -1)
+  keep_driver=()
+  [ -n "$dri" ] && keep_driver=(env LD_PRELOAD="$dri" ASAN_OPTIONS="$ASAN_OPTIONS:verify_asan_link_order=0")
+  step asan.ctest "${keep_driver[@]}" ctest --preset debug
   ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 step asan.end_to_end end_to_end build/debug/facestudy "$log/asan_e2e"
   # (ctest's web.browser ran serve with two browser sessions on this build already)
   unset ASAN_OPTIONS UBSAN_OPTIONS LSAN_OPTIONS

@@ -92,7 +92,7 @@ model::BlendshapeModel AuModelFromNamedShapes(const model::TriangleMesh& neutral
       ict[s] = i;
     } else if (const std::string stem = BareStem(name); !stem.empty()) {
       bare[stem] = i;
-    } else {
+    } else if (model::CanonicalLookLabel(name).empty()) {  // look shapes: below
       unmapped.push_back(names[i].empty() ? "(unnamed)" : names[i]);
     }
   }
@@ -113,8 +113,14 @@ model::BlendshapeModel AuModelFromNamedShapes(const model::TriangleMesh& neutral
   // The lids' look shapes, which no AU uses: kept beside the AUs (mesh.h).
   std::map<std::string, size_t> looks;
   for (size_t i = 0; i < names.size(); ++i)
-    if (const std::string l = model::CanonicalLookLabel(WithoutPrefix(names[i])); !l.empty())
-      if (looks.emplace(l, i).second) used.insert(i);
+    if (const std::string l = model::CanonicalLookLabel(WithoutPrefix(names[i])); !l.empty()) {
+      if (looks.count(l))
+        throw InputError(source, 0,
+                         "two morph targets are " + l + ": \"" + names[looks[l]] + "\" and \"" +
+                             names[i] + "\"");
+      looks[l] = i;
+      used.insert(i);
+    }
   std::vector<std::string> unused;
   for (const auto* m : {&ict, &bare})
     for (const auto& [name, i] : *m)

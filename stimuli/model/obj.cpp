@@ -216,9 +216,15 @@ BlendshapeModel ReadObjFolder(const std::filesystem::path& folder) {
     model.labels.push_back(label);
     model.deltas.push_back(ShapeDelta(path, model.neutral));
   }
+  // Look shapes are optional: one of another topology is skipped with a warning.
   for (const auto& [label, path] : looks) {
-    model.look_labels.push_back(label);
-    model.look_deltas.push_back(ShapeDelta(path, model.neutral));
+    try {
+      Eigen::Matrix3Xd delta = ShapeDelta(path, model.neutral);
+      model.look_labels.push_back(label);
+      model.look_deltas.push_back(std::move(delta));
+    } catch (const InputError& e) {
+      model.warnings.push_back(std::string(e.what()) + "; the look shape is skipped");
+    }
   }
   if (!model.texture.empty()) {
     std::ifstream in(model.texture, std::ios::binary);

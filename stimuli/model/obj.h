@@ -21,14 +21,14 @@ TriangleMesh ReadObj(const std::filesystem::path& path);
 std::string SerializeObj(const TriangleMesh& mesh, const std::string& mtl = {});
 
 // Reads an OBJ folder. Files that are not OBJ, or named neither as AUs nor as look shapes,
-// are skipped with a warning. Throws InputError for a missing neutral.obj, a shape of another
-// topology (naming the file and what differs), or a folder without shapes. The skipped files are
-// the result's `warnings`.
+// and look shapes of another topology are skipped, each with a warning (the result's
+// `warnings`). Throws InputError for a missing neutral.obj, an AU shape of another topology
+// (naming the file and what differs), or a folder without AU shapes.
 BlendshapeModel ReadObjFolder(const std::filesystem::path& folder);
 
 // Writes neutral.obj, one <label>.obj per shape and per look shape (neutral + delta),
-// neutral.mtl and, when
-// `texture_png` is not empty, texture.png, into `folder` (which must exist).
+// neutral.mtl and, when `texture_png` is not empty, texture.png, into `folder` (which must
+// exist).
 void WriteObjFolder(const BlendshapeModel& model, const std::filesystem::path& folder,
                     const std::string& texture_png = {});
 

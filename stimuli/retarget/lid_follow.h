@@ -22,7 +22,7 @@ namespace facestudy::retarget {
 // The look (degrees) at which a look shape has weight 1: weight = |angle| / kLookShapeDeg,
 // at most 1. The upper lid's margin over the pupil of the built-in head keeps its height
 // in the frame as the eye looks down with this scale (docs/stimuli.md, tested in
-// scan_face_render_test.cpp). ARKit's eyeLook weights are read as gaze with the same
+// lid_follow_render_test.cpp). ARKit's eyeLook weights are read as gaze with the same
 // scale (capture::CaptureOptions::look_weight_deg's default).
 inline constexpr double kLookShapeDeg = 30;
 

@@ -162,6 +162,21 @@ TEST_F(GltfImport, ArkitNamesBuildTheFacsTableEntries) {
   EXPECT_NEAR(m.look_deltas[0].cwiseAbs().maxCoeff(), 15.0, 1e-4);
 }
 
+TEST_F(GltfImport, LookTargetsInAnySpellingAreLookShapesAndTwoOfOneAreRefused) {
+  Doc d = Quad({"jawOpen", "EyeLookDownLeft", "eyelookin_r"});
+  const BlendshapeModel m = actors::ReadFaceModel(Write("l.gltf", d.Text()), LengthUnit::kMm);
+  EXPECT_EQ(m.look_labels, (std::vector<std::string>{"eyeLookDown_L", "eyeLookIn_R"}));
+  EXPECT_TRUE(m.warnings.empty()) << m.warnings.front();  // kept, so not "left out"
+  Doc twice = Quad({"jawOpen", "eyeLookDownLeft", "eyeLookDown_L"});
+  try {
+    actors::ReadFaceModel(Write("t.gltf", twice.Text()), LengthUnit::kMm);
+    FAIL() << "two targets of one look shape were read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("two morph targets are eyeLookDown_L"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST_F(GltfImport, ASparseTargetIsRead) {
   Doc d = Quad({"AU01"});
   // Replace the target by a sparse accessor: vertex 3 moves 1 cm in x.

@@ -110,6 +110,20 @@ TEST_F(LidFollowFolder, TheScanActorHasTheEightLookShapesAndAnObjFolderKeepsThem
     EXPECT_LT((back.look_deltas[i] - m.look_deltas[i]).cwiseAbs().maxCoeff(), 2e-5);
 }
 
+TEST_F(LidFollowFolder, ALookShapeOfAnotherTopologyIsSkippedWithAWarning) {
+  Write("neutral.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  Write("AU01.obj", "v 0 0 1\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  Write("eyeLookDown_L.obj", "v 0 -1 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  Write("eyeLookUp_L.obj", "v 0 0 0\nv 1 0 0\nf 1 2 2\n");  // 2 vertices
+  const model::BlendshapeModel m = model::ReadObjFolder(dir_);
+  EXPECT_EQ(m.labels, std::vector<std::string>{"AU01"});
+  ASSERT_EQ(m.look_labels, std::vector<std::string>{"eyeLookDown_L"});
+  EXPECT_NEAR(m.look_deltas[0](1, 0), -1, 1e-9);
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_NE(m.warnings[0].find("eyeLookUp_L.obj"), std::string::npos) << m.warnings[0];
+  EXPECT_NE(m.warnings[0].find("skipped"), std::string::npos) << m.warnings[0];
+}
+
 TEST(LidFollow, EachEyesBlinkRowIsItsOwnOrTheBilateralOne) {
   EXPECT_EQ(BlinkRows({"AU01", "AU12", "AU45"}), (std::array<int, 2>{2, 2}));
   EXPECT_EQ(BlinkRows({"AU45", "AU45L", "AU45R"}), (std::array<int, 2>{1, 2}));
