@@ -3,8 +3,9 @@
 # (GLIBC_TUNABLES=glibc.malloc.check=3 with glibc's libc_malloc_debug.so preloaded, which
 # since glibc 2.34 is what makes the tunable do anything; a fresh MALLOC_PERTURB_ each run),
 # so that heap corruption that a single run survives ends a run instead. A canary first
-# overruns a heap block under the same settings: if that does not abort, the checks are
-# off and the script stops (exit 2) rather than report runs that checked nothing. Then: `facestudy demo` DEMOS times,
+# overruns a heap block under the same settings: if that does not abort, the checks
+# are off and the script stops (exit 2) rather than report runs that checked nothing.
+# Then: `facestudy demo` DEMOS times,
 # `analyze` ANALYSES times over studies of varied size, design and seed, and `stimuli` on
 # four takes STIMULI times. Ends with a count of runs and crashes (a signal, or glibc's
 # abort); exits 1 if any run crashed or failed.
@@ -22,23 +23,31 @@ fs="$build/facestudy"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 runs=0 crashes=0 failures=0
-# glibc's malloc debugging library (libc6 ships it); without it glibc.malloc.check is ignored.
-debug_lib=$(ldconfig -p | awk '/libc_malloc_debug\.so\.0 .*x86-64|libc_malloc_debug\.so\.0 \(libc6,/{print $NF; exit}')
-[ -n "$debug_lib" ] && [ -f "$debug_lib" ] ||
-  { echo "stress: no libc_malloc_debug.so.0 (glibc's heap checks): ldconfig -p lists none"; exit 2; }
+# glibc's malloc debugging library (libc6 ships it since glibc 2.34; before, the tunable
+# works without it). ldconfig lives in /sbin, which a user's PATH may lack.
+PATH=$PATH:/sbin:/usr/sbin
+debug_lib=$(ldconfig -p 2>/dev/null | awk '/libc_malloc_debug\.so\.0 \(libc6,/{print $NF; exit}')
+[ -n "$debug_lib" ] && [ -f "$debug_lib" ] || debug_lib=
 heap_checked() {
   LD_PRELOAD="$debug_lib" GLIBC_TUNABLES=glibc.malloc.check=3 \
     MALLOC_PERTURB_=$((RANDOM % 255 + 1)) "$@"
 }
-# The canary: one byte written past a 24-byte block, then freed. Checked, free() aborts.
-printf '#include <stdlib.h>\n#include <string.h>\nint main(int c, char** v) { char* p = malloc(24);
-memset(p, 120, 24 + c); free(p); return v[0][0] == 0; }\n' | cc -x c - -o "$tmp/canary" ||
+# The canary: the byte just past a 24-byte block flipped (whatever glibc's check byte
+# there is, it changes), then the block freed. Checked, free() aborts. Built without
+# optimisation or fortification, so that only the heap checks can catch it.
+printf '%s\n' '#include <stdlib.h>' 'int main(void) { char* p = malloc(24);' \
+  '  ((volatile char*)p)[24] ^= 0xff; free(p); return 0; }' |
+  cc -O0 -U_FORTIFY_SOURCE -x c - -o "$tmp/canary" ||
   { echo "stress: cannot build the canary (cc)"; exit 2; }
 heap_checked "$tmp/canary" >/dev/null 2>&1
 canary=$?
-[ $canary -gt 128 ] ||
-  { echo "stress: a heap overrun went unnoticed (exit $canary): the heap checks are off"; exit 2; }
-echo "heap checks on: $debug_lib, glibc.malloc.check=3 (the canary's overrun aborted: $canary)"
+[ $canary -gt 128 ] || {
+  echo "stress: a heap overrun went unnoticed (exit $canary; preloaded: ${debug_lib:-nothing}):" \
+    "the heap checks are off"
+  exit 2
+}
+echo "heap checks on: ${debug_lib:-glibc itself}, glibc.malloc.check=3" \
+  "(the canary's overrun aborted: $canary)"
 # One run under the heap checks; a status above 128 is a signal (glibc aborts are 134).
 run() {
   local what=$1; shift
