@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <cctype>
+#include <utility>
 
 namespace facestudy::model {
 
@@ -30,17 +31,15 @@ std::string CanonicalAuLabel(const std::string& name) {
 std::string CanonicalLookLabel(const std::string& name) {
   std::string low;
   for (const char c : name) low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  const std::string prefix = "eyelook";
-  if (low.rfind(prefix, 0) != 0) return "";
-  for (const char* dir : {"Down", "In", "Out", "Up"}) {
-    std::string d = dir;
-    for (char& c : d) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    const std::string rest = low.substr(prefix.size());
-    if (rest.rfind(d, 0) != 0) continue;
-    const std::string side = rest.substr(d.size());
-    if (side == "_l" || side == "left") return std::string("eyeLook") + dir + "_L";
-    if (side == "_r" || side == "right") return std::string("eyeLook") + dir + "_R";
-  }
+  for (const char* dir : {"Down", "In", "Out", "Up"})
+    for (const auto& [tail, side] : {std::pair<const char*, const char*>{"_l", "_L"},
+                                     {"left", "_L"},
+                                     {"_r", "_R"},
+                                     {"right", "_R"}}) {
+      std::string spelled = std::string("eyelook") + dir + tail;
+      for (char& c : spelled) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (low == spelled) return std::string("eyeLook") + dir + side;
+    }
   return "";
 }
 
