@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # The release program under valgrind's memcheck: analyze, simulate, export and serve (with
-# five participants of bench/serve_load), and a short stimuli run (one take, one worker).
+# five participants of bench/serve_load), and a short stimuli run: the first second of one
+# take (converted to a marker CSV and cut to 120 frames), both techniques, one worker.
 # llvmpipe's JIT writes the code it runs: memcheck follows it with --smc-check=all-non-file,
 # and LP_NUM_THREADS=0 keeps the rasterizer on the drawing thread (memcheck serialises
 # threads anyway). Any memcheck error fails the command it ran in (--error-exitcode).
 # Prints one line per command and a closing "N passed, N failed" line.
 #
-# usage: scripts/valgrind.sh [BUILD=build/release]   (the stimuli run takes about 20 minutes)
+# usage: scripts/valgrind.sh [BUILD=build/release]   (the stimuli run takes about 7 minutes)
 set -uo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
@@ -16,6 +17,20 @@ command -v valgrind >/dev/null || { echo "skip: valgrind is not installed (apt-g
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 vg=(valgrind --tool=memcheck --error-exitcode=99 --suppressions=tests/valgrind.supp -q)
+# Debian's FFmpeg brings in libjxl and with it Highway (libhwy), whose start-up code times
+# itself with RDTSCP. Valgrind decodes RDTSCP only where the CPU's CPUID reports it; a
+# virtual machine may hide it (the instruction still runs natively), and then every
+# command dies under memcheck with SIGILL before main. There, a one-line stand-in for
+# hwy::platform::TimerResolution (used only by Highway's benchmark timers, nothing of
+# facestudy's or of the codecs' output) is preloaded under memcheck.
+if ! grep -qw rdtscp /proc/cpuinfo; then
+  printf '%s\n' '#include <cstdint>' 'namespace hwy { namespace platform {' \
+    'uint64_t TimerResolution() { return 1; } } }' |
+    c++ -O2 -shared -fPIC -x c++ - -o "$tmp/hwy_timer.so" ||
+    { echo "valgrind: cannot build the RDTSCP stand-in (c++)"; exit 2; }
+  vg=(env LD_PRELOAD="$tmp/hwy_timer.so" "${vg[@]}")
+  echo "this CPU does not report RDTSCP: Highway's start-up timer is replaced under memcheck"
+fi
 passed=0 failed=0
 step() {
   local name=$1; shift
@@ -28,7 +43,8 @@ step() {
 }
 "$fs" actors --out "$tmp/actors" --quiet
 mkdir -p "$tmp/one" "$tmp/four"
-cp "$tmp/actors/mocap/takes/happy.c3d" "$tmp/one/"
+"$fs" convert "$tmp/actors/mocap/takes/happy.c3d" "$tmp/happy.csv" >/dev/null
+head -n 121 "$tmp/happy.csv" >"$tmp/one/happy.csv"
 for t in happy sad surprise agreement_yes; do cp "$tmp/actors/mocap/takes/$t.c3d" "$tmp/four/"; done
 "$fs" stimuli --basis "$tmp/actors/mocap/basis" --takes "$tmp/four" --model "$tmp/actors/scan" --out "$tmp/set" --quiet
 sed -e 's/^stimuli = .*//' -e 's/"Happy", "Sad", "Surprise", "Agreement Yes"/"happy", "sad", "surprise", "agreement_yes"/' \
