@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The sanitizer runs: AddressSanitizer + UBSan (preset debug) over every test and a short
+# The sanitizer runs: AddressSanitizer + UBSan (preset asan, -O1) over every test and a short
 # end-to-end (a 4-take stimulus set, simulate, export, analyze, and serve with two
 # browser sessions), and ThreadSanitizer (preset tsan) over the threaded parts: the web
 # server, the encoder thread, the decoder threads, the presenter, and the same serve
-# run. Each build is its own folder (build/debug, build/tsan). Prints a closing
+# run. Each build is its own folder (build/asan, build/tsan). Prints a closing
 # "N passed, N failed" line; exits 1 on any sanitizer report or failure.
 #
 # `threads` is the part CI runs (ctest sanitize.threads): the tsan build of the threaded
@@ -43,7 +43,7 @@ end_to_end() {
 if [ "$which" = asan ] || [ "$which" = all ]; then
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   export LSAN_OPTIONS=suppressions=$here/tests/lsan.supp:print_suppressions=0
-  step asan.build bash -c "cmake --preset debug && cmake --build --preset debug"
+  step asan.build bash -c "cmake --preset asan && cmake --build --preset asan"
   # Mesa unloads its DRI driver when a window's X display closes. The driver, or a library
   # it brings in (LLVM among them), holds process-lifetime allocations whose only pointers
   # lie in its own globals; once it is unmapped, LeakSanitizer reports them as leaked (112
@@ -53,8 +53,8 @@ if [ "$which" = asan ] || [ "$which" = all ]; then
   dri=$(ls /usr/lib/*/dri/swrast_dri.so 2>/dev/null | head -1)
   keep_driver=()
   [ -n "$dri" ] && keep_driver=(env LD_PRELOAD="$dri" ASAN_OPTIONS="$ASAN_OPTIONS:verify_asan_link_order=0")
-  step asan.ctest "${keep_driver[@]}" ctest --preset debug
-  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 step asan.end_to_end end_to_end build/debug/facestudy "$log/asan_e2e"
+  step asan.ctest "${keep_driver[@]}" ctest --preset asan
+  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 step asan.end_to_end end_to_end build/asan/facestudy "$log/asan_e2e"
   # (ctest's web.browser ran serve with two browser sessions on this build already)
   unset ASAN_OPTIONS UBSAN_OPTIONS LSAN_OPTIONS
 fi

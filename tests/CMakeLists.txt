@@ -7,12 +7,14 @@ include(GoogleTest)
 
 # Under the sanitizers: suppress the leaks of system libraries (fontconfig through cairo),
 # and skip leak checks where Mesa's llvmpipe runs (its driver keeps process-lifetime
-# allocations whose stacks ASan cannot unwind). AddressSanitizer and UBSan stay on.
+# allocations whose stacks ASan cannot unwind). AddressSanitizer and UBSan stay on. The
+# GL suite's ASAN_OPTIONS replaces the caller's, so it allows what scripts/sanitize.sh
+# does: Mesa's driver preloaded ahead of the ASan runtime (verify_asan_link_order=0).
 set(FACESTUDY_TEST_ENV "")
 set(FACESTUDY_GL_TEST_ENV "")
 if(FACESTUDY_SANITIZE)
   set(FACESTUDY_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
-  set(FACESTUDY_GL_TEST_ENV "ASAN_OPTIONS=detect_leaks=0")
+  set(FACESTUDY_GL_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0")
 endif()
 
 # Tests that use ../shared (real C3D files) skip with a message when it is absent.
