@@ -5,9 +5,8 @@
 # so that heap corruption that a single run survives ends a run instead. A canary first
 # overruns a heap block under the same settings: if that does not abort, the checks
 # are off and the script stops (exit 2) rather than report runs that checked nothing.
-# Then: `facestudy demo` DEMOS times,
-# `analyze` ANALYSES times over studies of varied size, design and seed, and `stimuli` on
-# four takes STIMULI times. Ends with a count of runs and crashes (a signal, or glibc's
+# Then: `facestudy demo` DEMOS times, `analyze` ANALYSES times over studies of varied
+# size, design and seed, and `stimuli` on four takes STIMULI times. Ends with a count of runs and crashes (a signal, or glibc's
 # abort); exits 1 if any run crashed or failed.
 #
 # usage: scripts/stress.sh [BUILD=build/release] [DEMOS=20] [ANALYSES=500] [STIMULI=20]

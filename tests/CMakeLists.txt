@@ -8,13 +8,14 @@ include(GoogleTest)
 # Under the sanitizers: suppress the leaks of system libraries (fontconfig through cairo),
 # and skip leak checks where Mesa's llvmpipe runs (its driver keeps process-lifetime
 # allocations whose stacks ASan cannot unwind). AddressSanitizer and UBSan stay on. The
-# GL suite's ASAN_OPTIONS replaces the caller's, so it allows what scripts/sanitize.sh
-# does: Mesa's driver preloaded ahead of the ASan runtime (verify_asan_link_order=0).
+# GL suites append to the caller's ASAN_OPTIONS (an ENVIRONMENT_MODIFICATION), so what
+# scripts/sanitize.sh sets, such as abort_on_error and the preloaded Mesa driver's
+# verify_asan_link_order=0, still holds there.
 set(FACESTUDY_TEST_ENV "")
-set(FACESTUDY_GL_TEST_ENV "")
+set(FACESTUDY_GL_TEST_ENV_MOD "")
 if(FACESTUDY_SANITIZE)
   set(FACESTUDY_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
-  set(FACESTUDY_GL_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0")
+  set(FACESTUDY_GL_TEST_ENV_MOD "ASAN_OPTIONS=string_append::detect_leaks=0")
 endif()
 
 # Tests that use ../shared (real C3D files) skip with a message when it is absent.
@@ -59,7 +60,7 @@ add_executable(media_tests stimuli/render/offscreen_renderer_test.cpp
   stimuli/stimulus_set/scan_face_frames.cpp stimuli/stimulus_set/scan_face_render_test.cpp
   stimuli/stimulus_set/lid_follow_render_test.cpp stimuli/stimulus_set/shards_test.cpp)
 target_link_libraries(media_tests PRIVATE facestudy_stimuli_media facestudy_warnings GTest::gtest_main)
-gtest_discover_tests(media_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_GL_TEST_ENV}")
+gtest_discover_tests(media_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT_MODIFICATION "${FACESTUDY_GL_TEST_ENV_MOD}")
 
 add_executable(analysis_tests
   analysis/stats_test.cpp
@@ -145,17 +146,17 @@ endif()
 add_test(NAME web.browser
          COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web/browser_test.py $<TARGET_FILE:facestudy>)
 set_tests_properties(web.browser PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
-                     ENVIRONMENT "${FACESTUDY_GL_TEST_ENV}")
+                     ENVIRONMENT_MODIFICATION "${FACESTUDY_GL_TEST_ENV_MOD}")
 # Lockstep of a pair and of an XAB trial's three clips, checked from outside: screen grabs
 # of the lab window under Xvfb, canvas read-backs in headless chromium (77: a tool absent).
 add_test(NAME cli.xab_window
          COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/xab_window.py $<TARGET_FILE:facestudy>)
 set_tests_properties(cli.xab_window PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
-                     ENVIRONMENT "${FACESTUDY_GL_TEST_ENV}")
+                     ENVIRONMENT_MODIFICATION "${FACESTUDY_GL_TEST_ENV_MOD}")
 add_test(NAME web.xab_browser
          COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web/xab_browser_test.py $<TARGET_FILE:facestudy>)
 set_tests_properties(web.xab_browser PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
-                     ENVIRONMENT "${FACESTUDY_GL_TEST_ENV}")
+                     ENVIRONMENT_MODIFICATION "${FACESTUDY_GL_TEST_ENV_MOD}")
 # Every libFuzzer target for 30 s (ASan + UBSan + leaks), built with the `fuzz` preset in
 # build/fuzz; alone, so that it does not slow the timing tests. Skipped without clang.
 if(NOT FACESTUDY_SANITIZE)
@@ -171,7 +172,7 @@ if(NOT FACESTUDY_SANITIZE AND NOT FACESTUDY_TSAN)
   set_tests_properties(sanitize.threads PROPERTIES TIMEOUT 2400 RUN_SERIAL TRUE)
 endif()
 if(FACESTUDY_SANITIZE)
-  set_tests_properties(cli.end_to_end PROPERTIES TIMEOUT 2400 ENVIRONMENT "${FACESTUDY_GL_TEST_ENV}")
+  set_tests_properties(cli.end_to_end PROPERTIES TIMEOUT 2400 ENVIRONMENT_MODIFICATION "${FACESTUDY_GL_TEST_ENV_MOD}")
 else()
   set_tests_properties(cli.end_to_end PROPERTIES TIMEOUT 600)
 endif()

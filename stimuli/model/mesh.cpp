@@ -31,15 +31,13 @@ std::string CanonicalAuLabel(const std::string& name) {
 std::string CanonicalLookLabel(const std::string& name) {
   std::string low;
   for (const char c : name) low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  for (const char* dir : {"Down", "In", "Out", "Up"})
-    for (const auto& [tail, side] : {std::pair<const char*, const char*>{"_l", "_L"},
-                                     {"left", "_L"},
-                                     {"_r", "_R"},
-                                     {"right", "_R"}}) {
-      std::string spelled = std::string("eyelook") + dir + tail;
-      for (char& c : spelled) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      if (low == spelled) return std::string("eyeLook") + dir + side;
-    }
+  using Spelling = std::pair<const char*, const char*>;  // (lower case, canonical)
+  for (const auto& [dir_low, dir] : {Spelling{"down", "Down"}, Spelling{"in", "In"},
+                                     Spelling{"out", "Out"}, Spelling{"up", "Up"}})
+    for (const auto& [tail, side] : {Spelling{"_l", "_L"}, Spelling{"left", "_L"},
+                                     Spelling{"_r", "_R"}, Spelling{"right", "_R"}})
+      if (low == std::string("eyelook") + dir_low + tail)
+        return std::string("eyeLook") + dir + side;
   return "";
 }
 
