@@ -52,6 +52,7 @@ add_subdirectory(media)
 add_subdirectory(stimuli)
 add_subdirectory(analysis)
 add_subdirectory(runner)
+add_subdirectory(cmd)
 
 if(FACESTUDY_BUILD_TESTS)
   enable_testing()

@@ -1,4 +1,4 @@
-# runner: the experiment runner and the `facestudy` executable.
+# runner: the experiment runner: protocols, schedules, sessions, the window, the web server.
 
 # The experiment runner's library: protocols, schedules, the session store, simulated
 # observers and exports (the presenter will join it).
@@ -101,34 +101,3 @@ target_link_libraries(facestudy_web
   PUBLIC facestudy_runner
   PRIVATE facestudy_warnings facestudy_movie_check OpenSSL::Crypto Threads::Threads
           nlohmann_json::nlohmann_json)
-
-add_library(facestudy_cli
-  cli/actors_command.cpp
-  cli/convert_command.cpp
-  cli/shared_helpers.cpp
-  cli/inspect_command.cpp
-  cli/solve_command.cpp
-  cli/analyze_command.cpp
-  cli/stimuli_command.cpp
-  cli/import_command.cpp
-  cli/plan_command.cpp
-  cli/study_commands.cpp
-  cli/serve_command.cpp
-  cli/links_command.cpp
-  cli/demo_command.cpp
-  cli/power_command.cpp
-  cli/observer_command.cpp)
-facestudy_include_root(facestudy_cli runner/cli)
-target_link_libraries(facestudy_cli
-  PUBLIC facestudy_stimuli_core facestudy_stimuli_media facestudy_analysis facestudy_runner facestudy_present facestudy_web CLI11::CLI11
-  PRIVATE facestudy_warnings nlohmann_json::nlohmann_json)
-
-file(READ ${PROJECT_SOURCE_DIR}/protocols/curio2006.toml CURIO2006_TOML)
-file(READ ${PROJECT_SOURCE_DIR}/protocols/quick.toml QUICK_TOML)
-configure_file(cli/protocols.h.in ${PROJECT_BINARY_DIR}/generated/facestudy/protocols.h @ONLY)
-target_include_directories(facestudy_cli PRIVATE ${PROJECT_BINARY_DIR}/generated)
-
-add_executable(facestudy cli/main.cpp)
-target_link_libraries(facestudy PRIVATE facestudy_cli facestudy_warnings)
-# The executable sits at the top of the build folder: build/release/facestudy.
-set_target_properties(facestudy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

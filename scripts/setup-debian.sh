@@ -1,6 +1,10 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages facestudy builds and tests with, if any is missing.
+# Installs what facestudy builds and tests with, if any of it is missing: the Debian 12
+# packages (R and the R packages the statistics tests compare against among them) and the
+# two validators from npm at pinned versions, bids-validator and Khronos's gltf-validator,
+# into $FACESTUDY_TOOLS (default /usr/local/lib/facestudy-tools), where the tests look.
 # Run as root (or with sudo available). Idempotent: does nothing when all are present.
+# Costs on a fresh machine: docs/building.md.
 set -euo pipefail
 
 packages=(
@@ -13,6 +17,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xdotool x11-utils fonts-dejavu-core python3 bc chromium nodejs
   clang libclang-rt-14-dev clang-format
+  r-base-core r-cran-lme4 r-cran-bradleyterry2 r-cran-bayesfactor r-cran-ordinal
 )
 
 missing=()
@@ -22,15 +27,35 @@ for p in "${packages[@]}"; do
   fi
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "setup: all ${#packages[@]} Debian packages present"
-  exit 0
-fi
-
-echo "setup: installing ${#missing[@]} Debian packages: ${missing[*]}"
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} Debian packages present"
+else
+  echo "setup: installing ${#missing[@]} Debian packages: ${missing[*]}"
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  # Debian 12's nodejs comes without npm; an image may bring its own.
+  if ! command -v npm >/dev/null; then $SUDO apt-get install -y -qq --no-install-recommends npm >/dev/null; fi
+fi
+
+# The validators, pinned. Each goes into a staging folder renamed when whole, so a killed
+# install leaves no half a validator for the tests to find.
+tools=${FACESTUDY_TOOLS:-/usr/local/lib/facestudy-tools}
+npm_tool() {  # npm_tool NAME VERSION FILE-THAT-PROVES-IT
+  local dir=$tools/$1-$2
+  if [ -e "$dir/$3" ]; then echo "setup: $1 $2 present"; return; fi
+  echo "setup: installing $1 $2 from npm into $dir"
+  local staging=$dir.tmp-$$
+  $SUDO mkdir -p "$tools" && $SUDO rm -rf "$staging"
+  if ! $SUDO npm install --silent --no-audit --no-fund --prefix "$staging" "$1@$2" >/dev/null; then
+    $SUDO rm -rf "$staging"
+    echo "setup: npm could not install $1@$2" >&2
+    exit 1
+  fi
+  $SUDO rm -rf "$dir" && $SUDO mv -T "$staging" "$dir"
+}
+npm_tool bids-validator 1.15.0 node_modules/.bin/bids-validator
+npm_tool gltf-validator 2.0.0-dev.3.10 node_modules/gltf-validator/package.json
 echo "setup: done"

@@ -7,8 +7,8 @@ nothing of runner/, and its numeric core (mocap, model, actors, solve, retarget,
 nothing of media/, render/ or the stimulus set; the session core
 (runner/session/session.*) includes no I/O (no store, window, web, video, SQLite); the
 store, protocol, schedule and simulator know nothing of the window, the web server or the
-CLI; the window and the web server know nothing of each other; only the CLI includes the
-CLI. Exits 1 naming each forbidden include as FILE:LINE, 0 when there is none.
+command folder (cmd/); the window and the web server know nothing of each other; no stage
+includes cmd/, which sits on top of them all. Exits 1 naming each forbidden include as FILE:LINE, 0 when there is none.
 
   check_layers.py [ROOT]      check the tree at ROOT (default: this checkout)
   check_layers.py --self-test check that a planted forbidden include is caught
@@ -34,10 +34,12 @@ RULES = [
                                     "boost/asio", "boost/beast", "fstream", "iostream", "cstdio"),
      ("runner/protocol/", "runner/schedule/", "runner/session/session.h")),
     (("runner/protocol/", "runner/schedule/", "runner/store/", "runner/simulate/",
-      "runner/export/"), ("runner/present/", "runner/web/", "runner/cli/", "runner/playback/"), ()),
-    (("runner/present/", "runner/playback/"), ("runner/web/", "runner/cli/"), ()),
-    (("runner/web/",), ("runner/present/", "runner/cli/"), ()),
-    (("runner/session/", "runner/input/"), ("runner/cli/", "runner/web/", "runner/present/"), ()),
+      "runner/export/"), ("runner/present/", "runner/web/", "cmd/", "runner/playback/"), ()),
+    (("runner/present/", "runner/playback/"), ("runner/web/", "cmd/"), ()),
+    (("runner/web/",), ("runner/present/", "cmd/"), ()),
+    (("runner/session/", "runner/input/"), ("cmd/", "runner/web/", "runner/present/"), ()),
+    # The command folder sits on top: no stage includes it.
+    (("analysis/", "common/", "media/", "stimuli/", "runner/"), ("cmd/",), ()),
 ]
 SOURCE = (".h", ".hpp", ".cpp", ".cc")
 

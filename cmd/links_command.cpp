@@ -9,7 +9,7 @@
 
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
-#include "runner/cli/commands.h"
+#include "cmd/commands.h"
 #include "runner/protocol/protocol.h"
 #include "runner/web/crypto.h"
 #include "runner/web/web_study.h"

@@ -10,7 +10,7 @@
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/names.h"
-#include "runner/cli/commands.h"
+#include "cmd/commands.h"
 #include "runner/export/study_export.h"
 #include "runner/present/presenter.h"
 #include "runner/protocol/protocol.h"

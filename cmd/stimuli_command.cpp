@@ -4,8 +4,8 @@
 
 #include "analysis/report/line_plot.h"
 #include "facestudy/common/input_error.h"
-#include "runner/cli/commands.h"
-#include "runner/cli/weight_panel.h"
+#include "cmd/commands.h"
+#include "cmd/weight_panel.h"
 #include "stimuli/model/gltf_import.h"
 #include "stimuli/stimulus_set/stimulus_set.h"
 

@@ -1,7 +1,7 @@
 #include <cstdio>
 
 #include "facestudy/common/atomic_output.h"
-#include "runner/cli/commands.h"
+#include "cmd/commands.h"
 #include "stimuli/actors/dataset.h"
 #include "stimuli/model/facexmodel_convert.h"
 

@@ -4,7 +4,7 @@
 #include <regex>
 
 #include "facestudy/common/input_error.h"
-#include "runner/cli/commands.h"
+#include "cmd/commands.h"
 #include "stimuli/stimulus_set/movie_import.h"
 
 namespace facestudy::cli {

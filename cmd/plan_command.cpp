@@ -2,7 +2,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "runner/cli/commands.h"
+#include "cmd/commands.h"
 #include "runner/protocol/protocol.h"
 #include "runner/schedule/design_summary.h"
 

@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "facestudy/common/input_error.h"
-#include "runner/cli/commands.h"
+#include "cmd/commands.h"
 #include "runner/protocol/protocol.h"
 #include "runner/web/web_server.h"
 

@@ -5,9 +5,9 @@
 
 #include "analysis/report/line_plot.h"
 #include "facestudy/common/input_error.h"
-#include "runner/cli/capture_flags.h"
-#include "runner/cli/commands.h"
-#include "runner/cli/weight_panel.h"
+#include "cmd/capture_flags.h"
+#include "cmd/commands.h"
+#include "cmd/weight_panel.h"
 #include "stimuli/actors/face_model_input.h"
 #include "stimuli/capture/capture_solution.h"
 #include "stimuli/mocap/marker_file.h"

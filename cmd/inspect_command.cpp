@@ -5,8 +5,8 @@
 
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/regular_file.h"
-#include "runner/cli/capture_flags.h"
-#include "runner/cli/commands.h"
+#include "cmd/capture_flags.h"
+#include "cmd/commands.h"
 #include "stimuli/actors/face_model_input.h"
 #include "stimuli/mocap/c3d.h"
 #include "stimuli/mocap/marker_file.h"

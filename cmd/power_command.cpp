@@ -9,7 +9,7 @@
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/formats/study_tables.h"
-#include "runner/cli/commands.h"
+#include "cmd/commands.h"
 #include "runner/protocol/protocol.h"
 #include "runner/simulate/observer_file.h"
 #include "runner/simulate/pilot_observer.h"

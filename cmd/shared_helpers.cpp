@@ -13,7 +13,7 @@
 #include <system_error>
 
 #include "facestudy/common/input_error.h"
-#include "runner/cli/commands.h"
+#include "cmd/commands.h"
 #include "runner/simulate/observer_file.h"
 
 namespace facestudy::cli {

@@ -10,7 +10,7 @@
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/progress.h"
 #include "facestudy/common/version.h"
-#include "runner/cli/commands.h"
+#include "cmd/commands.h"
 
 int main(int argc, char** argv) {
   CLI::App app{

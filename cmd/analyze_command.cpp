@@ -7,7 +7,7 @@
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/formats/stimulus_manifest.h"
-#include "runner/cli/commands.h"
+#include "cmd/commands.h"
 #include "runner/export/study_export.h"
 #include "runner/store/study_store.h"
 

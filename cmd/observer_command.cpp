@@ -6,7 +6,7 @@
 
 #include "analysis/report/model_check_report.h"
 #include "facestudy/common/input_error.h"
-#include "runner/cli/commands.h"
+#include "cmd/commands.h"
 #include "runner/protocol/protocol.h"
 #include "runner/simulate/observer_file.h"
 #include "runner/simulate/observer_fit.h"
