@@ -7,11 +7,14 @@ add_library(facestudy_cli
   shared_helpers.cpp
   inspect_command.cpp
   solve_command.cpp
+  solve_evaluate.cpp
   analyze_command.cpp
   stimuli_command.cpp
   import_command.cpp
   plan_command.cpp
-  study_commands.cpp
+  run_command.cpp
+  simulate_command.cpp
+  export_command.cpp
   serve_command.cpp
   links_command.cpp
   demo_command.cpp

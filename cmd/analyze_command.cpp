@@ -6,16 +6,15 @@
 #include "analysis/study/study_analysis.h"
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
-#include "facestudy/formats/stimulus_manifest.h"
 #include "cmd/commands.h"
-#include "runner/export/study_export.h"
-#include "runner/store/study_store.h"
+#include "runner/export/analysis_tables.h"
 
 namespace facestudy::cli {
 
 namespace {
 struct AnalyzeArgs {
-  std::string trials, participants, metrics, study, out = "results/analysis";
+  exporting::AnalysisInputs in;
+  std::string out = "results/analysis";
   double alpha = 0.05;
   bool no_mixed = false;
 };
@@ -26,16 +25,16 @@ void AddAnalyzeCommand(CLI::App& app) {
       "analyze", "The paper's statistics and a report from trial tables (or a study's database)");
   auto a = std::make_shared<AnalyzeArgs>();
   CLI::Option* trials = cmd->add_option(
-      "--trials", a->trials,
+      "--trials", a->in.trials,
       "trials.csv: participant,expression,block,trial,a_side,response,chose_a,rt_s");
   cmd->add_option(
-      "--participants", a->participants,
+      "--participants", a->in.participants,
       "participants.csv: "
       "participant,gender,age,exp_games,exp_graphics,exp_facial_animation,exp_animated_movies");
-  cmd->add_option("--metrics", a->metrics,
+  cmd->add_option("--metrics", a->in.metrics,
                   "metrics.csv (expression,duration_s,head_speed_mm_s,mesh_difference_mm) or a "
                   "stimulus manifest.json");
-  cmd->add_option("--study", a->study,
+  cmd->add_option("--study", a->in.study,
                   "A study folder with study.sqlite (written by facestudy simulate)")
       ->excludes(trials);  // one source of trials: the other would be ignored
   cmd->add_option("--out", a->out,
@@ -45,38 +44,9 @@ void AddAnalyzeCommand(CLI::App& app) {
   cmd->add_flag("--no-mixed-model", a->no_mixed,
                 "Skip the trial-level mixed-effects logistic regression");
   cmd->callback([a] {
-    if (a->trials.empty() && a->study.empty())
-      throw InputError("analyze", 0, "needs --trials FILE (or --study DIR)");
     if (!(a->alpha > 0 && a->alpha < 1)) throw InputError("--alpha", 0, "must lie between 0 and 1");
     const auto start = std::chrono::steady_clock::now();
-    study::StudyTables t;
-    if (!a->study.empty()) {
-      if (std::filesystem::is_regular_file(a->study))
-        throw InputError(a->study, 0, store::kStudyIsAFolder);
-      if (!std::filesystem::exists(std::filesystem::path(a->study) / "study.sqlite"))
-        throw InputError(a->study, 0, "has no study.sqlite");
-      const store::StudyStore s(a->study, store::Access::kRead);
-      t = exporting::StudyTablesFrom(s);
-      if (t.trials.empty()) throw InputError(a->study, 0, "has no recorded trials yet");
-    } else {
-      t.trials = formats::ReadTrials(a->trials);
-    }
-    if (!a->participants.empty()) t.participants = formats::ReadParticipants(a->participants);
-    if (!a->metrics.empty()) t.metrics = formats::ReadMetrics(a->metrics);
-    // With a stimulus manifest at hand, the report also draws Figure 5 for Happy.
-    std::filesystem::path manifest;
-    if (!a->metrics.empty() && std::filesystem::path(a->metrics).extension() == ".json")
-      manifest = a->metrics;
-    if (!a->study.empty()) {
-      const store::StudyStore s(a->study, store::Access::kRead);
-      if (!s.StudyValue("stimuli").empty())
-        manifest = std::filesystem::path(s.StudyValue("stimuli")) / "manifest.json";
-    }
-    if (!manifest.empty() && std::filesystem::exists(manifest)) {
-      t.figure5 = study::ReadWeightCourses(manifest, "Happy");
-      t.covariates = formats::ReadCovariates(manifest);
-      if (t.conditions.empty()) t.conditions = formats::ReadStimulusManifest(manifest).conditions;
-    }
+    const study::StudyTables t = exporting::AnalysisTables(a->in);
     study::StudyAnalysisOptions o;
     o.alpha = a->alpha;
     o.mixed_model = !a->no_mixed;

@@ -3,13 +3,10 @@
 // commands that read one: inspect, convert, solve. Header only: the flags are a few lines.
 
 #include <CLI/CLI.hpp>
-#include <algorithm>
-#include <cctype>
-#include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "facestudy/common/input_error.h"
+#include "stimuli/capture/capture_file.h"
 #include "stimuli/capture/capture_take.h"
 
 namespace facestudy::cli {
@@ -73,16 +70,7 @@ inline capture::CaptureOptions CaptureOptionsOf(const CaptureFlags& f) {
 // header starts `frame,time_s,` and names _x columns): such a file is read as a capture,
 // so that a header of no format is reported as such.
 inline bool IsCapturePath(const std::string& path, const CaptureFlags& f) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (f.format != "auto") return true;
-  if (ext != ".csv" || !std::filesystem::is_regular_file(path)) return false;
-  if (capture::IsCaptureFile(path)) return true;
-  std::ifstream in(path);
-  std::string header;
-  std::getline(in, header);
-  return header.rfind("frame,time_s", 0) != 0;
+  return capture::ReadsAsCapture(path, capture::ParseCaptureFormat(f.format));
 }
 
 }  // namespace facestudy::cli

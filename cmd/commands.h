@@ -7,10 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/report/model_check_report.h"
-#include "runner/present/presenter.h"
 #include "runner/protocol/protocol.h"
-#include "runner/simulate/paper_moments.h"
+#include "runner/simulate/observer.h"
 #include "runner/store/study_store.h"
 
 namespace facestudy::cli {
@@ -32,19 +30,6 @@ void AddDemoCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddServeCommand(CLI::App& app);
 void AddLinksCommand(CLI::App& app);
-
-// Key presses of simulated participant `index` (seeded) of `model` for the presenter:
-// simulate --visual, run --simulated and the demo's visual session (study_commands.cpp).
-present::SessionOptions VisualAutopilot(const protocol::Protocol& p, const std::string& id,
-                                        uint64_t seed, int index, bool full_rt = false,
-                                        const simulate::ObserverModel& model = {});
-
-// The paper's statistics (runner/simulate/paper_moments.h) of `studies` simulated studies
-// of `model` beside the paper's, and the study of seed `our_seed` as "ours";
-// `model_text` says in a sentence what was simulated (observer_command.cpp).
-report::ModelCheck PaperModelCheck(const simulate::PaperStudySimulator& simulator,
-                                   const simulate::ObserverModel& model, int studies,
-                                   uint64_t our_seed, const std::string& model_text);
 
 // The observer model of a command: read from `file` (--observer) when given, else the
 // built-in one, with each of --intercept, --speed-slope and --lapse that `cmd` was given,

@@ -1,15 +1,8 @@
 // facestudy demo: every stage on the built-in data.
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
-#include <thread>
 
 #include "analysis/report/line_plot.h"
 #include "analysis/report/study_report.h"
@@ -18,11 +11,14 @@
 #include "facestudy/common/input_error.h"
 #include "facestudy/protocols.h"
 #include "cmd/commands.h"
+#include "runner/export/analysis_tables.h"
 #include "runner/export/study_export.h"
 #include "runner/present/presenter.h"
+#include "runner/present/simulated_session.h"
+#include "runner/present/virtual_display.h"
 #include "runner/protocol/protocol.h"
 #include "runner/simulate/observer.h"
-#include "runner/simulate/paper_moments.h"
+#include "runner/simulate/paper_model_check.h"
 #include "runner/simulate/power.h"
 #include "runner/store/record_study.h"
 #include "runner/store/study_store.h"
@@ -46,51 +42,22 @@ protocol::Protocol ShippedProtocol(const fs::path& root, const char* file, const
 // One simulated participant of quick.toml in the real window: on the display in DISPLAY,
 // else on an Xvfb started for it, else skipped with a note.
 void RunVisualSession(const fs::path& root) {
-  pid_t xvfb = 0;
-  if (!std::getenv("DISPLAY")) {
-    if (!fs::exists("/usr/bin/Xvfb")) {
-      std::printf("           skipped: no display and no Xvfb (apt-get install xvfb)\n");
-      return;
-    }
-    // The first display number without an X server lock file.
-    int n = 70;
-    while (n < 90 && fs::exists("/tmp/.X" + std::to_string(n) + "-lock")) ++n;
-    const std::string disp = ":" + std::to_string(n);
-    char arg0[] = "Xvfb", arg2[] = "-screen", arg3[] = "0", arg4[] = "1280x1024x24";
-    std::string d = disp;
-    char* argv[] = {arg0, d.data(), arg2, arg3, arg4, nullptr};
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-    if (posix_spawn(&xvfb, "/usr/bin/Xvfb", &fa, nullptr, argv, environ) != 0) xvfb = 0;
-    posix_spawn_file_actions_destroy(&fa);
-    if (!xvfb) {
-      std::printf("           skipped: Xvfb could not be started\n");
-      return;
-    }
-    ::setenv("DISPLAY", disp.c_str(), 1);
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-    std::printf("           on Xvfb %s (no vsync: paced timing)\n", disp.c_str());
-  }
+  const present::VirtualDisplay display;
+  if (!display.note().empty()) std::printf("           %s\n", display.note().c_str());
+  if (!display.available()) return;
   try {
     const protocol::Protocol q = ShippedProtocol(root, "quick.toml", kQuickToml);
     fs::remove_all(root / "visual_study");
     store::StudyStore vs(root / "visual_study");
     vs.SetStudyValue("name", q.name);
-    present::SessionOptions o = VisualAutopilot(q, "V01", 1, 1);
-    const present::SessionSummary r = present::RunSession(q, vs, o);
+    const present::SessionSummary r =
+        present::RunSession(q, vs, present::SimulatedSessionOptions(q, "V01", 1, 1));
     for (const auto& w : r.warnings) std::fprintf(stderr, "facestudy: warning: %s\n", w.c_str());
     std::printf("           %d trials in the window, %d dropped refreshes, timing %s; %s\n",
                 r.trials, r.dropped_refreshes, r.timing_mode.c_str(),
                 (root / "visual_study" / "study.sqlite").c_str());
   } catch (const InputError& e) {
     std::printf("           skipped: %s\n", e.what());
-  }
-  if (xvfb) {
-    ::kill(xvfb, SIGTERM);
-    ::waitpid(xvfb, nullptr, 0);
-    ::unsetenv("DISPLAY");
   }
 }
 
@@ -154,11 +121,9 @@ void AddDemoCommand(CLI::App& app) {
       stage("5/6 exporting");
       exporting::ExportStudy(st, root / "export");
       stage("6/6 analysing");
-      study::StudyTables t = exporting::StudyTablesFrom(st);
-      t.figure5 = study::ReadWeightCourses(root / "stimuli" / "manifest.json", "Happy");
-      const study::StudyResults r = study::AnalyzeStudy(t);
+      const study::StudyResults r = study::AnalyzeStudy(exporting::AnalysisTables(st));
       // The observer model against the paper: 200 simulated studies of the same design.
-      const report::ModelCheck check = PaperModelCheck(
+      const report::ModelCheck check = simulate::PaperModelCheck(
           simulate::PaperStudySimulator(p, *participants), simulate::ObserverModel{}, 200, *seed,
           "The built-in observer model (runner/simulate/observer.h), fitted to the paper by "
           "simulated moments (`facestudy observer fit`, docs/observer.md).");

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <thread>
 
-#include "facestudy/common/input_error.h"
 #include "cmd/commands.h"
 #include "runner/protocol/protocol.h"
+#include "runner/web/browser_timing.h"
 #include "runner/web/web_server.h"
 
 namespace facestudy::cli {
@@ -16,14 +16,6 @@ namespace facestudy::cli {
 namespace fs = std::filesystem;
 
 namespace {
-
-void CheckTimingPolicy(const protocol::Protocol& p) {
-  if (p.timing_policy == "vsync" && !p.online.allow_browser_timing)
-    throw InputError(p.file.string(), 0,
-                     "asks for vsync timing ([timing] policy = \"vsync\"), which a browser cannot "
-                     "promise: set [online] allow_browser_timing = true to run it online, with "
-                     "its sessions marked browser");
-}
 
 // The server's lines on the console: participants joining and finishing on stdout,
 // problems on stderr.
@@ -86,7 +78,7 @@ void AddServeCommand(CLI::App& app) {
       ->take_all();
   cmd->callback([a] {
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
-    CheckTimingPolicy(p);
+    web::CheckBrowserTiming(p);
     protocol::ResolvePairs(p, a->stimuli);
     CheckWritableStudy(a->study);
     // SIGINT and SIGTERM go to one watcher thread (every thread started from here on

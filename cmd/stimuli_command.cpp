@@ -1,9 +1,10 @@
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
 
 #include "analysis/report/line_plot.h"
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/text_fields.h"
+#include "facestudy/common/units.h"
 #include "cmd/commands.h"
 #include "cmd/weight_panel.h"
 #include "stimuli/model/gltf_import.h"
@@ -35,9 +36,7 @@ stimulus_set::StimulusSetOptions OptionsOf(const StimuliArgs& a, bool units_give
       throw InputError("--model-units", 0,
                        "is for OBJ folders; a glTF file is in metres by its specification");
   }
-  std::stringstream ss(a.aus);
-  for (std::string item; std::getline(ss, item, ',');)
-    if (!item.empty()) o.aus.push_back(item);
+  o.aus = SplitList(a.aus, "--aus", "AU labels");
   o.techniques = stimulus_set::ParseTechniques(a.techniques);
   o.quiet = a.quiet;
   using stimulus_set::EyeGeometry;
@@ -46,9 +45,7 @@ stimulus_set::StimulusSetOptions OptionsOf(const StimuliArgs& a, bool units_give
            : a.eyes == "none"    ? EyeGeometry::kNone
                                  : EyeGeometry::kAuto;
   o.subdivision = a.subdivision;
-  o.model_units = a.units == "m"    ? model::LengthUnit::kM
-                  : a.units == "cm" ? model::LengthUnit::kCm
-                                    : model::LengthUnit::kMm;
+  o.model_units = ParseLengthUnit(a.units).value_or(LengthUnit::kMm);  // CLI::IsMember
   o.render_threads = a.render_threads;
   o.per_pixel_lighting = a.per_pixel;
   if (!a.shard.empty()) o.shard = stimulus_set::ParseShard(a.shard);

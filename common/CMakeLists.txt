@@ -2,11 +2,13 @@
 # file output, progress reporting, CSV, text fields, seeded random numbers). Depends on
 # nothing but the standard library.
 add_library(facestudy_common
+  facestudy/common/ascii.cpp
   facestudy/common/atomic_output.cpp
   facestudy/common/csv.cpp
   facestudy/common/names.cpp
   facestudy/common/progress.cpp
-  facestudy/common/text_fields.cpp)
+  facestudy/common/text_fields.cpp
+  facestudy/common/units.cpp)
 target_include_directories(facestudy_common PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(facestudy_common PRIVATE facestudy_warnings)
@@ -19,6 +21,7 @@ add_library(facestudy_formats
   facestudy/formats/ground_truth.cpp
   facestudy/formats/study_tables.cpp
   facestudy/formats/weights_table.cpp
+  facestudy/formats/power_table.cpp
   facestudy/formats/bids_beh.cpp
   facestudy/formats/bids_dataset.cpp)
 target_include_directories(facestudy_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -9,6 +9,7 @@ add_library(facestudy_runner
   schedule/schedule.cpp
   schedule/design_summary.cpp
   session/session.cpp
+  session/admission.cpp
   store/schema.cpp
   store/study_store.cpp
   store/store_open.cpp
@@ -22,7 +23,12 @@ add_library(facestudy_runner
   simulate/observer_fit.cpp
   simulate/observer_file.cpp
   simulate/pilot_observer.cpp
-  export/study_export.cpp)
+  simulate/window_observer.cpp
+  simulate/power_study.cpp
+  simulate/paper_model_check.cpp
+  simulate/observer_fit_file.cpp
+  export/study_export.cpp
+  export/analysis_tables.cpp)
 facestudy_include_root(facestudy_runner runner/input runner/protocol runner/schedule
   runner/session runner/store runner/simulate runner/export)
 target_link_libraries(facestudy_runner
@@ -52,7 +58,11 @@ add_library(facestudy_present
   present/host.cpp
   present/glfw_display.cpp
   present/presenter.cpp
-  present/swap_clock.cpp)
+  present/swap_clock.cpp
+  present/study_session.cpp
+  present/simulated_session.cpp
+  present/virtual_display.cpp
+  present/questionnaire_keys.cpp)
 facestudy_include_root(facestudy_present runner/present)
 target_link_libraries(facestudy_present
   PUBLIC facestudy_runner
@@ -95,6 +105,7 @@ add_library(facestudy_web
   web/request_schema.cpp
   web/web_study.cpp
   web/web_server.cpp
+  web/browser_timing.cpp
   ${PROJECT_BINARY_DIR}/generated/page_assets.cpp)
 facestudy_include_root(facestudy_web runner/web)
 target_link_libraries(facestudy_web

@@ -40,6 +40,8 @@ add_library(facestudy_stimuli_core
   model/gltf_import.cpp
   actors/face_model_input.cpp
   solve/solve_take.cpp
+  solve/take_file.cpp
+  solve/weights_from_take.cpp
   retarget/retarget.cpp
   retarget/eye_gaze.cpp
   retarget/lid_follow.cpp
@@ -51,7 +53,8 @@ add_library(facestudy_stimuli_core
   capture/live_link_face_csv.cpp
   capture/blendshape_csv.cpp
   capture/capture_take.cpp
-  capture/capture_solution.cpp)
+  capture/capture_solution.cpp
+  capture/capture_file.cpp)
 facestudy_include_root(facestudy_stimuli_core stimuli/mocap stimuli/model stimuli/actors
   stimuli/solve stimuli/retarget stimuli/metrics stimuli/capture)
 # The built-in face (ICT-FaceKit, converted once: assets/ict_face/PROVENANCE.md) is

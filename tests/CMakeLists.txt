@@ -21,7 +21,8 @@ endif()
 # Tests that use ../shared (real C3D files) skip with a message when it is absent.
 set(FACESTUDY_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared")
 
-add_executable(common_tests common/formats_test.cpp common/bids_test.cpp common/atomic_output_test.cpp)
+add_executable(common_tests common/formats_test.cpp common/bids_test.cpp common/atomic_output_test.cpp
+  common/formats/power_table_test.cpp common/formats/weights_table_test.cpp)
 target_link_libraries(common_tests PRIVATE facestudy_formats facestudy_warnings GTest::gtest_main)
 gtest_discover_tests(common_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
@@ -46,7 +47,8 @@ add_executable(stimuli_tests
   stimuli/metrics/stimulus_metrics_test.cpp
   stimuli/capture/capture_take_test.cpp
   stimuli/capture/capture_bad_input_test.cpp
-  stimuli/capture/capture_solution_test.cpp)
+  stimuli/capture/capture_solution_test.cpp
+  stimuli/capture/capture_file_test.cpp)
 target_link_libraries(stimuli_tests PRIVATE facestudy_stimuli_core facestudy_warnings GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(stimuli_tests PRIVATE FACESTUDY_SHARED_DIR="${FACESTUDY_SHARED_DIR}")
@@ -58,7 +60,8 @@ gtest_discover_tests(stimuli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "
 add_executable(media_tests stimuli/render/offscreen_renderer_test.cpp
   stimuli/render/camera_matrices_test.cpp stimuli/stimulus_set/movie_import_test.cpp
   stimuli/stimulus_set/scan_face_frames.cpp stimuli/stimulus_set/scan_face_render_test.cpp
-  stimuli/stimulus_set/lid_follow_render_test.cpp stimuli/stimulus_set/shards_test.cpp)
+  stimuli/stimulus_set/lid_follow_render_test.cpp stimuli/stimulus_set/shards_test.cpp
+  stimuli/stimulus_set/build_stimulus_set_test.cpp)
 target_link_libraries(media_tests PRIVATE facestudy_stimuli_media facestudy_warnings GTest::gtest_main)
 gtest_discover_tests(media_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT_MODIFICATION "${FACESTUDY_GL_TEST_ENV_MOD}")
 
@@ -70,7 +73,8 @@ add_executable(analysis_tests
   analysis/paired_comparison_test.cpp
   analysis/condition_ranking_test.cpp
   analysis/study_test.cpp
-  analysis/line_plot_test.cpp)
+  analysis/line_plot_test.cpp
+  analysis/report/model_check_report_test.cpp)
 target_link_libraries(analysis_tests PRIVATE facestudy_analysis facestudy_warnings GTest::gtest_main
                       PkgConfig::CAIRO)
 target_compile_definitions(analysis_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -85,19 +89,27 @@ add_executable(runner_tests
   runner/store/study_store_test.cpp
   runner/store/store_open_test.cpp
   runner/export/study_export_test.cpp
+  runner/export/analysis_tables_test.cpp
   runner/session/session_test.cpp
+  runner/session/admission_test.cpp
+  runner/session/movie_check_test.cpp
   runner/simulate/power_test.cpp
   runner/simulate/pilot_power_test.cpp
   runner/simulate/paper_moments_test.cpp
   runner/simulate/observer_file_test.cpp
-  runner/simulate/pilot_observer_test.cpp)
-target_link_libraries(runner_tests PRIVATE facestudy_runner facestudy_warnings GTest::gtest_main
-                      SQLite::SQLite3)
+  runner/simulate/pilot_observer_test.cpp
+  runner/simulate/observer_test.cpp
+  runner/simulate/window_observer_test.cpp
+  runner/simulate/power_study_test.cpp
+  runner/simulate/paper_model_check_test.cpp
+  runner/simulate/observer_fit_file_test.cpp)
+target_link_libraries(runner_tests PRIVATE facestudy_runner facestudy_movie_check facestudy_media
+                      facestudy_warnings GTest::gtest_main SQLite::SQLite3)
 target_compile_definitions(runner_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(runner_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
 add_executable(web_tests runner/web/web_study_test.cpp runner/web/rate_limiter_test.cpp
-  runner/web/http_server_test.cpp)
+  runner/web/http_server_test.cpp runner/web/browser_timing_test.cpp)
 target_link_libraries(web_tests PRIVATE facestudy_web facestudy_media facestudy_warnings GTest::gtest_main
   PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 gtest_discover_tests(web_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
@@ -107,8 +119,12 @@ add_executable(video_tests media/background_encoder_test.cpp media/h264_writer_t
 target_link_libraries(video_tests PRIVATE facestudy_media facestudy_warnings GTest::gtest_main)
 gtest_discover_tests(video_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
-add_executable(present_tests runner/present/trial_loop_test.cpp)
-target_link_libraries(present_tests PRIVATE facestudy_present facestudy_warnings GTest::gtest_main)
+add_executable(present_tests runner/present/trial_loop_test.cpp runner/present/pair_layout_test.cpp
+  runner/present/questionnaire_keys_test.cpp runner/present/presenter_test.cpp
+  runner/present/simulated_session_test.cpp runner/present/virtual_display_test.cpp)
+target_link_libraries(present_tests PRIVATE facestudy_present facestudy_warnings GTest::gtest_main
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(present_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(present_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
 add_executable(playback_tests runner/playback/clip_stream_test.cpp)

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "facestudy/common/ascii.h"
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
 
@@ -151,9 +152,7 @@ void Draw(cairo_t* cr, const std::vector<Panel>& panels, int width, int height) 
 
 void WriteLinePanels(const std::vector<Panel>& panels, const std::filesystem::path& path, int width,
                      int height) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
+  const std::string ext = LowerExtension(path);
   if (ext != ".png" && ext != ".svg")
     throw InputError(path.string(), 0, "plots are written as .png or .svg");
   const std::string bytes = RenderCairo(ext == ".svg", width, height,

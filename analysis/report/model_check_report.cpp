@@ -15,8 +15,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A value for people: ReportNumber's one spelling of NaN ("undefined") and infinity ("inf").
 std::string Value(double v) {
-  return std::isfinite(v) ? NumberText("%.3g", v) : "undefined";
+  return ReportNumber("%.3g", v);
 }
 
 int Inside(const ModelCheck& c) {

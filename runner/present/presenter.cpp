@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <memory>
@@ -18,8 +19,10 @@
 #include "runner/present/text_screens.h"
 #include "runner/present/trial_loop.h"
 #include "runner/schedule/schedule.h"
+#include "runner/session/admission.h"
 #include "runner/session/movie_check.h"
 #include "runner/session/session.h"
+#include "runner/session/stored_session.h"
 
 namespace facestudy::present {
 
@@ -216,8 +219,10 @@ bool RunTrials(Session& s) {
     prefetched.reset();
     for (FrameSource* clip : streams->clips())
       static_cast<StreamSource*>(clip)->stream->WaitFilled(kRingFrames);
-    pb.auto_key =
-        s.o.autopilot ? s.o.autopilot("trial", tr.a_left, tr.expression, &pb.auto_delay_s) : "";
+    if (s.o.autopilot) {
+      const AutopilotKey a = s.o.autopilot(ScreenKind::kTrial, tr.a_left, tr.expression);
+      pb.auto_key = a.key, pb.auto_delay_s = a.delay_s;
+    }
     const TrialRun run = PlayTrial(s.display, s.pacer, streams->clips(), pb);
     if (run.key.key == "ESCAPE") {
       streams.reset();
@@ -241,14 +246,36 @@ bool RunTrials(Session& s) {
   return true;
 }
 
+// InputError(participant) unless session::Admit lets the participant in.
+void CheckAdmission(const store::StudyStore& store, const SessionOptions& o) {
+  const session::AdmissionDecision d = session::Admit(
+      session::StoredParticipant(store, o.participant), {o.resume, o.allow_finished});
+  if (!d.admitted()) throw InputError(o.participant, 0, d.message);
+}
+
 }  // namespace
+
+std::string SessionSummary::BriefReport() const {
+  std::vector<double> work = work_ms_medians;
+  std::sort(work.begin(), work.end());
+  const double median = work.empty() ? 0.0 : work[work.size() / 2];
+  auto fixed = [](double v, int digits) {  // printf's %.Nf, whatever the length
+    std::string out(static_cast<size_t>(std::snprintf(nullptr, 0, "%.*f", digits, v)), '\0');
+    std::snprintf(out.data(), out.size() + 1, "%.*f", digits, v);
+    return out;
+  };
+  return participant + ": " + std::to_string(trials) + " trials recorded, " +
+         std::to_string(dropped_refreshes) + " dropped refreshes, " +
+         std::to_string(repeated_trials) + " trials repeated, timing " + timing_mode +
+         " (measured " + fixed(measured_refresh_hz, 1) + " Hz, " + timestamp_source + ", " +
+         scheduling + ", back buffer " + back_buffer + "), work per refresh: median " +
+         fixed(median, 2) + " ms, max " + fixed(max_work_ms, 2) + " ms, " + driver +
+         (quit_early ? ", quit early (recorded trials kept)" : "");
+}
 
 SessionSummary RunSession(const protocol::Protocol& p, store::StudyStore& store,
                           const SessionOptions& o) {
-  if (store.IsFinished(o.participant) && !o.allow_finished)
-    throw InputError(
-        o.participant, 0,
-        "has already finished this study (pass " + OptionField("allow_finished") + " to run more)");
+  CheckAdmission(store, o);
   return RunSession(
       p, [&store]() -> store::StudyStore& { return store; }, o);
 }
@@ -259,6 +286,7 @@ SessionSummary RunSession(const protocol::Protocol& p,
   session::CheckedMovies movies = session::CheckMovies(p, session::Viewer::kLab);
   // Real-time priority before the window exists, so the driver's threads inherit it.
   SessionSummary sum;
+  sum.participant = o.participant;
   const RealtimePriority priority(o.realtime);
   sum.scheduling = priority.scheduling();
   if (!priority.warning().empty()) sum.warnings.push_back(priority.warning());
@@ -274,10 +302,7 @@ SessionSummary RunSession(const protocol::Protocol& p,
   // The store is opened, and the plan stored, only once the display is known to work and
   // the timing allowed.
   store::StudyStore& store = open_store();
-  if (store.IsFinished(o.participant) && !o.allow_finished)
-    throw InputError(
-        o.participant, 0,
-        "has already finished this study (pass " + OptionField("allow_finished") + " to run more)");
+  CheckAdmission(store, o);
   store.SavePlan(o.participant, schedule::MakeSchedule(p, o.participant));
   const long long id = store.StartSession(
       o.participant,

@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "runner/present/autopilot.h"
 #include "runner/protocol/protocol.h"
 #include "runner/store/study_store.h"
 
@@ -44,20 +45,21 @@ struct SessionOptions {
   // [timing] policy, or --strict), "paced-ok" paces swaps by the clock and records it.
   std::string timing_policy = "paced-ok";
   bool allow_finished = false;  // run a participant who already finished (new trials only)
+  // Continue an interrupted session (trials answered, not finished) at its first
+  // unanswered trial; false refuses one (session::Admit).
+  bool resume = false;
   // Real-time scheduling (SCHED_FIFO) for the presenter and the driver threads it starts,
   // as Psychtoolbox's Priority(): needs root or CAP_SYS_NICE / an rtprio limit, else the
   // session runs at normal priority with a warning. The decoder threads stay normal.
   bool realtime = false;
   int monitor = 0;  // GLFW's monitor index for full screen and visual angle; 0: primary
-  // Simulated participant: called at each screen with its kind ("instructions", "trial",
-  // "question") and, for trials, whether A is on the left; returns the key name to press
-  // and sets the delay in seconds before pressing it. Empty: real key presses.
-  std::function<std::string(const std::string& kind, bool a_left, const std::string& item,
-                            double* delay_s)>
-      autopilot;
+  // A simulated participant pressing the keys (autopilot.h; simulated_session.h makes one
+  // of the observer model). Empty: real key presses.
+  Autopilot autopilot;
 };
 
 struct SessionSummary {
+  std::string participant;
   int trials = 0, dropped_refreshes = 0, repeated_trials = 0;
   std::string timing_mode, driver, timestamp_source;
   std::string scheduling = "normal";    // or "SCHED_FIFO 10"
@@ -70,15 +72,23 @@ struct SessionSummary {
   // What the caller should tell the experimenter: no vsync, no real-time priority, a pair
   // shown smaller than asked, trials repeated for dropped refreshes.
   std::vector<std::string> warnings;
+
+  // One line for the experimenter: "P01: 24 trials recorded, 0 dropped refreshes, 0 trials
+  // repeated, timing vsync (measured 60.0 Hz, SOURCE, normal, back buffer redrawn), work per
+  // refresh: median 1.23 ms, max 4.56 ms, DRIVER" (", quit early (recorded trials kept)"
+  // when quit), no newline. The median is of work_ms_medians (the upper one of an even
+  // count; 0 for none), milliseconds.
+  std::string BriefReport() const;
 };
 
 // Runs (or resumes) the participant's session.
 // Inputs: a protocol with its pairs resolved (every movie the same size); the study's
 // store; the options.
 // Outputs: the session's trials, answers and timing in `store` (one committed
-// transaction per trial), and the summary. Throws InputError for no display, a finished
-// participant (unless allowed), or a "vsync" timing policy without vsync; a refused
-// session stores nothing.
+// transaction per trial), and the summary. Throws InputError for no display, a
+// participant session::Admit refuses (finished without allow_finished, interrupted
+// without resume), or a "vsync" timing policy without vsync; a refused session stores
+// nothing.
 SessionSummary RunSession(const protocol::Protocol& protocol, store::StudyStore& store,
                           const SessionOptions& options);
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "runner/present/questionnaire_keys.h"
+
 namespace facestudy::present {
 
 namespace {
@@ -44,8 +46,12 @@ std::string TextScreens::Ask(const std::string& text, const std::vector<std::str
                              const std::string& item) {
   auto shown = Show(text);
   double delay = 0;
-  std::string auto_key =
-      autopilot_ ? autopilot_(item.empty() ? "instructions" : "question", false, item, &delay) : "";
+  std::string auto_key;
+  if (autopilot_) {
+    const AutopilotKey a =
+        autopilot_(item.empty() ? ScreenKind::kInstructions : ScreenKind::kQuestion, false, item);
+    auto_key = a.key, delay = a.delay_s;
+  }
   while (true) {
     const input::KeyEvent k = PollKey(accepted, auto_key, delay, shown);
     if (k.key.empty()) {
@@ -73,7 +79,11 @@ std::string TextScreens::AskNumber(const std::string& prompt, const std::string&
   in.chars.clear();
   auto shown = Show(prompt + hint + value);
   double delay = 0;
-  std::string typed = autopilot_ ? autopilot_("question", false, item, &delay) : "";
+  std::string typed;
+  if (autopilot_) {
+    const AutopilotKey a = autopilot_(ScreenKind::kQuestion, false, item);
+    typed = a.key, delay = a.delay_s;
+  }
   while (true) {
     display_.Poll();
     if (display_.Closed()) return value;
@@ -86,7 +96,8 @@ std::string TextScreens::AskNumber(const std::string& prompt, const std::string&
     while (!in.chars.empty()) {
       const unsigned c = in.chars.front();
       in.chars.pop_front();
-      if (c >= '0' && c <= '9' && value.size() < 4) value += static_cast<char>(c), changed = true;
+      if (c >= '0' && c <= '9' && value.size() < kMaxNumberDigits)
+        value += static_cast<char>(c), changed = true;
     }
     while (!in.keys.empty()) {
       const std::string k = in.keys.front().key;
@@ -113,9 +124,9 @@ std::map<std::string, std::string> RunQuestionnaire(
     const std::vector<std::string> options = q.choices();
     std::string prompt = q.prompt + "\n\n";
     std::vector<std::string> keys;
-    for (size_t i = 0; i < options.size() && i < 9; ++i) {
-      prompt += std::to_string(i + 1) + " = " + options[i] + "   ";
-      keys.push_back(std::to_string(i + 1));
+    for (size_t i = 0; i < options.size() && i < kMaxOptionKeys; ++i) {
+      prompt += OptionKey(i) + " = " + options[i] + "   ";
+      keys.push_back(OptionKey(i));
     }
     const std::string k = screens.Ask(prompt, keys, q.id);
     if (k == "ESCAPE") break;

@@ -7,19 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "runner/present/autopilot.h"
 #include "runner/present/display.h"
 #include "runner/present/pacer.h"
 #include "runner/present/text_renderer.h"
 #include "runner/protocol/protocol.h"
 
 namespace facestudy::present {
-
-// A simulated participant: called at each screen with its kind ("instructions", "trial",
-// "question"), for trials whether A is on the left, and the item (expression or question
-// id); returns the key name to press (for a number question, the digits to type) and sets
-// the delay in seconds before pressing it.
-using Autopilot = std::function<std::string(const std::string& kind, bool a_left,
-                                            const std::string& item, double* delay_s)>;
 
 class TextScreens {
  public:
@@ -56,7 +50,8 @@ class TextScreens {
   Autopilot autopilot_;
 };
 
-// A questionnaire (choice and scale items by digit keys, number items typed): item id ->
+// A questionnaire (choice and scale items by digit keys, number items typed: the keys of
+// questionnaire_keys.h): item id ->
 // answer. Stops early, keeping what was answered, at Escape twice.
 std::map<std::string, std::string> RunQuestionnaire(
     TextScreens& screens, const std::vector<protocol::QuestionnaireItem>& items);

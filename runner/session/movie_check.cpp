@@ -1,6 +1,10 @@
 #include "runner/session/movie_check.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
+#include <vector>
 
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/number_text.h"
@@ -38,10 +42,50 @@ void CheckLockstep(const protocol::Protocol& p, const protocol::Pair& pair,
   }
 }
 
+struct ClipSize {
+  fs::path path;
+  int width = 0, height = 0;
+};
+
+std::string SizeText(const ClipSize& c) {
+  return std::to_string(c.width) + " x " + std::to_string(c.height) + " pixels";
+}
+
+// Every clip of a study has one size. The size most clips have is the study's, and the
+// first clip of another is named; where no size has more clips than another (one pair of
+// two sizes), both clips are named, as neither is the odd one.
+void CheckOneSize(const std::vector<ClipSize>& sizes, CheckedMovies& out) {
+  std::map<std::pair<int, int>, int> count;
+  for (const ClipSize& c : sizes) ++count[{c.width, c.height}];
+  std::pair<int, int> common{0, 0};
+  int most = 0, ties = 0;
+  for (const auto& [size, n] : count) {
+    if (n > most) most = n, common = size, ties = 1;
+    else if (n == most) ++ties;
+  }
+  out.width = common.first, out.height = common.second;
+  if (count.size() <= 1) return;
+  const auto odd = std::find_if(sizes.begin(), sizes.end(), [&](const ClipSize& c) {
+    return std::pair{c.width, c.height} != common;
+  });
+  if (ties > 1) {
+    const auto first = std::find_if(sizes.begin(), sizes.end(), [&](const ClipSize& c) {
+      return std::pair{c.width, c.height} == common;
+    });
+    throw InputError(odd->path.string(), 0,
+                     "is " + SizeText(*odd) + " and " + first->path.filename().string() + " is " +
+                         SizeText(*first) + ": the clips of a study must have one size");
+  }
+  throw InputError(odd->path.string(), 0,
+                   "is " + SizeText(*odd) + "; the other clips are " +
+                       std::to_string(common.first) + " x " + std::to_string(common.second));
+}
+
 }  // namespace
 
 CheckedMovies CheckMovies(const protocol::Protocol& p, Viewer viewer) {
   CheckedMovies out;
+  std::vector<ClipSize> sizes;  // in the order of the pairs
   const fs::path root = fs::weakly_canonical(p.stimuli);
   for (const auto& pair : p.pairs) {
     for (const std::string& movie : pair.movies()) {
@@ -63,16 +107,12 @@ CheckedMovies CheckMovies(const protocol::Protocol& p, Viewer viewer) {
         throw InputError(path.string(), 0,
                          "is " + NumberText("%g", info.fps) + " fps, and " + p.file.string() +
                              " has movie_fps = " + std::to_string(p.movie_fps));
-      if (out.width == 0) out.width = info.width, out.height = info.height;
-      if (info.width != out.width || info.height != out.height)
-        throw InputError(path.string(), 0,
-                         "is " + std::to_string(info.width) + " x " + std::to_string(info.height) +
-                             " pixels; the other clips are " + std::to_string(out.width) + " x " +
-                             std::to_string(out.height));
+      sizes.push_back({path, info.width, info.height});
       out.movies[movie] = {real, info.frames};
     }
     if (!pair.reference.empty()) CheckLockstep(p, pair, out);
   }
+  CheckOneSize(sizes, out);
   return out;
 }
 

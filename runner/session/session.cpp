@@ -15,7 +15,9 @@ RepeatPolicy RepeatPolicy::Of(const protocol::Protocol& p) {
 }
 
 SessionRules SessionRules::Of(const protocol::Protocol& p) {
-  return {RepeatPolicy::Of(p), p.instructions_start, p.instructions_block_break, p.instructions_end,
+  const std::string block_break =
+      p.instructions_block_break.empty() ? kBlockBreakText : p.instructions_block_break;
+  return {RepeatPolicy::Of(p), p.instructions_start, block_break, p.instructions_end,
           p.questionnaire};
 }
 
@@ -79,6 +81,18 @@ Step Session::StepAfterAnswers() const {
   return TrialOrBreak(next_, true);
 }
 
+Step Session::StepAfterInstructions() const {
+  if (finished_) return {StepKind::kDone, "", 0};
+  return TrialOrBreak(next_, false);
+}
+
+Step StepAfterBreak(const Step& block_break) {
+  if (block_break.kind != StepKind::kBlockBreak)
+    throw std::logic_error(std::string("session: no block break to continue past at step ") +
+                           StepName(block_break.kind));
+  return {StepKind::kTrial, "", block_break.trial};
+}
+
 Step Session::Begin() {
   if (finished_)
     current_ = {StepKind::kDone, "", 0};
@@ -90,10 +104,10 @@ Step Session::Begin() {
 Step Session::Continue() {
   switch (current_.kind) {
     case StepKind::kInstructions:
-      current_ = TrialOrBreak(next_, false);
+      current_ = StepAfterInstructions();
       break;
     case StepKind::kBlockBreak:
-      current_ = {StepKind::kTrial, "", current_.trial};
+      current_ = StepAfterBreak(current_);
       break;
     case StepKind::kEndText:
       current_ = {StepKind::kQuestionnaire, "", 0};

@@ -44,6 +44,8 @@ struct SessionRules {
 };
 
 inline constexpr const char* kWelcomeBack = "Welcome back. Press any key to continue.";
+// A block break's text when the protocol's [instructions] block_break is empty.
+inline constexpr const char* kBlockBreakText = "Break. Press any key.";
 
 enum class StepKind { kInstructions, kTrial, kBlockBreak, kEndText, kQuestionnaire, kDone };
 
@@ -52,12 +54,17 @@ const char* StepName(StepKind kind);
 
 struct Step {
   StepKind kind = StepKind::kDone;
-  std::string text;  // instructions, block break and end text
+  std::string text;  // instructions, block break (never empty) and end text
   int trial = 0;     // kTrial, and kBlockBreak (the trial after the break): 1-based
   bool operator==(const Step& o) const {
     return kind == o.kind && text == o.text && trial == o.trial;
   }
 };
+
+// The step after block break `block_break` (kind kBlockBreak): the trial it names.
+// Session::Continue goes there; the web study sends it with the break, so that the page
+// makes up no step of its own.
+Step StepAfterBreak(const Step& block_break);
 
 // How a trial was shown, as far as the repeat rules care.
 struct TrialQuality {
@@ -117,6 +124,12 @@ class Session {
   // The step a driver is at once the answered trials are behind it: the next trial, or
   // the break before it, or the end text / questionnaire / done.
   Step StepAfterAnswers() const;
+  // The step after the instructions screen (the start text, or kWelcomeBack on resume)
+  // once the answered trials are behind it: the next trial with no break before it (the
+  // instructions screen stands for the break), or the end text / questionnaire / done.
+  // Continue goes there from kInstructions; the web study sends it for an answer a page
+  // sends again after a reload, which it answered before showing "welcome back".
+  Step StepAfterInstructions() const;
   int next_unanswered() const { return next_; }  // plan size + 1 when all are answered
   const std::vector<schedule::PlannedTrial>& plan() const { return plan_; }
   const schedule::PlannedTrial& trial(int index) const;  // 1-based

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
+#include "facestudy/common/input_error.h"
+#include "facestudy/common/option_field.h"
 #include "facestudy/common/random.h"
 #include "facestudy/common/version.h"
 #include "facestudy/formats/stimulus_manifest.h"
@@ -26,6 +29,41 @@ Observer DrawObserver(const ObserverModel& m, uint64_t seed, int index) {
   o.facial = rating(1.6), o.movies = rating(3.0);
   o.bias = rng.Normal(0, m.bias_sd), o.side = rng.Normal(0, m.side_sd);
   return o;
+}
+
+std::map<std::string, double> ParseWorths(const std::vector<std::string>& items,
+                                          const protocol::Protocol& p) {
+  const std::string field = OptionField("worth");
+  std::map<std::string, double> out;
+  for (const std::string& w : items) {
+    const size_t eq = w.find('=');
+    char* end = nullptr;
+    const double v = eq == std::string::npos ? 0 : std::strtod(w.c_str() + eq + 1, &end);
+    if (eq == std::string::npos || eq == 0 || !end || *end || end == w.c_str() + eq + 1 ||
+        !std::isfinite(v))
+      throw InputError(field, 0, "'" + w + "' is not NAME=LOGODDS (for example ours=0.8)");
+    const std::string name = w.substr(0, eq);
+    bool known = false;
+    for (const auto& [c1, c2] : p.condition_pairs) known |= c1 == name || c2 == name;
+    if (!known) throw InputError(field, 0, "'" + name + "' is no condition of the design");
+    out[name] = v;
+  }
+  return out;
+}
+
+std::map<std::string, std::string> ObserverAnswers(const Observer& o) {
+  return {{"gender", o.male ? "male" : "female"},
+          {"age", std::to_string(o.age)},
+          {"exp_games", std::to_string(o.games)},
+          {"exp_graphics", std::to_string(o.graphics)},
+          {"exp_facial_animation", std::to_string(o.facial)},
+          {"exp_animated_movies", std::to_string(o.movies)}};
+}
+
+std::string SimulatedAnswer(const protocol::QuestionnaireItem& item, const Observer& o) {
+  const std::map<std::string, std::string> answers = ObserverAnswers(o);
+  const auto it = answers.find(item.id);
+  return it == answers.end() ? std::string() : it->second;
 }
 
 double PreferA(const ObserverModel& m, const Observer& o, const ItemZ& z) {
@@ -112,7 +150,10 @@ SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store
   double chose = 0;
   for (int i = 1; i <= n; ++i) {
     const std::string id = SimulatedParticipantId(i, n);
-    if (store.IsFinished(id)) continue;
+    // A finished participant is skipped; an interrupted one continues.
+    if (!session::Admit(session::StoredParticipant(store, id), {/*resume=*/true, /*again=*/false})
+             .admitted())
+      continue;
     const Observer o = DrawObserver(m, seed, i);
     store.SavePlan(id, schedule::MakeSchedule(p, id));
     const long long session =
@@ -133,18 +174,21 @@ SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store
       store.RecordTrial(session, rec, out.repeat);
       chose += a, ++sum.trials;
     }
-    store.SaveAnswers(id, {{"gender", o.male ? "male" : "female"},
-                           {"age", std::to_string(o.age)},
-                           {"exp_games", std::to_string(o.games)},
-                           {"exp_graphics", std::to_string(o.graphics)},
-                           {"exp_facial_animation", std::to_string(o.facial)},
-                           {"exp_animated_movies", std::to_string(o.movies)}});
+    store.SaveAnswers(id, ObserverAnswers(o));
     if (!core.Finish()) throw std::logic_error("simulate: trials remain unanswered at the end");
     store.Finish(id, session);
     ++sum.participants;
   }
   sum.mean_preference = sum.trials ? chose / sum.trials : 0;
+  sum.study = store.path();
   return sum;
+}
+
+std::string SimulationSummary::BriefReport() const {
+  char share[64];
+  std::snprintf(share, sizeof share, "%.3f", mean_preference);
+  return "SIMULATED participants (not real data): " + std::to_string(participants) + " new, " +
+         std::to_string(trials) + " trials, mean preference for A " + share + "\nstudy: " + study;
 }
 
 }  // namespace facestudy::simulate

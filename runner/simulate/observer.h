@@ -48,6 +48,13 @@ struct ObserverModel {
   std::map<std::string, double> worth;  // condition -> log-odds worth (other designs)
 };
 
+// The worths of `items`, each "NAME=LOGODDS" (log-odds, finite, "ours=0.8") naming a
+// condition of `protocol`'s design (its condition_pairs): condition -> worth, the last of
+// a name repeated. Throws InputError(`worth`) for an item that is not NAME=LOGODDS or
+// names no condition of the design.
+std::map<std::string, double> ParseWorths(const std::vector<std::string>& items,
+                                          const protocol::Protocol& protocol);
+
 // An expression's stimulus metrics, each standardised over the protocol's pairs (0 where
 // the manifest has no value or the metric does not vary).
 struct ItemZ {
@@ -63,6 +70,16 @@ struct Observer {
 
 // Draws participant `index` (1-based) of a simulation with `seed`.
 Observer DrawObserver(const ObserverModel& model, uint64_t seed, int index);
+
+// The questionnaire answers of `observer`, by item id, as the study stores them: gender
+// ("male" or "female"), age (years), and the ratings 1-5 exp_games, exp_graphics,
+// exp_facial_animation and exp_animated_movies, each as text ("27", "3").
+std::map<std::string, std::string> ObserverAnswers(const Observer& observer);
+
+// The answer of `observer` to questionnaire item `item`: ObserverAnswers' value for
+// item.id, "" for an item the model does not answer. The value, not a key: the window
+// finds the option that says it (runner/present/questionnaire_keys.h).
+std::string SimulatedAnswer(const protocol::QuestionnaireItem& item, const Observer& observer);
 
 // Per pair of `protocol` (pairs resolved), its expression's metrics from the stimulus
 // manifest, standardised over the pairs (zeros when the manifest has none).
@@ -98,8 +115,12 @@ SimulatedResponse DrawResponseFrom(const ObserverModel& model, const Observer& o
                                    bool a_left, uint64_t seed, int index, int trial);
 
 struct SimulationSummary {
-  int participants = 0, trials = 0;
-  double mean_preference = 0;
+  int participants = 0, trials = 0;  // new this run (finished ones skipped)
+  double mean_preference = 0;        // the share of trials choosing A, 0 to 1
+  std::string study;                 // the store's file (StudyStore::path)
+  // "SIMULATED participants (not real data): 19 new, 456 trials, mean preference for A
+  // 0.573\nstudy: STUDY", no newline at the end.
+  std::string BriefReport() const;
 };
 
 // Runs `participants` simulated observers ("S01", "S02", ...) of `protocol` (pairs

@@ -20,6 +20,7 @@
 #include <thread>
 #include <unordered_map>
 
+#include "facestudy/common/ascii.h"
 #include "facestudy/common/input_error.h"
 
 namespace facestudy::web {
@@ -220,8 +221,7 @@ void Connection::Dispatch() {
   if (q != std::string_view::npos) r.query = std::string(target.substr(q + 1));
   r.peer = peer_;
   for (const auto& f : req) {
-    std::string name(f.name_string());
-    for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    std::string name = AsciiLower(std::string(f.name_string()));
     r.headers.emplace_back(std::move(name), std::string(f.value()));
   }
   r.body = std::move(req.body());

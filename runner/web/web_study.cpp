@@ -11,6 +11,7 @@
 #include "facestudy/common/names.h"
 #include "facestudy/common/version.h"
 #include "runner/schedule/schedule.h"
+#include "runner/session/admission.h"
 #include "runner/session/stored_session.h"
 #include "runner/store/record_study.h"
 #include "runner/web/crypto.h"
@@ -63,9 +64,20 @@ std::map<std::string, std::string> AnswerTexts(const json& a) {
   return out;
 }
 
-// What a step is on the page: {kind, text, trial}.
+// 409 unless session::Admit lets the participant in: a page always resumes an interrupted
+// session and never runs a finished participant again.
+void CheckAdmission(const store::StudyStore& store, const std::string& id) {
+  const session::AdmissionDecision d =
+      session::Admit(session::StoredParticipant(store, id), {/*resume=*/true, /*again=*/false});
+  if (!d.admitted()) throw WebError(409, d.participant_message);
+}
+
+// What a step is on the page: {kind, text, trial}, and for a break {..., then}, the step
+// after it (the session core's StepAfterBreak): the page makes up no step.
 json StepJson(const session::Step& s) {
-  return {{"kind", session::StepName(s.kind)}, {"text", s.text}, {"trial", s.trial}};
+  json j = {{"kind", session::StepName(s.kind)}, {"text", s.text}, {"trial", s.trial}};
+  if (s.kind == session::StepKind::kBlockBreak) j["then"] = StepJson(session::StepAfterBreak(s));
+  return j;
 }
 
 }  // namespace
@@ -191,7 +203,7 @@ std::string WebStudy::Join(const std::string& body) {
   if (!joins_per_participant_.Allow(id))
     throw WebError(429, "too many joins for this participant: slow down");
   std::lock_guard<std::mutex> lock(mutex_);
-  if (store_.IsFinished(id)) throw WebError(409, "this participant has already finished the study");
+  CheckAdmission(store_, id);
   store_.SavePlan(id, schedule::MakeSchedule(p_, id));
   if (p_.online.store_external_id) store_.SetExternalId(id, external);
   session::Session s = session::StoredSession(store_, id, rules_);
@@ -225,7 +237,7 @@ std::string WebStudy::StartSession(const std::string& token, const std::string& 
   if (!sessions_per_participant_.Allow(id))
     throw WebError(429, "too many new sessions for this participant: slow down");
   std::lock_guard<std::mutex> lock(mutex_);
-  if (store_.IsFinished(id)) throw WebError(409, "this participant has already finished the study");
+  CheckAdmission(store_, id);
   if (store_.SessionCount(id) >= kMaxSessionsPerParticipant)
     throw WebError(409, "this participant has started " +
                             std::to_string(kMaxSessionsPerParticipant) +
@@ -274,7 +286,8 @@ std::string WebStudy::Trial(const std::string& token, const std::string& body) {
   return std::string(R"({"recorded":true,"duplicate":)") + (duplicate ? "true" : "false") +
          R"(,"repeat":)" + (out.repeat ? "true" : "false") + R"(,"plan":)" + PlanJson(s.plan()) +
          R"(,"next":)" + std::to_string(s.next_unanswered()) + R"(,"step":)" +
-         StepJson(s.StepAfterAnswers()).dump() + "}";
+         StepJson(s.StepAfterAnswers()).dump() + R"(,"resume":)" +
+         StepJson(s.StepAfterInstructions()).dump() + "}";
 }
 
 std::string WebStudy::Finish(const std::string& token, const std::string& body) {

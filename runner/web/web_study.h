@@ -58,7 +58,9 @@ class WebStudy {
   std::string StartSession(const std::string& token, const std::string& body);
   // POST /api/trial {session, trial, expression, a_left, response, rt_s, ...}: records
   // the next unanswered trial; the same trial again is acknowledged, not stored twice.
-  // Returns {recorded, duplicate, repeat, plan, next}.
+  // Returns {recorded, duplicate, repeat, plan, next, step, resume}: `step` the step after
+  // the answers (a break names its `then`), `resume` the step after "welcome back" for an
+  // answer a page sends again after a reload (the next trial, no break before it).
   std::string Trial(const std::string& token, const std::string& body);
   // POST /api/finish {session, answers{}}: the questionnaire, and the participant is
   // finished; returns {completion_code, completion_url}. Repeating it is harmless.

@@ -5,6 +5,7 @@
 #include <map>
 #include <numbers>
 
+#include "facestudy/common/ascii.h"
 #include "stimuli/actors/facs_table.h"
 #include "stimuli/model/facexmodel_convert.h"
 
@@ -39,11 +40,7 @@ std::vector<std::string> MakeNames() {
   return n;
 }
 
-std::string Lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
+std::string Lower(std::string_view s) { return AsciiLower(s); }
 
 // ICT shape name -> ARKit index, for every ARKit shape that has ICT shapes. ARKit's
 // unsided browInnerUp and cheekPuff stand for both of ICT's sides.

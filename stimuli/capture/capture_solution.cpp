@@ -46,6 +46,21 @@ std::vector<std::string> CaptureBasisLabels(const CaptureTake& take) {
   return labels;
 }
 
+std::vector<Eigen::Isometry3d> CaptureHeadPoses(const CaptureTake& take) {
+  std::vector<Eigen::Isometry3d> poses;
+  for (Eigen::Index j = 0; j < take.head_rotation_rad.cols(); ++j) {
+    const Eigen::Vector3d r = take.head_rotation_rad.col(j);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = (Eigen::AngleAxisd(r(0), Eigen::Vector3d::UnitX()) *
+                     Eigen::AngleAxisd(r(1), Eigen::Vector3d::UnitY()) *
+                     Eigen::AngleAxisd(r(2), Eigen::Vector3d::UnitZ()))
+                        .toRotationMatrix();
+    pose.translation() = take.head_translation_mm.col(j);
+    poses.push_back(pose);
+  }
+  return poses;
+}
+
 CaptureSolution SolveCapture(const CaptureTake& take, const std::vector<std::string>& aus,
                              const std::string& blink_au) {
   CaptureSolution s;
@@ -76,16 +91,7 @@ CaptureSolution SolveCapture(const CaptureTake& take, const std::vector<std::str
   const double norm2 = s.peak_weights.squaredNorm();
   if (norm2 > 0) s.b.weights.row(0) = (s.peak_weights.transpose() * face / norm2).cwiseMax(0.0);
   if (blink >= 0) s.b.weights.row(1) = s.a.weights.row(blink);
-  for (Eigen::Index j = 0; j < f; ++j) {
-    const Eigen::Vector3d r = take.head_rotation_rad.col(j);
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.linear() = (Eigen::AngleAxisd(r(0), Eigen::Vector3d::UnitX()) *
-                     Eigen::AngleAxisd(r(1), Eigen::Vector3d::UnitY()) *
-                     Eigen::AngleAxisd(r(2), Eigen::Vector3d::UnitZ()))
-                        .toRotationMatrix();
-    pose.translation() = take.head_translation_mm.col(j);
-    s.head_pose.push_back(pose);
-  }
+  s.head_pose = CaptureHeadPoses(take);
   return s;
 }
 

@@ -39,6 +39,11 @@ struct CaptureSolution {
 CaptureSolution SolveCapture(const CaptureTake& take, const std::vector<std::string>& aus,
                              const std::string& blink_au = "AU45");
 
+// F poses of the head (face frame): the rotation R = Rx(pitch) * Ry(yaw) * Rz(roll) from
+// the frontal pose and the translation in mm (zeros where the capture has none), as
+// CaptureSolution::head_pose and the head pose CSV hold them.
+std::vector<Eigen::Isometry3d> CaptureHeadPoses(const CaptureTake& take);
+
 // The scan model's bilateral AUs the take has, as such or by side, sorted: the default
 // basis of `solve --take CAPTURE`.
 std::vector<std::string> CaptureBasisLabels(const CaptureTake& take);

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "facestudy/common/ascii.h"
 #include "facestudy/common/input_error.h"
 #include "stimuli/capture/capture_readers.h"
 
@@ -24,12 +25,7 @@ namespace {
 
 int ColumnAnyCase(const CaptureRows& rows, std::string_view name) {
   for (size_t i = 0; i < rows.header().size(); ++i) {
-    const std::string& h = rows.header()[i];
-    if (h.size() == name.size() && std::equal(h.begin(), h.end(), name.begin(), [](char a, char b) {
-          return std::tolower(static_cast<unsigned char>(a)) ==
-                 std::tolower(static_cast<unsigned char>(b));
-        }))
-      return static_cast<int>(i);
+    if (EqualsIgnoringCase(rows.header()[i], name)) return static_cast<int>(i);
   }
   return -1;
 }

@@ -13,6 +13,7 @@
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/text_fields.h"
+#include "facestudy/common/units.h"
 
 #include "stimuli/mocap/c3d_reader.h"
 
@@ -219,20 +220,12 @@ std::vector<std::string> Reader::ReadLabels(int points) {
 // The factor from POINT:UNITS to mm.
 double Reader::UnitsToMm() {
   std::vector<std::string> units = Strings("POINT", "UNITS");
-  double to_mm = 1.0;
   info_->units = units.empty() ? "mm" : units[0];
-  {
-    std::string u = info_->units;
-    for (auto& c : u) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (u == "m")
-      to_mm = 1000.0;
-    else if (u == "cm")
-      to_mm = 10.0;
-    else if (u != "mm" && !u.empty())
-      Warn("unknown POINT:UNITS '" + info_->units + "', read as mm");
-  }
-
-  return to_mm;
+  // A C3D file's unit is a hint, not a contract: an unknown one is read as mm, with a warning.
+  const std::optional<LengthUnit> unit = ParseLengthUnit(info_->units);
+  if (!unit && !info_->units.empty())
+    Warn("unknown POINT:UNITS '" + info_->units + "', read as mm");
+  return MillimetresPer(unit.value_or(LengthUnit::kMm));
 }
 
 MarkerSequence Reader::Read() {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "facestudy/common/ascii.h"
 #include "facestudy/common/input_error.h"
 #include "stimuli/mocap/c3d.h"
 #include "stimuli/mocap/marker_csv.h"
@@ -10,9 +11,7 @@
 namespace facestudy::mocap {
 
 MarkerFormat MarkerFormatOf(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
+  const std::string ext = LowerExtension(path);
   if (ext == ".c3d") return MarkerFormat::kC3d;
   if (ext == ".trc") return MarkerFormat::kTrc;
   if (ext == ".csv") return MarkerFormat::kCsv;

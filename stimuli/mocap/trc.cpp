@@ -1,11 +1,13 @@
 #include "stimuli/mocap/trc.h"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/text_fields.h"
+#include "facestudy/common/units.h"
 
 namespace facestudy::mocap {
 
@@ -40,15 +42,11 @@ TrcHeader ReadTrcHeader(const std::vector<std::string_view>& lines, const std::s
       units = Trim(vals[i]);
   }
   if (!(rate > 0)) throw InputError(name, 3, "DataRate missing or not positive");
-  double to_mm = 1.0;
-  if (units == "m")
-    to_mm = 1000.0;
-  else if (units == "cm")
-    to_mm = 10.0;
-  else if (units != "mm")
-    throw InputError(name, 3, "unknown Units '" + units + "' (mm, cm or m)");
-
-  return {rate, to_mm, declared_frames, declared_markers};
+  const std::optional<LengthUnit> unit = ParseLengthUnit(units);
+  if (!unit)
+    throw InputError(name, 3,
+                     "unknown Units '" + units + "' (" + std::string(kLengthUnitChoices) + ")");
+  return {rate, MillimetresPer(*unit), declared_frames, declared_markers};
 }
 }  // namespace
 

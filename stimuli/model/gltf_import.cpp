@@ -6,6 +6,7 @@
 #include <map>
 #include <unordered_map>
 
+#include "facestudy/common/ascii.h"
 #include "facestudy/common/input_error.h"
 #include "stimuli/model/gltf_document.h"
 
@@ -280,9 +281,7 @@ GltfMorphMesh Import(const GltfDocument& d) {
 }  // namespace
 
 bool IsGltfPath(const fs::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = LowerExtension(path);
   return ext == ".glb" || ext == ".gltf";
 }
 

@@ -4,6 +4,8 @@
 #include <cctype>
 #include <utility>
 
+#include "facestudy/common/ascii.h"
+
 namespace facestudy::model {
 
 std::string CanonicalAuLabel(const std::string& name) {
@@ -29,8 +31,7 @@ std::string CanonicalAuLabel(const std::string& name) {
 }
 
 std::string CanonicalLookLabel(const std::string& name) {
-  std::string low;
-  for (const char c : name) low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string low = AsciiLower(name);
   using Spelling = std::pair<const char*, const char*>;  // (lower case, canonical)
   for (const auto& [dir_low, dir] : {Spelling{"down", "Down"}, Spelling{"in", "In"},
                                      Spelling{"out", "Out"}, Spelling{"up", "Up"}})

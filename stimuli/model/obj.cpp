@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "facestudy/common/ascii.h"
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/option_field.h"
@@ -189,9 +190,7 @@ BlendshapeModel ReadObjFolder(const std::filesystem::path& folder) {
   for (const auto& e : fs::directory_iterator(folder)) entries.push_back(e.path());
   std::sort(entries.begin(), entries.end());
   for (const auto& p : entries) {
-    std::string ext = p.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return std::tolower(c); });
+    const std::string ext = LowerExtension(p);
     if (ext == ".png" && p.stem() == "texture") model.texture = p;
     if (ext != ".obj" || p.filename() == "neutral.obj") continue;
     const std::string label = CanonicalAuLabel(p.stem().string());
@@ -259,10 +258,6 @@ void WriteObjFolder(const BlendshapeModel& model, const std::filesystem::path& f
     write_shape(model.look_labels[i], model.look_deltas[i]);
 }
 
-double MillimetresPer(LengthUnit unit) {
-  return unit == LengthUnit::kM ? 1000.0 : unit == LengthUnit::kCm ? 10.0 : 1.0;
-}
-
 void ToMillimetres(BlendshapeModel& model, LengthUnit unit, const std::string& source,
                    bool unit_is_option) {
   const double k = MillimetresPer(unit);
@@ -275,13 +270,12 @@ void ToMillimetres(BlendshapeModel& model, LengthUnit unit, const std::string& s
   const double width = v.row(0).maxCoeff() - v.row(0).minCoeff();
   constexpr double kMinMm = 80, kMaxMm = 400;
   if (width >= kMinMm && width <= kMaxMm) return;
-  const char* names[] = {"mm", "cm", "m"};
   std::string hint;
   for (LengthUnit u : {LengthUnit::kMm, LengthUnit::kCm, LengthUnit::kM}) {
     const double w = width / k * MillimetresPer(u);
     if (w >= kMinMm && w <= kMaxMm)
       hint = (unit_is_option ? "; with " + OptionField("model_units") + " " : "; read as ") +
-             std::string(names[static_cast<int>(u)]) + " it would be " +
+             std::string(LengthUnitName(u)) + " it would be " +
              std::to_string(static_cast<int>(w)) + " mm" +
              (unit_is_option ? "" : ": export it in metres");
   }
@@ -289,8 +283,8 @@ void ToMillimetres(BlendshapeModel& model, LengthUnit unit, const std::string& s
   std::snprintf(buf, sizeof buf, "%.1f", width);
   const std::string in_unit =
       unit_is_option
-          ? " mm wide in " + OptionField("model_units") + " " + names[static_cast<int>(unit)]
-          : std::string(" mm wide in ") + names[static_cast<int>(unit)] +
+          ? " mm wide in " + OptionField("model_units") + " " + LengthUnitName(unit)
+          : std::string(" mm wide in ") + LengthUnitName(unit) +
                 " (the unit of the format)";
   throw InputError(
       source, 0,

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "facestudy/common/units.h"
 #include "stimuli/model/mesh.h"
 
 namespace facestudy::model {
@@ -33,11 +34,9 @@ void WriteObjFolder(const BlendshapeModel& model, const std::filesystem::path& f
                     const std::string& texture_png = {});
 
 // The length unit of an OBJ folder: millimetres (facestudy's own), centimetres (ICT-FaceKit,
-// Maya) or metres (Blender's default).
-enum class LengthUnit { kMm, kCm, kM };
-
-// Millimetres per `unit`.
-double MillimetresPer(LengthUnit unit);
+// Maya) or metres (Blender's default); the common one (facestudy/common/units.h).
+using ::facestudy::LengthUnit;
+using ::facestudy::MillimetresPer;
 
 // Scales `model` (positions and deltas) from `unit` to millimetres, then checks that the
 // neutral's width (x extent) is that of a head, 80 to 400 mm. Throws InputError(source)

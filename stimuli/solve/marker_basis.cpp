@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "facestudy/common/ascii.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/option_field.h"
 #include "stimuli/mocap/marker_file.h"
@@ -19,9 +20,7 @@ std::vector<std::pair<std::string, fs::path>> ListAuRecordings(const fs::path& d
   if (!fs::is_directory(dir)) throw InputError(dir.string(), 0, "is not a folder");
   std::map<std::string, fs::path> found;
   for (const auto& e : fs::directory_iterator(dir)) {
-    std::string ext = e.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return std::tolower(c); });
+    const std::string ext = LowerExtension(e.path());
     if (ext != ".c3d" && ext != ".trc" && ext != ".csv") continue;
     const std::string label = model::CanonicalAuLabel(e.path().stem().string());
     if (label.empty()) continue;

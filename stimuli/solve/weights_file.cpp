@@ -33,16 +33,8 @@ formats::HeadPoseTable TableOf(const std::vector<Eigen::Isometry3d>& poses, doub
 
 }  // namespace
 
-std::string SerializeWeightsCsv(const Decomposition& d, double rate_hz) {
-  return formats::FormatWeightsCsv(TableOf(d, rate_hz));
-}
-
 void WriteWeightsCsv(const Decomposition& d, double rate_hz, const std::filesystem::path& path) {
   formats::WriteWeightsCsv(TableOf(d, rate_hz), path);
-}
-
-std::string SerializeHeadPoseCsv(const std::vector<Eigen::Isometry3d>& poses, double rate_hz) {
-  return formats::FormatHeadPoseCsv(TableOf(poses, rate_hz));
 }
 
 void WriteHeadPoseCsv(const std::vector<Eigen::Isometry3d>& poses, double rate_hz,

@@ -13,10 +13,11 @@
 
 namespace facestudy::solve {
 
-std::string SerializeWeightsCsv(const Decomposition& d, double rate_hz);
+// d: K x F weights and F residuals (mm, NaN: none) at `rate_hz` frames per second.
 void WriteWeightsCsv(const Decomposition& d, double rate_hz, const std::filesystem::path& path);
 
-std::string SerializeHeadPoseCsv(const std::vector<Eigen::Isometry3d>& poses, double rate_hz);
+// poses: F reference head frame -> lab frame transforms (mm), written as unit quaternions
+// with qw >= 0 (the one place of that sign rule) and translations.
 void WriteHeadPoseCsv(const std::vector<Eigen::Isometry3d>& poses, double rate_hz,
                       const std::filesystem::path& path);
 

@@ -15,14 +15,15 @@
 #include "facestudy/common/version.h"
 #include "facestudy/formats/ground_truth.h"
 #include "facestudy/formats/stimulus_manifest.h"
+#include "facestudy/formats/weights_table.h"
 #include "media/file_digest.h"
 #include "stimuli/actors/face_model_input.h"
-#include "stimuli/capture/capture_solution.h"
+#include "stimuli/capture/capture_file.h"
 #include "stimuli/metrics/stimulus_metrics.h"
 #include "stimuli/mocap/marker_file.h"
 #include "stimuli/model/gltf_export.h"
 #include "stimuli/model/obj.h"
-#include "stimuli/solve/evaluate.h"
+#include "stimuli/solve/take_file.h"
 #include "stimuli/solve/weights_file.h"
 #include "stimuli/stimulus_set/drawn_face.h"
 #include "stimuli/stimulus_set/movie_jobs.h"
@@ -62,22 +63,36 @@ std::string WriteContactSheet(const MovieScene& scene, const model::BlendshapeMo
   return renderer.driver();
 }
 
+// What every take of the set shares: the inputs, the scene, the options, the texture
+// (the PNG file embedded in every glTF) and the staging folder written into.
+struct SetContext {
+  const Inputs& in;
+  const MovieScene& scene;
+  const StimulusSetOptions& o;
+  const std::string& png;
+  const fs::path& root;
+};
+
 // What a solved take leaves to do: the plot, the weights and head pose files, technique
 // B's rig, the movie frame count and the glTF of every technique rendered. `tk` holds the
-// solutions and the model-frame head motion; `head_pose` (F) is what the head pose CSV
-// records.
-void FinishTake(const Inputs& in, const MovieScene& scene, const StimulusSetOptions& o,
-                const std::string& png, const fs::path& root, double rate_hz, int frames,
+// solutions and the model-frame head motion; `head_pose` (F, one per take frame at
+// `rate_hz`) is what the head pose CSV records.
+void FinishTake(const SetContext& c, double rate_hz,
                 const std::vector<Eigen::Isometry3d>& head_pose, TakeJob& tk,
                 StimulusSetSummary& sum) {
+  const Inputs& in = c.in;
+  const StimulusSetOptions& o = c.o;
+  const fs::path& root = c.root;
+  const int frames = static_cast<int>(head_pose.size());
   if (tk.name == o.plot_expression)
     sum.plot_a = tk.solved.a, sum.plot_b = tk.solved.b, sum.plot_rate_hz = rate_hz;
-  solve::WriteHeadPoseCsv(head_pose, rate_hz, root / "weights" / (tk.stem + "_head_pose.csv"));
+  solve::WriteHeadPoseCsv(head_pose, rate_hz,
+                          formats::HeadPosePathFor(root / "weights" / (tk.stem + ".csv")));
   const int blink = in.scan.Find("AU45");
   const Eigen::Matrix3Xf blink_delta =
       blink >= 0 ? in.scan.deltas[blink].cast<float>() : Eigen::Matrix3Xf();
   tk.rig_b = retarget::CompoundPeakRig(
-      scene.rig_a, tk.solved.b_basis.peak_weights,
+      c.scene.rig_a, tk.solved.b_basis.peak_weights,
       tk.solved.b_basis.labels.size() > 1 && blink >= 0 ? &blink_delta : nullptr);
   tk.head_speed_mm_s = metrics::HeadSpeedMmPerS(tk.motion, rate_hz);
   tk.sub_per_frame = std::max(1, static_cast<int>(std::lround(rate_hz / o.fps)));
@@ -96,8 +111,8 @@ void FinishTake(const Inputs& in, const MovieScene& scene, const StimulusSetOpti
     ga.weights = tk.Weights(t).weights;
     const bool b = t == Technique::kB;
     model::WriteGlb(root / "gltf" / (tk.stem + "_" + name + ".glb"), in.scan.neutral,
-                    b ? b_names : in.basis.aus, b ? tk.rig_b.deltas : scene.rig_a.deltas, ga, png,
-                    tk.name + " (" + name + ")");
+                    b ? b_names : in.basis.aus, b ? tk.rig_b.deltas : c.scene.rig_a.deltas, ga,
+                    c.png, tk.name + " (" + name + ")");
   }
 }
 
@@ -125,28 +140,19 @@ Eigen::Matrix4Xd HeadGaze(const capture::CaptureTake& take,
 // zero-lag low-pass; the head motion since frame 0 in the model frame (the capture's face
 // frame is the model's: x the actor's left, y up, z toward the camera), rotating about the
 // model origin and moving as the captured head moved.
-void SolveCaptureTake(const Inputs& in, const MovieScene& scene, const StimulusSetOptions& o,
-                      const fs::path& path, const std::string& png, const fs::path& root,
-                      TakeJob& tk, StimulusSetSummary& sum) {
+void SolveCaptureTake(const SetContext& c, const fs::path& path, TakeJob& tk,
+                      StimulusSetSummary& sum) {
   const auto t0 = Clock::now();
-  capture::CaptureOptions co;
-  co.lowpass = solve::AlignmentOptions().lowpass;
-  capture::CaptureTake take = capture::ReadCaptureTake(path, co);
-  for (const auto& w : take.warnings) sum.warnings.push_back(path.string() + ": " + w);
-  capture::HoldMissing(take);
-  const capture::CaptureSolution s = capture::SolveCapture(take, in.basis.aus);
-  if (Renders(o, Technique::kARaw)) {  // the same capture without the low-pass
-    capture::CaptureTake raw = capture::ReadCaptureTake(path, capture::CaptureOptions());
-    capture::HoldMissing(raw);
-    tk.a_raw = capture::SolveCapture(raw, in.basis.aus).a;
-  }
-  if (!s.absent.empty()) {
-    std::string absent;
-    for (const auto& l : s.absent) absent += " " + l;
-    sum.warnings.push_back(path.string() + ": no channel for" + absent + ": weight 0");
-  }
-  tk.capture_format = capture::CaptureFormatName(take.format);
-  tk.capture_mapping = take.mapping;
+  capture::CaptureFileOptions co;
+  co.reading.lowpass = solve::AlignmentOptions().lowpass;
+  co.aus = c.in.basis.aus;
+  co.unfiltered_a = Renders(c.o, Technique::kARaw);
+  capture::CaptureFileSolution f = capture::SolveCaptureFile(path, co);
+  for (const auto& w : f.warnings) sum.warnings.push_back(path.string() + ": " + w);
+  const capture::CaptureSolution& s = f.solution;
+  tk.a_raw = std::move(f.a_raw);
+  tk.capture_format = capture::CaptureFormatName(f.take.format);
+  tk.capture_mapping = f.take.mapping;
   tk.solved.a = s.a;
   tk.solved.b = s.b;
   tk.solved.b_basis.peak_frame = s.peak_frame;
@@ -155,35 +161,31 @@ void SolveCaptureTake(const Inputs& in, const MovieScene& scene, const StimulusS
   sum.seconds_solve += SecondsSince(t0);
   tk.motion = retarget::ModelHeadMotion(s.head_pose, s.head_pose.front().translation(),
                                         Eigen::Matrix3d::Identity());
-  tk.gaze = HeadGaze(take, s.head_pose);
-  FinishTake(in, scene, o, png, root, take.rate_hz, take.frames(), s.head_pose, tk, sum);
+  tk.gaze = HeadGaze(f.take, s.head_pose);
+  FinishTake(c, f.take.rate_hz, s.head_pose, tk, sum);
 }
 
 // One take: both techniques, technique B's rig, the head motion, and the files that need
 // no rendering (weights CSVs, head pose, glTF of both techniques). A .csv whose header is
 // a blendshape capture's is read as one (SolveCaptureTake).
-TakeJob PrepareTake(const Inputs& in, const MovieScene& scene, const StimulusSetOptions& o,
-                    const fs::path& path, const std::string& png, const fs::path& root,
-                    StimulusSetSummary& sum) {
+TakeJob PrepareTake(const SetContext& c, const fs::path& path, StimulusSetSummary& sum) {
+  const Inputs& in = c.in;
   TakeJob tk;
   tk.stem = path.stem().string();
   const auto named = in.names.find(tk.stem);
   tk.name = named != in.names.end() && !named->second.empty() ? named->second : tk.stem;
   if (mocap::MarkerFormatOf(path) == mocap::MarkerFormat::kCsv && capture::IsCaptureFile(path)) {
-    SolveCaptureTake(in, scene, o, path, png, root, tk, sum);
+    SolveCaptureTake(c, path, tk, sum);
     return tk;
   }
   const auto t0 = Clock::now();
-  const mocap::MarkerSequence seq = mocap::ReadMarkerFile(path);
-  const solve::AlignedTake take = solve::AlignTake(seq, path.string(), in.basis.reference, {});
-  solve::CheckSameMarkers(in.basis, take);
-  tk.solved = solve::SolveTake(in.basis, take);
-  if (Renders(o, Technique::kARaw)) {  // the same markers without the low-pass
-    solve::AlignmentOptions raw;
-    raw.lowpass.cutoff_hz = 0;
-    tk.a_raw = solve::Decompose(in.basis.B, in.basis.aus,
-                                solve::AlignTake(seq, path.string(), in.basis.reference, raw), {});
-  }
+  solve::TakeFileOptions to;
+  to.unfiltered_a = Renders(c.o, Technique::kARaw);
+  solve::TakeFileSolution f = solve::SolveTakeFile(in.basis, path, to);
+  for (const auto& w : f.warnings) sum.warnings.push_back(path.string() + ": " + w);
+  const solve::AlignedTake& take = f.take;
+  tk.solved = std::move(f.solved);
+  tk.a_raw = std::move(f.a_raw);
   sum.seconds_solve += SecondsSince(t0);
   // Rigid head motion: relative to frame 0, about the face centre of the neutral start.
   Eigen::Vector3d centre_head = Eigen::Vector3d::Zero();
@@ -199,7 +201,7 @@ TakeJob PrepareTake(const Inputs& in, const MovieScene& scene, const StimulusSet
                              std::to_string(g->second.cols()) + " frames for the take's " +
                              std::to_string(tk.motion.size()) + ": not used");
   }
-  FinishTake(in, scene, o, png, root, take.rate_hz, take.frames(), take.head_to_lab, tk, sum);
+  FinishTake(c, take.rate_hz, take.head_to_lab, tk, sum);
   return tk;
 }
 
@@ -225,7 +227,7 @@ formats::ManifestExpression ManifestEntry(const TakeJob& tk, const fs::path& pat
     e.touches_border = e.touches_border || r.touches_border;
   }
   e.peak_frame_120hz = tk.solved.b_basis.peak_frame;
-  e.head_pose = "weights/" + tk.stem + "_head_pose.csv";
+  e.head_pose = formats::HeadPosePathFor(fs::path("weights") / (tk.stem + ".csv")).generic_string();
   return e;
 }
 
@@ -306,13 +308,12 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
 
   // Each take solved on this thread (fast); the texture as the PNG file it is, embedded in
   // every glTF.
-  const std::string& png = in.scan.texture_png;
+  const SetContext context{in, scene, o, in.scan.texture_png, root};
   std::vector<TakeJob> jobs;
   std::vector<fs::path> paths;  // of the jobs: every take, or the shard's share
   for (size_t k = 0; k < in.takes.size(); ++k)
     if (InShard(o.shard, k))
-      paths.push_back(in.takes[k]),
-          jobs.push_back(PrepareTake(in, scene, o, in.takes[k], png, root, sum));
+      paths.push_back(in.takes[k]), jobs.push_back(PrepareTake(context, in.takes[k], sum));
   // What is drawn, now that the takes say whether they have gaze.
   const EyeGeometry eyes = UseEyes(o, in.scan, jobs, scene, sum);
   manifest.eyes = EyeGeometryName(eyes);

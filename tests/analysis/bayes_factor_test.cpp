@@ -99,9 +99,7 @@ TEST(JzsBayesFactor, UndefinedInputsGiveNaN) {
 
 // New cases through R itself, when it is here.
 TEST(JzsBayesFactor, EqualsRsBayesFactorOnRandomCasesWhenRIsInstalled) {
-  if (!test::HasRPackage("BayesFactor"))
-    GTEST_SKIP() << "R with BayesFactor (r-cran-bayesfactor) is not installed: compared with "
-                    "the known answers only";
+  FACESTUDY_REQUIRE_R_PACKAGE("BayesFactor", "r-cran-bayesfactor");
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> t_of(-5, 5);
   std::uniform_int_distribution<int> n_of(3, 60);

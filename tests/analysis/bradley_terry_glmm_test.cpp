@@ -132,9 +132,7 @@ std::string RunR(const Design& s, const std::vector<ItemComparison>& c) {
 // The known designs and a new one through R itself, when it is here; R's line for each is
 // printed, to regenerate kFromR.
 TEST(BradleyTerryGlmmLme4, EqualsGlmerOnNewCasesWhenRIsInstalled) {
-  if (!test::HasRPackage("lme4"))
-    GTEST_SKIP() << "R with lme4 (r-cran-lme4) is not installed: compared with the known "
-                    "answers only";
+  FACESTUDY_REQUIRE_R_PACKAGE("lme4", "r-cran-lme4");
   std::vector<Design> designs;
   for (const Known& k : kFromR) designs.push_back(k.design);
   designs.push_back({31, 3, 25, 15, 2, {0, -0.6, 0.2}, 0.9, 0.7});

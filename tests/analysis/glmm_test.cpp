@@ -219,9 +219,7 @@ std::string RunR(const GlmmData& d) {
 // The known answers' designs and new random ones through R itself, when it is here. R's
 // line for each known design is printed, to regenerate kFromR.
 TEST(GlmmLme4, EqualsGlmerOnRandomCasesWhenRIsInstalled) {
-  if (!test::HasRPackage("lme4"))
-    GTEST_SKIP() << "R with lme4 (r-cran-lme4) is not installed: compared with the known "
-                    "answers only";
+  FACESTUDY_REQUIRE_R_PACKAGE("lme4", "r-cran-lme4");
   std::vector<Design> designs;
   for (const Known& k : kFromR) designs.push_back(k.design);
   std::mt19937 rng(17);

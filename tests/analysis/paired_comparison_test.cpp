@@ -341,9 +341,7 @@ std::vector<double> FromR(const std::string& designs, const std::string& mode) {
 
 // Random connected designs with a finite MLE, through R itself, when it is here.
 TEST(PairedComparisonBradleyTerry, EqualsBTmOnRandomDesignsWhenRIsInstalled) {
-  if (!test::HasRPackage("BradleyTerry2"))
-    GTEST_SKIP() << "R with BradleyTerry2 (r-cran-bradleyterry2) is not installed: compared "
-                    "with the known answers only";
+  FACESTUDY_REQUIRE_R_PACKAGE("BradleyTerry2", "r-cran-bradleyterry2");
   Random rng(5);
   std::vector<std::vector<PairRow>> designs;
   std::ostringstream in;

@@ -1,7 +1,10 @@
 #pragma once
-// What the analysis tests that compare with R share: whether Rscript can load a package
-// (the live comparisons skip with a message when it cannot), and running one of the
-// reference scripts in tests/tools/ on an input given as text.
+// What the analysis tests that compare with R share: whether Rscript can load a package,
+// and running one of the reference scripts in tests/tools/ on an input given as text.
+// scripts/setup-debian.sh installs R and the packages, so the live comparisons run on the
+// README's machine. Where a package is missing they skip with a message, except in CI
+// (CI=true, as .ci/run is started) or with FACESTUDY_REQUIRE_REFERENCES=1, where a
+// missing reference fails the test: a comparison that skips in CI proves nothing there.
 
 #include <unistd.h>
 
@@ -15,6 +18,13 @@ namespace facestudy::test {
 inline bool HasRPackage(const std::string& package) {
   const std::string cmd = "Rscript -e 'suppressMessages(library(" + package + "))' >/dev/null 2>&1";
   return std::system(cmd.c_str()) == 0;
+}
+
+// True when a missing reference must fail the test instead of skipping it.
+inline bool ReferencesRequired() {
+  const char* ci = std::getenv("CI");
+  const char* req = std::getenv("FACESTUDY_REQUIRE_REFERENCES");
+  return (ci && std::string(ci) == "true") || (req && std::string(req) == "1");
 }
 
 // Runs tests/tools/<script> [args] with `input` on its standard input (through a temporary
@@ -40,3 +50,16 @@ inline std::string RunRScript(const std::string& script, const std::string& inpu
 }
 
 }  // namespace facestudy::test
+
+// At the top of a live comparison: skips (or, where references are required, fails) with
+// a message naming the Debian package when R cannot load `package`.
+#define FACESTUDY_REQUIRE_R_PACKAGE(package, debian)                                          \
+  do {                                                                                        \
+    if (!::facestudy::test::HasRPackage(package)) {                                           \
+      if (::facestudy::test::ReferencesRequired())                                            \
+        FAIL() << "R with " package " (" debian ") is required here (CI): run "              \
+                  "scripts/setup-debian.sh";                                                  \
+      GTEST_SKIP() << "R with " package " (" debian ") is not installed: compared with the " \
+                      "known answers only (scripts/setup-debian.sh installs it)";             \
+    }                                                                                         \
+  } while (0)

@@ -228,11 +228,17 @@ PY
   else
     bad "stimuli: $(tail -3 "$tmp/set.txt")"
   fi
-  if [ -d "$tmp/set/gltf" ] && timeout 120 npm install --silent --prefix "$tmp/gv" gltf-validator >/dev/null 2>&1; then
-    NODE_PATH="$tmp/gv/node_modules" node "$tools/gltf_validate.js" "$tmp"/set/gltf/*.glb $(ls "$tmp/face.glb" 2>/dev/null) >"$tmp/gv.txt" 2>&1 &&
+  # Khronos's validator, as scripts/setup-debian.sh installs it (nothing downloaded here).
+  gv=${FACESTUDY_TOOLS:-/usr/local/lib/facestudy-tools}/gltf-validator-2.0.0-dev.3.10/node_modules
+  if [ -d "$tmp/set/gltf" ] && [ -f "$gv/gltf-validator/package.json" ]; then
+    NODE_PATH="$gv" node "$tools/gltf_validate.js" "$tmp"/set/gltf/*.glb $(ls "$tmp/face.glb" 2>/dev/null) >"$tmp/gv.txt" 2>&1 &&
       ok "Khronos glTF validator: $(tr '\n' ' ' <"$tmp/gv.txt" | sed "s|$tmp/set/gltf/||g")" || bad "glTF validator: $(cat "$tmp/gv.txt")"
   else
-    echo "skip: the Khronos glTF validator (npm gltf-validator) could not be installed"
+    if [ "${CI:-}" = true ] || [ "${FACESTUDY_REQUIRE_REFERENCES:-}" = 1 ]; then
+      bad "the Khronos glTF validator is not installed at $gv (scripts/setup-debian.sh installs it)"
+    else
+      echo "skip: the Khronos glTF validator is not installed at $gv (scripts/setup-debian.sh installs it)"
+    fi
   fi
   expect_bad_input "AU missing from the scan model" "$tmp/set2" "scan: the scan model has no shape for AU11" -- \
     "$fs" stimuli --basis "$A/mocap/basis" --takes "$tmp/two" --model "$A/scan" --aus AU01,AU11,AU45 --out "$tmp/set2" --quiet

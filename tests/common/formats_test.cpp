@@ -286,6 +286,35 @@ TEST_F(FormatsTest, TrialsCarryTheirConditionsAndRefuseContradictions) {
   EXPECT_EQ(ReadTrials(dir_ / "t.csv")[0].condition_b, "B");
 }
 
+// Values no study can hold: a negative reaction time, block or trial number, an age out of
+// a lifetime, an experience rating off its 1-5 scale. Each is one line naming the row.
+TEST_F(FormatsTest, TrialAndParticipantValuesOutsideTheirRangeAreRefusedWithTheirRow) {
+  const std::string head = "participant,expression,block,trial,a_side,response,chose_a,rt_s\n";
+  Write("t.csv", head + "S01,Happy,1,1,left,left,1,0.5\nS01,Happy,1,2,left,left,1,-0.2\n");
+  std::string e = ErrorOf([&] { ReadTrials(dir_ / "t.csv"); });
+  EXPECT_NE(e.find("t.csv:3: rt_s '-0.2' is negative"), std::string::npos) << e;
+  Write("t.csv", head + "S01,Happy,-1,1,left,left,1,0.5\n");
+  e = ErrorOf([&] { ReadTrials(dir_ / "t.csv"); });
+  EXPECT_NE(e.find("t.csv:2: block '-1' is not a block number"), std::string::npos) << e;
+  Write("t.csv", head + "S01,Happy,1,0,left,left,1,0.5\n");
+  e = ErrorOf([&] { ReadTrials(dir_ / "t.csv"); });
+  EXPECT_NE(e.find("t.csv:2: trial '0' is not a trial number"), std::string::npos) << e;
+  Write("t.csv", head + "S01,Happy,1,1,left,left,1,0\n");  // 0 s is a (fast) time
+  EXPECT_DOUBLE_EQ(ReadTrials(dir_ / "t.csv")[0].rt_s, 0.0);
+  const std::string people = "participant,gender,age,exp_games,exp_graphics,exp_facial_animation,"
+                             "exp_animated_movies\n";
+  Write("p.csv", people + "S01,f,30,1,5,,3\nS02,m,31,6,1,1,1\n");
+  e = ErrorOf([&] { ReadParticipants(dir_ / "p.csv"); });
+  EXPECT_NE(e.find("p.csv:3: exp_games '6' is outside its scale, 1 to 5"), std::string::npos) << e;
+  Write("p.csv", people + "S01,f,-3,1,1,1,1\n");
+  e = ErrorOf([&] { ReadParticipants(dir_ / "p.csv"); });
+  EXPECT_NE(e.find("p.csv:2: age '-3' is outside 0 to 150 years"), std::string::npos) << e;
+  Write("p.csv", people + "S01,f,,1,5,,3\n");  // unanswered items stay unanswered
+  const auto ps = ReadParticipants(dir_ / "p.csv");
+  EXPECT_TRUE(std::isnan(ps[0].age));
+  EXPECT_DOUBLE_EQ(ps[0].experience[1], 5.0);
+}
+
 TEST_F(FormatsTest, WeightsTablesRoundTripAndRefuseFramesOutOfOrder) {
   WeightsTable t;
   t.rate_hz = 120;

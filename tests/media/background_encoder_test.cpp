@@ -31,7 +31,9 @@ TEST(BackgroundEncoder, FramesQueuedFromTheCallerComeOutInOrder) {
     for (int f = 0; f < 24; ++f)  // more than the queue holds: Add waits for the thread
       enc.Add(std::vector<uint8_t>(64 * 48 * 3, static_cast<uint8_t>(10 * f)));
     enc.Finish();
-    EXPECT_GE(enc.seconds(), 0.0);
+    // The thread's encoding time is measured: more than nothing, less than the test's life.
+    EXPECT_GT(enc.seconds(), 0.0);
+    EXPECT_LT(enc.seconds(), 60.0);
   }
   MovieReader r(path);
   std::vector<uint8_t> rgb;

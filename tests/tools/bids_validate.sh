@@ -1,27 +1,23 @@
 #!/bin/bash
 # The BIDS validator on an export folder: bids-validator 1.15.0 from npm (the node CLI
-# of the BIDS 1.x validator; 2.x is the Deno one). It is installed once (about 80 s,
-# 700 MB) into ${XDG_CACHE_HOME:-~/.cache}/facestudy/bids-validator-1.15.0 and reused;
-# BIDS_VALIDATOR=path/to/bids-validator names another. Prints "bids-validator 1.15.0: E
-# errors, W warnings (CODE (n files), ...)" and exits 0 when there are no errors, 1 when
-# there are (each listed with up to three files), 77 when the validator cannot be
-# installed (no node, no npm, no network).
+# of the BIDS 1.x validator; 2.x is the Deno one), as scripts/setup-debian.sh installs it
+# into ${FACESTUDY_TOOLS:-/usr/local/lib/facestudy-tools}/bids-validator-1.15.0 (nothing
+# is downloaded at test time); BIDS_VALIDATOR=path/to/bids-validator names another.
+# Prints "bids-validator 1.15.0: E errors, W warnings (CODE (n files), ...)" and exits 0
+# when there are no errors, 1 when there are (each listed with up to three files), 77
+# when the validator is not installed (1 instead in CI, CI=true, or with
+# FACESTUDY_REQUIRE_REFERENCES=1: a validation that skips in CI proves nothing there).
 # usage: bids_validate.sh DATASET REPORT_DIR
 set -u
 dataset=$1 report=$2
 version=1.15.0
-cache=${XDG_CACHE_HOME:-$HOME/.cache}/facestudy/bids-validator-$version
-validator=${BIDS_VALIDATOR:-$cache/node_modules/.bin/bids-validator}
+tools=${FACESTUDY_TOOLS:-/usr/local/lib/facestudy-tools}
+validator=${BIDS_VALIDATOR:-$tools/bids-validator-$version/node_modules/.bin/bids-validator}
 mkdir -p "$report"
-if [ ! -x "$validator" ]; then
-  command -v node >/dev/null && command -v npm >/dev/null || { echo "node or npm is missing"; exit 77; }
-  staging=$cache.tmp-$$  # renamed when whole: a killed install leaves no half a validator
-  mkdir -p "$(dirname "$cache")" && rm -rf "$staging"
-  if ! timeout 400 npm install --silent --no-audit --no-fund --prefix "$staging" "bids-validator@$version" \
-      >"$report/npm.log" 2>&1 || ! mv -T "$staging" "$cache" 2>/dev/null; then
-    rm -rf "$staging"
-    [ -x "$validator" ] || { echo "npm could not install bids-validator@$version"; exit 77; }
-  fi
+if [ ! -x "$validator" ] || ! command -v node >/dev/null; then
+  echo "bids-validator $version is not installed at $validator (scripts/setup-debian.sh installs it)"
+  [ "${CI:-}" = true ] || [ "${FACESTUDY_REQUIRE_REFERENCES:-}" = 1 ] && exit 1
+  exit 77
 fi
 timeout 300 "$validator" --json "$dataset" >"$report/report.json" 2>"$report/report.err"
 python3 - "$report/report.json" "$("$validator" --version 2>/dev/null)" <<'PY'

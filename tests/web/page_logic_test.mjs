@@ -1,11 +1,16 @@
 // The page's pure parts under Node's own test runner (node --test): the lockstep frame
 // arithmetic, retry and backoff, the pair's visual angle, where an XAB trial's three clips
-// go, and the steps' texts.
+// go, and the trial loop's steps. The clip layout and the dropped-refresh rule are checked
+// against the tables of cases in tests/cases/, which the lab window's C++ tests read too
+// (tests/runner/present/pair_layout_test.cpp, swap_clock_test.cpp).
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 import test from 'node:test';
 
-import { advance, backoffMs, domKey, inTrials, isFinal, pairSizePx, shownDegrees, stepText,
+import { advance, backoffMs, domKey, droppedRefreshes, inTrials, isFinal, pairSizePx, shownDegrees,
   trialLayout, trialSizePx } from '../../runner/web/page/logic.js';
+
+const cases = (name) => JSON.parse(readFileSync(new URL('../cases/' + name, import.meta.url), 'utf8')).cases;
 
 const period = 1000 / 60;
 
@@ -61,10 +66,7 @@ test('the pair spans its visual angle at the calibrated distance, else fits the 
   assert.equal(tall.width, 1800);  // 90 % of the height times the aspect of 2
 });
 
-test('steps: the server\'s texts are shown, a break has a fallback, the trial loop\'s kinds', () => {
-  assert.equal(stepText({ kind: 'instructions', text: 'Hello' }), 'Hello');
-  assert.equal(stepText({ kind: 'break', text: '' }), 'Break. Press any key.');
-  assert.equal(stepText({ kind: 'end', text: 'Done.' }), 'Done.');
+test('steps: a trial and a break are the trial loop\'s; the protocol\'s key names', () => {
   assert.equal(inTrials({ kind: 'trial' }), true);
   assert.equal(inTrials({ kind: 'break' }), true);
   for (const k of ['instructions', 'end', 'questionnaire', 'done']) assert.equal(inTrials({ kind: k }), false);
@@ -82,32 +84,30 @@ test('three clips in lockstep: every clip shows the same k on every refresh, lat
   for (const c of clips) assert.deepEqual(c, ks);
 });
 
-test('an XAB trial above: question, label, the reference centred, a gap, the two candidates', () => {
-  const l = trialLayout({ kind: 'xab', layout: 'reference_above', question: 'Which?' }, 200, 160);
-  assert.deepEqual(l.question, { x: 0, y: 0, w: 400, h: 20 });
-  assert.deepEqual(l.label, { x: 100, y: 20, w: 200, h: 20 });
-  assert.deepEqual(l.reference, { x: 100, y: 40, w: 200, h: 160 });
-  assert.deepEqual(l.left, { x: 0, y: 210, w: 200, h: 160 });
-  assert.deepEqual(l.right, { x: 200, y: 210, w: 200, h: 160 });
-  assert.equal(l.width, 400);
-  assert.equal(l.height, 370);
+test('every trial is laid out as the lab window lays it out (tests/cases/trial_layout_cases.json)', () => {
+  const all = cases('trial_layout_cases.json');
+  assert.ok(all.length >= 10);
+  for (const c of all) {
+    const l = trialLayout(c.design, c.w, c.h);
+    const got = { width: l.width, height: l.height };
+    for (const k of ['left', 'right', 'reference', 'question', 'label']) got[k] = l[k];
+    assert.deepEqual(got, c.expect, c.what);
+  }
 });
 
-test('an XAB trial between: left, reference, right in one row; as the lab window lays it out', () => {
-  const l = trialLayout({ kind: 'xab', layout: 'reference_between', question: 'Which?' }, 200, 160);
-  assert.equal(l.width, 3 * 200 + 2 * 10);
-  assert.equal(l.height, 20 + 20 + 160);
-  assert.deepEqual([l.left.x, l.reference.x, l.right.x], [0, 210, 420]);
-  assert.equal(l.left.y, l.reference.y);
-  assert.deepEqual(l.label, { x: 210, y: 20, w: 200, h: 20 });
-  for (const c of [l.left, l.right, l.reference]) assert.deepEqual([c.w, c.h], [200, 160]);
+test('refreshes are dropped as the lab window drops them (tests/cases/dropped_refresh_cases.json)', () => {
+  const all = cases('dropped_refresh_cases.json');
+  assert.ok(all.length >= 10);
+  for (const c of all) assert.equal(droppedRefreshes(c.interval, c.period), c.dropped, c.what);
+  // advance() counts them so: one late refresh of each case after an on-time first.
+  for (const c of all) {
+    const first = advance({ onset: null }, 0, c.period, 1, 1000);
+    assert.equal(advance(first, c.interval, c.period, 1, 1000).dropped, c.dropped, c.what);
+  }
 });
 
-test('a pair without a question is laid out and sized as before', () => {
+test('a pair without a question is sized as before', () => {
   const l = trialLayout({ kind: 'pairs', layout: 'reference_above', question: '' }, 480, 640);
-  assert.deepEqual([l.width, l.height, l.reference, l.question, l.label], [960, 640, null, null, null]);
-  assert.deepEqual(l.left, { x: 0, y: 0, w: 480, h: 640 });
-  assert.deepEqual(l.right, { x: 480, y: 0, w: 480, h: 640 });
   const proto = { pair_width_deg: 0 };
   assert.deepEqual(trialSizePx(l, 480, proto, {}, 1280, 1024), pairSizePx(480, 640, proto, {}, 1280, 1024));
   assert.deepEqual(trialLayout(undefined, 480, 640).right, l.right);  // no design sent

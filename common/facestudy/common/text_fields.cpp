@@ -50,6 +50,32 @@ long long ParseInteger(std::string_view text, const std::string& file, int line,
   return static_cast<long long>(v);
 }
 
+std::vector<std::string> SplitList(std::string_view text, const std::string& source,
+                                   const std::string& what, char sep) {
+  std::vector<std::string> out;
+  auto trim = [](std::string_view t) {
+    while (!t.empty() && (t.front() == ' ' || t.front() == '\t')) t.remove_prefix(1);
+    while (!t.empty() && (t.back() == ' ' || t.back() == '\t' || t.back() == '\r')) t.remove_suffix(1);
+    return t;
+  };
+  if (trim(text).empty()) return out;
+  for (std::string_view item : SplitFields(text, sep)) {
+    item = trim(item);
+    if (item.empty())
+      throw InputError(source, 0, what + ": '" + std::string(text) + "' has an empty item");
+    out.emplace_back(item);
+  }
+  return out;
+}
+
+std::vector<long long> ParseIntegerList(std::string_view text, const std::string& source,
+                                        const std::string& what, long long lo, long long hi) {
+  std::vector<long long> out;
+  for (const std::string& item : SplitList(text, source, what))
+    out.push_back(ParseInteger(item, source, 0, what, lo, hi));
+  return out;
+}
+
 std::string FormatMm(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.6f", v);

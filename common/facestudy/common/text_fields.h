@@ -21,6 +21,17 @@ double ParseNumber(std::string_view text, const std::string& file, int line,
 long long ParseInteger(std::string_view text, const std::string& file, int line,
                        const std::string& what, long long lo, long long hi);
 
+// The items of a list written "a,b,c" (or with another `sep`): each with its blanks
+// trimmed; an empty list gives no items, and an empty item (",," or a trailing ",") is
+// an InputError(source, 0, "<what>: '<text>' has an empty item").
+std::vector<std::string> SplitList(std::string_view text, const std::string& source,
+                                   const std::string& what, char sep = ',');
+
+// A list of whole numbers, each in [lo, hi] and parsed whole ("12x" and "1.5" refused):
+// SplitList then ParseInteger, the errors naming `source`.
+std::vector<long long> ParseIntegerList(std::string_view text, const std::string& source,
+                                        const std::string& what, long long lo, long long hi);
+
 // Formats a coordinate in mm with 6 decimals, trailing zeros trimmed.
 std::string FormatMm(double v);
 

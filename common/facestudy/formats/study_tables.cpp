@@ -6,6 +6,7 @@
 #include <map>
 #include <tuple>
 
+#include "facestudy/common/ascii.h"
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/csv.h"
 #include "facestudy/common/input_error.h"
@@ -16,10 +17,7 @@ namespace facestudy::formats {
 
 namespace {
 
-std::string Lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
+std::string Lower(const std::string& s) { return AsciiLower(s); }
 
 int Integer(const std::string& text, const CsvTable& t, size_t row, const std::string& column) {
   const double v = CsvNumber(text, t, row, column, false);
@@ -28,6 +26,16 @@ int Integer(const std::string& text, const CsvTable& t, size_t row, const std::s
   if (std::fabs(v) > 1e9)
     throw InputError(t.file, t.lines[row], column + " '" + text + "' is out of range");
   return static_cast<int>(v);
+}
+
+// A number of `column` that, when given, lies in [lo, hi] (`range` says so in words, for
+// the message); empty stays NaN where `allow_empty`.
+double NumberIn(const std::string& text, const CsvTable& t, size_t row, const std::string& column,
+                double lo, double hi, const std::string& range, bool allow_empty = true) {
+  const double v = CsvNumber(text, t, row, column, allow_empty);
+  if (std::isfinite(v) && !(v >= lo && v <= hi))
+    throw InputError(t.file, t.lines[row], column + " '" + text + "' is outside " + range);
+  return v;
 }
 
 bool Side(const std::string& text, const CsvTable& t, size_t row, const std::string& column) {
@@ -100,6 +108,10 @@ std::vector<Trial> ReadTrials(const std::filesystem::path& path) {
     CheckLabel(tr.expression, "expression", t.file, t.lines[i]);
     tr.block = Integer(r[cb], t, i, "block");
     tr.trial = Integer(r[ct], t, i, "trial");
+    if (tr.block < 1)
+      throw InputError(t.file, t.lines[i], "block '" + r[cb] + "' is not a block number (1, 2, ...)");
+    if (tr.trial < 1)
+      throw InputError(t.file, t.lines[i], "trial '" + r[ct] + "' is not a trial number (1, 2, ...)");
     const auto [it, first] =
         seen.emplace(std::tuple{tr.participant, tr.block, tr.trial}, t.lines[i]);
     if (!first)
@@ -117,6 +129,8 @@ std::vector<Trial> ReadTrials(const std::filesystem::path& path) {
           t.file, t.lines[i],
           "chose_a " + r[cc] + " contradicts a_side " + r[ca] + " and response " + r[cr]);
     tr.rt_s = CsvNumber(r[crt], t, i, "rt_s", true);
+    if (tr.rt_s < 0)
+      throw InputError(t.file, t.lines[i], "rt_s '" + r[crt] + "' is negative: a reaction time is 0 s or more");
     ReadConditions(t, i, tr);
     out.push_back(tr);
   }
@@ -134,10 +148,10 @@ std::vector<ParticipantInfo> ReadParticipants(const std::filesystem::path& path)
     ParticipantInfo p;
     p.participant = r[t.Column("participant")];
     p.gender = r[t.Column("gender")];
-    p.age = CsvNumber(r[t.Column("age")], t, i, "age", true);
+    p.age = NumberIn(r[t.Column("age")], t, i, "age", 0, 150, "0 to 150 years");
     for (int k = 0; k < 4; ++k)
-      p.experience[k] =
-          CsvNumber(r[t.Column(kExperienceColumns[k])], t, i, kExperienceColumns[k], true);
+      p.experience[k] = NumberIn(r[t.Column(kExperienceColumns[k])], t, i, kExperienceColumns[k],
+                                 1, 5, "its scale, 1 to 5");
     out.push_back(p);
   }
   return out;

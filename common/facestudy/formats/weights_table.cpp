@@ -80,6 +80,12 @@ WeightsTable ReadWeightsCsv(const std::filesystem::path& path, double rate_hz) {
   return t;
 }
 
+std::filesystem::path HeadPosePathFor(const std::filesystem::path& weights) {
+  std::filesystem::path p = weights;
+  p.replace_filename(weights.stem().string() + "_head_pose.csv");
+  return p;
+}
+
 std::string FormatHeadPoseCsv(const HeadPoseTable& t) {
   std::string o = "frame,time_s,qw,qx,qy,qz,tx_mm,ty_mm,tz_mm\n";
   char buf[256];

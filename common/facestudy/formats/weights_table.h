@@ -36,6 +36,11 @@ void WriteWeightsCsv(const WeightsTable& t, const std::filesystem::path& path);
 // line, problem).
 WeightsTable ReadWeightsCsv(const std::filesystem::path& path, double rate_hz = 0);
 
+// The head pose CSV that goes beside the weights CSV `weights`: the same folder, named
+// <stem>_head_pose.csv (weights/happy.csv -> weights/happy_head_pose.csv). The one place
+// that name is made.
+std::filesystem::path HeadPosePathFor(const std::filesystem::path& weights);
+
 std::string FormatHeadPoseCsv(const HeadPoseTable& t);
 void WriteHeadPoseCsv(const HeadPoseTable& t, const std::filesystem::path& path);
 

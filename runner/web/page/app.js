@@ -1,4 +1,4 @@
-import { backoffMs, domKey, inTrials, isFinal, shownDegrees, stepText, trialLayout, trialSizePx } from './logic.js';
+import { backoffMs, domKey, inTrials, isFinal, shownDegrees, trialLayout, trialSizePx } from './logic.js';
 import { Player } from './player.js';
 import { Screens } from './screens.js';
 
@@ -98,9 +98,10 @@ function drop(pair) {
   if (pair) pair.clips.then((clips) => { for (const c of clips) Player.release(c); }, () => {});
 }
 
-// The trials as the server steps through them: a block break or a trial, until its step
-// is the end text, the questionnaire or done. The next pair downloads and decodes while
-// the participant watches and answers this one.
+// The trials as the server steps through them: a block break (its text, then the step the
+// server names after it) or a trial, until its step is the end text, the questionnaire or
+// done. The next pair downloads and decodes while the participant watches and answers
+// this one.
 async function runTrials(s) {
   const canvas = document.getElementById('pair');
   const keys = { [domKey(s.proto.key_left)]: 'left', [domKey(s.proto.key_right)]: 'right', Escape: 'escape' };
@@ -108,8 +109,8 @@ async function runTrials(s) {
   while (inTrials(s.step)) {
     if (s.step.kind === 'break') {
       state.phase = 'break';
-      await Screens.ask(stepText(s.step));
-      s.step = { kind: 'trial', text: '', trial: s.step.trial };
+      await Screens.ask(s.step.text);
+      s.step = s.step.then;
       lastKeyMs = null;  // a break's wait is not a gap between pairs
     }
     const t = s.plan[s.step.trial - 1];
@@ -203,7 +204,7 @@ async function main() {
   const bg = s.proto.background.map((x) => Math.round(x * 255));
   document.body.style.background = `rgb(${bg[0]}, ${bg[1]}, ${bg[2]})`;
   state.phase = 'instructions';
-  await Screens.ask(stepText(join.step));  // the start instructions, or "welcome back"
+  await Screens.ask(join.step.text);  // the start instructions, or "welcome back"
   if (document.documentElement.requestFullscreen)
     document.documentElement.requestFullscreen().catch(() => {});  // stored as it stands below
   s.calib = await calibrate(s.proto, s.key);
@@ -227,11 +228,10 @@ async function main() {
     const reply = await api('trial', pending, s.token);
     localStorage.removeItem(s.key + ':pending');
     s.plan = reply.plan;
-    // Straight on after "welcome back", as the session core's Continue: no break first.
-    s.step = reply.step.kind === 'break' ? { kind: 'trial', text: '', trial: reply.step.trial } : reply.step;
+    s.step = reply.resume;  // the server's step after "welcome back", shown before this reply
   }
   if (!(await runTrials(s))) return;
-  if (s.step.kind === 'end') { state.phase = 'end'; await Screens.ask(stepText(s.step)); }
+  if (s.step.kind === 'end') { state.phase = 'end'; await Screens.ask(s.step.text); }
   state.phase = 'questionnaire';
   const answers = await Screens.questionnaire(s.proto.questionnaire);
   state.phase = 'finishing';

@@ -1,7 +1,9 @@
 // The page's pure parts, without the DOM, unit-tested with Node's test runner
 // (tests/web/page_logic_test.mjs): the lockstep frame arithmetic, retry and backoff, the
-// pair's size in visual angle, where an XAB trial's three clips go, and what a step of
-// the session shows.
+// pair's size in visual angle, where an XAB trial's three clips go, and which steps of the
+// session are the trial loop's. The steps and their texts are the server's (the session
+// core's): the page adds none. The clip layout and the dropped-refresh rule are the lab
+// window's too; both languages pass one table of cases each, in tests/cases/.
 
 // One display refresh of a playing pair. `c` is the clock of the trial so far
 // ({ onset: null } at the start); `ts` the refresh's rAF timestamp (ms), `periodMs` the
@@ -15,15 +17,22 @@ export function advance(c, ts, periodMs, hold, n) {
     Object.assign(out, { onset: ts, tick: 0, dropped: 0, maxGap: 0 });
   } else {
     const gap = ts - out.last;
-    const ticks = Math.max(1, Math.round(gap / periodMs));
-    if (gap > 1.5 * periodMs) out.dropped += ticks - 1;
-    out.tick += ticks;
+    out.dropped += droppedRefreshes(gap, periodMs);
+    out.tick += Math.max(1, Math.round(gap / periodMs));
     out.maxGap = Math.max(out.maxGap, gap);
   }
   out.last = ts;
   out.m = Math.floor(out.tick / hold);
   out.k = out.m % n;
   return out;
+}
+
+// Refreshes dropped over one interval of `gap` between two refreshes' timestamps, the
+// refresh period being `period` (one unit for both; ms here): an interval over 1.5 periods
+// drops round(gap / period) - 1, else none. The lab window's DroppedByInterval
+// (runner/present/swap_clock.h); tests/cases/dropped_refresh_cases.json pins both.
+export function droppedRefreshes(gap, period) {
+  return gap > 1.5 * period ? Math.round(gap / period) - 1 : 0;
 }
 
 // Whether an HTTP status ends the retries: another 4xx than 408 and 429 is final.
@@ -59,7 +68,7 @@ export function pairSizePx(clipW, clipH, proto, calib, windowW, windowH) {
 // ("reference_between", gaps of h/16), with a band for its label right above it; a band
 // for design.question, when there is one, above everything. A band is h/8 high. Every
 // clip is w x h. Returns { width, height, left, right, reference, question, label }, each
-// part { x, y, w, h } or null.
+// part { x, y, w, h } or null. tests/cases/trial_layout_cases.json pins both.
 export function trialLayout(design, w, h) {
   const xab = !!design && design.kind === 'xab';
   const between = xab && design.layout === 'reference_between';
@@ -96,12 +105,6 @@ export function trialSizePx(layout, clipW, proto, calib, windowW, windowH) {
   const deg = shownDegrees(proto, calib);
   if (deg > 0) scale = (2 * calib.distanceCm * 10 * Math.tan((deg * Math.PI) / 360) * calib.pxPerMm) / (2 * clipW);
   return { width: layout.width * scale, height: layout.height * scale };
-}
-
-// The text a step of the session shows (the server's text, with a fallback for a break).
-export function stepText(step) {
-  if (step.kind === 'break') return step.text || 'Break. Press any key.';
-  return step.text || '';
 }
 
 // Whether a step is one of the trial loop's (a trial, or the break before one).

@@ -4,7 +4,6 @@
 
 #include <map>
 
-#include "runner/present/pair_layout.h"
 #include "runner/present/trial_loop.h"
 
 namespace facestudy::present {
@@ -206,86 +205,6 @@ TEST(TrialLoop, TheAutopilotPressesAfterItsDelay) {
   const TrialRun run = PlayTrial(d, pacer, left, right, pb);
   EXPECT_EQ(run.key.key, "RIGHT");
   EXPECT_EQ(run.refreshes, 11);  // the first swap at or after onset + 0.095 s is refresh 10
-}
-
-TEST(PairLayout, VisualAngleGivesTheWidthAndWholeEvenPixels) {
-  PairGeometry p;
-  p.pair_width_deg = 17.0, p.viewing_distance_cm = 80.0, p.monitor_width_mm = 400.0;
-  // 1280 px over 400 mm: 3.2 px/mm; 2 * 800 * tan(8.5 deg) = 239.1 mm = 765.2 px.
-  const PairSize s = SizeFromVisualAngle(p, {1280, 0}, 1280, 1024, 1280, 2 * 480.0 / 640);
-  EXPECT_NEAR(s.width_px, 2 * 800 * std::tan(8.5 * M_PI / 180) * 3.2, 1e-6);
-  EXPECT_TRUE(s.note.empty());
-  const ClipLayout l = LayOutClips(s, 480, 640, 1280, 1024);
-  EXPECT_EQ(l.shown_w % 2, 0);
-  EXPECT_EQ(l.shown_w, 382);  // 765.2 / 2 = 382.6, rounded to an even 382
-  EXPECT_EQ(l.shown_h, 510);  // 640 * 765.2 / 960
-  EXPECT_NEAR(l.shown_deg, 2 * std::atan(2.0 * 382 / 3.2 / 2 / 800) * 180 / M_PI, 1e-9);
-  // No physical size anywhere: fitted, with a note saying how to set it.
-  p.monitor_width_mm = 0;
-  EXPECT_NE(SizeFromVisualAngle(p, {1280, 0}, 1280, 1024, 1280, 1.5).note.find("monitor_width_mm"),
-            std::string::npos);
-  // Too wide for the window: shrunk to fit, with a note.
-  p.monitor_width_mm = 100;
-  const PairSize big = SizeFromVisualAngle(p, {1280, 0}, 1280, 1024, 1280, 1.5);
-  EXPECT_DOUBLE_EQ(big.width_px, 1280);
-  EXPECT_NE(big.note.find("shown smaller"), std::string::npos);
-}
-
-TEST(PairLayout, XabArrangementsKeepEveryClipOneSizeAndTheReferenceLabelled) {
-  const int w = 200, h = 160, band = 20, gap = 10;
-  // Reference above: the question, the label, the reference centred, a gap, the pair.
-  const TrialLayout above = ArrangeClips({true, false, true}, w, h);
-  EXPECT_EQ(above.width, 2 * w);
-  EXPECT_EQ(above.height, band + band + h + gap + h);
-  EXPECT_EQ(above.question.y, 0);
-  EXPECT_EQ(above.question.w, 2 * w);
-  EXPECT_EQ(above.label.y + above.label.h, above.reference.y);
-  EXPECT_EQ(above.reference.x + w / 2, w);  // centred over the two
-  EXPECT_EQ(above.left.y, above.right.y);
-  EXPECT_EQ(above.left.y, above.reference.y + h + gap);
-  EXPECT_EQ(above.right.x, above.left.x + w);
-  // Between: left, reference, right in one row, gaps between them.
-  const TrialLayout between = ArrangeClips({true, true, true}, w, h);
-  EXPECT_EQ(between.width, 3 * w + 2 * gap);
-  EXPECT_EQ(between.height, 2 * band + h);
-  EXPECT_EQ(between.left.y, between.reference.y);
-  EXPECT_EQ(between.reference.x, w + gap);
-  EXPECT_EQ(between.right.x, 2 * w + 2 * gap);
-  EXPECT_EQ(between.label.x, between.reference.x);
-  for (const TrialLayout* l : {&above, &between})
-    for (const Rect* r : {&l->left, &l->right, &l->reference}) {
-      EXPECT_EQ(r->w, w);
-      EXPECT_EQ(r->h, h);
-    }
-  // A pair without a question is laid out as it always was: two clips, nothing else.
-  const TrialLayout pair = ArrangeClips({}, w, h);
-  EXPECT_EQ(pair.width, 2 * w);
-  EXPECT_EQ(pair.height, h);
-  EXPECT_EQ(pair.reference.w, 0);
-  EXPECT_EQ(pair.question.w, 0);
-}
-
-TEST(PairLayout, AnXabArrangementFitsTheWindowAndAPairFitsAsBefore) {
-  for (const Arrangement a : {Arrangement{true, false, true}, Arrangement{true, true, true},
-                              Arrangement{false, false, true}}) {
-    const ClipLayout l = LayOutClips({}, 480, 640, 960, 640, a);
-    const TrialLayout t = ArrangeClips(a, l.shown_w, l.shown_h);
-    EXPECT_LE(t.width, 960);
-    EXPECT_LE(t.height, 640);
-    EXPECT_GE(std::max(t.width / 960.0, t.height / 640.0), 0.97);  // fills it
-    EXPECT_EQ(l.shown_w % 2, 0);
-  }
-  const ClipLayout pair = LayOutClips({}, 480, 640, 960, 640);
-  EXPECT_EQ(pair.shown_w, 480);
-  EXPECT_EQ(pair.shown_h, 640);
-  // 17 degrees for the two candidates, whose arrangement above the reference does not fit
-  // 1280 x 1024: shrunk, with a note.
-  PairGeometry g;
-  g.pair_width_deg = 17.0, g.viewing_distance_cm = 80.0, g.monitor_width_mm = 400.0;
-  const Arrangement above{true, false, true};
-  const PairSize s = SizeFromVisualAngle(g, {1280, 0}, 1280, 1024, 1280, 2 * 480.0 / 640, above);
-  EXPECT_NE(s.note.find("shown smaller"), std::string::npos) << s.note;
-  EXPECT_NEAR(s.width_px, MaxPairWidth(above, 480.0 / 640, 1280, 1024), 1e-9);
 }
 
 }  // namespace

@@ -145,6 +145,33 @@ TEST(SessionTest, DroppedRefreshesRepeatATrialAfterItsBlockAtMostTwice) {
   EXPECT_EQ(s.plan().size(), 10u);
 }
 
+// The break is the session core's, text and all: the protocol's, else kBlockBreakText; the
+// step after it is the trial it names; after the instructions screen comes no break.
+TEST(SessionTest, ABreakCarriesItsTextAndSaysWhatFollowsIt) {
+  protocol::Protocol p = Shipped("quick.toml");  // 4 pairs x 2 blocks
+  const auto plan = schedule::MakeSchedule(p, "P01");
+  std::map<int, bool> block_one;
+  for (int k = 1; k <= 4; ++k) block_one[k] = true;
+  p.instructions_block_break = "";
+  Session s(SessionRules::Of(p), plan, block_one, false);
+  const Step brk = s.StepAfterAnswers();
+  EXPECT_EQ(brk, (Step{StepKind::kBlockBreak, "Break. Press any key.", 5}));
+  EXPECT_EQ(StepAfterBreak(brk), (Step{StepKind::kTrial, "", 5}));
+  EXPECT_EQ(s.StepAfterInstructions(), (Step{StepKind::kTrial, "", 5}));  // no break first
+  EXPECT_EQ(s.Begin().text, kWelcomeBack);
+  EXPECT_EQ(s.Continue(), s.StepAfterInstructions());
+  EXPECT_THROW(StepAfterBreak(Step{StepKind::kTrial, "", 5}), std::logic_error);
+  p.instructions_block_break = "Rest a while.";
+  const Session own(SessionRules::Of(p), plan, block_one, false);
+  EXPECT_EQ(own.StepAfterAnswers().text, "Rest a while.");
+  std::map<int, bool> all = block_one;
+  for (int k = 5; k <= 8; ++k) all[k] = false;
+  const Session ended(SessionRules::Of(p), plan, all, false);
+  EXPECT_EQ(ended.StepAfterInstructions(), ended.StepAfterAnswers());  // the end steps
+  EXPECT_EQ(Session(SessionRules::Of(p), plan, all, true).StepAfterInstructions().kind,
+            StepKind::kDone);
+}
+
 TEST(SessionTest, FocusLossRepeatsOnlyWhenThePolicySaysSo) {
   protocol::Protocol p = Shipped("quick.toml");
   p.repeat_dropped_trials = false;

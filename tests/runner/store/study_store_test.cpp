@@ -37,15 +37,21 @@ TEST_F(StoreTest, ResumesAtTheFirstUnansweredTrialAndNeverRecordsTwice) {
     EXPECT_THROW(
         s.RecordTrial(session, {"P01", plan[0].expression, 1, 1, true, true, 1, 0.8, 90, 0}),
         std::exception);
-    // The failed statement's transaction was rolled back, not left open.
-    EXPECT_NO_THROW(s.SaveAnswers("P01", {{"age", "30"}}));
-    EXPECT_NO_THROW(s.Finish("P02", session));
+    // The failed statement's transaction was rolled back, not left open: the next writes
+    // are committed (read back after the reopening below).
+    s.SaveAnswers("P01", {{"age", "30"}});
+    s.Finish("P02", session);
   }
   store::StudyStore s(dir_);  // reopened, as after a crash
+  EXPECT_EQ(s.Answers()["P01"]["age"], "30");
+  EXPECT_TRUE(s.IsFinished("P02"));
   EXPECT_EQ(session::StoredSession(s, "P01", {}).next_unanswered(), 6);
   EXPECT_EQ(s.Trials().size(), 5u);
   EXPECT_FALSE(s.IsFinished("P01"));
-  EXPECT_NO_THROW(s.SavePlan("P01", plan));  // the same list again is fine
+  s.SavePlan("P01", plan);  // the same list again is fine, and changes nothing
+  ASSERT_EQ(s.Plan("P01").size(), plan.size());
+  EXPECT_EQ(s.Plan("P01")[0].a_left, plan[0].a_left);
+  EXPECT_EQ(s.Plan("P01")[4].expression, plan[4].expression);
   auto changed = plan;
   changed[0].a_left = !changed[0].a_left;
   EXPECT_THROW(s.SavePlan("P01", changed), InputError);
@@ -96,8 +102,10 @@ TEST_F(StoreTest, RepeatsATrialWithDropsAtTheEndOfItsBlock) {
   EXPECT_TRUE(all[1].superseded);
   EXPECT_TRUE(all[4].superseded);
   EXPECT_FALSE(all[5].superseded);
-  // The schedule still matches the stored plan once the repeats are set aside.
-  EXPECT_NO_THROW(s.SavePlan("P01", plan));
+  // The schedule still matches the stored plan once the repeats are set aside: saving it
+  // again is accepted, and the stored plan keeps the repeats the core planned.
+  s.SavePlan("P01", plan);
+  EXPECT_EQ(s.Plan("P01").size(), plan.size() + 2);
   // trials.csv holds the valid trials only; the BIDS file all of them, marked.
   exporting::ExportStudy(s, dir_ / "out");
   std::ifstream csv(dir_ / "out" / exporting::kDerivativesFolder / "trials.csv");
@@ -141,7 +149,13 @@ INSERT INTO frame_timing VALUES ('P01', 1, 45, 0);
   ASSERT_EQ(trials.size(), 1u);
   EXPECT_EQ(trials[0].refreshes_shown, 45);
   EXPECT_EQ(trials[0].repeat_of, 0);
-  EXPECT_NO_THROW(s.StartSession("P01", {"test", "none", "paced", "0", 60, "glFinish", 17.0}));
+  const long long started = s.StartSession("P01", {"test", "none", "paced", "0", 60, "glFinish", 17.0});
+  // The migrated table holds the new columns: the session's values read back.
+  const auto sessions = s.Sessions();
+  ASSERT_FALSE(sessions.empty());
+  EXPECT_EQ(sessions.back().id, started);
+  EXPECT_EQ(sessions.back().info.timestamp_source, "glFinish");
+  EXPECT_DOUBLE_EQ(sessions.back().info.pair_width_deg, 17.0);
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open((dir_ / "study.sqlite").c_str(), &db), SQLITE_OK);
   sqlite3_stmt* v = nullptr;

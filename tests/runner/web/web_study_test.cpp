@@ -216,6 +216,42 @@ TEST_F(WebStudyTest, TrialsAreIdempotentInOrderAndScopedToTheirToken) {
   (void)sb;
 }
 
+// The page makes up no step: a break comes with its text (the protocol's, else the session
+// core's) and the step after it, and every reply says where a page that has just shown
+// "welcome back" goes on (no break first).
+TEST_F(WebStudyTest, ABreakComesWithItsTextAndTheStepAfterIt) {
+  for (const std::string text : {"", "Rest a while."}) {
+    p_.instructions_block_break = text;
+    WebStudy w(p_, dir_ / ("study" + std::to_string(text.size())), urls_);
+    const json a = json::parse(w.Join(R"({"participant":"A3"})"));
+    const long long s =
+        json::parse(w.StartSession(a["token"], R"({"refresh_hz":60,"client":{}})"))["session"];
+    json r;
+    for (size_t i = 0; i < a["plan"].size(); ++i) {
+      r = json::parse(w.Trial(a["token"], Answer(s, a["plan"][i])));
+      if (r["step"]["kind"] == "break") break;
+    }
+    ASSERT_EQ(r["step"]["kind"], "break");
+    const int next = r["next"];
+    EXPECT_EQ(next, 3);  // 2 pairs x 2 blocks: block 2 starts at trial 3
+    EXPECT_EQ(r["step"]["trial"], next);
+    EXPECT_EQ(r["step"]["text"], text.empty() ? std::string("Break. Press any key.") : text);
+    const json trial = {{"kind", "trial"}, {"text", ""}, {"trial", next}};
+    EXPECT_EQ(r["step"]["then"], trial);
+    EXPECT_EQ(r["resume"], trial);
+    // The last answer sent again, as a reloaded page does: acknowledged, the same steps.
+    const json again = json::parse(w.Trial(a["token"], Answer(s, a["plan"][next - 2])));
+    EXPECT_TRUE(again["duplicate"]);
+    EXPECT_EQ(again["step"], r["step"]);
+    EXPECT_EQ(again["resume"], trial);
+    // Within a block the next trial is the step, with or without "welcome back".
+    const json in_block = json::parse(w.Trial(a["token"], Answer(s, a["plan"][next - 1])));
+    EXPECT_EQ(in_block["step"], in_block["resume"]);
+    EXPECT_EQ(in_block["step"]["kind"], "trial");
+    EXPECT_FALSE(in_block["step"].contains("then"));
+  }
+}
+
 TEST_F(WebStudyTest, DroppedRefreshesRepeatTheTrialAndFinishingRefusesAJoin) {
   WebStudy w(p_, dir_ / "study", urls_);
   const json a = json::parse(w.Join(R"({"participant":"A2"})"));

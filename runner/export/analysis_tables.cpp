@@ -1,0 +1,76 @@
+#include "runner/export/analysis_tables.h"
+
+#include <cmath>
+
+#include "facestudy/common/input_error.h"
+#include "facestudy/common/option_field.h"
+#include "runner/export/study_export.h"
+
+namespace facestudy::exporting {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The manifest of the stimulus set `store` used; empty when it names none.
+fs::path StudyManifest(const store::StudyStore& store) {
+  const std::string stimuli = store.StudyValue("stimuli");
+  return stimuli.empty() ? fs::path() : fs::path(stimuli) / "manifest.json";
+}
+
+}  // namespace
+
+std::string Figure5Item(const formats::StimulusManifest& manifest) {
+  const formats::ManifestExpression* best = nullptr;
+  auto slower = [](double a, double b) {  // a NaN is slower than any number
+    return std::isnan(b) ? false : std::isnan(a) || a > b;
+  };
+  for (const formats::ManifestExpression& e : manifest.expressions) {
+    const auto a = e.weights.find("A"), b = e.weights.find("B");
+    if (a == e.weights.end() || b == e.weights.end() || a->second.empty() || b->second.empty())
+      continue;
+    if (!best || slower(best->head_speed_mm_s, e.head_speed_mm_s)) best = &e;
+  }
+  return best ? best->name : std::string();
+}
+
+void AddStimulusSet(study::StudyTables& t, const fs::path& manifest) {
+  if (manifest.empty() || !fs::exists(manifest)) return;
+  const formats::StimulusManifest m = formats::ReadStimulusManifest(manifest);
+  const std::string item = Figure5Item(m);
+  if (!item.empty()) t.figure5 = study::ReadWeightCourses(manifest, item);
+  t.covariates = formats::ReadCovariates(manifest);
+  if (t.conditions.empty()) t.conditions = m.conditions;
+}
+
+study::StudyTables AnalysisTables(const store::StudyStore& store) {
+  study::StudyTables t = StudyTablesFrom(store);
+  AddStimulusSet(t, StudyManifest(store));
+  return t;
+}
+
+study::StudyTables AnalysisTables(const AnalysisInputs& in) {
+  if (in.trials.empty() && in.study.empty())
+    throw InputError("analyze", 0,
+                     "needs " + OptionField("trials") + " FILE (or " + OptionField("study") +
+                         " DIR)");
+  study::StudyTables t;
+  fs::path manifest;
+  if (!in.study.empty()) {
+    if (fs::is_regular_file(in.study)) throw InputError(in.study, 0, store::kStudyIsAFolder);
+    if (!fs::exists(in.study / "study.sqlite")) throw InputError(in.study, 0, "has no study.sqlite");
+    const store::StudyStore s(in.study, store::Access::kRead);
+    t = StudyTablesFrom(s);
+    if (t.trials.empty()) throw InputError(in.study, 0, "has no recorded trials yet");
+    manifest = StudyManifest(s);
+  } else {
+    t.trials = formats::ReadTrials(in.trials);
+  }
+  if (!in.participants.empty()) t.participants = formats::ReadParticipants(in.participants);
+  if (!in.metrics.empty()) t.metrics = formats::ReadMetrics(in.metrics);
+  if (manifest.empty() && in.metrics.extension() == ".json") manifest = in.metrics;
+  AddStimulusSet(t, manifest);
+  return t;
+}
+
+}  // namespace facestudy::exporting
