@@ -22,13 +22,8 @@ add_library(facestudy_cli
   observer_command.cpp)
 facestudy_include_root(facestudy_cli cmd)
 target_link_libraries(facestudy_cli
-  PUBLIC facestudy_stimuli_core facestudy_stimuli_media facestudy_analysis facestudy_runner facestudy_present facestudy_web CLI11::CLI11
+  PUBLIC facestudy_stimuli_core facestudy_stimuli_media facestudy_analysis facestudy_runner facestudy_present facestudy_web facestudy_demo CLI11::CLI11
   PRIVATE facestudy_warnings nlohmann_json::nlohmann_json)
-
-file(READ ${PROJECT_SOURCE_DIR}/protocols/curio2006.toml CURIO2006_TOML)
-file(READ ${PROJECT_SOURCE_DIR}/protocols/quick.toml QUICK_TOML)
-configure_file(protocols.h.in ${PROJECT_BINARY_DIR}/generated/facestudy/protocols.h @ONLY)
-target_include_directories(facestudy_cli PRIVATE ${PROJECT_BINARY_DIR}/generated)
 
 add_executable(facestudy main.cpp)
 target_link_libraries(facestudy PRIVATE facestudy_cli facestudy_warnings)

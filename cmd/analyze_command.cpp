@@ -5,7 +5,6 @@
 #include "analysis/report/study_report.h"
 #include "analysis/study/study_analysis.h"
 #include "facestudy/common/atomic_output.h"
-#include "facestudy/common/input_error.h"
 #include "cmd/commands.h"
 #include "runner/export/analysis_tables.h"
 
@@ -44,7 +43,6 @@ void AddAnalyzeCommand(CLI::App& app) {
   cmd->add_flag("--no-mixed-model", a->no_mixed,
                 "Skip the trial-level mixed-effects logistic regression");
   cmd->callback([a] {
-    if (!(a->alpha > 0 && a->alpha < 1)) throw InputError("--alpha", 0, "must lie between 0 and 1");
     const auto start = std::chrono::steady_clock::now();
     const study::StudyTables t = exporting::AnalysisTables(a->in);
     study::StudyAnalysisOptions o;

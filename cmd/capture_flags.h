@@ -66,11 +66,4 @@ inline capture::CaptureOptions CaptureOptionsOf(const CaptureFlags& f) {
   return o;
 }
 
-// True for any file when a format is forced, and for a .csv that is not a marker CSV (its
-// header starts `frame,time_s,` and names _x columns): such a file is read as a capture,
-// so that a header of no format is reported as such.
-inline bool IsCapturePath(const std::string& path, const CaptureFlags& f) {
-  return capture::ReadsAsCapture(path, capture::ParseCaptureFormat(f.format));
-}
-
 }  // namespace facestudy::cli

@@ -53,9 +53,6 @@ CLI::Validator WholeNumber(long long lo, long long hi);
 // prints the range of a double, 309 digits).
 const CLI::Validator& SeedNumber();
 
-// The study folder, made if absent; InputError unless this process may write in it.
-void CheckWritableStudy(const std::string& study);
-
 // Prints a reader's warnings as `facestudy: warning: <file>: <warning>` on stderr.
 void PrintWarnings(const std::string& file, const std::vector<std::string>& warnings);
 

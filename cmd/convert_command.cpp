@@ -8,7 +8,6 @@
 #include "facestudy/common/units.h"
 #include "stimuli/capture/capture_file.h"
 #include "stimuli/actors/face_model_input.h"
-#include "stimuli/mocap/marker_file.h"
 #include "stimuli/model/gltf_export.h"
 #include "stimuli/model/gltf_import.h"
 
@@ -65,19 +64,10 @@ void AddConvertCommand(CLI::App& app) {
   cmd->callback([in, out, units, flags] {
     if (std::filesystem::is_directory(*in) || model::IsGltfPath(*in))
       return ConvertModel(*in, *out, *units);
-    if (IsCapturePath(*in, *flags)) {
-      const capture::CaptureConversion c =
-          capture::ConvertCaptureToCsv(*in, *out, CaptureOptionsOf(*flags));
-      PrintWarnings(*in, c.warnings);
-      std::printf("%s\n", c.BriefReport().c_str());
-      return;
-    }
-    mocap::MarkerFormatOf(*out);  // refuse a bad output name before reading
-    const auto seq = mocap::ReadMarkerFile(*in);
-    PrintWarnings(*in, seq.warnings);
-    mocap::WriteMarkerFile(seq, *out);
-    std::printf("%s: %d markers x %d frames at %g Hz, %ld missing samples\n", out->c_str(),
-                seq.markers(), seq.frames(), seq.rate_hz, mocap::CountMissing(seq));
+    // A capture or marker data, the input judged before the output's name.
+    const capture::TakeConversion c = capture::ConvertTakeFile(*in, *out, CaptureOptionsOf(*flags));
+    PrintWarnings(*in, c.warnings());
+    std::printf("%s\n", c.BriefReport().c_str());
   });
 }
 

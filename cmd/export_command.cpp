@@ -1,17 +1,13 @@
 // facestudy export: a study as a BIDS dataset.
 #include <cstdio>
-#include <filesystem>
 #include <string>
 
 #include "cmd/commands.h"
 #include "facestudy/common/atomic_output.h"
-#include "facestudy/common/input_error.h"
 #include "runner/export/study_export.h"
-#include "runner/store/study_store.h"
+#include "runner/store/study_folder.h"
 
 namespace facestudy::cli {
-
-namespace fs = std::filesystem;
 
 void AddExportCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -24,12 +20,9 @@ void AddExportCommand(CLI::App& app) {
   cmd->add_option("--study", *study, "Study folder")->required();
   cmd->add_option("--out", *out, "Folder to write")->required();
   cmd->callback([study, out] {
-    if (fs::is_regular_file(*study)) throw InputError(*study, 0, store::kStudyIsAFolder);
-    if (!fs::exists(fs::path(*study) / "study.sqlite"))
-      throw InputError(*study, 0, "has no study.sqlite");
-    const store::StudyStore s(*study, store::Access::kRead);
+    const auto s = store::OpenStudyForReading(*study);
     AtomicFolder folder(*out, "dataset_description.json");  // whole, or not at all
-    const int n = exporting::ExportStudy(s, folder.staging());
+    const int n = exporting::ExportStudy(*s, folder.staging());
     folder.Commit();
     std::printf("wrote %d files to %s\n", n, out->c_str());
   });

@@ -8,9 +8,11 @@
 #include <string>
 
 #include "facestudy/common/atomic_output.h"
+#include "facestudy/common/csv.h"
 #include "facestudy/common/input_error.h"
 #include "cmd/commands.h"
 #include "runner/protocol/protocol.h"
+#include "runner/store/study_folder.h"
 #include "runner/web/crypto.h"
 #include "runner/web/web_study.h"
 
@@ -52,16 +54,17 @@ void AddLinksCommand(CLI::App& app) {
   cmd->callback([a] {
     const protocol::Protocol p = protocol::ReadProtocol(a->protocol);
     CheckBaseUrl(a->base_url);
-    CheckWritableStudy(a->study);
+    store::PrepareWritableStudy(a->study);
     const std::string secret = web::StudySecret(a->study);
     const fs::path out = a->out.empty() ? fs::path(a->study) / "links.csv" : fs::path(a->out);
     std::set<std::string> ids;
-    std::string csv = "participant,link\n";
+    std::vector<std::vector<std::string>> rows{{"participant", "link"}};
     while (static_cast<int>(ids.size()) < a->count) {
       const std::string id = "p" + web::RandomHex(6);  // 48 random bits
-      if (!ids.insert(id).second) continue;
-      csv += id + "," + Link(a->base_url, id, web::SignLink(secret, id)) + "\n";
+      if (ids.insert(id).second)
+        rows.push_back({id, Link(a->base_url, id, web::SignLink(secret, id))});
     }
+    const std::string csv = FormatCsv(rows);
     const mode_t old = ::umask(077);  // the links admit participants: their owner's alone
     try {
       WriteFileAtomically(out, csv);

@@ -1,24 +1,17 @@
 // What the commands share: the checks of number flags (finite numbers, counts, ranges and
-// seeds, with messages in words), the study folder check, warnings on stderr, the
-// flags for the Options fields that library messages name, and the observer model's flags.
-#include <unistd.h>
-
+// seeds, with messages in words), warnings on stderr, the flags for the Options fields
+// that library messages name, and the observer model's flags.
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <string>
-#include <system_error>
 
-#include "facestudy/common/input_error.h"
 #include "cmd/commands.h"
 #include "runner/simulate/observer_file.h"
 
 namespace facestudy::cli {
-
-namespace fs = std::filesystem;
 
 CLI::Validator WholeNumber(long long lo, long long hi) {
   const std::string range = std::to_string(lo) + " to " + std::to_string(hi);
@@ -66,14 +59,6 @@ const CLI::Validator& FiniteNumber() {
       },
       "FINITE");
   return v;
-}
-
-void CheckWritableStudy(const std::string& study) {
-  std::error_code ec;
-  fs::create_directories(study, ec);
-  if (!fs::is_directory(study)) throw InputError(study, 0, "is not a folder");
-  if (::access(study.c_str(), W_OK | X_OK) != 0)
-    throw InputError(study, 0, "is not writable: the study cannot be stored there");
 }
 
 // The command line's names for the Options fields that library messages name.

@@ -2,11 +2,11 @@
 #include <filesystem>
 
 #include "analysis/report/line_plot.h"
+#include "cmd/commands.h"
+#include "cmd/weight_panel.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/text_fields.h"
 #include "facestudy/common/units.h"
-#include "cmd/commands.h"
-#include "cmd/weight_panel.h"
 #include "stimuli/model/gltf_import.h"
 #include "stimuli/stimulus_set/stimulus_set.h"
 
@@ -39,11 +39,7 @@ stimulus_set::StimulusSetOptions OptionsOf(const StimuliArgs& a, bool units_give
   o.aus = SplitList(a.aus, "--aus", "AU labels");
   o.techniques = stimulus_set::ParseTechniques(a.techniques);
   o.quiet = a.quiet;
-  using stimulus_set::EyeGeometry;
-  o.eyes = a.eyes == "static"    ? EyeGeometry::kStatic
-           : a.eyes == "tracked" ? EyeGeometry::kTracked
-           : a.eyes == "none"    ? EyeGeometry::kNone
-                                 : EyeGeometry::kAuto;
+  o.eyes = stimulus_set::ParseEyeGeometry(a.eyes);
   o.subdivision = a.subdivision;
   o.model_units = ParseLengthUnit(a.units).value_or(LengthUnit::kMm);  // CLI::IsMember
   o.render_threads = a.render_threads;
@@ -136,18 +132,12 @@ void AddStimuliCommand(CLI::App& app) {
     const stimulus_set::StimulusSetSummary s = stimulus_set::BuildStimulusSet(o, a->out);
     for (const std::string& w : s.warnings)
       std::fprintf(stderr, "facestudy: warning: %s\n", w.c_str());
-    if (s.plot_rate_hz > 0)
-      report::WriteLinePanels(
-          {WeightPanel(s.plot_a, s.plot_rate_hz, o.plot_expression + ": technique A"),
-           WeightPanel(s.plot_b, s.plot_rate_hz,
-                       o.plot_expression + ": technique B (peak shape + blink)")},
-          fs::path(a->out) / "pictures" / "figure5_happy.png");
-    if (o.shard.active())
-      std::printf("wrote shard %d of %d (%d of the takes) to %s\n%s\n", o.shard.index,
-                  o.shard.count, s.expressions, a->out.c_str(), s.BriefReport().c_str());
-    else
-      std::printf("wrote %s\n%s\n", (fs::path(a->out) / "manifest.json").c_str(),
-                  s.BriefReport().c_str());
+    if (!s.plot_picture.empty())  // Figure 5's item (stimulus_set.h)
+      report::WriteLinePanels({WeightPanel(s.plot_a, s.plot_rate_hz, s.plot_item + ": technique A"),
+                               WeightPanel(s.plot_b, s.plot_rate_hz,
+                                           s.plot_item + ": technique B (peak shape + blink)")},
+                              fs::path(a->out) / s.plot_picture);
+    std::printf("%s\n", s.WrittenReport().c_str());
   });
 }
 

@@ -21,6 +21,7 @@ add_library(facestudy_formats
   facestudy/formats/ground_truth.cpp
   facestudy/formats/study_tables.cpp
   facestudy/formats/weights_table.cpp
+  facestudy/formats/shard_file.cpp
   facestudy/formats/power_table.cpp
   facestudy/formats/bids_beh.cpp
   facestudy/formats/bids_dataset.cpp)

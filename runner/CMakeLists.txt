@@ -10,12 +10,14 @@ add_library(facestudy_runner
   schedule/design_summary.cpp
   session/session.cpp
   session/admission.cpp
+  session/refreshes_per_movie_frame.cpp
   store/schema.cpp
   store/study_store.cpp
   store/store_open.cpp
   store/store_check.cpp
   store/record_study.cpp
   store/opened_study.cpp
+  store/study_folder.cpp
   simulate/observer.cpp
   simulate/power.cpp
   simulate/pilot_power.cpp
@@ -106,9 +108,23 @@ add_library(facestudy_web
   web/web_study.cpp
   web/web_server.cpp
   web/browser_timing.cpp
+  web/stop_signals.cpp
+  web/serve_study.cpp
   ${PROJECT_BINARY_DIR}/generated/page_assets.cpp)
 facestudy_include_root(facestudy_web runner/web)
 target_link_libraries(facestudy_web
   PUBLIC facestudy_runner
   PRIVATE facestudy_warnings facestudy_movie_check OpenSSL::Crypto Threads::Threads
           nlohmann_json::nlohmann_json)
+
+# The demo (`facestudy demo`): every stage on the built-in data, so above them all; the
+# shipped protocols are compiled in, so it runs from any working directory.
+file(READ ${PROJECT_SOURCE_DIR}/protocols/curio2006.toml CURIO2006_TOML)
+file(READ ${PROJECT_SOURCE_DIR}/protocols/quick.toml QUICK_TOML)
+configure_file(demo/protocols.h.in ${PROJECT_BINARY_DIR}/generated/facestudy/protocols.h @ONLY)
+add_library(facestudy_demo demo/demo.cpp)
+facestudy_include_root(facestudy_demo runner/demo)
+target_include_directories(facestudy_demo PRIVATE ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(facestudy_demo
+  PUBLIC facestudy_runner
+  PRIVATE facestudy_warnings facestudy_stimuli_media facestudy_analysis facestudy_present)

@@ -72,7 +72,10 @@ run() {
   local name=$1 command=$2 start end
   step "$name: $command"
   start=$(date +%s)
+  # FACESTUDY_REQUIRE_REFERENCES=1: a comparison with R or a validator that cannot run
+  # fails here instead of skipping, so a pass shows that every reference ran.
   if chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin TERM=dumb \
+    FACESTUDY_REQUIRE_REFERENCES=1 \
     bash -c "cd /home/user/facestudy && $command" >"$logs/$name.log" 2>&1; then
     end=$(date +%s)
     step "$name: passed in $((end - start)) s (log: $logs/$name.log)"
@@ -86,4 +89,5 @@ run() {
 run first "$first"
 run second "$second"
 tail -n 3 "$logs/second.log"
+step "ctest's skipped tests: $(grep -cE '\*\*\*Skipped' "$logs/second.log" || true)"
 exit $status

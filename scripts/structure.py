@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """The structure figures of the source (issue #24's acceptance): files over 400 lines and
-functions over 80 lines, in C++ (.h, .cpp), the page's JavaScript and the scripts.
+functions over 80 lines, in C++ (.h, .cpp), the page's JavaScript and the scripts; and
+the command folder's own limits (issue #33): cmd/ files over 150 lines, cmd/ functions
+over 40 lines, where an Add*Command function is an option table except the body of its
+callback lambda, which counts on its own.
 
   python3 scripts/structure.py [--all]
 
@@ -44,6 +47,52 @@ def long_functions(path, limit=80):
     return found
 
 
+CMD_FILE_LIMIT, CMD_FUNCTION_LIMIT = 150, 40
+CALLBACK = re.compile(r"->callback\(\[.*\]\s*(\(.*\))?\s*(mutable)?\s*\{\s*$")
+
+
+def cmd_functions(path, limit=CMD_FUNCTION_LIMIT):
+    """The command folder's functions over `limit` lines. An Add*Command function is an
+    option table, except the body of its callback lambda, which counts on its own."""
+    found = []
+    lines = open(os.path.join(ROOT, path), encoding="utf-8", errors="replace").read().split("\n")
+    for n, where, name in long_functions(path, limit=0):
+        start = int(where.rsplit(":", 1)[1]) - 1
+        if not re.search(r"\bAdd\w*Command\(", name) and not re.search(r"\bAdd\w*Command\(", lines[start]):
+            if n > limit:
+                found.append((n, where, name))
+            continue
+        for i in range(start, start + n):
+            if not CALLBACK.search(lines[i]):
+                continue
+            indent = len(lines[i]) - len(lines[i].lstrip())
+            j = i + 1
+            while j < start + n and not (lines[j].startswith(" " * indent + "}") and
+                                         len(lines[j]) - len(lines[j].lstrip()) == indent):
+                j += 1
+            body = j - i + 1
+            if body > limit:
+                found.append((body, f"{path}:{i + 1}", name + " (its callback)"))
+    return found
+
+
+def report_cmd(files):
+    cmd = [f for f in files if f.startswith("cmd/") and f.endswith((".h", ".cpp"))]
+    big = []
+    for f in cmd:
+        n = sum(1 for _ in open(os.path.join(ROOT, f), encoding="utf-8", errors="replace"))
+        if n > CMD_FILE_LIMIT:
+            big.append((n, f))
+    funcs = [x for f in cmd for x in cmd_functions(f)]
+    print(f"cmd/ files over {CMD_FILE_LIMIT} lines: {len(big)}")
+    for n, f in sorted(big, reverse=True):
+        print(f"  {n:5d}  {f}")
+    print(f"cmd/ functions over {CMD_FUNCTION_LIMIT} lines (an Add*Command's option table "
+          f"excepted, its callback counted): {len(funcs)}")
+    for n, where, name in sorted(funcs, reverse=True):
+        print(f"  {n:5d}  {where}  {name}")
+
+
 def main():
     files = tracked()
     big, funcs = [], []
@@ -63,6 +112,7 @@ def main():
     for n, where, name in sorted(funcs, reverse=True):
         if "--all" in sys.argv or not is_test(where):
             print(f"  {n:5d}  {where}  {name}")
+    report_cmd(files)
     return 0
 
 

@@ -13,6 +13,7 @@ add_library(facestudy_stimuli_core
   mocap/gap_fill.cpp
   mocap/lowpass.cpp
   mocap/rigid_align.cpp
+  mocap/marker_inspect.cpp
   model/mesh.cpp
   model/obj.cpp
   model/face_asset.cpp
@@ -39,6 +40,7 @@ add_library(facestudy_stimuli_core
   model/gltf_document.cpp
   model/gltf_import.cpp
   actors/face_model_input.cpp
+  actors/input_inspect.cpp
   solve/solve_take.cpp
   solve/take_file.cpp
   solve/weights_from_take.cpp
@@ -54,7 +56,8 @@ add_library(facestudy_stimuli_core
   capture/blendshape_csv.cpp
   capture/capture_take.cpp
   capture/capture_solution.cpp
-  capture/capture_file.cpp)
+  capture/capture_file.cpp
+  capture/capture_inspect.cpp)
 facestudy_include_root(facestudy_stimuli_core stimuli/mocap stimuli/model stimuli/actors
   stimuli/solve stimuli/retarget stimuli/metrics stimuli/capture)
 # The built-in face (ICT-FaceKit, converted once: assets/ict_face/PROVENANCE.md) is

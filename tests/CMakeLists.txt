@@ -21,8 +21,9 @@ endif()
 # Tests that use ../shared (real C3D files) skip with a message when it is absent.
 set(FACESTUDY_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared")
 
-add_executable(common_tests common/formats_test.cpp common/bids_test.cpp common/atomic_output_test.cpp
-  common/formats/power_table_test.cpp common/formats/weights_table_test.cpp)
+add_executable(common_tests common/formats/formats_test.cpp common/formats/bids_test.cpp common/common/atomic_output_test.cpp
+  common/formats/power_table_test.cpp common/formats/weights_table_test.cpp
+  common/formats/shard_file_test.cpp)
 target_link_libraries(common_tests PRIVATE facestudy_formats facestudy_warnings GTest::gtest_main)
 gtest_discover_tests(common_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
@@ -48,7 +49,10 @@ add_executable(stimuli_tests
   stimuli/capture/capture_take_test.cpp
   stimuli/capture/capture_bad_input_test.cpp
   stimuli/capture/capture_solution_test.cpp
-  stimuli/capture/capture_file_test.cpp)
+  stimuli/capture/capture_file_test.cpp
+  stimuli/capture/capture_inspect_test.cpp
+  stimuli/mocap/marker_inspect_test.cpp
+  stimuli/actors/input_inspect_test.cpp)
 target_link_libraries(stimuli_tests PRIVATE facestudy_stimuli_core facestudy_warnings GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(stimuli_tests PRIVATE FACESTUDY_SHARED_DIR="${FACESTUDY_SHARED_DIR}")
@@ -61,19 +65,20 @@ add_executable(media_tests stimuli/render/offscreen_renderer_test.cpp
   stimuli/render/camera_matrices_test.cpp stimuli/stimulus_set/movie_import_test.cpp
   stimuli/stimulus_set/scan_face_frames.cpp stimuli/stimulus_set/scan_face_render_test.cpp
   stimuli/stimulus_set/lid_follow_render_test.cpp stimuli/stimulus_set/shards_test.cpp
-  stimuli/stimulus_set/build_stimulus_set_test.cpp)
+  stimuli/stimulus_set/build_stimulus_set_test.cpp stimuli/stimulus_set/set_eyes_test.cpp
+  stimuli/stimulus_set/stimulus_set_test.cpp)
 target_link_libraries(media_tests PRIVATE facestudy_stimuli_media facestudy_warnings GTest::gtest_main)
 gtest_discover_tests(media_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT_MODIFICATION "${FACESTUDY_GL_TEST_ENV_MOD}")
 
 add_executable(analysis_tests
-  analysis/stats_test.cpp
-  analysis/bayes_factor_test.cpp
-  analysis/glmm_test.cpp
-  analysis/bradley_terry_glmm_test.cpp
-  analysis/paired_comparison_test.cpp
-  analysis/condition_ranking_test.cpp
-  analysis/study_test.cpp
-  analysis/line_plot_test.cpp
+  analysis/stats/stats_test.cpp
+  analysis/stats/bayes_factor_test.cpp
+  analysis/stats/glmm_test.cpp
+  analysis/stats/bradley_terry_glmm_test.cpp
+  analysis/stats/paired_comparison_test.cpp
+  analysis/study/condition_ranking_test.cpp
+  analysis/study/study_test.cpp
+  analysis/report/line_plot_test.cpp
   analysis/report/model_check_report_test.cpp)
 target_link_libraries(analysis_tests PRIVATE facestudy_analysis facestudy_warnings GTest::gtest_main
                       PkgConfig::CAIRO)
@@ -88,10 +93,12 @@ add_executable(runner_tests
   runner/present/swap_clock_test.cpp
   runner/store/study_store_test.cpp
   runner/store/store_open_test.cpp
+  runner/store/study_folder_test.cpp
   runner/export/study_export_test.cpp
   runner/export/analysis_tables_test.cpp
   runner/session/session_test.cpp
   runner/session/admission_test.cpp
+  runner/session/refreshes_per_movie_frame_test.cpp
   runner/session/movie_check_test.cpp
   runner/simulate/power_test.cpp
   runner/simulate/pilot_power_test.cpp
@@ -109,7 +116,8 @@ target_compile_definitions(runner_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_
 gtest_discover_tests(runner_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
 add_executable(web_tests runner/web/web_study_test.cpp runner/web/rate_limiter_test.cpp
-  runner/web/http_server_test.cpp runner/web/browser_timing_test.cpp)
+  runner/web/http_server_test.cpp runner/web/browser_timing_test.cpp
+  runner/web/stop_signals_test.cpp)
 target_link_libraries(web_tests PRIVATE facestudy_web facestudy_media facestudy_warnings GTest::gtest_main
   PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 gtest_discover_tests(web_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
@@ -126,6 +134,10 @@ target_link_libraries(present_tests PRIVATE facestudy_present facestudy_warnings
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(present_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(present_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
+
+add_executable(demo_tests runner/demo/demo_test.cpp)
+target_link_libraries(demo_tests PRIVATE facestudy_demo facestudy_warnings GTest::gtest_main)
+gtest_discover_tests(demo_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
 add_executable(playback_tests runner/playback/clip_stream_test.cpp)
 target_link_libraries(playback_tests PRIVATE facestudy_playback facestudy_media facestudy_warnings

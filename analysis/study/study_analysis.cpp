@@ -9,6 +9,7 @@
 #include <set>
 
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/option_field.h"
 
 namespace facestudy::study {
 
@@ -333,6 +334,8 @@ StudyTables OnePair(const StudyTables& tables, StudyResults& R) {
 }  // namespace
 
 StudyResults AnalyzeStudy(const StudyTables& all, const StudyAnalysisOptions& options) {
+  if (!(options.alpha > 0 && options.alpha < 1))  // NaN too
+    throw InputError(OptionField("alpha"), 0, "must lie between 0 and 1");
   StudyResults R;
   if (all.trials.empty()) throw InputError("trials", 0, "no trials to analyse");
   RankingOptions ranking;

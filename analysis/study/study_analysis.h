@@ -18,7 +18,7 @@
 namespace facestudy::study {
 
 struct StudyAnalysisOptions {
-  double alpha = 0.05;
+  double alpha = 0.05;  // the critical p value, 0 < alpha < 1
   bool mixed_model = true;
 };
 
@@ -77,7 +77,9 @@ struct StudyResults {
   std::optional<ConditionRanking> ranking;  // every condition, every design
 };
 
-// Throws InputError when nothing can be analysed (fewer than 2 participants, ...).
+// Throws InputError when nothing can be analysed (fewer than 2 participants, ...), and
+// InputError("`alpha`", 0, "must lie between 0 and 1") for an alpha outside (0, 1) or NaN,
+// before anything else.
 StudyResults AnalyzeStudy(const StudyTables& tables, const StudyAnalysisOptions& options = {});
 
 }  // namespace facestudy::study

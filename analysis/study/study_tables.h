@@ -43,8 +43,9 @@ struct StudyTables {
 };
 
 // The weights of `expression` in the stimulus set whose manifest.json is `manifest`, from
-// the CSVs it lists under "weights". nullopt when the expression or its weight files are
-// absent; throws InputError for a broken manifest or a broken weights CSV.
+// the CSVs it lists under "weights" (read by formats::ReadWeightsCsv; time_s as the A
+// file holds it). nullopt when the expression or its weight files are absent; throws
+// InputError for a broken manifest or a broken weights CSV.
 std::optional<WeightCourses> ReadWeightCourses(const std::filesystem::path& manifest,
                                                const std::string& expression);
 

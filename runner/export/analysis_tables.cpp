@@ -5,6 +5,7 @@
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/option_field.h"
 #include "runner/export/study_export.h"
+#include "runner/store/study_folder.h"
 
 namespace facestudy::exporting {
 
@@ -21,17 +22,7 @@ fs::path StudyManifest(const store::StudyStore& store) {
 }  // namespace
 
 std::string Figure5Item(const formats::StimulusManifest& manifest) {
-  const formats::ManifestExpression* best = nullptr;
-  auto slower = [](double a, double b) {  // a NaN is slower than any number
-    return std::isnan(b) ? false : std::isnan(a) || a > b;
-  };
-  for (const formats::ManifestExpression& e : manifest.expressions) {
-    const auto a = e.weights.find("A"), b = e.weights.find("B");
-    if (a == e.weights.end() || b == e.weights.end() || a->second.empty() || b->second.empty())
-      continue;
-    if (!best || slower(best->head_speed_mm_s, e.head_speed_mm_s)) best = &e;
-  }
-  return best ? best->name : std::string();
+  return formats::Figure5ItemOf(manifest);  // the rule's one definition
 }
 
 void AddStimulusSet(study::StudyTables& t, const fs::path& manifest) {
@@ -57,12 +48,10 @@ study::StudyTables AnalysisTables(const AnalysisInputs& in) {
   study::StudyTables t;
   fs::path manifest;
   if (!in.study.empty()) {
-    if (fs::is_regular_file(in.study)) throw InputError(in.study, 0, store::kStudyIsAFolder);
-    if (!fs::exists(in.study / "study.sqlite")) throw InputError(in.study, 0, "has no study.sqlite");
-    const store::StudyStore s(in.study, store::Access::kRead);
-    t = StudyTablesFrom(s);
+    const auto s = store::OpenStudyForReading(in.study);
+    t = StudyTablesFrom(*s);
     if (t.trials.empty()) throw InputError(in.study, 0, "has no recorded trials yet");
-    manifest = StudyManifest(s);
+    manifest = StudyManifest(*s);
   } else {
     t.trials = formats::ReadTrials(in.trials);
   }

@@ -21,6 +21,7 @@
 #include "runner/schedule/schedule.h"
 #include "runner/session/admission.h"
 #include "runner/session/movie_check.h"
+#include "runner/session/refreshes_per_movie_frame.h"
 #include "runner/session/session.h"
 #include "runner/session/stored_session.h"
 
@@ -203,7 +204,8 @@ bool RunTrials(Session& s) {
   if (s.screens.Ask(step.text, {}, "") == "ESCAPE") return false;
   step = s.core.Continue();
   TrialPlayback pb;
-  pb.refreshes_per_movie_frame = s.p.refreshes_per_movie_frame();
+  // The lab display runs at the protocol's rate (a multiple of the movie's, checked).
+  pb.refreshes_per_movie_frame = session::RefreshesPerMovieFrame(s.p.refresh_hz, s.p.movie_fps);
   pb.kept_back_buffer = s.timing.kept;
   pb.photodiode = s.p.photodiode;
   pb.response_keys = {s.p.key_left, s.p.key_right};
@@ -224,13 +226,12 @@ bool RunTrials(Session& s) {
       pb.auto_key = a.key, pb.auto_delay_s = a.delay_s;
     }
     const TrialRun run = PlayTrial(s.display, s.pacer, streams->clips(), pb);
-    if (run.key.key == "ESCAPE") {
+    if (run.key.key == "ESCAPE") {  // the session core's pause: the trial again, or stopped
       streams.reset();
-      if (s.screens.Ask("Paused. Press Escape again to quit (everything so far is saved), any "
-                        "other key to repeat this trial.",
-                        {}, "") == "ESCAPE")
-        return false;
-      continue;  // the trial was not answered: the step stays, it is shown again
+      const session::Step pause = session::PauseOf(step);
+      step = session::StepAfterPause(pause, s.screens.Ask(pause.text, {}, "") == "ESCAPE");
+      if (step.kind == session::StepKind::kStopped) return false;  // the window closes
+      continue;  // the trial was not answered: it is shown again
     }
     // The next trial's clips start decoding now, while this one is stored; a repeat
     // planned by the answer may change which trial that is.

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "runner/present/questionnaire_keys.h"
+#include "runner/session/session.h"
 
 namespace facestudy::present {
 
@@ -59,8 +60,7 @@ std::string TextScreens::Ask(const std::string& text, const std::vector<std::str
       continue;
     }
     if (k.key != "ESCAPE") return k.key;
-    shown = Show(
-        "Paused. Press Escape again to quit (everything so far is saved), any other key to go on.");
+    shown = Show(session::kScreenPauseText);
     std::string none;
     input::KeyEvent again{"", {}};
     while (again.key.empty()) {

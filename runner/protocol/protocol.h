@@ -108,8 +108,6 @@ struct Protocol {
   std::string instructions_start, instructions_block_break, instructions_end;
   std::vector<QuestionnaireItem> questionnaire;
   OnlineOptions online;
-
-  int refreshes_per_movie_frame() const { return refresh_hz / movie_fps; }
 };
 
 // Parses and validates a protocol: unknown keys, wrong types, a refresh rate that is not

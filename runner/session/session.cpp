@@ -35,6 +35,10 @@ const char* StepName(StepKind kind) {
       return "questionnaire";
     case StepKind::kDone:
       return "done";
+    case StepKind::kPause:
+      return "pause";
+    case StepKind::kStopped:
+      return "stopped";
   }
   return "done";
 }
@@ -91,6 +95,21 @@ Step StepAfterBreak(const Step& block_break) {
     throw std::logic_error(std::string("session: no block break to continue past at step ") +
                            StepName(block_break.kind));
   return {StepKind::kTrial, "", block_break.trial};
+}
+
+Step PauseOf(const Step& trial) {
+  if (trial.kind != StepKind::kTrial)
+    throw std::logic_error(std::string("session: no trial to pause at step ") +
+                           StepName(trial.kind));
+  return {StepKind::kPause, kPauseText, trial.trial};
+}
+
+Step StepAfterPause(const Step& pause, bool escape_again) {
+  if (pause.kind != StepKind::kPause)
+    throw std::logic_error(std::string("session: no pause to go on from at step ") +
+                           StepName(pause.kind));
+  if (escape_again) return {StepKind::kStopped, kStoppedText, 0};
+  return {StepKind::kTrial, "", pause.trial};
 }
 
 Step Session::Begin() {

@@ -11,6 +11,9 @@
 //        (start text, or "welcome back" on resume)                             │
 //                               done ◄─ questionnaire ◄─ end text (if any) ◄───┘
 //
+// Escape at a trial: pause ─► the same trial again, or (Escape again) stopped: the session
+// ends unfinished and resumes at its first unanswered trial.
+//
 // An answer that drops refreshes (or, online, loses focus) plans a repeat of its trial
 // after the last trial of its block, at most RepeatPolicy::max_repeats times per trial.
 // Trials count from 1 in presentation order; a repeat shifts the later ones by one.
@@ -47,9 +50,33 @@ inline constexpr const char* kWelcomeBack = "Welcome back. Press any key to cont
 // A block break's text when the protocol's [instructions] block_break is empty.
 inline constexpr const char* kBlockBreakText = "Break. Press any key.";
 
-enum class StepKind { kInstructions, kTrial, kBlockBreak, kEndText, kQuestionnaire, kDone };
+// Escape while a trial plays pauses it (PauseOf); Escape again stops the session, any
+// other key shows the trial again (StepAfterPause). The lab window and the page show these
+// words; the window's text screens pause with kScreenPauseText.
+inline constexpr const char* kPauseText =
+    "Paused. Press Escape again to stop (everything so far is saved), any other key to repeat "
+    "this trial.";
+inline constexpr const char* kScreenPauseText =
+    "Paused. Press Escape again to stop (everything so far is saved), any other key to go on.";
+// What the page shows once stopped (the window closes instead; `run --resume` goes on).
+inline constexpr const char* kStoppedText =
+    "Stopped. Open this link again to continue where you left off.";
 
-// "instructions", "trial", "break", "end", "questionnaire", "done" (the page's names).
+// kPause: a trial paused; kStopped: the session stopped at a pause (not finished: it
+// resumes at the first unanswered trial, with kWelcomeBack).
+enum class StepKind {
+  kInstructions,
+  kTrial,
+  kBlockBreak,
+  kEndText,
+  kQuestionnaire,
+  kDone,
+  kPause,
+  kStopped
+};
+
+// "instructions", "trial", "break", "end", "questionnaire", "done", "pause", "stopped"
+// (the page's names).
 const char* StepName(StepKind kind);
 
 struct Step {
@@ -65,6 +92,15 @@ struct Step {
 // Session::Continue goes there; the web study sends it with the break, so that the page
 // makes up no step of its own.
 Step StepAfterBreak(const Step& block_break);
+
+// The pause of trial step `trial` (kind kTrial; Escape pressed while it played, so it was
+// not answered): {kPause, kPauseText, trial.trial}. Throws std::logic_error at another
+// step. The web study sends it with every trial step, so that the page makes up no step.
+Step PauseOf(const Step& trial);
+// The step after pause `pause` (kind kPause): `escape_again` stops the session
+// ({kStopped, kStoppedText, 0}; every answer so far is stored); another key goes back to
+// the paused trial ({kTrial, "", pause.trial}), shown again from its first frame.
+Step StepAfterPause(const Step& pause, bool escape_again);
 
 // How a trial was shown, as far as the repeat rules care.
 struct TrialQuality {

@@ -12,6 +12,7 @@
 #include "facestudy/common/version.h"
 #include "runner/schedule/schedule.h"
 #include "runner/session/admission.h"
+#include "runner/session/refreshes_per_movie_frame.h"
 #include "runner/session/stored_session.h"
 #include "runner/store/record_study.h"
 #include "runner/web/crypto.h"
@@ -72,11 +73,15 @@ void CheckAdmission(const store::StudyStore& store, const std::string& id) {
   if (!d.admitted()) throw WebError(409, d.participant_message);
 }
 
-// What a step is on the page: {kind, text, trial}, and for a break {..., then}, the step
-// after it (the session core's StepAfterBreak): the page makes up no step.
+// What a step is on the page: {kind, text, trial}; for a break {..., then}, the step after
+// it (the session core's StepAfterBreak); for a trial {..., pause}, its pause (PauseOf),
+// which names the step Escape again goes to {..., stop} (StepAfterPause; another key
+// shows the trial again): the page makes up no step.
 json StepJson(const session::Step& s) {
   json j = {{"kind", session::StepName(s.kind)}, {"text", s.text}, {"trial", s.trial}};
   if (s.kind == session::StepKind::kBlockBreak) j["then"] = StepJson(session::StepAfterBreak(s));
+  if (s.kind == session::StepKind::kTrial) j["pause"] = StepJson(session::PauseOf(s));
+  if (s.kind == session::StepKind::kPause) j["stop"] = StepJson(session::StepAfterPause(s, true));
   return j;
 }
 
@@ -221,12 +226,17 @@ std::string WebStudy::StartSession(const std::string& token, const std::string& 
   store::SessionInfo info;
   info.machine = "browser";
   info.measured_refresh_hz = NumberField(j, "refresh_hz", 10, 1000);
-  info.client = FlatObjectField(j, "client", 32);
-  const json& client = j.at("client");
-  const auto agent = client.find("userAgent");  // any type may come: only a string names it
-  info.driver = agent != client.end() && agent->is_string()
-                    ? agent->get<std::string>().substr(0, 256)
-                    : std::string("unknown browser");
+  const int hold = session::RefreshesPerMovieFrame(info.measured_refresh_hz, p_.movie_fps);
+  json client = json::parse(FlatObjectField(j, "client", 32));
+  // The hold the page is told, and the movie rate it gives, stored with what the browser
+  // said of itself (as the page sent them before the session decided them).
+  client["refreshesPerMovieFrame"] = hold;
+  client["movieFpsShown"] = info.measured_refresh_hz / hold;
+  info.client = client.dump(-1, ' ', false, json::error_handler_t::replace);
+  const json& sent = j.at("client");
+  const auto agent = sent.find("userAgent");  // any type may come: only a string names it
+  info.driver = agent != sent.end() && agent->is_string() ? agent->get<std::string>().substr(0, 256)
+                                                          : std::string("unknown browser");
   info.timing_mode = "browser";
   info.program_version = kVersion;
   info.timestamp_source = "requestAnimationFrame + performance.now()";
@@ -242,7 +252,8 @@ std::string WebStudy::StartSession(const std::string& token, const std::string& 
     throw WebError(409, "this participant has started " +
                             std::to_string(kMaxSessionsPerParticipant) +
                             " sessions, the most one may: ask the experimenter");
-  return R"({"session":)" + std::to_string(store_.StartSession(id, info)) + "}";
+  return json{{"session", store_.StartSession(id, info)}, {"refreshes_per_movie_frame", hold}}
+      .dump();
 }
 
 std::string WebStudy::Trial(const std::string& token, const std::string& body) {

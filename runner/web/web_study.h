@@ -53,13 +53,16 @@ class WebStudy {
   // participant's schedule (once) and returns {token, participant, protocol, plan, next}.
   // A finished participant gets 409.
   std::string Join(const std::string& body);
-  // POST /api/session {refresh_hz, client{...}}: a session row, timing "browser";
-  // returns {session}.
+  // POST /api/session {refresh_hz, client{...} [, pair_width_deg]}: a session row, timing
+  // "browser"; returns {session, refreshes_per_movie_frame}: the refreshes each movie frame
+  // is held for at the measured refresh_hz (session::RefreshesPerMovieFrame), stored in
+  // sessions.client as refreshesPerMovieFrame with the movie rate it gives, movieFpsShown.
   std::string StartSession(const std::string& token, const std::string& body);
   // POST /api/trial {session, trial, expression, a_left, response, rt_s, ...}: records
   // the next unanswered trial; the same trial again is acknowledged, not stored twice.
   // Returns {recorded, duplicate, repeat, plan, next, step, resume}: `step` the step after
-  // the answers (a break names its `then`), `resume` the step after "welcome back" for an
+  // the answers (a break names its `then`, a trial its `pause` and the pause its `stop`),
+  // `resume` the step after "welcome back" for an
   // answer a page sends again after a reload (the next trial, no break before it).
   std::string Trial(const std::string& token, const std::string& body);
   // POST /api/finish {session, answers{}}: the questionnaire, and the participant is

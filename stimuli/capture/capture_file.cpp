@@ -90,4 +90,23 @@ CaptureConversion ConvertCaptureToCsv(const fs::path& in, const fs::path& out,
   return c;
 }
 
+const std::vector<std::string>& TakeConversion::warnings() const {
+  return capture ? weights.warnings : markers.warnings;
+}
+
+std::string TakeConversion::BriefReport() const {
+  return capture ? weights.BriefReport() : markers.BriefReport();
+}
+
+TakeConversion ConvertTakeFile(const fs::path& in, const fs::path& out,
+                               const CaptureOptions& options) {
+  TakeConversion c;
+  c.capture = ReadsAsCapture(in, options.format);
+  if (c.capture)
+    c.weights = ConvertCaptureToCsv(in, out, options);
+  else
+    c.markers = mocap::ConvertMarkerFile(in, out);
+  return c;
+}
+
 }  // namespace facestudy::capture

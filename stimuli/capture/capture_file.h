@@ -5,7 +5,7 @@
 // warnings (returned, never printed). The files it becomes are the weights CSV and the
 // head pose CSV of facestudy/formats/weights_table.h.
 //
-// Not handled here: marker takes (stimuli/solve/take_file.h).
+// Not handled here: solving marker takes (stimuli/solve/take_file.h).
 
 #include <filesystem>
 #include <string>
@@ -14,6 +14,7 @@
 #include "stimuli/capture/capture_solution.h"
 #include "stimuli/capture/capture_take.h"
 #include "stimuli/mocap/gap_fill.h"
+#include "stimuli/mocap/marker_file.h"
 #include "stimuli/solve/decompose.h"
 
 namespace facestudy::capture {
@@ -67,5 +68,22 @@ struct CaptureConversion {
 CaptureConversion ConvertCaptureToCsv(const std::filesystem::path& in,
                                       const std::filesystem::path& out,
                                       const CaptureOptions& options);
+
+// `convert TAKE OUT` of a take file, the one place that tells a capture from marker data
+// there: a capture (ReadsAsCapture of `in` and options.format) becomes a weights CSV and
+// its head pose CSV (ConvertCaptureToCsv), marker data another marker file
+// (mocap::ConvertMarkerFile; `options` unused). Either way the input is read and judged
+// before the output's name: a broken take (empty, garbage, no frames, a header of no
+// format) is reported as such whatever OUT is called, and only a good one is told that
+// OUT cannot hold it. Throws InputError as those two do.
+struct TakeConversion {
+  bool capture = false;             // read as a capture: `weights` holds what was written
+  CaptureConversion weights;        // with capture
+  mocap::MarkerConversion markers;  // without
+  const std::vector<std::string>& warnings() const;
+  std::string BriefReport() const;  // the conversion's BriefReport()
+};
+TakeConversion ConvertTakeFile(const std::filesystem::path& in, const std::filesystem::path& out,
+                               const CaptureOptions& options);
 
 }  // namespace facestudy::capture

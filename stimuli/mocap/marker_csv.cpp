@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "facestudy/common/atomic_output.h"
+#include "facestudy/common/csv.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/text_fields.h"
 
@@ -84,14 +84,15 @@ MarkerSequence ReadMarkerCsv(const std::filesystem::path& path) {
 }
 
 std::string SerializeMarkerCsv(const MarkerSequence& seq) {
-  std::ostringstream o;
-  o << "frame,time_s";
-  for (const auto& l : seq.labels) o << "," << l << "_x," << l << "_y," << l << "_z";
-  o << "\n";
+  std::vector<std::vector<std::string>> rows{{"frame", "time_s"}};
+  for (const auto& l : seq.labels)
+    for (const char* axis : {"_x", "_y", "_z"}) rows[0].push_back(l + axis);
   for (int f = 0; f < seq.frames(); ++f) {
-    o << f << "," << FormatMm(f / seq.rate_hz) << MarkerRowText(seq, f, ',') << "\n";
+    std::vector<std::string> row{std::to_string(f), FormatMm(f / seq.rate_hz)};
+    for (std::string& field : MarkerRowFields(seq, f)) row.push_back(std::move(field));
+    rows.push_back(std::move(row));
   }
-  return o.str();
+  return FormatCsv(rows);
 }
 
 void WriteMarkerCsv(const MarkerSequence& seq, const std::filesystem::path& path) {

@@ -16,6 +16,8 @@ namespace facestudy::mocap {
 MarkerSequence ParseMarkerCsv(const std::string& text, const std::string& name);
 MarkerSequence ReadMarkerCsv(const std::filesystem::path& path);
 
+// The marker CSV of `seq` (FormatCsv: a label holding a comma or a quote is quoted;
+// ParseMarkerCsv reads unquoted fields only).
 std::string SerializeMarkerCsv(const MarkerSequence& seq);
 void WriteMarkerCsv(const MarkerSequence& seq, const std::filesystem::path& path);
 

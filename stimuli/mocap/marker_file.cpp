@@ -1,6 +1,7 @@
 #include "stimuli/mocap/marker_file.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "facestudy/common/ascii.h"
 #include "facestudy/common/input_error.h"
@@ -44,6 +45,27 @@ void WriteMarkerFile(const MarkerSequence& seq, const std::filesystem::path& pat
       WriteMarkerCsv(seq, path);
       break;
   }
+}
+
+std::string MarkerConversion::BriefReport() const {
+  char b[128];
+  std::snprintf(b, sizeof b, ": %d markers x %d frames at %g Hz, %ld missing samples", markers,
+                frames, rate_hz, missing);
+  return out.string() + b;
+}
+
+MarkerConversion ConvertMarkerFile(const std::filesystem::path& in,
+                                   const std::filesystem::path& out) {
+  const MarkerSequence seq = ReadMarkerFile(in);
+  MarkerFormatOf(out);  // the input is judged first, then the output's name
+  WriteMarkerFile(seq, out);
+  MarkerConversion c;
+  c.out = out;
+  c.markers = seq.markers(), c.frames = seq.frames();
+  c.rate_hz = seq.rate_hz;
+  c.missing = CountMissing(seq);
+  c.warnings = seq.warnings;
+  return c;
 }
 
 }  // namespace facestudy::mocap

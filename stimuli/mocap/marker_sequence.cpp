@@ -27,16 +27,23 @@ long CountMissing(const MarkerSequence& seq) {
   return n;
 }
 
-std::string MarkerRowText(const MarkerSequence& seq, int frame, char sep) {
-  std::string o;
+std::vector<std::string> MarkerRowFields(const MarkerSequence& seq, int frame) {
+  std::vector<std::string> fields;
+  fields.reserve(3 * static_cast<size_t>(seq.markers()));
   for (int m = 0; m < seq.markers(); ++m) {
     if (seq.missing(frame, m)) {
-      o.append(3, sep);
+      fields.insert(fields.end(), 3, std::string());
       continue;
     }
     const Eigen::Vector3d v = seq.at(frame, m);
-    for (int c = 0; c < 3; ++c) o.append(1, sep).append(FormatMm(v[c]));
+    for (int c = 0; c < 3; ++c) fields.push_back(FormatMm(v[c]));
   }
+  return fields;
+}
+
+std::string MarkerRowText(const MarkerSequence& seq, int frame, char sep) {
+  std::string o;
+  for (const std::string& field : MarkerRowFields(seq, frame)) o.append(1, sep).append(field);
   return o;
 }
 

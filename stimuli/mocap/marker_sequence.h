@@ -74,9 +74,12 @@ long CountMissing(const MarkerSequence& seq);
 // z per marker, mm; NaN: missing), as the text readers collect them.
 void SetPositions(MarkerSequence& seq, const std::vector<std::vector<double>>& rows);
 
-// The coordinates of frame `frame` (0-based) as text rows of the text formats write them:
-// for each marker, `sep` then x, y and z in mm (FormatMm), each after its own `sep`; a
-// missing sample is three empty fields.
+// The coordinates of frame `frame` (0-based) as the text formats write them: 3 x markers()
+// fields, for each marker x, y and z in mm (FormatMm); a missing sample is three empty
+// fields.
+std::vector<std::string> MarkerRowFields(const MarkerSequence& seq, int frame);
+
+// MarkerRowFields of `frame`, each after its own `sep` (the TRC's tab-separated rows).
 std::string MarkerRowText(const MarkerSequence& seq, int frame, char sep);
 
 }  // namespace facestudy::mocap

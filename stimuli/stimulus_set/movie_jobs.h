@@ -55,6 +55,7 @@ struct TakeJob {
   retarget::Rig rig_b;                    // technique B on the scan model
   std::vector<Eigen::Isometry3d> motion;  // F sub-frames: model-frame head motion since 0
   int frames = 0, sub_per_frame = 1;      // movie frames, sub-frames averaged per frame
+  double rate_hz = 0;                     // the take's frames (sub-frames) per second, Hz
   double head_speed_mm_s = 0;             // metrics::HeadSpeedMmPerS of `motion`
   std::string capture_format, capture_mapping;  // a blendshape capture's; empty for markers
   // 4 x F sub-frames: the eyes' gaze in the head (retarget/eye_gaze.h, radians); empty

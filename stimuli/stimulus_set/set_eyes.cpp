@@ -46,6 +46,13 @@ const char* EyeGeometryName(EyeGeometry eyes) {
   return "auto";
 }
 
+EyeGeometry ParseEyeGeometry(const std::string& name) {
+  for (const EyeGeometry e :
+       {EyeGeometry::kNone, EyeGeometry::kStatic, EyeGeometry::kTracked, EyeGeometry::kAuto})
+    if (name == EyeGeometryName(e)) return e;
+  throw InputError("--eyes", 0, "'" + name + "' is not none, static, tracked or auto");
+}
+
 EyeGeometry UseEyes(const StimulusSetOptions& o, const model::BlendshapeModel& scan,
                     const std::vector<TakeJob>& jobs, MovieScene& scene, StimulusSetSummary& sum) {
   const retarget::EyeRig eye_rig = retarget::EyeRigOf(scan.neutral);

@@ -5,21 +5,19 @@
 #include <fstream>
 #include <iterator>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <set>
 
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
+#include "facestudy/formats/shard_file.h"
 #include "facestudy/formats/stimulus_manifest.h"
+#include "stimuli/stimulus_set/stimulus_set.h"
 
 namespace facestudy::stimulus_set {
 
 namespace fs = std::filesystem;
-using json = nlohmann::json;
 
 namespace {
-
-constexpr const char* kFormat = "facestudy stimulus shard";
 
 struct Shard {
   fs::path dir;
@@ -29,39 +27,17 @@ struct Shard {
 };
 
 Shard ReadShard(const fs::path& dir) {
-  const std::string file = (dir / kShardFile).string();
   if (!fs::is_regular_file(dir / kShardFile))
     throw InputError(dir.string(), 0,
                      std::string("is not a stimulus shard (no ") + kShardFile +
                          "; facestudy stimuli ... --shard K/N writes one)");
+  const formats::ShardFile file = formats::ReadShardFile(dir / kShardFile);
   Shard s;
   s.dir = dir;
-  try {
-    std::ifstream in(dir / kShardFile);
-    const json j = json::parse(in);
-    if (j.at("format").get<std::string>() != kFormat) throw InputError(file, 0, "is no shard file");
-    if (!j.at("shard").is_number_integer() || !j.at("of").is_number_integer())
-      throw InputError(file, 0, "\"shard\" and \"of\" must be whole numbers");
-    s.spec.index = j.at("shard").get<int>(), s.spec.count = j.at("of").get<int>();
-    s.takes = j.at("takes").get<std::vector<std::string>>();
-  } catch (const json::exception& e) {
-    throw InputError(file, 0, std::string("is not a valid shard file: ") + e.what());
-  }
-  if (s.spec.count < 2 || s.spec.index < 1 || s.spec.index > s.spec.count)
-    throw InputError(
-        file, 0,
-        "names shard " + std::to_string(s.spec.index) + " of " + std::to_string(s.spec.count));
+  s.spec.index = file.shard, s.spec.count = file.of;
+  s.takes = file.takes;
   s.manifest = formats::ReadStimulusManifest(dir / kShardManifest);
   return s;
-}
-
-// The manifest's fields other than the expressions, as one string to compare.
-std::string Header(const formats::StimulusManifest& m) {
-  formats::StimulusManifest h = m;
-  h.expressions.clear();
-  json j = {h.generator, h.codec,  h.pixel_format,          h.renderer, h.lighting,  h.eyes, h.fps,
-            h.width,     h.height, h.motion_blur_subframes, h.basis,    h.conditions};
-  return j.dump();
 }
 
 std::string Bytes(const fs::path& p) {
@@ -79,7 +55,7 @@ void CheckShards(std::vector<Shard>& shards) {
       throw InputError(where, 0,
                        "is a shard of another set than " + first.dir.string() +
                            " (its take list or shard count differs)");
-    if (Header(s.manifest) != Header(first.manifest))
+    if (formats::StimulusSettingsText(s.manifest) != formats::StimulusSettingsText(first.manifest))
       throw InputError(where, 0,
                        "was rendered with other settings than " + first.dir.string() +
                            " (generator, renderer, size, rate, conditions or eyes differ: "
@@ -134,9 +110,7 @@ ShardSpec ParseShard(const std::string& text) {
 
 void WriteShardFile(const fs::path& dir, const ShardSpec& shard,
                     const std::vector<std::string>& takes) {
-  const json j = {
-      {"format", kFormat}, {"shard", shard.index}, {"of", shard.count}, {"takes", takes}};
-  WriteFileAtomically(dir / kShardFile, j.dump(2) + "\n");
+  formats::WriteShardFile({shard.index, shard.count, takes}, dir / kShardFile);
 }
 
 MergeSummary MergeShards(const std::vector<fs::path>& dirs, const fs::path& out) {
@@ -146,14 +120,28 @@ MergeSummary MergeShards(const std::vector<fs::path>& dirs, const fs::path& out)
   CheckShards(shards);
   MergeSummary sum;
   sum.shards = static_cast<int>(shards.size());
-  AtomicFolder folder(out, "manifest.json");
-  const fs::path root = folder.staging();
   formats::StimulusManifest merged = shards.front().manifest;
   merged.expressions.clear();
+  for (const Shard& s : shards)
+    merged.expressions.insert(merged.expressions.end(), s.manifest.expressions.begin(),
+                              s.manifest.expressions.end());
+  const std::vector<std::string>& takes = shards.front().takes;
+  auto rank = [&](const formats::ManifestExpression& e) {
+    return std::find(takes.begin(), takes.end(), e.take) - takes.begin();
+  };
+  std::stable_sort(merged.expressions.begin(), merged.expressions.end(),
+                   [&](const auto& x, const auto& y) { return rank(x) < rank(y); });
+  // Each shard drew the figure of its own share's Figure 5 item; the set keeps the one of
+  // the whole set's item (the stillest head of all is the stillest of its own shard).
+  const fs::path figure = Figure5Picture(merged);
+  AtomicFolder folder(out, "manifest.json");
+  const fs::path root = folder.staging();
   for (const Shard& s : shards) {
+    const fs::path own_figure = Figure5Picture(s.manifest);
     for (const auto& e : fs::recursive_directory_iterator(s.dir)) {
       const fs::path rel = fs::relative(e.path(), s.dir);
       if (!e.is_regular_file() || rel == kShardFile || rel == kShardManifest) continue;
+      if (rel == own_figure && rel != figure) continue;
       if (fs::exists(root / rel)) {
         if (rel == fs::path("pictures") / "contact_sheet.png") continue;  // checked equal
         throw InputError(s.dir.string(), 0, "holds " + rel.string() + ", as another shard does");
@@ -162,15 +150,7 @@ MergeSummary MergeShards(const std::vector<fs::path>& dirs, const fs::path& out)
       fs::copy_file(e.path(), root / rel);
       ++sum.files;
     }
-    merged.expressions.insert(merged.expressions.end(), s.manifest.expressions.begin(),
-                              s.manifest.expressions.end());
   }
-  const std::vector<std::string>& takes = shards.front().takes;
-  auto rank = [&](const formats::ManifestExpression& e) {
-    return std::find(takes.begin(), takes.end(), e.take) - takes.begin();
-  };
-  std::stable_sort(merged.expressions.begin(), merged.expressions.end(),
-                   [&](const auto& x, const auto& y) { return rank(x) < rank(y); });
   sum.expressions = static_cast<int>(merged.expressions.size());
   formats::WriteStimulusManifest(merged, root / "manifest.json");
   folder.Commit();

@@ -8,11 +8,13 @@
 //                        "takes": [every take of the set, relative to the takes folder]}
 //   manifest.part.json  the manifest of its takes only (not a stimulus set: nothing reads
 //                       a shard folder as one, as it has no manifest.json)
-//   the movies, weights, glTF and pictures of its takes, and the contact sheet
+//   the movies, weights, glTF and pictures of its takes, and the contact sheet (and,
+//   written by `facestudy stimuli`, the Figure 5 picture of its share's item)
 // `facestudy stimuli merge` checks that the shards are of one set (the same take list, N
 // and manifest header, each K once, each take in its own shard, the same contact sheet)
-// and writes the set: every shard's files, the contact sheet once, and the manifest
-// with the expressions in take order.
+// and writes the set: every shard's files, the contact sheet once, the Figure 5 picture of
+// the whole set's item only (Figure5Picture of the merged manifest), and the manifest
+// with the expressions in take order. shard.json is formats/shard_file.h's.
 
 #include <filesystem>
 #include <string>
@@ -36,7 +38,8 @@ inline bool InShard(const ShardSpec& shard, size_t k) {
   return static_cast<int>(k % static_cast<size_t>(shard.count)) == shard.index - 1;
 }
 
-// Writes shard.json into `dir` (`takes`: the whole set's, relative to the takes folder).
+// Writes shard.json into `dir` (formats::WriteShardFile; `takes`: the whole set's,
+// relative to the takes folder).
 void WriteShardFile(const std::filesystem::path& dir, const ShardSpec& shard,
                     const std::vector<std::string>& takes);
 

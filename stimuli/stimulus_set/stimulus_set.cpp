@@ -8,6 +8,7 @@
 #include <map>
 #include <thread>
 
+#include "facestudy/common/ascii.h"
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/progress.h"
@@ -73,19 +74,17 @@ struct SetContext {
   const fs::path& root;
 };
 
-// What a solved take leaves to do: the plot, the weights and head pose files, technique
+// What a solved take leaves to do: the weights and head pose files, technique
 // B's rig, the movie frame count and the glTF of every technique rendered. `tk` holds the
 // solutions and the model-frame head motion; `head_pose` (F, one per take frame at
 // `rate_hz`) is what the head pose CSV records.
 void FinishTake(const SetContext& c, double rate_hz,
-                const std::vector<Eigen::Isometry3d>& head_pose, TakeJob& tk,
-                StimulusSetSummary& sum) {
+                const std::vector<Eigen::Isometry3d>& head_pose, TakeJob& tk) {
   const Inputs& in = c.in;
   const StimulusSetOptions& o = c.o;
   const fs::path& root = c.root;
   const int frames = static_cast<int>(head_pose.size());
-  if (tk.name == o.plot_expression)
-    sum.plot_a = tk.solved.a, sum.plot_b = tk.solved.b, sum.plot_rate_hz = rate_hz;
+  tk.rate_hz = rate_hz;
   solve::WriteHeadPoseCsv(head_pose, rate_hz,
                           formats::HeadPosePathFor(root / "weights" / (tk.stem + ".csv")));
   const int blink = in.scan.Find("AU45");
@@ -95,7 +94,7 @@ void FinishTake(const SetContext& c, double rate_hz,
       c.scene.rig_a, tk.solved.b_basis.peak_weights,
       tk.solved.b_basis.labels.size() > 1 && blink >= 0 ? &blink_delta : nullptr);
   tk.head_speed_mm_s = metrics::HeadSpeedMmPerS(tk.motion, rate_hz);
-  tk.sub_per_frame = std::max(1, static_cast<int>(std::lround(rate_hz / o.fps)));
+  tk.sub_per_frame = std::max(1, static_cast<int>(std::lround(rate_hz / kMovieFps)));
   tk.frames = frames / tk.sub_per_frame;
   // Per technique: the weights CSV and the glTF 2.0 (mesh, morph targets, weight and head
   // animation).
@@ -162,7 +161,7 @@ void SolveCaptureTake(const SetContext& c, const fs::path& path, TakeJob& tk,
   tk.motion = retarget::ModelHeadMotion(s.head_pose, s.head_pose.front().translation(),
                                         Eigen::Matrix3d::Identity());
   tk.gaze = HeadGaze(f.take, s.head_pose);
-  FinishTake(c, f.take.rate_hz, s.head_pose, tk, sum);
+  FinishTake(c, f.take.rate_hz, s.head_pose, tk);
 }
 
 // One take: both techniques, technique B's rig, the head motion, and the files that need
@@ -201,7 +200,7 @@ TakeJob PrepareTake(const SetContext& c, const fs::path& path, StimulusSetSummar
                              std::to_string(g->second.cols()) + " frames for the take's " +
                              std::to_string(tk.motion.size()) + ": not used");
   }
-  FinishTake(c, take.rate_hz, take.head_to_lab, tk, sum);
+  FinishTake(c, take.rate_hz, take.head_to_lab, tk);
   return tk;
 }
 
@@ -213,7 +212,7 @@ formats::ManifestExpression ManifestEntry(const TakeJob& tk, const fs::path& pat
   e.take = fs::relative(path, o.takes).string();
   e.capture_format = tk.capture_format, e.capture_mapping = tk.capture_mapping;
   e.frames = tk.frames;
-  e.duration_s = tk.frames / static_cast<double>(o.fps);
+  e.duration_s = tk.frames / static_cast<double>(kMovieFps);
   e.head_speed_mm_s = tk.head_speed_mm_s;
   for (size_t i = 0; i < o.techniques.size(); ++i) {
     const std::string t = TechniqueName(o.techniques[i]), file = tk.stem + "_" + t;
@@ -235,10 +234,10 @@ formats::ManifestExpression ManifestEntry(const TakeJob& tk, const fs::path& pat
 MovieScene SceneOf(const StimulusSetOptions& o, const Inputs& in) {
   MovieScene scene;
   scene.texture = LoadTexture(in.scan);
-  scene.renderer.width = o.width, scene.renderer.height = o.height;
-  scene.renderer.msaa_samples = o.msaa_samples;
+  scene.renderer.width = kMovieWidth, scene.renderer.height = kMovieHeight;
+  scene.renderer.msaa_samples = kMsaaSamples;
   scene.renderer.per_vertex_lighting = !o.per_pixel_lighting;
-  scene.video.width = o.width, scene.video.height = o.height, scene.video.fps = o.fps;
+  scene.video.width = kMovieWidth, scene.video.height = kMovieHeight, scene.video.fps = kMovieFps;
   scene.rig_a = retarget::RigForAus(in.scan, in.basis.aus, o.model.string());
   scene.neutral = in.scan.neutral.vertices.cast<float>();
   scene.techniques = o.techniques;
@@ -252,14 +251,45 @@ formats::StimulusManifest ManifestHeader(const StimulusSetOptions& o, const Inpu
   manifest.generator = std::string("facestudy stimuli ") + kVersion;
   manifest.conditions.clear();
   for (const Technique t : o.techniques) manifest.conditions.push_back(TechniqueName(t));
-  manifest.fps = o.fps, manifest.width = o.width, manifest.height = o.height;
+  manifest.fps = kMovieFps, manifest.width = kMovieWidth, manifest.height = kMovieHeight;
   manifest.lighting = o.per_pixel_lighting ? "Blinn per pixel" : "Blinn per vertex";
   manifest.basis = in.basis.aus;
   manifest.motion_blur_subframes = 4;
   return manifest;
 }
 
+// Figure 5's item of `manifest` (whose expressions are the jobs', in order) and its
+// decompositions into `sum`.
+void KeepFigure5(const formats::StimulusManifest& manifest, const std::vector<TakeJob>& jobs,
+                 StimulusSetSummary& sum) {
+  sum.plot_item = formats::Figure5ItemOf(manifest);
+  for (size_t k = 0; k < jobs.size() && k < manifest.expressions.size(); ++k)
+    if (!sum.plot_item.empty() && manifest.expressions[k].name == sum.plot_item) {
+      sum.plot_a = jobs[k].solved.a, sum.plot_b = jobs[k].solved.b;
+      sum.plot_rate_hz = jobs[k].rate_hz;
+      sum.plot_picture = Figure5Picture(manifest);
+      return;
+    }
+}
+
 }  // namespace
+
+fs::path Figure5Picture(const formats::StimulusManifest& m) {
+  const formats::ManifestExpression* e = m.Find(formats::Figure5ItemOf(m));
+  if (!e) return {};
+  const std::string stem =
+      e->take.empty() ? AsciiLower(e->name) : fs::path(e->take).stem().string();
+  return fs::path("pictures") / ("figure5_" + stem + ".png");
+}
+
+std::string StimulusSetSummary::WrittenReport() const {
+  const std::string wrote =
+      shard.active()
+          ? "wrote shard " + std::to_string(shard.index) + " of " + std::to_string(shard.count) +
+                " (" + std::to_string(expressions) + " of the takes) to " + out.string()
+          : "wrote " + (out / "manifest.json").string();
+  return wrote + "\n" + BriefReport();
+}
 
 std::string StimulusSetSummary::BriefReport() const {
   char b[512];
@@ -292,6 +322,7 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
   const auto t_start = Clock::now();
   CheckTechniques(o.techniques);
   StimulusSetSummary sum;
+  sum.out = out_dir, sum.shard = o.shard;
   const Inputs in = ReadInputs(o);
   sum.warnings = in.warnings;
   if (o.shard.count > static_cast<int>(in.takes.size()))
@@ -343,6 +374,7 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
                      progress.Step(jobs[k].name);
                    });
   progress.Finish();
+  KeepFigure5(manifest, jobs, sum);
   sum.renderer = WriteContactSheet(scene, in.scan, root);  // the workers' camera
   manifest.renderer = sum.renderer;
   for (const auto& e : manifest.expressions)

@@ -12,6 +12,8 @@
 //   gltf/<stem>_A.glb, _B.glb        mesh, morph targets, weight and head animation
 //   pictures/contact_sheet.png       the scan actor's neutral face and every AU at its peak
 //   pictures/<stem>_A_filmstrip.png  eight frames of each movie
+//   pictures/figure5_<stem>.png      the weights of Figure 5's item (Figure5Picture;
+//                                    drawn by `facestudy stimuli`)
 // The parts: movie_jobs (the render workers), pictures (contact sheets, textures).
 
 #include <filesystem>
@@ -19,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "facestudy/formats/stimulus_manifest.h"
 #include "stimuli/model/obj.h"
 #include "stimuli/model/render_topology.h"
 #include "stimuli/render/offscreen_renderer.h"
@@ -40,6 +43,15 @@ enum class EyeGeometry { kNone, kStatic, kTracked, kAuto };
 // "none", "static", "tracked" ("auto" for kAuto).
 const char* EyeGeometryName(EyeGeometry eyes);
 
+// The eye geometry called `name` (EyeGeometryName's words: "none", "static", "tracked",
+// "auto"; exact, lower case). Throws InputError("--eyes", 0, ...) for any other word.
+EyeGeometry ParseEyeGeometry(const std::string& name);
+
+// What every movie of a set is: 480 x 640 pixels at 30 frames per second, drawn without
+// multisampling (the motion blur already averages 4 sub-frames; 4 samples cost 3x on
+// llvmpipe).
+inline constexpr int kMovieFps = 30, kMovieWidth = 480, kMovieHeight = 640, kMsaaSamples = 0;
+
 // Meshes with fewer vertices than this are subdivided once by default (Loop); denser
 // ones (the built-in ICT head: 25,959) are drawn as they are.
 inline constexpr int kSubdivideBelowVertices = 10000;
@@ -56,9 +68,6 @@ struct StimulusSetOptions {
   // required, two or more, none twice); {A, B} is the paper's set.
   std::vector<Technique> techniques = {Technique::kA, Technique::kB};
   int subdivision = -1;  // Loop steps: 0 or 1; -1: 1 below kSubdivideBelowVertices, else 0
-  int fps = 30;
-  int width = 480, height = 640;
-  int msaa_samples = 0;  // motion blur already averages 4 sub-frames; 4 costs 3x on llvmpipe
   // Blinn shading evaluated per pixel instead of per vertex. Per vertex is what OpenGL's
   // fixed pipeline of the paper's time did; on the subdivided face (triangles of about
   // 2 pixels) it is 61 dB from per pixel and 1.2x faster on llvmpipe (bench/render_bench).
@@ -67,7 +76,6 @@ struct StimulusSetOptions {
   // 4).
   int render_threads = 0;
   bool quiet = false;
-  std::string plot_expression = "Happy";  // whose decompositions the summary keeps
   // A share of the takes only, written as a shard folder for MergeShards (shards.h).
   ShardSpec shard;
 };
@@ -79,13 +87,24 @@ struct StimulusSetSummary {
   // Stage times; mesh, render and encode are summed over the render workers.
   double seconds_solve = 0, seconds_mesh = 0, seconds_render = 0, seconds_encode = 0,
          seconds_total = 0;
-  // Decompositions of options.plot_expression (for the Figure-5 plot), if present.
+  // Figure 5's item of the set (formats::Figure5ItemOf its manifest; of a shard, of its
+  // share), its decompositions (K x F at plot_rate_hz, Hz) and the picture to draw them in
+  // (Figure5Picture, relative to the set). Empty and 0 when no item has both weights.
+  std::string plot_item;
   solve::Decomposition plot_a, plot_b;
   double plot_rate_hz = 0;
+  std::filesystem::path plot_picture;
+  // Where the set was written (as given) and the share it holds.
+  std::filesystem::path out;
+  ShardSpec shard;
   // What the caller should tell the user about the inputs (a take that reads oddly, say):
   // library code returns its warnings and never writes them itself.
   std::vector<std::string> warnings;
+  // "N expressions, M movies, F frames in T s (solve ...)\nrenderer: ..."
   std::string BriefReport() const;
+  // What `facestudy stimuli` tells the user: "wrote OUT/manifest.json", or for a shard
+  // "wrote shard K of N (n of the takes) to OUT", then a line break and BriefReport().
+  std::string WrittenReport() const;
 };
 
 // Builds the set into `out` (replacing an earlier one; nothing half-written is left), or
@@ -99,6 +118,12 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& options,
 // The camera of every stimulus movie (model frame, mm): 16 degrees vertical field of view
 // on the face centre; bench/render_bench draws with the same.
 render::Camera StimulusCamera();
+
+// The picture of Figure 5's item (formats::Figure5ItemOf) of the set whose manifest is `m`,
+// relative to the set: pictures/figure5_<stem>.png, the stem that of the item's take, as
+// its movies are named (happy.c3d: pictures/figure5_happy.png; an item without a take:
+// its name in ASCII lower case). Empty when no item has weights of both A and B.
+std::filesystem::path Figure5Picture(const formats::StimulusManifest& m);
 
 // The options for a folder written by `facestudy actors`.
 StimulusSetOptions ActorsStimulusOptions(const std::filesystem::path& actors);

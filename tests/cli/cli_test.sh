@@ -113,7 +113,23 @@ fi
 expect_bad_input "TRC NaN" "$tmp/out4.csv" "nan.trc:8: .*NaN" -- "$fs" convert "$tmp/nan.trc" "$tmp/out4.csv"
 expect_bad_input "TRC short row" "$tmp/out5.csv" "short.trc:8: row has 4 fields, expected 5" -- "$fs" convert "$tmp/short.trc" "$tmp/out5.csv"
 expect_bad_input "missing file" "$tmp/out6.csv" "nope.c3d: cannot be opened" -- "$fs" convert "$tmp/nope.c3d" "$tmp/out6.csv"
-expect_bad_input "unknown extension" "$tmp/out7.xyz" "out7.xyz: unknown marker file extension" -- "$fs" convert "$tmp/nan.trc" "$tmp/out7.xyz"
+# The input is read and judged before the output's name: a broken take gets its own error
+# whatever OUT is called (a broken marker CSV to x.c3d is not told to name it .csv), and only
+# a good one is told that OUT names no format.
+expect_bad_input "broken input to a bad output name: the input's error" "$tmp/out7.xyz" "nan.trc:8: .*NaN" -- \
+  "$fs" convert "$tmp/nan.trc" "$tmp/out7.xyz"
+printf 'frame,time_s,A_x,A_y,A_z\n0,0,1,2,3\n1,0.01,1,2,3\n' >"$tmp/good_markers.csv"
+expect_bad_input "unknown extension" "$tmp/out7.xyz" "out7.xyz: unknown marker file extension" -- "$fs" convert "$tmp/good_markers.csv" "$tmp/out7.xyz"
+printf '' >"$tmp/bm_empty.csv"
+printf 'hello world\nfoo bar\n' >"$tmp/bm_garbage.csv"
+printf 'frame,time_s,A_x,A_y,A_z\n' >"$tmp/bm_noframes.csv"
+printf 'time_s,frame,A_x,A_y,A_z\n0,0,1,2,3\n0.01,1,1,2,3\n' >"$tmp/bm_swapped.csv"
+printf 'frame;time_s;A_x;A_y;A_z\n0;0;1;2;3\n1;0.01;1;2;3\n' >"$tmp/bm_semicolons.csv"
+printf '\xef\xbb\xbfframe,time_s,A_x,A_y,A_z\n0,0,1,2,3\n1,0.01,1,2,3\n' >"$tmp/bm_bom.csv"
+for b in empty garbage noframes swapped semicolons bom; do
+  expect_bad_input "broken marker CSV ($b) to .c3d: the input's error" "$tmp/bm_$b.c3d" "bm_$b.csv:[0-9]*: " -- \
+    "$fs" convert "$tmp/bm_$b.csv" "$tmp/bm_$b.c3d"
+done
 
 # --- blendshape captures (cli_captures.sh, sourced: it shares this script's helpers)
 . "$(dirname "$0")/cli_captures.sh"

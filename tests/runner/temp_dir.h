@@ -1,6 +1,7 @@
 #pragma once
 // What the runner's tests share beside the temporary-folder fixture (tests/temp_dir.h):
-// a small valid protocol, and a protocol with stand-in movies.
+// a small valid protocol, a protocol with stand-in movies, stand-in stimulus sets, and a
+// manifest of items with metrics for the simulated observers.
 
 #include <filesystem>
 #include <fstream>
@@ -53,6 +54,38 @@ inline void WriteStandInSet(const std::filesystem::path& dir,
     m.expressions.push_back(e);
   }
   formats::WriteStimulusManifest(m, dir / "manifest.json");
+}
+
+// What WriteItemsManifest gives each item E<e> (e from 0) beside its movies.
+enum class ItemMetrics {
+  kNone,       // nothing: the manifest's defaults
+  kHeadSpeed,  // head_speed_mm_s 10 (e + 1): 10, 20, 30, ...
+  kAll,        // head_speed_mm_s 10 (e mod 3 + 1), duration_s 1.5 + 0.4 e,
+               // mesh_difference_mm 0.5 + 0.3 ((5 e) mod 6)
+};
+
+// A manifest of `items` items E0, E1, ... with movies <item>_A.mp4 and <item>_B.mp4 (not
+// written) and `metrics`, written to dir/manifest.json (dir made when absent). Returns the
+// protocol's pairs of those items, in order ({E<e>, E<e>_A.mp4, E<e>_B.mp4}).
+inline std::vector<protocol::Pair> WriteItemsManifest(const std::filesystem::path& dir, int items,
+                                                      ItemMetrics metrics) {
+  formats::StimulusManifest m;
+  std::vector<protocol::Pair> pairs;
+  for (int e = 0; e < items; ++e) {
+    formats::ManifestExpression x;
+    x.name = "E" + std::to_string(e);
+    x.movies = {{"A", x.name + "_A.mp4"}, {"B", x.name + "_B.mp4"}};
+    if (metrics == ItemMetrics::kHeadSpeed) x.head_speed_mm_s = 10.0 * (e + 1);
+    if (metrics == ItemMetrics::kAll) {
+      x.head_speed_mm_s = 10.0 * (e % 3 + 1), x.duration_s = 1.5 + 0.4 * e;
+      x.mesh_difference_mm = 0.5 + 0.3 * ((e * 5) % 6);
+    }
+    m.expressions.push_back(x);
+    pairs.push_back({x.name, x.Movie("A"), x.Movie("B")});
+  }
+  std::filesystem::create_directories(dir);
+  formats::WriteStimulusManifest(m, dir / "manifest.json");
+  return pairs;
 }
 
 }  // namespace facestudy::test

@@ -1,14 +1,14 @@
 // The page's pure parts under Node's own test runner (node --test): the lockstep frame
 // arithmetic, retry and backoff, the pair's visual angle, where an XAB trial's three clips
-// go, and the trial loop's steps. The clip layout and the dropped-refresh rule are checked
+// go, the trial loop's steps and the step after a pause. The clip layout and the dropped-refresh rule are checked
 // against the tables of cases in tests/cases/, which the lab window's C++ tests read too
 // (tests/runner/present/pair_layout_test.cpp, swap_clock_test.cpp).
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import test from 'node:test';
 
-import { advance, backoffMs, domKey, droppedRefreshes, inTrials, isFinal, pairSizePx, shownDegrees,
-  trialLayout, trialSizePx } from '../../runner/web/page/logic.js';
+import { advance, afterPause, backoffMs, domKey, droppedRefreshes, inTrials, isFinal, pairSizePx,
+  shownDegrees, trialLayout, trialSizePx } from '../../runner/web/page/logic.js';
 
 const cases = (name) => JSON.parse(readFileSync(new URL('../cases/' + name, import.meta.url), 'utf8')).cases;
 
@@ -72,6 +72,28 @@ test('steps: a trial and a break are the trial loop\'s; the protocol\'s key name
   for (const k of ['instructions', 'end', 'questionnaire', 'done']) assert.equal(inTrials({ kind: k }), false);
   assert.equal(domKey('LEFT'), 'ArrowLeft');
   assert.equal(domKey('f'), 'F');
+});
+
+test('a pause goes to the stop the server names at Escape, else back to its trial', () => {
+  // A trial step as the server sends it (tests/runner/web/web_study_test.cpp checks its form).
+  const stopped = { kind: 'stopped', text: 'Stopped. Open this link again to continue where you left off.', trial: 0 };
+  const trial = { kind: 'trial', text: '', trial: 7,
+                  pause: { kind: 'pause', text: 'Paused.', trial: 7, stop: stopped } };
+  assert.equal(afterPause(trial, 'Escape'), stopped);
+  assert.equal(inTrials(afterPause(trial, 'Escape')), false);
+  for (const k of [' ', 'ArrowLeft', 'F', 'Enter']) assert.equal(afterPause(trial, k), trial, k);
+});
+
+test('the page computes no hold: logic.js and app.js leave refreshes per movie frame to the server', () => {
+  // The rule is session::RefreshesPerMovieFrame (runner/session/), answered by POST /api/session.
+  for (const f of ['logic.js', 'app.js']) {
+    const src = readFileSync(new URL('../../runner/web/page/' + f, import.meta.url), 'utf8');
+    assert.equal(/movie_fps/.test(src), false, f);
+    assert.equal(/Math\.round\([^)]*hz/.test(src), false, f);
+  }
+  const app = readFileSync(new URL('../../runner/web/page/app.js', import.meta.url), 'utf8');
+  assert.match(app, /\.refreshes_per_movie_frame\b/);
+  assert.equal(/Paused\.|Stopped\./.test(app), false);  // the pause's words are the server's
 });
 
 test('three clips in lockstep: every clip shows the same k on every refresh, late ones included', () => {

@@ -164,7 +164,10 @@ StimulusManifest ReadStimulusManifest(const std::filesystem::path& path) {
   return m;
 }
 
-void WriteStimulusManifest(const StimulusManifest& m, const std::filesystem::path& path) {
+namespace {
+
+// Every field but the expressions, as written.
+json SettingsJson(const StimulusManifest& m) {
   json j;
   j["schema"] = 2;
   j["conditions"] = m.conditions;
@@ -179,6 +182,31 @@ void WriteStimulusManifest(const StimulusManifest& m, const std::filesystem::pat
   if (!m.eyes.empty()) j["eyes"] = m.eyes;
   j["basis"] = m.basis;
   j["motion_blur_subframes"] = m.motion_blur_subframes;
+  return j;
+}
+
+}  // namespace
+
+std::string StimulusSettingsText(const StimulusManifest& m) {
+  return SettingsJson(m).dump();
+}
+
+std::string Figure5ItemOf(const StimulusManifest& manifest) {
+  const ManifestExpression* best = nullptr;
+  auto slower = [](double a, double b) {  // a NaN is slower than any number
+    return std::isnan(b) ? false : std::isnan(a) || a > b;
+  };
+  for (const ManifestExpression& e : manifest.expressions) {
+    const auto a = e.weights.find("A"), b = e.weights.find("B");
+    if (a == e.weights.end() || b == e.weights.end() || a->second.empty() || b->second.empty())
+      continue;
+    if (!best || slower(best->head_speed_mm_s, e.head_speed_mm_s)) best = &e;
+  }
+  return best ? best->name : std::string();
+}
+
+void WriteStimulusManifest(const StimulusManifest& m, const std::filesystem::path& path) {
+  json j = SettingsJson(m);
   j["expressions"] = json::array();
   for (const auto& x : m.expressions) {
     json e;

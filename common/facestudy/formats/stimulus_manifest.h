@@ -85,6 +85,21 @@ struct StimulusManifest {
 // or distance, or two expressions of one name.
 StimulusManifest ReadStimulusManifest(const std::filesystem::path& path);
 
+// Every field of `m` but the expressions, as one text (compact JSON, as written): equal
+// for two sets rendered with the same generator, renderer, size, rate, conditions, basis
+// and eyes. What `facestudy stimuli merge` compares its shards by.
+std::string StimulusSettingsText(const StimulusManifest& m);
+
+// The item the paper's Figure 5 shows (its morph weights, technique A above B): of the
+// expressions with weights of both A and B (non-empty paths), the one whose head moves
+// least (the lowest head_speed_mm_s), so that its weights show the face's own motion with
+// the least head motion beside it; an item of unknown speed (NaN) comes after every known
+// one, and a tie goes to the first in the manifest's order. Empty when no expression has
+// weights of both. On the built-in stimulus set that is Happy (a 3 degree pitch over 3 s;
+// every other take turns, nods, shakes or withdraws its head more). The one definition of
+// the rule: the analysis's Figure 5 and the stimulus set's pictures/figure5_<item>.png.
+std::string Figure5ItemOf(const StimulusManifest& manifest);
+
 // Writes `m` to `path` atomically (2-space indented JSON, keys sorted, '\n' at the end).
 void WriteStimulusManifest(const StimulusManifest& m, const std::filesystem::path& path);
 

@@ -1,36 +1,29 @@
 #include "facestudy/formats/weights_table.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/csv.h"
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/number_text.h"
 
 namespace facestudy::formats {
 
 std::string FormatWeightsCsv(const WeightsTable& t) {
-  std::string o = "frame,time_s";
-  for (const auto& l : t.labels) o += "," + l;
-  o += ",residual_mm\n";
-  char buf[64];
+  std::vector<std::vector<std::string>> rows;
+  rows.reserve(t.weights.size() + 1);
+  rows.push_back({"frame", "time_s"});
+  rows[0].insert(rows[0].end(), t.labels.begin(), t.labels.end());
+  rows[0].push_back("residual_mm");
   for (size_t f = 0; f < t.weights.size(); ++f) {
-    std::snprintf(buf, sizeof buf, "%ld,%.6f", static_cast<long>(f),
-                  static_cast<double>(f) / t.rate_hz);
-    o += buf;
-    for (double w : t.weights[f]) {
-      std::snprintf(buf, sizeof buf, ",%.6f", w);
-      o += buf;
-    }
+    std::vector<std::string> row{std::to_string(f),
+                                 NumberText("%.6f", static_cast<double>(f) / t.rate_hz)};
+    for (double w : t.weights[f]) row.push_back(NumberText("%.6f", w));
     const double res = f < t.residual_mm.size() ? t.residual_mm[f] : NAN;
-    if (std::isfinite(res)) {
-      std::snprintf(buf, sizeof buf, ",%.4f\n", res);
-      o += buf;
-    } else {
-      o += ",\n";  // no residual: an empty field
-    }
+    row.push_back(std::isfinite(res) ? NumberText("%.4f", res) : "");  // none: an empty field
+    rows.push_back(std::move(row));
   }
-  return o;
+  return FormatCsv(rows);
 }
 
 void WriteWeightsCsv(const WeightsTable& t, const std::filesystem::path& path) {
@@ -63,6 +56,7 @@ WeightsTable ReadWeightsCsv(const std::filesystem::path& path, double rate_hz) {
     for (size_t k = 0; k < columns.size(); ++k)
       w.push_back(CsvNumber(r[static_cast<size_t>(columns[k])], c, i, t.labels[k]));
     t.weights.push_back(std::move(w));
+    t.time_s.push_back(CsvNumber(r[static_cast<size_t>(time)], c, i, "time_s"));
     t.residual_mm.push_back(
         residual < 0 ? NAN
                      : CsvNumber(r[static_cast<size_t>(residual)], c, i, "residual_mm", true));
@@ -87,15 +81,17 @@ std::filesystem::path HeadPosePathFor(const std::filesystem::path& weights) {
 }
 
 std::string FormatHeadPoseCsv(const HeadPoseTable& t) {
-  std::string o = "frame,time_s,qw,qx,qy,qz,tx_mm,ty_mm,tz_mm\n";
-  char buf[256];
+  std::vector<std::vector<std::string>> rows{
+      {"frame", "time_s", "qw", "qx", "qy", "qz", "tx_mm", "ty_mm", "tz_mm"}};
   for (size_t f = 0; f < t.poses.size(); ++f) {
     const auto& p = t.poses[f];
-    std::snprintf(buf, sizeof buf, "%zu,%.6f,%.8f,%.8f,%.8f,%.8f,%.4f,%.4f,%.4f\n", f,
-                  static_cast<double>(f) / t.rate_hz, p[0], p[1], p[2], p[3], p[4], p[5], p[6]);
-    o += buf;
+    std::vector<std::string> row{std::to_string(f),
+                                 NumberText("%.6f", static_cast<double>(f) / t.rate_hz)};
+    for (int i = 0; i < 4; ++i) row.push_back(NumberText("%.8f", p[static_cast<size_t>(i)]));
+    for (int i = 4; i < 7; ++i) row.push_back(NumberText("%.4f", p[static_cast<size_t>(i)]));
+    rows.push_back(std::move(row));
   }
-  return o;
+  return FormatCsv(rows);
 }
 
 void WriteHeadPoseCsv(const HeadPoseTable& t, const std::filesystem::path& path) {

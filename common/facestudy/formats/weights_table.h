@@ -21,6 +21,7 @@ struct WeightsTable {
   std::vector<std::string> labels;           // K, one per basis element (AU01, ...)
   std::vector<std::vector<double>> weights;  // F x K
   std::vector<double> residual_mm;           // F (NaN where the file has no residual)
+  std::vector<double> time_s;  // F, s: as read (the writer writes frame / rate_hz instead)
 };
 
 struct HeadPoseTable {
@@ -32,8 +33,8 @@ std::string FormatWeightsCsv(const WeightsTable& t);
 void WriteWeightsCsv(const WeightsTable& t, const std::filesystem::path& path);
 // Reads a weights CSV: frames numbered 0, 1, ... in order, time_s = frame / rate (the rate
 // from the first two rows; 1 frame takes it from time_s of frame 0 as 0 and needs
-// `rate_hz` given), every weight finite. residual_mm is optional. Throws InputError(file,
-// line, problem).
+// `rate_hz` given), every weight finite. residual_mm is optional. Fills time_s with the
+// file's times. Throws InputError(file, line, problem).
 WeightsTable ReadWeightsCsv(const std::filesystem::path& path, double rate_hz = 0);
 
 // The head pose CSV that goes beside the weights CSV `weights`: the same folder, named

@@ -1,4 +1,4 @@
-import { backoffMs, domKey, inTrials, isFinal, shownDegrees, trialLayout, trialSizePx } from './logic.js';
+import { afterPause, backoffMs, domKey, inTrials, isFinal, shownDegrees, trialLayout, trialSizePx } from './logic.js';
 import { Player } from './player.js';
 import { Screens } from './screens.js';
 
@@ -99,9 +99,9 @@ function drop(pair) {
 }
 
 // The trials as the server steps through them: a block break (its text, then the step the
-// server names after it) or a trial, until its step is the end text, the questionnaire or
-// done. The next pair downloads and decodes while the participant watches and answers
-// this one.
+// server names after it) or a trial (Escape: its pause, then the trial again or the stop
+// the server names), until its step is the end text, the questionnaire or done. The next
+// pair downloads and decodes while the participant watches and answers this one.
 async function runTrials(s) {
   const canvas = document.getElementById('pair');
   const keys = { [domKey(s.proto.key_left)]: 'left', [domKey(s.proto.key_right)]: 'right', Escape: 'escape' };
@@ -156,10 +156,10 @@ async function runTrials(s) {
       prefetch = kept(t, loaded);  // shown again
       lastKeyMs = null;
       state.phase = 'paused';
-      const k = await Screens.ask('Paused. Press Escape again to stop (everything so far is saved), any other key to repeat this trial.');
-      if (k === 'Escape') {
+      s.step = afterPause(s.step, await Screens.ask(s.step.pause.text));
+      if (s.step.kind === 'stopped') {
         drop(prefetch);
-        Screens.show('Stopped. Open this link again to continue where you left off.');
+        Screens.show(s.step.text);
         state.phase = 'stopped';
         return false;
       }
@@ -211,16 +211,17 @@ async function main() {
   Screens.show('Measuring your display…');
   s.periodMs = await Player.measureRefresh();
   const hz = 1000 / s.periodMs;
-  s.hold = Math.max(1, Math.round(hz / s.proto.movie_fps));
   const client = { userAgent: navigator.userAgent, platform: navigator.platform || '',
                    language: navigator.language || '', screenWidth: screen.width, screenHeight: screen.height,
                    windowWidth: innerWidth, windowHeight: innerHeight, devicePixelRatio: devicePixelRatio,
-                   refreshesPerMovieFrame: s.hold, movieFpsShown: hz / s.hold,
                    fullscreen: !!document.fullscreenElement };
   if (s.calib.pxPerMm) client.pxPerMm = s.calib.pxPerMm;
   if (s.calib.distanceCm) client.viewingDistanceCm = s.calib.distanceCm;
   const pairDeg = shownDegrees(s.proto, s.calib);
-  s.session = (await api('session', { refresh_hz: hz, client, pair_width_deg: pairDeg }, s.token)).session;
+  // The server says how many refreshes each movie frame is held for at the measured rate.
+  const started = await api('session', { refresh_hz: hz, client, pair_width_deg: pairDeg }, s.token);
+  s.session = started.session;
+  s.hold = started.refreshes_per_movie_frame;
   state.session = s.session;
   state.refreshHz = hz;
   const pending = JSON.parse(localStorage.getItem(s.key + ':pending') || 'null');

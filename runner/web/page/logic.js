@@ -1,8 +1,9 @@
 // The page's pure parts, without the DOM, unit-tested with Node's test runner
 // (tests/web/page_logic_test.mjs): the lockstep frame arithmetic, retry and backoff, the
-// pair's size in visual angle, where an XAB trial's three clips go, and which steps of the
-// session are the trial loop's. The steps and their texts are the server's (the session
-// core's): the page adds none. The clip layout and the dropped-refresh rule are the lab
+// pair's size in visual angle, where an XAB trial's three clips go, which steps of the
+// session are the trial loop's and which step follows a pause. The steps and their texts
+// are the server's (the session core's), and so is the number of refreshes a movie frame
+// is held for (the reply to POST /api/session): the page adds none. The clip layout and the dropped-refresh rule are the lab
 // window's too; both languages pass one table of cases each, in tests/cases/.
 
 // One display refresh of a playing pair. `c` is the clock of the trial so far
@@ -110,6 +111,13 @@ export function trialSizePx(layout, clipW, proto, calib, windowW, windowH) {
 // Whether a step is one of the trial loop's (a trial, or the break before one).
 export function inTrials(step) {
   return step.kind === 'trial' || step.kind === 'break';
+}
+
+// The step after the pause of trial step `trial` (the server's step, whose `pause` names
+// its `stop`) once DOM key `key` is pressed on the pause's screen: Escape again is the
+// stop the server named, another key the same trial, shown again.
+export function afterPause(trial, key) {
+  return key === 'Escape' ? trial.pause.stop : trial;
 }
 
 // The DOM key value of a protocol's key name (LEFT, RIGHT, A, ...).

@@ -38,6 +38,34 @@ TEST_F(WeightsTableFile, RoundTripsWeightsAndAnEmptyResidual) {
   EXPECT_DOUBLE_EQ(r.residual_mm[0], 0.5);
   EXPECT_TRUE(std::isnan(r.residual_mm[1]));
   EXPECT_NEAR(r.rate_hz, 120, 0.01);
+  EXPECT_EQ(r.time_s, (std::vector<double>{0, 0.008333}));  // as the file holds them
+}
+
+TEST_F(WeightsTableFile, ALabelWithACommaOrAQuoteIsQuotedAndReadBack) {
+  WeightsTable t;
+  t.rate_hz = 2;
+  t.labels = {"AU12", "smile, left", "say \"ah\""};
+  t.weights = {{0.5, 0.25, 1}, {1, 0, 0.75}};
+  t.residual_mm = {0.125, 0.25};
+  EXPECT_EQ(FormatWeightsCsv(t),
+            "frame,time_s,AU12,\"smile, left\",\"say \"\"ah\"\"\",residual_mm\n"
+            "0,0.000000,0.500000,0.250000,1.000000,0.1250\n"
+            "1,0.500000,1.000000,0.000000,0.750000,0.2500\n");
+  WriteWeightsCsv(t, dir_ / "q.csv");
+  const WeightsTable r = ReadWeightsCsv(dir_ / "q.csv");
+  EXPECT_EQ(r.labels, t.labels);
+  EXPECT_EQ(r.weights, t.weights);
+  EXPECT_DOUBLE_EQ(r.rate_hz, 2);
+}
+
+TEST(HeadPoseCsv, WritesEightDecimalsOfRotationAndFourOfTranslation) {
+  HeadPoseTable h;
+  h.rate_hz = 4;
+  h.poses = {{1, 0, 0, 0, 0, 0, 0}, {0.5, -0.5, 0.5, -0.5, 1.25, -2.5, 1000}};
+  EXPECT_EQ(FormatHeadPoseCsv(h),
+            "frame,time_s,qw,qx,qy,qz,tx_mm,ty_mm,tz_mm\n"
+            "0,0.000000,1.00000000,0.00000000,0.00000000,0.00000000,0.0000,0.0000,0.0000\n"
+            "1,0.250000,0.50000000,-0.50000000,0.50000000,-0.50000000,1.2500,-2.5000,1000.0000\n");
 }
 
 }  // namespace

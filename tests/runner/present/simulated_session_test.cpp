@@ -4,8 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "facestudy/formats/stimulus_manifest.h"
-#include "tests/temp_dir.h"
+#include "tests/runner/temp_dir.h"
 
 namespace facestudy::present {
 namespace {
@@ -14,15 +13,7 @@ class SimulatedSessionTest : public test::TempDir {
  protected:
   void SetUp() override {
     TempDir::SetUp();
-    formats::StimulusManifest m;
-    for (int e = 0; e < 2; ++e) {
-      formats::ManifestExpression x;
-      x.name = "E" + std::to_string(e);
-      x.movies = {{"A", x.name + "_A.mp4"}, {"B", x.name + "_B.mp4"}};
-      m.expressions.push_back(x);
-      p_.pairs.push_back({x.name, x.Movie("A"), x.Movie("B")});
-    }
-    formats::WriteStimulusManifest(m, dir_ / "manifest.json");
+    p_.pairs = test::WriteItemsManifest(dir_, 2, test::ItemMetrics::kNone);
     p_.stimuli = dir_;
     p_.key_left = "F", p_.key_right = "J";
     protocol::QuestionnaireItem gender, age, games;

@@ -6,6 +6,7 @@
 
 #include "facestudy/common/input_error.h"
 #include "runner/protocol/protocol.h"
+#include "runner/session/refreshes_per_movie_frame.h"
 #include "tests/runner/temp_dir.h"
 
 namespace facestudy {
@@ -23,7 +24,7 @@ TEST_F(ProtocolTest, ShippedProtocolsAreValid) {
   const protocol::Protocol c = protocol::ReadProtocol(root / "curio2006.toml");
   EXPECT_EQ(c.blocks, 6);
   EXPECT_TRUE(c.pairs_from_manifest);
-  EXPECT_EQ(c.refreshes_per_movie_frame(), 3);
+  EXPECT_EQ(session::RefreshesPerMovieFrame(c.refresh_hz, c.movie_fps), 3);
   EXPECT_EQ(c.questionnaire.size(), 6u);
   const protocol::Protocol q = protocol::ReadProtocol(root / "quick.toml");
   EXPECT_EQ(q.blocks, 2);

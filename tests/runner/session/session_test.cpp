@@ -172,6 +172,37 @@ TEST(SessionTest, ABreakCarriesItsTextAndSaysWhatFollowsIt) {
             StepKind::kDone);
 }
 
+// Escape at a trial: the pause names its trial and says what the two keys do; Escape again
+// stops (the session is not finished: it resumes at the trial with "welcome back"), another
+// key shows the same trial again. Both drivers show these words.
+TEST(SessionTest, APauseGoesBackToItsTrialOrStopsTheSession) {
+  const protocol::Protocol p = Shipped("quick.toml");
+  const auto plan = schedule::MakeSchedule(p, "P01");
+  Session s(SessionRules::Of(p), plan, {{1, true}, {2, false}}, false);
+  s.Begin();
+  const Step trial = s.Continue();
+  ASSERT_EQ(trial, (Step{StepKind::kTrial, "", 3}));
+  const Step pause = PauseOf(trial);
+  EXPECT_EQ(pause, (Step{StepKind::kPause, kPauseText, 3}));
+  EXPECT_NE(pause.text.find("Escape again to stop"), std::string::npos);
+  EXPECT_NE(pause.text.find("repeat this trial"), std::string::npos);
+  EXPECT_EQ(StepAfterPause(pause, false), trial);
+  const Step stopped = StepAfterPause(pause, true);
+  EXPECT_EQ(stopped, (Step{StepKind::kStopped, kStoppedText, 0}));
+  EXPECT_EQ(std::string(StepName(pause.kind)), "pause");
+  EXPECT_EQ(std::string(StepName(stopped.kind)), "stopped");
+  EXPECT_EQ(s.current(), trial);  // a pause changes nothing stored
+  EXPECT_EQ(s.next_unanswered(), 3);
+  // Stopped there, the same answers resume at trial 3 after "welcome back".
+  Session resumed(SessionRules::Of(p), plan, {{1, true}, {2, false}}, false);
+  EXPECT_EQ(resumed.Begin().text, kWelcomeBack);
+  EXPECT_EQ(resumed.Continue(), trial);
+  // Only a trial pauses, and only a pause goes on to the trial or stops.
+  EXPECT_THROW(PauseOf(Step{StepKind::kBlockBreak, "Break. Press any key.", 5}), std::logic_error);
+  EXPECT_THROW(StepAfterPause(trial, true), std::logic_error);
+  EXPECT_NE(std::string(kScreenPauseText).find("Escape again to stop"), std::string::npos);
+}
+
 TEST(SessionTest, FocusLossRepeatsOnlyWhenThePolicySaysSo) {
   protocol::Protocol p = Shipped("quick.toml");
   p.repeat_dropped_trials = false;

@@ -7,8 +7,7 @@
 
 #include <cmath>
 
-#include "facestudy/formats/stimulus_manifest.h"
-#include "tests/temp_dir.h"
+#include "tests/runner/temp_dir.h"
 
 namespace facestudy::simulate {
 namespace {
@@ -17,17 +16,7 @@ class PaperModelCheckTest : public test::TempDir {
  protected:
   void SetUp() override {
     TempDir::SetUp();
-    formats::StimulusManifest m;
-    for (int e = 0; e < 6; ++e) {
-      formats::ManifestExpression x;
-      x.name = "E" + std::to_string(e);
-      x.movies = {{"A", x.name + "_A.mp4"}, {"B", x.name + "_B.mp4"}};
-      x.head_speed_mm_s = 10.0 * (e % 3 + 1), x.duration_s = 1.5 + 0.4 * e;
-      x.mesh_difference_mm = 0.5 + 0.3 * ((e * 5) % 6);
-      m.expressions.push_back(x);
-      p_.pairs.push_back({x.name, x.Movie("A"), x.Movie("B")});
-    }
-    formats::WriteStimulusManifest(m, dir_ / "manifest.json");
+    p_.pairs = test::WriteItemsManifest(dir_, 6, test::ItemMetrics::kAll);
     p_.stimuli = dir_;
     p_.blocks = 4, p_.seed = 2006, p_.name = "check";
     p_.condition_pairs = {{"A", "B"}};

@@ -8,13 +8,12 @@
 
 #include "analysis/study/study_analysis.h"
 #include "facestudy/common/input_error.h"
-#include "facestudy/formats/stimulus_manifest.h"
 #include "runner/export/study_export.h"
 #include "runner/simulate/observer_file.h"
 #include "runner/simulate/observer_fit.h"
 #include "runner/simulate/paper_moments.h"
 #include "runner/store/record_study.h"
-#include "tests/temp_dir.h"
+#include "tests/runner/temp_dir.h"
 
 namespace facestudy::simulate {
 namespace {
@@ -25,18 +24,7 @@ class PaperMomentsTest : public test::TempDir {
  protected:
   void SetUp() override {
     TempDir::SetUp();
-    formats::StimulusManifest m;
-    for (int e = 0; e < 6; ++e) {
-      formats::ManifestExpression x;
-      x.name = "E" + std::to_string(e);
-      x.movies = {{"A", x.name + "_A.mp4"}, {"B", x.name + "_B.mp4"}};
-      x.head_speed_mm_s = 10.0 * (e % 3 + 1), x.duration_s = 1.5 + 0.4 * e;
-      x.mesh_difference_mm = 0.5 + 0.3 * ((e * 5) % 6);
-      m.expressions.push_back(x);
-      p_.pairs.push_back({x.name, x.Movie("A"), x.Movie("B")});
-    }
-    fs::create_directories(dir_ / "stimuli");
-    formats::WriteStimulusManifest(m, dir_ / "stimuli" / "manifest.json");
+    p_.pairs = test::WriteItemsManifest(dir_ / "stimuli", 6, test::ItemMetrics::kAll);
     p_.stimuli = dir_ / "stimuli";
     p_.blocks = 4, p_.seed = 2006, p_.name = "moments";
     p_.condition_pairs = {{"A", "B"}};

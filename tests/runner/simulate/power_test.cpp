@@ -5,9 +5,8 @@
 
 #include <filesystem>
 
-#include "facestudy/formats/stimulus_manifest.h"
 #include "runner/simulate/power.h"
-#include "tests/temp_dir.h"
+#include "tests/runner/temp_dir.h"
 
 namespace facestudy::simulate {
 namespace {
@@ -18,16 +17,7 @@ class PowerTest : public test::TempDir {
  protected:
   void SetUp() override {
     TempDir::SetUp();
-    formats::StimulusManifest m;
-    for (int e = 0; e < 4; ++e) {
-      formats::ManifestExpression x;
-      x.name = "E" + std::to_string(e);
-      x.movies = {{"A", x.name + "_A.mp4"}, {"B", x.name + "_B.mp4"}};
-      x.head_speed_mm_s = 10.0 * (e + 1);
-      m.expressions.push_back(x);
-      p_.pairs.push_back({x.name, x.Movie("A"), x.Movie("B")});
-    }
-    formats::WriteStimulusManifest(m, dir_ / "manifest.json");
+    p_.pairs = test::WriteItemsManifest(dir_, 4, test::ItemMetrics::kHeadSpeed);
     p_.stimuli = dir_;
     p_.blocks = 6;
   }

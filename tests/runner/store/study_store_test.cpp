@@ -40,11 +40,11 @@ TEST_F(StoreTest, ResumesAtTheFirstUnansweredTrialAndNeverRecordsTwice) {
     // The failed statement's transaction was rolled back, not left open: the next writes
     // are committed (read back after the reopening below).
     s.SaveAnswers("P01", {{"age", "30"}});
-    s.Finish("P02", session);
+    s.Finish("P02", session);  // a participant the study does not know: nothing to finish
   }
   store::StudyStore s(dir_);  // reopened, as after a crash
   EXPECT_EQ(s.Answers()["P01"]["age"], "30");
-  EXPECT_TRUE(s.IsFinished("P02"));
+  EXPECT_FALSE(s.HasParticipant("P02"));
   EXPECT_EQ(session::StoredSession(s, "P01", {}).next_unanswered(), 6);
   EXPECT_EQ(s.Trials().size(), 5u);
   EXPECT_FALSE(s.IsFinished("P01"));

@@ -144,6 +144,33 @@ TEST_F(WebStudyTest, JoinsAndSessionsOfOneParticipantAreRateLimited) {
   EXPECT_LE(sessions, 12);
 }
 
+// The page is told how many refreshes each movie frame is held for at the rate it
+// measured (session::RefreshesPerMovieFrame, movie_fps 30), and the store keeps it with the
+// movie rate it gives beside what the browser said of itself.
+TEST_F(WebStudyTest, TheSessionSaysHowLongEachMovieFrameIsHeldAtTheMeasuredRate) {
+  const std::vector<std::pair<double, int>> rates = {{59.88, 2}, {144, 5}, {24, 1}};
+  {
+    WebStudy w(p_, dir_ / "study", urls_);
+    const json a = json::parse(w.Join(R"({"participant":"H1"})"));
+    for (const auto& [hz, hold] : rates) {
+      const json r = json::parse(w.StartSession(
+          a["token"], json{{"refresh_hz", hz}, {"client", {{"screenWidth", 1920}}}}.dump()));
+      EXPECT_EQ(r["refreshes_per_movie_frame"], hold) << hz;
+      EXPECT_GE(r["session"].get<long long>(), 1);
+    }
+  }
+  const store::StudyStore read(dir_ / "study", store::Access::kRead);
+  const std::vector<store::StoredSession> sessions = read.Sessions();
+  ASSERT_EQ(sessions.size(), rates.size());
+  for (size_t k = 0; k < rates.size(); ++k) {
+    const json client = json::parse(sessions[k].info.client);
+    EXPECT_EQ(client["screenWidth"], 1920);
+    EXPECT_EQ(client["refreshesPerMovieFrame"], rates[k].second);
+    EXPECT_DOUBLE_EQ(client["movieFpsShown"].get<double>(), rates[k].first / rates[k].second);
+    EXPECT_DOUBLE_EQ(sessions[k].info.measured_refresh_hz, rates[k].first);
+  }
+}
+
 TEST_F(WebStudyTest, ProlificJoinsMustNameTheProtocolsStudy) {
   p_.online.prolific_study_id = "S1";
   WebStudy w(p_, dir_ / "study", urls_);
@@ -236,7 +263,10 @@ TEST_F(WebStudyTest, ABreakComesWithItsTextAndTheStepAfterIt) {
     EXPECT_EQ(next, 3);  // 2 pairs x 2 blocks: block 2 starts at trial 3
     EXPECT_EQ(r["step"]["trial"], next);
     EXPECT_EQ(r["step"]["text"], text.empty() ? std::string("Break. Press any key.") : text);
-    const json trial = {{"kind", "trial"}, {"text", ""}, {"trial", next}};
+    const json stopped = {{"kind", "stopped"}, {"text", session::kStoppedText}, {"trial", 0}};
+    const json pause = {
+        {"kind", "pause"}, {"text", session::kPauseText}, {"trial", next}, {"stop", stopped}};
+    const json trial = {{"kind", "trial"}, {"text", ""}, {"trial", next}, {"pause", pause}};
     EXPECT_EQ(r["step"]["then"], trial);
     EXPECT_EQ(r["resume"], trial);
     // The last answer sent again, as a reloaded page does: acknowledged, the same steps.
@@ -249,6 +279,9 @@ TEST_F(WebStudyTest, ABreakComesWithItsTextAndTheStepAfterIt) {
     EXPECT_EQ(in_block["step"], in_block["resume"]);
     EXPECT_EQ(in_block["step"]["kind"], "trial");
     EXPECT_FALSE(in_block["step"].contains("then"));
+    EXPECT_EQ(in_block["step"]["pause"]["trial"], next + 1);  // each trial names its pause
+    EXPECT_EQ(in_block["step"]["pause"]["stop"], stopped);
+    EXPECT_FALSE(r["step"].contains("pause"));  // a break does not pause
   }
 }
 

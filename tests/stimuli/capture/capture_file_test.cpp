@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "facestudy/common/input_error.h"
@@ -87,6 +88,53 @@ TEST_F(CaptureFile, ReadsAsCaptureUnlessAMarkerCsv) {
   EXPECT_TRUE(ReadsAsCapture(Write("junk.csv", "a;b\n"), CaptureFormat::kAuto));
   EXPECT_FALSE(ReadsAsCapture(dir_ / "take.c3d", CaptureFormat::kAuto));
   EXPECT_TRUE(ReadsAsCapture(dir_ / "take.c3d", CaptureFormat::kOpenFace));
+}
+
+// The file an InputError of ConvertTakeFile names, or "no error".
+std::string BlamedFile(const fs::path& in, const fs::path& out) {
+  try {
+    ConvertTakeFile(in, out, {});
+  } catch (const InputError& e) {
+    return e.file();
+  }
+  return "no error";
+}
+
+TEST_F(CaptureFile, ABrokenTakeIsBlamedBeforeTheOutputsName) {
+  const std::map<std::string, std::string> broken = {
+      {"empty", ""},
+      {"garbage", "hello world\nfoo bar\n"},
+      {"no_frames", "frame,time_s,A_x,A_y,A_z\n"},
+      {"swapped_header", "time_s,frame,A_x,A_y,A_z\n0,0,1,2,3\n0.01,1,1,2,3\n"},
+      {"semicolons", "frame;time_s;A_x;A_y;A_z\n0;0;1;2;3\n1;0.01;1;2;3\n"},
+      {"byte_order_mark",
+       "\xef\xbb\xbf"
+       "frame,time_s,A_x,A_y,A_z\n0,0,1,2,3\n1,0.01,1,2,3\n"}};
+  for (const auto& [name, text] : broken) {
+    const fs::path in = Write(name + ".csv", text);
+    for (const char* out : {"x.c3d", "x.xyz", "x.csv"})
+      EXPECT_EQ(BlamedFile(in, dir_ / out), in.string()) << name << " -> " << out;
+    EXPECT_FALSE(fs::exists(dir_ / "x.c3d")) << name;
+  }
+  // A good take is told what OUT cannot be: a capture a weights CSV, markers a marker file.
+  const fs::path capture = Write("cap.csv", kSmile);
+  EXPECT_EQ(BlamedFile(capture, dir_ / "w.c3d"), (dir_ / "w.c3d").string());
+  const fs::path markers = Write("m.csv", "frame,time_s,A_x,A_y,A_z\n0,0,1,2,3\n1,0.01,1,2,3\n");
+  EXPECT_EQ(BlamedFile(markers, dir_ / "m.xyz"), (dir_ / "m.xyz").string());
+}
+
+TEST_F(CaptureFile, ConvertsACaptureOrMarkerData) {
+  const TakeConversion w = ConvertTakeFile(Write("cap.csv", kSmile), dir_ / "w.csv", {});
+  EXPECT_TRUE(w.capture);
+  EXPECT_EQ(w.weights.frames, 5);
+  EXPECT_EQ(w.BriefReport(), w.weights.BriefReport());
+  EXPECT_TRUE(fs::exists(dir_ / "w_head_pose.csv"));
+  const TakeConversion m = ConvertTakeFile(
+      Write("m.csv", "frame,time_s,A_x,A_y,A_z\n0,0,1,2,3\n1,0.01,,,\n"), dir_ / "m.trc", {});
+  EXPECT_FALSE(m.capture);
+  EXPECT_EQ(m.BriefReport(),
+            (dir_ / "m.trc").string() + ": 1 markers x 2 frames at 100 Hz, 1 missing samples");
+  EXPECT_TRUE(fs::exists(dir_ / "m.trc"));
 }
 
 }  // namespace

@@ -24,6 +24,19 @@ TEST(MarkerCsv, HeaderAndEmptyCellsAsSpecified) {
   EXPECT_EQ(r.at(1, 0), Eigen::Vector3d(7, 8, 9.25));
 }
 
+TEST(MarkerCsv, ALabelWithACommaOrAQuoteIsQuoted) {
+  MarkerSequence s;
+  s.rate_hz = 50;
+  s.labels = {"nose, tip", "say \"a\""};
+  s.Resize(1);
+  s.at(0, 0) = Eigen::Vector3d(1, 2, 3);
+  s.at(0, 1) = Eigen::Vector3d(-4, 0.5, 6);
+  EXPECT_EQ(SerializeMarkerCsv(s),
+            "frame,time_s,\"nose, tip_x\",\"nose, tip_y\",\"nose, tip_z\","
+            "\"say \"\"a\"\"_x\",\"say \"\"a\"\"_y\",\"say \"\"a\"\"_z\"\n"
+            "0,0,1,2,3,-4,0.5,6\n");
+}
+
 TEST(MarkerCsvBadInput, ShortRowNamesTheLine) {
   try {
     ParseMarkerCsv("frame,time_s,A_x,A_y,A_z\n0,0,1,2,3\n1,0.01,1,2\n", "x.csv");

@@ -51,6 +51,8 @@ TEST_F(BuildStimulusSet_, OneBuiltInTakeGivesItsManifestAndFiles) {
   EXPECT_EQ(s.movies, 2);  // techniques A and B
   ASSERT_GT(s.plot_rate_hz, 0) << "the Happy take's decompositions are kept for the plot";
   EXPECT_DOUBLE_EQ(s.plot_rate_hz, 120.0);
+  EXPECT_EQ(s.plot_item, "Happy");  // Figure 5's item: the only one with weights of A and B
+  EXPECT_EQ(s.plot_picture, fs::path("pictures/figure5_happy.png"));
 
   const formats::StimulusManifest m = formats::ReadStimulusManifest(dir_ / "set" / "manifest.json");
   EXPECT_EQ(m.conditions, (std::vector<std::string>{"A", "B"}));
@@ -90,7 +92,7 @@ TEST_F(BuildStimulusSet_, OneBuiltInTakeGivesItsManifestAndFiles) {
   const formats::WeightsTable w = formats::ReadWeightsCsv(dir_ / "set" / e.weights.at("A"));
   EXPECT_EQ(w.labels, m.basis);
   EXPECT_EQ(w.weights.size(), static_cast<size_t>(s.plot_a.weights.cols()));
-  EXPECT_DOUBLE_EQ(w.rate_hz, 120.0);
+  EXPECT_NEAR(w.rate_hz, 120.0, 0.01);  // read from time_s, written with 6 decimals
   EXPECT_EQ(FirstLine(dir_ / "set" / e.head_pose), "frame,time_s,qw,qx,qy,qz,tx_mm,ty_mm,tz_mm");
   EXPECT_TRUE(fs::exists(dir_ / "set" / "pictures" / "contact_sheet.png"));
 }

@@ -1,14 +1,17 @@
 // Shards and their merge on hand-made shard folders (no rendering): K/N parsed and
 // bounded, each take in its share, the merged manifest in take order, and a shard that
-// lacks a take of its share, a fractional shard number or a missing shard refused.
+// lacks a take of its share, a fractional shard number or a missing shard refused, and
+// the Figure 5 picture of the whole set's item kept, another shard's left out.
 #include "stimuli/stimulus_set/shards.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 
 #include "facestudy/common/input_error.h"
 #include "facestudy/formats/stimulus_manifest.h"
+#include "stimuli/stimulus_set/stimulus_set.h"
 #include "tests/temp_dir.h"
 
 namespace facestudy::stimulus_set {
@@ -74,6 +77,50 @@ TEST_F(ShardsTest, MergedInTakeOrder) {
   EXPECT_FALSE(fs::exists(dir_ / "out" / kShardFile));
 }
 
+TEST_F(ShardsTest, TheMergeKeepsTheFigureOfTheWholeSetsItem) {
+  // Head speeds (mm/s): a 5, b 3, c 1. Shard 1 (a, c) drew c, shard 2 (b) drew b.
+  const std::map<std::string, double> speed = {{"a", 5.0}, {"b", 3.0}, {"c", 1.0}};
+  std::vector<fs::path> shards;
+  for (int k : {1, 2}) {
+    const fs::path d = Shard(k);
+    formats::StimulusManifest m = formats::ReadStimulusManifest(d / kShardManifest);
+    for (auto& e : m.expressions) {
+      e.weights = {{"A", "weights/" + e.name + "_A.csv"}, {"B", "weights/" + e.name + "_B.csv"}};
+      e.head_speed_mm_s = speed.at(e.name);
+    }
+    formats::WriteStimulusManifest(m, d / kShardManifest);
+    EXPECT_EQ(Figure5Picture(m),
+              fs::path("pictures") / (k == 1 ? "figure5_c.png" : "figure5_b.png"));
+    std::ofstream(d / Figure5Picture(m)) << "figure of shard " << k;
+    shards.push_back(d);
+  }
+  const MergeSummary s = MergeShards(shards, dir_ / "out");
+  EXPECT_EQ(s.files, 8);  // 3 x 2 movies, the contact sheet once, c's figure
+  std::ifstream in(dir_ / "out" / "pictures" / "figure5_c.png");
+  std::string kept;
+  std::getline(in, kept);
+  EXPECT_EQ(kept, "figure of shard 1");
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "pictures" / "figure5_b.png"));
+}
+
+TEST(Figure5PictureTest, IsNamedAfterTheTakeOfTheItemWhoseHeadMovesLeast) {
+  formats::StimulusManifest m;
+  EXPECT_EQ(Figure5Picture(m), fs::path());
+  formats::ManifestExpression e;
+  e.name = "Agreement Yes", e.take = "sub/agreement_yes.c3d", e.head_speed_mm_s = 2;
+  e.movies = {{"A", "x_A.mp4"}, {"B", "x_B.mp4"}};
+  m.expressions.push_back(e);
+  EXPECT_EQ(Figure5Picture(m), fs::path()) << "no weights of A and B: nothing to draw";
+  m.expressions[0].weights = {{"A", "weights/x_A.csv"}, {"B", "weights/x_B.csv"}};
+  EXPECT_EQ(Figure5Picture(m), fs::path("pictures/figure5_agreement_yes.png"));
+  e.name = "Happy", e.take = "happy.c3d", e.head_speed_mm_s = 1,
+  e.weights = m.expressions[0].weights;
+  m.expressions.push_back(e);
+  EXPECT_EQ(Figure5Picture(m), fs::path("pictures/figure5_happy.png"));
+  m.expressions[1].take.clear();  // a lab's own item: its name
+  EXPECT_EQ(Figure5Picture(m), fs::path("pictures/figure5_happy.png"));
+}
+
 TEST_F(ShardsTest, AnIncompleteOrMalformedShardIsRefused) {
   EXPECT_NE(Error({Shard(1, "c.c3d"), Shard(2)}).find("lacks take 'c.c3d' of its share"),
             std::string::npos);
@@ -81,7 +128,8 @@ TEST_F(ShardsTest, AnIncompleteOrMalformedShardIsRefused) {
   const fs::path s2 = Shard(2);
   std::ofstream(s2 / kShardFile)
       << R"({"format": "facestudy stimulus shard", "shard": 1.5, "of": 2, "takes": []})";
-  EXPECT_NE(Error({Shard(1), s2}).find("must be whole numbers"), std::string::npos);
+  EXPECT_NE(Error({Shard(1), s2}).find("shard.json: shard: is a number, not an integer"),
+            std::string::npos);
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 

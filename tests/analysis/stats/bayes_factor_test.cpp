@@ -4,7 +4,7 @@
 // properties that hold whatever the reference: symmetry in t, BF+0 + BF-0 = 2 BF10, and
 // evidence that grows with |t|.
 #include "analysis/stats/bayes_factor.h"
-#include "tests/analysis/r_reference.h"
+#include "tests/analysis/stats/r_reference.h"
 
 #include <gtest/gtest.h>
 

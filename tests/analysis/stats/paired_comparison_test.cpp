@@ -23,7 +23,7 @@
 #include "analysis/stats/tests.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/random.h"
-#include "tests/analysis/r_reference.h"
+#include "tests/analysis/stats/r_reference.h"
 
 namespace facestudy::stats {
 namespace {

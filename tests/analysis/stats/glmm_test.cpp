@@ -18,7 +18,7 @@
 #include "analysis/stats/glmm.h"
 #include "analysis/stats/glmm_laplace.h"
 #include "facestudy/common/random.h"
-#include "tests/analysis/r_reference.h"
+#include "tests/analysis/stats/r_reference.h"
 
 namespace facestudy::stats {
 namespace {

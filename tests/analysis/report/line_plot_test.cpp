@@ -21,20 +21,35 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Whether pixel `p` (0xRRGGBB) is colour `c` drawn over the white background with
+// coverage of at least 0.4 (anti-aliased lines blend into white): the coverage each
+// channel implies, 1 - (255 - p) / (255 - c), is the same in every channel.
+bool IsColourOverWhite(uint32_t p, const int (&c)[3]) {
+  const int got[3] = {static_cast<int>((p >> 16) & 255), static_cast<int>((p >> 8) & 255),
+                      static_cast<int>(p & 255)};
+  double lo = 1, hi = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (255 - c[k] < 60) continue;  // a channel near white says little of the coverage
+    const double a = (255.0 - got[k]) / (255.0 - c[k]);
+    lo = std::min(lo, a), hi = std::max(hi, a);
+  }
+  if (!(lo >= 0.4 && hi - lo < 0.15)) return false;
+  for (int k = 0; k < 3; ++k)
+    if (std::abs((255 - got[k]) - lo * (255 - c[k])) > 40) return false;
+  return true;
+}
+
 // Where the pixels of one palette colour lie in an ARGB32 image: (x, y) of each, the
 // legend's swatch (the rightmost 20 columns of that colour) left out.
-std::vector<std::pair<int, int>> PixelsOf(cairo_surface_t* s, int r, int g, int b) {
+std::vector<std::pair<int, int>> PixelsOf(cairo_surface_t* s, const int (&c)[3]) {
   cairo_surface_flush(s);
   const unsigned char* d = cairo_image_surface_get_data(s);
   const int stride = cairo_image_surface_get_stride(s);
   std::vector<std::pair<int, int>> out;
   for (int y = 0; y < cairo_image_surface_get_height(s); ++y)
-    for (int x = 0; x < cairo_image_surface_get_width(s); ++x) {
-      const uint32_t p = reinterpret_cast<const uint32_t*>(d + y * stride)[x];
-      const int pr = (p >> 16) & 255, pg = (p >> 8) & 255, pb = p & 255;
-      if (std::abs(pr - r) < 12 && std::abs(pg - g) < 12 && std::abs(pb - b) < 12)
+    for (int x = 0; x < cairo_image_surface_get_width(s); ++x)
+      if (IsColourOverWhite(reinterpret_cast<const uint32_t*>(d + y * stride)[x], c))
         out.push_back({x, y});
-    }
   int right = 0;
   for (const auto& [x, y] : out) right = std::max(right, x);
   std::erase_if(out, [&](const auto& p) { return p.first > right - 20; });
@@ -63,7 +78,8 @@ TEST(LinePlot, DrawsEachSeriesWhereItsValuesAre) {
   ASSERT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
   EXPECT_EQ(cairo_image_surface_get_width(s), 400);
   EXPECT_EQ(cairo_image_surface_get_height(s), 300);
-  const auto blue = PixelsOf(s, 31, 120, 181), orange = PixelsOf(s, 255, 128, 13);
+  const int kBlue[3] = {31, 120, 181}, kOrange[3] = {255, 128, 13};  // the palette's first two
+  const auto blue = PixelsOf(s, kBlue), orange = PixelsOf(s, kOrange);
   cairo_surface_destroy(s);
   ASSERT_GT(blue.size(), 100u);
   ASSERT_GT(orange.size(), 100u);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -103,6 +104,39 @@ TEST(StudyAnalysis, ConstantColumnGivesAnUndefinedCorrelationNeverNaN) {
   EXPECT_TRUE(fs::file_size(dir / "figure6.png") > 1000);
   EXPECT_TRUE(fs::file_size(dir / "figure6.svg") > 1000);
   fs::remove_all(dir);
+}
+
+// alpha outside (0, 1) is refused by its field's name before anything is computed (even
+// tables with no trials); inside, it is the line `significant` draws at p.
+TEST(StudyAnalysis, AlphaOutsideZeroToOneIsRefusedByItsFieldName) {
+  const StudyTables t = Synthetic(12, 2, 4, {0.75, 0.5});
+  for (double alpha : {0.0, 1.0, -0.1, 1.5, std::nan("")}) {
+    StudyAnalysisOptions o;
+    o.alpha = alpha, o.mixed_model = false;
+    for (const StudyTables& tables : {t, StudyTables{}}) {
+      try {
+        AnalyzeStudy(tables, o);
+        ADD_FAILURE() << "alpha " << alpha << " accepted";
+      } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(), "`alpha`: must lie between 0 and 1");
+      }
+    }
+  }
+  StudyAnalysisOptions o;
+  o.mixed_model = false;
+  auto e0 = [&] {
+    for (const ExpressionResult& r : AnalyzeStudy(t, o).per_expression)
+      if (r.expression == "E0") return r;
+    ADD_FAILURE() << "no E0";
+    return ExpressionResult{};
+  };
+  const double p = e0().p;
+  ASSERT_GT(p, 0);
+  ASSERT_LT(p, 0.5);
+  o.alpha = p * 1.01;
+  EXPECT_TRUE(e0().significant);
+  o.alpha = p * 0.99;
+  EXPECT_FALSE(e0().significant);
 }
 
 // Every participant prefers every expression exactly half the time, but in blocks of

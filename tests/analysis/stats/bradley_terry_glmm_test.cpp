@@ -22,7 +22,7 @@
 #include "analysis/stats/paired_comparison.h"
 #include "analysis/study/condition_ranking.h"
 #include "facestudy/common/random.h"
-#include "tests/analysis/r_reference.h"
+#include "tests/analysis/stats/r_reference.h"
 
 namespace facestudy::stats {
 namespace {

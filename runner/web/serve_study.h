@@ -1,0 +1,46 @@
+#pragma once
+// `facestudy serve` as one call: a protocol served to participants' browsers into a
+// study's store until the operator stops it (SIGINT or SIGTERM, StopSignals), with what
+// the console says when it listens and when it stops. Trials are committed before their
+// reply, so stopping loses nothing.
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "runner/web/web_server.h"
+
+namespace facestudy::web {
+
+struct ServeStudyOptions {
+  std::filesystem::path protocol;  // the protocol TOML
+  std::filesystem::path stimuli;   // the stimulus set; empty: the protocol's own
+  std::filesystem::path study;     // the study folder (made when absent)
+  ServeOptions server;             // address, port, limits, the server's lines
+};
+
+struct ServeSummary {
+  std::string study_name;          // the protocol's [study] name
+  size_t pairs = 0;                // the resolved pairs served
+  std::string bind;                // the address listened on, as given
+  int port = 0;                    // the bound port (ServeOptions::port 0: the one chosen)
+  int trials_recorded = 0;         // in this run, every one committed
+  std::filesystem::path database;  // <study>/study.sqlite
+  int stop_signal = 0;             // SIGINT or SIGTERM; 0: the server ended itself
+  // "serving <name> (<pairs> pairs) on http://<bind>:<port>/?participant=ID  (Ctrl-C stops)"
+  std::string ListeningLine() const;
+  // "stopped: <n> trials recorded in this run, all committed to <database>"
+  std::string BriefReport() const;
+};
+
+// Reads the protocol, refuses one whose timing cannot run in a browser (CheckBrowserTiming),
+// resolves its pairs against `stimuli`, makes the study folder ready
+// (store::PrepareWritableStudy), opens the server (WebServer: movies, store, port) and
+// calls `listening` once with the summary so far (trials_recorded 0); then serves until
+// SIGINT or SIGTERM and returns the summary. Throws InputError, before anything listens,
+// for a bad protocol, stimulus set, study folder or address.
+ServeSummary ServeStudy(const ServeStudyOptions& options,
+                        const std::function<void(const ServeSummary&)>& listening);
+
+}  // namespace facestudy::web
