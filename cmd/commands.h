@@ -45,6 +45,9 @@ simulate::ObserverModel ObserverFromOptions(const CLI::App& cmd, const std::stri
 // Option checks shared by the commands: a finite number (NaN and inf refused, which
 // CLI::Range lets through), and the limits of work a number may ask for.
 const CLI::Validator& FiniteNumber();
+// A unit of length, mm, cm or m in any case (facestudy/common/units.h), written back as
+// its one spelling.
+const CLI::Validator& LengthUnitFlag();
 inline constexpr int kMaxSimulatedParticipants = 10000;
 // A whole number from lo to hi: "'abc' is not a whole number", "99 is not in 0 to 16"
 // (CLI::Range says "not in range" of text that is no number). shared_helpers.cpp.

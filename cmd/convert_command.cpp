@@ -57,7 +57,7 @@ void AddConvertCommand(CLI::App& app) {
   cmd->add_option("IN", *in, "Input file (.c3d, .trc, .csv), OBJ folder or .glb/.gltf")->required();
   cmd->add_option("OUT", *out, "Output file (.c3d, .trc, .csv), OBJ folder or .glb")->required();
   cmd->add_option("--model-units", *units, "Length unit of an OBJ folder read")
-      ->check(CLI::IsMember({"mm", "cm", "m"}))
+      ->check(LengthUnitFlag())
       ->capture_default_str();
   auto flags = std::make_shared<CaptureFlags>();
   AddCaptureFlags(cmd, *flags, CaptureFlagSet::kAll);

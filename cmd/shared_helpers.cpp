@@ -6,9 +6,11 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 
 #include "cmd/commands.h"
+#include "facestudy/common/units.h"
 #include "runner/simulate/observer_file.h"
 
 namespace facestudy::cli {
@@ -46,6 +48,18 @@ const CLI::Validator& SeedNumber() {
 void PrintWarnings(const std::string& file, const std::vector<std::string>& warnings) {
   for (const auto& w : warnings)
     std::fprintf(stderr, "facestudy: warning: %s: %s\n", file.c_str(), w.c_str());
+}
+
+const CLI::Validator& LengthUnitFlag() {
+  static const CLI::Validator v(
+      [](std::string& s) -> std::string {
+        const std::optional<LengthUnit> u = ParseLengthUnit(s);
+        if (!u) return "'" + s + "' is not a unit of length (" + kLengthUnitChoices + ")";
+        s = facestudy::LengthUnitName(*u);
+        return {};
+      },
+      "mm|cm|m");
+  return v;
 }
 
 const CLI::Validator& FiniteNumber() {

@@ -100,7 +100,7 @@ void AddStimuliCommand(CLI::App& app) {
       ->capture_default_str();
   CLI::Option* units = cmd->add_option("--model-units", a->units,
                                        "Length unit of the --model OBJ folder (glTF is in metres)")
-                           ->check(CLI::IsMember({"mm", "cm", "m"}))
+                           ->check(LengthUnitFlag())
                            ->capture_default_str();
   cmd->add_option("--eyes", a->eyes,
                   "Eye geometry: none (the paper: no eyeballs), static (eyeballs and lashes "

@@ -71,8 +71,9 @@ target_link_libraries(facestudy_present
   PRIVATE facestudy_warnings facestudy_playback facestudy_movie_check facestudy_media PkgConfig::GLFW PkgConfig::GL
           PkgConfig::STB)
 
-# The web server of `facestudy serve` (cpp-httplib, OpenSSL's libcrypto) and the page it
-# serves, embedded at build time.
+# The web server of `facestudy serve` (Boost.Beast over Boost.Asio, OpenSSL's libcrypto for
+# the signed links) and the page it serves, embedded at build time. cpp-httplib is only the
+# HTTP client of the web tests and of bench/serve_load (found here for both).
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 set(FACESTUDY_PAGE_DIR ${PROJECT_SOURCE_DIR}/runner/web/page)

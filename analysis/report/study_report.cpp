@@ -1,5 +1,6 @@
 #include "analysis/report/study_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -87,7 +88,7 @@ json ResultsJson(const study::StudyResults& r) {
          {"p", c.r ? JsonNumber(c.p) : json(nullptr)},
          {"ci", c.r ? json{JsonNumber(c.ci_low), JsonNumber(c.ci_high)} : json(nullptr)},
          {"spearman_rho", JsonNumber(c.spearman)},
-         {"undefined", !c.r.has_value()}});
+         {kUndefinedText, !c.r.has_value()}});
   j["block_trend"] = {{"F", JsonNumber(r.block_trend.F)},
                       {"df1", JsonNumber(r.block_trend.df1)},
                       {"df2", JsonNumber(r.block_trend.df2)},
@@ -152,7 +153,7 @@ void WriteTables(const study::StudyResults& r, const fs::path& dir, int* files) 
   std::vector<std::vector<std::string>> co{
       {"x", "y", "n", "r", "p", "ci_low", "ci_high", "spearman_rho"}};
   for (const auto& c : r.correlations)
-    co.push_back({c.x, c.y, std::to_string(c.n), c.r ? G(*c.r) : "undefined", c.r ? G(c.p) : "",
+    co.push_back({c.x, c.y, std::to_string(c.n), c.r ? G(*c.r) : kUndefinedText, c.r ? G(c.p) : "",
                   c.r ? G(c.ci_low) : "", c.r ? G(c.ci_high) : "",
                   c.spearman ? G(*c.spearman) : ""});
   write("correlations.csv", co);
@@ -191,7 +192,7 @@ void AnovaSection(const study::StudyResults& r, Document& doc) {
   const auto& a = r.rm_anova;
   doc.Heading("Repeated-measures ANOVA (expression)");
   doc.Paragraph(
-      "ReportNumber(" + ReportNumber("%g", a.df1) + ", " + ReportNumber("%g", a.df2) +
+      "F(" + ReportNumber("%g", a.df1) + ", " + ReportNumber("%g", a.df2) +
       ") = " + ReportNumber("%.3f", a.F) + ", " + PIs(a.p) +
       ", partial η² = " + ReportNumber("%.3f", a.partial_eta_squared) +
       ". Mauchly's W = " + ReportNumber("%.3g", a.mauchly_w) + ", χ²(" +
@@ -209,14 +210,14 @@ void ModelSections(const study::StudyResults& r, Document& doc) {
     co.rows.push_back({c.x, c.y, std::to_string(c.n),
                        c.r ? ReportNumber("%.3f", *c.r) + " [" + ReportNumber("%.2f", c.ci_low) +
                                  ", " + ReportNumber("%.2f", c.ci_high) + "]"
-                           : std::string("undefined"),
+                           : std::string(kUndefinedText),
                        c.r ? P(c.p) : "",
-                       c.spearman ? ReportNumber("%.3f", *c.spearman) : "undefined"});
+                       c.spearman ? ReportNumber("%.3f", *c.spearman) : kUndefinedText});
   doc.Table(co);
   doc.Heading("Learning across blocks");
   doc.Paragraph(
       "Linear trend of the mean preference over blocks, expressions as the repeated unit: "
-      "ReportNumber(1, " +
+      "F(1, " +
       ReportNumber("%g", r.block_trend.df2) + ") = " + ReportNumber("%.3f", r.block_trend.F) +
       ", " + PIs(r.block_trend.p) + ".");
   int biased = 0;
@@ -247,9 +248,11 @@ Document ReportDocument(const study::StudyResults& r, const std::string& fig6_sv
       std::to_string(r.participants.size()) + " participants, " +
       std::to_string(r.expressions.size()) + " expressions, " + std::to_string(r.blocks.size()) +
       " blocks. Overall preference for technique A: " + ReportNumber("%.3f", r.overall_mean) + ".");
+  const bool speed = std::any_of(r.head_speed_mm_s.begin(), r.head_speed_mm_s.end(),
+                                 [](double v) { return std::isfinite(v); });
   doc.Figure({"figure6.png", fig6_svg,
-              "Figure 6: mean preference for A (±SEM); light bars p < .05 one-tailed; "
-              "line: head speed"});
+              std::string("Figure 6: mean preference for A (±SEM); light bars p < .05 one-tailed") +
+                  (speed ? "; line: head speed (mm/s, right axis)" : "")});
   if (!fig5_svg.empty())
     doc.Figure({"figure5.png", fig5_svg,
                 "Figure 5: morph weights over time, technique A (top) and B (bottom)"});

@@ -161,6 +161,11 @@ void Correlate(const StudyTables& tables, StudyResults& R) {
     std::vector<double> xa, yb;
     for (size_t i = 0; i < a.size(); ++i)
       if (std::isfinite(a[i]) && std::isfinite(b[i])) xa.push_back(a[i]), yb.push_back(b[i]);
+    if (xa.empty()) {  // no item has the value: a correlation of n = 0 says nothing
+      R.notes.push_back("no value of " + y + " for any " + (x == "preference" ? "item" : "participant") +
+                        ": its correlation with " + x + " is left out");
+      return;
+    }
     const stats::Correlation c = stats::Pearson(xa, yb);
     CorrelationResult r{x, y, c.n, c.r, c.p, c.ci_low, c.ci_high, stats::Spearman(xa, yb).r};
     if (!c.r && c.n >= 3)

@@ -21,14 +21,10 @@ fs::path StudyManifest(const store::StudyStore& store) {
 
 }  // namespace
 
-std::string Figure5Item(const formats::StimulusManifest& manifest) {
-  return formats::Figure5ItemOf(manifest);  // the rule's one definition
-}
-
 void AddStimulusSet(study::StudyTables& t, const fs::path& manifest) {
   if (manifest.empty() || !fs::exists(manifest)) return;
   const formats::StimulusManifest m = formats::ReadStimulusManifest(manifest);
-  const std::string item = Figure5Item(m);
+  const std::string item = formats::Figure5Item(m);
   if (!item.empty()) t.figure5 = study::ReadWeightCourses(manifest, item);
   t.covariates = formats::ReadCovariates(manifest);
   if (t.conditions.empty()) t.conditions = m.conditions;

@@ -5,12 +5,8 @@
 // trial tables and the stimulus manifest meet.
 //
 // Figure 5 (the morph weights of one item, technique A above B) shows the item of the
-// stimulus set chosen by Figure5Item: of the items with weights of both A and B, the one
-// whose head moves least (the lowest head_speed_mm_s), so that its weights show the face's
-// own motion with the least head motion beside it; an item of unknown speed comes after
-// every known one, and a tie goes to the first in the manifest's order. On the built-in
-// stimulus set that is Happy (a 3 degree pitch over 3 s; every other take turns, nods,
-// shakes or withdraws its head more).
+// stimulus set chosen by formats::Figure5Item (stimulus_manifest.h, the rule's one
+// definition, which the stimulus set's own weights figure uses too).
 
 #include <filesystem>
 #include <string>
@@ -21,12 +17,8 @@
 
 namespace facestudy::exporting {
 
-// The name of Figure 5's item of `manifest` (the rule above); empty when no item has
-// weights of both A and B.
-std::string Figure5Item(const formats::StimulusManifest& manifest);
-
 // What the stimulus set whose manifest.json is `manifest` adds to `tables`: Figure 5's
-// weight courses (Figure5Item; none when its weight files are absent), the covariates, and
+// weight courses (formats::Figure5Item; none when its weight files are absent), the covariates, and
 // the conditions in the set's order when `tables` has none. Nothing when `manifest` does
 // not exist. Throws InputError for a broken manifest or weights CSV.
 void AddStimulusSet(study::StudyTables& tables, const std::filesystem::path& manifest);

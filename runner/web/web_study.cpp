@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "facestudy/common/ascii.h"
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/names.h"
@@ -142,9 +143,7 @@ std::string WebStudy::Participant(const std::string& token) const {
 
 std::string WebStudy::CompletionCode(const std::string& participant) const {
   if (!p_.online.completion_code.empty()) return p_.online.completion_code;
-  std::string code = HmacSha256Hex(secret_, "complete:" + participant).substr(0, 10);
-  for (char& c : code) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return code;
+  return AsciiUpper(HmacSha256Hex(secret_, "complete:" + participant).substr(0, 10));
 }
 
 std::string WebStudy::PlanJson(const std::vector<schedule::PlannedTrial>& trials) const {

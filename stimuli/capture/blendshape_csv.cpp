@@ -9,6 +9,7 @@
 #include <cctype>
 #include <cstdio>
 
+#include "facestudy/common/ascii.h"
 #include "facestudy/common/input_error.h"
 #include "stimuli/actors/facs_table.h"
 #include "stimuli/capture/capture_readers.h"
@@ -30,9 +31,7 @@ std::string AuLabel(const std::string& column) {
   if (c.size() > 2 &&
       (c.compare(c.size() - 2, 2, "_r") == 0 || c.compare(c.size() - 2, 2, "_R") == 0))
     c.resize(c.size() - 2);
-  if (c.size() < 3 || std::toupper(static_cast<unsigned char>(c[0])) != 'A' ||
-      std::toupper(static_cast<unsigned char>(c[1])) != 'U')
-    return "";
+  if (c.size() < 3 || !StartsWithIgnoringCase(c, "AU")) return "";
   size_t i = 2;
   while (i < c.size() && std::isdigit(static_cast<unsigned char>(c[i]))) ++i;
   if (i == 2 || i > 4) return "";

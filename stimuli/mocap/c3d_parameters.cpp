@@ -11,6 +11,7 @@
 #include <optional>
 #include <sstream>
 
+#include "facestudy/common/ascii.h"
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/text_fields.h"
@@ -54,8 +55,8 @@ void Reader::ParseParameters(size_t start, int declared_blocks) {
     const size_t name_at = pos + 2;
     const size_t offset_at = name_at + len;
     if (offset_at + 2 > end) Fail("byte " + std::to_string(pos), "parameter section truncated");
-    std::string name(reinterpret_cast<const char*>(b_ + name_at), len);
-    for (auto& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    const std::string name =
+        AsciiUpper(std::string_view(reinterpret_cast<const char*>(b_ + name_at), len));
     const int offset = static_cast<uint16_t>(codec_.I16(b_ + offset_at));
     const std::string place = ParameterPlace(name, pos);
     size_t q = offset_at + 2;

@@ -9,9 +9,7 @@
 namespace facestudy::model {
 
 std::string CanonicalAuLabel(const std::string& name) {
-  if (name.size() < 3 || std::toupper(static_cast<unsigned char>(name[0])) != 'A' ||
-      std::toupper(static_cast<unsigned char>(name[1])) != 'U')
-    return "";
+  if (name.size() < 3 || !StartsWithIgnoringCase(name, "AU")) return "";
   size_t i = 2;
   int number = 0, digits = 0;
   while (i < name.size() && std::isdigit(static_cast<unsigned char>(name[i])) && digits < 3) {
@@ -21,7 +19,7 @@ std::string CanonicalAuLabel(const std::string& name) {
   if (digits == 0 || digits > 2 || number == 0) return "";
   std::string side;
   if (i < name.size()) {
-    const char c = static_cast<char>(std::toupper(static_cast<unsigned char>(name[i])));
+    const char c = AsciiUpper(name.substr(i, 1))[0];
     if ((c != 'L' && c != 'R') || i + 1 != name.size()) return "";
     side = c;
   }

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 
+#include "facestudy/common/ascii.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/option_field.h"
 #include "stimuli/mocap/rigid_align.h"
@@ -14,10 +15,7 @@ bool IsHeadTargetLabel(const std::string& label) {
   // Subject prefixes ("Actor:HEADL") are ignored.
   const auto colon = label.rfind(':');
   const std::string l = colon == std::string::npos ? label : label.substr(colon + 1);
-  if (l.size() < 4) return false;
-  for (int i = 0; i < 4; ++i)
-    if (std::toupper(static_cast<unsigned char>(l[i])) != "HEAD"[i]) return false;
-  return true;
+  return StartsWithIgnoringCase(l, "HEAD");
 }
 
 namespace {

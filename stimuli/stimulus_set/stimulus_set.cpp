@@ -262,7 +262,7 @@ formats::StimulusManifest ManifestHeader(const StimulusSetOptions& o, const Inpu
 // decompositions into `sum`.
 void KeepFigure5(const formats::StimulusManifest& manifest, const std::vector<TakeJob>& jobs,
                  StimulusSetSummary& sum) {
-  sum.plot_item = formats::Figure5ItemOf(manifest);
+  sum.plot_item = formats::Figure5Item(manifest);
   for (size_t k = 0; k < jobs.size() && k < manifest.expressions.size(); ++k)
     if (!sum.plot_item.empty() && manifest.expressions[k].name == sum.plot_item) {
       sum.plot_a = jobs[k].solved.a, sum.plot_b = jobs[k].solved.b;
@@ -275,7 +275,7 @@ void KeepFigure5(const formats::StimulusManifest& manifest, const std::vector<Ta
 }  // namespace
 
 fs::path Figure5Picture(const formats::StimulusManifest& m) {
-  const formats::ManifestExpression* e = m.Find(formats::Figure5ItemOf(m));
+  const formats::ManifestExpression* e = m.Find(formats::Figure5Item(m));
   if (!e) return {};
   const std::string stem =
       e->take.empty() ? AsciiLower(e->name) : fs::path(e->take).stem().string();

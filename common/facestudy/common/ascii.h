@@ -9,8 +9,9 @@
 
 namespace facestudy {
 
-// `text` with A-Z as a-z.
+// `text` with A-Z as a-z / a-z as A-Z.
 std::string AsciiLower(std::string_view text);
+std::string AsciiUpper(std::string_view text);
 
 // True when `a` and `b` are equal but for ASCII case.
 bool EqualsIgnoringCase(std::string_view a, std::string_view b);

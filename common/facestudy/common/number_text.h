@@ -16,8 +16,10 @@ inline std::string NumberText(const char* format, double v) {
 
 // A number for a person to read (reports, figures, notes), with the one rule for what is
 // not a number: NaN is "undefined", infinities "inf" and "-inf".
+inline constexpr const char* kUndefinedText = "undefined";  // a value that does not exist
+
 inline std::string ReportNumber(const char* format, double v) {
-  if (v != v) return "undefined";
+  if (v != v) return kUndefinedText;
   if (v > 1.7976931348623157e308) return "inf";
   if (v < -1.7976931348623157e308) return "-inf";
   return NumberText(format, v);

@@ -191,7 +191,7 @@ std::string StimulusSettingsText(const StimulusManifest& m) {
   return SettingsJson(m).dump();
 }
 
-std::string Figure5ItemOf(const StimulusManifest& manifest) {
+std::string Figure5Item(const StimulusManifest& manifest) {
   const ManifestExpression* best = nullptr;
   auto slower = [](double a, double b) {  // a NaN is slower than any number
     return std::isnan(b) ? false : std::isnan(a) || a > b;

@@ -98,7 +98,7 @@ std::string StimulusSettingsText(const StimulusManifest& m);
 // weights of both. On the built-in stimulus set that is Happy (a 3 degree pitch over 3 s;
 // every other take turns, nods, shakes or withdraws its head more). The one definition of
 // the rule: the analysis's Figure 5 and the stimulus set's pictures/figure5_<item>.png.
-std::string Figure5ItemOf(const StimulusManifest& manifest);
+std::string Figure5Item(const StimulusManifest& manifest);
 
 // Writes `m` to `path` atomically (2-space indented JSON, keys sorted, '\n' at the end).
 void WriteStimulusManifest(const StimulusManifest& m, const std::filesystem::path& path);

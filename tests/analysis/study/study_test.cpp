@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -104,6 +105,55 @@ TEST(StudyAnalysis, ConstantColumnGivesAnUndefinedCorrelationNeverNaN) {
   EXPECT_TRUE(fs::file_size(dir / "figure6.png") > 1000);
   EXPECT_TRUE(fs::file_size(dir / "figure6.svg") > 1000);
   fs::remove_all(dir);
+}
+
+// The report is read by people: its statistics are written as the field writes them
+// ("F(df1, df2) = ..."), and no name of the program's code (a function called in the
+// prose, a CamelCase identifier followed by "(") stands in its text.
+TEST(StudyReport, ProseWritesStatisticsAsTheyArePublishedAndNoCodeNames) {
+  const StudyResults r = AnalyzeStudy(Synthetic(12, 4, 3, {0.5, 0.6, 0.7, 0.8}));
+  const fs::path dir = test::TempPath("report_prose");
+  report::WriteStudyReport(r, dir);
+  std::ifstream in(dir / "report.md");
+  const std::string md((std::istreambuf_iterator<char>(in)), {});
+  fs::remove_all(dir);
+  EXPECT_NE(md.find("F(3, 33) = "), std::string::npos) << "the ANOVA over 4 items, 12 people";
+  EXPECT_NE(md.find("F(1, "), std::string::npos) << "the trend over blocks";
+  EXPECT_EQ(md.find("ReportNumber"), std::string::npos);
+  for (size_t i = 0; i + 1 < md.size(); ++i) {
+    if (!(md[i] >= 'A' && md[i] <= 'Z') || (i > 0 && std::isalnum(static_cast<unsigned char>(md[i - 1]))))
+      continue;
+    size_t j = i + 1;
+    bool inner_capital = false;
+    while (j < md.size() && std::isalnum(static_cast<unsigned char>(md[j])))
+      inner_capital |= md[j] >= 'A' && md[j] <= 'Z' && std::islower(static_cast<unsigned char>(md[j - 1])), ++j;
+    EXPECT_FALSE(inner_capital && j < md.size() && md[j] == '(')
+        << "a code name in the report: " << md.substr(i, j - i + 1);
+  }
+}
+
+// A set without head speeds (a lab's own movies) gets no correlation with head speed:
+// n = 0 says nothing. The others stay, and a note says what was left out and why.
+TEST(StudyAnalysis, AMetricNoItemHasGetsNoCorrelationButANote) {
+  StudyTables t = Synthetic(12, 4, 2, {0.5, 0.6, 0.7, 0.8});
+  for (auto& m : t.metrics) m.head_speed_mm_s = std::nan("");
+  const StudyResults r = AnalyzeStudy(t);
+  bool speed = false, duration = false;
+  for (const auto& c : r.correlations) {
+    speed |= c.y == "head_speed_mm_s";
+    duration |= c.y == "duration_s" && c.n == 4;
+  }
+  EXPECT_FALSE(speed);
+  EXPECT_TRUE(duration);
+  bool noted = false;
+  for (const auto& n : r.notes) noted |= n.find("no value of head_speed_mm_s") != std::string::npos;
+  EXPECT_TRUE(noted);
+  const fs::path dir = test::TempPath("report_nospeed");
+  report::WriteStudyReport(r, dir);
+  std::ifstream in(dir / "report.md");
+  const std::string md((std::istreambuf_iterator<char>(in)), {});
+  fs::remove_all(dir);
+  EXPECT_EQ(md.find("line: head speed"), std::string::npos) << "Figure 6 draws no such line";
 }
 
 // alpha outside (0, 1) is refused by its field's name before anything is computed (even

@@ -3,6 +3,7 @@
 #include "runner/store/study_folder.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -64,16 +65,33 @@ TEST_F(StudyFolder, AFileOrAReadOnlyFolderIsNoWritableStudy) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), file.string() + ": is not a folder");
   }
-  if (::geteuid() == 0) GTEST_SKIP() << "root may write in any folder";
   const fs::path locked = dir_ / "locked";
   fs::create_directories(locked);
   ::chmod(locked.c_str(), 0500);
-  try {
-    store::PrepareWritableStudy(locked);
-    ADD_FAILURE() << "a read-only folder accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              locked.string() + ": is not writable: the study cannot be stored there");
+  const std::string want = locked.string() + ": is not writable: the study cannot be stored there";
+  // The message PrepareWritableStudy gives for `locked` ("" when it accepts it).
+  auto message = [&]() -> std::string {
+    try {
+      store::PrepareWritableStudy(locked);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  if (::geteuid() != 0) {
+    EXPECT_EQ(message(), want);
+  } else {
+    // Root may write in any folder: the check runs as user nobody in a child process.
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      if (::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(3);
+      ::_exit(message() == want ? 0 : 1);
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "as nobody, the read-only folder was not refused with: " << want;
   }
   ::chmod(locked.c_str(), 0700);
 }
