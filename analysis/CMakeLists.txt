@@ -2,6 +2,7 @@
 # includes stimuli/ or runner/. Figures are drawn with cairo.
 add_library(facestudy_analysis
   stats/tests.cpp
+  stats/binomial.cpp
   stats/glmm.cpp
   stats/glmm_laplace.cpp
   stats/bradley_terry_glmm.cpp
@@ -10,11 +11,13 @@ add_library(facestudy_analysis
   study/study_tables.cpp
   study/study_analysis.cpp
   study/condition_ranking.cpp
+  study/pair_analysis.cpp
   report/line_plot.cpp
   report/report_document.cpp
   report/figure6.cpp
   report/cairo_canvas.cpp
   report/ranking_report.cpp
+  report/pair_report.cpp
   report/model_check_report.cpp
   report/study_report.cpp)
 facestudy_include_root(facestudy_analysis analysis)

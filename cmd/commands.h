@@ -31,14 +31,14 @@ void AddRunCommand(CLI::App& app);
 void AddServeCommand(CLI::App& app);
 void AddLinksCommand(CLI::App& app);
 
-// The observer model of a command: read from `file` (--observer) when given, else the
-// built-in one, with each of --intercept, --speed-slope and --lapse that `cmd` was given,
-// and each worth of `flags` (--worth), taken from `flags` over it (shared_helpers.cpp).
 // --speed-slope, --intercept, --lapse (with `lapse`) into `model` and --observer FILE into
 // `observer`, on `cmd` (shared_helpers.cpp).
 void AddObserverOptions(CLI::App* cmd, simulate::ObserverModel& model, std::string& observer,
                         bool lapse);
 
+// The observer model of a command: simulate::ObserverModelOf(`file`) with each of
+// --intercept, --speed-slope and --lapse that `cmd` was given, and each worth of `flags`
+// (--worth), taken from `flags` as overrides (runner/simulate/observer_overrides.h).
 simulate::ObserverModel ObserverFromOptions(const CLI::App& cmd, const std::string& file,
                                             const simulate::ObserverModel& flags);
 

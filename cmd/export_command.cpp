@@ -1,11 +1,10 @@
-// facestudy export: a study as a BIDS dataset.
+// facestudy export: a study as a BIDS dataset (runner/export/study_export.h).
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include "cmd/commands.h"
-#include "facestudy/common/atomic_output.h"
 #include "runner/export/study_export.h"
-#include "runner/store/study_folder.h"
 
 namespace facestudy::cli {
 
@@ -20,11 +19,7 @@ void AddExportCommand(CLI::App& app) {
   cmd->add_option("--study", *study, "Study folder")->required();
   cmd->add_option("--out", *out, "Folder to write")->required();
   cmd->callback([study, out] {
-    const auto s = store::OpenStudyForReading(*study);
-    AtomicFolder folder(*out, "dataset_description.json");  // whole, or not at all
-    const int n = exporting::ExportStudy(*s, folder.staging());
-    folder.Commit();
-    std::printf("wrote %d files to %s\n", n, out->c_str());
+    std::printf("%s\n", exporting::ExportStudyFolder(*study, *out).BriefReport().c_str());
   });
 }
 

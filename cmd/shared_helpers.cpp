@@ -11,7 +11,7 @@
 
 #include "cmd/commands.h"
 #include "facestudy/common/units.h"
-#include "runner/simulate/observer_file.h"
+#include "runner/simulate/observer_overrides.h"
 
 namespace facestudy::cli {
 
@@ -120,17 +120,17 @@ void AddObserverOptions(CLI::App* cmd, simulate::ObserverModel& model, std::stri
 
 simulate::ObserverModel ObserverFromOptions(const CLI::App& cmd, const std::string& file,
                                             const simulate::ObserverModel& flags) {
-  if (file.empty()) return flags;
-  simulate::ObserverModel m = simulate::ReadObserverModel(file);
-  auto given = [&](const char* flag) {
+  // The value of `flag` when the command line gave it, else none.
+  auto given = [&cmd](const char* flag, double value) -> std::optional<double> {
     const CLI::Option* o = cmd.get_option_no_throw(flag);
-    return o && o->count() > 0;
+    return o && o->count() > 0 ? std::optional<double>(value) : std::nullopt;
   };
-  if (given("--intercept")) m.intercept = flags.intercept;
-  if (given("--speed-slope")) m.speed_slope = flags.speed_slope;
-  if (given("--lapse")) m.lapse = flags.lapse;
-  for (const auto& [name, w] : flags.worth) m.worth[name] = w;
-  return m;
+  simulate::ObserverOverrides o;
+  o.intercept = given("--intercept", flags.intercept);
+  o.speed_slope = given("--speed-slope", flags.speed_slope);
+  o.lapse = given("--lapse", flags.lapse);
+  o.worth = flags.worth;
+  return simulate::ObserverModelOf(file, o);
 }
 
 }  // namespace facestudy::cli

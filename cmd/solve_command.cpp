@@ -1,19 +1,16 @@
 #include <cstdio>
-#include <filesystem>
 
-#include "analysis/report/line_plot.h"
 #include "cmd/capture_flags.h"
 #include "cmd/commands.h"
 #include "cmd/solve_evaluate.h"
-#include "cmd/weight_panel.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/text_fields.h"
+#include "runner/figures/weight_figure.h"
 #include "stimuli/solve/weights_from_take.h"
 
 namespace facestudy::cli {
 
 namespace {
-namespace fs = std::filesystem;
 
 struct SolveArgs {
   std::string basis, take, technique = "A", align, aus, model, out, plot, actors;
@@ -35,18 +32,8 @@ void RunSolve(const SolveArgs& a, const solve::AlignmentOptions& align,
   o.alignment = align;
   o.decompose = dec;
   o.capture = CaptureOptionsOf(a.capture);
-  if (!a.plot.empty()) {
-    o.plot_path = a.plot;
-    o.plot = [&a](const solve::Decomposition& da, const solve::Decomposition& db, double rate) {
-      // The paper's Figure 5: the weights of technique A above those of technique B.
-      const std::string name = fs::path(a.take).stem().string();
-      report::WriteLinePanels(
-          {WeightPanel(da, rate,
-                       name + ": technique A (" + std::to_string(da.labels.size()) + " AUs)"),
-           WeightPanel(db, rate, name + ": technique B (peak shape + blink)")},
-          a.plot);
-    };
-  }
+  o.plot_path = a.plot;
+  o.plot = figures::TakeFigure5Plot(a.take, a.plot);  // the paper's Figure 5; none without --plot
   const solve::WeightsFromTakeSummary s = solve::SolveWeightsFromTake(o);
   for (const std::string& w : s.warnings)
     std::fprintf(stderr, "facestudy: warning: %s\n", w.c_str());

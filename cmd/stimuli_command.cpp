@@ -1,12 +1,11 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "analysis/report/line_plot.h"
 #include "cmd/commands.h"
-#include "cmd/weight_panel.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/text_fields.h"
 #include "facestudy/common/units.h"
+#include "runner/figures/weight_figure.h"
 #include "stimuli/model/gltf_import.h"
 #include "stimuli/stimulus_set/stimulus_set.h"
 
@@ -132,11 +131,7 @@ void AddStimuliCommand(CLI::App& app) {
     const stimulus_set::StimulusSetSummary s = stimulus_set::BuildStimulusSet(o, a->out);
     for (const std::string& w : s.warnings)
       std::fprintf(stderr, "facestudy: warning: %s\n", w.c_str());
-    if (!s.plot_picture.empty())  // Figure 5's item (stimulus_set.h)
-      report::WriteLinePanels({WeightPanel(s.plot_a, s.plot_rate_hz, s.plot_item + ": technique A"),
-                               WeightPanel(s.plot_b, s.plot_rate_hz,
-                                           s.plot_item + ": technique B (peak shape + blink)")},
-                              fs::path(a->out) / s.plot_picture);
+    figures::WriteStimulusSetFigure5(s, a->out);  // Figure 5's item, when the set has one
     std::printf("%s\n", s.WrittenReport().c_str());
   });
 }

@@ -24,6 +24,7 @@ add_library(facestudy_runner
   simulate/paper_moments.cpp
   simulate/observer_fit.cpp
   simulate/observer_file.cpp
+  simulate/observer_overrides.cpp
   simulate/pilot_observer.cpp
   simulate/window_observer.cpp
   simulate/power_study.cpp
@@ -111,6 +112,7 @@ add_library(facestudy_web
   web/browser_timing.cpp
   web/stop_signals.cpp
   web/serve_study.cpp
+  web/signed_links.cpp
   ${PROJECT_BINARY_DIR}/generated/page_assets.cpp)
 facestudy_include_root(facestudy_web runner/web)
 target_link_libraries(facestudy_web
@@ -123,9 +125,11 @@ target_link_libraries(facestudy_web
 file(READ ${PROJECT_SOURCE_DIR}/protocols/curio2006.toml CURIO2006_TOML)
 file(READ ${PROJECT_SOURCE_DIR}/protocols/quick.toml QUICK_TOML)
 configure_file(demo/protocols.h.in ${PROJECT_BINARY_DIR}/generated/facestudy/protocols.h @ONLY)
-add_library(facestudy_demo demo/demo.cpp)
-facestudy_include_root(facestudy_demo runner/demo)
+# The figures of weights over time (runner/figures: the Figure 5 of `solve --plot` and of
+# `stimuli`) draw stimuli's weights with analysis' line plot, so they live here too.
+add_library(facestudy_demo demo/demo.cpp figures/weight_figure.cpp)
+facestudy_include_root(facestudy_demo runner/demo runner/figures)
 target_include_directories(facestudy_demo PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(facestudy_demo
-  PUBLIC facestudy_runner
-  PRIVATE facestudy_warnings facestudy_stimuli_media facestudy_analysis facestudy_present)
+  PUBLIC facestudy_runner facestudy_stimuli_media facestudy_analysis
+  PRIVATE facestudy_warnings facestudy_present)

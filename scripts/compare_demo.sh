@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Compares two `facestudy demo` folders, for a change that must not change what the demo
-# writes (a refactoring): results.json value by value, and every file of the export, the
-# stimulus set and the analysis tables byte for byte. Prints each difference and a last
-# line "compare_demo: N files compared, D differ"; exits 0 when nothing differs, 1 when
-# something does, 2 on bad arguments.
+# writes (a refactoring, or a change that only adds): results.json value by value, and
+# every file of the export, the stimulus set and the analysis tables byte for byte. A key
+# that only the second results.json has is listed as new, not as a difference (a new
+# result beside the old ones); a key it lost, or any other change, is a difference.
+# Prints each difference and a last line "compare_demo: N files compared, D differ, K new
+# keys in results.json"; exits 0 when nothing differs, 1 when something does, 2 on bad
+# arguments.
 #
 # What is left out, and why: the report (report.html, report.md) and the figures hold the
 # run's own timing and file paths; the study databases (study/, visual_study/) hold the
@@ -22,12 +25,13 @@ exec python3 - "$1" "$2" <<'PY'
 import filecmp, json, math, os, sys
 
 before, after = sys.argv[1], sys.argv[2]
-differ, compared = [], 0
+differ, compared, added = [], 0, []
 
 def values(a, b, where):
     """The places where two JSON values differ (numbers to 1e-12 relative)."""
     if isinstance(a, dict) and isinstance(b, dict):
-        out = [f"{where}/{k}: only in {'before' if k in a else 'after'}" for k in sorted(set(a) ^ set(b))]
+        out = [f"{where}/{k}: only in before" for k in sorted(set(a) - set(b))]
+        added.extend(f"{where}/{k}" for k in sorted(set(b) - set(a)))
         for k in sorted(set(a) & set(b)):
             out += values(a[k], b[k], f"{where}/{k}")
         return out
@@ -69,6 +73,8 @@ for d in differ[:50]:
     print(d)
 if len(differ) > 50:
     print(f"... and {len(differ) - 50} more")
-print(f"compare_demo: {compared} files compared, {len(differ)} differ")
+for k in added:
+    print(f"new in after (not a difference): {k}")
+print(f"compare_demo: {compared} files compared, {len(differ)} differ, {len(added)} new keys in results.json")
 sys.exit(1 if differ else 0)
 PY

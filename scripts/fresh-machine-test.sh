@@ -44,6 +44,11 @@ if [ ! -x "$root/bin/bash" ]; then
   debootstrap --variant=minbase bookworm "$root" "$mirror" >"$logs/debootstrap.log" 2>&1
 fi
 cp /etc/resolv.conf "$root/etc/resolv.conf"
+# The host's certificate bundle, for node: where the host reaches the npm registry through
+# a TLS proxy whose authority it trusts (a sandbox, a company network), npm in the new
+# root needs the same trust, as it needs the host's resolv.conf. The project adds no
+# authority of its own; a machine with a direct connection needs neither.
+cp /etc/ssl/certs/ca-certificates.crt "$root/etc/host-ca-certificates.crt"
 for m in proc sys dev dev/pts; do
   mkdir -p "$root/$m"
   mount --bind "/$m" "$root/$m"
@@ -75,7 +80,7 @@ run() {
   # FACESTUDY_REQUIRE_REFERENCES=1: a comparison with R or a validator that cannot run
   # fails here instead of skipping, so a pass shows that every reference ran.
   if chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin TERM=dumb \
-    FACESTUDY_REQUIRE_REFERENCES=1 \
+    FACESTUDY_REQUIRE_REFERENCES=1 NODE_EXTRA_CA_CERTS=/etc/host-ca-certificates.crt \
     bash -c "cd /home/user/facestudy && $command" >"$logs/$name.log" 2>&1; then
     end=$(date +%s)
     step "$name: passed in $((end - start)) s (log: $logs/$name.log)"

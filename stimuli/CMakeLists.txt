@@ -81,6 +81,7 @@ target_link_libraries(facestudy_render
 # The stimulus-set pipeline: solving, retargeting, rendering, encoding, pictures, manifest.
 add_library(facestudy_stimuli_media
   stimulus_set/pictures.cpp
+  stimulus_set/contact_sheet.cpp
   stimulus_set/technique.cpp
   stimulus_set/movie_jobs.cpp
   stimulus_set/drawn_face.cpp

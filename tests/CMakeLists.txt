@@ -72,11 +72,14 @@ gtest_discover_tests(media_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT_MOD
 
 add_executable(analysis_tests
   analysis/stats/stats_test.cpp
+  analysis/stats/binomial_test.cpp
+  analysis/stats/t_test_tails_test.cpp
   analysis/stats/bayes_factor_test.cpp
   analysis/stats/glmm_test.cpp
   analysis/stats/bradley_terry_glmm_test.cpp
   analysis/stats/paired_comparison_test.cpp
   analysis/study/condition_ranking_test.cpp
+  analysis/study/pair_analysis_test.cpp
   analysis/study/study_test.cpp
   analysis/report/line_plot_test.cpp
   analysis/report/model_check_report_test.cpp)
@@ -104,6 +107,7 @@ add_executable(runner_tests
   runner/simulate/pilot_power_test.cpp
   runner/simulate/paper_moments_test.cpp
   runner/simulate/observer_file_test.cpp
+  runner/simulate/observer_overrides_test.cpp
   runner/simulate/pilot_observer_test.cpp
   runner/simulate/observer_test.cpp
   runner/simulate/window_observer_test.cpp
@@ -117,7 +121,7 @@ gtest_discover_tests(runner_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "$
 
 add_executable(web_tests runner/web/web_study_test.cpp runner/web/rate_limiter_test.cpp
   runner/web/http_server_test.cpp runner/web/browser_timing_test.cpp
-  runner/web/stop_signals_test.cpp)
+  runner/web/stop_signals_test.cpp runner/web/signed_links_test.cpp)
 target_link_libraries(web_tests PRIVATE facestudy_web facestudy_media facestudy_warnings GTest::gtest_main
   PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 gtest_discover_tests(web_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
@@ -135,7 +139,7 @@ target_link_libraries(present_tests PRIVATE facestudy_present facestudy_warnings
 target_compile_definitions(present_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(present_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
-add_executable(demo_tests runner/demo/demo_test.cpp)
+add_executable(demo_tests runner/demo/demo_test.cpp runner/figures/weight_figure_test.cpp)
 target_link_libraries(demo_tests PRIVATE facestudy_demo facestudy_warnings GTest::gtest_main)
 gtest_discover_tests(demo_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 

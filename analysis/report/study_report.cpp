@@ -9,6 +9,7 @@
 #include "analysis/report/figure6.h"
 #include "analysis/report/json_number.h"
 #include "analysis/report/line_plot.h"
+#include "analysis/report/pair_report.h"
 #include "analysis/report/ranking_report.h"
 #include "analysis/report/report_document.h"
 #include "facestudy/common/atomic_output.h"
@@ -122,6 +123,7 @@ json ResultsJson(const study::StudyResults& r) {
     j["paper_comparison"].push_back(
         {{"statistic", p.statistic}, {"paper", p.paper}, {"ours", p.ours}});
   if (r.ranking) j["conditions"] = RankingJson(*r.ranking);
+  j["pairs"] = PairAnalysisJson(r.pairs);
   j["notes"] = r.notes;
   return j;
 }

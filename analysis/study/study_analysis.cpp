@@ -347,8 +347,13 @@ StudyResults AnalyzeStudy(const StudyTables& all, const StudyAnalysisOptions& op
   ranking.mixed_model = options.mixed_model;
   R.ranking = RankConditions(all.trials, ranking, all.conditions);
   if (R.ranking) R.ranking->covariates = CorrelateCovariates(all.trials, all.covariates);
+  PairAnalysisOptions pair_options = options.pairs;
+  if (pair_options.conditions.empty())
+    pair_options.conditions = R.ranking ? R.ranking->conditions : all.conditions;
   const StudyTables tables = OnePair(all, R);
   Order(tables, R);
+  if (pair_options.items.empty()) pair_options.items = R.expressions;
+  R.pairs = AnalyzePairs(all, pair_options);
   const Tallies t = Tally(tables, R);
   TestExpressions(options, R);
   TestRepeatedMeasures(R);

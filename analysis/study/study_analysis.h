@@ -13,6 +13,7 @@
 #include "analysis/stats/glmm.h"
 #include "analysis/stats/tests.h"
 #include "analysis/study/condition_ranking.h"
+#include "analysis/study/pair_analysis.h"
 #include "analysis/study/study_tables.h"
 
 namespace facestudy::study {
@@ -20,6 +21,9 @@ namespace facestudy::study {
 struct StudyAnalysisOptions {
   double alpha = 0.05;  // the critical p value, 0 < alpha < 1
   bool mixed_model = true;
+  // Of StudyResults::pairs; empty conditions: the ranking's order (the design's, then the
+  // trials').
+  PairAnalysisOptions pairs;
 };
 
 struct ExpressionResult {
@@ -75,6 +79,7 @@ struct StudyResults {
   // more than one condition pair in the trials, the first pair of the ranking's order.
   std::string condition_a = "A", condition_b = "B";
   std::optional<ConditionRanking> ranking;  // every condition, every design
+  PairAnalysis pairs;  // every condition pair of the trials, each tested (pair_analysis.h)
 };
 
 // Throws InputError when nothing can be analysed (fewer than 2 participants, ...), and

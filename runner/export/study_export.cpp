@@ -15,6 +15,7 @@
 #include "facestudy/formats/bids_dataset.h"
 #include "facestudy/formats/study_tables.h"
 #include "runner/store/record_study.h"
+#include "runner/store/study_folder.h"
 
 namespace facestudy::exporting {
 
@@ -222,6 +223,20 @@ int ExportStudy(const store::StudyStore& s, const fs::path& out) {
   // superseded trials left out
   files += WriteDerivedTables(StudyTablesFrom(s), task, out / kDerivativesFolder);
   return files;
+}
+
+std::string ExportSummary::BriefReport() const {
+  return "wrote " + std::to_string(files) + " files to " + out.string();
+}
+
+ExportSummary ExportStudyFolder(const fs::path& study_dir, const fs::path& out_dir) {
+  const auto study = store::OpenStudyForReading(study_dir);
+  AtomicFolder folder(out_dir, "dataset_description.json");  // whole, or not at all
+  ExportSummary s;
+  s.files = ExportStudy(*study, folder.staging());
+  s.out = out_dir;
+  folder.Commit();
+  return s;
 }
 
 }  // namespace facestudy::exporting

@@ -14,6 +14,7 @@
 // The same tables feed `facestudy analyze --study`.
 
 #include <filesystem>
+#include <string>
 
 #include "analysis/study/study_tables.h"
 #include "runner/store/study_store.h"
@@ -30,5 +31,21 @@ study::StudyTables StudyTablesFrom(const store::StudyStore& store);
 // (the database's path) for ids that cannot name files, or a recorded design or
 // questionnaire that is damaged.
 int ExportStudy(const store::StudyStore& store, const std::filesystem::path& out);
+
+struct ExportSummary {
+  int files = 0;              // files written (ExportStudy's count)
+  std::filesystem::path out;  // the dataset's folder, as given
+  // "wrote <files> files to <out>"
+  std::string BriefReport() const;
+};
+
+// `facestudy export` as one call: the study in folder `study_dir`, opened for reading
+// (store::OpenStudyForReading), exported (ExportStudy) into `out_dir` whole or not at all:
+// built under a temporary name and renamed (AtomicFolder). An existing `out_dir` is
+// replaced only when it is empty or an earlier dataset (holds dataset_description.json).
+// Throws InputError, with `out_dir` as it was, for a study folder that holds no study, an
+// `out_dir` that is another folder of the user's, or ExportStudy's errors.
+ExportSummary ExportStudyFolder(const std::filesystem::path& study_dir,
+                                const std::filesystem::path& out_dir);
 
 }  // namespace facestudy::exporting

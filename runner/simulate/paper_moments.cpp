@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "analysis/stats/tests.h"
+#include "facestudy/common/option_field.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/formats/stimulus_manifest.h"
 #include "runner/schedule/schedule.h"
@@ -36,7 +37,7 @@ PaperStudySimulator::PaperStudySimulator(const protocol::Protocol& p, int partic
                        "the paper's statistics need the paper's design (A against B); this "
                        "protocol compares " +
                            a + " with " + b);
-  if (participants < 2) throw InputError("--participants", 0, "the paper's tests need at least 2");
+  if (participants < 2) throw InputError(OptionField("participants"), 0, "the paper's tests need at least 2");
   const formats::StimulusManifest m = formats::ReadStimulusManifest(p.stimuli / "manifest.json");
   z_ = StandardisedMetrics(p, m);  // the manifest read once for the metrics and their z
   for (const protocol::Pair& pair : p.pairs) {

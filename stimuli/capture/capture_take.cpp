@@ -5,6 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "facestudy/common/option_field.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/text_fields.h"
 #include "stimuli/actors/facs_table.h"
@@ -161,7 +162,7 @@ CaptureFormat ParseCaptureFormat(const std::string& name) {
   for (CaptureFormat f : {CaptureFormat::kAuto, CaptureFormat::kOpenFace,
                           CaptureFormat::kLiveLinkFace, CaptureFormat::kBlendshapeCsv})
     if (name == CaptureFormatName(f)) return f;
-  throw InputError("--capture-format", 0,
+  throw InputError(OptionField("capture_format"), 0,
                    "'" + name + "' is not auto, openface, live-link-face or blendshape-csv");
 }
 

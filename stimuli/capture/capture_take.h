@@ -37,7 +37,7 @@ enum class CaptureFormat { kAuto, kOpenFace, kLiveLinkFace, kBlendshapeCsv };
 
 // "auto", "openface", "live-link-face", "blendshape-csv": the names --capture-format takes.
 const char* CaptureFormatName(CaptureFormat format);
-// The format of one of those names; throws InputError("--capture-format", 0, ...) for any
+// The format of one of those names; throws InputError(OptionField("capture_format"), 0, ...) for any
 // other.
 CaptureFormat ParseCaptureFormat(const std::string& name);
 

@@ -1,5 +1,6 @@
 #include "stimuli/stimulus_set/set_eyes.h"
 
+#include "facestudy/common/option_field.h"
 #include "facestudy/common/input_error.h"
 #include "stimuli/retarget/eye_gaze.h"
 #include "stimuli/retarget/lid_follow.h"
@@ -50,7 +51,7 @@ EyeGeometry ParseEyeGeometry(const std::string& name) {
   for (const EyeGeometry e :
        {EyeGeometry::kNone, EyeGeometry::kStatic, EyeGeometry::kTracked, EyeGeometry::kAuto})
     if (name == EyeGeometryName(e)) return e;
-  throw InputError("--eyes", 0, "'" + name + "' is not none, static, tracked or auto");
+  throw InputError(OptionField("eyes"), 0, "'" + name + "' is not none, static, tracked or auto");
 }
 
 EyeGeometry UseEyes(const StimulusSetOptions& o, const model::BlendshapeModel& scan,

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "facestudy/common/option_field.h"
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/formats/shard_file.h"
@@ -104,7 +105,7 @@ ShardSpec ParseShard(const std::string& text) {
   if (slash == std::string::npos || !number(text.substr(0, slash), &s.index) ||
       !number(text.substr(slash + 1), &s.count) || s.count < 1 || s.count > 10000 || s.index < 1 ||
       s.index > s.count)
-    throw InputError("--shard", 0, "'" + text + "' is not K/N with 1 <= K <= N <= 10000");
+    throw InputError(OptionField("shard"), 0, "'" + text + "' is not K/N with 1 <= K <= N <= 10000");
   return s;
 }
 

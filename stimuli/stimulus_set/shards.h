@@ -30,7 +30,7 @@ struct ShardSpec {
   bool active() const { return count > 1; }
 };
 
-// "K/N" (1 <= K <= N <= 10000); InputError("--shard", 0, ...) otherwise.
+// "K/N" (1 <= K <= N <= 10000); InputError(OptionField("shard"), 0, ...) otherwise.
 ShardSpec ParseShard(const std::string& text);
 
 // Whether take `k` (0-based, of the sorted take list) belongs to `shard`.

@@ -8,6 +8,7 @@
 #include <map>
 #include <thread>
 
+#include "facestudy/common/option_field.h"
 #include "facestudy/common/ascii.h"
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
@@ -26,6 +27,7 @@
 #include "stimuli/model/obj.h"
 #include "stimuli/solve/take_file.h"
 #include "stimuli/solve/weights_file.h"
+#include "stimuli/stimulus_set/contact_sheet.h"
 #include "stimuli/stimulus_set/drawn_face.h"
 #include "stimuli/stimulus_set/movie_jobs.h"
 #include "stimuli/stimulus_set/set_eyes.h"
@@ -37,32 +39,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-// pictures/contact_sheet.png: the neutral face and every shape at full weight. Returns
-// the renderer's driver string.
-std::string WriteContactSheet(const MovieScene& scene, const model::BlendshapeModel& scan,
-                              const fs::path& root) {
-  render::OffscreenRenderer renderer(scene.renderer);
-  renderer.SetMesh(scene.sub->faces, scene.uv, scene.texture.rgba, scene.texture.width,
-                   scene.texture.height);
-  std::vector<uint8_t> rgb;
-  auto draw = [&](const Eigen::Matrix3Xf& base) {
-    const Eigen::Matrix3Xf v = base * scene.sub->positions_t;
-    renderer.Render(v, scene.sub->Normals(base, v), scene.camera, &rgb);
-  };
-  std::vector<std::vector<uint8_t>> images;
-  std::vector<std::string> captions{"neutral"};
-  draw(scan.neutral.vertices.cast<float>());
-  images.push_back(rgb);
-  for (int k = 0; k < scan.shape_count(); ++k) {
-    draw((scan.neutral.vertices + scan.deltas[k]).cast<float>());
-    images.push_back(rgb);
-    captions.push_back(scan.labels[k]);
-  }
-  WriteFileAtomically(root / "pictures" / "contact_sheet.png",
-                      ImageGridPng(images, captions, scene.video.width, scene.video.height, 8, 4));
-  return renderer.driver();
-}
 
 // What every take of the set shares: the inputs, the scene, the options, the texture
 // (the PNG file embedded in every glTF) and the staging folder written into.
@@ -326,7 +302,7 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
   const Inputs in = ReadInputs(o);
   sum.warnings = in.warnings;
   if (o.shard.count > static_cast<int>(in.takes.size()))
-    throw InputError("--shard", 0,
+    throw InputError(OptionField("shard"), 0,
                      std::to_string(o.shard.count) + " shards of " + o.takes.string() +
                          ", which has " + std::to_string(in.takes.size()) +
                          " takes: at most one shard per take");

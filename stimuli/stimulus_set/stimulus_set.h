@@ -44,7 +44,7 @@ enum class EyeGeometry { kNone, kStatic, kTracked, kAuto };
 const char* EyeGeometryName(EyeGeometry eyes);
 
 // The eye geometry called `name` (EyeGeometryName's words: "none", "static", "tracked",
-// "auto"; exact, lower case). Throws InputError("--eyes", 0, ...) for any other word.
+// "auto"; exact, lower case). Throws InputError(OptionField("eyes"), 0, ...) for any other word.
 EyeGeometry ParseEyeGeometry(const std::string& name);
 
 // What every movie of a set is: 480 x 640 pixels at 30 frames per second, drawn without
@@ -87,7 +87,7 @@ struct StimulusSetSummary {
   // Stage times; mesh, render and encode are summed over the render workers.
   double seconds_solve = 0, seconds_mesh = 0, seconds_render = 0, seconds_encode = 0,
          seconds_total = 0;
-  // Figure 5's item of the set (formats::Figure5ItemOf its manifest; of a shard, of its
+  // Figure 5's item of the set (formats::Figure5Item its manifest; of a shard, of its
   // share), its decompositions (K x F at plot_rate_hz, Hz) and the picture to draw them in
   // (Figure5Picture, relative to the set). Empty and 0 when no item has both weights.
   std::string plot_item;
@@ -119,7 +119,7 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& options,
 // on the face centre; bench/render_bench draws with the same.
 render::Camera StimulusCamera();
 
-// The picture of Figure 5's item (formats::Figure5ItemOf) of the set whose manifest is `m`,
+// The picture of Figure 5's item (formats::Figure5Item) of the set whose manifest is `m`,
 // relative to the set: pictures/figure5_<stem>.png, the stem that of the item's take, as
 // its movies are named (happy.c3d: pictures/figure5_happy.png; an item without a take:
 // its name in ASCII lower case). Empty when no item has weights of both A and B.

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "facestudy/common/input_error.h"
 #include "facestudy/formats/bids_beh.h"
 #include "facestudy/formats/bids_dataset.h"
 #include "facestudy/formats/study_tables.h"
@@ -128,6 +129,44 @@ TEST_F(ExportTest, AStudyRecordedBeforeDesignsWereKeptIsAAgainstB) {
   const auto rows = formats::ReadBehTsv(dir_ / "out/sub-P01/beh/sub-P01_task-t_beh.tsv");
   EXPECT_EQ(rows.at(0).reference, "");
   EXPECT_EQ(rows.at(0).session, 1);
+}
+
+TEST_F(ExportTest, AStudyFolderIsExportedWholeOrNotAtAll) {
+  const protocol::Protocol p = test::ResolvedWithStandIns(Write("p.toml", test::kProtocol));
+  {
+    store::StudyStore s(dir_ / "study");
+    s.SetStudyValue("name", p.name);
+    s.SavePlan("P01", schedule::MakeSchedule(p, "P01"));
+    Answer(s, s.StartSession("P01", {"simulated", "none", "simulated", "0", 0}), 0, 4, -1);
+  }
+  const fs::path out = dir_ / "out";
+  const exporting::ExportSummary s = exporting::ExportStudyFolder(dir_ / "study", out);
+  int on_disk = 0;  // the files the export says it wrote are the files there
+  for (const auto& e : fs::recursive_directory_iterator(out)) on_disk += e.is_regular_file();
+  EXPECT_GE(on_disk, 8);  // description, README, participants, 2 behavioural, 3 derived
+  EXPECT_EQ(s.files, on_disk);
+  EXPECT_EQ(s.out, out);
+  EXPECT_EQ(s.BriefReport(), "wrote " + std::to_string(on_disk) + " files to " + out.string());
+  EXPECT_EQ(formats::ReadTrials(out / "derivatives/facestudy/trials.csv").size(), 4u);
+  // An earlier export is replaced: a file of its own that the new one does not write goes.
+  std::ofstream(out / "stale.txt") << "x";
+  EXPECT_EQ(exporting::ExportStudyFolder(dir_ / "study", out).files, on_disk);
+  EXPECT_FALSE(fs::exists(out / "stale.txt"));
+  // A folder of the user's is not: refused, and left as it was.
+  fs::create_directories(dir_ / "mine");
+  std::ofstream(dir_ / "mine" / "notes.txt") << "keep";
+  EXPECT_THROW(exporting::ExportStudyFolder(dir_ / "study", dir_ / "mine"), InputError);
+  EXPECT_TRUE(fs::exists(dir_ / "mine" / "notes.txt"));
+  EXPECT_FALSE(fs::exists(dir_ / "mine" / "dataset_description.json"));
+  // A folder that holds no study: its message, and nothing written.
+  fs::create_directories(dir_ / "empty");
+  try {
+    exporting::ExportStudyFolder(dir_ / "empty", dir_ / "out2");
+    ADD_FAILURE() << "a folder without a study was exported";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir_ / "empty").string() + ": has no study.sqlite");
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "out2"));
 }
 
 }  // namespace

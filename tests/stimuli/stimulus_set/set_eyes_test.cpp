@@ -27,7 +27,7 @@ TEST(ParseEyeGeometry, RefusesOtherWords) {
       ADD_FAILURE() << "'" << bad << "' was taken";
     } catch (const InputError& e) {
       EXPECT_EQ(std::string(e.what()),
-                std::string("--eyes: '") + bad + "' is not none, static, tracked or auto");
+                std::string("`eyes`: '") + bad + "' is not none, static, tracked or auto");
     }
   }
 }
