@@ -82,7 +82,8 @@ add_executable(analysis_tests
   analysis/study/pair_analysis_test.cpp
   analysis/study/study_test.cpp
   analysis/report/line_plot_test.cpp
-  analysis/report/model_check_report_test.cpp)
+  analysis/report/model_check_report_test.cpp
+  analysis/report/pair_report_test.cpp)
 target_link_libraries(analysis_tests PRIVATE facestudy_analysis facestudy_warnings GTest::gtest_main
                       PkgConfig::CAIRO)
 target_compile_definitions(analysis_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,6 +1,10 @@
 #include "analysis/report/pair_report.h"
 
+#include <algorithm>
+
 #include "analysis/report/json_number.h"
+#include "facestudy/common/number_text.h"
+#include "facestudy/formats/study_tables.h"
 
 namespace facestudy::report {
 
@@ -39,7 +43,141 @@ json CellJson(const study::PairCell& c) {
                {"bf_plus0", JsonNumber(c.bayes.bf_plus0)},
                {"bf_minus0", JsonNumber(c.bayes.bf_minus0)}});
 }
+// The tail in words, for a column header and the section's paragraph.
+const char* TailWords(stats::Tail tail) {
+  switch (tail) {
+    case stats::Tail::kGreater:
+      return "one-tailed, toward the first condition";
+    case stats::Tail::kLess:
+      return "one-tailed, toward the second condition";
+    case stats::Tail::kTwo:
+      break;
+  }
+  return "two-tailed";
+}
+
+// The Bayes factor beside the declared tail, and its name.
+const char* BayesName(stats::Tail tail) {
+  return tail == stats::Tail::kGreater ? "BF+0" : tail == stats::Tail::kLess ? "BF-0" : "BF10";
+}
+double BayesOf(const study::PairCell& c, stats::Tail tail) {
+  return tail == stats::Tail::kGreater ? c.bayes.bf_plus0
+         : tail == stats::Tail::kLess  ? c.bayes.bf_minus0
+                                       : c.bayes.bf10;
+}
+
+// A p value for a table cell: "< .001" or "0.012".
+std::string PCell(double p) {
+  return p < 0.001 ? "< .001" : ReportNumber("%.3f", p);
+}
+
+std::string Percent(double fraction) {
+  return ReportNumber("%.0f", 100 * fraction);
+}
+
+// The first condition's share of the cell's trials with its interval: "78 % [71, 84]".
+std::string Share(const study::PairCell& c) {
+  if (c.trials == 0) return "no trials";
+  return Percent(c.proportion) + " % [" + Percent(c.interval.low) + ", " +
+         Percent(c.interval.high) + "]";
+}
+
+std::string PairName(const study::PairResult& r) {
+  return r.first + " vs " + r.second;
+}
+
+// The share per item: items as rows, pairs as columns; "-" where a pair has no trials.
+DocTable ItemTable(const study::PairAnalysis& a) {
+  DocTable t{{"item"}, {}, {}};
+  for (const study::PairResult& r : a.pairs) t.header.push_back(PairName(r));
+  for (const std::string& item : a.items) {
+    std::vector<std::string> row{item};
+    bool any = false;
+    for (const study::PairResult& r : a.pairs) {
+      const auto c = std::find_if(r.items.begin(), r.items.end(),
+                                  [&](const study::PairCell& x) { return x.item == item; });
+      any |= c != r.items.end();
+      row.push_back(c != r.items.end() ? Share(*c) : "-");
+    }
+    if (any) t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+std::vector<std::string> CsvRow(const study::PairResult& r, const study::PairCell& c) {
+  const auto G = [](double v) { return formats::FormatNumber(v); };
+  const stats::OneSampleT& t = c.test;
+  return {r.first,
+          r.second,
+          c.item.empty() ? "all" : c.item,
+          std::to_string(c.trials),
+          std::to_string(c.wins),
+          G(c.proportion),
+          G(c.interval.low),
+          G(c.interval.high),
+          G(t.t),
+          G(t.df),
+          G(t.p),
+          G(c.p_holm),
+          G(t.cohen_d),
+          G(c.bayes.bf10),
+          G(c.bayes.bf_plus0),
+          G(c.bayes.bf_minus0)};
+}
 }  // namespace
+
+void AddPairReport(const study::PairAnalysis& a, Document& doc) {
+  if (a.pairs.empty()) return;
+  const std::string level = ReportNumber("%g", 100 * a.confidence) + " %";
+  const std::string tail = TailWords(a.tail), bf = BayesName(a.tail);
+  doc.Heading("Every pair of conditions");
+  doc.Paragraph(std::to_string(a.pairs.size()) + (a.pairs.size() == 1 ? " pair" : " pairs") +
+                " of conditions, each over every item: its trials, the share of them in which the "
+                "first condition was chosen with its exact " +
+                level +
+                " interval (Clopper-Pearson, as R's binom.test), each participant's share tested "
+                "against 50 % (" +
+                tail + " t test, df = participants - 1), Cohen's d with its " + level +
+                " interval, the JZS Bayes factor " + bf +
+                " (Cauchy prior, r = sqrt(2)/2, as R's ttestBF and JASP: above 3 is evidence for a "
+                "preference, below 1/3 evidence for none) and p corrected by Holm over the pairs; "
+                "marked rows have a corrected p below .05.");
+  DocTable t{{"pair", "trials", "first chosen [" + level + " CI]", "t", "df", "p (" + tail + ")",
+              "d [" + level + " CI]", bf, "p (Holm)"},
+             {},
+             {}};
+  for (const study::PairResult& r : a.pairs) {
+    const study::PairCell& c = r.overall;
+    t.rows.push_back(
+        {PairName(r), std::to_string(c.trials), Share(c), ReportNumber("%.2f", c.test.t),
+         ReportNumber("%g", c.test.df), PCell(c.test.p),
+         ReportNumber("%.2f", c.test.cohen_d) + " [" + ReportNumber("%.2f", c.test.d_ci_low) +
+             ", " + ReportNumber("%.2f", c.test.d_ci_high) + "]",
+         ReportNumber("%.3g", BayesOf(c, a.tail)), PCell(c.p_holm)});
+    t.highlight.push_back(c.p_holm < 0.05);
+  }
+  doc.Table(t);
+  const DocTable items = ItemTable(a);
+  if (!items.rows.empty()) {
+    doc.Paragraph(
+        "Per item, the share of each pair's trials in which its first condition was "
+        "chosen, with its exact " +
+        level + " interval.");
+    doc.Table(items);
+  }
+  if (!a.notes.empty()) doc.List(a.notes);
+}
+
+std::vector<std::vector<std::string>> PairCsvRows(const study::PairAnalysis& a) {
+  std::vector<std::vector<std::string>> rows{{"pair_first", "pair_second", "item", "trials", "wins",
+                                              "share", "ci_low", "ci_high", "t", "df", "p",
+                                              "p_holm", "d", "bf10", "bf_plus0", "bf_minus0"}};
+  for (const study::PairResult& r : a.pairs) {
+    rows.push_back(CsvRow(r, r.overall));
+    for (const study::PairCell& c : r.items) rows.push_back(CsvRow(r, c));
+  }
+  return rows;
+}
 
 json PairAnalysisJson(const study::PairAnalysis& a) {
   json pairs = json::array();

@@ -172,6 +172,7 @@ void WriteTables(const study::StudyResults& r, const fs::path& dir, int* files) 
   for (const auto& s : r.side_bias)
     sb.push_back({s.participant, std::to_string(s.left), std::to_string(s.n), G(s.p), G(s.p_holm)});
   write("side_bias.csv", sb);
+  write("pairs.csv", PairCsvRows(r.pairs));
 }
 
 // Figure 5 (morph weights over time, A above B) as SVG and PNG; returns the SVG bytes.
@@ -234,9 +235,9 @@ void ModelSections(const study::StudyResults& r, Document& doc) {
     doc.Paragraph(
         "`chose_a ~ 1 + (1 | participant) + (1 | expression)`, Laplace approximation. "
         "Intercept " +
-        ReportNumber("%.3f", g.beta[0]) + " (SE " + ReportNumber("%.3f", g.se[0]) +
-        ", z = " + ReportNumber("%.2f", g.z[0]) + ", " + PIs(g.p[0]) + "), odds ratio for A " +
-        ReportNumber("%.2f", std::exp(g.beta[0])) + "; SD of participant intercepts " +
+        ReportNumber("%.3f", g.beta[0]) + " (SE " + ReportNumber("%.3f", g.se[0]) + ", z = " +
+        ReportNumber("%.2f", g.z[0]) + ", " + PIs(g.p[0]) + "), odds ratio for " + r.condition_a +
+        " " + ReportNumber("%.2f", std::exp(g.beta[0])) + "; SD of participant intercepts " +
         ReportNumber("%.3f", g.sd1) + ", of expression intercepts " + ReportNumber("%.3f", g.sd2) +
         (g.converged ? "" : " (optimiser did not converge)") + ".");
   }
@@ -246,14 +247,19 @@ void ModelSections(const study::StudyResults& r, Document& doc) {
 Document ReportDocument(const study::StudyResults& r, const std::string& fig6_svg,
                         const std::string& fig5_svg) {
   Document doc("Study analysis");
-  doc.Paragraph(
-      std::to_string(r.participants.size()) + " participants, " +
-      std::to_string(r.expressions.size()) + " expressions, " + std::to_string(r.blocks.size()) +
-      " blocks. Overall preference for technique A: " + ReportNumber("%.3f", r.overall_mean) + ".");
+  doc.Paragraph(std::to_string(r.participants.size()) + " participants, " +
+                std::to_string(r.expressions.size()) + " expressions, " +
+                std::to_string(r.blocks.size()) + " blocks. Overall preference for " +
+                r.condition_a + " over " + r.condition_b + ": " +
+                ReportNumber("%.3f", r.overall_mean) + ".");
+  // A study of several pairs answers its own question first; the paper's one pair keeps
+  // the paper's sections first (WriteStudyReport adds the pair's section at the end).
+  if (r.pairs.pairs.size() > 1) AddPairReport(r.pairs, doc);
   const bool speed = std::any_of(r.head_speed_mm_s.begin(), r.head_speed_mm_s.end(),
                                  [](double v) { return std::isfinite(v); });
   doc.Figure({"figure6.png", fig6_svg,
-              std::string("Figure 6: mean preference for A (±SEM); light bars p < .05 one-tailed") +
+              "Figure 6: mean preference for " + r.condition_a +
+                  " (±SEM); light bars p < .05 one-tailed" +
                   (speed ? "; line: head speed (mm/s, right axis)" : "")});
   if (!fig5_svg.empty())
     doc.Figure({"figure5.png", fig5_svg,
@@ -262,7 +268,9 @@ Document ReportDocument(const study::StudyResults& r, const std::string& fig6_sv
   doc.Paragraph(
       "One-tailed t tests against 0.5 (df = n - 1), Holm-corrected p, Cohen's d with "
       "its 95 % CI; significant rows marked. BF+0 is the JZS Bayes factor for a preference "
-      "for A against chance (Cauchy prior, r = sqrt(2)/2, as R's ttestBF and JASP): above 3 "
+      "for " +
+      r.condition_a +
+      " against chance (Cauchy prior, r = sqrt(2)/2, as R's ttestBF and JASP): above 3 "
       "is evidence for a preference, below 1/3 evidence for chance, between them neither.");
   DocTable ex{
       {"expression", "n", "mean", "SEM", "t", "p (one-tailed)", "p (Holm)", "d [95 % CI]", "BF+0"},
@@ -319,6 +327,7 @@ ReportSummary WriteStudyReport(const study::StudyResults& r, const fs::path& dir
   Document doc = ReportDocument(r, svg, fig5);
   if (r.ranking) AddRankingReport(*r.ranking, dir, doc, &sum.files);
   if (check) AddModelCheckReport(*check, dir, doc, &sum.files);
+  if (r.pairs.pairs.size() == 1) AddPairReport(r.pairs, doc);
   if (!r.notes.empty()) {
     doc.Heading("Notes");
     doc.List(r.notes);

@@ -4,6 +4,7 @@
 //   report.html         self-contained (figures inline), opens offline
 //   report.md           the same for a repository or a lab notebook
 //   *.csv               the tables: preference scores, expressions, correlations, blocks, side bias
+//                       and every condition pair (pairs.csv, pair_report.h)
 //   figure6.svg/.png    mean preference +- SEM per expression, significant bars highlighted,
 //                       head speed on a second axis (the paper's Figure 6)
 //   model_check.svg/.png  with a model check (the demo's): the paper's statistics
