@@ -6,8 +6,8 @@
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/units.h"
-#include "stimuli/capture/capture_file.h"
 #include "stimuli/actors/face_model_input.h"
+#include "stimuli/capture/capture_file.h"
 #include "stimuli/model/gltf_export.h"
 #include "stimuli/model/gltf_import.h"
 

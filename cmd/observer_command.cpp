@@ -27,8 +27,7 @@ void AddDesignOptions(CLI::App* cmd, Args& a) {
   cmd->add_option("--participants", a.o.participants, "Participants per simulated study")
       ->check(WholeNumber(2, 1000))
       ->capture_default_str();
-  cmd->add_option("--studies", a.o.studies,
-                  "Simulated studies (common random numbers, seeds 1...)")
+  cmd->add_option("--studies", a.o.studies, "Simulated studies (common random numbers, seeds 1...)")
       ->check(WholeNumber(20, 100000))
       ->capture_default_str();
   cmd->add_option("--observer", a.o.observer,
@@ -53,9 +52,9 @@ void AddObserverCommand(CLI::App& app) {
     const auto progress = [](int n, double loss) {
       std::fprintf(stderr, "observer fit: %d evaluations, loss %.4f\n", n, loss);
     };
-    std::printf("%s", simulate::FitObserverFile(a->o, a->evaluations, a->out, progress)
-                          .BriefReport()
-                          .c_str());
+    std::printf(
+        "%s",
+        simulate::FitObserverFile(a->o, a->evaluations, a->out, progress).BriefReport().c_str());
   });
   auto* check = cmd->add_subcommand(
       "check", "The paper's statistics beside the 95 % ranges of simulated studies of a model");

@@ -23,7 +23,8 @@ size_t IndexAdding(std::vector<std::string>& v, const std::string& s) {
 
 // The items of the trials: in the order `first` gives, then the metrics' order, then as
 // the trials name them.
-std::vector<std::string> ItemOrder(const StudyTables& tables, const std::vector<std::string>& first) {
+std::vector<std::string> ItemOrder(const StudyTables& tables,
+                                   const std::vector<std::string>& first) {
   std::vector<std::string> seen, ordered;
   for (const Trial& t : tables.trials) IndexAdding(seen, t.expression);
   for (const auto& e : first)

@@ -162,8 +162,9 @@ void Correlate(const StudyTables& tables, StudyResults& R) {
     for (size_t i = 0; i < a.size(); ++i)
       if (std::isfinite(a[i]) && std::isfinite(b[i])) xa.push_back(a[i]), yb.push_back(b[i]);
     if (xa.empty()) {  // no item has the value: a correlation of n = 0 says nothing
-      R.notes.push_back("no value of " + y + " for any " + (x == "preference" ? "item" : "participant") +
-                        ": its correlation with " + x + " is left out");
+      R.notes.push_back("no value of " + y + " for any " +
+                        (x == "preference" ? "item" : "participant") + ": its correlation with " +
+                        x + " is left out");
       return;
     }
     const stats::Correlation c = stats::Pearson(xa, yb);
