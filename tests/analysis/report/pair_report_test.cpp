@@ -18,6 +18,7 @@
 #include "analysis/study/study_analysis.h"
 #include "facestudy/common/csv.h"
 #include "facestudy/common/random.h"
+#include "tests/analysis/study_fixtures.h"
 #include "tests/temp_dir.h"
 
 namespace facestudy::report {
@@ -25,66 +26,19 @@ namespace {
 namespace fs = std::filesystem;
 using study::StudyTables;
 using study::Trial;
+using study_fixtures::ThreeConditions;
 
-struct TruePair {
-  const char *first, *second;
-  double p_first;  // over items; item e adds 0.04 (e - 1.5)
-};
-const TruePair kTrue[] = {
-    {"ours", "baseline", 0.7}, {"ours", "lowres", 0.85}, {"baseline", "lowres", 0.6}};
-
-// P participants, 4 items, every pair `reps` times per item (one block per repetition);
-// half the trials name a pair the other way round (as tests/analysis/study/
-// pair_analysis_test.cpp).
-StudyTables ThreeConditions(int P, int reps, uint64_t seed) {
-  Random gen(seed);
-  StudyTables t;
-  for (int p = 0; p < P; ++p) {
-    int n = 0;
-    for (int r = 0; r < reps; ++r)
-      for (int e = 0; e < 4; ++e)
-        for (int k = 0; k < 3; ++k) {
-          Trial tr;
-          tr.participant = "P" + std::to_string(p);
-          tr.expression = "E" + std::to_string(e);
-          tr.block = r + 1, tr.trial = ++n;
-          const bool flip = (p + e + r + k) % 2 == 1;
-          tr.condition_a = flip ? kTrue[k].second : kTrue[k].first;
-          tr.condition_b = flip ? kTrue[k].first : kTrue[k].second;
-          const bool first_won = gen.Uniform() < kTrue[k].p_first + 0.04 * (e - 1.5);
-          tr.chose_a = first_won != flip;
-          tr.a_left = (r + e) % 2 == 0;
-          tr.response_left = tr.a_left == static_cast<bool>(tr.chose_a);
-          tr.rt_s = 1.0;
-          t.trials.push_back(tr);
-        }
-  }
+// A three-condition study that declares its conditions' order.
+StudyTables WithConditions(StudyTables t) {
   t.conditions = {"ours", "baseline", "lowres"};
   return t;
 }
 
-// The paper's design: conditions A and B, P participants x E items x B blocks, P(choose A)
-// = pa[e], with the items' metrics (as tests/analysis/study/study_test.cpp).
+// The paper's design without a questionnaire (study_fixtures.h's Synthetic, its
+// participants table left out).
 StudyTables PaperAB(int P, int E, int B, const std::vector<double>& pa) {
-  Random gen(1);
-  StudyTables t;
-  for (int p = 0; p < P; ++p) {
-    int k = 0;
-    for (int b = 0; b < B; ++b)
-      for (int e = 0; e < E; ++e) {
-        Trial tr;
-        tr.participant = "P" + std::to_string(p);
-        tr.expression = "E" + std::to_string(e);
-        tr.block = b + 1, tr.trial = ++k;
-        tr.a_left = (b + e + p) % 2 == 0;
-        tr.chose_a = gen.Uniform() < pa[static_cast<size_t>(e)];
-        tr.response_left = tr.a_left == static_cast<bool>(tr.chose_a);
-        tr.rt_s = 1.0;
-        t.trials.push_back(tr);
-      }
-  }
-  for (int e = 0; e < E; ++e)
-    t.metrics.push_back({"E" + std::to_string(e), 2.0 + e, 10.0 * e, 0.5});
+  StudyTables t = study_fixtures::Synthetic(P, E, B, pa);
+  t.participants.clear();
   return t;
 }
 
@@ -132,7 +86,8 @@ double Percent(int wins, int n) {
 class PairReport : public test::TempDir {};
 
 TEST_F(PairReport, ThreeConditionsLeadWithEveryPairNamedByItsConditions) {
-  const StudyTables t = ThreeConditions(20, 2, 3);
+  StudyTables t = ThreeConditions(20, 2, 3);
+  t.conditions = {"ours", "baseline", "lowres"};
   const study::StudyResults r = study::AnalyzeStudy(t);
   ASSERT_EQ(r.pairs.pairs.size(), 3u);
   const ReportSummary sum = WriteStudyReport(r, dir_);
@@ -215,7 +170,7 @@ TEST_F(PairReport, ThreeConditionsLeadWithEveryPairNamedByItsConditions) {
 TEST_F(PairReport, OneTailedTestSaysItsTailAndGivesItsBayesFactor) {
   study::StudyAnalysisOptions o;
   o.pairs.tail = stats::Tail::kGreater;
-  const study::StudyResults r = study::AnalyzeStudy(ThreeConditions(12, 2, 4), o);
+  const study::StudyResults r = study::AnalyzeStudy(WithConditions(ThreeConditions(12, 2, 4)), o);
   WriteStudyReport(r, dir_);
   const std::string s = Section(Read(dir_ / "report.md"), "Every pair of conditions");
   EXPECT_NE(s.find("p (one-tailed, toward the first condition)"), std::string::npos) << s;

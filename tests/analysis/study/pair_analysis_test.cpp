@@ -14,47 +14,14 @@
 #include "analysis/study/study_analysis.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/random.h"
+#include "tests/analysis/study_fixtures.h"
 
 namespace facestudy::study {
 namespace {
-
-struct TruePair {
-  const char *first, *second;
-  double p_first;  // over items; item e adds 0.04 (e - 1.5)
-};
-const TruePair kTrue[] = {
-    {"ours", "baseline", 0.7}, {"ours", "lowres", 0.85}, {"baseline", "lowres", 0.6}};
-
-double TrueProportion(const TruePair& t, int item) {
-  return t.p_first + 0.04 * (item - 1.5);
-}
-
-// P participants, 4 items, every pair `reps` times per item (one block per repetition);
-// half the trials name a pair the other way round (condition_a its second condition).
-StudyTables ThreeConditions(int P, int reps, uint64_t seed) {
-  Random gen(seed);
-  StudyTables t;
-  for (int p = 0; p < P; ++p) {
-    int n = 0;
-    for (int r = 0; r < reps; ++r)
-      for (int e = 0; e < 4; ++e)
-        for (int k = 0; k < 3; ++k) {
-          Trial tr;
-          tr.participant = "P" + std::to_string(p);
-          tr.expression = "E" + std::to_string(e);
-          tr.block = r + 1, tr.trial = ++n;
-          const bool flip = (p + e + r + k) % 2 == 1;
-          tr.condition_a = flip ? kTrue[k].second : kTrue[k].first;
-          tr.condition_b = flip ? kTrue[k].first : kTrue[k].second;
-          const bool first_won = gen.Uniform() < TrueProportion(kTrue[k], e);
-          tr.chose_a = first_won != flip;
-          tr.a_left = (r + e) % 2 == 0;
-          tr.response_left = tr.a_left == static_cast<bool>(tr.chose_a);
-          t.trials.push_back(tr);
-        }
-  }
-  return t;
-}
+using study_fixtures::kTrue;
+using study_fixtures::ThreeConditions;
+using study_fixtures::TruePair;
+using study_fixtures::TrueProportion;
 
 PairAnalysisOptions Declared() {
   PairAnalysisOptions o;

@@ -10,42 +10,13 @@
 #include "facestudy/common/csv.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/random.h"
+#include "tests/analysis/study_fixtures.h"
 #include "tests/temp_dir.h"
 
 namespace facestudy::study {
 namespace {
+using study_fixtures::Synthetic;
 namespace fs = std::filesystem;
-
-// P participants x E expressions x B blocks; P(choose A) = pa[e]; sides alternate by block.
-StudyTables Synthetic(int P, int E, int B, const std::vector<double>& pa, uint64_t seed = 1) {
-  Random gen(seed);
-  StudyTables t;
-  for (int p = 0; p < P; ++p) {
-    int k = 0;
-    for (int b = 0; b < B; ++b)
-      for (int e = 0; e < E; ++e) {
-        Trial tr;
-        tr.participant = "P" + std::to_string(p);
-        tr.expression = "E" + std::to_string(e);
-        tr.block = b + 1, tr.trial = ++k;
-        tr.a_left = (b + e + p) % 2 == 0;
-        tr.chose_a = gen.Uniform() < pa[e];
-        tr.response_left = tr.a_left == static_cast<bool>(tr.chose_a);
-        tr.rt_s = 1.0;
-        t.trials.push_back(tr);
-      }
-    ParticipantInfo info;
-    info.participant = "P" + std::to_string(p);
-    info.gender = p % 2 ? "female" : "male";
-    info.age = 25;
-    for (int j = 0; j < 4; ++j)
-      info.experience[j] = j == 0 ? 3.0 : 1 + (p * (j + 1)) % 5;  // exp_games constant
-    t.participants.push_back(info);
-  }
-  for (int e = 0; e < E; ++e)
-    t.metrics.push_back({"E" + std::to_string(e), 2.0 + e, 10.0 * e, 0.5});
-  return t;
-}
 
 TEST(StudyAnalysis, PreferenceScoresTTestsAndAnovaShape) {
   const std::vector<double> pa = {0.5, 0.9, 0.8, 0.5};
@@ -121,12 +92,15 @@ TEST(StudyReport, ProseWritesStatisticsAsTheyArePublishedAndNoCodeNames) {
   EXPECT_NE(md.find("F(1, "), std::string::npos) << "the trend over blocks";
   EXPECT_EQ(md.find("ReportNumber"), std::string::npos);
   for (size_t i = 0; i + 1 < md.size(); ++i) {
-    if (!(md[i] >= 'A' && md[i] <= 'Z') || (i > 0 && std::isalnum(static_cast<unsigned char>(md[i - 1]))))
+    if (!(md[i] >= 'A' && md[i] <= 'Z') ||
+        (i > 0 && std::isalnum(static_cast<unsigned char>(md[i - 1]))))
       continue;
     size_t j = i + 1;
     bool inner_capital = false;
     while (j < md.size() && std::isalnum(static_cast<unsigned char>(md[j])))
-      inner_capital |= md[j] >= 'A' && md[j] <= 'Z' && std::islower(static_cast<unsigned char>(md[j - 1])), ++j;
+      inner_capital |=
+          md[j] >= 'A' && md[j] <= 'Z' && std::islower(static_cast<unsigned char>(md[j - 1])),
+          ++j;
     EXPECT_FALSE(inner_capital && j < md.size() && md[j] == '(')
         << "a code name in the report: " << md.substr(i, j - i + 1);
   }
