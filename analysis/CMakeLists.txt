@@ -9,15 +9,20 @@ add_library(facestudy_analysis
   stats/bayes_factor.cpp
   stats/paired_comparison.cpp
   study/study_tables.cpp
+  study/analysis_plan.cpp
   study/study_analysis.cpp
   study/condition_ranking.cpp
   study/pair_analysis.cpp
+  study/study_correlations.cpp
+  study/exclusions.cpp
   report/line_plot.cpp
   report/report_document.cpp
   report/figure6.cpp
   report/cairo_canvas.cpp
   report/ranking_report.cpp
   report/pair_report.cpp
+  report/question_report.cpp
+  report/exclusion_report.cpp
   report/model_check_report.cpp
   report/study_report.cpp)
 facestudy_include_root(facestudy_analysis analysis)

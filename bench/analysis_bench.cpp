@@ -75,8 +75,10 @@ int main(int argc, char** argv) {
       }
     study::ParticipantInfo info;
     info.participant = "P" + std::to_string(p + 1);
-    info.gender = p % 2 ? "female" : "male";
-    for (double& x : info.experience) x = 1 + static_cast<int>(gen.Uniform() * 5);
+    info.answers = {{"gender", p % 2 ? "female" : "male"}};
+    for (const char* item :
+         {"exp_games", "exp_graphics", "exp_facial_animation", "exp_animated_movies"})
+      info.answers.push_back({item, std::to_string(1 + static_cast<int>(gen.Uniform() * 5))});
     t.participants.push_back(info);
   }
   for (int e = 0; e < 12; ++e)
@@ -131,5 +133,20 @@ int main(int argc, char** argv) {
               median(n_cond));
   std::printf("  %-50s %8.1f ms\n", "the same without the mixed model", median(n_cond_no_glmm));
   std::printf("  %-50s %8.1f ms\n", "ranking alone (Bradley-Terry, 1,000 draws)", median(ranking));
+  // Issue 34: the same trials (57,600: as many answers as 2 questions x 2 blocks) with a
+  // declared plan of two exclusion rules applied first, two tails, Holm over the pairs.
+  study::StudyTables planned = four;
+  planned.plan.declared = true, planned.plan.study_name = "bench";
+  planned.plan.exclusions = {{"median_rt_below", 0.6, 0}, {"one_side_above", 0.9, 0}};
+  for (size_t i = 0; i < planned.trials.size(); i += 50) planned.trials[i].rt_s = 0.3;
+  std::vector<double> with_rules;
+  for (int r = 0; r < std::max(3, repeats / 4); ++r) {
+    const auto t0 = Clock::now();
+    study::AnalyzeStudy(planned);
+    with_rules.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  }
+  std::printf("  %-50s %8.1f ms (target 400; beside: %.1f ms without a plan)\n",
+              "declared plan: 2 exclusion rules + all of the above", median(with_rules),
+              median(n_cond));
   return 0;
 }

@@ -4,8 +4,8 @@
 
 #include "analysis/report/study_report.h"
 #include "analysis/study/study_analysis.h"
-#include "facestudy/common/atomic_output.h"
 #include "cmd/commands.h"
+#include "facestudy/common/atomic_output.h"
 #include "runner/export/analysis_tables.h"
 
 namespace facestudy::cli {
@@ -15,7 +15,7 @@ struct AnalyzeArgs {
   exporting::AnalysisInputs in;
   std::string out = "results/analysis";
   double alpha = 0.05;
-  bool no_mixed = false;
+  bool no_mixed = false, no_exclusions = false;
 };
 }  // namespace
 
@@ -26,10 +26,13 @@ void AddAnalyzeCommand(CLI::App& app) {
   CLI::Option* trials = cmd->add_option(
       "--trials", a->in.trials,
       "trials.csv: participant,expression,block,trial,a_side,response,chose_a,rt_s");
-  cmd->add_option(
-      "--participants", a->in.participants,
-      "participants.csv: "
-      "participant,gender,age,exp_games,exp_graphics,exp_facial_animation,exp_animated_movies");
+  cmd->add_option("--participants", a->in.participants,
+                  "participants.csv: participant, then one column per questionnaire item");
+  cmd->add_option("--protocol", a->in.protocol,
+                  "Protocol TOML whose [analysis], [exclusion] and questionnaire give the plan "
+                  "(default: the one the study recorded)");
+  cmd->add_flag("--no-exclusions", a->no_exclusions,
+                "Analyse every participant: the protocol's exclusion rules are not applied");
   cmd->add_option("--metrics", a->in.metrics,
                   "metrics.csv (expression,duration_s,head_speed_mm_s,mesh_difference_mm) or a "
                   "stimulus manifest.json");
@@ -48,15 +51,16 @@ void AddAnalyzeCommand(CLI::App& app) {
     study::StudyAnalysisOptions o;
     o.alpha = a->alpha;
     o.mixed_model = !a->no_mixed;
+    o.exclusions = !a->no_exclusions;
     const study::StudyResults r = study::AnalyzeStudy(t, o);
     AtomicFolder folder(a->out, "results.json");  // whole, or not at all
     const report::ReportSummary s = report::WriteStudyReport(r, folder.staging());
     folder.Commit();
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    std::printf("%zu trials, %zu participants, %zu expressions, %zu blocks\n\n%s\n",
+    std::printf("%zu trials, %zu participants, %zu expressions, %zu blocks\n\n%s\n%s",
                 t.trials.size(), r.participants.size(), r.expressions.size(), r.blocks.size(),
-                s.paper_table.c_str());
+                s.headline.c_str(), s.paper_table.empty() ? "" : (s.paper_table + "\n").c_str());
     for (const auto& n : r.notes) std::printf("note: %s\n", n.c_str());
     std::printf("wrote %d files to %s (report.html) in %.0f ms\n", s.files, a->out.c_str(), ms);
   });

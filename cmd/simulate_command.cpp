@@ -20,6 +20,7 @@ struct SimulateArgs {
   present::WindowSimulationOptions o;  // participants, seed, model, full_rt, realtime
   bool visual = false;
   std::vector<std::string> worths;
+  double inattentive = 0;  // the fraction of participants answering at random and fast
 };
 
 void AddSimulateFlags(CLI::App* cmd, SimulateArgs& a) {
@@ -35,9 +36,17 @@ void AddSimulateFlags(CLI::App* cmd, SimulateArgs& a) {
   AddObserverOptions(cmd, a.o.model, a.observer, true);
   cmd->add_option("--worth", a.worths,
                   "NAME=LOGODDS, repeatable: a condition's worth for designs of other conditions "
-                  "than A against B (the Bradley-Terry observer; 0 for a condition not named)");
-  cmd->add_flag("--visual", a.visual,
-                "Drive the real window and its key handling (needs a display or Xvfb)");
+                  "than A against B (the Bradley-Terry observer; 0 for a condition not named); "
+                  "QUESTION:NAME=LOGODDS for one question of several");
+  auto* visual = cmd->add_flag("--visual", a.visual,
+                               "Drive the real window and its key handling (needs a display or "
+                               "Xvfb)");
+  cmd->add_option("--inattentive", a.inattentive,
+                  "Fraction 0 to 1 of the participants (chosen by the seed) who answer at random "
+                  "and fast, to test a protocol's [exclusion] rules")
+      ->check(FiniteNumber() & CLI::Range(0.0, 1.0))
+      ->excludes(visual)
+      ->capture_default_str();
   cmd->add_flag("--realtime", a.o.realtime,
                 "With --visual: real-time priority for the presenter (SCHED_FIFO; root or "
                 "CAP_SYS_NICE)");
@@ -61,7 +70,7 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->callback([a, cmd] {
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
     protocol::ResolvePairs(p, a->stimuli);
-    a->o.model.worth = simulate::ParseWorths(a->worths, p);
+    a->o.model = simulate::WithWorths(a->worths, p, a->o.model);
     a->o.model = ObserverFromOptions(*cmd, a->observer, a->o.model);
     store::OpenedStudy opened(a->study);
     store::StudyStore& s = opened.store();
@@ -74,7 +83,7 @@ void AddSimulateCommand(CLI::App& app) {
       return;
     }
     const simulate::SimulationSummary r =
-        simulate::Simulate(p, s, a->o.participants, a->o.seed, a->o.model);
+        simulate::Simulate(p, s, a->o.participants, a->o.seed, a->o.model, a->inattentive);
     std::printf("%s\n", r.BriefReport().c_str());
   });
 }

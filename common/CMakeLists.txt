@@ -20,6 +20,7 @@ add_library(facestudy_formats
   facestudy/formats/stimulus_manifest.cpp
   facestudy/formats/ground_truth.cpp
   facestudy/formats/study_tables.cpp
+  facestudy/formats/questionnaire.cpp
   facestudy/formats/weights_table.cpp
   facestudy/formats/shard_file.cpp
   facestudy/formats/power_table.cpp

@@ -6,6 +6,9 @@ add_library(facestudy_runner
   input/keys.cpp
   protocol/protocol.cpp
   protocol/design.cpp
+  protocol/exclusion_reader.cpp
+  protocol/questionnaire_reader.cpp
+  protocol/analysis_reader.cpp
   schedule/schedule.cpp
   schedule/design_summary.cpp
   session/session.cpp
@@ -19,6 +22,7 @@ add_library(facestudy_runner
   store/opened_study.cpp
   store/study_folder.cpp
   simulate/observer.cpp
+  simulate/inattentive.cpp
   simulate/power.cpp
   simulate/pilot_power.cpp
   simulate/paper_moments.cpp
@@ -58,6 +62,7 @@ add_library(facestudy_present
   present/text_renderer.cpp
   present/text_screens.cpp
   present/trial_loop.cpp
+  present/further_questions.cpp
   present/host.cpp
   present/glfw_display.cpp
   present/presenter.cpp

@@ -23,7 +23,8 @@ set(FACESTUDY_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared")
 
 add_executable(common_tests common/formats/formats_test.cpp common/formats/bids_test.cpp common/common/atomic_output_test.cpp
   common/formats/power_table_test.cpp common/formats/weights_table_test.cpp
-  common/formats/shard_file_test.cpp)
+  common/formats/questionnaire_test.cpp
+  common/formats/shard_file_test.cpp common/formats/trial_counts_test.cpp)
 target_link_libraries(common_tests PRIVATE facestudy_formats facestudy_warnings GTest::gtest_main)
 gtest_discover_tests(common_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
@@ -80,10 +81,13 @@ add_executable(analysis_tests
   analysis/stats/paired_comparison_test.cpp
   analysis/study/condition_ranking_test.cpp
   analysis/study/pair_analysis_test.cpp
+  analysis/study/exclusions_test.cpp
   analysis/study/study_test.cpp
   analysis/report/line_plot_test.cpp
   analysis/report/model_check_report_test.cpp
-  analysis/report/pair_report_test.cpp)
+  analysis/report/pair_report_test.cpp
+  analysis/report/study_report_test.cpp
+  analysis/study/pair_bayes_test.cpp)
 target_link_libraries(analysis_tests PRIVATE facestudy_analysis facestudy_warnings GTest::gtest_main
                       PkgConfig::CAIRO)
 target_compile_definitions(analysis_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -92,12 +96,16 @@ gtest_discover_tests(analysis_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT 
 add_executable(runner_tests
   runner/protocol/protocol_test.cpp
   runner/protocol/shipped_protocols_test.cpp
+  runner/protocol/questionnaire_reader_test.cpp
+  runner/protocol/exclusion_reader_test.cpp
+  runner/protocol/analysis_reader_test.cpp
   runner/schedule/schedule_test.cpp
   runner/schedule/design_schedule_test.cpp
   runner/present/swap_clock_test.cpp
   runner/store/study_store_test.cpp
   runner/store/store_open_test.cpp
   runner/store/study_folder_test.cpp
+  runner/store/record_study_test.cpp
   runner/export/study_export_test.cpp
   runner/export/analysis_tables_test.cpp
   runner/session/session_test.cpp
@@ -111,6 +119,9 @@ add_executable(runner_tests
   runner/simulate/observer_overrides_test.cpp
   runner/simulate/pilot_observer_test.cpp
   runner/simulate/observer_test.cpp
+  runner/simulate/inattentive_test.cpp
+  runner/simulate/inattentive_exclusion_test.cpp
+  runner/simulate/question_coverage_test.cpp
   runner/simulate/window_observer_test.cpp
   runner/simulate/power_study_test.cpp
   runner/simulate/paper_model_check_test.cpp
@@ -122,7 +133,8 @@ gtest_discover_tests(runner_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "$
 
 add_executable(web_tests runner/web/web_study_test.cpp runner/web/rate_limiter_test.cpp
   runner/web/http_server_test.cpp runner/web/browser_timing_test.cpp
-  runner/web/stop_signals_test.cpp runner/web/signed_links_test.cpp)
+  runner/web/stop_signals_test.cpp runner/web/signed_links_test.cpp
+  runner/web/web_study_questions_test.cpp)
 target_link_libraries(web_tests PRIVATE facestudy_web facestudy_media facestudy_warnings GTest::gtest_main
   PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 gtest_discover_tests(web_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
@@ -134,7 +146,8 @@ gtest_discover_tests(video_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${
 
 add_executable(present_tests runner/present/trial_loop_test.cpp runner/present/pair_layout_test.cpp
   runner/present/questionnaire_keys_test.cpp runner/present/presenter_test.cpp
-  runner/present/simulated_session_test.cpp runner/present/virtual_display_test.cpp)
+  runner/present/simulated_session_test.cpp runner/present/virtual_display_test.cpp
+  runner/present/further_questions_test.cpp)
 target_link_libraries(present_tests PRIVATE facestudy_present facestudy_warnings GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(present_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -172,6 +185,8 @@ set_tests_properties(corpus.bad_input PROPERTIES TIMEOUT 900)
 find_program(NODE node nodejs)
 if(NODE)
   add_test(NAME web.page_logic COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/page_logic_test.mjs)
+  add_test(NAME web.questionnaire_form COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/questionnaire_form_test.mjs)
+  add_test(NAME web.trial_questions COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/trial_questions_test.mjs)
 else()
   message(STATUS "node not found: web.page_logic is not run (scripts/setup-debian.sh installs nodejs)")
 endif()

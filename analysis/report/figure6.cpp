@@ -1,4 +1,5 @@
 #include "analysis/report/figure6.h"
+#include "analysis/report/tail_words.h"
 
 #include <algorithm>
 #include <cmath>
@@ -98,10 +99,11 @@ void DrawFigure6(cairo_t* cr, const study::StudyResults& r, double W, double H) 
   cairo_set_line_width(cr, 1);
   cairo_rectangle(cr, left, top, pw, ph);
   cairo_stroke(cr);
-  CairoText(cr, 18, top + ph / 2, "preference for technique A", 12, 0.5, 0.5, -M_PI / 2);
+  CairoText(cr, 18, top + ph / 2, "preference for " + r.condition_a, 12, 0.5, 0.5, -M_PI / 2);
   CairoText(cr, left, 22,
-            "Mean preference for A (+-SEM); light bars: p < .05 one-tailed; dashed: chance", 13, 0,
-            0);
+            "Mean preference for " + r.condition_a + " (+-SEM); light bars: p < .05 " +
+                TailedWord(r.tail) + "; dashed: chance",
+            13, 0, 0);
 }
 
 }  // namespace

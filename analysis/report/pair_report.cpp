@@ -36,7 +36,7 @@ json CellJson(const study::PairCell& c) {
                {"t", JsonNumber(t.t)},
                {"df", JsonNumber(t.df)},
                {"p", JsonNumber(t.p)},
-               {"p_holm", JsonNumber(c.p_holm)},
+               {"p_adjusted", JsonNumber(c.p_adjusted)},
                {"cohen_d", JsonNumber(t.cohen_d)},
                {"cohen_d_ci", {JsonNumber(t.d_ci_low), JsonNumber(t.d_ci_high)}},
                {"bf10", JsonNumber(c.bayes.bf10)},
@@ -118,34 +118,60 @@ std::vector<std::string> CsvRow(const study::PairResult& r, const study::PairCel
           G(t.t),
           G(t.df),
           G(t.p),
-          G(c.p_holm),
+          G(c.p_adjusted),
           G(t.cohen_d),
           G(c.bayes.bf10),
           G(c.bayes.bf_plus0),
           G(c.bayes.bf_minus0)};
 }
+
+// The correction in words: "Holm", "Bonferroni", or empty for none.
+std::string CorrectionName(const std::string& c) {
+  return c == "holm" ? "Holm" : c == "bonferroni" ? "Bonferroni" : "";
+}
+
 }  // namespace
 
-void AddPairReport(const study::PairAnalysis& a, Document& doc) {
+std::string PairCellSummary(const study::PairResult& r, const study::PairCell& c) {
+  return Share(c) + ", " + BayesName(r.tail) + " = " + ReportNumber("%.3g", BayesOf(c, r.tail));
+}
+
+void AddPairReport(const study::PairAnalysis& a, Document& doc, const std::string& heading) {
   if (a.pairs.empty()) return;
   const std::string level = ReportNumber("%g", 100 * a.confidence) + " %";
-  const std::string tail = TailWords(a.tail), bf = BayesName(a.tail);
-  doc.Heading("Every pair of conditions");
-  doc.Paragraph(std::to_string(a.pairs.size()) + (a.pairs.size() == 1 ? " pair" : " pairs") +
-                " of conditions, each over every item: its trials, the share of them in which the "
-                "first condition was chosen with its exact " +
-                level +
-                " interval (Clopper-Pearson, as R's binom.test), each participant's share tested "
-                "against 50 % (" +
-                tail + " t test, df = participants - 1), Cohen's d with its " + level +
-                " interval, the JZS Bayes factor " + bf +
-                " (Cauchy prior, r = sqrt(2)/2, as R's ttestBF and JASP: above 3 is evidence for a "
-                "preference, below 1/3 evidence for none) and p corrected by Holm over the pairs; "
-                "marked rows have a corrected p below .05.");
-  DocTable t{{"pair", "trials", "first chosen [" + level + " CI]", "t", "df", "p (" + tail + ")",
-              "d [" + level + " CI]", bf, "p (Holm)"},
+  const std::string tail = a.toward.empty() ? std::string(TailWords(a.tail))
+                                            : "one-tailed toward " + a.toward +
+                                                  " in a pair that has it, else two-tailed";
+  const std::string bf = a.toward.empty() ? BayesName(a.tail) : "BF";
+  const std::string corrected = CorrectionName(a.correction);
+  // What a trial's choice says: the more natural clip, or in XAB the closer candidate.
+  const std::string chosen = a.xab ? "first condition was chosen as closer to the reference"
+                                   : "first condition was chosen";
+  doc.Heading(heading);
+  doc.Paragraph(
+      std::to_string(a.pairs.size()) + (a.pairs.size() == 1 ? " pair" : " pairs") +
+      " of conditions, each over every item: its trials, the share of them in which the " + chosen +
+      " with its exact " + level +
+      " interval (Clopper-Pearson, as R's binom.test), each participant's share tested "
+      "against 50 % (" +
+      tail + " t test, df = participants - 1), Cohen's d with its " + level +
+      " interval, the JZS Bayes factor " + bf +
+      " (Cauchy prior, r = sqrt(2)/2, as R's ttestBF and JASP: above 3 is evidence for a "
+      "preference, below 1/3 evidence for none" +
+      (a.toward.empty() ? std::string()
+                        : "; BF+0 toward " + a.toward + " where a pair has it, else BF10") +
+      ")" +
+      (corrected.empty()
+           ? ", p uncorrected (the protocol declares no correction); marked rows have p "
+             "below .05."
+           : " and p corrected by " + corrected +
+                 " over the pairs; marked rows have a corrected p below .05."));
+  DocTable t{{"pair", "trials",
+              (a.xab ? "first closer to the reference [" : "first chosen [") + level + " CI]", "t",
+              "df", a.toward.empty() ? "p (" + tail + ")" : "p", "d [" + level + " CI]", bf},
              {},
              {}};
+  if (!corrected.empty()) t.header.push_back("p (" + corrected + ")");
   for (const study::PairResult& r : a.pairs) {
     const study::PairCell& c = r.overall;
     t.rows.push_back(
@@ -153,16 +179,15 @@ void AddPairReport(const study::PairAnalysis& a, Document& doc) {
          ReportNumber("%g", c.test.df), PCell(c.test.p),
          ReportNumber("%.2f", c.test.cohen_d) + " [" + ReportNumber("%.2f", c.test.d_ci_low) +
              ", " + ReportNumber("%.2f", c.test.d_ci_high) + "]",
-         ReportNumber("%.3g", BayesOf(c, a.tail)), PCell(c.p_holm)});
-    t.highlight.push_back(c.p_holm < 0.05);
+         ReportNumber("%.3g", BayesOf(c, r.tail))});
+    if (!corrected.empty()) t.rows.back().push_back(PCell(c.p_adjusted));
+    t.highlight.push_back(c.p_adjusted < 0.05);
   }
   doc.Table(t);
   const DocTable items = ItemTable(a);
   if (!items.rows.empty()) {
-    doc.Paragraph(
-        "Per item, the share of each pair's trials in which its first condition was "
-        "chosen, with its exact " +
-        level + " interval.");
+    doc.Paragraph("Per item, the share of each pair's trials in which its " + chosen +
+                  ", with its exact " + level + " interval.");
     doc.Table(items);
   }
   if (!a.notes.empty()) doc.List(a.notes);
@@ -171,7 +196,7 @@ void AddPairReport(const study::PairAnalysis& a, Document& doc) {
 std::vector<std::vector<std::string>> PairCsvRows(const study::PairAnalysis& a) {
   std::vector<std::vector<std::string>> rows{{"pair_first", "pair_second", "item", "trials", "wins",
                                               "share", "ci_low", "ci_high", "t", "df", "p",
-                                              "p_holm", "d", "bf10", "bf_plus0", "bf_minus0"}};
+                                              "p_adjusted", "d", "bf10", "bf_plus0", "bf_minus0"}};
   for (const study::PairResult& r : a.pairs) {
     rows.push_back(CsvRow(r, r.overall));
     for (const study::PairCell& c : r.items) rows.push_back(CsvRow(r, c));
@@ -186,15 +211,32 @@ json PairAnalysisJson(const study::PairAnalysis& a) {
     for (const study::PairCell& c : r.items) items.push_back(CellJson(c));
     pairs.push_back({{"first", r.first},
                      {"second", r.second},
+                     {"tail", TailName(r.tail)},
                      {"participants", r.participants.size()},
                      {"overall", CellJson(r.overall)},
                      {"items", items}});
   }
-  return json({{"tail", TailName(a.tail)},
+  return json({{"design", a.xab ? "xab" : "pairs"},
+               {"tail", TailName(a.tail)},
+               {"toward", a.toward},
+               {"correction", a.correction},
                {"confidence", a.confidence},
                {"items", a.items},
                {"notes", a.notes},
                {"pairs", pairs}});
+}
+
+std::string PairHeadlines(const study::PairAnalysis& a) {
+  const std::string corrected = CorrectionName(a.correction);
+  std::string out;
+  for (const study::PairResult& r : a.pairs) {
+    const study::PairCell& c = r.overall;
+    out += PairName(r) + ": " + Share(c) + ", " + BayesName(r.tail) + " = " +
+           ReportNumber("%.3g", BayesOf(c, r.tail)) + ", p" +
+           (corrected.empty() ? "" : " (" + corrected + ")") + " = " +
+           ReportNumber("%.3g", corrected.empty() ? c.test.p : c.p_adjusted) + "\n";
+  }
+  return out;
 }
 
 }  // namespace facestudy::report

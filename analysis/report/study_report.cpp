@@ -6,12 +6,15 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "analysis/report/exclusion_report.h"
 #include "analysis/report/figure6.h"
 #include "analysis/report/json_number.h"
 #include "analysis/report/line_plot.h"
 #include "analysis/report/pair_report.h"
+#include "analysis/report/question_report.h"
 #include "analysis/report/ranking_report.h"
 #include "analysis/report/report_document.h"
+#include "analysis/report/tail_words.h"
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/csv.h"
 #include "facestudy/common/number_text.h"
@@ -39,21 +42,22 @@ std::string G(double v) {
 }
 
 // One expression's t test, effect size and Bayes factors in results.json.
-json ExpressionJson(const study::ExpressionResult& e) {
-  return json({{"expression", e.expression},
-               {"n", e.n},
-               {"mean", JsonNumber(e.mean)},
-               {"sem", JsonNumber(e.sem)},
-               {"t", JsonNumber(e.t)},
-               {"df", JsonNumber(e.df)},
-               {"p", JsonNumber(e.p)},
-               {"p_one_tailed", JsonNumber(e.p)},
-               {"p_holm", JsonNumber(e.p_holm)},
-               {"cohen_d", JsonNumber(e.cohen_d)},
-               {"cohen_d_ci", {JsonNumber(e.d_ci_low), JsonNumber(e.d_ci_high)}},
-               {"bf10", JsonNumber(e.bf10)},
-               {"bf_plus0", JsonNumber(e.bf_plus0)},
-               {"significant", e.significant}});
+json ExpressionJson(const study::ExpressionResult& e, stats::Tail tail) {
+  json j({{"expression", e.expression},
+          {"n", e.n},
+          {"mean", JsonNumber(e.mean)},
+          {"sem", JsonNumber(e.sem)},
+          {"t", JsonNumber(e.t)},
+          {"df", JsonNumber(e.df)},
+          {"p", JsonNumber(e.p)},
+          {"p_holm", JsonNumber(e.p_holm)},
+          {"cohen_d", JsonNumber(e.cohen_d)},
+          {"cohen_d_ci", {JsonNumber(e.d_ci_low), JsonNumber(e.d_ci_high)}},
+          {"bf10", JsonNumber(e.bf10)},
+          {"bf_plus0", JsonNumber(e.bf_plus0)},
+          {"significant", e.significant}});
+  if (tail != stats::Tail::kTwo) j["p_one_tailed"] = JsonNumber(e.p);
+  return j;
 }
 
 json ResultsJson(const study::StudyResults& r) {
@@ -61,7 +65,8 @@ json ResultsJson(const study::StudyResults& r) {
   j["generator"] = std::string("facestudy analyze ") + kVersion;
   j["participants"] = r.participants.size();
   j["overall_preference"] = JsonNumber(r.overall_mean);
-  for (const auto& e : r.per_expression) j["expressions"].push_back(ExpressionJson(e));
+  j["tails"] = TailedWord(r.tail);
+  for (const auto& e : r.per_expression) j["expressions"].push_back(ExpressionJson(e, r.tail));
   const auto& a = r.rm_anova;
   j["rm_anova"] = {{"F", JsonNumber(a.F)},
                    {"df1", JsonNumber(a.df1)},
@@ -124,6 +129,8 @@ json ResultsJson(const study::StudyResults& r) {
         {{"statistic", p.statistic}, {"paper", p.paper}, {"ours", p.ours}});
   if (r.ranking) j["conditions"] = RankingJson(*r.ranking);
   j["pairs"] = PairAnalysisJson(r.pairs);
+  if (!r.questions.empty()) j["questions"] = QuestionsJson(r.questions);
+  if (r.exclusion) j["exclusions"] = ExclusionJson(*r.exclusion, r.plan.exclusions);
   j["notes"] = r.notes;
   return j;
 }
@@ -142,9 +149,10 @@ void WriteTables(const study::StudyResults& r, const fs::path& dir, int* files) 
           r.preference(static_cast<Eigen::Index>(p), static_cast<Eigen::Index>(e)));
   }
   formats::WritePreferenceScores(scores, dir / "preference_scores.csv"), ++*files;
-  std::vector<std::vector<std::string>> ex{{"expression", "n", "mean", "sem", "t", "df",
-                                            "p_one_tailed", "p_holm", "cohen_d", "d_ci_low",
-                                            "d_ci_high", "head_speed_mm_s", "bf10", "bf_plus0"}};
+  std::vector<std::vector<std::string>> ex{
+      {"expression", "n", "mean", "sem", "t", "df",
+       r.tail == stats::Tail::kTwo ? "p_two_tailed" : "p_one_tailed", "p_holm", "cohen_d",
+       "d_ci_low", "d_ci_high", "head_speed_mm_s", "bf10", "bf_plus0"}};
   for (size_t e = 0; e < r.per_expression.size(); ++e) {
     const auto& x = r.per_expression[e];
     ex.push_back({x.expression, std::to_string(x.n), G(x.mean), G(x.sem), G(x.t), G(x.df), G(x.p),
@@ -173,6 +181,9 @@ void WriteTables(const study::StudyResults& r, const fs::path& dir, int* files) 
     sb.push_back({s.participant, std::to_string(s.left), std::to_string(s.n), G(s.p), G(s.p_holm)});
   write("side_bias.csv", sb);
   write("pairs.csv", PairCsvRows(r.pairs));
+  for (const study::QuestionResult& q : r.questions)  // ids are letters and digits
+    write("pairs_" + q.id + ".csv", PairCsvRows(q.pairs));
+  if (r.exclusion) write("exclusions.csv", ExclusionCsvRows(*r.exclusion));
 }
 
 // Figure 5 (morph weights over time, A above B) as SVG and PNG; returns the SVG bytes.
@@ -246,57 +257,85 @@ void ModelSections(const study::StudyResults& r, Document& doc) {
 // The report's content, once, for both renderings.
 Document ReportDocument(const study::StudyResults& r, const std::string& fig6_svg,
                         const std::string& fig5_svg) {
-  Document doc("Study analysis");
+  Document doc(r.plan.study_name.empty() ? "Study analysis" : r.plan.study_name);
   doc.Paragraph(std::to_string(r.participants.size()) + " participants, " +
                 std::to_string(r.expressions.size()) + " expressions, " +
-                std::to_string(r.blocks.size()) + " blocks. Overall preference for " +
-                r.condition_a + " over " + r.condition_b + ": " +
-                ReportNumber("%.3f", r.overall_mean) + ".");
+                std::to_string(r.blocks.size()) + " blocks. " +
+                (r.plan.kind == "xab"
+                     ? "Overall share choosing " + r.condition_a +
+                           " as closer to the reference than " + r.condition_b
+                     : "Overall preference for " + r.condition_a + " over " + r.condition_b) +
+                ": " + ReportNumber("%.3f", r.overall_mean) + ".");
   // A study of several pairs answers its own question first; the paper's one pair keeps
   // the paper's sections first (WriteStudyReport adds the pair's section at the end).
-  if (r.pairs.pairs.size() > 1) AddPairReport(r.pairs, doc);
+  if (!r.questions.empty())
+    AddQuestionReport(r, doc);
+  else if (r.pairs.pairs.size() > 1)
+    AddPairReport(r.pairs, doc);
+  // Who was left out and why, before any statistic of those who stayed.
+  if (r.exclusion) AddExclusionReport(*r.exclusion, r.plan.exclusions, doc);
   const bool speed = std::any_of(r.head_speed_mm_s.begin(), r.head_speed_mm_s.end(),
                                  [](double v) { return std::isfinite(v); });
+  const std::string tailed = TailedWord(r.tail);
   doc.Figure({"figure6.png", fig6_svg,
-              "Figure 6: mean preference for " + r.condition_a +
-                  " (±SEM); light bars p < .05 one-tailed" +
+              (r.plan.paper ? "Figure 6: mean" : "Mean") + std::string(" preference for ") +
+                  r.condition_a + " over " + r.condition_b +
+                  " per expression (±SEM); light bars p < .05 " + tailed +
                   (speed ? "; line: head speed (mm/s, right axis)" : "")});
   if (!fig5_svg.empty())
     doc.Figure({"figure5.png", fig5_svg,
                 "Figure 5: morph weights over time, technique A (top) and B (bottom)"});
   doc.Heading("Preference per expression");
   doc.Paragraph(
-      "One-tailed t tests against 0.5 (df = n - 1), Holm-corrected p, Cohen's d with "
-      "its 95 % CI; significant rows marked. BF+0 is the JZS Bayes factor for a preference "
-      "for " +
-      r.condition_a +
+      std::string(r.tail == stats::Tail::kTwo ? "Two" : "One") +
+      "-tailed t tests of the preference for " + r.condition_a + " over " + r.condition_b +
+      " against 0.5 (df = n - 1), Holm-corrected p, Cohen's d with its 95 % CI; significant rows "
+      "marked. " +
+      (r.tail == stats::Tail::kTwo ? "BF10 is the JZS Bayes factor for a preference either way"
+                                   : "BF+0 is the JZS Bayes factor for a preference in the "
+                                     "declared direction") +
       " against chance (Cauchy prior, r = sqrt(2)/2, as R's ttestBF and JASP): above 3 "
       "is evidence for a preference, below 1/3 evidence for chance, between them neither.");
-  DocTable ex{
-      {"expression", "n", "mean", "SEM", "t", "p (one-tailed)", "p (Holm)", "d [95 % CI]", "BF+0"},
-      {},
-      {}};
+  const bool two = r.tail == stats::Tail::kTwo;
+  DocTable ex{{"expression", "n", "mean", "SEM", "t", "p (" + tailed + ")", "p (Holm)",
+               "d [95 % CI]", two ? "BF10" : "BF+0"},
+              {},
+              {}};
   for (const auto& x : r.per_expression) {
     ex.rows.push_back({x.expression, std::to_string(x.n), ReportNumber("%.3f", x.mean),
                        ReportNumber("%.3f", x.sem), ReportNumber("%.2f", x.t), P(x.p), P(x.p_holm),
                        ReportNumber("%.2f", x.cohen_d) + " [" + ReportNumber("%.2f", x.d_ci_low) +
                            ", " + ReportNumber("%.2f", x.d_ci_high) + "]",
-                       ReportNumber("%.3g", x.bf_plus0)});
+                       ReportNumber("%.3g", two                            ? x.bf10
+                                            : r.tail == stats::Tail::kLess ? x.bf_minus0
+                                                                           : x.bf_plus0)});
     ex.highlight.push_back(x.significant);
   }
   doc.Table(ex);
   AnovaSection(r, doc);
   ModelSections(r, doc);
-  doc.Heading("The paper beside ours");
-  DocTable pt{{"statistic", "Curio et al. 2006", "ours"}, {}, {}};
-  for (const auto& p : r.paper_table) pt.rows.push_back({p.statistic, p.paper, p.ours});
-  doc.Table(pt);
+  if (!r.paper_table.empty()) {  // where the protocol declares the paper's analysis
+    doc.Heading("The paper beside ours");
+    DocTable pt{{"statistic", "Curio et al. 2006", "ours"}, {}, {}};
+    for (const auto& p : r.paper_table) pt.rows.push_back({p.statistic, p.paper, p.ours});
+    doc.Table(pt);
+  }
   return doc;
 }
 
 }  // namespace
 
+std::string Headline(const study::StudyResults& r) {
+  std::string out = r.questions.empty() ? PairHeadlines(r.pairs) : QuestionHeadlines(r.questions);
+  if (r.exclusion)
+    out += std::to_string(r.exclusion->excluded.size()) + " of " +
+           std::to_string(r.exclusion->participants_before) +
+           " participants excluded by the protocol's rules (exclusions.csv)\n";
+  return out;
+}
+
 std::string PaperTable(const study::StudyResults& r) {
+  if (r.paper_table.empty()) return "";
   size_t w0 = 9, w1 = 5;
   for (const auto& p : r.paper_table)
     w0 = std::max(w0, p.statistic.size()), w1 = std::max(w1, p.paper.size());
@@ -327,7 +366,7 @@ ReportSummary WriteStudyReport(const study::StudyResults& r, const fs::path& dir
   Document doc = ReportDocument(r, svg, fig5);
   if (r.ranking) AddRankingReport(*r.ranking, dir, doc, &sum.files);
   if (check) AddModelCheckReport(*check, dir, doc, &sum.files);
-  if (r.pairs.pairs.size() == 1) AddPairReport(r.pairs, doc);
+  if (r.pairs.pairs.size() == 1 && r.questions.empty()) AddPairReport(r.pairs, doc);
   if (!r.notes.empty()) {
     doc.Heading("Notes");
     doc.List(r.notes);
@@ -335,6 +374,7 @@ ReportSummary WriteStudyReport(const study::StudyResults& r, const fs::path& dir
   WriteFileAtomically(dir / "report.md", ToMarkdown(doc)), ++sum.files;
   WriteFileAtomically(dir / "report.html", ToHtml(doc)), ++sum.files;
   sum.paper_table = PaperTable(r);
+  sum.headline = Headline(r);
   return sum;
 }
 

@@ -19,7 +19,12 @@
 namespace facestudy::report {
 
 struct ReportSummary {
-  std::string paper_table;  // plain-text table of the paper's statistics beside ours
+  // Plain-text table of the paper's statistics beside ours; empty where the study does not
+  // declare the paper's analysis.
+  std::string paper_table;
+  // The study's answer in plain text, one line per pair of conditions ("ours vs baseline:
+  // 78 % [71, 84], BF10 = 412"), then who was excluded; what the console shows first.
+  std::string headline;
   int files = 0;
 };
 
@@ -28,7 +33,9 @@ struct ReportSummary {
 ReportSummary WriteStudyReport(const study::StudyResults& results, const std::filesystem::path& dir,
                                const ModelCheck* check = nullptr);
 
-// The plain-text paper-versus-ours table (also printed by the CLI).
+// The plain-text paper-versus-ours table (also printed by the CLI); empty without one.
 std::string PaperTable(const study::StudyResults& results);
+// ReportSummary::headline of `results`.
+std::string Headline(const study::StudyResults& results);
 
 }  // namespace facestudy::report

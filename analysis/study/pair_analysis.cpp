@@ -64,7 +64,7 @@ std::vector<Pair> PairOrder(const std::vector<Trial>& trials,
 using Tally = std::vector<std::pair<int, int>>;
 
 PairCell Cell(const std::string& item, const Tally& tally, const PairAnalysisOptions& options,
-              const std::string& label, std::vector<std::string>& notes) {
+              stats::Tail tail, const std::string& label, std::vector<std::string>& notes) {
   PairCell c;
   c.item = item;
   std::vector<double> x;
@@ -77,7 +77,7 @@ PairCell Cell(const std::string& item, const Tally& tally, const PairAnalysisOpt
     c.proportion = static_cast<double>(c.wins) / c.trials;
     c.interval = stats::ClopperPearson(c.wins, c.trials, options.confidence);
   }
-  c.test = stats::OneSampleTTest(x, 0.5, options.tail, options.confidence);
+  c.test = stats::OneSampleTTest(x, 0.5, tail, options.confidence);
   if (c.test.n < 2) {
     c.test.mean = x.empty() ? NAN : x.front();
     c.test.sd = c.test.sem = c.test.t = c.test.df = c.test.p = NAN;
@@ -92,12 +92,30 @@ PairCell Cell(const std::string& item, const Tally& tally, const PairAnalysisOpt
   return c;
 }
 
-// Holm's correction over the cells given (one per pair), in place.
-void HolmOver(const std::vector<PairCell*>& cells) {
+// The correction over the cells given (one per pair), in place: Holm's, Bonferroni's
+// (p times the number of defined tests, at most 1) or none.
+void CorrectOver(const std::vector<PairCell*>& cells, const std::string& correction) {
   std::vector<double> p;
   for (const PairCell* c : cells) p.push_back(c->test.p);
-  const std::vector<double> holm = stats::Holm(p);
-  for (size_t i = 0; i < cells.size(); ++i) cells[i]->p_holm = holm[i];
+  std::vector<double> adjusted = p;
+  if (correction == "holm") adjusted = stats::Holm(p);
+  if (correction == "bonferroni") {
+    const double m = static_cast<double>(
+        std::count_if(p.begin(), p.end(), [](double v) { return std::isfinite(v); }));
+    for (double& v : adjusted)
+      if (std::isfinite(v)) v = std::min(1.0, v * m);
+  }
+  for (size_t i = 0; i < cells.size(); ++i) cells[i]->p_adjusted = adjusted[i];
+}
+
+// A pair's tail: toward `toward` when the pair has it, else the options' tail (two tails
+// for a pair without the condition `toward` names).
+stats::Tail PairTail(const PairAnalysisOptions& o, const std::string& first,
+                     const std::string& second) {
+  if (o.toward.empty()) return o.tail;
+  if (o.toward == first) return stats::Tail::kGreater;
+  if (o.toward == second) return stats::Tail::kLess;
+  return stats::Tail::kTwo;
 }
 
 }  // namespace
@@ -105,8 +123,12 @@ void HolmOver(const std::vector<PairCell*>& cells) {
 PairAnalysis AnalyzePairs(const StudyTables& tables, const PairAnalysisOptions& options) {
   if (!(options.confidence > 0 && options.confidence < 1))  // NaN too
     throw InputError(OptionField("confidence"), 0, "must lie between 0 and 1");
+  if (options.correction != "holm" && options.correction != "bonferroni" &&
+      options.correction != "none")
+    throw InputError(OptionField("correction"), 0, "must be holm, bonferroni or none");
   PairAnalysis out;
   out.tail = options.tail, out.confidence = options.confidence;
+  out.toward = options.toward, out.correction = options.correction;
   out.items = ItemOrder(tables, options.items);
   const std::vector<Pair> pairs = PairOrder(tables.trials, options.conditions);
   std::vector<std::string> participants;
@@ -140,26 +162,27 @@ PairAnalysis AnalyzePairs(const StudyTables& tables, const PairAnalysisOptions& 
     PairResult r;
     r.first = pairs[k].first, r.second = pairs[k].second;
     r.participants = pair_participants[k];
+    r.tail = PairTail(options, r.first, r.second);
     const std::string label = r.first + " against " + r.second;
-    r.overall = Cell("", tallies[k][I], options, label, out.notes);
+    r.overall = Cell("", tallies[k][I], options, r.tail, label, out.notes);
     for (size_t i = 0; i < I; ++i) {
       bool any = false;
       for (const auto& pt : tallies[k][i]) any |= pt.second > 0;
       if (any)
-        r.items.push_back(Cell(out.items[i], tallies[k][i], options,
+        r.items.push_back(Cell(out.items[i], tallies[k][i], options, r.tail,
                                label + ", item " + out.items[i], out.notes));
     }
     out.pairs.push_back(std::move(r));
   }
   std::vector<PairCell*> overall;
   for (PairResult& r : out.pairs) overall.push_back(&r.overall);
-  HolmOver(overall);
+  CorrectOver(overall, options.correction);
   for (const std::string& item : out.items) {
     std::vector<PairCell*> of_item;
     for (PairResult& r : out.pairs)
       for (PairCell& c : r.items)
         if (c.item == item) of_item.push_back(&c);
-    HolmOver(of_item);
+    CorrectOver(of_item, options.correction);
   }
   return out;
 }

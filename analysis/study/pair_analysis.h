@@ -29,6 +29,12 @@ struct PairAnalysisOptions {
   // The t tests' alternative, for the proportion preferring the pair's first condition:
   // kTwo (!= 0.5), kGreater (> 0.5: the first preferred), kLess (< 0.5).
   stats::Tail tail = stats::Tail::kTwo;
+  // Set: one tail toward this condition, over `tail`: kGreater for a pair whose first it
+  // is, kLess for a pair whose second it is, two tails for a pair without it.
+  std::string toward;
+  // The family over the pairs (of the cells over every item, and of each item's cells):
+  // "holm", "bonferroni" or "none".
+  std::string correction = "holm";
   double confidence = 0.95;  // of every interval (proportion, Cohen's d); 0 < confidence < 1
   // The items' order: these first (those the trials have), then the metrics' order, then
   // as the trials name them. AnalyzeStudy gives its own expressions' order.
@@ -48,9 +54,10 @@ struct PairCell {
   // options' tail, Cohen's d = (mean - 0.5) / sd with its interval at the options'
   // confidence. With fewer than 2 participants t, p and d are NaN (and a note says so).
   stats::OneSampleT test;
-  // Holm over the pairs: of the cells over every item among themselves, and of the cells of
-  // one item among themselves. NaN where the test is undefined (not counted).
-  double p_holm = NAN;
+  // p corrected over the pairs (PairAnalysis::correction; "none": p itself): of the cells
+  // over every item among themselves, and of the cells of one item among themselves. NaN
+  // where the test is undefined (not counted).
+  double p_adjusted = NAN;
   // JZS Bayes factors of `test` (Cauchy prior r = sqrt(2)/2, as BayesFactor's ttestBF):
   // bf10 two-sided, bf_plus0 for "the first preferred", bf_minus0 for "the second
   // preferred"; NaN where t is undefined or infinite.
@@ -59,13 +66,18 @@ struct PairCell {
 
 struct PairResult {
   std::string first, second;              // the pair's conditions; proportions are of `first`
+  stats::Tail tail = stats::Tail::kTwo;   // of this pair's tests (options' tail and toward)
   std::vector<std::string> participants;  // those with trials of the pair, as the trials name them
   PairCell overall;             // pooled over items (a participant's trials of every item)
   std::vector<PairCell> items;  // per item with trials of the pair, in the study's item order
 };
 
 struct PairAnalysis {
-  stats::Tail tail = stats::Tail::kTwo;  // as the options declared
+  stats::Tail tail = stats::Tail::kTwo;     // as the options declared
+  std::string toward, correction = "holm";  // as the options declared
+  // An XAB design: a trial's choice is the candidate closer to the item's reference, so a
+  // share is of the first candidate chosen as closer (the report says so).
+  bool xab = false;
   double confidence = 0.95;
   // The items: the metrics' order, then the trials' order (as StudyResults::expressions).
   std::vector<std::string> items;
@@ -76,7 +88,8 @@ struct PairAnalysis {
 // Every condition pair of `tables.trials` (a trial's condition_a against its
 // condition_b; the pair of a trial that names them the other way round is the same
 // pair). Trials of a condition against itself are left out (noted). Throws InputError
-// for a confidence outside (0, 1) (or NaN), naming `confidence`. No trials: no pairs.
+// for a confidence outside (0, 1) (or NaN), naming `confidence`, or an unknown correction,
+// naming `correction`. No trials: no pairs.
 PairAnalysis AnalyzePairs(const StudyTables& tables, const PairAnalysisOptions& options = {});
 
 }  // namespace facestudy::study

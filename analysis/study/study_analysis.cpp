@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 
+#include "analysis/study/study_correlations.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/option_field.h"
 
@@ -29,7 +30,7 @@ int IndexOf(const std::vector<std::string>& v, const std::string& s) {
 // The participants and expressions in their orders, and the blocks.
 void Order(const StudyTables& tables, StudyResults& R) {
   R.notes.insert(R.notes.begin(), tables.notes.begin(), tables.notes.end());
-  R.figure5 = tables.figure5;
+  if (tables.plan.paper) R.figure5 = tables.figure5;  // the paper's figure, where declared
   // Expressions in the metrics' order when given, then in order of appearance.
   for (const auto& m : tables.metrics)
     if (IndexOf(R.expressions, m.expression) < 0) R.expressions.push_back(m.expression);
@@ -88,7 +89,7 @@ void TestExpressions(const StudyAnalysisOptions& options, StudyResults& R) {
   [[maybe_unused]] const int P = static_cast<int>(R.participants.size()),
                              E = static_cast<int>(R.expressions.size()),
                              B = static_cast<int>(R.blocks.size());
-  // Per-expression one-tailed t tests against chance.
+  // Per-expression t tests against chance, with the plan's tails.
   std::vector<double> pvals;
   double overall = 0;
   int overall_n = 0;
@@ -96,14 +97,14 @@ void TestExpressions(const StudyAnalysisOptions& options, StudyResults& R) {
     std::vector<double> x;
     for (int p = 0; p < P; ++p)
       if (!std::isnan(R.preference(p, e))) x.push_back(R.preference(p, e));
-    const stats::OneSampleT t = stats::OneSampleTTest(x, 0.5, stats::Tail::kGreater);
+    const stats::OneSampleT t = stats::OneSampleTTest(x, 0.5, R.tail);
     ExpressionResult r;
     r.expression = R.expressions[e];
     r.n = t.n, r.mean = t.mean, r.sem = t.sem, r.t = t.t, r.df = t.df, r.p = t.p;
     r.cohen_d = t.cohen_d, r.d_ci_low = t.d_ci_low, r.d_ci_high = t.d_ci_high;
     if (t.n >= 2 && std::isfinite(t.t)) {
       const stats::JzsBayesFactor bf = stats::JzsOneSample(t.t, t.n);
-      r.bf10 = bf.bf10, r.bf_plus0 = bf.bf_plus0;
+      r.bf10 = bf.bf10, r.bf_plus0 = bf.bf_plus0, r.bf_minus0 = bf.bf_minus0;
     }
     r.significant = t.n >= 2 && t.p < options.alpha;
     if (t.n < 2) R.notes.push_back(r.expression + ": fewer than 2 participants, no t test");
@@ -145,73 +146,6 @@ void TestRepeatedMeasures(StudyResults& R) {
     R.rm_anova = stats::RepeatedMeasuresAnova(Y);
   else
     R.notes.push_back("repeated-measures ANOVA needs 2 complete participants and 2 expressions");
-}
-
-void Correlate(const StudyTables& tables, StudyResults& R) {
-  [[maybe_unused]] const int P = static_cast<int>(R.participants.size()),
-                             E = static_cast<int>(R.expressions.size()),
-                             B = static_cast<int>(R.blocks.size());
-  R.head_speed_mm_s.assign(E, std::nan(""));
-  for (int e = 0; e < E; ++e)
-    for (const auto& m : tables.metrics)
-      if (m.expression == R.expressions[e]) R.head_speed_mm_s[e] = m.head_speed_mm_s;
-  // Correlations over expressions with the stimulus metrics.
-  auto add_corr = [&](const std::string& x, const std::string& y, std::vector<double> a,
-                      std::vector<double> b) {
-    std::vector<double> xa, yb;
-    for (size_t i = 0; i < a.size(); ++i)
-      if (std::isfinite(a[i]) && std::isfinite(b[i])) xa.push_back(a[i]), yb.push_back(b[i]);
-    if (xa.empty()) {  // no item has the value: a correlation of n = 0 says nothing
-      R.notes.push_back("no value of " + y + " for any " +
-                        (x == "preference" ? "item" : "participant") + ": its correlation with " +
-                        x + " is left out");
-      return;
-    }
-    const stats::Correlation c = stats::Pearson(xa, yb);
-    CorrelationResult r{x, y, c.n, c.r, c.p, c.ci_low, c.ci_high, stats::Spearman(xa, yb).r};
-    if (!c.r && c.n >= 3)
-      R.notes.push_back("correlation of " + x + " with " + y + " is undefined: a constant column");
-    R.correlations.push_back(r);
-  };
-  if (!tables.metrics.empty()) {
-    std::vector<double> pref, dur, speed, mesh;
-    for (int e = 0; e < E; ++e) {
-      const ExpressionMetrics* m = nullptr;
-      for (const auto& mm : tables.metrics)
-        if (mm.expression == R.expressions[e]) m = &mm;
-      if (!m) {
-        R.notes.push_back("no metrics for expression " + R.expressions[e]);
-        continue;
-      }
-      pref.push_back(R.per_expression[e].mean), dur.push_back(m->duration_s),
-          speed.push_back(m->head_speed_mm_s), mesh.push_back(m->mesh_difference_mm);
-    }
-    add_corr("preference", "duration_s", pref, dur);
-    add_corr("preference", "head_speed_mm_s", pref, speed);
-    add_corr("preference", "mesh_difference_mm", pref, mesh);
-  }
-  // Over participants: gender and experience.
-  if (!tables.participants.empty()) {
-    std::vector<double> male, ppref, exps[4];
-    for (int p = 0; p < P; ++p) {
-      const ParticipantInfo* info = nullptr;
-      for (const auto& q : tables.participants)
-        if (q.participant == R.participants[p]) info = &q;
-      if (!info) {
-        R.notes.push_back("participant " + R.participants[p] + " is not in the participants table");
-        continue;
-      }
-      double sum = 0;
-      int n = 0;
-      for (int e = 0; e < E; ++e)
-        if (!std::isnan(R.preference(p, e))) sum += R.preference(p, e), ++n;
-      male.push_back(MaleCode(info->gender));
-      ppref.push_back(n ? sum / n : std::nan(""));
-      for (int k = 0; k < 4; ++k) exps[k].push_back(info->experience[k]);
-    }
-    for (int k = 0; k < 4; ++k) add_corr("male", kExperienceColumns[k], male, exps[k]);
-    for (int k = 0; k < 4; ++k) add_corr(kExperienceColumns[k], "preference", exps[k], ppref);
-  }
 }
 
 void TestBlocksAndSides(const Tallies& t, StudyResults& R) {
@@ -337,13 +271,90 @@ StudyTables OnePair(const StudyTables& tables, StudyResults& R) {
   return one;
 }
 
+// The questions the trials answer: the plan's order, then the trials'. A design of one
+// question (every trial's question empty) answers one.
+std::vector<std::string> QuestionsOf(const StudyTables& t) {
+  std::vector<std::string> seen;
+  for (const Trial& x : t.trials)
+    if (std::find(seen.begin(), seen.end(), x.question) == seen.end()) seen.push_back(x.question);
+  std::vector<std::string> out;
+  for (const auto& [id, prompt] : t.plan.questions)
+    if (std::find(seen.begin(), seen.end(), id) != seen.end()) out.push_back(id);
+  for (const std::string& q : seen)
+    if (std::find(out.begin(), out.end(), q) == out.end()) out.push_back(q);
+  return out;
+}
+
+// `t` with the trials answering question `q` alone.
+StudyTables OfQuestion(const StudyTables& t, const std::string& q) {
+  StudyTables out = t;
+  out.trials.clear();
+  for (const Trial& x : t.trials)
+    if (x.question == q) out.trials.push_back(x);
+  return out;
+}
+
+// Every question's pairs and ranking (the first's are R.pairs and R.ranking, made already).
+void AnalyzeQuestions(const StudyTables& answered, const std::vector<std::string>& questions,
+                      const PairAnalysisOptions& pair_options, const RankingOptions& ranking,
+                      StudyResults& R) {
+  for (const std::string& q : questions) {
+    QuestionResult r;
+    r.id = q;
+    for (const auto& [id, prompt] : R.plan.questions)
+      if (id == q) r.prompt = prompt;
+    if (q == questions.front()) {
+      r.pairs = R.pairs, r.ranking = R.ranking;
+    } else {
+      const StudyTables t = OfQuestion(answered, q);
+      r.pairs = AnalyzePairs(t, pair_options);
+      r.pairs.xab = R.plan.kind == "xab";
+      r.ranking = RankConditions(t.trials, ranking, t.conditions);
+    }
+    R.questions.push_back(std::move(r));
+  }
+  R.notes.push_back("The trials answer " + std::to_string(questions.size()) +
+                    " questions: each is analysed in its own section; the per-expression "
+                    "analysis is of the first, '" +
+                    questions.front() + "'.");
+}
+
+// The per-expression tests' alternative under `plan` for the pair a against b.
+stats::Tail PlanTail(const AnalysisPlan& plan, const std::string& a, const std::string& b) {
+  if (plan.tails != "one") return stats::Tail::kTwo;
+  if (plan.toward.empty() || plan.toward == a) return stats::Tail::kGreater;
+  return plan.toward == b ? stats::Tail::kLess : stats::Tail::kTwo;
+}
+
+// The plan's exclusions applied to `tables` (nobody left out unless `apply`; catch trials
+// always), recorded in R; the tables to analyse.
+StudyTables Excluded(const StudyTables& tables, bool apply, StudyResults& R) {
+  const bool catches = std::any_of(tables.trials.begin(), tables.trials.end(),
+                                   [](const Trial& t) { return t.catch_correct >= 0; });
+  if (!catches && (!apply || tables.plan.exclusions.empty())) return tables;
+  ExclusionResult x =
+      ApplyExclusions(tables, apply ? tables.plan.exclusions : std::vector<ExclusionRule>{});
+  StudyTables kept = std::move(x.kept);
+  x.kept = {};
+  if (!apply && !tables.plan.exclusions.empty())
+    kept.notes.push_back("The protocol's exclusion rules were not applied (analysis of everyone).");
+  R.exclusion = std::move(x);
+  if (kept.trials.empty())
+    throw InputError("trials", 0, "the exclusion rules leave no participant");
+  return kept;
+}
+
 }  // namespace
 
-StudyResults AnalyzeStudy(const StudyTables& all, const StudyAnalysisOptions& options) {
+StudyResults AnalyzeStudy(const StudyTables& given, const StudyAnalysisOptions& options) {
   if (!(options.alpha > 0 && options.alpha < 1))  // NaN too
     throw InputError(OptionField("alpha"), 0, "must lie between 0 and 1");
   StudyResults R;
-  if (all.trials.empty()) throw InputError("trials", 0, "no trials to analyse");
+  if (given.trials.empty()) throw InputError("trials", 0, "no trials to analyse");
+  R.plan = given.plan;
+  const StudyTables answered = Excluded(given, options.exclusions, R);
+  const std::vector<std::string> questions = QuestionsOf(answered);
+  const StudyTables all = questions.size() > 1 ? OfQuestion(answered, questions[0]) : answered;
   RankingOptions ranking;
   ranking.mixed_model = options.mixed_model;
   R.ranking = RankConditions(all.trials, ranking, all.conditions);
@@ -351,17 +362,26 @@ StudyResults AnalyzeStudy(const StudyTables& all, const StudyAnalysisOptions& op
   PairAnalysisOptions pair_options = options.pairs;
   if (pair_options.conditions.empty())
     pair_options.conditions = R.ranking ? R.ranking->conditions : all.conditions;
+  if (R.plan.declared) {  // the study's declared tails and correction over the caller's
+    pair_options.tail =
+        R.plan.tails == "one" && R.plan.toward.empty() ? stats::Tail::kGreater : stats::Tail::kTwo;
+    pair_options.toward = R.plan.tails == "one" ? R.plan.toward : "";
+    pair_options.correction = R.plan.correction;
+  }
   const StudyTables tables = OnePair(all, R);
+  R.tail = PlanTail(R.plan, R.condition_a, R.condition_b);
   Order(tables, R);
   if (pair_options.items.empty()) pair_options.items = R.expressions;
   R.pairs = AnalyzePairs(all, pair_options);
+  R.pairs.xab = R.plan.kind == "xab";
+  if (questions.size() > 1) AnalyzeQuestions(answered, questions, pair_options, ranking, R);
   const Tallies t = Tally(tables, R);
   TestExpressions(options, R);
   TestRepeatedMeasures(R);
-  Correlate(tables, R);
+  CorrelateStudy(tables, R);
   TestBlocksAndSides(t, R);
   FitMixedModel(tables, options, R);
-  ComparePaper(R);
+  if (R.plan.paper) ComparePaper(R);
   return R;
 }
 

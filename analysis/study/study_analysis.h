@@ -13,6 +13,7 @@
 #include "analysis/stats/glmm.h"
 #include "analysis/stats/tests.h"
 #include "analysis/study/condition_ranking.h"
+#include "analysis/study/exclusions.h"
 #include "analysis/study/pair_analysis.h"
 #include "analysis/study/study_tables.h"
 
@@ -21,6 +22,9 @@ namespace facestudy::study {
 struct StudyAnalysisOptions {
   double alpha = 0.05;  // the critical p value, 0 < alpha < 1
   bool mixed_model = true;
+  // Apply the plan's exclusion rules first (tables.plan.exclusions); false: analyse
+  // everyone (`analyze --no-exclusions`). Catch trials are left out either way.
+  bool exclusions = true;
   // Of StudyResults::pairs; empty conditions: the ranking's order (the design's, then the
   // trials').
   PairAnalysisOptions pairs;
@@ -30,13 +34,14 @@ struct ExpressionResult {
   std::string expression;
   int n = 0;  // participants with trials of this expression
   double mean = 0, sem = 0;
-  double t = 0, df = 0, p = 1;  // one-tailed, preference for A > 0.5
+  double t = 0, df = 0, p = 1;  // with StudyResults::tail, for the preference for A
   double p_holm = 1;
   double cohen_d = 0, d_ci_low = 0, d_ci_high = 0;
   // JZS Bayes factors of the same test (Cauchy prior, r = sqrt(2)/2, as R's ttestBF):
   // bf_plus0 for "prefers A" (delta > 0) against chance, the one beside the one-tailed p;
   // bf10 two-sided. NaN where t is undefined or infinite.
   double bf10 = NAN, bf_plus0 = NAN;
+  double bf_minus0 = NAN;    // for "prefers B" (delta < 0), beside a test toward B
   bool significant = false;  // p < alpha, uncorrected (as the paper)
 };
 
@@ -56,6 +61,13 @@ struct SideBias {
 
 struct PaperRow {
   std::string statistic, paper, ours;
+};
+
+// One question of a design of several: its pairs and its ranking, each as for the first.
+struct QuestionResult {
+  std::string id, prompt;  // prompt: empty where the plan does not give it
+  PairAnalysis pairs;
+  std::optional<ConditionRanking> ranking;
 };
 
 struct StudyResults {
@@ -80,6 +92,17 @@ struct StudyResults {
   std::string condition_a = "A", condition_b = "B";
   std::optional<ConditionRanking> ranking;  // every condition, every design
   PairAnalysis pairs;  // every condition pair of the trials, each tested (pair_analysis.h)
+  AnalysisPlan plan;   // the tables' (the study's declared analysis, or the default)
+  // A design of several questions (trials naming more than one): every question's pairs
+  // and ranking, in the plan's order; the sections above are of the first question's
+  // answers. Empty for a design of one question.
+  std::vector<QuestionResult> questions;
+  // The per-expression tests' alternative: the plan's tails toward condition_a (kGreater)
+  // or condition_b (kLess), or kTwo.
+  stats::Tail tail = stats::Tail::kTwo;
+  // Who the plan's rules excluded (its `kept` emptied), when rules were applied or the
+  // trials held catch trials; nullopt otherwise.
+  std::optional<ExclusionResult> exclusion;
 };
 
 // Throws InputError when nothing can be analysed (fewer than 2 participants, ...), and

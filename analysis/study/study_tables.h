@@ -9,14 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "analysis/study/analysis_plan.h"
 #include "facestudy/formats/study_tables.h"
 
 namespace facestudy::study {
 
 using formats::Covariates;
 using formats::ExpressionMetrics;
-using formats::kExperienceColumns;
-using formats::MaleCode;
 using formats::ParticipantInfo;
 using formats::Trial;
 
@@ -40,6 +39,8 @@ struct StudyTables {
   std::vector<std::string> conditions;
   Covariates covariates;                 // the stimulus set's, when known
   std::optional<WeightCourses> figure5;  // when a stimulus manifest is at hand
+  // The analysis the study declared (its protocol's), or the default plan.
+  AnalysisPlan plan;
 };
 
 // The weights of `expression` in the stimulus set whose manifest.json is `manifest`, from

@@ -5,6 +5,7 @@
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/option_field.h"
 #include "runner/export/study_export.h"
+#include "runner/protocol/protocol.h"
 #include "runner/store/study_folder.h"
 
 namespace facestudy::exporting {
@@ -24,7 +25,8 @@ fs::path StudyManifest(const store::StudyStore& store) {
 void AddStimulusSet(study::StudyTables& t, const fs::path& manifest) {
   if (manifest.empty() || !fs::exists(manifest)) return;
   const formats::StimulusManifest m = formats::ReadStimulusManifest(manifest);
-  const std::string item = formats::Figure5Item(m);
+  const std::string item =
+      t.plan.figure5_item.empty() ? formats::Figure5Item(m) : t.plan.figure5_item;
   if (!item.empty()) t.figure5 = study::ReadWeightCourses(manifest, item);
   t.covariates = formats::ReadCovariates(manifest);
   if (t.conditions.empty()) t.conditions = m.conditions;
@@ -38,9 +40,9 @@ study::StudyTables AnalysisTables(const store::StudyStore& store) {
 
 study::StudyTables AnalysisTables(const AnalysisInputs& in) {
   if (in.trials.empty() && in.study.empty())
-    throw InputError("analyze", 0,
-                     "needs " + OptionField("trials") + " FILE (or " + OptionField("study") +
-                         " DIR)");
+    throw InputError(
+        "analyze", 0,
+        "needs " + OptionField("trials") + " FILE (or " + OptionField("study") + " DIR)");
   study::StudyTables t;
   fs::path manifest;
   if (!in.study.empty()) {
@@ -51,7 +53,17 @@ study::StudyTables AnalysisTables(const AnalysisInputs& in) {
   } else {
     t.trials = formats::ReadTrials(in.trials);
   }
-  if (!in.participants.empty()) t.participants = formats::ReadParticipants(in.participants);
+  if (!in.protocol.empty()) {  // the plan it declares, over the one a study recorded
+    t.plan = protocol::ReadProtocol(in.protocol).analysis;
+    if (!in.study.empty())
+      t.notes.push_back("The analysis plan is " + in.protocol.string() +
+                        "'s, not the one the study recorded.");
+  }
+  if (!in.participants.empty()) {
+    t.participants = formats::ReadParticipants(in.participants);
+    formats::CheckParticipantAnswers(t.participants, t.plan.questionnaire,
+                                     in.participants.string());
+  }
   if (!in.metrics.empty()) t.metrics = formats::ReadMetrics(in.metrics);
   if (manifest.empty() && in.metrics.extension() == ".json") manifest = in.metrics;
   AddStimulusSet(t, manifest);

@@ -34,12 +34,16 @@ struct AnalysisInputs {
   std::filesystem::path metrics;       // metrics.csv or a stimulus manifest.json; empty: the
                                        // study's stimulus set's, or none
   std::filesystem::path study;         // a study folder holding study.sqlite; or `trials`
+  // A protocol whose [analysis], [exclusion] and questionnaire give the plan (over the one
+  // the study recorded); empty: the study's, or the default plan for `trials`.
+  std::filesystem::path protocol;
 };
 
 // The tables of `inputs`: the study's (AnalysisTables of its store, read-only) or the
 // trials of `trials`; participants and metrics from their files when given, over the
 // study's; and AddStimulusSet of the study's stimulus set, or else of `metrics` when it
-// is a manifest (.json). Throws InputError: ("analyze", 0, ...) when neither `trials`
+// is a manifest (.json); the plan of `protocol` when given, and the participants' answers
+// checked against its questionnaire. Throws InputError: ("analyze", 0, ...) when neither `trials`
 // nor `study` is given; (study, 0, ...) for a study that is a file, has no study.sqlite
 // or no recorded trial yet; the readers' errors for broken files.
 study::StudyTables AnalysisTables(const AnalysisInputs& inputs);

@@ -23,16 +23,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// An answer as a number, NaN when empty or not a number.
-double AnswerNumber(const std::map<std::string, std::string>& answers, const char* key) {
-  const auto it = answers.find(key);
-  if (it == answers.end() || it->second.empty()) return std::nan("");
-  double v = 0;
-  const std::string& t = it->second;
-  const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-  return ec == std::errc() && p == t.data() + t.size() && std::isfinite(v) ? v : std::nan("");
-}
-
 // The design of a study recorded before designs were kept: its trials' condition pairs.
 formats::BehDesign DesignOfTrials(const std::vector<store::TrialRecord>& trials) {
   formats::BehDesign d;
@@ -86,7 +76,11 @@ int WriteDerivedTables(const study::StudyTables& tables, const std::string& name
        "(participant x expression: the fraction choosing condition_a)"},
       dir);
   formats::WriteTrials(tables.trials, dir / "trials.csv");
-  formats::WriteParticipants(tables.participants, dir / "participants.csv");
+  std::vector<std::string> declared;
+  for (const auto& item : tables.plan.questionnaire) declared.push_back(item.id);
+  formats::WriteParticipants(tables.participants,
+                             formats::ParticipantColumns(tables.participants, declared),
+                             dir / "participants.csv");
   // Per-subject preference scores: participants sorted, expressions in order of appearance.
   std::vector<std::string> ids, exprs;
   for (const auto& t : tables.trials) {
@@ -98,6 +92,20 @@ int WriteDerivedTables(const study::StudyTables& tables, const std::string& name
   formats::WritePreferenceScores(formats::ScorePreferences(tables.trials, ids, exprs),
                                  dir / "preference_scores.csv");
   return 4;
+}
+
+// An item's participants.json entry: its prompt as Description; Levels, each answer it
+// takes with its meaning (a choice's option; a scale's point with the point's label, or
+// the point where it has none); Units, a number's unit.
+formats::ParticipantsColumn ParticipantsColumnOf(const protocol::QuestionnaireItem& item) {
+  formats::ParticipantsColumn c{item.id, item.prompt};
+  const std::vector<std::string> values = item.choices();
+  for (size_t i = 0; i < values.size(); ++i) {
+    const std::string label = item.ChoiceLabel(i);
+    c.levels.emplace_back(values[i], label.empty() ? values[i] : label);
+  }
+  if (item.type == "number") c.units = item.unit;
+  return c;
 }
 
 // participants.tsv: one column per questionnaire item (the protocol's, in its order, or
@@ -117,9 +125,7 @@ int WriteParticipantsTable(const store::StudyStore& s, const fs::path& out) {
       throw InputError(
           s.path(), 0,
           "questionnaire item '" + Printable(item.id) + "' cannot name a participants.tsv column");
-    formats::ParticipantsColumn c{item.id, item.prompt};
-    for (const std::string& v : item.choices()) c.levels.emplace_back(v, v);
-    t.columns.push_back(c);
+    t.columns.push_back(ParticipantsColumnOf(item));
   }
   for (const std::string& id : s.Participants()) {
     t.participants.push_back(id);
@@ -150,12 +156,25 @@ int WriteBehaviouralFiles(const store::StudyStore& s, const std::string& task,
     formats::BehFiles f{id, task, design, {}, {}};
     std::map<long long, int> numbers;
     f.sessions = SessionsOf(sessions, id, numbers);
-    for (const auto& t : all_trials)
-      if (t.participant == id)
-        f.rows.push_back({t.expression, t.block, t.trial, t.a_left, t.response_left, t.chose_a,
-                          t.rt_s, t.refreshes_dropped, t.repeat_of, t.superseded, t.condition_a,
-                          t.condition_b, design.kind, reference, t.focus_lost,
-                          numbers.count(t.session) ? numbers.at(t.session) : 0});
+    const bool questions = design.questions.size() > 1;
+    for (const auto& t : all_trials) {
+      if (t.participant != id) continue;
+      formats::BehRow row{t.expression,    t.block,
+                          t.trial,         t.a_left,
+                          t.response_left, t.chose_a,
+                          t.rt_s,          t.refreshes_dropped,
+                          t.repeat_of,     t.superseded,
+                          t.condition_a,   t.condition_b,
+                          design.kind,     reference,
+                          t.focus_lost,    numbers.count(t.session) ? numbers.at(t.session) : 0};
+      if (questions) row.question = design.questions.front().first;
+      f.rows.push_back(row);
+      for (const store::QuestionResponse& q : t.further) {  // one row per further question
+        row.question = q.question, row.response_left = q.response_left;
+        row.chose_a = q.chose_a, row.rt_s = q.rt_s;
+        f.rows.push_back(row);
+      }
+    }
     files += formats::WriteBehFiles(f, out);
   }
   return files;
@@ -189,15 +208,33 @@ std::string Readme(const std::string& name, const formats::BehDesign& d) {
 
 study::StudyTables StudyTablesFrom(const store::StudyStore& s) {
   study::StudyTables t;
-  for (const auto& r : s.Trials())
+  const std::optional<formats::BehDesign> design = store::RecordedDesign(s);
+  const std::string first =
+      design && design->questions.size() > 1 ? design->questions.front().first : "";
+  for (const auto& r : s.Trials()) {
+    // Dropped refreshes are known where refreshes were counted (not for simulated trials).
     t.trials.push_back({r.participant, r.expression, r.block, r.trial, r.a_left, r.response_left,
-                        r.chose_a, r.rt_s, r.condition_a, r.condition_b});
-  for (const auto& [id, a] : s.Answers()) {
+                        r.chose_a, r.rt_s, r.condition_a, r.condition_b, r.focus_lost,
+                        r.refreshes_shown > 0 ? r.refreshes_dropped : -1});
+    t.trials.back().question = first;
+    for (const store::QuestionResponse& q : r.further) {  // a trial per further question
+      study::Trial further = t.trials.back();
+      further.question = q.question, further.response_left = q.response_left;
+      further.chose_a = q.chose_a, further.rt_s = q.rt_s;
+      t.trials.push_back(further);
+    }
+  }
+  t.plan = store::RecordedAnalysisPlan(s);
+  std::vector<std::string> declared;
+  for (const auto& item : t.plan.questionnaire) declared.push_back(item.id);
+  for (const auto& [id, answers] : s.Answers()) {
     study::ParticipantInfo p;
     p.participant = id;
-    p.gender = a.count("gender") ? a.at("gender") : "";
-    p.age = AnswerNumber(a, "age");
-    for (int k = 0; k < 4; ++k) p.experience[k] = AnswerNumber(a, study::kExperienceColumns[k]);
+    for (const std::string& c : declared)  // the protocol's order, then any other answer
+      p.answers.push_back({c, answers.count(c) ? answers.at(c) : ""});
+    for (const auto& [c, v] : answers)
+      if (std::find(declared.begin(), declared.end(), c) == declared.end())
+        p.answers.push_back({c, v});
     t.participants.push_back(p);
   }
   const std::string stimuli = s.StudyValue("stimuli");

@@ -11,21 +11,24 @@ namespace facestudy::present {
 
 // The screens that wait for a simulated key.
 enum class ScreenKind {
-  kInstructions,  // a text screen: instructions, a block break, the end text, a pause
-  kTrial,         // a trial: the pair (or XAB triple) playing
-  kQuestion,      // a questionnaire item
+  kInstructions,     // a text screen: instructions, a block break, the end text, a pause
+  kTrial,            // a trial: the pair (or XAB triple) playing, its first question asked
+  kFurtherQuestion,  // the same trial's clips playing on, a later question of it asked
+  kQuestion,         // a questionnaire item
 };
 
 // What the simulated participant presses: a key name as input::KeyEvent has them ("LEFT",
-// "SPACE", "2"; for a number question the digits to type, Enter follows), `delay_s`
-// seconds after the screen first shows.
+// "SPACE", "2"; for a number or text question the characters to type, Enter follows),
+// `delay_s` seconds after the screen first shows.
 struct AutopilotKey {
   std::string key;
   double delay_s = 0;
 };
 
-// Called at each screen of kind `kind` with, for a trial, whether A is on the left, and
-// `item`: the trial's expression or the question's id ("" for a text screen).
+// Called at each screen of kind `kind` with, for a trial and its further questions, whether
+// A is on the left, and `item`: the trial's expression (kTrial), the further question's id
+// (kFurtherQuestion, asked of the trial last shown), the questionnaire item's id
+// (kQuestion), "" for a text screen.
 using Autopilot =
     std::function<AutopilotKey(ScreenKind kind, bool a_left, const std::string& item)>;
 

@@ -25,7 +25,10 @@ Extent PerClipHeight(const Arrangement& a, double ca) {
 }  // namespace
 
 Arrangement Arrangement::Of(const protocol::Protocol& p) {
-  return {p.design.xab(), p.design.layout == "reference_between", !p.design.question.empty()};
+  // A band when any question has a prompt: several questions show theirs in turn in it.
+  bool band = !p.design.question.empty();
+  for (const protocol::Question& q : p.design.questions) band = band || !q.prompt.empty();
+  return {p.design.xab(), p.design.layout == "reference_between", band};
 }
 
 TrialLayout ArrangeClips(const Arrangement& a, int w, int h) {

@@ -25,12 +25,13 @@ struct PairGeometry {
 // (runner/web/page/logic.js) follows too: a pair side by side; an XAB trial's reference
 // centred above its two candidates ("reference_above", a gap of h/16 between the rows) or
 // between them in one row ("reference_between", gaps of h/16), with a band for its label
-// ("Reference") right above it; and, when the protocol has a question, a band for it
-// above everything. A band is h/8 high, h a clip's height. Every clip has one size.
+// ("Reference") right above it; and, when any of the design's questions has a prompt, a
+// band for the question being asked above everything. A band is h/8 high, h a clip's height. Every
+// clip has one size.
 struct Arrangement {
   bool reference = false;  // an XAB trial: the reference is a third clip
   bool between = false;    // reference_between (else reference_above)
-  bool question = false;   // a band for the trial's question
+  bool question = false;   // a band for the trial's questions (each prompt in turn)
   static Arrangement Of(const protocol::Protocol& p);
   bool plain_pair() const { return !reference && !question; }
 };

@@ -14,6 +14,7 @@
 #include "media/h264_writer.h"
 #include "media/movie_reader.h"
 #include "runner/playback/clip_stream.h"
+#include "runner/present/further_questions.h"
 #include "runner/present/glfw_display.h"
 #include "runner/present/host.h"
 #include "runner/present/text_screens.h"
@@ -163,19 +164,25 @@ struct Session {
   long long id = 0;  // the session's row
   session::Session core;
   SessionSummary& sum;
+  ShowPrompt show_prompt;  // the question band's text (the window's)
 
   std::unique_ptr<PairStreams> Open(int trial) {  // trial counts from 1
     return OpenPair(p, movies, display, pool, core.trial(trial));
   }
 };
 
-// Records trial `tr`'s response as the session core decides: with its repeat when it
-// dropped refreshes and the protocol says so (the plan then changes).
-void StoreTrial(Session& s, const schedule::PlannedTrial& tr, const TrialRun& run,
-                const PairStreams& streams) {
+// Records trial `tr`'s responses (the first question's `first`, the others' `further`) as
+// the session core decides: with its repeat when the trial dropped refreshes (summed over
+// its questions) and the protocol says so (the plan then changes).
+void StoreTrial(Session& s, const schedule::PlannedTrial& tr, const TrialRun& first,
+                const FurtherAnswers& further, const PairStreams& streams) {
+  const TrialRun run = WholeTrial(first, further.runs);
   store::TrialRecord rec = Record(s.o.participant, tr, run, streams, run.key.key == s.p.key_left);
-  const session::AnswerOutcome out =
-      s.core.Answer({tr.index, tr.expression, tr.a_left, rec.response_left, {run.dropped, 0}});
+  rec.further = FurtherResponses(s.p.design.questions, further, tr.a_left);
+  session::TrialAnswer answer{
+      tr.index, tr.expression, tr.a_left, rec.response_left, {run.dropped, 0}};
+  answer.further_left = further.left;
+  const session::AnswerOutcome out = s.core.Answer(answer);
   if (out.verdict != session::Verdict::kRecord)
     throw std::logic_error("presenter: the session refused trial " + std::to_string(tr.index) +
                            ": " + out.message);
@@ -226,7 +233,12 @@ bool RunTrials(Session& s) {
       pb.auto_key = a.key, pb.auto_delay_s = a.delay_s;
     }
     const TrialRun run = PlayTrial(s.display, s.pacer, streams->clips(), pb);
-    if (run.key.key == "ESCAPE") {  // the session core's pause: the trial again, or stopped
+    FurtherAnswers further;  // the design's later questions, asked while the clips play on
+    if (run.key.key != "ESCAPE")
+      further = AskFurtherQuestions(s.display, s.pacer, streams->clips(), pb, s.p.design.questions,
+                                    s.show_prompt, s.o.autopilot, tr.a_left);
+    if (run.key.key == "ESCAPE" || further.escaped) {
+      // The session core's pause: the whole trial again (every question), or stopped.
       streams.reset();
       const session::Step pause = session::PauseOf(step);
       step = session::StepAfterPause(pause, s.screens.Ask(pause.text, {}, "") == "ESCAPE");
@@ -237,7 +249,7 @@ bool RunTrials(Session& s) {
     // planned by the answer may change which trial that is.
     const int count = static_cast<int>(s.core.plan().size());
     if (tr.index < count) prefetched = s.Open(tr.index + 1);
-    StoreTrial(s, tr, run, *streams);
+    StoreTrial(s, tr, run, further, *streams);
     if (static_cast<int>(s.core.plan().size()) != count) {
       prefetched.reset();
       if (tr.index < static_cast<int>(s.core.plan().size())) prefetched = s.Open(tr.index + 1);
@@ -293,7 +305,10 @@ SessionSummary RunSession(const protocol::Protocol& p,
   if (!priority.warning().empty()) sum.warnings.push_back(priority.warning());
   GlfwDisplay display(DisplayConfig::Of(p), movies.width, movies.height, o.monitor);
   const TextRenderer text;
-  display.SetTrialText(text, p.design.question, p.design.xab() ? "Reference" : "");
+  const ShowPrompt show_prompt = [&display, &text, &p](const std::string& prompt) {
+    display.SetTrialText(text, prompt, p.design.xab() ? "Reference" : "");
+  };
+  show_prompt(p.design.question);
   sum.driver = display.driver();
   sum.timestamp_source = display.timestamp_source();
   sum.pair_width_deg = display.pair_size().shown_deg;
@@ -316,7 +331,7 @@ SessionSummary RunSession(const protocol::Protocol& p,
             // A finished participant runs again only with allow_finished: as one who is not.
             session::Session(session::SessionRules::Of(p), store.Plan(o.participant),
                              store.Answers(o.participant), false),
-            sum};
+            sum, show_prompt};
   if (!RunTrials(s)) {
     sum.quit_early = true;
     return sum;

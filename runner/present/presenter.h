@@ -13,8 +13,10 @@
 // start-up: Mesa's software drivers do, flipping GPU drivers do not), a refresh that holds
 // the movie frame of the one before is a swap alone, and the next frame is uploaded on the
 // refresh after a frame first shows; elsewhere every refresh is drawn whole (sessions
-// record which: back_buffer). Each clip is decoded on its own thread into a ring buffer ahead of
-// display (runner/playback); the next trial's clips start decoding at the response. The
+// record which: back_buffer). A design of several questions asks each in turn, its prompt
+// in the band above the clips, the clips playing on (further_questions.h). Each clip is
+// decoded on its own thread into a ring buffer ahead of display (runner/playback); the next
+// trial's clips start decoding at the trial's last answer. The
 // pair is sized in degrees of visual angle when the protocol gives pair_width_deg and
 // viewing_distance_cm (the monitor's width from GLFW or monitor_width_mm), else fitted.
 // Every swap is timestamped: GLX_OML_sync_control's UST/MSC where the driver offers it
@@ -24,9 +26,10 @@
 // timestamped in the event callback on the same clock; in paced mode events are handled
 // while waiting for the next swap, so a key's time is exact to the event loop's wake-up;
 // with vsync they are handled after each swap, up to one refresh late. The reaction time
-// runs from the onset of the trial's first frame. Instructions, block breaks and the
-// questionnaire are text on screen (DejaVu Sans). Escape pauses; quitting keeps every
-// recorded trial. FACESTUDY_NO_OML=1 in the environment ignores the OML extension.
+// runs from the onset of the trial's first frame (a further question's from its prompt's).
+// Instructions, block breaks and the questionnaire are text on screen (DejaVu Sans). Escape pauses;
+// quitting keeps every recorded trial. FACESTUDY_NO_OML=1 in the environment ignores the OML
+// extension.
 
 #include <filesystem>
 #include <functional>

@@ -20,6 +20,10 @@ Autopilot ObserverAutopilot(const protocol::Protocol& p,
             const simulate::SimulatedResponse r = observer->NextTrial(item, a_left);
             return {r.left ? keys.first : keys.second, r.rt_s};
           }
+          case ScreenKind::kFurtherQuestion: {  // item: the question's id
+            const simulate::SimulatedResponse r = observer->NextQuestion(item, a_left);
+            return {r.left ? keys.first : keys.second, r.rt_s};
+          }
           case ScreenKind::kQuestion:
             for (const protocol::QuestionnaireItem& q : questionnaire)
               if (q.id == item) {

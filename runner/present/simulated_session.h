@@ -18,8 +18,9 @@
 
 namespace facestudy::present {
 
-// The autopilot of `observer` on `protocol`'s keys: a trial gets key_left or key_right
-// after the observer's delay; a question the key of the observer's answer
+// The autopilot of `observer` on `protocol`'s keys: a trial, and each further question of
+// it (WindowObserver::NextQuestion), gets key_left or key_right after the observer's
+// delay; a question the key of the observer's answer
 // (questionnaire_keys.h; "1" for an item it has no answer to or no key gives), a text screen
 // SPACE, each after 0.05 s.
 Autopilot ObserverAutopilot(const protocol::Protocol& protocol,

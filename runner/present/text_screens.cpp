@@ -73,7 +73,16 @@ std::string TextScreens::Ask(const std::string& text, const std::vector<std::str
 }
 
 std::string TextScreens::AskNumber(const std::string& prompt, const std::string& item) {
-  const std::string hint = "\n\n(type the number, then Enter)\n\n";
+  return AskTyped(prompt, "\n\n(type the number, then Enter)\n\n", item, kMaxNumberDigits, false);
+}
+
+std::string TextScreens::AskText(const std::string& prompt, const std::string& item) {
+  return AskTyped(prompt, "\n\n(type the answer: letters, digits and spaces, then Enter)\n\n", item,
+                  kMaxTextCharacters, true);
+}
+
+std::string TextScreens::AskTyped(const std::string& prompt, const std::string& hint,
+                                  const std::string& item, size_t max_length, bool text) {
   std::string value;
   input::InputQueue& in = display_.input();
   in.chars.clear();
@@ -88,7 +97,7 @@ std::string TextScreens::AskNumber(const std::string& prompt, const std::string&
     display_.Poll();
     if (display_.Closed()) return value;
     if (!typed.empty() && Clock::now() >= shown + Duration(delay)) {
-      for (char c : typed) in.chars.push_back(static_cast<unsigned>(c));
+      for (char c : typed) in.chars.push_back(static_cast<unsigned char>(c));
       in.keys.push_back({"ENTER", Clock::now()});
       typed.clear();
     }
@@ -96,7 +105,7 @@ std::string TextScreens::AskNumber(const std::string& prompt, const std::string&
     while (!in.chars.empty()) {
       const unsigned c = in.chars.front();
       in.chars.pop_front();
-      if (c >= '0' && c <= '9' && value.size() < kMaxNumberDigits)
+      if (value.size() < max_length && (text ? IsTextKey(c) : c >= '0' && c <= '9'))
         value += static_cast<char>(c), changed = true;
     }
     while (!in.keys.empty()) {
@@ -113,21 +122,43 @@ std::string TextScreens::AskNumber(const std::string& prompt, const std::string&
   }
 }
 
+namespace {
+
+// A choice or scale item's screen: the prompt, then each answer with its digit key (a
+// scale whose points are its keys, 1 to 9, shows the points alone), one a line where a
+// scale has labels.
+std::string ChoicePrompt(const protocol::QuestionnaireItem& q, std::vector<std::string>& keys) {
+  const std::vector<std::string> choices = q.choices();
+  bool points_are_keys = q.type == "scale";
+  for (size_t i = 0; i < choices.size(); ++i) points_are_keys &= choices[i] == OptionKey(i);
+  const std::string gap = q.labels.empty() ? "   " : "\n";
+  std::string prompt = q.prompt + "\n\n";
+  for (size_t i = 0; i < choices.size() && i < kMaxOptionKeys; ++i) {
+    prompt += (points_are_keys ? "" : OptionKey(i) + " = ") + q.ChoiceText(i) + gap;
+    keys.push_back(OptionKey(i));
+  }
+  return prompt;
+}
+
+}  // namespace
+
 std::map<std::string, std::string> RunQuestionnaire(
     TextScreens& screens, const std::vector<protocol::QuestionnaireItem>& items) {
   std::map<std::string, std::string> answers;
   for (const auto& q : items) {
     if (q.type == "number") {
-      answers[q.id] = screens.AskNumber(q.prompt, q.id);
+      const std::string range = q.RangeText();
+      answers[q.id] =
+          screens.AskNumber(range.empty() ? q.prompt : q.prompt + " (" + range + ")", q.id);
+      continue;
+    }
+    if (q.type == "text") {
+      answers[q.id] = screens.AskText(q.prompt, q.id);
       continue;
     }
     const std::vector<std::string> options = q.choices();
-    std::string prompt = q.prompt + "\n\n";
     std::vector<std::string> keys;
-    for (size_t i = 0; i < options.size() && i < kMaxOptionKeys; ++i) {
-      prompt += OptionKey(i) + " = " + options[i] + "   ";
-      keys.push_back(OptionKey(i));
-    }
+    const std::string prompt = ChoicePrompt(q, keys);
     const std::string k = screens.Ask(prompt, keys, q.id);
     if (k == "ESCAPE") break;
     answers[q.id] = options[static_cast<size_t>(k[0] - '1')];

@@ -35,8 +35,16 @@ class TextScreens {
   // A number typed with the digit keys (at most 4 digits), Backspace to correct, Enter to
   // end.
   std::string AskNumber(const std::string& prompt, const std::string& item);
+  // A text typed with letters, digits and spaces (IsTextKey; at most kMaxTextCharacters),
+  // Backspace to correct, Enter to end.
+  std::string AskText(const std::string& prompt, const std::string& item);
 
  private:
+  // What AskNumber and AskText share: `prompt` and `hint`, then what is typed so far, at
+  // most `max_length` characters: digits, or with `text` the characters IsTextKey takes.
+  // Enter ends a typed answer that is not empty; the display closed returns what is typed.
+  std::string AskTyped(const std::string& prompt, const std::string& hint, const std::string& item,
+                       size_t max_length, bool text);
   // One poll for a key; a pending autopilot key is pressed once `delay` after `shown` has
   // passed. "" for none yet.
   input::KeyEvent PollKey(const std::vector<std::string>& accepted, std::string& auto_key,
@@ -50,9 +58,10 @@ class TextScreens {
   Autopilot autopilot_;
 };
 
-// A questionnaire (choice and scale items by digit keys, number items typed: the keys of
-// questionnaire_keys.h): item id ->
-// answer. Stops early, keeping what was answered, at Escape twice.
+// A questionnaire (choice and scale items by digit keys, a scale's points with their
+// labels; number items typed, the prompt with their range and unit; text items typed: the
+// keys of questionnaire_keys.h): item id -> answer. Stops early, keeping what was
+// answered, at Escape twice.
 std::map<std::string, std::string> RunQuestionnaire(
     TextScreens& screens, const std::vector<protocol::QuestionnaireItem>& items);
 

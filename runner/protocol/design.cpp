@@ -23,6 +23,48 @@ std::string ConditionName(const toml::node& n, const std::string& file) {
   return name;
 }
 
+// A question's prompt: shown on one or two lines of the window's text.
+void CheckPrompt(const std::string& prompt, const std::string& file, int line) {
+  if (prompt.size() > 200)
+    throw InputError(file, line,
+                     "question is longer than 200 characters: it is shown on one or two lines");
+  for (const char c : prompt)
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e)
+      throw InputError(file, line,
+                       "question holds a character the window's text cannot show (use "
+                       "printable ASCII)");
+}
+
+// [[design.question]]: id and prompt of each question, asked in turn on every trial.
+void ReadQuestions(const toml::array& a, const std::string& file, Design& d) {
+  for (const auto& n : a) {
+    const toml::table* q = n.as_table();
+    if (!q)
+      throw InputError(file, Line(n),
+                       "question is a text, or [[design.question]] tables with id and prompt");
+    OnlyKeys(*q, file, "[[design.question]]", {"id", "prompt"});
+    Question x;
+    x.line = Line(*q);
+    x.id = Get<std::string>(*q, file, "id", "", true);
+    CheckId(x.id, "question id", file, Line(*q->get("id")));
+    x.prompt = Get<std::string>(*q, file, "prompt", "", true);
+    CheckPrompt(x.prompt, file, Line(*q->get("prompt")));
+    if (x.prompt.empty()) throw InputError(file, Line(*q->get("prompt")), "prompt is empty");
+    for (const Question& earlier : d.questions)
+      if (earlier.id == x.id)
+        throw InputError(file, Line(*q->get("id")),
+                         "question id '" + x.id + "' is used twice (also on line " +
+                             std::to_string(earlier.line) +
+                             "): each answer is stored under its id");
+    d.questions.push_back(x);
+  }
+  if (d.questions.empty()) throw InputError(file, d.line, "[[design.question]] lists no question");
+  if (static_cast<int>(d.questions.size()) > kMaxQuestions)
+    throw InputError(file, d.questions[kMaxQuestions].line,
+                     "more than " + std::to_string(kMaxQuestions) + " questions of one trial");
+  d.question = d.questions.front().prompt;
+}
+
 // [design]'s layout (xab only) and question (default kXabQuestion for xab, none for pairs).
 void ReadPresentation(const toml::table& t, const std::string& file, Design& d) {
   if (const toml::node* l = t.get("layout")) {
@@ -34,22 +76,24 @@ void ReadPresentation(const toml::table& t, const std::string& file, Design& d) 
       throw InputError(file, Line(*l),
                        "layout must be \"reference_above\" or \"reference_between\"");
   }
+  const toml::node* q = t.get("question");
+  if (q && q->is_array()) {
+    ReadQuestions(*q->as_array(), file, d);
+    return;
+  }
   d.question = Get<std::string>(t, file, "question", d.xab() ? kXabQuestion : "");
-  if (d.question.size() > 200)
-    throw InputError(file, Line(*t.get("question")),
-                     "question is longer than 200 characters: it is shown on one or two lines");
-  for (const char c : d.question)
-    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e)
-      throw InputError(file, Line(*t.get("question")),
-                       "question holds a character the window's text cannot show (use "
-                       "printable ASCII)");
+  CheckPrompt(d.question, file, q ? Line(*q) : 0);
+  d.questions = {{d.xab() ? kXabQuestionId : kPairsQuestionId, d.question, q ? Line(*q) : d.line}};
 }
 
 }  // namespace
 
 void ReadDesign(const toml::table& root, const std::string& file, Protocol& p) {
   const toml::node* node = root.get("design");
-  if (!node) return;
+  if (!node) {  // the paper's design: one question, no prompt over the clips
+    p.design.questions = {{kPairsQuestionId, "", 0}};
+    return;
+  }
   const toml::table& t = Table(root, file, "design", false);
   Design& d = p.design;
   d.given = true, d.line = Line(t);

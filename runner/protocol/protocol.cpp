@@ -12,7 +12,10 @@
 #include "facestudy/common/regular_file.h"
 #include "facestudy/formats/stimulus_manifest.h"
 #include "runner/input/keys.h"
+#include "runner/protocol/analysis_reader.h"
 #include "runner/protocol/design.h"
+#include "runner/protocol/exclusion_reader.h"
+#include "runner/protocol/questionnaire_reader.h"
 #include "runner/protocol/toml_fields.h"
 
 namespace facestudy::protocol {
@@ -53,8 +56,13 @@ void ReadStudy(const toml::table& root, const std::string& file, const fs::path&
                          std::to_string(p.blocks + 1) + " (use an even number)");
 }
 
-// [pairs]: from_manifest, or the expressions by name.
+// [pairs]: from_manifest, or the expressions by name. A protocol with a [design] and no
+// [pairs] takes every item of the set (the design says which conditions).
 void ReadPairs(const toml::table& root, const std::string& file, Protocol& p) {
+  if (!root.get("pairs") && root.get("design")) {
+    p.pairs_from_manifest = true;
+    return;
+  }
   const toml::table& pairs = Table(root, file, "pairs", true);
   OnlyKeys(pairs, file, "[pairs]", {"from_manifest", "expressions"});
   p.pairs_from_manifest = Get<bool>(pairs, file, "from_manifest", false);
@@ -166,39 +174,6 @@ void ReadTimingAndInstructions(const toml::table& root, const std::string& file,
   p.instructions_end = Get<std::string>(ins, file, "end", "");
 }
 
-// [[questionnaire]]: id, prompt, type (choice, number, scale), options.
-void ReadQuestionnaire(const toml::table& root, const std::string& file, Protocol& p) {
-  if (const toml::node* q = root.get("questionnaire")) {
-    const toml::array* arr = q->as_array();
-    if (!arr)
-      throw InputError(file, Line(*q),
-                       "questionnaire must be an array of tables ([[questionnaire]])");
-    for (const auto& item : *arr) {
-      const toml::table* t = item.as_table();
-      if (!t) throw InputError(file, Line(item), "questionnaire entries must be tables");
-      OnlyKeys(*t, file, "[[questionnaire]]", {"id", "prompt", "type", "options"});
-      QuestionnaireItem qi;
-      qi.id = Get<std::string>(*t, file, "id", "", true);
-      CheckLabel(qi.id, "questionnaire id", file, Line(*t->get("id")));
-      for (const QuestionnaireItem& earlier : p.questionnaire)
-        if (earlier.id == qi.id)
-          throw InputError(
-              file, Line(*t->get("id")),
-              "questionnaire id '" + qi.id + "' is used twice: each answer is stored under its id");
-      qi.prompt = Get<std::string>(*t, file, "prompt", qi.id);
-      qi.type = Get<std::string>(*t, file, "type", "choice");
-      if (qi.type != "choice" && qi.type != "number" && qi.type != "scale")
-        throw InputError(file, Line(*t->get("type")), "type must be choice, number or scale");
-      if (const toml::node* o = t->get("options"))
-        if (const toml::array* oa = o->as_array())
-          for (const auto& x : *oa) qi.options.push_back(x.value<std::string>().value_or(""));
-      if (qi.type == "choice" && qi.options.empty())
-        throw InputError(file, Line(*t), "a choice item needs options");
-      p.questionnaire.push_back(qi);
-    }
-  }
-}
-
 // [online]: browser sessions (facestudy serve).
 void ReadOnline(const toml::table& root, const std::string& file, Protocol& p) {
   const toml::table& t = Table(root, file, "online", false);
@@ -243,7 +218,7 @@ Protocol ReadProtocol(const fs::path& path) {
   p.file = path;
   OnlyKeys(root, file, "the protocol",
            {"study", "pairs", "design", "keys", "display", "timing", "instructions",
-            "questionnaire", "online"});
+            "questionnaire", "online", "analysis", "exclusion"});
   ReadStudy(root, file, path, p);
   ReadPairs(root, file, p);
   ReadDesign(root, file, p);
@@ -252,6 +227,9 @@ Protocol ReadProtocol(const fs::path& path) {
   ReadTimingAndInstructions(root, file, p);
   ReadQuestionnaire(root, file, p);
   ReadOnline(root, file, p);
+  ReadAnalysis(root, file, p);  // after the questionnaire, which its correlations name
+  // [exclusion] after ReadAnalysis, which sets p.analysis.
+  ReadExclusion(root, file, p);
   return p;
 }
 
@@ -272,6 +250,7 @@ void ResolvePairs(Protocol& p, const fs::path& stimuli) {
   if (p.pairs_from_manifest)
     for (const auto& e : m.expressions) names.push_back(e.name);
   p.condition_pairs = ConditionPairs(p, m, manifest.string());
+  CheckAnalysisAgainstSet(p, m, manifest.string());
   p.pairs.clear();
   for (const auto& n : names) {
     const formats::ManifestExpression* found = m.Find(n);

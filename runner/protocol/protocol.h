@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "analysis/study/analysis_plan.h"
+#include "facestudy/formats/questionnaire.h"
+
 namespace facestudy::protocol {
 
 // One pair of a design: an item (an expression of the stimulus set) shown in two of its
@@ -30,6 +33,20 @@ struct Pair {
 // The question shown with every trial of an XAB design unless the protocol says another.
 inline constexpr const char* kXabQuestion = "Which is closer to the reference?";
 
+// One question asked of every trial ([[design.question]]): the participant answers it
+// with the left/right keys, for the clip on that side.
+struct Question {
+  std::string id;      // the answer's name in the store, the export and the analysis
+  std::string prompt;  // shown above the clips while it is asked; empty: none (the paper's)
+  int line = 0;        // in the protocol, for messages
+};
+
+// The id of the one question of a design that declares none: "preference" for pairs
+// (which is more natural, in the paper), "closer" for XAB (closer to the reference).
+inline constexpr const char* kPairsQuestionId = "preference";
+inline constexpr const char* kXabQuestionId = "closer";
+inline constexpr int kMaxQuestions = 8;  // asked in turn of one trial
+
 // [design]: which conditions of the stimulus set a study compares, and how.
 struct Design {
   bool given = false;  // false: no [design] table, the paper's A-against-B design
@@ -48,19 +65,23 @@ struct Design {
   // Shown above the clips in every trial, in the window and on the page; empty: none (the
   // default for pairs, so the paper's screens stay as they were; kXabQuestion for xab).
   std::string question;
+  // Every question of a trial, in the order they are asked: [[design.question]] tables,
+  // or one (kPairsQuestionId or kXabQuestionId) whose prompt is `question`. Never empty
+  // after ReadProtocol; `question` is the first one's prompt.
+  std::vector<Question> questions;
   int line = 0;  // of the table, for messages about it
   bool xab() const { return kind == "xab"; }
-};
-
-struct QuestionnaireItem {
-  std::string id, prompt;
-  std::string type = "choice";  // choice, number, scale (1-5)
-  std::vector<std::string> options;
-  // The answers it takes: its options, or "1" to "5" for a scale (none for a number).
-  std::vector<std::string> choices() const {
-    return type == "scale" ? std::vector<std::string>{"1", "2", "3", "4", "5"} : options;
+  // `questions`, or for a design made in code without them the one question of its kind
+  // (kPairsQuestionId or kXabQuestionId) with `question` as its prompt.
+  std::vector<Question> Asked() const {
+    if (!questions.empty()) return questions;
+    return {{xab() ? kXabQuestionId : kPairsQuestionId, question, line}};
   }
 };
+
+// A questionnaire item: its one definition, which the store, the export, the analysis
+// and the simulated participants share (facestudy/formats/questionnaire.h).
+using QuestionnaireItem = formats::QuestionnaireItem;
 
 // [online]: how `facestudy serve` runs the protocol in participants' browsers.
 struct OnlineOptions {
@@ -108,6 +129,9 @@ struct Protocol {
   std::string instructions_start, instructions_block_break, instructions_end;
   std::vector<QuestionnaireItem> questionnaire;
   OnlineOptions online;
+  // [analysis] and [exclusion]: the analysis declared before the study; its
+  // questionnaire is `questionnaire` and its study_name `name` (ReadProtocol copies them).
+  study::AnalysisPlan analysis;
 };
 
 // Parses and validates a protocol: unknown keys, wrong types, a refresh rate that is not

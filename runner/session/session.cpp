@@ -17,8 +17,8 @@ RepeatPolicy RepeatPolicy::Of(const protocol::Protocol& p) {
 SessionRules SessionRules::Of(const protocol::Protocol& p) {
   const std::string block_break =
       p.instructions_block_break.empty() ? kBlockBreakText : p.instructions_block_break;
-  return {RepeatPolicy::Of(p), p.instructions_start, block_break, p.instructions_end,
-          p.questionnaire};
+  return {RepeatPolicy::Of(p), p.instructions_start, block_break,
+          p.instructions_end,  p.questionnaire,      p.design.questions};
 }
 
 const char* StepName(StepKind kind) {
@@ -167,6 +167,13 @@ AnswerOutcome Session::Answer(const TrialAnswer& a) {
             name + " is planned as " + planned.expression +
                 (planned.a_left ? " (A left)" : " (A right)"),
             std::nullopt, 0};
+  // Every question of the trial answered: the first in response_left, the others in order.
+  const size_t asked = std::max<size_t>(rules_.questions.size(), 1);
+  if (a.further_left.size() + 1 != asked)
+    return {Verdict::kMismatch,
+            name + " asks " + std::to_string(asked) + (asked == 1 ? " question" : " questions") +
+                ", answered " + std::to_string(a.further_left.size() + 1),
+            std::nullopt, 0};
   const auto stored = answers_.find(a.trial);
   if (stored != answers_.end()) {
     if (stored->second == a.response_left) return {Verdict::kDuplicate, "", std::nullopt, 0};
@@ -196,22 +203,8 @@ std::string Session::CheckAnswers(const std::map<std::string, std::string>& answ
   for (const auto& item : rules_.questionnaire) {
     const auto it = answers.find(item.id);
     if (it == answers.end()) return "no answer to '" + item.id + "'";
-    const std::string& v = it->second;
-    if (item.type == "number") {
-      size_t used = 0;
-      double x = 0;
-      try {
-        x = std::stod(v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (v.empty() || used != v.size() || !(x >= 0 && x <= 1e6))
-        return "'" + item.id + "' must be a number from 0 to 1000000";
-    } else {
-      const std::vector<std::string> options = item.choices();
-      if (std::find(options.begin(), options.end(), v) == options.end())
-        return "'" + item.id + "' is not one of its options";
-    }
+    if (const std::string problem = item.CheckAnswer(it->second); !problem.empty())
+      return "'" + item.id + "' " + problem;
   }
   if (answers.size() != rules_.questionnaire.size()) return "an item the protocol does not ask";
   return "";

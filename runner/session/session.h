@@ -43,6 +43,7 @@ struct SessionRules {
   RepeatPolicy repeat;
   std::string instructions_start, instructions_block_break, instructions_end;
   std::vector<protocol::QuestionnaireItem> questionnaire;
+  std::vector<protocol::Question> questions;  // of every trial, in order (the design's)
   static SessionRules Of(const protocol::Protocol& p);
 };
 
@@ -112,8 +113,11 @@ struct TrialAnswer {
   int trial = 0;  // 1-based
   std::string expression;
   bool a_left = false;
-  bool response_left = false;
+  bool response_left = false;  // the answer to the design's first question
   TrialQuality quality;
+  // The answers to the design's further questions (questions[1..]), in order: true for
+  // the left clip. Exactly one per further question, or the answer is refused.
+  std::vector<bool> further_left = {};
 };
 
 enum class Verdict {
@@ -121,7 +125,8 @@ enum class Verdict {
   kDuplicate,   // an answered trial, the same answer again (a retry): acknowledge
   kConflict,    // an answered trial, a different answer: refuse, keep the first
   kNotPlanned,  // no such trial
-  kMismatch,    // the trial is planned with another expression or side
+  kMismatch,    // the trial is planned with another expression or side, or asks another
+                // number of questions than the answer answers
   kNotNext,     // a later trial than the next unanswered one
 };
 
@@ -149,9 +154,10 @@ class Session {
   // An answer to a trial. kRecord updates the plan (a repeat) and the current step, which
   // is then the step after the answered trial; the other verdicts change nothing.
   AnswerOutcome Answer(const TrialAnswer& a);
-  // The questionnaire's answers, checked: every item answered with one of its options
-  // (a number from 0 to 1e6 for type "number"), nothing else. Empty when they are valid,
-  // else one line naming the item.
+  // The questionnaire's answers, checked: every item answered with an answer it takes
+  // (formats::QuestionnaireItem::CheckAnswer: one of its options or points, a number in its
+  // range, a short text), nothing else. Empty when they are valid, else one line naming
+  // the item ("'age' must be a number from 18 to 99 years").
   std::string CheckAnswers(const std::map<std::string, std::string>& answers) const;
   // Whether the session may finish: every planned trial answered. Then kDone is current.
   bool Finish();

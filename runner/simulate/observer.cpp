@@ -13,6 +13,7 @@
 #include "facestudy/formats/stimulus_manifest.h"
 #include "runner/schedule/schedule.h"
 #include "runner/session/stored_session.h"
+#include "runner/simulate/inattentive.h"
 
 namespace facestudy::simulate {
 
@@ -51,6 +52,41 @@ std::map<std::string, double> ParseWorths(const std::vector<std::string>& items,
   return out;
 }
 
+ObserverModel ForQuestion(const ObserverModel& m, const std::string& question) {
+  const auto q = m.question_worth.find(question);
+  if (q == m.question_worth.end()) return m;
+  ObserverModel out = m;
+  for (const auto& [c, w] : q->second) out.worth[c] = w;
+  return out;
+}
+
+ObserverModel WithWorths(const std::vector<std::string>& items, const protocol::Protocol& p,
+                         ObserverModel m) {
+  std::vector<std::string> plain;
+  for (const std::string& w : items) {
+    const size_t colon = w.find(':'), eq = w.find('=');
+    if (colon == std::string::npos || (eq != std::string::npos && eq < colon)) {
+      plain.push_back(w);
+      continue;
+    }
+    const std::string question = w.substr(0, colon);
+    const bool known = std::any_of(p.design.questions.begin(), p.design.questions.end(),
+                                   [&](const protocol::Question& q) { return q.id == question; });
+    if (!known)
+      throw InputError(
+          OptionField("worth"),
+          0, "'" + question + "' is no question of the design (its questions: " + [&] {
+            std::string ids;
+            for (const auto& q : p.design.questions) ids += (ids.empty() ? "" : ", ") + q.id;
+            return ids;
+          }() + ")");
+    for (const auto& [c, v] : ParseWorths({w.substr(colon + 1)}, p))
+      m.question_worth[question][c] = v;
+  }
+  for (const auto& [c, v] : ParseWorths(plain, p)) m.worth[c] = v;
+  return m;
+}
+
 std::map<std::string, std::string> ObserverAnswers(const Observer& o) {
   return {{"gender", o.male ? "male" : "female"},
           {"age", std::to_string(o.age)},
@@ -60,10 +96,56 @@ std::map<std::string, std::string> ObserverAnswers(const Observer& o) {
           {"exp_animated_movies", std::to_string(o.movies)}};
 }
 
-std::string SimulatedAnswer(const protocol::QuestionnaireItem& item, const Observer& o) {
-  const std::map<std::string, std::string> answers = ObserverAnswers(o);
-  const auto it = answers.find(item.id);
-  return it == answers.end() ? std::string() : it->second;
+namespace {
+
+// FNV-1a of `text`: the same on every platform (std::hash is not).
+uint64_t Fnv1a(const std::string& text) {
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (const char c : text) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
+  return h;
+}
+
+// An answer drawn from `item`'s declared type with `rng` (SimulatedAnswer's fallback).
+std::string DeclaredTypeAnswer(const protocol::QuestionnaireItem& item, Random& rng) {
+  if (item.type == "text") return "simulated";
+  if (item.type == "number") {
+    const bool declared = std::isfinite(item.minimum) || std::isfinite(item.maximum);
+    const double lo = std::ceil(std::max(-1e9, declared ? item.Minimum() : 18.0));
+    const double hi = std::floor(std::min(1e9, declared ? item.Maximum() : 65.0));
+    if (lo > hi) {  // a range without a whole number in it
+      char b[32];
+      std::snprintf(b, sizeof b, "%.10g", item.Minimum());
+      return b;
+    }
+    const double v = std::min(hi, lo + std::floor(rng.Uniform() * (hi - lo + 1)));
+    return std::to_string(static_cast<long long>(v));
+  }
+  const std::vector<std::string> choices = item.choices();
+  if (choices.empty()) return "";
+  return choices[std::min(
+      choices.size() - 1,
+      static_cast<size_t>(rng.Uniform() * static_cast<double>(choices.size())))];
+}
+
+}  // namespace
+
+std::string SimulatedAnswer(const protocol::QuestionnaireItem& item, const Observer& o,
+                            uint64_t seed, int index) {
+  const std::map<std::string, std::string> model = ObserverAnswers(o);
+  if (const auto it = model.find(item.id);
+      it != model.end() && item.CheckAnswer(it->second).empty())
+    return it->second;
+  Random rng(Fnv1a(item.id) ^ (seed * 1000003ull + static_cast<uint64_t>(index) * 7919ull));
+  return DeclaredTypeAnswer(item, rng);
+}
+
+std::map<std::string, std::string> SimulatedAnswers(
+    const std::vector<protocol::QuestionnaireItem>& items, const Observer& o, uint64_t seed,
+    int index) {
+  std::map<std::string, std::string> out;
+  for (const protocol::QuestionnaireItem& item : items)
+    if (std::string a = SimulatedAnswer(item, o, seed, index); !a.empty()) out[item.id] = a;
+  return out;
 }
 
 double PreferA(const ObserverModel& m, const Observer& o, const ItemZ& z) {
@@ -142,8 +224,12 @@ std::vector<ItemZ> StandardisedMetrics(const protocol::Protocol& p,
 }
 
 SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store, int n,
-                           uint64_t seed, const ObserverModel& m) {
+                           uint64_t seed, const ObserverModel& m, double inattentive) {
+  const std::vector<int> careless = InattentiveParticipants(n, inattentive, seed);
+  if (inattentive > 0)
+    store.SetStudyValue("simulated_inattentive", InattentiveIdsJson(careless, n));
   const std::vector<ItemZ> z = StandardisedMetrics(p);
+  const std::vector<protocol::Question> questions = p.design.Asked();
   std::map<std::string, ItemZ> z_of;
   for (size_t k = 0; k < p.pairs.size(); ++k) z_of[p.pairs[k].expression] = z[k];
   SimulationSummary sum;
@@ -155,6 +241,7 @@ SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store
              .admitted())
       continue;
     const Observer o = DrawObserver(m, seed, i);
+    const bool at_random = std::binary_search(careless.begin(), careless.end(), i);
     store.SavePlan(id, schedule::MakeSchedule(p, id));
     const long long session =
         store.StartSession(id, {"simulated", "none (data-only)", "simulated", kVersion, 0});
@@ -163,21 +250,32 @@ SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store
          step.kind == session::StepKind::kTrial || step.kind == session::StepKind::kBlockBreak;
          step = core.current()) {
       const schedule::PlannedTrial tr = core.trial(step.trial);
-      const double pa = PreferFirst(m, o, tr.condition_a, tr.condition_b, z_of[tr.expression]);
-      const SimulatedResponse r = DrawResponseFrom(m, o, pa, tr.a_left, seed, i, tr.index);
-      const bool a = r.left == tr.a_left;
-      const session::AnswerOutcome out =
-          core.Answer({tr.index, tr.expression, tr.a_left, r.left, {}});
-      store::TrialRecord rec{id,     tr.expression, tr.block, tr.index, tr.a_left,
-                             r.left, a ? 1 : 0,     r.rt_s,   0,        0};
+      std::vector<SimulatedResponse> r;  // one per question, each from its own stream
+      for (size_t k = 0; k < questions.size(); ++k) {
+        const ObserverModel mk = ForQuestion(m, questions[k].id);
+        const uint64_t sk = seed + 0x9E3779B97F4A7C15ull * k;  // k = 0: the seed itself
+        const double pa = PreferFirst(mk, o, tr.condition_a, tr.condition_b, z_of[tr.expression]);
+        r.push_back(at_random ? DrawInattentiveResponse(sk, i, tr.index)
+                              : DrawResponseFrom(mk, o, pa, tr.a_left, sk, i, tr.index));
+      }
+      const bool a = r[0].left == tr.a_left;
+      session::TrialAnswer answer{tr.index, tr.expression, tr.a_left, r[0].left, {}};
+      store::TrialRecord rec{id,        tr.expression, tr.block,  tr.index, tr.a_left,
+                             r[0].left, a ? 1 : 0,     r[0].rt_s, 0,        0};
+      for (size_t k = 1; k < r.size(); ++k) {
+        answer.further_left.push_back(r[k].left);
+        rec.further.push_back(
+            {questions[k].id, r[k].left, r[k].left == tr.a_left ? 1 : 0, r[k].rt_s});
+      }
+      const session::AnswerOutcome out = core.Answer(answer);
       rec.repeat_of = out.repeat_of;
       store.RecordTrial(session, rec, out.repeat);
       chose += a, ++sum.trials;
     }
-    store.SaveAnswers(id, ObserverAnswers(o));
+    store.SaveAnswers(id, SimulatedAnswers(p.questionnaire, o, seed, i));
     if (!core.Finish()) throw std::logic_error("simulate: trials remain unanswered at the end");
     store.Finish(id, session);
-    ++sum.participants;
+    ++sum.participants, sum.inattentive += at_random;
   }
   sum.mean_preference = sum.trials ? chose / sum.trials : 0;
   sum.study = store.path();
@@ -187,8 +285,12 @@ SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store
 std::string SimulationSummary::BriefReport() const {
   char share[64];
   std::snprintf(share, sizeof share, "%.3f", mean_preference);
-  return "SIMULATED participants (not real data): " + std::to_string(participants) + " new, " +
-         std::to_string(trials) + " trials, mean preference for A " + share + "\nstudy: " + study;
+  const std::string careless =
+      inattentive > 0 ? " (" + std::to_string(inattentive) + " inattentive: at random and fast)"
+                      : "";
+  return "SIMULATED participants (not real data): " + std::to_string(participants) + " new" +
+         careless + ", " + std::to_string(trials) + " trials, mean preference for A " + share +
+         "\nstudy: " + study;
 }
 
 }  // namespace facestudy::simulate

@@ -46,7 +46,21 @@ struct ObserverModel {
   double games_gap = 1.42663, graphics_gap = 1.65581;  // rating points, men over women
   double rt_mu = 0.9, rt_sigma = 0.15, rt_tau = 0.8;
   std::map<std::string, double> worth;  // condition -> log-odds worth (other designs)
+  // Question id -> condition -> worth, over `worth` for that question's answers (a design
+  // of several questions: `--worth lipsync:ours=0.8`).
+  std::map<std::string, std::map<std::string, double>> question_worth = {};
 };
+
+// The model that answers question `question`: `model` with its question_worth for that
+// question over its worth.
+ObserverModel ForQuestion(const ObserverModel& model, const std::string& question);
+
+// `model` with the worths of `items`: "NAME=LOGODDS" for every question (into worth),
+// "QUESTION:NAME=LOGODDS" for one question of the design (into question_worth). Throws
+// InputError(`worth`) as ParseWorths does, and for a QUESTION that is no question id of
+// the protocol's design.
+ObserverModel WithWorths(const std::vector<std::string>& items, const protocol::Protocol& protocol,
+                         ObserverModel model);
 
 // The worths of `items`, each "NAME=LOGODDS" (log-odds, finite, "ours=0.8") naming a
 // condition of `protocol`'s design (its condition_pairs): condition -> worth, the last of
@@ -76,10 +90,22 @@ Observer DrawObserver(const ObserverModel& model, uint64_t seed, int index);
 // exp_facial_animation and exp_animated_movies, each as text ("27", "3").
 std::map<std::string, std::string> ObserverAnswers(const Observer& observer);
 
-// The answer of `observer` to questionnaire item `item`: ObserverAnswers' value for
-// item.id, "" for an item the model does not answer. The value, not a key: the window
-// finds the option that says it (runner/present/questionnaire_keys.h).
-std::string SimulatedAnswer(const protocol::QuestionnaireItem& item, const Observer& observer);
+// The answer of `observer`, participant `index` (from 1) of a simulation with `seed`, to
+// questionnaire item `item`: ObserverAnswers' value for item.id where the model has one
+// and the item takes it (item.CheckAnswer), so the paper's items get the paper's model;
+// else an answer drawn from the item's declared type, the same for the same seed, index
+// and item id: uniform over a choice's options or a scale's points, a number uniform over
+// the whole numbers of its range (18 to 65 for a number that declares none), for a text
+// item "simulated". "" for an item that takes no answer (a choice without options). The
+// value, not a key: the window finds the option that says it
+// (runner/present/questionnaire_keys.h).
+std::string SimulatedAnswer(const protocol::QuestionnaireItem& item, const Observer& observer,
+                            uint64_t seed, int index);
+// SimulatedAnswer for each of `items`: item id -> answer, as the study stores them (an
+// item that takes no answer left out).
+std::map<std::string, std::string> SimulatedAnswers(
+    const std::vector<protocol::QuestionnaireItem>& items, const Observer& observer, uint64_t seed,
+    int index);
 
 // Per pair of `protocol` (pairs resolved), its expression's metrics from the stimulus
 // manifest, standardised over the pairs (zeros when the manifest has none).
@@ -118,15 +144,22 @@ struct SimulationSummary {
   int participants = 0, trials = 0;  // new this run (finished ones skipped)
   double mean_preference = 0;        // the share of trials choosing A, 0 to 1
   std::string study;                 // the store's file (StudyStore::path)
+  int inattentive = 0;               // of `participants`, those answering at random and fast
   // "SIMULATED participants (not real data): 19 new, 456 trials, mean preference for A
-  // 0.573\nstudy: STUDY", no newline at the end.
+  // 0.573\nstudy: STUDY", no newline at the end; with inattentive participants "19 new
+  // (2 inattentive: at random and fast), 456 trials, ...".
   std::string BriefReport() const;
 };
 
 // Runs `participants` simulated observers ("S01", "S02", ...) of `protocol` (pairs
-// resolved) into `store`, with head speeds from the stimulus set's manifest. The same
-// seed gives identical data. Participants already finished are skipped.
+// resolved) into `store`, with head speeds from the stimulus set's manifest, each
+// answering the protocol's questionnaire (SimulatedAnswers). The same seed gives identical
+// data. Participants already finished are skipped. `inattentive` (0 to 1): that fraction
+// of the participants (InattentiveParticipants, runner/simulate/inattentive.h) answers at
+// random and fast instead, and the store records their ids as the study value
+// "simulated_inattentive" (a JSON array; not written when `inattentive` is 0).
 SimulationSummary Simulate(const protocol::Protocol& protocol, store::StudyStore& store,
-                           int participants, uint64_t seed, const ObserverModel& model = {});
+                           int participants, uint64_t seed, const ObserverModel& model = {},
+                           double inattentive = 0);
 
 }  // namespace facestudy::simulate

@@ -29,7 +29,15 @@ class WindowObserver {
   // delay before pressing, s. DrawResponse's draw for trial k, the k-th call.
   SimulatedResponse NextTrial(const std::string& expression, bool a_left);
 
-  // SimulatedAnswer for this observer ("" for an item the model does not answer).
+  // The response to further question `question` (its id: a design's questions after the
+  // first) of the trial NextTrial last drew, with A on the left when `a_left`: the same
+  // observer rule as the trial's first question, on the same item, in a draw of its own
+  // for each trial and question (deterministic in the seed, index, trial count and id).
+  // The delay, s, counts from the question's onset, as NextTrial's.
+  SimulatedResponse NextQuestion(const std::string& question, bool a_left);
+
+  // SimulatedAnswer for this observer, its seed and index ("" for an item that takes no
+  // answer).
   std::string Answer(const protocol::QuestionnaireItem& item) const;
 
  private:
@@ -40,8 +48,9 @@ class WindowObserver {
   uint64_t seed_;
   int index_;
   bool full_rt_;
-  Random quick_;   // the quick delays' stream
-  int trial_ = 0;  // the trials shown so far, repeats included
+  Random quick_;     // the quick delays' stream
+  int trial_ = 0;    // the trials shown so far, repeats included
+  size_t item_ = 0;  // the item of the trial last shown (an index into expressions_)
 };
 
 }  // namespace facestudy::simulate

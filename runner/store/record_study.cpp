@@ -1,6 +1,7 @@
 #include "runner/store/record_study.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -42,10 +43,20 @@ void RecordDesign(StudyStore& s, const protocol::Protocol& p) {
         if (std::find(d.conditions.begin(), d.conditions.end(), c) == d.conditions.end())
           d.conditions.push_back(c);
   }
+  for (const protocol::Question& q : p.design.questions) d.questions.push_back({q.id, q.prompt});
   s.SetStudyValue("design", formats::DesignJson(d));
+  s.SetStudyValue("analysis", study::AnalysisPlanJson(p.analysis));
   nlohmann::json items = nlohmann::json::array();
-  for (const protocol::QuestionnaireItem& q : p.questionnaire)
-    items.push_back({{"id", q.id}, {"prompt", q.prompt}, {"type", q.type}, {"options", q.options}});
+  for (const protocol::QuestionnaireItem& q : p.questionnaire) {
+    nlohmann::json item = {
+        {"id", q.id}, {"prompt", q.prompt}, {"type", q.type}, {"options", q.options}};
+    // Only what the protocol declares: an item of the paper's kind is recorded as before.
+    if (!q.unit.empty()) item["unit"] = q.unit;
+    if (std::isfinite(q.minimum)) item["minimum"] = q.minimum;
+    if (std::isfinite(q.maximum)) item["maximum"] = q.maximum;
+    if (!q.labels.empty()) item["labels"] = q.labels;
+    items.push_back(item);
+  }
   s.SetStudyValue("questionnaire", items.dump());
 }
 
@@ -63,15 +74,33 @@ std::vector<protocol::QuestionnaireItem> RecordedQuestionnaire(const StudyStore&
     throw InputError(s.path(), 0, "the recorded questionnaire is not a JSON array");
   std::vector<protocol::QuestionnaireItem> out;
   try {
-    for (const auto& item : j)
-      out.push_back({item.at("id").get<std::string>(), item.at("prompt").get<std::string>(),
-                     item.at("type").get<std::string>(),
-                     item.at("options").get<std::vector<std::string>>()});
+    for (const auto& item : j) {
+      protocol::QuestionnaireItem q{
+          item.at("id").get<std::string>(), item.at("prompt").get<std::string>(),
+          item.at("type").get<std::string>(), item.at("options").get<std::vector<std::string>>()};
+      // A store of an earlier facestudy has none of these: the item's defaults.
+      if (item.contains("unit")) q.unit = item.at("unit").get<std::string>();
+      if (item.contains("minimum")) q.minimum = item.at("minimum").get<double>();
+      if (item.contains("maximum")) q.maximum = item.at("maximum").get<double>();
+      if (item.contains("labels")) q.labels = item.at("labels").get<std::vector<std::string>>();
+      out.push_back(q);
+    }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(s.path(), 0,
                      std::string("the recorded questionnaire is damaged: ") + e.what());
   }
   return out;
+}
+
+study::AnalysisPlan RecordedAnalysisPlan(const StudyStore& s) {
+  const std::string v = s.StudyValue("analysis");
+  study::AnalysisPlan plan =
+      v.empty() ? study::AnalysisPlan{} : study::ParseAnalysisPlan(v, s.path());
+  plan.questionnaire = RecordedQuestionnaire(s);
+  if (const auto design = RecordedDesign(s))
+    plan.questions = design->questions, plan.kind = design->kind;
+  if (plan.study_name.empty()) plan.study_name = s.StudyValue("name");
+  return plan;
 }
 
 }  // namespace facestudy::store

@@ -23,6 +23,9 @@ CREATE TABLE IF NOT EXISTS frame_timing (participant TEXT NOT NULL, trial INTEGE
   refreshes_dropped INTEGER NOT NULL, work_ms_median REAL, work_ms_max REAL, interval_ms_max REAL,
   decoder_underruns INTEGER, work_ms_median_new_frame REAL, focus_lost INTEGER, PRIMARY KEY (participant, trial));
 CREATE TABLE IF NOT EXISTS answers (participant TEXT NOT NULL, item TEXT NOT NULL, value TEXT NOT NULL, PRIMARY KEY (participant, item));
+CREATE TABLE IF NOT EXISTS question_responses (participant TEXT NOT NULL, trial INTEGER NOT NULL, question TEXT NOT NULL,
+  response_left INTEGER NOT NULL, chose_a INTEGER NOT NULL, rt_s REAL NOT NULL, PRIMARY KEY (participant, trial, question),
+  FOREIGN KEY (participant, trial) REFERENCES responses(participant, trial));
 )";
 
 // Schema 1 -> 2: the columns schema 2 added, on a database written by an older program.
@@ -67,6 +70,15 @@ ALTER TABLE planned_trials ADD COLUMN condition_a TEXT NOT NULL DEFAULT 'A';
 ALTER TABLE planned_trials ADD COLUMN condition_b TEXT NOT NULL DEFAULT 'B';
 UPDATE schema_version SET version = 6;
 )";
+
+// Schema 6 -> 7: several questions per trial; the answers to the questions after the first
+// (the first stays in responses). An older store has none: it reads as one question.
+const char* kMigrate6To7 = R"(
+CREATE TABLE IF NOT EXISTS question_responses (participant TEXT NOT NULL, trial INTEGER NOT NULL, question TEXT NOT NULL,
+  response_left INTEGER NOT NULL, chose_a INTEGER NOT NULL, rt_s REAL NOT NULL, PRIMARY KEY (participant, trial, question),
+  FOREIGN KEY (participant, trial) REFERENCES responses(participant, trial));
+UPDATE schema_version SET version = 7;
+)";
 }  // namespace
 
 const char* SchemaSql() {
@@ -74,11 +86,9 @@ const char* SchemaSql() {
 }
 
 const std::vector<SchemaMigration>& SchemaMigrations() {
-  static const std::vector<SchemaMigration> steps{{2, kMigrate1To2},
-                                                  {3, kMigrate2To3},
-                                                  {4, kMigrate3To4},
-                                                  {5, kMigrate4To5},
-                                                  {6, kMigrate5To6}};
+  static const std::vector<SchemaMigration> steps{{2, kMigrate1To2}, {3, kMigrate2To3},
+                                                  {4, kMigrate3To4}, {5, kMigrate4To5},
+                                                  {6, kMigrate5To6}, {7, kMigrate6To7}};
   return steps;
 }
 
@@ -94,6 +104,12 @@ const std::vector<StoredTable>& StoredTables() {
       {"responses", "participant, trial, session, response_left, chose_a, rt_s, recorded"},
       {"frame_timing", "participant, trial"},
       {"answers", "participant, item, value"}};
+  return tables;
+}
+
+const std::vector<AddedTable>& AddedTables() {
+  static const std::vector<AddedTable> tables{
+      {{"question_responses", "participant, trial, question, response_left, chose_a, rt_s"}, 7}};
   return tables;
 }
 

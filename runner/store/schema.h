@@ -28,4 +28,14 @@ struct StoredTable {
 // Every table of every version: a study.sqlite without one of them is damaged.
 const std::vector<StoredTable>& StoredTables();
 
+// A table a later version added: a study.sqlite of version `since` or later without it is
+// damaged; an older one gains it when migrated (its rows are then checked too).
+struct AddedTable {
+  StoredTable table;
+  int since;
+};
+
+// Every table added after version 1, in the order the versions added them.
+const std::vector<AddedTable>& AddedTables();
+
 }  // namespace facestudy::store

@@ -1,6 +1,7 @@
 #include "runner/store/store_check.h"
 
 #include <string>
+#include <vector>
 
 #include "facestudy/common/input_error.h"
 #include "runner/store/schema.h"
@@ -38,21 +39,28 @@ const ValueRule kRules[] = {
     {"planned_trials", "a_left", "typeof(a_left) <> 'integer' OR a_left NOT IN (0, 1)", kBit},
     {"planned_trials", "expression", "typeof(expression) <> 'text' OR expression = ''",
      "an expression name"},
+    {"question_responses", "question", "typeof(question) <> 'text' OR question = ''",
+     "a question id"},
+    {"question_responses", "chose_a", "typeof(chose_a) <> 'integer' OR chose_a NOT IN (0, 1)",
+     kBit},
+    {"question_responses", "response_left",
+     "typeof(response_left) <> 'integer' OR response_left NOT IN (0, 1)", kBit},
+    {"question_responses", "rt_s",
+     "typeof(rt_s) NOT IN ('integer', 'real') OR NOT (rt_s BETWEEN 0 AND 1e300)",
+     "a reaction time in seconds, 0 or more"},
 };
 
-std::string RowPlace(const char* table, const Statement& row) {
-  return std::string("table ") + table + ", row " + row.Text(0) + " (participant " + row.Text(1) +
-         ", trial " + row.Text(2) + ")";
+bool HasTable(sqlite3* db, const char* name) {
+  Statement has(db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?");
+  has.Bind(1, std::string(name));
+  return has.Step();
 }
 
-}  // namespace
-
-void CheckStoredTables(sqlite3* db, const std::string& path) {
-  for (const StoredTable& t : StoredTables()) {
-    Statement has(db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?");
-    has.Bind(1, std::string(t.name));
+// The first table of `tables` missing or lacking a column, as CheckStoredTables says.
+void CheckTables(sqlite3* db, const std::string& path, const std::vector<StoredTable>& tables) {
+  for (const StoredTable& t : tables) {
     const std::string place = std::string("table ") + t.name;
-    if (!has.Step())
+    if (!HasTable(db, t.name))
       throw InputError(path, 0, "is missing: the database is damaged" + std::string(kRestoreHint),
                        place);
     const std::string sql = std::string("SELECT ") + t.columns + " FROM " + t.name + " LIMIT 0";
@@ -68,8 +76,24 @@ void CheckStoredTables(sqlite3* db, const std::string& path) {
   }
 }
 
+std::string RowPlace(const char* table, const Statement& row) {
+  return std::string("table ") + table + ", row " + row.Text(0) + " (participant " + row.Text(1) +
+         ", trial " + row.Text(2) + ")";
+}
+
+}  // namespace
+
+void CheckStoredTables(sqlite3* db, const std::string& path, long long version) {
+  CheckTables(db, path, StoredTables());
+  std::vector<StoredTable> added;
+  for (const AddedTable& a : AddedTables())
+    if (version >= a.since) added.push_back(a.table);
+  CheckTables(db, path, added);
+}
+
 void CheckStoredRows(sqlite3* db, const std::string& path) {
   for (const ValueRule& r : kRules) {
+    if (!HasTable(db, r.table)) continue;  // a table of a later version than the file's
     const std::string sql = std::string("SELECT rowid, quote(participant), quote(trial), quote(") +
                             r.column + ") FROM " + r.table + " WHERE " + r.bad + " LIMIT 1";
     Statement row(db, sql.c_str());
@@ -89,6 +113,17 @@ void CheckStoredRows(sqlite3* db, const std::string& path) {
                      "database is damaged" +
                          std::string(kRestoreHint),
                      RowPlace("responses", orphan));
+  if (!HasTable(db, "question_responses")) return;
+  Statement unanswered(db,
+                       "SELECT q.rowid, quote(q.participant), quote(q.trial) FROM "
+                       "question_responses q WHERE NOT EXISTS (SELECT 1 FROM responses r WHERE "
+                       "r.participant = q.participant AND r.trial = q.trial) LIMIT 1");
+  if (unanswered.Step())
+    throw InputError(path, 0,
+                     "answers a further question of a trial that has no response (responses "
+                     "has no such row): the database is damaged" +
+                         std::string(kRestoreHint),
+                     RowPlace("question_responses", unanswered));
 }
 
 }  // namespace facestudy::store

@@ -97,7 +97,7 @@ long long StudyStore::CheckedVersion() const {
                      "has schema version " + std::to_string(version) +
                          ", not one this program knows (1 to " + std::to_string(kSchemaVersion) +
                          ")");
-  CheckStoredTables(db_, path_);
+  CheckStoredTables(db_, path_, version);
   CheckStoredRows(db_, path_);
   return version;
 }

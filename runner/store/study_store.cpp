@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/names.h"
@@ -157,6 +158,17 @@ void StudyStore::RecordTrial(long long session, const TrialRecord& t,
         .Bind(9, t.timing.work_ms_median_new_frame);
     if (t.focus_lost >= 0) timing.Bind(10, static_cast<long long>(t.focus_lost));
     timing.Step();
+    for (const QuestionResponse& q : t.further)
+      Statement(db_,
+                "INSERT INTO question_responses (participant, trial, question, response_left, "
+                "chose_a, rt_s) VALUES (?, ?, ?, ?, ?, ?)")
+          .Bind(1, t.participant)
+          .Bind(2, static_cast<long long>(t.trial))
+          .Bind(3, q.question)
+          .Bind(4, static_cast<long long>(q.response_left))
+          .Bind(5, static_cast<long long>(q.chose_a))
+          .Bind(6, q.rt_s)
+          .Step();
     if (repeat && repeat->index <= t.trial)
       throw std::logic_error("store: a repeat must come after the trial it repeats");
     if (repeat) {
@@ -259,6 +271,14 @@ std::vector<TrialRecord> StudyStore::Trials(bool include_superseded) const {
       "JOIN responses r ON r.participant = p.participant AND r.trial = p.trial "
       "LEFT JOIN frame_timing f ON f.participant = p.participant AND f.trial = p.trial "
       "ORDER BY p.participant, p.trial");
+  // The further answers of every trial, in the order they were recorded.
+  std::map<std::pair<std::string, int>, std::vector<QuestionResponse>> further;
+  Statement q(db_,
+              "SELECT participant, trial, question, response_left, chose_a, rt_s FROM "
+              "question_responses ORDER BY rowid");
+  while (q.Step())
+    further[{q.Text(0), static_cast<int>(q.Int(1))}].push_back(
+        {q.Text(2), q.Int(3) != 0, static_cast<int>(q.Int(4)), q.Double(5)});
   std::vector<TrialRecord> out;
   while (s.Step()) {
     TrialRecord t{s.Text(0),
@@ -277,6 +297,8 @@ std::vector<TrialRecord> StudyStore::Trials(bool include_superseded) const {
     t.superseded = s.Int(16) != 0;
     t.condition_a = s.Text(17), t.condition_b = s.Text(18);
     t.focus_lost = static_cast<int>(s.Int(19)), t.session = s.Int(20);
+    if (const auto f = further.find({t.participant, t.trial}); f != further.end())
+      t.further = f->second;
     if (include_superseded || !t.superseded) out.push_back(t);
   }
   return out;

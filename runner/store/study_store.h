@@ -25,7 +25,10 @@ namespace facestudy::store {
 // 5: browser sessions: participants.external_id (the raw id, kept only when the protocol
 //    asks), sessions.client (the browser's environment, JSON), frame_timing.focus_lost.
 // 6: planned_trials.condition_a/condition_b (designs of N conditions; "A"/"B" before).
-inline constexpr int kSchemaVersion = 6;
+// 7: question_responses: the answers to a trial's questions after the first, one row per
+//    trial and question (the first's stays in responses); an older store has none and
+//    reads as one question.
+inline constexpr int kSchemaVersion = 7;
 
 // The problem of a study given as a file (study.sqlite itself, say).
 inline constexpr const char* kStudyIsAFolder =
@@ -58,6 +61,14 @@ struct FrameTiming {
   double work_ms_median_new_frame = 0;
 };
 
+// The answer to one further question of a trial (the design's questions after the first).
+struct QuestionResponse {
+  std::string question;  // its id (protocol::Question::id)
+  bool response_left = false;
+  int chose_a = 0;  // 0/1: the pair's first condition chosen
+  double rt_s = 0;  // s from the moment the question was shown
+};
+
 struct TrialRecord {
   std::string participant, expression;
   int block = 0, trial = 0;
@@ -71,6 +82,10 @@ struct TrialRecord {
   int focus_lost = -1;      // browser: times the page lost focus or visibility; -1: not known
   std::string condition_a = "A", condition_b = "B";  // the pair's conditions (planned_trials)
   long long session = 0;  // read by Trials(): the session that answered (RecordTrial's own)
+  // The answers to the design's further questions, in its order (empty: a design of one
+  // question, or a store recorded before several were asked). The first question's is
+  // response_left/chose_a/rt_s above.
+  std::vector<QuestionResponse> further = {};
 };
 
 // A session as the store holds it: Sessions() returns them.
@@ -111,7 +126,9 @@ class StudyStore {
   void SavePlan(const std::string& participant, const std::vector<schedule::PlannedTrial>& plan);
   std::vector<schedule::PlannedTrial> Plan(const std::string& participant) const;
   long long StartSession(const std::string& participant, const SessionInfo& info);
-  // One transaction: the response and its frame timing. Throws if already recorded.
+  // One transaction: the response, its frame timing and t.further (one row per further
+  // question; all or nothing). Throws if already recorded, or if t.further names a
+  // question twice.
   // With `repeat` (what session::Session::Answer planned) the same transaction plans it
   // at repeat->index, and the trials from there on move one place on; the answered trial
   // is then superseded.
@@ -131,7 +148,8 @@ class StudyStore {
                    const std::map<std::string, std::string>& answers);
   void Finish(const std::string& participant, long long session);
 
-  // Answered trials in presentation order; superseded ones only when asked for.
+  // Answered trials in presentation order; superseded ones only when asked for. Each with
+  // its further answers (TrialRecord::further) in the order RecordTrial was given them.
   std::vector<TrialRecord> Trials(bool include_superseded = false) const;
   std::vector<std::string> Participants() const;
   // Every session, participants in order, each participant's in the order they started.

@@ -22,6 +22,20 @@ bool Printable(const std::string& s) {
   return true;
 }
 
+// WebError 400 naming the first key of object `j` that is not in `allowed`; `where`
+// prefixes the line ("" for the body itself).
+void CheckKeys(const json& j, std::initializer_list<const char*> allowed,
+               const std::string& where) {
+  for (const auto& [key, value] : j.items()) {
+    bool known = false;
+    for (const char* a : allowed) known |= key == a;
+    if (!known) {
+      const std::string shown = Printable(key) && key.size() <= 40 ? key : "(unprintable)";
+      throw WebError(400, where + "unknown field '" + shown + "'");
+    }
+  }
+}
+
 }  // namespace
 
 json ParseBody(const std::string& body, std::initializer_list<const char*> allowed) {
@@ -30,14 +44,7 @@ json ParseBody(const std::string& body, std::initializer_list<const char*> allow
   json j = json::parse(body, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) throw WebError(400, "request body is not JSON");
   if (!j.is_object()) throw WebError(400, "request body is not a JSON object");
-  for (const auto& [key, value] : j.items()) {
-    bool known = false;
-    for (const char* a : allowed) known |= key == a;
-    if (!known) {
-      const std::string shown = Printable(key) && key.size() <= 40 ? key : "(unprintable)";
-      throw WebError(400, "unknown field '" + shown + "'");
-    }
-  }
+  CheckKeys(j, allowed, "");
   return j;
 }
 
@@ -98,6 +105,20 @@ std::string FlatObjectField(const json& j, const char* key, size_t max_keys) {
                               "' holds an entry that is not a short string, number or boolean");
   }
   return v.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+const json& ObjectArrayField(const json& j, const char* key, size_t max_items,
+                             std::initializer_list<const char*> allowed) {
+  const json& v = Required(j, key);
+  if (!v.is_array() || v.size() > max_items)
+    throw WebError(400, std::string("field '") + key + "' must be an array of at most " +
+                            std::to_string(max_items) + " objects");
+  for (size_t i = 0; i < v.size(); ++i) {
+    const std::string where = std::string("field '") + key + "', entry " + std::to_string(i + 1);
+    if (!v[i].is_object()) throw WebError(400, where + ": not an object");
+    CheckKeys(v[i], allowed, where + ": ");
+  }
+  return v;
 }
 
 }  // namespace facestudy::web

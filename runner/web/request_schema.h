@@ -23,5 +23,9 @@ std::string TextField(const nlohmann::json& j, const char* key, size_t max_bytes
 // An object of at most max_keys entries, each a short string, number or boolean (a
 // browser's environment): returned as compact JSON.
 std::string FlatObjectField(const nlohmann::json& j, const char* key, size_t max_keys);
+// The array under `key`: at most max_items entries, each an object whose keys are all in
+// `allowed` (its fields are then read with the functions above).
+const nlohmann::json& ObjectArrayField(const nlohmann::json& j, const char* key, size_t max_items,
+                                       std::initializer_list<const char*> allowed);
 
 }  // namespace facestudy::web

@@ -26,15 +26,39 @@ using nlohmann::json;
 
 namespace {
 
-// What the page needs of the protocol: keys, rates, colours, questions, the design's kind,
-// layout and trial question, [online]; the texts come with the steps.
+// A questionnaire item as the page renders it (screens.js): id, prompt, type, options (the
+// answers it takes: choice options, scale points), choices [{value, text}] (text: what
+// the screen shows, a scale's point with its label); a number's and a scale's minimum and
+// maximum, a number's unit ("" for none) and range (its declared range and unit in words,
+// as the lab window shows them: "18 to 99 years"; "" where it declares neither).
+json QuestionnaireItemJson(const protocol::QuestionnaireItem& item) {
+  json choices = json::array();
+  const std::vector<std::string> values = item.choices();
+  for (size_t i = 0; i < values.size(); ++i)
+    choices.push_back({{"value", values[i]}, {"text", item.ChoiceText(i)}});
+  json j = {{"id", item.id},
+            {"prompt", item.prompt},
+            {"type", item.type},
+            {"options", values},
+            {"choices", choices},
+            {"unit", item.unit},
+            {"range", item.RangeText()}};
+  if (item.numeric()) j["minimum"] = item.Minimum(), j["maximum"] = item.Maximum();
+  return j;
+}
+
+// The longest response time a trial's answer may report, s (the first question's and
+// every further one's, each from its own onset).
+constexpr double kMaxResponseSeconds = 3600;
+
+// What the page needs of the protocol: keys, rates, colours, questionnaire, the design's
+// kind, layout, trial question (the first question's prompt) and questions [{id, prompt}]
+// in the order they are asked, [online]; the texts come with the steps.
 json ProtocolJson(const protocol::Protocol& p) {
   json q = json::array();
-  for (const auto& item : p.questionnaire)
-    q.push_back({{"id", item.id},
-                 {"prompt", item.prompt},
-                 {"type", item.type},
-                 {"options", item.choices()}});
+  for (const auto& item : p.questionnaire) q.push_back(QuestionnaireItemJson(item));
+  json questions = json::array();
+  for (const auto& x : p.design.Asked()) questions.push_back({{"id", x.id}, {"prompt", x.prompt}});
   return {{"name", p.name},
           {"key_left", p.key_left},
           {"key_right", p.key_right},
@@ -47,7 +71,10 @@ json ProtocolJson(const protocol::Protocol& p) {
           {"viewing_distance_cm", p.viewing_distance_cm},
           {"questionnaire", q},
           {"design",
-           {{"kind", p.design.kind}, {"layout", p.design.layout}, {"question", p.design.question}}},
+           {{"kind", p.design.kind},
+            {"layout", p.design.layout},
+            {"question", p.design.question},
+            {"questions", questions}}},
           {"repeat_focus_lost", p.online.repeat_focus_lost},
           {"card_calibration", p.online.card_calibration},
           {"virtual_chinrest", p.online.virtual_chinrest}};
@@ -62,6 +89,47 @@ std::map<std::string, std::string> AnswerTexts(const json& a) {
   for (const auto& [k, v] : a.items()) {
     if (k.size() > 64) throw WebError(400, "answers: an item id longer than 64 characters");
     out[k] = TextField(a, k.c_str(), 64);
+  }
+  return out;
+}
+
+// Whether a trial's answer `key` of `j` names the left clip: "left" or "right", else 400.
+bool ResponseLeft(const json& j, const char* key) {
+  const std::string response = TextField(j, key, 8);
+  if (response != "left" && response != "right")
+    throw WebError(400, std::string("field '") + key + "' must be \"left\" or \"right\"");
+  return response == "left";
+}
+
+// The answers to the further questions of a trial (`questions` after the first) that body
+// `j` holds in `further`: [{response: "left"|"right", rt_s: s from that question's onset,
+// 0 to kMaxResponseSeconds}], one per further question in their order (a design of one
+// question: none, and the field may be left out). `a_left`: the pair's first condition on
+// the left (chose_a). 400 for another count or a bad entry.
+std::vector<store::QuestionResponse> FurtherAnswers(
+    const json& j, const std::vector<protocol::Question>& questions, bool a_left) {
+  static const json kNone = json::array();
+  const json& further =
+      HasField(j, "further")
+          ? ObjectArrayField(j, "further", protocol::kMaxQuestions, {"response", "rt_s"})
+          : kNone;
+  const size_t expected = questions.size() - 1;
+  if (further.size() != expected)
+    throw WebError(400, "field 'further' must hold one answer per question after the first, " +
+                            std::to_string(expected) + " (it holds " +
+                            std::to_string(further.size()) + ")");
+  std::vector<store::QuestionResponse> out;
+  for (size_t i = 0; i < further.size(); ++i) {
+    try {
+      store::QuestionResponse r;
+      r.question = questions[i + 1].id;
+      r.response_left = ResponseLeft(further[i], "response");
+      r.chose_a = r.response_left == a_left ? 1 : 0;
+      r.rt_s = NumberField(further[i], "rt_s", 0, kMaxResponseSeconds);
+      out.push_back(r);
+    } catch (const WebError& e) {
+      throw WebError(400, "field 'further', entry " + std::to_string(i + 1) + ": " + e.what());
+    }
   }
   return out;
 }
@@ -259,19 +327,17 @@ std::string WebStudy::Trial(const std::string& token, const std::string& body) {
   const std::string id = Participant(token);
   const json j = ParseBody(
       body, {"session", "trial", "expression", "a_left", "response", "rt_s", "refreshes_shown",
-             "refreshes_dropped", "interval_ms_max", "work_ms_median", "focus_lost"});
+             "refreshes_dropped", "interval_ms_max", "work_ms_median", "focus_lost", "further"});
   const long long session = IntField(j, "session", 1, 1LL << 52);
   store::TrialRecord t;
   t.participant = id;
   t.trial = static_cast<int>(IntField(j, "trial", 1, 1 << 24));
   t.expression = TextField(j, "expression", 64);
   t.a_left = BoolField(j, "a_left");
-  const std::string response = TextField(j, "response", 8);
-  if (response != "left" && response != "right")
-    throw WebError(400, "field 'response' must be \"left\" or \"right\"");
-  t.response_left = response == "left";
+  t.response_left = ResponseLeft(j, "response");
   t.chose_a = t.response_left == t.a_left ? 1 : 0;
-  t.rt_s = NumberField(j, "rt_s", 0, 3600);
+  t.rt_s = NumberField(j, "rt_s", 0, kMaxResponseSeconds);
+  t.further = FurtherAnswers(j, p_.design.Asked(), t.a_left);
   t.refreshes_shown = static_cast<int>(IntField(j, "refreshes_shown", 0, 10000000));
   t.refreshes_dropped = static_cast<int>(IntField(j, "refreshes_dropped", 0, 10000000));
   t.timing.interval_ms_max = NumberField(j, "interval_ms_max", 0, 1e7);
@@ -281,8 +347,10 @@ std::string WebStudy::Trial(const std::string& token, const std::string& body) {
   if (store_.SessionParticipant(session) != id)
     throw WebError(403, "session " + std::to_string(session) + " is not this participant's");
   session::Session s = session::StoredSession(store_, id, rules_);
-  const session::AnswerOutcome out = s.Answer(
-      {t.trial, t.expression, t.a_left, t.response_left, {t.refreshes_dropped, t.focus_lost}});
+  session::TrialAnswer answer{
+      t.trial, t.expression, t.a_left, t.response_left, {t.refreshes_dropped, t.focus_lost}};
+  for (const store::QuestionResponse& r : t.further) answer.further_left.push_back(r.response_left);
+  const session::AnswerOutcome out = s.Answer(answer);
   if (out.verdict == session::Verdict::kConflict && problem_)
     problem_(id + " sent a different answer to trial " + std::to_string(t.trial) +
              ", which was already answered: refused (409), the stored answer kept");

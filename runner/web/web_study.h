@@ -58,8 +58,13 @@ class WebStudy {
   // is held for at the measured refresh_hz (session::RefreshesPerMovieFrame), stored in
   // sessions.client as refreshesPerMovieFrame with the movie rate it gives, movieFpsShown.
   std::string StartSession(const std::string& token, const std::string& body);
-  // POST /api/trial {session, trial, expression, a_left, response, rt_s, ...}: records
-  // the next unanswered trial; the same trial again is acknowledged, not stored twice.
+  // POST /api/trial {session, trial, expression, a_left, response, rt_s, ..., further}:
+  // records the next unanswered trial; the same trial again is acknowledged, not stored
+  // twice. response/rt_s answer the design's first question (rt_s: s from the clips' first
+  // frame); `further` [{response: "left"|"right", rt_s: s from that question's onset}]
+  // answers the others, one each in their order (left out or [] for a design of one
+  // question), stored with the question ids in TrialRecord::further. Another count, or a
+  // response or rt_s (0 to 3600) that is not one, is 400.
   // Returns {recorded, duplicate, repeat, plan, next, step, resume}: `step` the step after
   // the answers (a break names its `then`, a trial its `pause` and the pause its `stop`),
   // `resume` the step after "welcome back" for an

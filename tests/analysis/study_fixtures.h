@@ -15,7 +15,29 @@ using study::ParticipantInfo;
 using study::StudyTables;
 using study::Trial;
 
-// P participants x E expressions x B blocks; P(choose A) = pa[e]; sides alternate by block.
+// The paper's experience items, in its questionnaire's order.
+inline const char* const kExperienceColumns[4] = {"exp_games", "exp_graphics",
+                                                  "exp_facial_animation", "exp_animated_movies"};
+
+// The analysis plan of the paper's protocol (protocols/curio2006.toml): one-tailed tests
+// toward A, the metrics and the questionnaire correlated, the paper's sections.
+inline study::AnalysisPlan PaperPlan() {
+  study::AnalysisPlan plan;
+  plan.declared = true, plan.study_name = "curio2006", plan.tails = "one", plan.toward = "A";
+  plan.paper = true;
+  plan.correlations.emplace();
+  for (const char* m : {"duration_s", "head_speed_mm_s", "mesh_difference_mm"})
+    plan.correlations->push_back({m, ""});
+  for (const char* e : kExperienceColumns) plan.correlations->push_back({"gender=male", e});
+  for (const char* e : kExperienceColumns) plan.correlations->push_back({e, ""});
+  plan.questionnaire.push_back({"gender", "Gender", "choice", {"female", "male", "other"}});
+  plan.questionnaire.push_back({"age", "Age in years", "number"});
+  for (const char* e : kExperienceColumns) plan.questionnaire.push_back({e, e, "scale"});
+  return plan;
+}
+
+// P participants x E expressions x B blocks; P(choose A) = pa[e]; sides alternate by block;
+// the paper's plan (PaperPlan) and questionnaire.
 inline StudyTables Synthetic(int P, int E, int B, const std::vector<double>& pa,
                              uint64_t seed = 1) {
   Random gen(seed);
@@ -36,14 +58,15 @@ inline StudyTables Synthetic(int P, int E, int B, const std::vector<double>& pa,
       }
     ParticipantInfo info;
     info.participant = "P" + std::to_string(p);
-    info.gender = p % 2 ? "female" : "male";
-    info.age = 25;
-    for (int j = 0; j < 4; ++j)
-      info.experience[j] = j == 0 ? 3.0 : 1 + (p * (j + 1)) % 5;  // exp_games constant
+    info.answers = {{"gender", p % 2 ? "female" : "male"}, {"age", "25"}};
+    for (int j = 0; j < 4; ++j)  // exp_games constant
+      info.answers.push_back(
+          {kExperienceColumns[j], std::to_string(j == 0 ? 3 : 1 + (p * (j + 1)) % 5)});
     t.participants.push_back(info);
   }
   for (int e = 0; e < E; ++e)
     t.metrics.push_back({"E" + std::to_string(e), 2.0 + e, 10.0 * e, 0.5});
+  t.plan = PaperPlan();
   return t;
 }
 

@@ -374,11 +374,12 @@ source "$(dirname "${BASH_SOURCE[0]}")/cli_own_movies.sh"
 # --- the presenter in a real window under Xvfb (tests/cli/cli_window.sh)
 source "$(dirname "${BASH_SOURCE[0]}")/cli_window.sh"
 
-# --- analysis of a trial table
+# --- analysis of a trial table, with the paper's protocol for its plan
 mkdir -p "$tmp/study"
 python3 "$tools/make_trials.py" "$tmp/study" --participants 19 --seed 3
 if "$fs" analyze --trials "$tmp/study/trials.csv" --participants "$tmp/study/participants.csv" \
-    --metrics "$tmp/study/metrics.csv" --out "$tmp/study/out" >"$tmp/analyze.txt"; then
+    --metrics "$tmp/study/metrics.csv" --protocol "$protocols/curio2006.toml" \
+    --out "$tmp/study/out" >"$tmp/analyze.txt"; then
   python3 - "$tmp/study/out/results.json" <<'PY' && ok "analyze: results.json, report.html, figures" || bad "analyze results"
 import json, os, sys
 d = json.load(open(sys.argv[1]))

@@ -175,6 +175,52 @@ PY
   else
     bad "kill -9 of run: $kills kills, rc $rc, $(cat "$tmp/killrun.err")"
   fi
+  # Several questions per trial: a simulated participant in the window answers each in
+  # turn; the first question's answer goes into responses, the second's into
+  # question_responses, one row per answered trial.
+  cat >"$tmp/questions.toml" <<'TOML'
+[study]
+name = "questions"
+blocks = 2
+seed = 5
+
+[design]
+kind = "pairs"
+
+[[design.question]]
+id = "natural"
+prompt = "Which face moves more naturally?"
+
+[[design.question]]
+id = "lipsync"
+prompt = "Which has better lip sync?"
+
+[display]
+refresh_hz = 60
+movie_fps = 30
+TOML
+  if DISPLAY=$disp timeout 120 "$fs" simulate --protocol "$tmp/questions.toml" --stimuli "$tmp/set" --study "$tmp/questions" \
+       --participants 1 --visual >"$tmp/questions.txt" 2>&1 && python3 - "$tmp/questions/study.sqlite" <<'PY'
+import sqlite3, sys
+db = sqlite3.connect(sys.argv[1])
+assert db.execute("SELECT version FROM schema_version").fetchone()[0] == 7
+responses = db.execute("SELECT r.participant, r.trial, p.a_left FROM responses r JOIN planned_trials p "
+                       "ON p.participant = r.participant AND p.trial = r.trial ORDER BY r.trial").fetchall()
+assert len(responses) >= 4, responses                     # 2 items x 2 blocks, repeats included
+further = db.execute("SELECT participant, trial, question, response_left, chose_a, rt_s FROM question_responses "
+                     "ORDER BY trial").fetchall()
+assert [(f[0], f[1]) for f in further] == [(r[0], r[1]) for r in responses], (further, responses)
+assert all(f[2] == "lipsync" for f in further), further   # the first question stays in responses
+sides = {(r[0], r[1]): r[2] for r in responses}
+assert all(f[4] == (f[3] == sides[(f[0], f[1])]) for f in further), further  # chose_a follows the side of A
+assert all(0 < f[5] < 10 for f in further), further
+assert db.execute("SELECT finished FROM participants").fetchone()[0] == 1
+PY
+  then
+    ok "two questions per trial in the window: one answer per trial to the second in question_responses"
+  else
+    bad "two questions per trial in the window: $(tail -3 "$tmp/questions.txt")"
+  fi
   kill $xvfb 2>/dev/null
 else
   echo "skip: Xvfb or xdotool missing; presenter not tested"

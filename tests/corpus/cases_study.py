@@ -347,7 +347,7 @@ def half_everywhere(world, folder):
 
 def degenerate_cases():
     return [Case("degenerate: analyze, every preference exactly 0.5", half_everywhere,
-                 r"F\(6, 24\) = undefined", valid=True)]
+                 r"A vs B: 50 % \[45, 55\], BF10 = undefined, p \(Holm\) = undefined", valid=True)]
 
 
 def cases():

@@ -6,9 +6,11 @@ colour (tests/tools/index_movies.py), a participant driven over the DevTools pro
 
 usage: xab_browser_test.py FACESTUDY [--figures]
 
-Sessions: a pair, an XAB trial with the reference above and one with it between. In every
+Sessions: a pair, an XAB trial with the reference above and one with it between, and a
+pair asked two questions in turn (the second asked while the clips play on). In every
 read-back each clip's rectangle (from the page's trialLayout) shows its own colour, and
-every clip shows the frame index the page last drew. The store gets the pressed sides.
+every clip shows the frame index the page last drew. The store gets the pressed sides, a
+second question's under its id in question_responses.
 Exit 0 when all pass, 1 otherwise, 77 (skipped) without chromium. --figures plays longer
 and reads back more, and prints the figures docs/timing.md quotes.
 """
@@ -34,7 +36,11 @@ HOLD, SAMPLES = [10], [3]  # refreshes before the first read-back; read-backs pe
 
 DESIGNS = {"pairs": 'pairs = [["A", "B"]]',
            "reference_above": 'kind = "xab"\nlayout = "reference_above"',
-           "reference_between": 'kind = "xab"\nlayout = "reference_between"'}
+           "reference_between": 'kind = "xab"\nlayout = "reference_between"',
+           "two_questions": 'pairs = [["A", "B"]]\n\n[[design.question]]\nid = "lipsync"\n'
+                            'prompt = "Which has better lip sync?"\n\n[[design.question]]\n'
+                            'id = "realism"\nprompt = "Which is more realistic?"'}
+QUESTIONS = {"two_questions": 2}  # questions per trial; 1 for the others
 
 PROTOCOL = """[study]
 name = "lockstep"
@@ -111,13 +117,20 @@ def session(fs, kind, set_dir, tmp):
             page.eval("window.facestudy.drawnAtStart = window.facestudy.stats.drawn")
             page.wait_for(f"window.facestudy.phase === 'trial' && window.facestudy.trial === {n + 1} && "
                           f"window.facestudy.stats.drawn > window.facestudy.drawnAtStart + {HOLD[0]}", 60)
-            for i in range(SAMPLES[0]):
-                if i:
-                    time.sleep(0.1)
-                readbacks.append(page.eval(READBACK))
-            side = "LEFT" if n % 2 == 0 else "RIGHT"
-            page.key(side)
-            pressed.append(side == "LEFT")
+            sides = []
+            for q in range(QUESTIONS.get(kind, 1)):
+                if q:  # the next question's prompt is shown, and the clips play on
+                    page.wait_for(f"window.facestudy.stats.asked === {q} && "
+                                  f"window.facestudy.stats.drawn > window.facestudy.drawnAtKey + {HOLD[0]}", 60)
+                for i in range(SAMPLES[0]):
+                    if i:
+                        time.sleep(0.1)
+                    readbacks.append(page.eval(READBACK))
+                side = "LEFT" if (n + q) % 2 == 0 else "RIGHT"
+                page.eval("window.facestudy.drawnAtKey = window.facestudy.stats.drawn")
+                page.key(side)
+                sides.append(side == "LEFT")
+            pressed.append(sides)
             page.wait_for(f"window.facestudy.acked >= {n + 1}", 60)
     finally:
         page.close()
@@ -125,18 +138,24 @@ def session(fs, kind, set_dir, tmp):
         server.send_signal(signal.SIGTERM)
         server.wait(timeout=20)
     con = sqlite3.connect(f"file:{study}/study.sqlite?mode=ro", uri=True)
-    stored = [bool(r[0]) for r in con.execute("SELECT response_left FROM responses ORDER BY trial")]
+    stored = [[bool(r[0])] for r in con.execute("SELECT response_left FROM responses ORDER BY trial")]
+    if QUESTIONS.get(kind, 1) > 1:
+        for trial, left in con.execute("SELECT trial, response_left FROM question_responses "
+                                       "WHERE question = 'realism' ORDER BY trial"):
+            if 1 <= trial <= len(stored):
+                stored[trial - 1].append(bool(left))
     con.close()
     return readbacks, stored == pressed
 
 
 def examine(kind, readbacks):
     same, problems, ks = 0, [], set()
-    want = {"left", "right"} | (set() if kind == "pairs" else {"reference"})
+    xab = kind.startswith("reference")
+    want = {"left", "right"} | ({"reference"} if xab else set())
     for r in readbacks:
         clips = r["clips"]
         colours = {side: colour_of(c["colour"]) for side, c in clips.items()}
-        if set(clips) != want or (kind != "pairs" and colours.get("reference") != "reference") or \
+        if set(clips) != want or (xab and colours.get("reference") != "reference") or \
                 sorted(colours[s] for s in ("left", "right")) != ["A", "B"]:
             problems.append(f"clips {colours}")
             continue
@@ -166,9 +185,11 @@ def main():
             continue
         readbacks, stored = out
         same, ks, problems = examine(kind, readbacks)
-        clips = 2 if kind == "pairs" else 3
-        check(stored, f"{kind}: the pressed sides reach the store")
-        check(not problems and same == len(readbacks) == 4 * SAMPLES[0] and len(ks) >= 3,
+        clips = 3 if kind.startswith("reference") else 2
+        questions = QUESTIONS.get(kind, 1)
+        check(stored, f"{kind}: the pressed sides reach the store"
+              + (f", the second question's under its id" if questions > 1 else ""))
+        check(not problems and same == len(readbacks) == 4 * SAMPLES[0] * questions and len(ks) >= 3,
               f"{kind}: the frame index last drawn in all {clips} clips, each where the layout puts "
               f"it, in {same} of {len(readbacks)} canvas read-backs ({len(ks)} distinct indices)"
               + (f": {problems}" if problems else ""))

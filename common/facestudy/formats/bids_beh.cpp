@@ -83,6 +83,14 @@ void DescribeDesignColumns(json& j, const BehDesign& d) {
   j["session"] = Described(
       "the sitting (facestudy session) that answered the trial, from 1; the sidecar's "
       "Sessions describes each, with its display and browser");
+  if (d.questions.size() > 1) {
+    json levels = json::object();
+    for (const auto& [id, prompt] : d.questions) levels[id] = prompt;
+    j["question"] = {{"Description",
+                      "the question the row answers: a trial is one row per question, asked in "
+                      "the order of Design's questions"},
+                     {"Levels", levels}};
+  }
 }
 
 json SessionJson(const BehSession& s) {
@@ -209,6 +217,8 @@ BehRow ReadRow(const CsvTable& t, size_t i) {
     b.reference = Cell(t, i, "reference");
   b.focus_lost = OptionalInt(t, i, "focus_lost", -1);
   b.session = OptionalInt(t, i, "session", 0);
+  if (t.Column("question") >= 0 && Cell(t, i, "question") != "n/a")
+    b.question = Cell(t, i, "question");
   return b;
 }
 
@@ -223,6 +233,11 @@ std::string DesignJson(const BehDesign& d) {
   if (!d.reference.empty()) j["reference"] = d.reference;
   j["condition_pairs"] = json::array();
   for (const auto& [a, b] : d.condition_pairs) j["condition_pairs"].push_back({a, b});
+  if (d.questions.size() > 1) {
+    j["questions"] = json::array();
+    for (const auto& [id, prompt] : d.questions)
+      j["questions"].push_back({{"id", id}, {"prompt", prompt}});
+  }
   return j.dump();
 }
 
@@ -241,6 +256,9 @@ BehDesign ParseDesignJson(const std::string& text, const std::string& source) {
     if (two.size() != 2) p.Fail("is not a pair of two conditions");
     d.condition_pairs.emplace_back(two[0], two[1]);
   }
+  if (j.contains("questions"))
+    for (const JsonField& q : f.At("questions").Items())
+      d.questions.emplace_back(q.At("id").String(), q.At("prompt").String());
   return d;
 }
 
@@ -249,7 +267,12 @@ int WriteBehFiles(const BehFiles& f, const std::filesystem::path& study_dir) {
   std::filesystem::create_directories(dir);
   std::vector<std::vector<std::string>> tsv{kColumns};
   tsv[0].insert(tsv[0].end(), kDesignColumns.begin(), kDesignColumns.end());
-  for (const BehRow& t : f.rows) tsv.push_back(RowCells(t));
+  const bool questions = f.design.questions.size() > 1;
+  if (questions) tsv[0].push_back("question");
+  for (const BehRow& t : f.rows) {
+    tsv.push_back(RowCells(t));
+    if (questions) tsv.back().push_back(t.question.empty() ? "n/a" : t.question);
+  }
   const std::string stem = BehStem(f.participant, f.task);
   WriteFileAtomically(dir / (stem + ".tsv"), FormatTsv(tsv));
   WriteFileAtomically(dir / (stem + ".json"), Sidecar(f).dump(2) + "\n");

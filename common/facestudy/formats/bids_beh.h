@@ -40,6 +40,9 @@ struct BehRow {
   std::string reference = {};    // the design's reference condition; empty: n/a
   int focus_lost = -1;           // -1: n/a (not a browser session)
   int session = 0;               // the participant's sitting, from 1; 0: n/a
+  // The question this row answers (its id); written, as the column `question`, only for a
+  // design of several questions, where a trial is one row per question. Empty: n/a.
+  std::string question = {};
 };
 
 // What a study compares, as the sidecar's Design states it.
@@ -50,6 +53,9 @@ struct BehDesign {
   std::string reference = {};  // empty: none
   std::vector<std::string> conditions = {"A", "B"};
   std::vector<std::pair<std::string, std::string>> condition_pairs = {{"A", "B"}};
+  // The questions of every trial, (id, prompt) in the order asked; in the JSON only for a
+  // design of several (a design of one question is described as before they were kept).
+  std::vector<std::pair<std::string, std::string>> questions = {};
 };
 
 // One sitting of the participant, as the sidecar's Sessions lists it.

@@ -31,6 +31,7 @@ int WriteParticipantsTsv(const ParticipantsTable& t, const std::filesystem::path
       d["Levels"] = json::object();
       for (const auto& [value, meaning] : c.levels) d["Levels"][value] = meaning;
     }
+    if (!c.units.empty()) d["Units"] = c.units;
   }
   for (size_t p = 0; p < t.participants.size(); ++p) {
     rows.push_back({"sub-" + t.participants[p]});

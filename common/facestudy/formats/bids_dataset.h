@@ -5,7 +5,8 @@
 //                             Version, Description}]
 //   participants.tsv          participant_id (sub-<id>), then one column per
 //                             questionnaire item; n/a where a participant gave no answer
-//   participants.json         each column's Description and Levels
+//   participants.json         each column's Description, and Levels and Units where it
+//                             has them
 // The behavioural files of each participant are bids_beh.h's.
 
 #include <filesystem>
@@ -30,6 +31,7 @@ void WriteDatasetDescription(const BidsDescription& d, const std::filesystem::pa
 struct ParticipantsColumn {
   std::string name, description;
   std::vector<std::pair<std::string, std::string>> levels = {};  // value -> meaning
+  std::string units = {};  // Units ("years"); "": none written
 };
 
 struct ParticipantsTable {

@@ -17,7 +17,9 @@ namespace facestudy::formats {
 
 namespace {
 
-std::string Lower(const std::string& s) { return AsciiLower(s); }
+std::string Lower(const std::string& s) {
+  return AsciiLower(s);
+}
 
 int Integer(const std::string& text, const CsvTable& t, size_t row, const std::string& column) {
   const double v = CsvNumber(text, t, row, column, false);
@@ -28,16 +30,6 @@ int Integer(const std::string& text, const CsvTable& t, size_t row, const std::s
   return static_cast<int>(v);
 }
 
-// A number of `column` that, when given, lies in [lo, hi] (`range` says so in words, for
-// the message); empty stays NaN where `allow_empty`.
-double NumberIn(const std::string& text, const CsvTable& t, size_t row, const std::string& column,
-                double lo, double hi, const std::string& range, bool allow_empty = true) {
-  const double v = CsvNumber(text, t, row, column, allow_empty);
-  if (std::isfinite(v) && !(v >= lo && v <= hi))
-    throw InputError(t.file, t.lines[row], column + " '" + text + "' is outside " + range);
-  return v;
-}
-
 bool Side(const std::string& text, const CsvTable& t, size_t row, const std::string& column) {
   const std::string s = Lower(text);
   if (s == "left") return true;
@@ -46,13 +38,6 @@ bool Side(const std::string& text, const CsvTable& t, size_t row, const std::str
 }
 
 }  // namespace
-
-double MaleCode(const std::string& gender) {
-  const std::string g = Lower(gender);
-  if (g == "male" || g == "m") return 1.0;
-  if (g == "female" || g == "f") return 0.0;
-  return std::nan("");
-}
 
 namespace {
 
@@ -85,6 +70,21 @@ void ReadConditions(const CsvTable& t, size_t i, Trial& tr) {
   }
 }
 
+// focus_lost and refreshes_dropped where the table has them: counts of 0 or more, empty
+// where not recorded (-1).
+void ReadCounts(const CsvTable& t, size_t i, Trial& tr) {
+  for (const auto& [column, field] : {std::pair<const char*, int*>{"focus_lost", &tr.focus_lost},
+                                      {"refreshes_dropped", &tr.refreshes_dropped}}) {
+    const int c = t.Column(column);
+    if (c < 0 || t.rows[i][c].empty()) continue;
+    *field = Integer(t.rows[i][c], t, i, column);
+    if (*field < 0)
+      throw InputError(t.file, t.lines[i],
+                       std::string(column) + " '" + t.rows[i][c] +
+                           "' is negative: a count is 0 or more (empty where not recorded)");
+  }
+}
+
 }  // namespace
 
 std::vector<Trial> ReadTrials(const std::filesystem::path& path) {
@@ -109,9 +109,11 @@ std::vector<Trial> ReadTrials(const std::filesystem::path& path) {
     tr.block = Integer(r[cb], t, i, "block");
     tr.trial = Integer(r[ct], t, i, "trial");
     if (tr.block < 1)
-      throw InputError(t.file, t.lines[i], "block '" + r[cb] + "' is not a block number (1, 2, ...)");
+      throw InputError(t.file, t.lines[i],
+                       "block '" + r[cb] + "' is not a block number (1, 2, ...)");
     if (tr.trial < 1)
-      throw InputError(t.file, t.lines[i], "trial '" + r[ct] + "' is not a trial number (1, 2, ...)");
+      throw InputError(t.file, t.lines[i],
+                       "trial '" + r[ct] + "' is not a trial number (1, 2, ...)");
     const auto [it, first] =
         seen.emplace(std::tuple{tr.participant, tr.block, tr.trial}, t.lines[i]);
     if (!first)
@@ -130,31 +132,53 @@ std::vector<Trial> ReadTrials(const std::filesystem::path& path) {
           "chose_a " + r[cc] + " contradicts a_side " + r[ca] + " and response " + r[cr]);
     tr.rt_s = CsvNumber(r[crt], t, i, "rt_s", true);
     if (tr.rt_s < 0)
-      throw InputError(t.file, t.lines[i], "rt_s '" + r[crt] + "' is negative: a reaction time is 0 s or more");
+      throw InputError(t.file, t.lines[i],
+                       "rt_s '" + r[crt] + "' is negative: a reaction time is 0 s or more");
     ReadConditions(t, i, tr);
+    ReadCounts(t, i, tr);
+    if (const int q = t.Column("question"); q >= 0) tr.question = t.rows[i][static_cast<size_t>(q)];
     out.push_back(tr);
   }
   if (out.empty()) throw InputError(t.file, 2, "no trials");
   return out;
 }
 
+std::string ParticipantInfo::Answer(const std::string& column) const {
+  for (const auto& [c, v] : answers)
+    if (c == column) return v;
+  return "";
+}
+
 std::vector<ParticipantInfo> ReadParticipants(const std::filesystem::path& path) {
   const CsvTable t = ReadCsvTable(path);
-  t.Require({"participant", "gender", "age", kExperienceColumns[0], kExperienceColumns[1],
-             kExperienceColumns[2], kExperienceColumns[3]});
+  t.Require({"participant"});
+  const int id = t.Column("participant");
   std::vector<ParticipantInfo> out;
+  std::map<std::string, int> seen;  // participant -> line
   for (size_t i = 0; i < t.rows.size(); ++i) {
-    const auto& r = t.rows[i];
     ParticipantInfo p;
-    p.participant = r[t.Column("participant")];
-    p.gender = r[t.Column("gender")];
-    p.age = NumberIn(r[t.Column("age")], t, i, "age", 0, 150, "0 to 150 years");
-    for (int k = 0; k < 4; ++k)
-      p.experience[k] = NumberIn(r[t.Column(kExperienceColumns[k])], t, i, kExperienceColumns[k],
-                                 1, 5, "its scale, 1 to 5");
+    p.participant = t.rows[i][static_cast<size_t>(id)], p.line = t.lines[i];
+    if (p.participant.empty()) throw InputError(t.file, p.line, "participant is empty");
+    if (const auto [it, fresh] = seen.emplace(p.participant, p.line); !fresh)
+      throw InputError(t.file, p.line,
+                       "participant '" + p.participant + "' is listed twice (also on line " +
+                           std::to_string(it->second) + ")");
+    for (size_t c = 0; c < t.header.size(); ++c)
+      if (static_cast<int>(c) != id) p.answers.push_back({t.header[c], t.rows[i][c]});
     out.push_back(p);
   }
   return out;
+}
+
+void CheckParticipantAnswers(const std::vector<ParticipantInfo>& participants,
+                             const std::vector<QuestionnaireItem>& items, const std::string& file) {
+  for (const ParticipantInfo& p : participants)
+    for (const QuestionnaireItem& item : items) {
+      const std::string v = p.Answer(item.id);
+      if (v.empty()) continue;
+      if (const std::string problem = item.CheckAnswer(v); !problem.empty())
+        throw InputError(file, p.line, item.id + " '" + v + "' " + problem);
+    }
 }
 
 std::vector<ExpressionMetrics> ReadMetrics(const std::filesystem::path& path) {
@@ -199,6 +223,17 @@ void WriteTrials(const std::vector<Trial>& trials, const std::filesystem::path& 
   std::vector<std::vector<std::string>> rows{
       {"participant", "expression", "block", "trial", "a_side", "response", "chose_a", "rt_s",
        "condition_a", "condition_b", "left_condition", "right_condition", "chosen_condition"}};
+  // The counts only where some trial recorded them (a simulated study's table stays as it was).
+  const bool focus =
+      std::any_of(trials.begin(), trials.end(), [](const Trial& t) { return t.focus_lost >= 0; });
+  const bool dropped = std::any_of(trials.begin(), trials.end(),
+                                   [](const Trial& t) { return t.refreshes_dropped >= 0; });
+  const bool questions =
+      std::any_of(trials.begin(), trials.end(), [](const Trial& t) { return !t.question.empty(); });
+  if (focus) rows[0].push_back("focus_lost");
+  if (dropped) rows[0].push_back("refreshes_dropped");
+  if (questions) rows[0].push_back("question");
+  const auto count = [](int n) { return n >= 0 ? std::to_string(n) : std::string(); };
   for (const auto& t : trials) {
     char rt[32] = "";
     if (std::isfinite(t.rt_s)) std::snprintf(rt, sizeof rt, "%.4f", t.rt_s);
@@ -207,17 +242,37 @@ void WriteTrials(const std::vector<Trial>& trials, const std::filesystem::path& 
          t.a_left ? "left" : "right", t.response_left ? "left" : "right", std::to_string(t.chose_a),
          rt, t.condition_a, t.condition_b, t.a_left ? t.condition_a : t.condition_b,
          t.a_left ? t.condition_b : t.condition_a, t.chose_a ? t.condition_a : t.condition_b});
+    if (focus) rows.back().push_back(count(t.focus_lost));
+    if (dropped) rows.back().push_back(count(t.refreshes_dropped));
+    if (questions) rows.back().push_back(t.question);
   }
   WriteFileAtomically(path, FormatCsv(rows));
 }
 
+std::vector<std::string> ParticipantColumns(const std::vector<ParticipantInfo>& participants,
+                                            const std::vector<std::string>& first) {
+  std::vector<std::string> out;
+  auto has = [&](const std::string& c) {
+    return std::find(out.begin(), out.end(), c) != out.end();
+  };
+  for (const std::string& c : first)
+    for (const ParticipantInfo& p : participants)
+      if (!has(c) && std::any_of(p.answers.begin(), p.answers.end(),
+                                 [&](const auto& a) { return a.first == c; }))
+        out.push_back(c);
+  for (const ParticipantInfo& p : participants)
+    for (const auto& [c, v] : p.answers)
+      if (!has(c)) out.push_back(c);
+  return out;
+}
+
 void WriteParticipants(const std::vector<ParticipantInfo>& participants,
-                       const std::filesystem::path& path) {
-  std::vector<std::vector<std::string>> rows{{"participant", "gender", "age"}};
-  for (const char* c : kExperienceColumns) rows[0].push_back(c);
+                       const std::vector<std::string>& columns, const std::filesystem::path& path) {
+  std::vector<std::vector<std::string>> rows{{"participant"}};
+  rows[0].insert(rows[0].end(), columns.begin(), columns.end());
   for (const auto& p : participants) {
-    rows.push_back({p.participant, p.gender, FormatNumber(p.age)});
-    for (double x : p.experience) rows.back().push_back(FormatNumber(x));
+    rows.push_back({p.participant});
+    for (const std::string& c : columns) rows.back().push_back(p.Answer(c));
   }
   WriteFileAtomically(path, FormatCsv(rows));
 }

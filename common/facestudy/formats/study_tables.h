@@ -6,9 +6,14 @@
 //                          condition_a,condition_b,left_condition,right_condition,
 //                          chosen_condition (the pair's conditions, "a" its first, and
 //                          the ones shown and chosen; the last five optional on reading:
-//                          absent, a trial is A against B)
-//   participants.csv       participant,gender,age,exp_games,exp_graphics,
-//                          exp_facial_animation,exp_animated_movies
+//                          absent, a trial is A against B), then focus_lost and
+//                          refreshes_dropped (counts; optional on reading, written only
+//                          when some trial recorded one; empty: not recorded), then
+//                          question (the question's id, in a design of several: a row
+//                          per trial and question; written only then)
+//   participants.csv       participant, then one column per questionnaire item (the
+//                          protocol's ids, in its order; the paper's: gender,age,
+//                          exp_games,exp_graphics,exp_facial_animation,exp_animated_movies)
 //   metrics (CSV)          expression,duration_s,head_speed_mm_s,mesh_difference_mm
 //                          (or a stimulus manifest.json, read through stimulus_manifest.h)
 //   preference_scores.csv  participant,<one column per expression>: fraction choosing A
@@ -21,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include "facestudy/formats/questionnaire.h"
+
 namespace facestudy::formats {
 
 struct Trial {
@@ -31,17 +38,25 @@ struct Trial {
   int chose_a = 0;             // 0/1
   double rt_s = std::nan("");  // s from the first frame's onset; NaN when not recorded
   std::string condition_a = "A", condition_b = "B";  // the pair's conditions, a first
+  // What the exclusion rules read (analysis/study/exclusions.h), -1 where not known:
+  int focus_lost = -1;         // times a browser page lost focus during the trial
+  int refreshes_dropped = -1;  // display refreshes dropped during the trial
+  int catch_correct = -1;      // a catch trial: 1 answered right, 0 wrong; -1: not a catch
+  // The question answered (its id), in a design of several: a trial of k questions is k
+  // rows; empty for a design of one question (every row answers it).
+  std::string question = {};
 };
 
+// One participant's row of the participants table: every column as written.
 struct ParticipantInfo {
-  std::string participant, gender;  // gender as written ("male", "female", "m", "f", ...)
-  double age = std::nan("");
-  // exp_games, exp_graphics, exp_facial_animation, exp_animated_movies (1-5 or NaN)
-  double experience[4] = {std::nan(""), std::nan(""), std::nan(""), std::nan("")};
+  std::string participant;
+  // Column -> answer as written ("female", "27", "3"), in the table's column order; ""
+  // for an item left unanswered.
+  std::vector<std::pair<std::string, std::string>> answers;
+  int line = 0;  // of the file it was read from, for messages; 0: not from a file
+  // The answer in `column`; "" when the row has none.
+  std::string Answer(const std::string& column) const;
 };
-
-inline const char* const kExperienceColumns[4] = {"exp_games", "exp_graphics",
-                                                  "exp_facial_animation", "exp_animated_movies"};
 
 struct ExpressionMetrics {
   std::string expression;
@@ -72,14 +87,26 @@ struct PreferenceScores {
 // non-integer blocks or trials, one of condition_a/condition_b without the other, a pair
 // of one condition, and left/right/chosen conditions that contradict a_side and chose_a.
 std::vector<Trial> ReadTrials(const std::filesystem::path& path);
+// Reads every column of a participants table (a participant column is required; a
+// participant listed twice is refused, naming both lines).
 std::vector<ParticipantInfo> ReadParticipants(const std::filesystem::path& path);
+// Checks every answer of `participants` (read from `file`) that a questionnaire item of
+// `items` declares: InputError(file, the row's line, "<id> '<answer>' <problem>") for an
+// answer the item cannot take (questionnaire.h CheckAnswer). Empty answers pass.
+void CheckParticipantAnswers(const std::vector<ParticipantInfo>& participants,
+                             const std::vector<QuestionnaireItem>& items, const std::string& file);
 // A metrics CSV, or a stimulus-set manifest.json (its expressions' metrics).
 std::vector<ExpressionMetrics> ReadMetrics(const std::filesystem::path& path);
 
-// Each writes atomically; names are quoted as CSV needs.
+// Each writes atomically; names are quoted as CSV needs. The participants table has the
+// column `participant`, then `columns` (each row's answer, or empty).
 void WriteTrials(const std::vector<Trial>& trials, const std::filesystem::path& path);
 void WriteParticipants(const std::vector<ParticipantInfo>& participants,
-                       const std::filesystem::path& path);
+                       const std::vector<std::string>& columns, const std::filesystem::path& path);
+// The columns of `participants`: the order of `first` (those some row has), then every
+// other column in the order the rows first name them.
+std::vector<std::string> ParticipantColumns(const std::vector<ParticipantInfo>& participants,
+                                            const std::vector<std::string>& first = {});
 void WritePreferenceScores(const PreferenceScores& scores, const std::filesystem::path& path);
 
 // Scores of `trials` with rows and columns in the orders given; a trial whose participant
@@ -90,8 +117,5 @@ PreferenceScores ScorePreferences(const std::vector<Trial>& trials,
 
 // "%.6g" of a finite value, "" otherwise.
 std::string FormatNumber(double v);
-
-// 1 for male, 0 for female, NaN otherwise (case-insensitive "male"/"m", "female"/"f").
-double MaleCode(const std::string& gender);
 
 }  // namespace facestudy::formats

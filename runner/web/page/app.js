@@ -1,9 +1,12 @@
-import { afterPause, backoffMs, domKey, inTrials, isFinal, shownDegrees, trialLayout, trialSizePx } from './logic.js';
+import { afterPause, backoffMs, domKey, inTrials, isFinal, shownDegrees, trialBody, trialLayout, trialPrompts,
+  trialSizePx } from './logic.js';
 import { Player } from './player.js';
 import { Screens } from './screens.js';
 
 // The participant's session: join, instructions, calibration, the trials in lockstep,
-// block breaks, the questionnaire, the completion code. Each answered trial is kept in
+// block breaks, the questionnaire, the completion code. A trial asks the design's
+// questions in turn while its clips play, and posts their answers together (logic.js
+// trialBody); Escape at any of them pauses the trial. Each answered trial is kept in
 // localStorage and POSTed with its trial number as the idempotency key, retried with
 // backoff until the server acknowledges it; the next trial starts only then, so a reload,
 // a lost connection or a server restart resumes at the first unanswered trial.
@@ -142,7 +145,7 @@ async function runTrials(s) {
     window.addEventListener('focus', lost);
     document.addEventListener('visibilitychange', lost);
     const r = await Player.play(canvas, state.clips, { hold: s.hold, periodMs: s.periodMs, keys, stats: state.stats,
-      photodiode: s.proto.photodiode, layout, question: (s.proto.design || {}).question,
+      photodiode: s.proto.photodiode, layout, prompts: trialPrompts(s.proto.design),
       background: document.body.style.background });
     window.removeEventListener('blur', lost);
     window.removeEventListener('focus', lost);
@@ -167,10 +170,10 @@ async function runTrials(s) {
     }
     // Kept until the reply: a repeat planned at the end of a block shows this pair next.
     const shown = kept(t, loaded);
-    const body = { session: s.session, trial: t.trial, expression: t.expression, a_left: t.a_left,
-                   response: r.answer, rt_s: r.rt_s, refreshes_shown: r.refreshes_shown,
-                   refreshes_dropped: r.refreshes_dropped, interval_ms_max: r.interval_ms_max,
-                   work_ms_median: r.work_ms_median, focus_lost: focusLost };
+    const body = trialBody({ session: s.session, trial: t.trial, expression: t.expression, a_left: t.a_left,
+                             refreshes_shown: r.refreshes_shown, refreshes_dropped: r.refreshes_dropped,
+                             interval_ms_max: r.interval_ms_max, work_ms_median: r.work_ms_median,
+                             focus_lost: focusLost }, r.answers);
     localStorage.setItem(s.key + ':pending', JSON.stringify(body));
     state.phase = 'saving';
     const reply = await api('trial', body, s.token);

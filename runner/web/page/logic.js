@@ -1,7 +1,8 @@
 // The page's pure parts, without the DOM, unit-tested with Node's test runner
 // (tests/web/page_logic_test.mjs): the lockstep frame arithmetic, retry and backoff, the
 // pair's size in visual angle, where an XAB trial's three clips go, which steps of the
-// session are the trial loop's and which step follows a pause. The steps and their texts
+// session are the trial loop's and which step follows a pause, the prompts a trial asks in
+// turn and the body its answers are posted in (tests/web/trial_questions_test.mjs). The steps and their texts
 // are the server's (the session core's), and so is the number of refreshes a movie frame
 // is held for (the reply to POST /api/session): the page adds none. The clip layout and the dropped-refresh rule are the lab
 // window's too; both languages pass one table of cases each, in tests/cases/.
@@ -125,4 +126,54 @@ const KEY_NAMES = { LEFT: 'ArrowLeft', RIGHT: 'ArrowRight', UP: 'ArrowUp', DOWN:
                     SPACE: ' ', ENTER: 'Enter' };
 export function domKey(name) {
   return KEY_NAMES[name] || name.toUpperCase();
+}
+
+// What the questionnaire's form holds for item `q` (the server's: id, prompt, type,
+// choices [{value, text}], minimum, maximum, unit, range), the `i`-th: its legend (the
+// prompt; a number's with its range and unit, "Age (18 to 99 years)"), and either one
+// input (a number's with min and max, a text's of at most 64 characters) or, for a choice
+// or a scale, a radio button per answer labelled with its text (a scale's point with its
+// label). Element ids: q<i> for an input, q<i>_<j> for answer j.
+export function questionnaireFields(q, i) {
+  const legend = q.type === 'number' && q.range ? `${q.prompt} (${q.range})` : q.prompt;
+  if (q.type === 'number') {
+    return { legend, input: { type: 'number', name: q.id, required: true, id: 'q' + i, step: 'any',
+                              min: q.minimum ?? 0, max: q.maximum ?? 1000000 } };
+  }
+  if (q.type === 'text') {
+    return { legend, input: { type: 'text', name: q.id, required: true, id: 'q' + i,
+                              maxLength: 64, autocomplete: 'off' } };
+  }
+  const choices = q.choices || (q.options || []).map((o) => ({ value: o, text: o }));
+  return { legend, radios: choices.map((c, j) => ({ type: 'radio', name: q.id, value: c.value,
+                                                    required: true, id: `q${i}_${j}`, text: c.text })) };
+}
+
+// The prompts of a trial's questions in the order they are asked (the server's
+// design.questions [{id, prompt}]; a design sent without them asks one, design.question).
+// The first is shown with the clips' first frame, each next one, in its place above the
+// clips, once the one before is answered; the clips play on throughout. '' : no prompt.
+export function trialPrompts(design) {
+  const d = design || {};
+  const qs = Array.isArray(d.questions) && d.questions.length ? d.questions : [{ prompt: d.question }];
+  return qs.map((q) => q.prompt || '');
+}
+
+// One question's answer: `response` ('left' | 'right') by a key at `keyMs`, the question
+// shown since `onsetMs` (the timestamp of the refresh that first showed it: the clips'
+// first frame for the first question), both ms on performance.now()'s clock. rt_s: s,
+// never negative.
+export function questionAnswer(response, keyMs, onsetMs) {
+  return { response, rt_s: Math.max(0, (keyMs - onsetMs) / 1000) };
+}
+
+// The body POSTed for an answered trial: `fields` (session, trial, expression, a_left and
+// the trial's timing) with the first question's answer as response and rt_s and, when the
+// trial asked several, `further`: the others' [{response, rt_s}] in their order. `answers`
+// holds one questionAnswer per question asked (at least one).
+export function trialBody(fields, answers) {
+  if (!answers.length) throw new Error('a trial body needs the first question\'s answer');
+  const body = { ...fields, response: answers[0].response, rt_s: answers[0].rt_s };
+  if (answers.length > 1) body.further = answers.slice(1).map(({ response, rt_s }) => ({ response, rt_s }));
+  return body;
 }

@@ -1,4 +1,4 @@
-import { advance } from './logic.js';
+import { advance, questionAnswer } from './logic.js';
 
 // Lockstep playback of a stimulus pair on one canvas.
 // loadClip(): a whole MP4 (already downloaded) is demuxed and decoded into ImageBitmaps
@@ -7,8 +7,11 @@ import { advance } from './logic.js';
 // as logic.js trialLayout places them), k = floor(refresh / hold) mod n, where hold is
 // refreshes per movie frame; refreshes are counted from the rAF timestamps, so a late
 // callback skips ahead (and counts the refreshes it dropped) instead of slowing the
-// movie. Every clip always shows the same k. Key times are event.timeStamp - onset, where onset is the timestamp of
-// the refresh that drew frame 0; both are on performance.now()'s clock.
+// movie. Every clip always shows the same k. A trial asks its questions in turn (their
+// prompts in the question band, one after the other, while the clips play on). Key times
+// are event.timeStamp - onset, where onset is the timestamp of the refresh that drew frame 0
+// (the first question) or the refresh that first showed the question's prompt (the others);
+// both are on performance.now()'s clock.
 export const Player = (() => {
   // The clip of a downloaded MP4, decoded to ImageBitmaps in the decoder worker.
   let worker = null, nextId = 0;
@@ -46,9 +49,6 @@ export const Player = (() => {
     });
   }
 
-  // Plays until one of `keys` (DOM key values -> answer) is pressed. Returns
-  // { answer, rt_s, refreshes_shown, refreshes_dropped, interval_ms_max, work_ms_median,
-  //   key_ms, onset_ms } (the last two on performance.now()'s clock).
   // The photodiode patch ([display] photodiode): a square at the canvas's top-left
   // corner, 1/12 of the clip's height (at least 16 pixels of the canvas).
   function patchSide(h) { return Math.max(16, Math.round(h / 12)); }
@@ -69,12 +69,20 @@ export const Player = (() => {
     ctx.fillText(text, x, y);
   }
 
-  // The canvas before a trial's first frame: the background, the question, the
+  // The question band showing `prompt` on the background.
+  function drawPrompt(ctx, layout, opt, prompt) {
+    const b = layout.question;
+    ctx.fillStyle = opt.background || '#6b6b73';
+    ctx.fillRect(b.x, b.y, b.w, b.h);
+    if (prompt) label(ctx, prompt, b);
+  }
+
+  // The canvas before a trial's first frame: the background, the first question, the
   // reference's label and its frame (a white line of 3 canvas pixels at 480 px high).
   function drawGround(ctx, layout, opt) {
     ctx.fillStyle = opt.background || '#6b6b73';
     ctx.fillRect(0, 0, layout.width, layout.height);
-    if (layout.question) label(ctx, opt.question, layout.question);
+    if (layout.question) drawPrompt(ctx, layout, opt, opt.prompts[0]);
     if (layout.reference) {
       const r = layout.reference, t = Math.max(2, Math.round(r.h / 160));
       ctx.fillStyle = '#ffffff';
@@ -83,9 +91,16 @@ export const Player = (() => {
     }
   }
 
-  // clips: { left, right, reference } (reference only in an XAB trial); opt.layout where
-  // they go (logic.js trialLayout), opt.question its text, opt.background the colour
-  // around them. Every refresh draws frame k of every clip.
+  // Plays until every question of the trial is answered with one of `keys` (DOM key values
+  // -> 'left' | 'right'), or until a key that maps to 'escape' (at any question: the whole
+  // trial is shown again after the pause). clips: { left, right, reference } (reference
+  // only in an XAB trial); opt.layout where they go (logic.js trialLayout), opt.prompts
+  // the questions' prompts in order (logic.js trialPrompts; the band shows each in turn),
+  // opt.background the colour around them. Every refresh draws frame k of every clip.
+  // Returns { answer (the first question's, or 'escape'), rt_s, answers (one
+  // questionAnswer per question, in order), refreshes_shown, refreshes_dropped,
+  // interval_ms_max, work_ms_median, key_ms (the last key), onset_ms (frame 0) }; the
+  // counts run to the last answer. opt.stats.asked: the question whose prompt is shown.
   function play(canvas, clips, opt) {
     const ctx = canvas.getContext('2d', { alpha: false });
     const { left, right, reference } = clips, layout = opt.layout;
@@ -97,14 +112,24 @@ export const Player = (() => {
     canvas.height = layout.height;
     const plain = !reference && !layout.question;  // a pair: the clips fill the canvas
     if (!plain) drawGround(ctx, layout, opt);
-    const stats = opt.stats;  // across trials: { drawn, lastK } (read by the tests)
+    const stats = opt.stats;  // across trials: { drawn, lastK, asked } (read by the tests)
+    const prompts = opt.prompts && opt.prompts.length ? opt.prompts : [''];
+    stats.asked = 0;
     return new Promise((resolve) => {
       let clock = { onset: null }, shown = -1, raf = 0, patch = -1;
-      const work = [];
+      // The question asked (its index) and when its prompt was first shown (null: not yet).
+      let asked = 0, askedSince = null, promptShown = 0;
+      const answers = [], work = [];
       const step = (ts) => {
         const t0 = performance.now();
         clock = advance(clock, ts, opt.periodMs, opt.hold, n);
         const { m, k } = clock;
+        if (promptShown !== asked) {  // the next question, in the first question's place
+          if (layout.question) drawPrompt(ctx, layout, opt, prompts[asked]);
+          promptShown = asked;
+          patch = -1;  // the band lies under the photodiode's corner
+        }
+        if (askedSince === null) { askedSince = ts; stats.asked = asked; }
         if (k !== shown) {  // the same k in every clip, in one callback
           for (const [clip, r] of shownClips) ctx.drawImage(clip.frames[k], r.x, r.y, w, h);
           shown = k;
@@ -126,10 +151,16 @@ export const Player = (() => {
         const answer = opt.keys[e.key.length === 1 ? e.key.toUpperCase() : e.key];
         if (!answer) return;
         e.preventDefault();
+        if (answer !== 'escape') {
+          if (askedSince === null) return;  // the next prompt is not on screen yet
+          answers.push(questionAnswer(answer, e.timeStamp, askedSince));
+          if (answers.length < prompts.length) { asked += 1; askedSince = null; return; }
+        }
         cancelAnimationFrame(raf);
         window.removeEventListener('keydown', onKey, true);
         work.sort((a, b) => a - b);
-        resolve({ answer, rt_s: Math.max(0, (e.timeStamp - clock.onset) / 1000), key_ms: e.timeStamp,
+        const first = answer === 'escape' ? { response: 'escape', rt_s: 0 } : answers[0];
+        resolve({ answer: first.response, rt_s: first.rt_s, answers, key_ms: e.timeStamp,
                   onset_ms: clock.onset, refreshes_shown: clock.tick + 1, refreshes_dropped: clock.dropped,
                   interval_ms_max: clock.maxGap, work_ms_median: work[Math.floor(work.length / 2)] || 0 });
       };

@@ -1,7 +1,10 @@
 // The page's screens, as the lab runner's: text that waits for a key, the questionnaire
 // (an HTML form with a submit button), and the optional calibrations of the virtual
 // chinrest (Li et al. 2020): a credit card's width (85.6 mm) for CSS pixels per mm, and
-// the blind spot (13.5 degrees from fixation) for the viewing distance.
+// the blind spot (13.5 degrees from fixation) for the viewing distance. What the form
+// holds per item is logic.js's questionnaireFields.
+import { questionnaireFields } from './logic.js';
+
 export const Screens = (() => {
   const screen = () => document.getElementById('screen');
 
@@ -42,17 +45,10 @@ export const Screens = (() => {
     if (!items.length) return Promise.resolve({});
     const form = el('form', { id: 'questionnaire' });
     items.forEach((q, i) => {
-      const fs = el('fieldset', {}, [el('legend', { textContent: q.prompt })]);
-      if (q.type === 'number') {
-        fs.append(el('input', { type: 'number', name: q.id, required: true, min: 0, max: 1000000,
-                                step: 'any', id: 'q' + i }));
-      } else {
-        q.options.forEach((o, j) => {
-          const input = el('input', { type: 'radio', name: q.id, value: o, required: true,
-                                      id: `q${i}_${j}` });
-          fs.append(el('label', {}, [input, ' ' + o]));
-        });
-      }
+      const f = questionnaireFields(q, i);
+      const fs = el('fieldset', {}, [el('legend', { textContent: f.legend })]);
+      if (f.input) fs.append(el('input', f.input));
+      for (const { text, ...radio } of f.radios || []) fs.append(el('label', {}, [el('input', radio), ' ' + text]));
       form.append(fs);
     });
     form.append(el('button', { type: 'submit', textContent: 'Submit', id: 'submit' }));

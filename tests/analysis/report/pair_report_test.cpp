@@ -143,8 +143,8 @@ TEST_F(PairReport, ThreeConditionsLeadWithEveryPairNamedByItsConditions) {
   const CsvTable csv = ReadCsvTable(dir_ / "pairs.csv");
   EXPECT_EQ(csv.header,
             (std::vector<std::string>{"pair_first", "pair_second", "item", "trials", "wins",
-                                      "share", "ci_low", "ci_high", "t", "df", "p", "p_holm", "d",
-                                      "bf10", "bf_plus0", "bf_minus0"}));
+                                      "share", "ci_low", "ci_high", "t", "df", "p", "p_adjusted",
+                                      "d", "bf10", "bf_plus0", "bf_minus0"}));
   ASSERT_EQ(csv.rows.size(), 3u * (1 + 4));
   const auto& all = csv.rows[0];
   EXPECT_EQ(all[0], "ours");

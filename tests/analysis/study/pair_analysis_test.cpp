@@ -126,16 +126,16 @@ TEST(PairAnalysis, HolmAdjustsOverThePairsInTheOrderOfTheirP) {
   const double h0 = std::min(1.0, 3 * cells[0]->test.p);
   const double h1 = std::max(h0, std::min(1.0, 2 * cells[1]->test.p));
   const double h2 = std::max(h1, cells[2]->test.p);
-  EXPECT_DOUBLE_EQ(cells[0]->p_holm, h0);
-  EXPECT_DOUBLE_EQ(cells[1]->p_holm, h1);
-  EXPECT_DOUBLE_EQ(cells[2]->p_holm, h2);
-  EXPECT_GT(cells[0]->p_holm, cells[0]->test.p);
+  EXPECT_DOUBLE_EQ(cells[0]->p_adjusted, h0);
+  EXPECT_DOUBLE_EQ(cells[1]->p_adjusted, h1);
+  EXPECT_DOUBLE_EQ(cells[2]->p_adjusted, h2);
+  EXPECT_GT(cells[0]->p_adjusted, cells[0]->test.p);
   for (int e = 0; e < 4; ++e) {
     std::vector<double> p;
     for (const PairResult& r : a.pairs) p.push_back(r.items[static_cast<size_t>(e)].test.p);
     const std::vector<double> holm = stats::Holm(p);
     for (size_t k = 0; k < 3; ++k)
-      EXPECT_EQ(a.pairs[k].items[static_cast<size_t>(e)].p_holm, holm[k]);
+      EXPECT_EQ(a.pairs[k].items[static_cast<size_t>(e)].p_adjusted, holm[k]);
   }
 }
 
@@ -171,7 +171,7 @@ TEST(PairAnalysis, AHandMadePairEqualsRsBinomTestAndTTest) {
   EXPECT_NEAR(c.test.t, 1.7320508075688774, 1e-9);
   EXPECT_NEAR(c.test.p, 0.22540333075851657, 1e-9);
   EXPECT_NEAR(c.test.cohen_d, 1.0, 1e-12);
-  EXPECT_EQ(c.p_holm, c.test.p) << "one pair: Holm changes nothing";
+  EXPECT_EQ(c.p_adjusted, c.test.p) << "one pair: Holm changes nothing";
   ASSERT_EQ(two.pairs[0].items.size(), 1u);
   EXPECT_EQ(two.pairs[0].items[0].wins, 9);
   ASSERT_EQ(two.notes.size(), 1u);
@@ -186,7 +186,7 @@ TEST(PairAnalysis, AHandMadePairEqualsRsBinomTestAndTTest) {
   EXPECT_EQ(seen.pairs[0].first, "z");
   EXPECT_EQ(seen.pairs[0].second, "x");
   EXPECT_TRUE(std::isnan(seen.pairs[0].overall.test.p)) << "one participant: no t test";
-  EXPECT_EQ(seen.pairs[1].overall.p_holm, seen.pairs[1].overall.test.p)
+  EXPECT_EQ(seen.pairs[1].overall.p_adjusted, seen.pairs[1].overall.test.p)
       << "an undefined test is not counted by Holm";
   PairAnalysisOptions bad;
   bad.confidence = 1;

@@ -245,14 +245,24 @@ TEST_F(FormatsTest, TrialAndParticipantTablesRoundTripWithQuotes) {
   EXPECT_TRUE(std::isnan(back[1].rt_s));
   EXPECT_EQ(back[1].chose_a, 1);
   ParticipantInfo p;
-  p.participant = "S01", p.gender = "she said \"f\", then m", p.age = 27, p.experience[2] = 3;
-  WriteParticipants({p}, dir_ / "participants.csv");
+  p.participant = "S01";
+  p.answers = {{"gender", "she said \"f\", then m"}, {"age", "27"}, {"familiarity", "3"}};
+  ParticipantInfo q;
+  q.participant = "S02", q.answers = {{"age", "31"}, {"handedness", "left"}};
+  const std::vector<std::string> columns = ParticipantColumns({p, q}, {"age"});
+  EXPECT_EQ(columns, (std::vector<std::string>{"age", "gender", "familiarity", "handedness"}));
+  WriteParticipants({p, q}, columns, dir_ / "participants.csv");
+  EXPECT_EQ(Read("participants.csv"),
+            "participant,age,gender,familiarity,handedness\n"
+            "S01,27,\"she said \"\"f\"\", then m\",3,\n"
+            "S02,31,,,left\n");
   const auto ps = ReadParticipants(dir_ / "participants.csv");
-  ASSERT_EQ(ps.size(), 1u);
-  EXPECT_EQ(ps[0].gender, p.gender);
-  EXPECT_EQ(ps[0].age, 27);
-  EXPECT_EQ(ps[0].experience[2], 3);
-  EXPECT_TRUE(std::isnan(ps[0].experience[0]));
+  ASSERT_EQ(ps.size(), 2u);
+  EXPECT_EQ(ps[0].Answer("gender"), p.Answer("gender"));
+  EXPECT_EQ(ps[0].Answer("age"), "27");
+  EXPECT_EQ(ps[0].Answer("handedness"), "");
+  EXPECT_EQ(ps[1].Answer("handedness"), "left");
+  EXPECT_EQ(ps[1].line, 3);
 }
 
 // The pair's conditions travel with each trial; the shown and chosen ones are written
@@ -301,18 +311,38 @@ TEST_F(FormatsTest, TrialAndParticipantValuesOutsideTheirRangeAreRefusedWithThei
   EXPECT_NE(e.find("t.csv:2: trial '0' is not a trial number"), std::string::npos) << e;
   Write("t.csv", head + "S01,Happy,1,1,left,left,1,0\n");  // 0 s is a (fast) time
   EXPECT_DOUBLE_EQ(ReadTrials(dir_ / "t.csv")[0].rt_s, 0.0);
-  const std::string people = "participant,gender,age,exp_games,exp_graphics,exp_facial_animation,"
-                             "exp_animated_movies\n";
-  Write("p.csv", people + "S01,f,30,1,5,,3\nS02,m,31,6,1,1,1\n");
+  // A participants table is checked against the questionnaire that declares its columns.
+  const std::string people = "participant,gender,age,exp_games\n";
+  QuestionnaireItem gender{"gender", "Gender", "choice", {"female", "male"}};
+  QuestionnaireItem age{"age", "Age", "number"};
+  age.minimum = 0, age.maximum = 150, age.unit = "years";
+  QuestionnaireItem games{"exp_games", "Games", "scale"};
+  const std::vector<QuestionnaireItem> items{gender, age, games};
+  Write("p.csv", people + "S01,female,30,1\nS02,male,31,6\n");
+  auto ps = ReadParticipants(dir_ / "p.csv");
+  e = ErrorOf([&] { CheckParticipantAnswers(ps, items, "p.csv"); });
+  EXPECT_NE(e.find("p.csv:3: exp_games '6' is not one of its options: 1, 2, 3, 4, 5"),
+            std::string::npos)
+      << e;
+  Write("p.csv", people + "S01,female,-3,1\n");
+  ps = ReadParticipants(dir_ / "p.csv");
+  e = ErrorOf([&] { CheckParticipantAnswers(ps, items, "p.csv"); });
+  EXPECT_NE(e.find("p.csv:2: age '-3' must be a number from 0 to 150"), std::string::npos) << e;
+  Write("p.csv", people + "S01,f,30,1\n");
+  ps = ReadParticipants(dir_ / "p.csv");
+  e = ErrorOf([&] { CheckParticipantAnswers(ps, items, "p.csv"); });
+  EXPECT_NE(e.find("p.csv:2: gender 'f' is not one of its options: female, male"),
+            std::string::npos)
+      << e;
+  Write("p.csv", people + "S01,,,\n");  // unanswered items stay unanswered
+  ps = ReadParticipants(dir_ / "p.csv");
+  EXPECT_NO_THROW(CheckParticipantAnswers(ps, items, "p.csv"));
+  EXPECT_EQ(ps[0].Answer("age"), "");
+  Write("p.csv", people + "S01,,,\nS01,,,\n");
   e = ErrorOf([&] { ReadParticipants(dir_ / "p.csv"); });
-  EXPECT_NE(e.find("p.csv:3: exp_games '6' is outside its scale, 1 to 5"), std::string::npos) << e;
-  Write("p.csv", people + "S01,f,-3,1,1,1,1\n");
-  e = ErrorOf([&] { ReadParticipants(dir_ / "p.csv"); });
-  EXPECT_NE(e.find("p.csv:2: age '-3' is outside 0 to 150 years"), std::string::npos) << e;
-  Write("p.csv", people + "S01,f,,1,5,,3\n");  // unanswered items stay unanswered
-  const auto ps = ReadParticipants(dir_ / "p.csv");
-  EXPECT_TRUE(std::isnan(ps[0].age));
-  EXPECT_DOUBLE_EQ(ps[0].experience[1], 5.0);
+  EXPECT_NE(e.find("p.csv:3: participant 'S01' is listed twice (also on line 2)"),
+            std::string::npos)
+      << e;
 }
 
 TEST_F(FormatsTest, WeightsTablesRoundTripAndRefuseFramesOutOfOrder) {

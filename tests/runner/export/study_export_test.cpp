@@ -113,6 +113,59 @@ TEST_F(ExportTest, AStudyOfThreeConditionsIsABidsDatasetWithItsDesignAndSessions
   EXPECT_EQ(side["Sessions"][1]["machine"], "lab");
 }
 
+// participants.json describes each item as declared: its prompt, the scale's points with
+// their labels, the number's unit; participants.tsv holds every answer.
+TEST_F(ExportTest, ParticipantsJsonHasEachItemsDescriptionLevelsAndUnits) {
+  test::WriteStandInSet(dir_ / "set", {"ours", "A", "B"}, 2);
+  protocol::Protocol p = protocol::ReadProtocol(Write("p.toml", std::string(kThreeWay) + R"(
+[[questionnaire]]
+id = "age"
+prompt = "Age"
+type = "number"
+unit = "years"
+minimum = 18
+maximum = 99
+
+[[questionnaire]]
+id = "familiarity"
+prompt = "Familiarity with animation"
+type = "scale"
+minimum = 0
+maximum = 2
+labels = ["none", "expert"]
+
+[[questionnaire]]
+id = "remarks"
+prompt = "Remarks"
+type = "text"
+)"));
+  protocol::ResolvePairs(p);
+  {
+    store::StudyStore s(dir_ / "study");
+    store::RecordStudy(s, p);
+    s.SavePlan("P01", schedule::MakeSchedule(p, "P01"));
+    Answer(s, s.StartSession("P01", {"lab", "Mesa", "vsync", "0.1.0", 60}), 0, 1, -1);
+    s.SaveAnswers(
+        "P01", {{"gender", "male"}, {"age", "31"}, {"familiarity", "2"}, {"remarks", "the eyes"}});
+  }
+  const store::StudyStore s(dir_ / "study", store::Access::kRead);
+  exporting::ExportStudy(s, dir_ / "out");
+  const json j = ReadJson(dir_ / "out/participants.json");
+  EXPECT_EQ(j["gender"]["Levels"], json({{"female", "female"}, {"male", "male"}}));
+  EXPECT_FALSE(j["gender"].contains("Units"));
+  EXPECT_EQ(j["age"]["Description"], "Age");
+  EXPECT_EQ(j["age"]["Units"], "years");
+  EXPECT_FALSE(j["age"].contains("Levels"));
+  EXPECT_EQ(j["familiarity"]["Description"], "Familiarity with animation");
+  EXPECT_EQ(j["familiarity"]["Levels"], json({{"0", "none"}, {"1", "1"}, {"2", "expert"}}));
+  EXPECT_EQ(j["remarks"]["Description"], "Remarks");
+  EXPECT_FALSE(j["remarks"].contains("Levels"));
+  EXPECT_FALSE(j["remarks"].contains("Units"));
+  const formats::ParticipantsTable pt = formats::ReadParticipantsTsv(dir_ / "out/participants.tsv");
+  ASSERT_EQ(pt.columns.size(), 4u);
+  EXPECT_EQ(pt.values[0], (std::vector<std::string>{"male", "31", "2", "the eyes"}));
+}
+
 TEST_F(ExportTest, AStudyRecordedBeforeDesignsWereKeptIsAAgainstB) {
   const protocol::Protocol p = test::ResolvedWithStandIns(Write("p.toml", test::kProtocol));
   {

@@ -105,5 +105,24 @@ TEST(PairLayout, AnXabArrangementFitsTheWindowAndAPairFitsAsBefore) {
   EXPECT_NEAR(s.width_px, MaxPairWidth(above, 480.0 / 640, 1280, 1024), 1e-9);
 }
 
+// Several questions show their prompts in turn in one band: it exists when any of them
+// has a prompt, the first's empty or not; one question without a prompt (the paper's) has
+// none, and the pair keeps the window to itself.
+TEST(PairLayout, ABandForTheQuestionsWhenAnyOfThemHasAPrompt) {
+  protocol::Protocol p;
+  p.design.questions = {{"preference", "", 0}};
+  EXPECT_FALSE(Arrangement::Of(p).question);
+  EXPECT_TRUE(Arrangement::Of(p).plain_pair());
+  p.design.questions = {{"natural", "", 3}, {"lipsync", "Which has better lip sync?", 6}};
+  EXPECT_TRUE(Arrangement::Of(p).question);
+  const TrialLayout l = ArrangeClips(Arrangement::Of(p), 480, 640);
+  EXPECT_EQ(l.question.h, 640 / 8);
+  EXPECT_EQ(l.left.y, 640 / 8);  // the clips below the band
+  p.design.questions = {{"natural", "Which face moves more naturally?", 3},
+                        {"lipsync", "Which has better lip sync?", 6}};
+  p.design.question = p.design.questions.front().prompt;
+  EXPECT_TRUE(Arrangement::Of(p).question);
+}
+
 }  // namespace
 }  // namespace facestudy::present

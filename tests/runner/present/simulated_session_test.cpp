@@ -41,6 +41,41 @@ TEST_F(SimulatedSessionTest, TrialsPressTheProtocolsKeysAsTheObserverDraws) {
   EXPECT_LT(left, 30);
 }
 
+// A trial's further questions: the protocol's keys by the observer's rule on the trial's
+// item, the same for the same participant and seed, a draw of its own for each question.
+TEST_F(SimulatedSessionTest, FurtherQuestionsAreDrawnPerTrialAndQuestion) {
+  const Autopilot pilot =
+      ObserverAutopilot(p_, std::make_shared<simulate::WindowObserver>(p_, 4, 2, false));
+  const Autopilot twin =
+      ObserverAutopilot(p_, std::make_shared<simulate::WindowObserver>(p_, 4, 2, false));
+  int first_a = 0, lipsync_a = 0, same_as_first = 0, same_as_other = 0;
+  constexpr int kTrials = 400;
+  for (int t = 1; t <= kTrials; ++t) {
+    const bool a_left = t % 2 == 0;
+    const AutopilotKey first = pilot(ScreenKind::kTrial, a_left, "E1");
+    const AutopilotKey lipsync = pilot(ScreenKind::kFurtherQuestion, a_left, "lipsync");
+    const AutopilotKey realism = pilot(ScreenKind::kFurtherQuestion, a_left, "realism");
+    EXPECT_EQ(twin(ScreenKind::kTrial, a_left, "E1").key, first.key) << t;
+    const AutopilotKey again = twin(ScreenKind::kFurtherQuestion, a_left, "lipsync");
+    EXPECT_EQ(again.key, lipsync.key) << t;
+    EXPECT_DOUBLE_EQ(again.delay_s, lipsync.delay_s) << t;
+    EXPECT_EQ(twin(ScreenKind::kFurtherQuestion, a_left, "realism").key, realism.key) << t;
+    ASSERT_TRUE(lipsync.key == "F" || lipsync.key == "J") << lipsync.key;
+    EXPECT_GE(lipsync.delay_s, 0.15);
+    EXPECT_LE(lipsync.delay_s, 0.4);
+    first_a += (first.key == "F") == a_left;
+    lipsync_a += (lipsync.key == "F") == a_left;
+    same_as_first += lipsync.key == first.key;
+    same_as_other += lipsync.key == realism.key;
+  }
+  // Draws of their own: not the first question's answer again, nor each other's (one draw
+  // reused would agree on every trial).
+  EXPECT_LT(same_as_first, kTrials);
+  EXPECT_LT(same_as_other, kTrials);
+  // The same rule on the same item: the pair's first condition chosen about as often.
+  EXPECT_NEAR(lipsync_a / double(kTrials), first_a / double(kTrials), 0.15);
+}
+
 TEST_F(SimulatedSessionTest, QuestionsByTheAnswersMeaningAndTextScreensBySpace) {
   const simulate::Observer o = simulate::DrawObserver(simulate::ObserverModel{}, 4, 2);
   const Autopilot pilot =
@@ -54,6 +89,27 @@ TEST_F(SimulatedSessionTest, QuestionsByTheAnswersMeaningAndTextScreensBySpace) 
   const AutopilotKey text = pilot(ScreenKind::kInstructions, false, "");
   EXPECT_EQ(text.key, "SPACE");
   EXPECT_DOUBLE_EQ(text.delay_s, 0.05);
+}
+
+// A lab's own items, which the model knows nothing of, are answered from their
+// declarations: a text typed, a number of its range typed, a scale's point by its key.
+TEST_F(SimulatedSessionTest, ALabsOwnItemsGetTheKeysOfTheirDeclaredAnswers) {
+  protocol::QuestionnaireItem remarks, years, familiarity;
+  remarks.id = "remarks", remarks.type = "text";
+  years.id = "years", years.type = "number", years.minimum = 3, years.maximum = 7;
+  familiarity.id = "familiarity", familiarity.type = "scale";
+  familiarity.minimum = 0, familiarity.maximum = 2;
+  p_.questionnaire = {remarks, years, familiarity};
+  for (int index = 1; index <= 10; ++index) {
+    const Autopilot pilot =
+        ObserverAutopilot(p_, std::make_shared<simulate::WindowObserver>(p_, 4, index, false));
+    EXPECT_EQ(pilot(ScreenKind::kQuestion, false, "remarks").key, "simulated");
+    const std::string typed = pilot(ScreenKind::kQuestion, false, "years").key;
+    EXPECT_EQ(years.CheckAnswer(typed), "") << typed;
+    const std::string key = pilot(ScreenKind::kQuestion, false, "familiarity").key;
+    ASSERT_EQ(key.size(), 1u) << key;
+    EXPECT_TRUE(key[0] >= '1' && key[0] <= '3') << key;  // points 0, 1, 2
+  }
 }
 
 TEST_F(SimulatedSessionTest, OptionsResumeAndNameTheParticipant) {

@@ -235,6 +235,48 @@ TEST(SessionTest, AnswersAreRecordedOnceInOrderAndRefusedOtherwise) {
   EXPECT_THROW(s.Continue(), std::logic_error);  // at a trial, not a text screen
 }
 
+// A design of several questions: an answer carries one answer per further question, or it
+// is refused and changes nothing; a repeat after dropped refreshes is the whole trial again
+// (the same planned pair and sides), whatever was answered to each question.
+TEST(SessionTest, AnAnswerToSeveralQuestionsAnswersEachOfThem) {
+  protocol::Protocol p = Shipped("quick.toml");
+  p.repeat_dropped_trials = true;
+  p.design.questions = {{"natural", "Which face moves more naturally?", 3},
+                        {"lipsync", "Which has better lip sync?", 6}};
+  const auto plan = schedule::MakeSchedule(p, "P01");
+  Session s(SessionRules::Of(p), plan, {}, false);
+  const AnswerOutcome none = s.Answer(AnswerTo(plan[0]));
+  EXPECT_EQ(none.verdict, Verdict::kMismatch);
+  EXPECT_EQ(none.message, "trial 1 asks 2 questions, answered 1");
+  TrialAnswer three = AnswerTo(plan[0]);
+  three.further_left = {true, false};
+  EXPECT_EQ(s.Answer(three).message, "trial 1 asks 2 questions, answered 3");
+  EXPECT_EQ(s.next_unanswered(), 1);  // refused: nothing recorded
+  TrialAnswer both = AnswerTo(plan[0], true, 2);
+  both.further_left = {false};
+  const AnswerOutcome out = s.Answer(both);
+  EXPECT_EQ(out.verdict, Verdict::kRecord);
+  ASSERT_TRUE(out.repeat);
+  EXPECT_EQ(out.repeat->expression, plan[0].expression);
+  EXPECT_EQ(out.repeat->a_left, plan[0].a_left);
+  EXPECT_EQ(out.repeat->repeat_of, 1);
+  EXPECT_EQ(s.next_unanswered(), 2);
+  // The counterbalancing is the schedule's, as with one question.
+  p.design.questions.resize(1);
+  const auto one = schedule::MakeSchedule(p, "P01");
+  ASSERT_EQ(one.size(), plan.size());
+  for (size_t k = 0; k < plan.size(); ++k) {
+    EXPECT_EQ(one[k].expression, plan[k].expression) << k;
+    EXPECT_EQ(one[k].a_left, plan[k].a_left) << k;
+  }
+  // One question: no further answers, as before.
+  Session single(SessionRules::Of(p), one, {}, false);
+  TrialAnswer extra = AnswerTo(one[0]);
+  extra.further_left = {true};
+  EXPECT_EQ(single.Answer(extra).message, "trial 1 asks 1 question, answered 2");
+  EXPECT_EQ(single.Answer(AnswerTo(one[0])).verdict, Verdict::kRecord);
+}
+
 TEST(SessionTest, TheQuestionnaireTakesEveryItemWithOneOfItsAnswers) {
   const protocol::Protocol p = Shipped("quick.toml");  // gender (choice), age (number)
   const Session s(SessionRules::Of(p), schedule::MakeSchedule(p, "P01"), {}, false);
@@ -244,6 +286,26 @@ TEST(SessionTest, TheQuestionnaireTakesEveryItemWithOneOfItsAnswers) {
   EXPECT_NE(s.CheckAnswers({{"gender", "male"}, {"age", "-1"}}).find("number"), std::string::npos);
   EXPECT_NE(s.CheckAnswers({{"gender", "male"}, {"age", "3x"}}).find("number"), std::string::npos);
   EXPECT_NE(s.CheckAnswers({{"gender", "male"}, {"age", "3"}, {"extra", "1"}}), "");
+}
+
+TEST(SessionTest, TheQuestionnaireTakesWhatEachItemDeclares) {
+  protocol::Protocol p = Shipped("quick.toml");
+  protocol::QuestionnaireItem age, familiarity, remarks;
+  age.id = "age", age.type = "number", age.minimum = 18, age.maximum = 99, age.unit = "years";
+  familiarity.id = "familiarity", familiarity.type = "scale";
+  familiarity.minimum = 0, familiarity.maximum = 3;
+  remarks.id = "remarks", remarks.type = "text";
+  p.questionnaire = {age, familiarity, remarks};
+  const Session s(SessionRules::Of(p), schedule::MakeSchedule(p, "P01"), {}, false);
+  using Answers = std::map<std::string, std::string>;
+  EXPECT_EQ(s.CheckAnswers(Answers{{"age", "18"}, {"familiarity", "0"}, {"remarks", "none"}}), "");
+  EXPECT_EQ(s.CheckAnswers(Answers{{"age", "17"}, {"familiarity", "0"}, {"remarks", "none"}}),
+            "'age' must be a number from 18 to 99 years");
+  EXPECT_EQ(s.CheckAnswers(Answers{{"age", "30"}, {"familiarity", "4"}, {"remarks", "none"}}),
+            "'familiarity' is not one of its options: 0, 1, 2, 3");
+  EXPECT_EQ(s.CheckAnswers(Answers{{"age", "30"}, {"familiarity", "1"}, {"remarks", "a\nb"}}),
+            "'remarks' holds a control character (a tab or a line break)");
+  EXPECT_EQ(s.CheckAnswers(Answers{{"age", "30"}, {"familiarity", "1"}}), "no answer to 'remarks'");
 }
 
 TEST(SessionTest, ThePairLookupIsOneAndNamesTheProtocol) {

@@ -28,6 +28,11 @@ class PaperMomentsTest : public test::TempDir {
     p_.stimuli = dir_ / "stimuli";
     p_.blocks = 4, p_.seed = 2006, p_.name = "moments";
     p_.condition_pairs = {{"A", "B"}};
+    // The paper's questionnaire: the simulation answers what the protocol declares.
+    const protocol::Protocol paper =
+        protocol::ReadProtocol(fs::path(FACESTUDY_SOURCE_DIR) / "protocols" / "curio2006.toml");
+    p_.questionnaire = paper.questionnaire;
+    p_.analysis = paper.analysis;  // its tails and correlations: the paper's statistics
   }
   protocol::Protocol p_;
 };

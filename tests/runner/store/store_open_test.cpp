@@ -148,6 +148,19 @@ TEST_F(StoreOpen, DamagedTablesAndRowsAreRefusedNamingTableAndRow) {
        "answers a trial that is not planned"},
       {"DROP TABLE responses", "table responses", "is missing"},
       {"ALTER TABLE responses DROP COLUMN recorded", "table responses", "no such column: recorded"},
+      // The answers to a trial's further questions (schema 7).
+      {"INSERT INTO question_responses VALUES ('P01', 1, 'lipsync', 1, 7, 0.5)",
+       "table question_responses, row 1 (participant 'P01', trial 1)", "chose_a is 7, not 0 or 1"},
+      {"INSERT INTO question_responses VALUES ('P01', 1, 'lipsync', 3, 1, 0.5)",
+       "table question_responses, row 1", "response_left is 3, not 0 or 1"},
+      {"INSERT INTO question_responses VALUES ('P01', 1, 'lipsync', 1, 1, -2)",
+       "table question_responses, row 1", "rt_s is -2"},
+      {"INSERT INTO question_responses VALUES ('P01', 1, '', 1, 1, 0.5)",
+       "table question_responses, row 1", "question is '', not a question id"},
+      {"INSERT INTO question_responses VALUES ('P01', 2, 'lipsync', 1, 1, 0.5)",
+       "table question_responses, row 1 (participant 'P01', trial 2)",
+       "a trial that has no response"},
+      {"DROP TABLE question_responses", "table question_responses", "is missing"},
   };
   for (const auto& c : cases) {
     fs::remove_all(dir_);

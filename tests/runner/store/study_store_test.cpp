@@ -1,11 +1,14 @@
-// The study store: resume, never twice, repeats where the session core plans them,
-// migrations of old schemas, and a file that is no database.
+// The study store: resume, never twice, repeats where the session core plans them, the
+// answers to several questions per trial, migrations of old schemas, and a file that is no
+// database.
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
+#include <string>
 
 #include "facestudy/common/input_error.h"
 #include "runner/export/study_export.h"
@@ -149,7 +152,8 @@ INSERT INTO frame_timing VALUES ('P01', 1, 45, 0);
   ASSERT_EQ(trials.size(), 1u);
   EXPECT_EQ(trials[0].refreshes_shown, 45);
   EXPECT_EQ(trials[0].repeat_of, 0);
-  const long long started = s.StartSession("P01", {"test", "none", "paced", "0", 60, "glFinish", 17.0});
+  const long long started =
+      s.StartSession("P01", {"test", "none", "paced", "0", 60, "glFinish", 17.0});
   // The migrated table holds the new columns: the session's values read back.
   const auto sessions = s.Sessions();
   ASSERT_FALSE(sessions.empty());
@@ -215,6 +219,134 @@ TEST_F(StoreTest, MigratesASchemaTwoDatabaseAndKeepsTheNewFigures) {
   EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(q, 0)), "kept");
   EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(q, 1)), "vsync");
   sqlite3_finalize(q);
+  sqlite3_close(db);
+}
+
+// A trial of a design with three questions: the first's answer in the response, the two
+// others in question_responses, read back in the order they were asked, beside the trial
+// they belong to; a trial of one question reads with none.
+TEST_F(StoreTest, FurtherAnswersGoInAndComeOutInTheirOrder) {
+  {
+    store::StudyStore s(dir_);
+    s.SavePlan("P01", {{1, 1, "A1", true, 0}, {2, 1, "A2", false, 0}, {3, 1, "A3", true, 0}});
+    const long long session = s.StartSession("P01", {"test", "none", "paced", "0", 60});
+    store::TrialRecord r{"P01", "A1", 1, 1, true, true, 1, 0.8, 90, 0};
+    // Not in alphabetical order: the order is the design's, as recorded.
+    r.further = {{"realism", false, 0, 1.25}, {"lipsync", true, 1, 0.5}};
+    s.RecordTrial(session, r);
+    s.RecordTrial(session, {"P01", "A2", 1, 2, false, true, 0, 0.7, 90, 0});
+    store::TrialRecord third{"P01", "A3", 1, 3, true, false, 0, 0.9, 90, 0};
+    third.further = {{"realism", true, 1, 0.0}, {"lipsync", false, 0, 2.5}};
+    s.RecordTrial(session, third);
+  }
+  const store::StudyStore s(dir_, store::Access::kRead);
+  const auto trials = s.Trials();
+  ASSERT_EQ(trials.size(), 3u);
+  ASSERT_EQ(trials[0].further.size(), 2u);
+  EXPECT_EQ(trials[0].further[0].question, "realism");
+  EXPECT_FALSE(trials[0].further[0].response_left);
+  EXPECT_EQ(trials[0].further[0].chose_a, 0);
+  EXPECT_DOUBLE_EQ(trials[0].further[0].rt_s, 1.25);
+  EXPECT_EQ(trials[0].further[1].question, "lipsync");
+  EXPECT_TRUE(trials[0].further[1].response_left);
+  EXPECT_EQ(trials[0].further[1].chose_a, 1);
+  EXPECT_DOUBLE_EQ(trials[0].further[1].rt_s, 0.5);
+  EXPECT_TRUE(trials[1].further.empty());
+  ASSERT_EQ(trials[2].further.size(), 2u);
+  EXPECT_EQ(trials[2].further[0].question, "realism");
+  EXPECT_EQ(trials[2].further[0].chose_a, 1);
+  EXPECT_EQ(trials[2].further[1].question, "lipsync");
+  EXPECT_DOUBLE_EQ(trials[2].further[1].rt_s, 2.5);
+  // The first question's answer stays where it was.
+  EXPECT_TRUE(trials[0].response_left);
+  EXPECT_DOUBLE_EQ(trials[0].rt_s, 0.8);
+}
+
+// A trial recorded twice, or with a question answered twice, records nothing of its
+// further answers: the response and its further answers commit together or not at all.
+TEST_F(StoreTest, ATrialAndItsFurtherAnswersAreRecordedAllOrNothing) {
+  store::StudyStore s(dir_);
+  s.SavePlan("P01", {{1, 1, "A1", true, 0}, {2, 1, "A2", false, 0}});
+  const long long session = s.StartSession("P01", {"test", "none", "paced", "0", 60});
+  store::TrialRecord r{"P01", "A1", 1, 1, true, true, 1, 0.8, 90, 0};
+  r.further = {{"lipsync", true, 1, 0.5}};
+  s.RecordTrial(session, r);
+  store::TrialRecord again = r;
+  again.further = {{"realism", false, 0, 0.4}};  // another question: would insert if it could
+  EXPECT_THROW(s.RecordTrial(session, again), std::exception);
+  store::TrialRecord twice{"P01", "A2", 1, 2, false, true, 0, 0.7, 90, 0};
+  twice.further = {{"lipsync", true, 0, 0.5}, {"lipsync", false, 1, 0.6}};
+  EXPECT_THROW(s.RecordTrial(session, twice), std::exception);
+  const auto trials = s.Trials();
+  ASSERT_EQ(trials.size(), 1u);  // trial 2 not recorded: its response rolled back too
+  ASSERT_EQ(trials[0].further.size(), 1u);
+  EXPECT_EQ(trials[0].further[0].question, "lipsync");
+  EXPECT_EQ(s.ResponseCount(), 1);
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open((dir_ / "study.sqlite").c_str(), &db), SQLITE_OK);
+  sqlite3_stmt* q = nullptr;
+  sqlite3_prepare_v2(db, "SELECT count(*) FROM question_responses", -1, &q, nullptr);
+  ASSERT_EQ(sqlite3_step(q), SQLITE_ROW);
+  EXPECT_EQ(sqlite3_column_int(q, 0), 1);
+  sqlite3_finalize(q);
+  sqlite3_close(db);
+}
+
+// A store of schema 6 (before several questions per trial): a reader reads it as one
+// question and leaves the file as it was; a writer migrates it to the current version,
+// and further answers recorded then come back.
+TEST_F(StoreTest, ASchemaSixStoreReadsAsOneQuestionAndMigrates) {
+  {
+    store::StudyStore s(dir_);
+    s.SavePlan("P01", {{1, 1, "A1", true, 0}, {2, 1, "A2", false, 0}});
+    const long long session = s.StartSession("P01", {"test", "none", "paced", "0", 60});
+    s.RecordTrial(session, {"P01", "A1", 1, 1, true, true, 1, 0.8, 90, 0});
+  }
+  const fs::path file = dir_ / "study.sqlite";
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db,
+                           "DROP TABLE question_responses; UPDATE schema_version SET version = 6; "
+                           "PRAGMA journal_mode=DELETE;",
+                           nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(db);
+  }
+  auto bytes = [&] {
+    std::ifstream in(file, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string before = bytes();
+  {
+    const store::StudyStore reader(dir_, store::Access::kRead);
+    const auto trials = reader.Trials();
+    ASSERT_EQ(trials.size(), 1u);
+    EXPECT_TRUE(trials[0].further.empty());
+    EXPECT_TRUE(trials[0].response_left);
+  }
+  EXPECT_EQ(bytes(), before);  // upgraded in memory only
+  {
+    store::StudyStore s(dir_);
+    EXPECT_TRUE(s.Trials()[0].further.empty());
+    store::TrialRecord r{"P01", "A2", 1, 2, false, false, 1, 0.6, 90, 0};
+    r.further = {{"lipsync", true, 0, 0.9}};
+    s.RecordTrial(s.StartSession("P01", {"test", "none", "paced", "0", 60}), r);
+  }
+  const store::StudyStore s(dir_, store::Access::kRead);
+  const auto trials = s.Trials();
+  ASSERT_EQ(trials.size(), 2u);
+  EXPECT_TRUE(trials[0].further.empty());
+  ASSERT_EQ(trials[1].further.size(), 1u);
+  EXPECT_EQ(trials[1].further[0].question, "lipsync");
+  EXPECT_DOUBLE_EQ(trials[1].further[0].rt_s, 0.9);
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+  sqlite3_stmt* v = nullptr;
+  sqlite3_prepare_v2(db, "SELECT version FROM schema_version", -1, &v, nullptr);
+  ASSERT_EQ(sqlite3_step(v), SQLITE_ROW);
+  EXPECT_EQ(sqlite3_column_int(v, 0), 7);
+  sqlite3_finalize(v);
   sqlite3_close(db);
 }
 

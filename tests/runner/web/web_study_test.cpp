@@ -84,6 +84,29 @@ class WebStudyTest : public test::TempDir {
   std::map<std::string, std::string> urls_;
 };
 
+// The page gets each item as declared: a scale's points with what the screen shows of
+// them, a number's range and unit.
+TEST_F(WebStudyTest, TheQuestionnaireGoesToThePageAsDeclared) {
+  p_.questionnaire[0].minimum = 18, p_.questionnaire[0].maximum = 99;
+  p_.questionnaire[0].unit = "years";
+  protocol::QuestionnaireItem familiarity;
+  familiarity.id = "familiarity", familiarity.type = "scale";
+  familiarity.minimum = 0, familiarity.maximum = 2, familiarity.labels = {"none", "expert"};
+  p_.questionnaire.push_back(familiarity);
+  WebStudy w(p_, dir_ / "study", urls_);
+  const json q = json::parse(w.Join(R"({"participant":"P01"})"))["protocol"]["questionnaire"];
+  ASSERT_EQ(q.size(), 3u);
+  EXPECT_EQ(q[0]["type"], "number");
+  EXPECT_EQ(q[0]["minimum"], 18);
+  EXPECT_EQ(q[0]["maximum"], 99);
+  EXPECT_EQ(q[0]["unit"], "years");
+  EXPECT_EQ(q[0]["range"], "18 to 99 years");
+  EXPECT_EQ(q[1]["options"], json({"left", "right"}));
+  EXPECT_FALSE(q[1].contains("minimum"));
+  EXPECT_EQ(q[2]["choices"], json::parse(R"([{"value": "0", "text": "0 - none"},
+      {"value": "1", "text": "1"}, {"value": "2", "text": "2 - expert"}])"));
+}
+
 TEST_F(WebStudyTest, JoinGivesThePseudonymsScheduleAndAStableToken) {
   WebStudy w(p_, dir_ / "study", urls_);
   const json j = json::parse(w.Join(R"({"participant":"P01"})"));
