@@ -12,6 +12,7 @@ add_library(facestudy_cli
   stimuli_command.cpp
   import_command.cpp
   plan_command.cpp
+  catch_command.cpp
   run_command.cpp
   simulate_command.cpp
   export_command.cpp
@@ -22,7 +23,7 @@ add_library(facestudy_cli
   observer_command.cpp)
 facestudy_include_root(facestudy_cli cmd)
 target_link_libraries(facestudy_cli
-  PUBLIC facestudy_stimuli_core facestudy_stimuli_media facestudy_analysis facestudy_runner facestudy_present facestudy_web facestudy_demo CLI11::CLI11
+  PUBLIC facestudy_stimuli_core facestudy_stimuli_media facestudy_analysis facestudy_runner facestudy_present facestudy_web facestudy_demo facestudy_catch_movies CLI11::CLI11
   PRIVATE facestudy_warnings nlohmann_json::nlohmann_json)
 
 add_executable(facestudy main.cpp)

@@ -22,6 +22,7 @@ void AddAnalyzeCommand(CLI::App& app);
 void AddStimuliCommand(CLI::App& app);
 void AddImportCommand(CLI::App& app);
 void AddPlanCommand(CLI::App& app);
+void AddCatchCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);
 void AddExportCommand(CLI::App& app);
 void AddPowerCommand(CLI::App& app);

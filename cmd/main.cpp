@@ -73,6 +73,7 @@ int main(int argc, char** argv) {
   facestudy::cli::AddStimuliCommand(app);
   facestudy::cli::AddImportCommand(app);
   facestudy::cli::AddPlanCommand(app);
+  facestudy::cli::AddCatchCommand(app);
   facestudy::cli::AddRunCommand(app);
   facestudy::cli::AddServeCommand(app);
   facestudy::cli::AddLinksCommand(app);

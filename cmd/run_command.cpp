@@ -5,6 +5,7 @@
 #include "cmd/commands.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/names.h"
+#include "runner/catch_movies/catch_movies.h"
 #include "runner/present/presenter.h"
 #include "runner/present/simulated_session.h"
 #include "runner/present/study_session.h"
@@ -84,6 +85,8 @@ void AddRunCommand(CLI::App& app) {
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
     p.photodiode = p.photodiode || a->photodiode;
     protocol::ResolvePairs(p, a->stimuli);
+    for (const auto& n : catch_movies::MakeCatchMovies(p).Notes())
+      std::fprintf(stderr, "facestudy: %s\n", n.c_str());
     const present::SessionSummary r = present::RunStudySession(p, a->study, RunOptions(*a, p));
     for (const auto& w : r.warnings) std::fprintf(stderr, "facestudy: warning: %s\n", w.c_str());
     std::printf("%s\n", r.BriefReport().c_str());

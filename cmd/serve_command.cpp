@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "cmd/commands.h"
+#include "runner/catch_movies/catch_movies.h"
 #include "runner/web/serve_study.h"
 
 namespace facestudy::cli {
@@ -67,6 +68,9 @@ void AddServeCommand(CLI::App& app) {
       ->take_all();
   cmd->callback([o] {
     LogToConsole(o->server);
+    o->prepare_movies = [](const protocol::Protocol& p) {
+      return catch_movies::MakeCatchMovies(p).Notes();  // the catch trials' movies
+    };
     const web::ServeSummary s = web::ServeStudy(*o, [](const web::ServeSummary& listening) {
       std::printf("%s\n", listening.ListeningLine().c_str());
       std::fflush(stdout);

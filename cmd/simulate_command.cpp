@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cmd/commands.h"
+#include "runner/catch_movies/catch_movies.h"
 #include "runner/present/simulated_session.h"
 #include "runner/protocol/protocol.h"
 #include "runner/simulate/observer.h"
@@ -76,7 +77,9 @@ void AddSimulateCommand(CLI::App& app) {
     store::StudyStore& s = opened.store();
     RecordStudy(s, p);
     s.SetStudyValue("simulation_seed", std::to_string(a->o.seed));
-    if (a->visual) {
+    if (a->visual) {  // the window shows the catch trials' movies: made first
+      for (const auto& n : catch_movies::MakeCatchMovies(p).Notes())
+        std::fprintf(stderr, "facestudy: %s\n", n.c_str());
       const present::WindowSimulationSummary r = present::SimulateInWindow(p, s, a->o);
       for (const auto& w : r.warnings) std::fprintf(stderr, "facestudy: warning: %s\n", w.c_str());
       std::printf("%s\n", r.BriefReport().c_str());

@@ -7,6 +7,7 @@ add_library(facestudy_runner
   protocol/protocol.cpp
   protocol/design.cpp
   protocol/exclusion_reader.cpp
+  protocol/catch_reader.cpp
   protocol/questionnaire_reader.cpp
   protocol/analysis_reader.cpp
   schedule/schedule.cpp
@@ -124,6 +125,14 @@ target_link_libraries(facestudy_web
   PUBLIC facestudy_runner
   PRIVATE facestudy_warnings facestudy_movie_check OpenSSL::Crypto Threads::Threads
           nlohmann_json::nlohmann_json)
+
+# The catch trials' movies (`facestudy catch`, and before run, serve and simulate --visual):
+# the protocol's catch pairs made by the stimulus set's frozen movies, so above both.
+add_library(facestudy_catch_movies catch_movies/catch_movies.cpp)
+facestudy_include_root(facestudy_catch_movies runner/catch_movies)
+target_link_libraries(facestudy_catch_movies
+  PUBLIC facestudy_runner facestudy_stimuli_media
+  PRIVATE facestudy_warnings)
 
 # The demo (`facestudy demo`): every stage on the built-in data, so above them all; the
 # shipped protocols are compiled in, so it runs from any working directory.

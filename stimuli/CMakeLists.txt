@@ -89,6 +89,7 @@ add_library(facestudy_stimuli_media
   stimulus_set/set_inputs.cpp
   stimulus_set/set_eyes.cpp
   stimulus_set/movie_import.cpp
+  stimulus_set/catch_movies.cpp
   stimulus_set/shards.cpp)
 facestudy_include_root(facestudy_stimuli_media stimuli/stimulus_set)
 target_link_libraries(facestudy_stimuli_media

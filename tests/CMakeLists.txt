@@ -24,7 +24,8 @@ set(FACESTUDY_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared")
 add_executable(common_tests common/formats/formats_test.cpp common/formats/bids_test.cpp common/common/atomic_output_test.cpp
   common/formats/power_table_test.cpp common/formats/weights_table_test.cpp
   common/formats/questionnaire_test.cpp
-  common/formats/shard_file_test.cpp common/formats/trial_counts_test.cpp)
+  common/formats/shard_file_test.cpp common/formats/trial_counts_test.cpp
+  common/formats/stimulus_manifest_frozen_test.cpp)
 target_link_libraries(common_tests PRIVATE facestudy_formats facestudy_warnings GTest::gtest_main)
 gtest_discover_tests(common_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
@@ -67,7 +68,7 @@ add_executable(media_tests stimuli/render/offscreen_renderer_test.cpp
   stimuli/stimulus_set/scan_face_frames.cpp stimuli/stimulus_set/scan_face_render_test.cpp
   stimuli/stimulus_set/lid_follow_render_test.cpp stimuli/stimulus_set/shards_test.cpp
   stimuli/stimulus_set/build_stimulus_set_test.cpp stimuli/stimulus_set/set_eyes_test.cpp
-  stimuli/stimulus_set/stimulus_set_test.cpp)
+  stimuli/stimulus_set/stimulus_set_test.cpp stimuli/stimulus_set/catch_movies_test.cpp)
 target_link_libraries(media_tests PRIVATE facestudy_stimuli_media facestudy_warnings GTest::gtest_main)
 gtest_discover_tests(media_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT_MODIFICATION "${FACESTUDY_GL_TEST_ENV_MOD}")
 
@@ -98,9 +99,11 @@ add_executable(runner_tests
   runner/protocol/shipped_protocols_test.cpp
   runner/protocol/questionnaire_reader_test.cpp
   runner/protocol/exclusion_reader_test.cpp
+  runner/protocol/catch_reader_test.cpp
   runner/protocol/analysis_reader_test.cpp
   runner/schedule/schedule_test.cpp
   runner/schedule/design_schedule_test.cpp
+  runner/schedule/catch_schedule_test.cpp
   runner/present/swap_clock_test.cpp
   runner/store/study_store_test.cpp
   runner/store/store_open_test.cpp
@@ -121,6 +124,7 @@ add_executable(runner_tests
   runner/simulate/observer_test.cpp
   runner/simulate/inattentive_test.cpp
   runner/simulate/inattentive_exclusion_test.cpp
+  runner/simulate/catch_trials_test.cpp
   runner/simulate/question_coverage_test.cpp
   runner/simulate/window_observer_test.cpp
   runner/simulate/power_study_test.cpp
@@ -134,7 +138,7 @@ gtest_discover_tests(runner_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "$
 add_executable(web_tests runner/web/web_study_test.cpp runner/web/rate_limiter_test.cpp
   runner/web/http_server_test.cpp runner/web/browser_timing_test.cpp
   runner/web/stop_signals_test.cpp runner/web/signed_links_test.cpp
-  runner/web/web_study_questions_test.cpp)
+  runner/web/web_study_questions_test.cpp runner/web/catch_movies_served_test.cpp)
 target_link_libraries(web_tests PRIVATE facestudy_web facestudy_media facestudy_warnings GTest::gtest_main
   PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 gtest_discover_tests(web_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
@@ -153,8 +157,10 @@ target_link_libraries(present_tests PRIVATE facestudy_present facestudy_warnings
 target_compile_definitions(present_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(present_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
-add_executable(demo_tests runner/demo/demo_test.cpp runner/figures/weight_figure_test.cpp)
-target_link_libraries(demo_tests PRIVATE facestudy_demo facestudy_warnings GTest::gtest_main)
+add_executable(demo_tests runner/demo/demo_test.cpp runner/figures/weight_figure_test.cpp
+  runner/catch_movies/catch_movies_test.cpp)
+target_link_libraries(demo_tests PRIVATE facestudy_demo facestudy_catch_movies facestudy_movie_check
+                      facestudy_warnings GTest::gtest_main)
 gtest_discover_tests(demo_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
 add_executable(playback_tests runner/playback/clip_stream_test.cpp)

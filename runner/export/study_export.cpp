@@ -29,6 +29,7 @@ formats::BehDesign DesignOfTrials(const std::vector<store::TrialRecord>& trials)
   d.conditions.clear(), d.condition_pairs.clear();
   std::set<std::pair<std::string, std::string>> unordered;
   for (const auto& t : trials) {
+    if (!t.catch_kind.empty()) continue;  // a catch trial's clips are no condition pair
     for (const std::string& c : {t.condition_a, t.condition_b})
       if (std::find(d.conditions.begin(), d.conditions.end(), c) == d.conditions.end())
         d.conditions.push_back(c);
@@ -81,15 +82,19 @@ int WriteDerivedTables(const study::StudyTables& tables, const std::string& name
   formats::WriteParticipants(tables.participants,
                              formats::ParticipantColumns(tables.participants, declared),
                              dir / "participants.csv");
-  // Per-subject preference scores: participants sorted, expressions in order of appearance.
+  // Per-subject preference scores: participants sorted, expressions in order of appearance;
+  // of the design's trials (a catch trial's answer is no preference).
+  std::vector<study::Trial> preferences;
+  for (const auto& t : tables.trials)
+    if (t.catch_correct < 0) preferences.push_back(t);
   std::vector<std::string> ids, exprs;
-  for (const auto& t : tables.trials) {
+  for (const auto& t : preferences) {
     if (std::find(ids.begin(), ids.end(), t.participant) == ids.end()) ids.push_back(t.participant);
     if (std::find(exprs.begin(), exprs.end(), t.expression) == exprs.end())
       exprs.push_back(t.expression);
   }
   std::sort(ids.begin(), ids.end());
-  formats::WritePreferenceScores(formats::ScorePreferences(tables.trials, ids, exprs),
+  formats::WritePreferenceScores(formats::ScorePreferences(preferences, ids, exprs),
                                  dir / "preference_scores.csv");
   return 4;
 }
@@ -168,6 +173,7 @@ int WriteBehaviouralFiles(const store::StudyStore& s, const std::string& task,
                           design.kind,     reference,
                           t.focus_lost,    numbers.count(t.session) ? numbers.at(t.session) : 0};
       if (questions) row.question = design.questions.front().first;
+      row.catch_kind = t.catch_kind;
       f.rows.push_back(row);
       for (const store::QuestionResponse& q : t.further) {  // one row per further question
         row.question = q.question, row.response_left = q.response_left;
@@ -217,10 +223,14 @@ study::StudyTables StudyTablesFrom(const store::StudyStore& s) {
                         r.chose_a, r.rt_s, r.condition_a, r.condition_b, r.focus_lost,
                         r.refreshes_shown > 0 ? r.refreshes_dropped : -1});
     t.trials.back().question = first;
+    // A catch trial's right answer is its first condition: chose_a says it was answered right.
+    const bool catch_trial = !r.catch_kind.empty();
+    t.trials.back().catch_correct = catch_trial ? r.chose_a : -1;
     for (const store::QuestionResponse& q : r.further) {  // a trial per further question
       study::Trial further = t.trials.back();
       further.question = q.question, further.response_left = q.response_left;
       further.chose_a = q.chose_a, further.rt_s = q.rt_s;
+      further.catch_correct = catch_trial ? q.chose_a : -1;
       t.trials.push_back(further);
     }
   }

@@ -13,6 +13,7 @@ namespace facestudy::present {
 enum class ScreenKind {
   kInstructions,     // a text screen: instructions, a block break, the end text, a pause
   kTrial,            // a trial: the pair (or XAB triple) playing, its first question asked
+  kCatchTrial,       // a catch trial (its right answer on the `a_left` side), as kTrial
   kFurtherQuestion,  // the same trial's clips playing on, a later question of it asked
   kQuestion,         // a questionnaire item
 };

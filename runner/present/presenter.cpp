@@ -229,7 +229,9 @@ bool RunTrials(Session& s) {
     for (FrameSource* clip : streams->clips())
       static_cast<StreamSource*>(clip)->stream->WaitFilled(kRingFrames);
     if (s.o.autopilot) {
-      const AutopilotKey a = s.o.autopilot(ScreenKind::kTrial, tr.a_left, tr.expression);
+      const AutopilotKey a =
+          s.o.autopilot(tr.catch_kind.empty() ? ScreenKind::kTrial : ScreenKind::kCatchTrial,
+                        tr.a_left, tr.expression);
       pb.auto_key = a.key, pb.auto_delay_s = a.delay_s;
     }
     const TrialRun run = PlayTrial(s.display, s.pacer, streams->clips(), pb);

@@ -16,8 +16,10 @@ Autopilot ObserverAutopilot(const protocol::Protocol& p,
       [observer, keys = std::make_pair(p.key_left, p.key_right), questionnaire = p.questionnaire](
           ScreenKind kind, bool a_left, const std::string& item) -> AutopilotKey {
         switch (kind) {
-          case ScreenKind::kTrial: {
-            const simulate::SimulatedResponse r = observer->NextTrial(item, a_left);
+          case ScreenKind::kTrial:
+          case ScreenKind::kCatchTrial: {
+            const simulate::SimulatedResponse r =
+                observer->NextTrial(item, a_left, kind == ScreenKind::kCatchTrial);
             return {r.left ? keys.first : keys.second, r.rt_s};
           }
           case ScreenKind::kFurtherQuestion: {  // item: the question's id

@@ -42,11 +42,11 @@ void ReadExclusion(const toml::table& root, const std::string& file, Protocol& p
     rule.bound = *value.value<double>();
     if (const std::string range = study::CheckExclusionRule(rule); !range.empty())
       throw InputError(file, rule.line, range);
-    // No [catch] table, no catch trials: the rule could never exclude anyone.
-    if (rule.name == "catch_correct_below" && !root.get("catch"))
+    // No [catch] table, no catch trials: the rule could never exclude anyone. ReadCatch
+    // has read [catch] before (ReadProtocol's order).
+    if (rule.name == "catch_correct_below" && !p.catch_trials.any())
       throw InputError(file, rule.line,
-                       "catch_correct_below needs catch trials, which this version of facestudy "
-                       "does not make yet");
+                       "catch_correct_below needs catch trials: add a [catch] table");
     rules.push_back(rule);
   }
   std::stable_sort(

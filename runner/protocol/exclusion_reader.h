@@ -18,7 +18,8 @@ namespace facestudy::protocol {
 // key's line. Throws InputError(file, line, problem) for a rule of an unknown name (the
 // message lists the known ones), a bound out of the rule's range (CheckExclusionRule's
 // words), a value that is not a number, [exclusion] that is not a table, and
-// catch_correct_below in a protocol without catch trials.
+// catch_correct_below in a protocol without catch trials (p.catch_trials, which ReadCatch
+// has read before).
 void ReadExclusion(const toml::table& root, const std::string& file, Protocol& p);
 
 }  // namespace facestudy::protocol

@@ -13,6 +13,7 @@
 #include "facestudy/formats/stimulus_manifest.h"
 #include "runner/input/keys.h"
 #include "runner/protocol/analysis_reader.h"
+#include "runner/protocol/catch_reader.h"
 #include "runner/protocol/design.h"
 #include "runner/protocol/exclusion_reader.h"
 #include "runner/protocol/questionnaire_reader.h"
@@ -208,7 +209,49 @@ void ReadOnline(const toml::table& root, const std::string& file, Protocol& p) {
                      "virtual_chinrest needs card_calibration = true (it measures in mm)");
 }
 
+// A name kept to letters, digits, '-' and '_' (any other byte '_'), for a file name.
+std::string FileNamePart(const std::string& name) {
+  std::string out = name;
+  for (char& c : out)
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
+          c == '_'))
+      c = '_';
+  return out;
+}
+
+// With [catch]: one catch pair per item of `names` (protocol.h, Protocol::catch_pairs),
+// of the design's first condition; the movies it is made from exist (ResolvePairs
+// checked them), a frozen copy need not yet. More catch trials a block than trials of
+// the design are refused at the [catch] line.
+void ResolveCatchPairs(Protocol& p, const formats::StimulusManifest& m,
+                       const std::vector<std::string>& names) {
+  p.catch_pairs.clear();
+  if (!p.catch_trials.any() || p.condition_pairs.empty()) return;
+  if (static_cast<size_t>(p.catch_trials.per_block) > p.pairs.size())
+    throw InputError(p.file.string(), p.catch_trials.line,
+                     "per_block = " + std::to_string(p.catch_trials.per_block) +
+                         " catch trials need as many trials of the design in every block (none "
+                         "comes first, none follows another), and a block here has " +
+                         std::to_string(p.pairs.size()) + ": use per_block = 1 to " +
+                         std::to_string(p.pairs.size()));
+  const std::string& condition = p.condition_pairs.front().first;
+  for (const std::string& n : names) {
+    const formats::ManifestExpression* e = m.Find(n);
+    const std::string clip = e->Movie(condition);
+    if (p.catch_trials.kind == kFrozenCondition)
+      p.catch_pairs.push_back(
+          {n, clip, FrozenMoviePath(n, condition), condition, kFrozenCondition, {}});
+    else
+      p.catch_pairs.push_back(
+          {n, e->reference, clip, kIdenticalCondition, condition, e->reference});
+  }
+}
+
 }  // namespace
+
+std::string FrozenMoviePath(const std::string& item, const std::string& condition) {
+  return "catch/" + FileNamePart(item) + "_" + FileNamePart(condition) + "_frozen.mp4";
+}
 
 Protocol ReadProtocol(const fs::path& path) {
   const std::string file = path.string();
@@ -218,10 +261,11 @@ Protocol ReadProtocol(const fs::path& path) {
   p.file = path;
   OnlyKeys(root, file, "the protocol",
            {"study", "pairs", "design", "keys", "display", "timing", "instructions",
-            "questionnaire", "online", "analysis", "exclusion"});
+            "questionnaire", "online", "analysis", "exclusion", "catch"});
   ReadStudy(root, file, path, p);
   ReadPairs(root, file, p);
   ReadDesign(root, file, p);
+  ReadCatch(root, file, p);  // after the design, whose kind it takes; before [exclusion]
   ReadKeys(root, file, p);
   ReadDisplay(root, file, p);
   ReadTimingAndInstructions(root, file, p);
@@ -275,6 +319,7 @@ void ResolvePairs(Protocol& p, const fs::path& stimuli) {
       p.pairs.push_back(pair);
     }
   }
+  ResolveCatchPairs(p, m, names);
 }
 
 }  // namespace facestudy::protocol

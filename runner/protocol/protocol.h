@@ -83,6 +83,28 @@ struct Design {
 // and the simulated participants share (facestudy/formats/questionnaire.h).
 using QuestionnaireItem = formats::QuestionnaireItem;
 
+// [catch]: catch trials with a known right answer, made by facestudy from the set itself,
+// in every block; stored as catch trials and left out of the analysis (its exclusion rule
+// catch_correct_below reads them).
+//   "frozen" (pairs designs): a clip against the same clip frozen on its first frame
+//     ("which face moves?"): the moving clip is right;
+//   "identical" (XAB designs): a candidate identical to the reference (the reference clip
+//     itself) against a condition's clip: the identical one is right.
+struct CatchTrials {
+  int per_block = 0;  // catch trials in every block; 0: none
+  std::string kind;   // "frozen" or "identical"
+  int line = 0;       // of the table, for messages
+  bool any() const { return per_block > 0; }
+};
+inline constexpr const char* kFrozenCondition = "frozen";        // a frozen catch clip
+inline constexpr const char* kIdenticalCondition = "identical";  // the reference as candidate
+
+// The frozen copy of item `item`'s clip in condition `condition` (a frozen catch trial's
+// second clip), relative to the stimulus set: "catch/<item>_<condition>_frozen.mp4", each
+// name kept to letters, digits, '-' and '_' (any other byte becomes '_'). The one spelling
+// of that path: the stimulus set's catch movies write it, ResolvePairs points at it.
+std::string FrozenMoviePath(const std::string& item, const std::string& condition);
+
 // [online]: how `facestudy serve` runs the protocol in participants' browsers.
 struct OnlineOptions {
   // A protocol whose timing policy is "vsync" runs in browsers only with this set: a
@@ -110,6 +132,13 @@ struct Protocol {
   bool pairs_from_manifest = false;
   std::vector<std::string> expressions;  // the pairs, when not from the manifest
   std::vector<Pair> pairs;               // resolved against the manifest by ResolvePairs
+  CatchTrials catch_trials;              // [catch]
+  // The catch pairs, one per item (resolved by ResolvePairs with a [catch] table): frozen,
+  // {item, the first condition's movie, its frozen copy (catch/<item>_<condition>_frozen.mp4,
+  // made by the stimulus set's catch movies), condition, kFrozenCondition}; identical,
+  // {item, the reference clip, the first condition's movie, kIdenticalCondition,
+  // condition, reference}. The right answer is always the pair's first (movie_a).
+  std::vector<Pair> catch_pairs;
   Design design;
   // The condition pairs of the design, in its order (resolved by ResolvePairs).
   std::vector<std::pair<std::string, std::string>> condition_pairs;
@@ -140,16 +169,21 @@ struct Protocol {
 // block count that can), no pairs, a [design] of an unknown kind, pairs rule or layout,
 // an expression listed twice, expressions beside
 // from_manifest = true, two questionnaire items with one id, a negative seed, a display
-// size that is not finite, monitor_width_mm = 0. Throws InputError(file, line, problem).
+// size that is not finite, monitor_width_mm = 0, a [catch] kind the design's trials cannot
+// take (catch_reader.h). Throws InputError(file, line, problem).
 Protocol ReadProtocol(const std::filesystem::path& path);
 
 // Fills protocol.condition_pairs and protocol.pairs (items x condition pairs, item-major)
 // from the stimulus set's manifest.json and checks that every movie exists and that the
 // manifest's fps is the protocol's movie_fps. `stimuli` overrides protocol.stimuli when
-// not empty. An XAB design also takes each item's reference clip. Throws InputError
-// naming the missing expression or movie, a condition the design names that the set
-// lacks, an item of an XAB design without a reference clip (the manifest and the item),
-// or the manifest's fps.
+// not empty. An XAB design also takes each item's reference clip. With [catch], also
+// protocol.catch_pairs, one per item in the items' order (as catch_pairs says); the
+// frozen movies are not required to exist yet (they are made before a session), the
+// clips they are made from are. Throws InputError naming the missing expression or
+// movie, a condition the design names that the set lacks, an item of an XAB design
+// without a reference clip (the manifest and the item), the manifest's fps, or (the
+// protocol's [catch] line) more catch trials a block than the block has trials of the
+// design (each catch trial follows one of them).
 void ResolvePairs(Protocol& protocol, const std::filesystem::path& stimuli = {});
 
 }  // namespace facestudy::protocol

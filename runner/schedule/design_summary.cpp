@@ -18,6 +18,7 @@ std::pair<bool, bool> Balance(const protocol::Protocol& p, const std::vector<Pla
   std::map<std::tuple<std::string, std::string, std::string>, int> left;  // item, a, b
   std::map<std::tuple<int, std::string, std::string>, std::pair<int, int>> block;
   for (const auto& t : s) {
+    if (!t.catch_kind.empty()) continue;  // catch trials are not the design's pairs
     left[{t.expression, t.condition_a, t.condition_b}] += t.a_left;
     auto& b = block[{t.block, t.condition_a, t.condition_b}];
     b.first += t.a_left, ++b.second;
@@ -53,7 +54,9 @@ DesignSummary SummarizeDesign(const protocol::Protocol& p) {
   d.items = static_cast<int>(items.size());
   d.blocks = p.blocks;
   d.trials_per_block = static_cast<int>(p.pairs.size());
-  d.trials_per_participant = d.trials_per_block * p.blocks;
+  d.catch_per_block = p.catch_trials.per_block;
+  if (d.catch_per_block > 0) d.catch_kind = p.catch_trials.kind;
+  d.trials_per_participant = (d.trials_per_block + d.catch_per_block) * p.blocks;
   d.trials_per_condition_pair = d.items * p.blocks;
   d.rule = ScheduleRule(p);
   const formats::StimulusManifest m = formats::ReadStimulusManifest(p.stimuli / "manifest.json");
@@ -87,6 +90,12 @@ std::string DesignSummary::Report() const {
                 "(items x blocks), each condition on the left in half of them\n",
                 items, blocks, trials_per_block, trials_per_participant, trials_per_condition_pair);
   o += b;
+  if (catch_per_block > 0)
+    o += "catch trials: " + std::to_string(catch_per_block) + " in every block besides (" +
+         (catch_kind == protocol::kFrozenCondition
+              ? "a clip against the same clip frozen on its first frame; the moving one is right"
+              : "a candidate identical to the reference; it is right") +
+         "), counted in the trials per participant and left out of the analysis\n";
   o += std::string("sides: ") +
        (rule == 1 ? "schedule 1 (the paper's): each pair's first condition on the left in a "
                     "random half of the blocks"

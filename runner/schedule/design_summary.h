@@ -15,11 +15,14 @@ struct DesignSummary {
   std::vector<std::string> conditions;           // in the design's order
   std::vector<std::pair<std::string, std::string>> condition_pairs;
   int items = 0, blocks = 0;
-  int trials_per_block = 0, trials_per_participant = 0;
+  int trials_per_block = 0, trials_per_participant = 0;  // of the design; per participant
+                                                         // with the catch trials
+  int catch_per_block = 0;            // [catch]: catch trials beside trials_per_block; 0: none
+  std::string catch_kind;             // "frozen" or "identical"; empty: none
   int trials_per_condition_pair = 0;  // items x blocks
   int rule = 1;                       // ScheduleRule
   double mean_clip_s = 0;             // s, over the pairs' movies (manifest durations)
-  double session_s = 0;               // s: every trial's pair played once
+  double session_s = 0;               // s: every trial's pair played once (catch trials too)
   // Checked on a sample participant's schedule: every pair shows its first condition on
   // the left in half of the blocks, and (rule 2) every block is balanced within.
   bool balanced_over_blocks = false, balanced_within_blocks = false;

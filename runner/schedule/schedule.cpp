@@ -61,6 +61,64 @@ std::vector<std::vector<bool>> SidesBalanced(const protocol::Protocol& p, Random
   return left;
 }
 
+// The catch trials' stream, apart from the schedule's own (ParticipantSeed xor this), so
+// that catch trials leave every other trial, its order and its side as they were.
+constexpr uint64_t kCatchStream = 0xCA7C4E5F00D5EED5ull;
+
+// Catch trials put into `regular` (a participant's schedule without them, numbered 1..n):
+// per block, per_block of them, each right after a trial of the design (never first;
+// where per_block is at most the block's trials, each after a different one, so never
+// two in a row), the gaps drawn from `rng`; the items cycling through p.catch_pairs in
+// a shuffled order (each once before any again); the right clip (condition_a) on the
+// left in exactly half of them, in a shuffled order. Renumbered 1..n in order.
+std::vector<PlannedTrial> WithCatchTrials(const protocol::Protocol& p,
+                                          const std::vector<PlannedTrial>& regular, Random& rng) {
+  const int per_block = p.catch_trials.per_block;
+  std::vector<char> right_left(static_cast<size_t>(p.blocks) * per_block, 0);
+  for (size_t i = 0; i < right_left.size() / 2; ++i) right_left[i] = 1;
+  Shuffle(right_left, rng);
+  std::vector<size_t> items;  // what is left of the current round, drawn from the back
+  size_t drawn = 0, last = p.catch_pairs.size();
+  auto next_item = [&]() {
+    if (items.empty()) {
+      items.resize(p.catch_pairs.size());
+      std::iota(items.begin(), items.end(), size_t{0});
+      Shuffle(items, rng);
+      if (items.size() > 1 && items.back() == last) std::swap(items.back(), items.front());
+    }
+    last = items.back();
+    items.pop_back();
+    return last;
+  };
+  std::vector<PlannedTrial> out;
+  for (size_t begin = 0; begin < regular.size();) {
+    size_t end = begin;
+    while (end < regular.size() && regular[end].block == regular[begin].block) ++end;
+    const int n = static_cast<int>(end - begin);
+    std::vector<int> gaps(static_cast<size_t>(n));  // catch trials after each trial
+    std::iota(gaps.begin(), gaps.end(), 0);
+    Shuffle(gaps, rng);
+    std::vector<int> after(static_cast<size_t>(n), per_block / n);
+    for (int g = 0; g < per_block % n; ++g) ++after[static_cast<size_t>(gaps[g])];
+    for (int j = 0; j < n; ++j) {
+      out.push_back(regular[begin + static_cast<size_t>(j)]);
+      for (int c = 0; c < after[static_cast<size_t>(j)]; ++c) {
+        const protocol::Pair& pair = p.catch_pairs[next_item()];
+        PlannedTrial t;
+        t.block = regular[begin].block, t.expression = pair.expression;
+        t.condition_a = pair.condition_a, t.condition_b = pair.condition_b;
+        t.a_left = drawn < right_left.size() && right_left[drawn] != 0;
+        t.catch_kind = p.catch_trials.kind;
+        ++drawn;
+        out.push_back(t);
+      }
+    }
+    begin = end;
+  }
+  for (size_t i = 0; i < out.size(); ++i) out[i].index = static_cast<int>(i) + 1;
+  return out;
+}
+
 }  // namespace
 
 std::vector<PlannedTrial> MakeSchedule(const protocol::Protocol& p,
@@ -84,7 +142,9 @@ std::vector<PlannedTrial> MakeSchedule(const protocol::Protocol& p,
       out.push_back(t);
     }
   }
-  return out;
+  if (!p.catch_trials.any() || p.catch_pairs.empty()) return out;
+  Random catch_rng(ParticipantSeed(p.seed, participant) ^ kCatchStream);
+  return WithCatchTrials(p, out, catch_rng);
 }
 
 }  // namespace facestudy::schedule

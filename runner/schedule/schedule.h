@@ -10,6 +10,15 @@
 // - schedule 2, every protocol with a [design] table or more than one condition pair:
 //   also balanced within each block, where each condition pair shows its first condition
 //   on the left for half of the items (for an odd item count, one more or one fewer).
+//
+// With [catch] (protocol::CatchTrials), every block also holds per_block catch trials
+// (PlannedTrial::catch_kind set, their pairs Protocol::catch_pairs), drawn from a stream
+// of their own, so the other trials keep the order and the sides they have without them:
+// each catch trial comes right after a trial of the design (never first in a block, and
+// never two in a row while per_block is at most the block's trials, which ResolvePairs
+// requires); their items cycle through the set's items in a shuffled order, each once
+// before any again; their right clip (condition_a) is on the left in exactly half of a
+// participant's catch trials (the block count is even).
 
 #include <cstdint>
 #include <string>
@@ -26,11 +35,16 @@ struct PlannedTrial {
   bool a_left = false;  // condition_a is on the left
   int repeat_of = 0;    // index of the trial this repeats (a dropped-frame repeat), 0: none
   std::string condition_a = "A", condition_b = "B";  // the pair's, in the design's order
+  // A catch trial's kind ("frozen" or "identical", protocol::CatchTrials); its pair is one
+  // of Protocol::catch_pairs and its right answer condition_a. Empty: not a catch trial.
+  std::string catch_kind = {};
 };
 
 // 1 or 2, by the rules above.
 int ScheduleRule(const protocol::Protocol& p);
 
+// The participant's trials in presentation order, index 1..n over all of them (catch
+// trials included), blocks 1..p.blocks. Needs p's pairs (and catch pairs) resolved.
 std::vector<PlannedTrial> MakeSchedule(const protocol::Protocol& p, const std::string& participant);
 
 // The seed of a participant's schedule (FNV-1a of the id mixed with the study seed).

@@ -60,8 +60,10 @@ void CheckOneSize(const std::vector<ClipSize>& sizes, CheckedMovies& out) {
   std::pair<int, int> common{0, 0};
   int most = 0, ties = 0;
   for (const auto& [size, n] : count) {
-    if (n > most) most = n, common = size, ties = 1;
-    else if (n == most) ++ties;
+    if (n > most)
+      most = n, common = size, ties = 1;
+    else if (n == most)
+      ++ties;
   }
   out.width = common.first, out.height = common.second;
   if (count.size() <= 1) return;
@@ -81,17 +83,36 @@ void CheckOneSize(const std::vector<ClipSize>& sizes, CheckedMovies& out) {
                        std::to_string(common.first) + " x " + std::to_string(common.second));
 }
 
+// InputError unless `path` is a file: for a frozen catch trial's clip, what makes it.
+void RequireFile(const fs::path& path, bool frozen_copy) {
+  if (fs::is_regular_file(path)) return;
+  if (frozen_copy && !fs::exists(path))
+    throw InputError(path.string(), 0,
+                     "is missing: it is a catch trial's clip frozen on its first frame, which "
+                     "`facestudy catch` makes in the stimulus set (run, serve and simulate "
+                     "with a window make it too)");
+  throw InputError(path.string(), 0, "is not a movie file");
+}
+
 }  // namespace
+
+std::vector<const protocol::Pair*> ShownPairs(const protocol::Protocol& p) {
+  std::vector<const protocol::Pair*> out;
+  for (const auto* pairs : {&p.pairs, &p.catch_pairs})
+    for (const protocol::Pair& pair : *pairs) out.push_back(&pair);
+  return out;
+}
 
 CheckedMovies CheckMovies(const protocol::Protocol& p, Viewer viewer) {
   CheckedMovies out;
   std::vector<ClipSize> sizes;  // in the order of the pairs
   const fs::path root = fs::weakly_canonical(p.stimuli);
-  for (const auto& pair : p.pairs) {
+  for (const protocol::Pair* shown : ShownPairs(p)) {
+    const protocol::Pair& pair = *shown;
     for (const std::string& movie : pair.movies()) {
       if (out.movies.count(movie)) continue;
       const fs::path path = p.stimuli / movie;
-      if (!fs::is_regular_file(path)) throw InputError(path.string(), 0, "is not a movie file");
+      RequireFile(path, pair.condition_b == protocol::kFrozenCondition && movie == pair.movie_b);
       const fs::path real = fs::canonical(path);
       const auto rel = real.lexically_relative(root);
       if (viewer == Viewer::kBrowser && (rel.empty() || *rel.begin() == ".."))

@@ -218,6 +218,17 @@ bool Session::Finish() {
 }
 
 const protocol::Pair& PairOf(const protocol::Protocol& p, const schedule::PlannedTrial& t) {
+  if (!t.catch_kind.empty()) {  // a catch trial: its item's catch pair of that kind
+    const bool frozen = t.catch_kind == protocol::kFrozenCondition;
+    for (const auto& pair : p.catch_pairs)
+      if (pair.expression == t.expression &&
+          (frozen ? pair.condition_b == protocol::kFrozenCondition
+                  : pair.condition_a == protocol::kIdenticalCondition))
+        return pair;
+    throw InputError(p.file.string(), 0,
+                     "has no catch trial of kind " + t.catch_kind + " for expression " +
+                         t.expression + " (a [catch] table of that kind is needed)");
+  }
   for (const auto& pair : p.pairs)
     if (pair.expression == t.expression && pair.condition_a == t.condition_a &&
         pair.condition_b == t.condition_b)

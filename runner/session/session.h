@@ -196,7 +196,8 @@ class Session {
 schedule::PlannedTrial PlanRepeat(const std::vector<schedule::PlannedTrial>& plan,
                                   const schedule::PlannedTrial& t);
 
-// The one pair lookup: the pair of a planned trial (its expression and conditions);
+// The one pair lookup: the pair of a planned trial (its expression and conditions), or
+// for a catch trial (t.catch_kind set) its item's pair of that kind in p.catch_pairs;
 // InputError naming the protocol when it has none.
 const protocol::Pair& PairOf(const protocol::Protocol& p, const schedule::PlannedTrial& t);
 

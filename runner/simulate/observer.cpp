@@ -169,6 +169,10 @@ double PreferFirst(const ObserverModel& m, const Observer& o, const std::string&
   return m.lapse / 2 + (1 - m.lapse) / (1 + std::exp(-(worth(a) - worth(b) + o.bias)));
 }
 
+double CatchRight(const ObserverModel& m) {
+  return std::min(1 - m.lapse / 2, 1 - 1e-9);
+}
+
 SimulatedResponse DrawResponse(const ObserverModel& m, const Observer& o, const ItemZ& z,
                                bool a_left, uint64_t seed, int index, int trial) {
   return DrawResponseFrom(m, o, PreferA(m, o, z), a_left, seed, index, trial);
@@ -204,6 +208,12 @@ std::vector<double> Standardise(std::vector<double> value) {
   return value;
 }
 
+// The metrics of `expression`; zeros for one the pairs lack.
+ItemZ ZOf(const std::map<std::string, ItemZ>& z_of, const std::string& expression) {
+  const auto it = z_of.find(expression);
+  return it == z_of.end() ? ItemZ{} : it->second;
+}
+
 }  // namespace
 
 std::vector<ItemZ> StandardisedMetrics(const protocol::Protocol& p) {
@@ -234,6 +244,7 @@ SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store
   for (size_t k = 0; k < p.pairs.size(); ++k) z_of[p.pairs[k].expression] = z[k];
   SimulationSummary sum;
   double chose = 0;
+  int preference_trials = 0;  // the trials of the design: catch trials left out
   for (int i = 1; i <= n; ++i) {
     const std::string id = SimulatedParticipantId(i, n);
     // A finished participant is skipped; an interrupted one continues.
@@ -251,10 +262,15 @@ SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store
          step = core.current()) {
       const schedule::PlannedTrial tr = core.trial(step.trial);
       std::vector<SimulatedResponse> r;  // one per question, each from its own stream
+      const bool catch_trial = !tr.catch_kind.empty();
       for (size_t k = 0; k < questions.size(); ++k) {
         const ObserverModel mk = ForQuestion(m, questions[k].id);
         const uint64_t sk = seed + 0x9E3779B97F4A7C15ull * k;  // k = 0: the seed itself
-        const double pa = PreferFirst(mk, o, tr.condition_a, tr.condition_b, z_of[tr.expression]);
+        // A catch trial's first condition is right: an attentive observer misses it only
+        // when a lapse guesses wrong.
+        const double pa = catch_trial ? CatchRight(mk)
+                                      : PreferFirst(mk, o, tr.condition_a, tr.condition_b,
+                                                    ZOf(z_of, tr.expression));
         r.push_back(at_random ? DrawInattentiveResponse(sk, i, tr.index)
                               : DrawResponseFrom(mk, o, pa, tr.a_left, sk, i, tr.index));
       }
@@ -270,14 +286,15 @@ SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store
       const session::AnswerOutcome out = core.Answer(answer);
       rec.repeat_of = out.repeat_of;
       store.RecordTrial(session, rec, out.repeat);
-      chose += a, ++sum.trials;
+      ++sum.trials;
+      if (!catch_trial) chose += a, ++preference_trials;
     }
     store.SaveAnswers(id, SimulatedAnswers(p.questionnaire, o, seed, i));
     if (!core.Finish()) throw std::logic_error("simulate: trials remain unanswered at the end");
     store.Finish(id, session);
     ++sum.participants, sum.inattentive += at_random;
   }
-  sum.mean_preference = sum.trials ? chose / sum.trials : 0;
+  sum.mean_preference = preference_trials ? chose / preference_trials : 0;
   sum.study = store.path();
   return sum;
 }

@@ -122,6 +122,10 @@ double PreferA(const ObserverModel& model, const Observer& observer, const ItemZ
 double PreferFirst(const ObserverModel& model, const Observer& observer, const std::string& a,
                    const std::string& b, const ItemZ& z);
 
+// P(answering a catch trial right: its first condition) for an attentive observer of
+// `model`: 1 - lapse / 2 (a lapse guesses), kept below 1 as DrawResponseFrom takes it.
+double CatchRight(const ObserverModel& model);
+
 // The id of simulated participant `index` (from 1) of `count`: S01 ... S99, or S001 ...
 // when there are more than 99.
 std::string SimulatedParticipantId(int index, int count);
@@ -142,9 +146,9 @@ SimulatedResponse DrawResponseFrom(const ObserverModel& model, const Observer& o
 
 struct SimulationSummary {
   int participants = 0, trials = 0;  // new this run (finished ones skipped)
-  double mean_preference = 0;        // the share of trials choosing A, 0 to 1
-  std::string study;                 // the store's file (StudyStore::path)
-  int inattentive = 0;               // of `participants`, those answering at random and fast
+  double mean_preference = 0;  // the share of the design's trials (no catch trial) choosing A, 0-1
+  std::string study;           // the store's file (StudyStore::path)
+  int inattentive = 0;         // of `participants`, those answering at random and fast
   // "SIMULATED participants (not real data): 19 new, 456 trials, mean preference for A
   // 0.573\nstudy: STUDY", no newline at the end; with inattentive participants "19 new
   // (2 inattentive: at random and fast), 456 trials, ...".
@@ -157,7 +161,10 @@ struct SimulationSummary {
 // data. Participants already finished are skipped. `inattentive` (0 to 1): that fraction
 // of the participants (InattentiveParticipants, runner/simulate/inattentive.h) answers at
 // random and fast instead, and the store records their ids as the study value
-// "simulated_inattentive" (a JSON array; not written when `inattentive` is 0).
+// "simulated_inattentive" (a JSON array; not written when `inattentive` is 0). A catch
+// trial (PlannedTrial::catch_kind) is answered right (its first condition) with
+// probability 1 - lapse / 2 by an attentive observer, at random by an inattentive one;
+// every question of the design alike.
 SimulationSummary Simulate(const protocol::Protocol& protocol, store::StudyStore& store,
                            int participants, uint64_t seed, const ObserverModel& model = {},
                            double inattentive = 0);

@@ -6,8 +6,8 @@
 #include <Eigen/Core>
 
 #include "analysis/stats/tests.h"
-#include "facestudy/common/option_field.h"
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/option_field.h"
 #include "facestudy/formats/stimulus_manifest.h"
 #include "runner/schedule/schedule.h"
 
@@ -37,7 +37,8 @@ PaperStudySimulator::PaperStudySimulator(const protocol::Protocol& p, int partic
                        "the paper's statistics need the paper's design (A against B); this "
                        "protocol compares " +
                            a + " with " + b);
-  if (participants < 2) throw InputError(OptionField("participants"), 0, "the paper's tests need at least 2");
+  if (participants < 2)
+    throw InputError(OptionField("participants"), 0, "the paper's tests need at least 2");
   const formats::StimulusManifest m = formats::ReadStimulusManifest(p.stimuli / "manifest.json");
   z_ = StandardisedMetrics(p, m);  // the manifest read once for the metrics and their z
   for (const protocol::Pair& pair : p.pairs) {
@@ -49,6 +50,7 @@ PaperStudySimulator::PaperStudySimulator(const protocol::Protocol& p, int partic
     std::vector<Trial> plan;
     for (const schedule::PlannedTrial& t :
          schedule::MakeSchedule(p, SimulatedParticipantId(i, participants))) {
+      if (!t.catch_kind.empty()) continue;  // the paper's statistics are of its pairs
       size_t k = 0;
       while (k < p.pairs.size() && p.pairs[k].expression != t.expression) ++k;
       plan.push_back({static_cast<int>(k), t.block, t.index, t.a_left});

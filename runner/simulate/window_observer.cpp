@@ -17,12 +17,15 @@ WindowObserver::WindowObserver(const protocol::Protocol& p, uint64_t seed, int i
   for (const protocol::Pair& pair : p.pairs) expressions_.push_back(pair.expression);
 }
 
-SimulatedResponse WindowObserver::NextTrial(const std::string& expression, bool a_left) {
+SimulatedResponse WindowObserver::NextTrial(const std::string& expression, bool a_left,
+                                            bool catch_trial) {
   size_t k = 0;
   while (k < expressions_.size() && expressions_[k] != expression) ++k;
-  item_ = k;
-  SimulatedResponse r = DrawResponse(model_, observer_, k < z_.size() ? z_[k] : ItemZ{}, a_left,
-                                     seed_, index_, ++trial_);
+  item_ = k, catch_ = catch_trial;
+  SimulatedResponse r = catch_ ? DrawResponseFrom(model_, observer_, CatchRight(model_), a_left,
+                                                  seed_, index_, ++trial_)
+                               : DrawResponse(model_, observer_, k < z_.size() ? z_[k] : ItemZ{},
+                                              a_left, seed_, index_, ++trial_);
   if (!full_rt_) r.rt_s = std::min(0.4, 0.15 - 0.1 * std::log(1 - quick_.Uniform()));
   return r;
 }
@@ -32,8 +35,11 @@ SimulatedResponse WindowObserver::NextQuestion(const std::string& question, bool
   // seed, so each question of a trial gets a draw of its own.
   uint64_t salt = 0xcbf29ce484222325ull;
   for (const char c : question) salt = (salt ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
-  SimulatedResponse r = DrawResponse(model_, observer_, item_ < z_.size() ? z_[item_] : ItemZ{},
-                                     a_left, seed_ ^ salt, index_, trial_);
+  SimulatedResponse r =
+      catch_ ? DrawResponseFrom(model_, observer_, CatchRight(model_), a_left, seed_ ^ salt, index_,
+                                trial_)
+             : DrawResponse(model_, observer_, item_ < z_.size() ? z_[item_] : ItemZ{}, a_left,
+                            seed_ ^ salt, index_, trial_);
   if (!full_rt_) r.rt_s = std::min(0.4, 0.15 - 0.1 * std::log(1 - quick_.Uniform()));
   return r;
 }

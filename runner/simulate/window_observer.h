@@ -26,8 +26,10 @@ class WindowObserver {
 
   // The response to the next trial shown (repeats count as trials): the side pressed
   // (left: true) for expression `expression` with A on the left when `a_left`, and the
-  // delay before pressing, s. DrawResponse's draw for trial k, the k-th call.
-  SimulatedResponse NextTrial(const std::string& expression, bool a_left);
+  // delay before pressing, s. DrawResponse's draw for trial k, the k-th call; for a catch
+  // trial (`catch_trial`: a planned trial's catch_kind set; A its right clip) the draw
+  // from CatchRight instead, for its further questions too.
+  SimulatedResponse NextTrial(const std::string& expression, bool a_left, bool catch_trial = false);
 
   // The response to further question `question` (its id: a design's questions after the
   // first) of the trial NextTrial last drew, with A on the left when `a_left`: the same
@@ -48,9 +50,10 @@ class WindowObserver {
   uint64_t seed_;
   int index_;
   bool full_rt_;
-  Random quick_;     // the quick delays' stream
-  int trial_ = 0;    // the trials shown so far, repeats included
-  size_t item_ = 0;  // the item of the trial last shown (an index into expressions_)
+  Random quick_;        // the quick delays' stream
+  int trial_ = 0;       // the trials shown so far, repeats included
+  size_t item_ = 0;     // the item of the trial last shown (an index into expressions_)
+  bool catch_ = false;  // the trial last shown is a catch trial
 };
 
 }  // namespace facestudy::simulate

@@ -14,7 +14,7 @@ CREATE TABLE IF NOT EXISTS sessions (id INTEGER PRIMARY KEY AUTOINCREMENT, parti
   timing_mode TEXT, program_version TEXT, timestamp_source TEXT, pair_width_deg REAL, scheduling TEXT, back_buffer TEXT, timing_policy TEXT, client TEXT);
 CREATE TABLE IF NOT EXISTS planned_trials (participant TEXT NOT NULL REFERENCES participants(id), trial INTEGER NOT NULL,
   block INTEGER NOT NULL, expression TEXT NOT NULL, a_left INTEGER NOT NULL, repeat_of INTEGER,
-  condition_a TEXT NOT NULL DEFAULT 'A', condition_b TEXT NOT NULL DEFAULT 'B',
+  condition_a TEXT NOT NULL DEFAULT 'A', condition_b TEXT NOT NULL DEFAULT 'B', catch_kind TEXT NOT NULL DEFAULT '',
   PRIMARY KEY (participant, trial));
 CREATE TABLE IF NOT EXISTS responses (participant TEXT NOT NULL, trial INTEGER NOT NULL, session INTEGER NOT NULL REFERENCES sessions(id),
   response_left INTEGER NOT NULL, chose_a INTEGER NOT NULL, rt_s REAL NOT NULL, recorded TEXT NOT NULL DEFAULT (datetime('now')),
@@ -72,8 +72,10 @@ UPDATE schema_version SET version = 6;
 )";
 
 // Schema 6 -> 7: several questions per trial; the answers to the questions after the first
-// (the first stays in responses). An older store has none: it reads as one question.
+// (the first stays in responses). An older store has none: it reads as one question. And
+// catch trials: planned_trials.catch_kind ('' for every earlier trial, none a catch trial).
 const char* kMigrate6To7 = R"(
+ALTER TABLE planned_trials ADD COLUMN catch_kind TEXT NOT NULL DEFAULT '';
 CREATE TABLE IF NOT EXISTS question_responses (participant TEXT NOT NULL, trial INTEGER NOT NULL, question TEXT NOT NULL,
   response_left INTEGER NOT NULL, chose_a INTEGER NOT NULL, rt_s REAL NOT NULL, PRIMARY KEY (participant, trial, question),
   FOREIGN KEY (participant, trial) REFERENCES responses(participant, trial));

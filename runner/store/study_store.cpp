@@ -64,7 +64,7 @@ void StudyStore::SavePlan(const std::string& participant,
     for (size_t i = 0; same && i < plan.size(); ++i)
       same = old[i].expression == plan[i].expression && old[i].a_left == plan[i].a_left &&
              old[i].block == plan[i].block && old[i].condition_a == plan[i].condition_a &&
-             old[i].condition_b == plan[i].condition_b;
+             old[i].condition_b == plan[i].condition_b && old[i].catch_kind == plan[i].catch_kind;
     if (!same)
       throw InputError(path_, 0,
                        "participant " + participant +
@@ -77,7 +77,7 @@ void StudyStore::SavePlan(const std::string& participant,
     for (const auto& t : plan)
       Statement(db_,
                 "INSERT INTO planned_trials (participant, trial, block, expression, a_left, "
-                "condition_a, condition_b) VALUES (?, ?, ?, ?, ?, ?, ?)")
+                "condition_a, condition_b, catch_kind) VALUES (?, ?, ?, ?, ?, ?, ?, ?)")
           .Bind(1, participant)
           .Bind(2, static_cast<long long>(t.index))
           .Bind(3, static_cast<long long>(t.block))
@@ -85,6 +85,7 @@ void StudyStore::SavePlan(const std::string& participant,
           .Bind(5, static_cast<long long>(t.a_left))
           .Bind(6, t.condition_a)
           .Bind(7, t.condition_b)
+          .Bind(8, t.catch_kind)
           .Step();
   }
   tx.Commit();
@@ -93,14 +94,14 @@ void StudyStore::SavePlan(const std::string& participant,
 std::vector<schedule::PlannedTrial> StudyStore::Plan(const std::string& participant) const {
   Statement s(db_,
               "SELECT trial, block, expression, a_left, COALESCE(repeat_of, 0), condition_a, "
-              "condition_b FROM planned_trials WHERE participant = ? ORDER BY trial");
+              "condition_b, catch_kind FROM planned_trials WHERE participant = ? ORDER BY trial");
   s.Bind(1, participant);
   std::vector<schedule::PlannedTrial> out;
   while (s.Step()) {
     schedule::PlannedTrial t;
     t.index = static_cast<int>(s.Int(0)), t.block = static_cast<int>(s.Int(1));
     t.expression = s.Text(2), t.a_left = s.Int(3) != 0, t.repeat_of = static_cast<int>(s.Int(4));
-    t.condition_a = s.Text(5), t.condition_b = s.Text(6);
+    t.condition_a = s.Text(5), t.condition_b = s.Text(6), t.catch_kind = s.Text(7);
     out.push_back(t);
   }
   return out;
@@ -185,7 +186,8 @@ void StudyStore::RecordTrial(long long session, const TrialRecord& t,
           .Step();
       Statement(db_,
                 "INSERT INTO planned_trials (participant, trial, block, expression, a_left, "
-                "repeat_of, condition_a, condition_b) VALUES (?, ?, ?, ?, ?, ?, ?, ?)")
+                "repeat_of, condition_a, condition_b, catch_kind) VALUES (?, ?, ?, ?, ?, ?, ?, ?, "
+                "?)")
           .Bind(1, t.participant)
           .Bind(2, static_cast<long long>(repeat->index))
           .Bind(3, static_cast<long long>(repeat->block))
@@ -194,6 +196,7 @@ void StudyStore::RecordTrial(long long session, const TrialRecord& t,
           .Bind(6, static_cast<long long>(repeat->repeat_of))
           .Bind(7, repeat->condition_a)
           .Bind(8, repeat->condition_b)
+          .Bind(9, repeat->catch_kind)
           .Step();
     }
   }
@@ -267,7 +270,7 @@ std::vector<TrialRecord> StudyStore::Trials(bool include_superseded) const {
       "COALESCE(p.repeat_of, 0), EXISTS (SELECT 1 FROM planned_trials q WHERE "
       "q.participant = p.participant AND q.trial > p.trial AND q.repeat_of = "
       "COALESCE(p.repeat_of, p.trial)), p.condition_a, p.condition_b, "
-      "COALESCE(f.focus_lost, -1), r.session FROM planned_trials p "
+      "COALESCE(f.focus_lost, -1), r.session, p.catch_kind FROM planned_trials p "
       "JOIN responses r ON r.participant = p.participant AND r.trial = p.trial "
       "LEFT JOIN frame_timing f ON f.participant = p.participant AND f.trial = p.trial "
       "ORDER BY p.participant, p.trial");
@@ -297,6 +300,7 @@ std::vector<TrialRecord> StudyStore::Trials(bool include_superseded) const {
     t.superseded = s.Int(16) != 0;
     t.condition_a = s.Text(17), t.condition_b = s.Text(18);
     t.focus_lost = static_cast<int>(s.Int(19)), t.session = s.Int(20);
+    t.catch_kind = s.Text(21);
     if (const auto f = further.find({t.participant, t.trial}); f != further.end())
       t.further = f->second;
     if (include_superseded || !t.superseded) out.push_back(t);

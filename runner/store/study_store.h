@@ -27,7 +27,8 @@ namespace facestudy::store {
 // 6: planned_trials.condition_a/condition_b (designs of N conditions; "A"/"B" before).
 // 7: question_responses: the answers to a trial's questions after the first, one row per
 //    trial and question (the first's stays in responses); an older store has none and
-//    reads as one question.
+//    reads as one question. planned_trials.catch_kind: a catch trial's kind, '' for the
+//    others (an older store has no catch trials).
 inline constexpr int kSchemaVersion = 7;
 
 // The problem of a study given as a file (study.sqlite itself, say).
@@ -86,6 +87,9 @@ struct TrialRecord {
   // question, or a store recorded before several were asked). The first question's is
   // response_left/chose_a/rt_s above.
   std::vector<QuestionResponse> further = {};
+  // A catch trial's kind (planned_trials.catch_kind); its right answer is condition_a, so
+  // chose_a says whether it was answered right. Empty: not a catch trial.
+  std::string catch_kind = {};
 };
 
 // A session as the store holds it: Sessions() returns them.
@@ -121,8 +125,8 @@ class StudyStore {
 
   bool HasParticipant(const std::string& id) const;
   bool IsFinished(const std::string& id) const;
-  // Writes the plan if the participant has none; otherwise checks that the stored plan,
-  // without the repeats added during sessions, is identical.
+  // Writes the plan (catch trials with their kind) if the participant has none; otherwise
+  // checks that the stored plan, without the repeats added during sessions, is identical.
   void SavePlan(const std::string& participant, const std::vector<schedule::PlannedTrial>& plan);
   std::vector<schedule::PlannedTrial> Plan(const std::string& participant) const;
   long long StartSession(const std::string& participant, const SessionInfo& info);

@@ -22,6 +22,9 @@ ServeSummary ServeStudy(const ServeStudyOptions& options,
   protocol::Protocol p = protocol::ReadProtocol(options.protocol);
   CheckBrowserTiming(p);
   protocol::ResolvePairs(p, options.stimuli);
+  if (options.prepare_movies)
+    for (const std::string& line : options.prepare_movies(p))
+      if (options.server.info) options.server.info(line);
   store::PrepareWritableStudy(options.study);
   StopSignals signals;  // before the server's threads start: they inherit the mask
   WebServer server(p, options.study, options.server);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "runner/web/web_server.h"
 
@@ -18,6 +19,10 @@ struct ServeStudyOptions {
   std::filesystem::path stimuli;   // the stimulus set; empty: the protocol's own
   std::filesystem::path study;     // the study folder (made when absent)
   ServeOptions server;             // address, port, limits, the server's lines
+  // Called once with the protocol, its pairs resolved, before the server checks and loads
+  // its movies; what it returns goes to server.info, a line each. The command line makes
+  // the catch trials' frozen movies here (catch_movies::MakeCatchMovies). Empty: none.
+  std::function<std::vector<std::string>(const protocol::Protocol&)> prepare_movies;
 };
 
 struct ServeSummary {
@@ -35,7 +40,7 @@ struct ServeSummary {
 };
 
 // Reads the protocol, refuses one whose timing cannot run in a browser (CheckBrowserTiming),
-// resolves its pairs against `stimuli`, makes the study folder ready
+// resolves its pairs against `stimuli`, calls prepare_movies, makes the study folder ready
 // (store::PrepareWritableStudy), opens the server (WebServer: movies, store, port) and
 // calls `listening` once with the summary so far (trials_recorded 0); then serves until
 // SIGINT or SIGTERM and returns the summary. Throws InputError, before anything listens,

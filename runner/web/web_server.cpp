@@ -38,12 +38,13 @@ struct Movies {
 
 // Each movie once, as the session's movie check passes it for a browser (H.264 4:2:0 in
 // an MP4 whose moov comes first, so that it can be demuxed whole; inside the stimulus
-// folder once links are resolved).
+// folder once links are resolved): the design's and the catch trials' (ShownPairs).
 Movies LoadMovies(const protocol::Protocol& p) {
   Movies m;
   const session::CheckedMovies checked = session::CheckMovies(p, session::Viewer::kBrowser);
-  for (const auto& pair : p.pairs)  // numbered in the pairs' order, as they always were
-    for (const std::string& movie : pair.movies()) {
+  // Numbered in the pairs' order, as they always were; the catch trials' new clips after.
+  for (const protocol::Pair* pair : session::ShownPairs(p))
+    for (const std::string& movie : pair->movies()) {
       if (m.urls.count(movie)) continue;
       std::ifstream in(checked.movies.at(movie).path, std::ios::binary);
       m.urls[movie] = "/movies/" + std::to_string(m.bytes.size()) + ".mp4";

@@ -44,9 +44,10 @@ struct ServeOptions {
 
 class WebServer {
  public:
-  // Checks and loads every movie of `p` (pairs resolved): H.264, yuv420p, faststart MP4
-  // inside the stimulus folder (a symlink out of it is refused); opens the study; binds
-  // the port. Throws InputError naming the movie, the folder or the address in use.
+  // Checks and loads every movie of `p` (pairs resolved; its catch trials' clips too):
+  // H.264, yuv420p, faststart MP4 inside the stimulus folder (a symlink out of it is
+  // refused); opens the study; binds the port. Throws InputError naming the movie, the
+  // folder or the address in use.
   WebServer(const protocol::Protocol& p, const std::filesystem::path& study, const ServeOptions& o);
   ~WebServer();
   WebServer(const WebServer&) = delete;

@@ -6,9 +6,11 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include <vector>
 
+#include "facestudy/common/input_error.h"
 #include "facestudy/formats/stimulus_manifest.h"
 #include "runner/protocol/protocol.h"
 #include "tests/temp_dir.h"
@@ -28,6 +30,17 @@ expressions = ["A1", "A2", "A3", "A4"]
 refresh_hz = 90
 movie_fps = 30
 )";
+
+// How ReadProtocol refuses `file`: the line and the message of its InputError, or
+// {0, "accepted"} when it reads.
+inline std::pair<int, std::string> ProtocolRefusal(const std::filesystem::path& file) {
+  try {
+    protocol::ReadProtocol(file);
+  } catch (const InputError& e) {
+    return {e.line(), e.what()};
+  }
+  return {0, "accepted"};
+}
 
 // A protocol read from `file`, its pairs named after its expressions with stand-in
 // movies <expression>_A.mp4 and _B.mp4 (nothing is opened).

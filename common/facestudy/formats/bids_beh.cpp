@@ -112,10 +112,34 @@ json SessionJson(const BehSession& s) {
   return j;
 }
 
+// The catch column and the catch clips as levels of the condition columns, for a file
+// that holds catch trials.
+void DescribeCatchColumn(json& j) {
+  j["catch"] = Column(
+      "n/a, or the kind of catch trial: one with a known right answer, the clip of "
+      "condition_a, left out of the analysis (trials.csv marks it in catch_correct)",
+      {{"frozen", "a clip against the same clip frozen on its first frame"},
+       {"identical", "a candidate identical to the reference clip"},
+       {"n/a", "a trial of the design"}});
+  const json levels = {{"frozen", "catch trial: the other clip frozen on its first frame"},
+                       {"identical", "catch trial: the reference clip itself as a candidate"}};
+  for (const char* c :
+       {"condition_a", "condition_b", "left_condition", "right_condition", "chosen_condition"})
+    if (j[c].contains("Levels"))
+      for (const auto& [k, v] : levels.items()) j[c]["Levels"][k] = v;
+}
+
+bool HasCatchTrials(const BehFiles& f) {
+  for (const BehRow& r : f.rows)
+    if (!r.catch_kind.empty()) return true;
+  return false;
+}
+
 json Sidecar(const BehFiles& f) {
   json j = {{"TaskName", f.task}};
   DescribeTrialColumns(j);
   DescribeDesignColumns(j, f.design);
+  if (HasCatchTrials(f)) DescribeCatchColumn(j);
   j["Design"] = json::parse(DesignJson(f.design));
   j["Sessions"] = json::array();
   for (const BehSession& s : f.sessions) j["Sessions"].push_back(SessionJson(s));
@@ -219,6 +243,12 @@ BehRow ReadRow(const CsvTable& t, size_t i) {
   b.session = OptionalInt(t, i, "session", 0);
   if (t.Column("question") >= 0 && Cell(t, i, "question") != "n/a")
     b.question = Cell(t, i, "question");
+  if (t.Column("catch") >= 0 && Cell(t, i, "catch") != "n/a") {
+    b.catch_kind = Cell(t, i, "catch");
+    if (b.catch_kind != "frozen" && b.catch_kind != "identical")
+      throw InputError(t.file, t.lines[i],
+                       "catch '" + b.catch_kind + "' is not frozen, identical or n/a");
+  }
   return b;
 }
 
@@ -269,9 +299,12 @@ int WriteBehFiles(const BehFiles& f, const std::filesystem::path& study_dir) {
   tsv[0].insert(tsv[0].end(), kDesignColumns.begin(), kDesignColumns.end());
   const bool questions = f.design.questions.size() > 1;
   if (questions) tsv[0].push_back("question");
+  const bool catches = HasCatchTrials(f);  // a file without them keeps its bytes
+  if (catches) tsv[0].push_back("catch");
   for (const BehRow& t : f.rows) {
     tsv.push_back(RowCells(t));
     if (questions) tsv.back().push_back(t.question.empty() ? "n/a" : t.question);
+    if (catches) tsv.back().push_back(t.catch_kind.empty() ? "n/a" : t.catch_kind);
   }
   const std::string stem = BehStem(f.participant, f.task);
   WriteFileAtomically(dir / (stem + ".tsv"), FormatTsv(tsv));

@@ -8,7 +8,8 @@
 //       chosen_condition, design (the design's kind: pairs), reference (the design's
 //       reference condition, or n/a), focus_lost (times a browser page lost focus or
 //       visibility during the trial, or n/a), session (the sitting that answered it,
-//       from 1, or n/a)
+//       from 1, or n/a), then question (a design of several questions only) and catch
+//       (only when some row is a catch trial: its kind, frozen or identical, or n/a)
 //   sub-<id>/beh/sub-<id>_task-<task>_beh.json  TaskName, each column's Description,
 //       Levels and Units; Design (kind, pairs, reference, conditions, condition_pairs)
 //       and Sessions (one object per sitting: its number, machine, driver, timing,
@@ -43,6 +44,11 @@ struct BehRow {
   // The question this row answers (its id); written, as the column `question`, only for a
   // design of several questions, where a trial is one row per question. Empty: n/a.
   std::string question = {};
+  // A catch trial's kind ("frozen": the clip against the same clip frozen on its first
+  // frame; "identical": a candidate identical to the reference), condition_a its right
+  // answer; written, as the column `catch`, only when some row of the file is one.
+  // Empty: not a catch trial (n/a).
+  std::string catch_kind = {};
 };
 
 // What a study compares, as the sidecar's Design states it.
@@ -94,7 +100,8 @@ int WriteBehFiles(const BehFiles& files, const std::filesystem::path& study_dir)
 
 // Reads a _beh.tsv. Throws InputError(file, line, problem) for a missing column, a side
 // that is not left/right, a number that is not one, one of condition_a/condition_b
-// without the other, and shown or chosen conditions that contradict a_side and chose_a.
+// without the other, shown or chosen conditions that contradict a_side and chose_a, and
+// a catch kind that is not frozen, identical or n/a.
 std::vector<BehRow> ReadBehTsv(const std::filesystem::path& path);
 
 }  // namespace facestudy::formats

@@ -48,9 +48,18 @@ void ReadClips(const JsonField& e, const std::vector<std::string>& conditions,
     if (!x.movies.count(k))
       v.Fail("is a movie of a condition the set does not list in \"conditions\"");
   x.reference = e.String("reference", "");
+  if (e.Has("frozen"))
+    for (const auto& [c, v] : e.At("frozen").Members()) {
+      if (!x.movies.count(c)) v.Fail("is a frozen movie of a condition the set does not list");
+      x.frozen[c] = v.String();
+      if (x.frozen[c].empty()) v.Fail("names an empty movie");
+    }
+  std::set<std::string> digested{kReferenceKey};  // the keys a digest may have
+  for (const auto& [c, movie] : x.movies) digested.insert(c);
+  for (const auto& [c, movie] : x.frozen) digested.insert(FrozenDigestKey(c));
   if (e.Has("sha256"))
     for (const auto& [k, v] : e.At("sha256").Members()) {
-      if (!x.movies.count(k) && k != kReferenceKey) v.Fail("is the digest of no movie of the item");
+      if (!digested.count(k)) v.Fail("is the digest of no movie of the item");
       x.sha256[k] = v.String();
       if (x.sha256[k].size() != 64) v.Fail("is not a SHA-256 digest (64 hex digits)");
     }
@@ -97,7 +106,7 @@ ManifestExpression ReadExpression(const JsonField& e, const std::vector<std::str
   // The name is data; the files are paths inside the stimulus set, never out of it.
   CheckLabel(x.name, "expression name", e.file());
   std::vector<const std::string*> files{&x.reference, &x.head_pose};
-  for (const auto* paths : {&x.movies, &x.gltf, &x.weights})
+  for (const auto* paths : {&x.movies, &x.frozen, &x.gltf, &x.weights})
     for (const auto& [c, file] : *paths) files.push_back(&file);
   for (const std::string* rel : files)
     if (!rel->empty()) Under(".", *rel, "the file of '" + x.name + "'", e.file());
@@ -217,6 +226,7 @@ void WriteStimulusManifest(const StimulusManifest& m, const std::filesystem::pat
     e["mesh_difference_mm"] = x.mesh_difference_mm;
     e["movies"] = x.movies;
     if (!x.reference.empty()) e["reference"] = x.reference;
+    if (!x.frozen.empty()) e["frozen"] = x.frozen;
     if (!x.sha256.empty()) e["sha256"] = x.sha256;
     if (!x.covariates.empty()) e["covariates"] = x.covariates;
     if (!x.condition_covariates.empty()) e["condition_covariates"] = x.condition_covariates;

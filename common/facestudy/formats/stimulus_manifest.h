@@ -19,7 +19,9 @@
 // the first frame}, face_touches_frame_border, peak_frame_120hz, take, gltf {technique:
 // path}, weights {technique: path, head_pose: path} (relative paths; one entry per
 // technique rendered: A, B and A-raw), and for a take from a blendshape capture capture
-// {format, mapping}.
+// {format, mapping}. Catch trials add frozen {condition: path}: the condition's movie
+// frozen on its first frame (stimuli/stimulus_set/catch_movies.h), its digest in sha256
+// under "frozen:<condition>" (FrozenDigestKey); written only when there is one.
 //
 // Schema 1 (no "schema" key) is read as schema 2 with conditions A and B.
 //
@@ -39,9 +41,12 @@ struct ManifestExpression {
   std::string name;
   std::map<std::string, std::string> movies;  // condition -> path relative to the manifest
   std::string reference;                      // the reference clip's path; empty: none
-  std::map<std::string, std::string> sha256;  // condition or "reference" -> hex digest
+  std::map<std::string, std::string> sha256;  // condition, "reference", "frozen:<c>" -> hex
   std::map<std::string, double> covariates;   // of the item
   std::map<std::string, std::map<std::string, double>> condition_covariates;  // name -> cond
+  // condition -> its movie frozen on the first frame (a catch trial's still clip), a path
+  // relative to the manifest; its digest in sha256 under FrozenDigestKey. Empty: none made.
+  std::map<std::string, std::string> frozen;
   std::string take;  // the mocap take, relative to the takes folder
   // A take from a blendshape capture: its format ("openface", "live-link-face",
   // "blendshape-csv") and how its channels became AUs; both empty for marker takes.
@@ -64,6 +69,12 @@ struct ManifestExpression {
 // The key of a reference clip's digest in ManifestExpression::sha256.
 inline constexpr const char* kReferenceKey = "reference";
 
+// The key of condition `condition`'s frozen movie's digest in ManifestExpression::sha256:
+// "frozen:<condition>".
+inline std::string FrozenDigestKey(const std::string& condition) {
+  return "frozen:" + condition;
+}
+
 struct StimulusManifest {
   int schema = 2;  // as read (1: an older manifest); always written as 2
   std::vector<std::string> conditions = {"A", "B"};
@@ -82,7 +93,8 @@ struct StimulusManifest {
 // Throws InputError(path, 0, ..., key path) for a missing file, invalid JSON, a missing
 // name or movie, a movie of a condition the set does not list, fewer than two
 // conditions or one listed twice, a value of the wrong type, a negative duration, speed
-// or distance, or two expressions of one name.
+// or distance, two expressions of one name, a frozen movie of a condition the set does
+// not list, or a digest of no movie of the item.
 StimulusManifest ReadStimulusManifest(const std::filesystem::path& path);
 
 // Every field of `m` but the expressions, as one text (compact JSON, as written): equal

@@ -137,6 +137,14 @@ std::vector<Trial> ReadTrials(const std::filesystem::path& path) {
     ReadConditions(t, i, tr);
     ReadCounts(t, i, tr);
     if (const int q = t.Column("question"); q >= 0) tr.question = t.rows[i][static_cast<size_t>(q)];
+    if (const int c = t.Column("catch_correct"); c >= 0) {
+      const std::string& v = t.rows[i][static_cast<size_t>(c)];
+      if (!v.empty() && v != "0" && v != "1")
+        throw InputError(t.file, t.lines[i],
+                         "catch_correct '" + v +
+                             "' is not 0 or 1 (empty for a trial that is not a catch trial)");
+      tr.catch_correct = v.empty() ? -1 : v == "1";
+    }
     out.push_back(tr);
   }
   if (out.empty()) throw InputError(t.file, 2, "no trials");
@@ -233,6 +241,10 @@ void WriteTrials(const std::vector<Trial>& trials, const std::filesystem::path& 
   if (focus) rows[0].push_back("focus_lost");
   if (dropped) rows[0].push_back("refreshes_dropped");
   if (questions) rows[0].push_back("question");
+  // Only where some trial is a catch trial (a study without them keeps its table's bytes).
+  const bool catches = std::any_of(trials.begin(), trials.end(),
+                                   [](const Trial& t) { return t.catch_correct >= 0; });
+  if (catches) rows[0].push_back("catch_correct");
   const auto count = [](int n) { return n >= 0 ? std::to_string(n) : std::string(); };
   for (const auto& t : trials) {
     char rt[32] = "";
@@ -245,6 +257,7 @@ void WriteTrials(const std::vector<Trial>& trials, const std::filesystem::path& 
     if (focus) rows.back().push_back(count(t.focus_lost));
     if (dropped) rows.back().push_back(count(t.refreshes_dropped));
     if (questions) rows.back().push_back(t.question);
+    if (catches) rows.back().push_back(count(t.catch_correct));
   }
   WriteFileAtomically(path, FormatCsv(rows));
 }

@@ -10,7 +10,10 @@
 //                          refreshes_dropped (counts; optional on reading, written only
 //                          when some trial recorded one; empty: not recorded), then
 //                          question (the question's id, in a design of several: a row
-//                          per trial and question; written only then)
+//                          per trial and question; written only then), then
+//                          catch_correct (a catch trial: 1 answered right, 0 wrong; empty
+//                          for the others; optional on reading, written only when some
+//                          trial is a catch trial)
 //   participants.csv       participant, then one column per questionnaire item (the
 //                          protocol's ids, in its order; the paper's: gender,age,
 //                          exp_games,exp_graphics,exp_facial_animation,exp_animated_movies)
@@ -85,7 +88,8 @@ struct PreferenceScores {
 // Reads the trial table. Throws InputError(file, line) for missing columns (naming them),
 // a_side/response not left/right, chose_a not 0/1 or contradicting the two sides,
 // non-integer blocks or trials, one of condition_a/condition_b without the other, a pair
-// of one condition, and left/right/chosen conditions that contradict a_side and chose_a.
+// of one condition, left/right/chosen conditions that contradict a_side and chose_a, and
+// a catch_correct that is not 0, 1 or empty.
 std::vector<Trial> ReadTrials(const std::filesystem::path& path);
 // Reads every column of a participants table (a participant column is required; a
 // participant listed twice is refused, naming both lines).

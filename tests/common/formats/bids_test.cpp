@@ -105,6 +105,43 @@ TEST_F(BidsTest, SidecarDescribesEveryColumnTheDesignAndEachSessionsEnvironment)
   EXPECT_FALSE(j["Sessions"][1].contains("client"));  // the lab presenter has none
 }
 
+// A file with catch trials has a catch column (the kind, or n/a) that the sidecar
+// describes, and the catch clips as levels of the condition columns; a file without them
+// has neither (its bytes stay as they were).
+TEST_F(BidsTest, CatchTrialsAreMarkedOnlyWhereThereAreSome) {
+  BehFiles f = ThreeConditions();
+  WriteBehFiles(f, dir_);
+  EXPECT_EQ(Read(std::string(kStem) + ".tsv").find("catch"), std::string::npos);
+  EXPECT_FALSE(json::parse(Read(std::string(kStem) + ".json")).contains("catch"));
+  BehRow c = f.rows[0];
+  c.trial = 2, c.superseded = false, c.condition_a = "ours", c.condition_b = "frozen";
+  c.catch_kind = "frozen";
+  f.rows.insert(f.rows.begin() + 1, c);
+  WriteBehFiles(f, dir_);
+  const std::string text = Read(std::string(kStem) + ".tsv");
+  EXPECT_NE(text.find("\tsession\tcatch\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("\tours\tfrozen\tours\tfrozen\tfrozen\tpairs\tours\t3\t1\tfrozen\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\t2\tn/a\n"), std::string::npos) << text;  // the other rows: n/a
+  const json j = json::parse(Read(std::string(kStem) + ".json"));
+  ASSERT_TRUE(j.contains("catch"));
+  EXPECT_TRUE(j["catch"]["Levels"].contains("frozen"));
+  EXPECT_TRUE(j["chosen_condition"]["Levels"].contains("frozen"));
+  EXPECT_TRUE(j["condition_b"]["Levels"].contains("identical"));
+  const std::vector<BehRow> back = ReadBehTsv(dir_ / (std::string(kStem) + ".tsv"));
+  ASSERT_EQ(back.size(), 3u);
+  EXPECT_EQ(back[0].catch_kind, "");
+  EXPECT_EQ(back[1].catch_kind, "frozen");
+  EXPECT_EQ(back[1].condition_b, "frozen");
+  std::string bad = text;
+  bad.replace(bad.find("\tfrozen\n"), 8, "\tstill\n");
+  EXPECT_NE(ErrorOf(Write("bad.tsv", bad))
+                .find("bad.tsv:3: catch 'still' is not frozen, identical "
+                      "or n/a"),
+            std::string::npos);
+}
+
 TEST_F(BidsTest, AnOlderFileReadsAsAAgainstB) {
   const fs::path old = Write("old_beh.tsv",
                              "expression\tblock\ttrial\ta_side\tresponse\tchose_a\tresponse_time\t"

@@ -296,6 +296,37 @@ TEST_F(FormatsTest, TrialsCarryTheirConditionsAndRefuseContradictions) {
   EXPECT_EQ(ReadTrials(dir_ / "t.csv")[0].condition_b, "B");
 }
 
+// catch_correct: written only when some trial is a catch trial (a table without them keeps
+// its bytes), read back, empty for the others; a value other than 0, 1 or empty refused.
+TEST_F(FormatsTest, CatchTrialsCarryWhetherTheyWereAnsweredRight) {
+  Trial t{"S01", "Happy", 1, 1, true, true, 1, 0.5};
+  Trial c{"S01", "Happy", 1, 2, false, true, 0, 0.4};
+  c.condition_a = "ours", c.condition_b = "frozen", c.catch_correct = 0;
+  WriteTrials({t}, dir_ / "plain.csv");
+  EXPECT_EQ(Read("plain.csv").find("catch_correct"), std::string::npos);
+  WriteTrials({t, c}, dir_ / "trials.csv");
+  const std::string text = Read("trials.csv");
+  EXPECT_NE(text.find(",chosen_condition,catch_correct\n"), std::string::npos) << text;
+  EXPECT_NE(text.find(",A,B,A,B,A,\n"), std::string::npos) << text;  // not a catch: empty
+  EXPECT_NE(text.find(",ours,frozen,frozen,ours,frozen,0\n"), std::string::npos) << text;
+  const auto back = ReadTrials(dir_ / "trials.csv");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].catch_correct, -1);
+  EXPECT_EQ(back[1].catch_correct, 0);
+  EXPECT_EQ(ReadTrials(dir_ / "plain.csv")[0].catch_correct, -1);
+  const std::string head =
+      "participant,expression,block,trial,a_side,response,chose_a,rt_s,catch_correct\n";
+  Write("t.csv", head + "S01,Happy,1,1,left,left,1,0.5,1\nS01,Happy,1,2,left,left,1,0.5,\n");
+  EXPECT_EQ(ReadTrials(dir_ / "t.csv")[0].catch_correct, 1);
+  EXPECT_EQ(ReadTrials(dir_ / "t.csv")[1].catch_correct, -1);
+  Write("t.csv", head + "S01,Happy,1,1,left,left,1,0.5,yes\n");
+  const std::string e = ErrorOf([&] { ReadTrials(dir_ / "t.csv"); });
+  EXPECT_NE(e.find("t.csv:2: catch_correct 'yes' is not 0 or 1 (empty for a trial that is not "
+                   "a catch trial)"),
+            std::string::npos)
+      << e;
+}
+
 // Values no study can hold: a negative reaction time, block or trial number, an age out of
 // a lifetime, an experience rating off its 1-5 scale. Each is one line naming the row.
 TEST_F(FormatsTest, TrialAndParticipantValuesOutsideTheirRangeAreRefusedWithTheirRow) {

@@ -3,8 +3,10 @@
 // and each session's environment, and the derived tables under derivatives/facestudy/.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "facestudy/common/input_error.h"
@@ -111,6 +113,63 @@ TEST_F(ExportTest, AStudyOfThreeConditionsIsABidsDatasetWithItsDesignAndSessions
   EXPECT_EQ(side["Sessions"][0]["client"]["devicePixelRatio"], 2);
   EXPECT_EQ(side["Sessions"][0]["client"]["viewingDistanceCm"], 57);
   EXPECT_EQ(side["Sessions"][1]["machine"], "lab");
+}
+
+// Catch trials: trials.csv marks each with catch_correct (its chose_a: the right answer
+// is its first clip), the behavioural file with its kind in `catch`; the preference
+// scores are of the design's trials alone.
+TEST_F(ExportTest, CatchTrialsAreMarkedAndLeftOutOfThePreferenceScores) {
+  test::WriteStandInSet(dir_ / "set", {"ours", "A", "B"}, 2);
+  protocol::Protocol p = protocol::ReadProtocol(
+      Write("p.toml", std::string(kThreeWay) + "\n[catch]\nper_block = 1\n"));
+  protocol::ResolvePairs(p);  // 2 items x 2 condition pairs and 1 catch trial a block
+  {
+    store::StudyStore s(dir_ / "study");
+    store::RecordStudy(s, p);
+    s.SavePlan("P01", schedule::MakeSchedule(p, "P01"));
+    Answer(s, s.StartSession("P01", {"lab", "Mesa", "vsync", "0.1.0", 60}), 0, 10, -1);
+  }
+  const store::StudyStore s(dir_ / "study", store::Access::kRead);
+  const auto plan = s.Plan("P01");
+  ASSERT_EQ(plan.size(), 10u);
+  const study::StudyTables tables = exporting::StudyTablesFrom(s);
+  ASSERT_EQ(tables.trials.size(), 10u);
+  int catches = 0;
+  std::map<std::string, std::pair<int, int>> chosen;  // item -> (chose ours-first, trials)
+  for (size_t i = 0; i < plan.size(); ++i) {
+    const bool is_catch = !plan[i].catch_kind.empty();
+    catches += is_catch;
+    // Left always chosen: chose_a is a_left, the right answer of a catch trial where a_left.
+    EXPECT_EQ(tables.trials[i].catch_correct, is_catch ? (plan[i].a_left ? 1 : 0) : -1) << i;
+    if (!is_catch)
+      chosen[plan[i].expression].first += plan[i].a_left, ++chosen[plan[i].expression].second;
+  }
+  EXPECT_EQ(catches, 2);
+  const fs::path out = dir_ / "out";
+  exporting::ExportStudy(s, out);
+  const auto back = formats::ReadTrials(out / "derivatives/facestudy/trials.csv");
+  ASSERT_EQ(back.size(), 10u);
+  for (size_t i = 0; i < back.size(); ++i)
+    EXPECT_EQ(back[i].catch_correct, tables.trials[i].catch_correct) << i;
+  std::ifstream scores(out / "derivatives/facestudy/preference_scores.csv");
+  std::string header, row;
+  std::getline(scores, header), std::getline(scores, row);
+  std::string first_item;  // the items in the order the design's trials first show them
+  for (const auto& t : plan)
+    if (t.catch_kind.empty() && first_item.empty()) first_item = t.expression;
+  const std::string second_item = first_item == "I1" ? "I2" : "I1";
+  EXPECT_EQ(header, "participant," + first_item + "," + second_item) << header;
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "P01,%g,%g",
+                static_cast<double>(chosen[first_item].first) / chosen[first_item].second,
+                static_cast<double>(chosen[second_item].first) / chosen[second_item].second);
+  EXPECT_EQ(row, expected);
+  const auto rows = formats::ReadBehTsv(out / "sub-P01/beh/sub-P01_task-three_beh.tsv");
+  ASSERT_EQ(rows.size(), 10u);
+  for (size_t i = 0; i < rows.size(); ++i) EXPECT_EQ(rows[i].catch_kind, plan[i].catch_kind) << i;
+  const json side = ReadJson(out / "sub-P01/beh/sub-P01_task-three_beh.json");
+  EXPECT_TRUE(side.contains("catch"));
+  EXPECT_EQ(side["Design"]["conditions"], json({"ours", "A", "B"}));  // no catch clip
 }
 
 // participants.json describes each item as declared: its prompt, the scale's points with

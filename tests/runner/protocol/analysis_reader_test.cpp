@@ -29,15 +29,6 @@ std::string WithAnalysis(const std::string& keys) {
   return std::string(test::kProtocol) + kQuestionnaire + "\n[analysis]\n" + keys;
 }
 
-std::pair<int, std::string> Refusal(const std::filesystem::path& file) {
-  try {
-    protocol::ReadProtocol(file);
-  } catch (const InputError& e) {
-    return {e.line(), e.what()};
-  }
-  return {0, "accepted"};
-}
-
 TEST_F(AnalysisFile, WithoutTheTableThePlanIsTwoTailedHolmAndWhatTheDataAllows) {
   const protocol::Protocol p = protocol::ReadProtocol(Write("p.toml", test::kProtocol));
   const study::AnalysisPlan& a = p.analysis;
@@ -94,7 +85,7 @@ TEST_F(AnalysisFile, BadDeclarationsAreRefusedAtTheirLine) {
       {WithAnalysis("ranking = true\n"), 27, "unknown key 'ranking' in [analysis]"},
   };
   for (const auto& c : cases) {
-    const auto [line, what] = Refusal(Write("p.toml", c.text));
+    const auto [line, what] = test::ProtocolRefusal(Write("p.toml", c.text));
     EXPECT_EQ(line, c.line) << what;
     EXPECT_NE(what.find(c.needle), std::string::npos) << what;
   }

@@ -39,16 +39,17 @@ TEST_F(ExclusionFile, RulesAreReadInTheFilesOrderWithTheirLines) {
   EXPECT_EQ(r[4].name, "early_answers_above");
   EXPECT_EQ(r[4].line, 18);
   EXPECT_TRUE(protocol::ReadProtocol(Write("q.toml", test::kProtocol)).analysis.exclusions.empty());
+  // With catch trials, their rule is taken (tests/runner/protocol/catch_reader_test.cpp).
+  const protocol::Protocol c = protocol::ReadProtocol(
+      Write("c.toml", WithExclusion("catch_correct_below = 0.8\n") + "\n[catch]\nper_block = 1\n"));
+  ASSERT_EQ(c.analysis.exclusions.size(), 1u);
+  EXPECT_EQ(c.analysis.exclusions[0].name, "catch_correct_below");
+  EXPECT_EQ(c.analysis.exclusions[0].line, 14);
 }
 
 TEST_F(ExclusionFile, BadRulesAreRefusedAtTheirLine) {
-  auto refusal = [&](const std::string& text) -> std::pair<int, std::string> {
-    try {
-      protocol::ReadProtocol(Write("p.toml", text));
-    } catch (const InputError& e) {
-      return {e.line(), e.what()};
-    }
-    return {0, "accepted"};
+  auto refusal = [&](const std::string& text) {
+    return test::ProtocolRefusal(Write("p.toml", text));
   };
   const struct {
     std::string text;
@@ -69,8 +70,7 @@ TEST_F(ExclusionFile, BadRulesAreRefusedAtTheirLine) {
       {WithExclusion("one_side_above = true\n"), 14, "(not true or false)"},
       {WithExclusion("one_side_above = [0.9]\n"), 14, "(not a list)"},
       {WithExclusion("catch_correct_below = 0.8\n"), 14,
-       "catch_correct_below needs catch trials, which this version of facestudy does not make "
-       "yet"},
+       "catch_correct_below needs catch trials: add a [catch] table"},
       {"exclusion = 3\n" + std::string(test::kProtocol), 1, "exclusion must be a table"},
   };
   for (const auto& c : cases) {

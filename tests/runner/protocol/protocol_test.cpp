@@ -19,13 +19,8 @@ using ProtocolFile = test::TempDir;
 
 // Protocols that parse but cannot mean what they say: each refused at its line.
 TEST_F(ProtocolFile, ContradictionsAndImpossibleValuesAreRefused) {
-  auto refusal = [&](const std::string& text) -> std::pair<int, std::string> {
-    try {
-      protocol::ReadProtocol(Write("p.toml", text));
-    } catch (const InputError& e) {
-      return {e.line(), e.what()};
-    }
-    return {0, "accepted"};
+  auto refusal = [&](const std::string& text) {
+    return test::ProtocolRefusal(Write("p.toml", text));
   };
   auto with = [](const std::string& from, const std::string& to) {
     std::string t = kProtocol;

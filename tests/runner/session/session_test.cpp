@@ -324,6 +324,38 @@ TEST(SessionTest, ThePairLookupIsOneAndNamesTheProtocol) {
   }
 }
 
+// A catch trial's pair is its item's catch pair of its kind, never the item's pair of the
+// design; a kind the protocol has no catch pair of is an error naming the protocol.
+TEST(SessionTest, ACatchTrialShowsItsItemsCatchPair) {
+  protocol::Protocol p = Shipped("quick.toml");
+  p.catch_trials = {1, protocol::kFrozenCondition, 0};
+  p.catch_pairs = {{"Happy", "Happy_A.mp4", protocol::FrozenMoviePath("Happy", "A"), "A",
+                    protocol::kFrozenCondition}};
+  schedule::PlannedTrial t;
+  t.index = 2, t.block = 1, t.expression = "Happy", t.a_left = false;
+  t.condition_a = "A", t.condition_b = protocol::kFrozenCondition;
+  t.catch_kind = protocol::kFrozenCondition;
+  EXPECT_EQ(&PairOf(p, t), &p.catch_pairs[0]);
+  EXPECT_EQ(MoviesOf(p, t).left, "catch/Happy_A_frozen.mp4");
+  EXPECT_EQ(MoviesOf(p, t).right, "Happy_A.mp4");  // the moving clip, the right answer
+  t.a_left = true;
+  EXPECT_EQ(MoviesOf(p, t).left, "Happy_A.mp4");
+  schedule::PlannedTrial regular = t;
+  regular.catch_kind.clear(), regular.condition_b = "B";
+  EXPECT_EQ(MoviesOf(p, regular).right, "Happy_B.mp4");
+  for (const std::string& kind : {std::string(protocol::kIdenticalCondition), std::string()}) {
+    schedule::PlannedTrial other = t;
+    other.catch_kind = kind;
+    if (kind.empty()) other.expression = "Nope";  // a trial of the design the protocol lacks
+    try {
+      PairOf(p, other);
+      ADD_FAILURE() << "no throw for '" << kind << "'";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("quick.toml"), std::string::npos) << e.what();
+    }
+  }
+}
+
 using StoredSessionTest = test::TempDir;
 
 TEST_F(StoredSessionTest, TheStoreKeepsWhatTheCorePlannedAndAReopenedSessionAgrees) {

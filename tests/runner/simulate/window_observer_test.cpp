@@ -38,6 +38,32 @@ TEST_F(WindowObserverTest, WithFullRtEachTrialIsTheDataOnlyDraw) {
   }
 }
 
+// A catch trial in the window is answered as the data-only simulation answers one: right
+// (the side of A) at CatchRight, 1 - lapse/2, for its further questions too.
+TEST_F(WindowObserverTest, CatchTrialsAreAnsweredRightButForLapses) {
+  ObserverModel model;
+  model.lapse = 0.3;
+  WindowObserver w(p_, 3, 1, /*full_rt=*/true, model);
+  const Observer o = DrawObserver(model, 3, 1);
+  EXPECT_DOUBLE_EQ(CatchRight(model), 0.85);
+  int right = 0, further_right = 0;
+  constexpr int kTrials = 2000;
+  for (int t = 1; t <= kTrials; ++t) {
+    const bool a_left = t % 2 == 0;
+    const SimulatedResponse got = w.NextTrial("E1", a_left, /*catch_trial=*/true);
+    const SimulatedResponse want = DrawResponseFrom(model, o, CatchRight(model), a_left, 3, 1, t);
+    EXPECT_EQ(got.left, want.left) << t;
+    right += got.left == a_left;
+    further_right += w.NextQuestion("realism", a_left).left == a_left;
+  }
+  EXPECT_NEAR(static_cast<double>(right) / kTrials, 0.85, 0.03);  // SD about 0.008
+  EXPECT_NEAR(static_cast<double>(further_right) / kTrials, 0.85, 0.03);
+  // The next trial of the design is the model's again.
+  const SimulatedResponse next = w.NextTrial("E1", true);
+  EXPECT_EQ(next.left,
+            DrawResponse(model, o, StandardisedMetrics(p_)[1], true, 3, 1, kTrials + 1).left);
+}
+
 TEST_F(WindowObserverTest, QuickDelaysKeepTheChoices) {
   WindowObserver quick(p_, 9, 1, /*full_rt=*/false);
   WindowObserver full(p_, 9, 1, /*full_rt=*/true);

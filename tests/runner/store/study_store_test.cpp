@@ -191,7 +191,8 @@ TEST_F(StoreTest, MigratesASchemaTwoDatabaseAndKeepsTheNewFigures) {
                            "COLUMN external_id; ALTER TABLE sessions DROP COLUMN client; ALTER "
                            "TABLE frame_timing DROP COLUMN focus_lost; ALTER TABLE "
                            "planned_trials DROP COLUMN condition_a; ALTER TABLE planned_trials "
-                           "DROP COLUMN condition_b; UPDATE schema_version SET version = 2;",
+                           "DROP COLUMN condition_b; ALTER TABLE planned_trials DROP COLUMN "
+                           "catch_kind; UPDATE schema_version SET version = 2;",
                            nullptr, nullptr, nullptr),
               SQLITE_OK);
     sqlite3_close(db);
@@ -307,7 +308,8 @@ TEST_F(StoreTest, ASchemaSixStoreReadsAsOneQuestionAndMigrates) {
     sqlite3* db = nullptr;
     ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
     ASSERT_EQ(sqlite3_exec(db,
-                           "DROP TABLE question_responses; UPDATE schema_version SET version = 6; "
+                           "DROP TABLE question_responses; ALTER TABLE planned_trials DROP "
+                           "COLUMN catch_kind; UPDATE schema_version SET version = 6; "
                            "PRAGMA journal_mode=DELETE;",
                            nullptr, nullptr, nullptr),
               SQLITE_OK);
@@ -324,6 +326,8 @@ TEST_F(StoreTest, ASchemaSixStoreReadsAsOneQuestionAndMigrates) {
     ASSERT_EQ(trials.size(), 1u);
     EXPECT_TRUE(trials[0].further.empty());
     EXPECT_TRUE(trials[0].response_left);
+    EXPECT_TRUE(trials[0].catch_kind.empty());  // no catch trials before schema 7
+    for (const auto& t : reader.Plan("P01")) EXPECT_TRUE(t.catch_kind.empty());
   }
   EXPECT_EQ(bytes(), before);  // upgraded in memory only
   {
@@ -348,6 +352,44 @@ TEST_F(StoreTest, ASchemaSixStoreReadsAsOneQuestionAndMigrates) {
   EXPECT_EQ(sqlite3_column_int(v, 0), 7);
   sqlite3_finalize(v);
   sqlite3_close(db);
+}
+
+// A catch trial's kind goes in with the plan, comes out with it and with the trial's
+// response, travels with a repeat, and a plan that differs only in it is another plan.
+TEST_F(StoreTest, CatchTrialsKeepTheirKindInThePlanAndTheTrials) {
+  std::vector<schedule::PlannedTrial> plan = {
+      {1, 1, "A1", true, 0}, {2, 1, "A1", false, 0}, {3, 1, "A2", true, 0}};
+  plan[1].condition_a = "A", plan[1].condition_b = "frozen", plan[1].catch_kind = "frozen";
+  {
+    store::StudyStore s(dir_);
+    s.SavePlan("P01", plan);
+    const auto stored = s.Plan("P01");
+    ASSERT_EQ(stored.size(), 3u);
+    EXPECT_TRUE(stored[0].catch_kind.empty());
+    EXPECT_EQ(stored[1].catch_kind, "frozen");
+    EXPECT_EQ(stored[1].condition_b, "frozen");
+    s.SavePlan("P01", plan);  // the same plan again: accepted
+    std::vector<schedule::PlannedTrial> other = plan;
+    other[1].catch_kind.clear();
+    EXPECT_THROW(s.SavePlan("P01", other), InputError);
+    const long long session = s.StartSession("P01", {"test", "none", "paced", "0", 60});
+    s.RecordTrial(session, {"P01", "A1", 1, 1, true, true, 1, 0.8, 90, 0});
+    // The catch trial dropped refreshes: its repeat goes after the block's last trial.
+    schedule::PlannedTrial repeat = stored[1];
+    repeat.index = 4, repeat.repeat_of = 2;
+    s.RecordTrial(session, {"P01", "A1", 1, 2, false, true, 0, 0.7, 90, 2}, repeat);
+  }
+  const store::StudyStore s(dir_, store::Access::kRead);
+  const auto stored = s.Plan("P01");
+  ASSERT_EQ(stored.size(), 4u);
+  EXPECT_EQ(stored[3].catch_kind, "frozen");
+  EXPECT_EQ(stored[3].repeat_of, 2);
+  const auto trials = s.Trials(true);
+  ASSERT_EQ(trials.size(), 2u);
+  EXPECT_TRUE(trials[0].catch_kind.empty());
+  EXPECT_EQ(trials[1].catch_kind, "frozen");
+  EXPECT_EQ(trials[1].condition_b, "frozen");
+  EXPECT_EQ(trials[1].chose_a, 0);  // answered wrong: the frozen clip chosen
 }
 
 TEST_F(StoreTest, AFileThatIsNoDatabaseIsAnInputErrorNamingIt) {

@@ -1,0 +1,43 @@
+#include "runner/catch_movies/catch_movies.h"
+
+namespace facestudy::catch_movies {
+
+std::vector<stimulus_set::FrozenMovie> FrozenMoviesOf(const protocol::Protocol& p) {
+  std::vector<stimulus_set::FrozenMovie> out;
+  for (const protocol::Pair& pair : p.catch_pairs)
+    if (pair.condition_b == protocol::kFrozenCondition)
+      out.push_back({pair.movie_a, pair.movie_b, pair.expression, pair.condition_a});
+  return out;
+}
+
+std::vector<std::string> CatchMoviesSummary::Notes() const {
+  if (movies.made == 0) return {};
+  return {"made " + std::to_string(movies.made) + " frozen catch movie" +
+          (movies.made == 1 ? "" : "s") + " in " + stimuli.string() + " (" +
+          std::to_string(movies.present) + " already there)"};
+}
+
+std::string CatchMoviesSummary::BriefReport() const {
+  if (kind.empty()) return "the protocol has no catch trials: no movies to make";
+  if (kind != protocol::kFrozenCondition)
+    return "its catch trials (kind \"" + kind +
+           "\") show the stimulus set's own clips: no movies to make";
+  return movies.BriefReport() + ", in " + stimuli.string();
+}
+
+CatchMoviesSummary MakeCatchMovies(const protocol::Protocol& p, bool quiet) {
+  CatchMoviesSummary s;
+  s.kind = p.catch_trials.any() ? p.catch_trials.kind : std::string();
+  s.stimuli = p.stimuli;
+  const std::vector<stimulus_set::FrozenMovie> wanted = FrozenMoviesOf(p);
+  if (!wanted.empty()) s.movies = stimulus_set::MakeFrozenMovies(p.stimuli, wanted, quiet);
+  return s;
+}
+
+CatchMoviesSummary MakeCatchMovies(const CatchMoviesOptions& options) {
+  protocol::Protocol p = protocol::ReadProtocol(options.protocol);
+  protocol::ResolvePairs(p, options.stimuli);
+  return MakeCatchMovies(p, options.quiet);
+}
+
+}  // namespace facestudy::catch_movies

@@ -1,0 +1,56 @@
+#pragma once
+// The movies a protocol's catch trials need, made before any session shows them: for
+// catch trials of kind "frozen", each item's clip in the design's first condition frozen
+// on its first frame, written into the stimulus set at the path its catch pair names
+// (protocol::FrozenMoviePath) and recorded in the set's manifest
+// (stimulus_set::MakeFrozenMovies). Catch trials of kind "identical" show the set's own
+// clips, and a protocol without [catch] none: nothing is made for them. `facestudy catch`
+// is the explicit call; `run`, `serve` and `simulate --visual` make them before a session.
+//
+// This stage sits above the runner and the stimulus set (it includes both), as the demo
+// does; neither includes it.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "runner/protocol/protocol.h"
+#include "stimuli/stimulus_set/catch_movies.h"
+
+namespace facestudy::catch_movies {
+
+// The frozen movies `p`'s catch pairs show (pairs resolved): for each pair whose second
+// condition is protocol::kFrozenCondition, {its movie_a, its movie_b, item, condition_a}.
+// Empty for any other kind of catch trial and for a protocol without them.
+std::vector<stimulus_set::FrozenMovie> FrozenMoviesOf(const protocol::Protocol& p);
+
+struct CatchMoviesSummary {
+  std::string kind;               // the protocol's catch kind; empty: no [catch] table
+  std::filesystem::path stimuli;  // the stimulus set written into
+  stimulus_set::FrozenMoviesSummary movies;
+  // What was made, for the console: one line when a movie was written ("made 4 frozen
+  // catch movies in <set>: ..."), none otherwise.
+  std::vector<std::string> Notes() const;
+  // `facestudy catch`'s report, no newline: the movies made and already there, or why a
+  // protocol needs none.
+  std::string BriefReport() const;
+};
+
+// Makes the frozen movies of `p` (pairs resolved) that its stimulus set lacks
+// (FrozenMoviesOf, then stimulus_set::MakeFrozenMovies into p.stimuli); progress unless
+// `quiet`. Writes nothing for a protocol that needs no movie. Throws what MakeFrozenMovies
+// throws (InputError naming the set's manifest or the movie).
+CatchMoviesSummary MakeCatchMovies(const protocol::Protocol& p, bool quiet = false);
+
+struct CatchMoviesOptions {
+  std::filesystem::path protocol;  // the protocol TOML
+  std::filesystem::path stimuli;   // the stimulus set; empty: the protocol's own
+  bool quiet = false;              // no progress lines
+};
+
+// `facestudy catch`: reads the protocol, resolves its pairs against `stimuli`
+// (protocol::ResolvePairs) and makes its catch movies (MakeCatchMovies). Throws
+// InputError for a bad protocol or set.
+CatchMoviesSummary MakeCatchMovies(const CatchMoviesOptions& options);
+
+}  // namespace facestudy::catch_movies
