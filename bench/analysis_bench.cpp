@@ -4,7 +4,9 @@
 // repeated runs; the reference beside it is the same analysis without the mixed model.
 // Then a design of four conditions (issue 25's figure: 200 participants x 6 pairs x 12
 // items x 4 blocks, with the ranking's Bradley-Terry fit and 1,000 bootstrap draws and
-// the mixed model of the first pair), beside the paper's two-condition analysis.
+// the mixed model of the first pair), beside the paper's two-condition analysis; and issue
+// 34's: 200 participants x 6 pairs x 12 items x 2 blocks x 2 questions with a declared plan
+// of two exclusion rules (target 400 ms).
 //
 //   build/release/bench/analysis_bench [repeats]
 
@@ -133,11 +135,25 @@ int main(int argc, char** argv) {
               median(n_cond));
   std::printf("  %-50s %8.1f ms\n", "the same without the mixed model", median(n_cond_no_glmm));
   std::printf("  %-50s %8.1f ms\n", "ranking alone (Bradley-Terry, 1,000 draws)", median(ranking));
-  // Issue 34: the same trials (57,600: as many answers as 2 questions x 2 blocks) with a
-  // declared plan of two exclusion rules applied first, two tails, Holm over the pairs.
-  study::StudyTables planned = four;
+  // Issue 34's figure: 200 participants x 6 pairs of 4 conditions x 12 items x 2 blocks x
+  // 2 questions (the first two blocks of the trials above, each trial answered again for a
+  // second question), with a declared plan of two exclusion rules applied first, two
+  // tails, Holm over the pairs, and each question's pairs and ranking.
+  study::StudyTables planned;
+  planned.conditions = four.conditions;
   planned.plan.declared = true, planned.plan.study_name = "bench";
+  planned.plan.questions = {{"lipsync", "Which has better lip sync?"},
+                            {"realism", "Which looks more realistic?"}};
   planned.plan.exclusions = {{"median_rt_below", 0.6, 0}, {"one_side_above", 0.9, 0}};
+  Random second(11);
+  for (const study::Trial& x : four.trials) {
+    if (x.block > 2) continue;
+    study::Trial a = x, b = x;
+    a.question = "lipsync", b.question = "realism";
+    b.chose_a = second.Uniform() < 0.5 + (x.chose_a ? 0.1 : -0.1);
+    b.response_left = b.a_left == static_cast<bool>(b.chose_a);
+    planned.trials.push_back(a), planned.trials.push_back(b);
+  }
   for (size_t i = 0; i < planned.trials.size(); i += 50) planned.trials[i].rt_s = 0.3;
   std::vector<double> with_rules;
   for (int r = 0; r < std::max(3, repeats / 4); ++r) {
@@ -145,8 +161,12 @@ int main(int argc, char** argv) {
     study::AnalyzeStudy(planned);
     with_rules.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   }
-  std::printf("  %-50s %8.1f ms (target 400; beside: %.1f ms without a plan)\n",
-              "declared plan: 2 exclusion rules + all of the above", median(with_rules),
+  std::printf(
+      "issue 34: 200 participants x 6 pairs x 12 items x 2 blocks x 2 questions = %zu "
+      "answers\n",
+      planned.trials.size());
+  std::printf("  %-50s %8.1f ms (target 400; beside: the 4-block study above %.1f ms)\n",
+              "2 exclusion rules + both questions + mixed model", median(with_rules),
               median(n_cond));
   return 0;
 }

@@ -51,7 +51,10 @@ double Integrate(F f, const URange& u) {
 double PositiveGivenG(double u, double t, double n, double r, int sign) {
   const double g = std::exp(u), nu = n - 1, a = 1 + n * g * r * r;
   const double lambda = t * std::sqrt(n * g * r * r / a) * std::sqrt(n / (nu + t * t / a));
-  return boost::math::cdf(boost::math::students_t(n), sign * lambda);
+  // In double precision: Boost's default promotes to long double, at several times the
+  // cost, inside an integrand evaluated some thousand times per Bayes factor.
+  using Double = boost::math::policies::policy<boost::math::policies::promote_double<false>>;
+  return boost::math::cdf(boost::math::students_t_distribution<double, Double>(n), sign * lambda);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <map>
 #include <set>
 
@@ -294,25 +295,36 @@ StudyTables OfQuestion(const StudyTables& t, const std::string& q) {
   return out;
 }
 
-// Every question's pairs and ranking (the first's are R.pairs and R.ranking, made already).
-void AnalyzeQuestions(const StudyTables& answered, const std::vector<std::string>& questions,
-                      const PairAnalysisOptions& pair_options, const RankingOptions& ranking,
-                      StudyResults& R) {
-  for (const std::string& q : questions) {
+// The pairs and ranking of every question after the first (the first's are R.pairs and
+// R.ranking), in `questions`' order. Pure: AnalyzeStudy runs it beside the first's.
+std::vector<QuestionResult> FurtherQuestions(const StudyTables& answered,
+                                             const std::vector<std::string>& questions,
+                                             const PairAnalysisOptions& pair_options,
+                                             const RankingOptions& ranking,
+                                             const AnalysisPlan& plan) {
+  std::vector<QuestionResult> out;
+  for (size_t k = 1; k < questions.size(); ++k) {
     QuestionResult r;
-    r.id = q;
-    for (const auto& [id, prompt] : R.plan.questions)
-      if (id == q) r.prompt = prompt;
-    if (q == questions.front()) {
-      r.pairs = R.pairs, r.ranking = R.ranking;
-    } else {
-      const StudyTables t = OfQuestion(answered, q);
-      r.pairs = AnalyzePairs(t, pair_options);
-      r.pairs.xab = R.plan.kind == "xab";
-      r.ranking = RankConditions(t.trials, ranking, t.conditions);
-    }
-    R.questions.push_back(std::move(r));
+    r.id = questions[k];
+    const StudyTables t = OfQuestion(answered, r.id);
+    r.pairs = AnalyzePairs(t, pair_options);
+    r.pairs.xab = plan.kind == "xab";
+    r.ranking = RankConditions(t.trials, ranking, t.conditions);
+    out.push_back(std::move(r));
   }
+  return out;
+}
+
+// R.questions: the first question's (R.pairs, R.ranking), then `further`, with prompts.
+void CollectQuestions(const std::vector<std::string>& questions,
+                      std::vector<QuestionResult> further, StudyResults& R) {
+  QuestionResult first;
+  first.id = questions.front(), first.pairs = R.pairs, first.ranking = R.ranking;
+  R.questions.push_back(std::move(first));
+  for (QuestionResult& q : further) R.questions.push_back(std::move(q));
+  for (QuestionResult& q : R.questions)
+    for (const auto& [id, prompt] : R.plan.questions)
+      if (id == q.id) q.prompt = prompt;
   R.notes.push_back("The trials answer " + std::to_string(questions.size()) +
                     " questions: each is analysed in its own section; the per-expression "
                     "analysis is of the first, '" +
@@ -374,7 +386,11 @@ StudyResults AnalyzeStudy(const StudyTables& given, const StudyAnalysisOptions& 
   if (pair_options.items.empty()) pair_options.items = R.expressions;
   R.pairs = AnalyzePairs(all, pair_options);
   R.pairs.xab = R.plan.kind == "xab";
-  if (questions.size() > 1) AnalyzeQuestions(answered, questions, pair_options, ranking, R);
+  // The further questions on a second thread, beside the first question's analysis.
+  std::future<std::vector<QuestionResult>> further;
+  if (questions.size() > 1)
+    further = std::async(std::launch::async, FurtherQuestions, std::cref(answered),
+                         std::cref(questions), pair_options, ranking, std::cref(R.plan));
   const Tallies t = Tally(tables, R);
   TestExpressions(options, R);
   TestRepeatedMeasures(R);
@@ -382,6 +398,7 @@ StudyResults AnalyzeStudy(const StudyTables& given, const StudyAnalysisOptions& 
   TestBlocksAndSides(t, R);
   FitMixedModel(tables, options, R);
   if (R.plan.paper) ComparePaper(R);
+  if (further.valid()) CollectQuestions(questions, further.get(), R);
   return R;
 }
 
