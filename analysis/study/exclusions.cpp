@@ -175,12 +175,14 @@ ExclusionResult ApplyExclusions(const StudyTables& tables,
 
   out.kept = tables;
   out.kept.trials.clear();
+  std::set<std::pair<std::string, int>> catches;  // a trial of several questions is one
   for (const Trial& t : tables.trials) {
     if (IsCatch(t))
-      ++out.catch_trials;
+      catches.insert({t.participant, t.trial});
     else if (!excluded.count(t.participant))
       out.kept.trials.push_back(t);
   }
+  out.catch_trials = static_cast<int>(catches.size());
   std::erase_if(out.kept.participants,
                 [&](const ParticipantInfo& p) { return excluded.count(p.participant) > 0; });
   out.notes = std::move(notes);

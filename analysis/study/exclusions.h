@@ -40,7 +40,8 @@ struct ExclusionResult {
   std::vector<Exclusion> exclusions;  // every rule broken, participants in trial order
   std::vector<std::string> excluded;  // the participants left out, each once, in trial order
   int participants_before = 0, participants_after = 0;
-  int catch_trials = 0;            // catch trials removed from `kept` (never analysed)
+  int catch_trials = 0;  // catch trials removed from `kept` (never analysed), each trial once
+                         // however many questions it asked
   std::vector<std::string> notes;  // what the rules noticed (also appended to kept.notes)
 };
 

@@ -306,8 +306,8 @@ std::string SimulationSummary::BriefReport() const {
       inattentive > 0 ? " (" + std::to_string(inattentive) + " inattentive: at random and fast)"
                       : "";
   return "SIMULATED participants (not real data): " + std::to_string(participants) + " new" +
-         careless + ", " + std::to_string(trials) + " trials, mean preference for A " + share +
-         "\nstudy: " + study;
+         careless + ", " + std::to_string(trials) +
+         " trials, share choosing the pair's first condition " + share + "\nstudy: " + study;
 }
 
 }  // namespace facestudy::simulate

@@ -149,9 +149,9 @@ struct SimulationSummary {
   double mean_preference = 0;  // the share of the design's trials (no catch trial) choosing A, 0-1
   std::string study;           // the store's file (StudyStore::path)
   int inattentive = 0;         // of `participants`, those answering at random and fast
-  // "SIMULATED participants (not real data): 19 new, 456 trials, mean preference for A
-  // 0.573\nstudy: STUDY", no newline at the end; with inattentive participants "19 new
-  // (2 inattentive: at random and fast), 456 trials, ...".
+  // "SIMULATED participants (not real data): 19 new, 456 trials, share choosing the pair's first
+  // condition 0.573\nstudy: STUDY", no newline at the end; with inattentive participants "19 new (2
+  // inattentive: at random and fast), 456 trials, ...".
   std::string BriefReport() const;
 };
 

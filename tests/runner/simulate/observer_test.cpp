@@ -155,7 +155,8 @@ TEST(SimulationSummary, BriefReportAsTheCommandPrintsIt) {
   s.participants = 19, s.trials = 456, s.mean_preference = 0.57349;
   s.study = "results/study/study.sqlite";
   EXPECT_EQ(s.BriefReport(),
-            "SIMULATED participants (not real data): 19 new, 456 trials, mean preference for A "
+            "SIMULATED participants (not real data): 19 new, 456 trials, share choosing the pair's "
+            "first condition "
             "0.573\nstudy: results/study/study.sqlite");
 }
 
