@@ -129,7 +129,7 @@ simulate::ObserverModel ObserverFromOptions(const CLI::App& cmd, const std::stri
   o.intercept = given("--intercept", flags.intercept);
   o.speed_slope = given("--speed-slope", flags.speed_slope);
   o.lapse = given("--lapse", flags.lapse);
-  o.worth = flags.worth;
+  o.worth = flags.worth, o.question_worth = flags.question_worth;
   return simulate::ObserverModelOf(file, o);
 }
 

@@ -82,9 +82,16 @@ ObserverModel ReadObserverModel(const std::filesystem::path& path) {
   for (auto&& [k, v] : root) {
     const std::string name(k.str());
     if (!v.is_table()) throw InputError(file, Line(v), "'" + name + "' must be a table");
-    if (name == "worth") {
-      for (auto&& [c, w] : *v.as_table())
-        m.worth[std::string(c.str())] = Number(w, file, std::string(c.str()));
+    if (name == "worth") {  // NAME = LOGODDS, or [worth.QUESTION] tables of them
+      for (auto&& [c, w] : *v.as_table()) {
+        const std::string key(c.str());
+        if (const toml::table* q = w.as_table()) {
+          for (auto&& [qc, qw] : *q)
+            m.question_worth[key][std::string(qc.str())] = Number(qw, file, std::string(qc.str()));
+          continue;
+        }
+        m.worth[key] = Number(w, file, key);
+      }
       continue;
     }
     const Section* s = nullptr;
@@ -114,6 +121,14 @@ void WriteObserverModel(const ObserverModel& m, const std::filesystem::path& pat
   if (!m.worth.empty()) {
     out << "\n[worth]  # log-odds, designs other than A against B\n";
     for (const auto& [name, w] : m.worth) {
+      std::snprintf(b, sizeof b, " = %.6g\n", w);
+      out << toml::value<std::string>(name) << b;
+    }
+  }
+  for (const auto& [question, worths] : m.question_worth) {  // over [worth] for that question
+    out << "\n[worth." << toml::value<std::string>(question)
+        << "]  # log-odds, the answers to question " << question << "\n";
+    for (const auto& [name, w] : worths) {
       std::snprintf(b, sizeof b, " = %.6g\n", w);
       out << toml::value<std::string>(name) << b;
     }

@@ -10,6 +10,8 @@
 //   [questionnaire] games_gap, graphics_gap (rating points, men over women)
 //   [reaction_time] mu, sigma, tau (s; sigma and tau >= 0)
 //   [worth]         NAME = LOGODDS, one per condition of designs other than A against B
+//   [worth.QUESTION] NAME = LOGODDS: a question's own worths (a design of several
+//                   questions), over [worth] for that question's answers
 
 #include <filesystem>
 #include <string>

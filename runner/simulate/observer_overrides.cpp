@@ -9,6 +9,8 @@ ObserverModel ObserverWithOverrides(ObserverModel m, const ObserverOverrides& o)
   m.speed_slope = o.speed_slope.value_or(m.speed_slope);
   m.lapse = o.lapse.value_or(m.lapse);
   for (const auto& [name, w] : o.worth) m.worth[name] = w;
+  for (const auto& [question, worths] : o.question_worth)
+    for (const auto& [name, w] : worths) m.question_worth[question][name] = w;
   return m;
 }
 

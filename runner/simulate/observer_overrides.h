@@ -20,6 +20,8 @@ struct ObserverOverrides {
   // condition -> log-odds worth: each replaces that condition's worth in the model, or is
   // added to it; the model's other worths stay.
   std::map<std::string, double> worth;
+  // question -> condition -> worth, merged the same way into the model's question_worth.
+  std::map<std::string, std::map<std::string, double>> question_worth = {};
 };
 
 // `base` with each value of `overrides` that is set in its place.

@@ -48,6 +48,27 @@ TEST_F(ObserverFileTest, WrittenAndReadBackIsTheSameModel) {
   EXPECT_EQ(r.worth, m.worth);
 }
 
+// A design of several questions: each question's own worths, in a [worth.QUESTION] table
+// over [worth], read back as written and used for that question alone.
+TEST_F(ObserverFileTest, EachQuestionHasItsOwnWorthTable) {
+  ObserverModel m;
+  m.worth = {{"ours", 0.25}};
+  m.question_worth = {{"lipsync", {{"ours", 0.75}, {"baseline", -0.5}}},
+                      {"realism", {{"ours", -1}}}};
+  WriteObserverModel(m, dir_ / "q.toml");
+  const ObserverModel r = ReadObserverModel(dir_ / "q.toml");
+  EXPECT_EQ(r.worth, m.worth);
+  EXPECT_EQ(r.question_worth, m.question_worth);
+  EXPECT_EQ(ForQuestion(r, "lipsync").worth.at("ours"), 0.75);
+  EXPECT_EQ(ForQuestion(r, "lipsync").worth.at("baseline"), -0.5);
+  EXPECT_EQ(ForQuestion(r, "other").worth.at("ours"), 0.25);
+  const ObserverModel typed =
+      ReadObserverModel(Write("[worth]\nours = 0.5\n[worth.lipsync]\nours = 1.5\n"));
+  EXPECT_EQ(typed.worth.at("ours"), 0.5);
+  EXPECT_EQ(typed.question_worth.at("lipsync").at("ours"), 1.5);
+  EXPECT_NE(Error("[worth.lipsync]\nours = \"high\"\n").find("observer.toml:2"), std::string::npos);
+}
+
 TEST_F(ObserverFileTest, AMissingKeyKeepsTheDefault) {
   const ObserverModel r = ReadObserverModel(Write("[preference]\nintercept = 1.0\n"));
   const ObserverModel d;

@@ -56,6 +56,19 @@ TEST(ObserverWithOverrides, WorthsReplaceOrAddByCondition) {
   EXPECT_EQ(m.worth, (std::map<std::string, double>{{"ours", 0.9}, {"low", -0.25}, {"new", 0.1}}));
 }
 
+// `--worth lipsync:ours=0.9` over an observer file's [worth.lipsync]: by question and
+// condition, the file's other worths staying.
+TEST(ObserverWithOverrides, QuestionWorthsReplaceOrAddByQuestionAndCondition) {
+  ObserverModel base = Base();
+  base.question_worth = {{"lipsync", {{"ours", 0.2}, {"low", -1.0}}}};
+  ObserverOverrides o;
+  o.question_worth = {{"lipsync", {{"ours", 0.9}}}, {"realism", {{"low", 0.5}}}};
+  const ObserverModel m = ObserverWithOverrides(base, o);
+  EXPECT_EQ(m.question_worth.at("lipsync"),
+            (std::map<std::string, double>{{"ours", 0.9}, {"low", -1.0}}));
+  EXPECT_EQ(m.question_worth.at("realism"), (std::map<std::string, double>{{"low", 0.5}}));
+}
+
 class ObserverModelOfTest : public test::TempDir {};
 
 TEST_F(ObserverModelOfTest, NoFileIsTheBuiltInModelWithTheOverrides) {
