@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <tuple>
 
 #include "facestudy/common/ascii.h"
@@ -209,6 +210,12 @@ std::vector<ExpressionMetrics> ReadMetrics(const std::filesystem::path& path) {
     out.push_back(m);
   }
   return out;
+}
+
+size_t CountTrials(const std::vector<Trial>& trials) {
+  std::set<std::pair<std::string, int>> seen;
+  for (const Trial& t : trials) seen.insert({t.participant, t.trial});
+  return seen.size();
 }
 
 std::string FormatNumber(double v) {

@@ -119,6 +119,10 @@ PreferenceScores ScorePreferences(const std::vector<Trial>& trials,
                                   const std::vector<std::string>& participants,
                                   const std::vector<std::string>& expressions);
 
+// How many trials `trials` holds: its distinct (participant, trial) pairs (a trial of k
+// questions is k rows).
+size_t CountTrials(const std::vector<Trial>& trials);
+
 // "%.6g" of a finite value, "" otherwise.
 std::string FormatNumber(double v);
 

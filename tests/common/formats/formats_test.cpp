@@ -265,6 +265,20 @@ TEST_F(FormatsTest, TrialAndParticipantTablesRoundTripWithQuotes) {
   EXPECT_EQ(ps[1].line, 3);
 }
 
+// A trial of two questions is two rows of the table and one trial.
+TEST_F(FormatsTest, TrialsAreCountedOnceWhateverTheirQuestions) {
+  Trial a{"S01", "Happy", 1, 1, false, true, 0, 0.5};
+  a.question = "lipsync";
+  Trial b = a;
+  b.question = "realism";
+  Trial c = a;
+  c.trial = 2;
+  Trial d = a;
+  d.participant = "S02";
+  EXPECT_EQ(CountTrials({a, b, c, d}), 3u);
+  EXPECT_EQ(CountTrials({}), 0u);
+}
+
 // The pair's conditions travel with each trial; the shown and chosen ones are written
 // for people and checked on reading; a table without them is A against B.
 TEST_F(FormatsTest, TrialsCarryTheirConditionsAndRefuseContradictions) {
