@@ -131,12 +131,18 @@ ExclusionResult ApplyExclusions(const StudyTables& tables,
     if (const std::string problem = CheckExclusionRule(r); !problem.empty())
       throw std::invalid_argument(problem);
   ExclusionResult out;
+  // The rules read each trial once: the first question's row of a trial of several
+  // (a further question's row copies the trial's counts, and its time runs from its own
+  // prompt, over clips already playing).
+  const std::string first = !tables.plan.questions.empty() ? tables.plan.questions.front().first
+                            : tables.trials.empty()        ? std::string()
+                                                           : tables.trials.front().question;
   std::vector<std::string> order;  // participants in trial order
   std::map<std::string, std::vector<const Trial*>> of;
   for (const Trial& t : tables.trials) {
+    if (!of.count(t.participant)) order.push_back(t.participant);
     auto& v = of[t.participant];
-    if (v.empty()) order.push_back(t.participant);
-    v.push_back(&t);
+    if (t.question.empty() || t.question == first) v.push_back(&t);
   }
   std::map<std::string, double> duration;
   for (const ExpressionMetrics& m : tables.metrics)

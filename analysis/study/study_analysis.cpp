@@ -343,6 +343,11 @@ stats::Tail PlanTail(const AnalysisPlan& plan, const std::string& a, const std::
 StudyTables Excluded(const StudyTables& tables, bool apply, StudyResults& R) {
   const bool catches = std::any_of(tables.trials.begin(), tables.trials.end(),
                                    [](const Trial& t) { return t.catch_correct >= 0; });
+  if (!catches && !apply && !tables.plan.exclusions.empty()) {
+    StudyTables all = tables;
+    all.notes.push_back("The protocol's exclusion rules were not applied (analysis of everyone).");
+    return all;
+  }
   if (!catches && (!apply || tables.plan.exclusions.empty())) return tables;
   ExclusionResult x =
       ApplyExclusions(tables, apply ? tables.plan.exclusions : std::vector<ExclusionRule>{});

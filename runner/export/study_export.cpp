@@ -83,10 +83,14 @@ int WriteDerivedTables(const study::StudyTables& tables, const std::string& name
                              formats::ParticipantColumns(tables.participants, declared),
                              dir / "participants.csv");
   // Per-subject preference scores: participants sorted, expressions in order of appearance;
-  // of the design's trials (a catch trial's answer is no preference).
+  // of the design's trials (a catch trial's answer is no preference), and of the first
+  // question's answers where a trial asks several.
+  const std::string first =
+      tables.plan.questions.empty() ? "" : tables.plan.questions.front().first;
   std::vector<study::Trial> preferences;
   for (const auto& t : tables.trials)
-    if (t.catch_correct < 0) preferences.push_back(t);
+    if (t.catch_correct < 0 && (t.question.empty() || t.question == first))
+      preferences.push_back(t);
   std::vector<std::string> ids, exprs;
   for (const auto& t : preferences) {
     if (std::find(ids.begin(), ids.end(), t.participant) == ids.end()) ids.push_back(t.participant);
@@ -227,6 +231,7 @@ study::StudyTables StudyTablesFrom(const store::StudyStore& s) {
     const bool catch_trial = !r.catch_kind.empty();
     t.trials.back().catch_correct = catch_trial ? r.chose_a : -1;
     for (const store::QuestionResponse& q : r.further) {  // a trial per further question
+      CheckId(q.question, "question id", s.path());       // it names files of the report
       study::Trial further = t.trials.back();
       further.question = q.question, further.response_left = q.response_left;
       further.chose_a = q.chose_a, further.rt_s = q.rt_s;

@@ -83,6 +83,14 @@ std::vector<protocol::QuestionnaireItem> RecordedQuestionnaire(const StudyStore&
       if (item.contains("minimum")) q.minimum = item.at("minimum").get<double>();
       if (item.contains("maximum")) q.maximum = item.at("maximum").get<double>();
       if (item.contains("labels")) q.labels = item.at("labels").get<std::vector<std::string>>();
+      // What the protocol reader refuses, refused here too: a store edited by hand.
+      const double lo = q.Minimum(), hi = q.Maximum();
+      const bool scale_ok = q.type != "scale" || (lo == std::floor(lo) && hi == std::floor(hi) &&
+                                                  hi - lo + 1 <= formats::kMaxScalePoints);
+      if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi) || !scale_ok)
+        throw InputError(s.path(), 0,
+                         "the recorded questionnaire is damaged: item '" + q.id +
+                             "' has the range " + std::to_string(lo) + " to " + std::to_string(hi));
       out.push_back(q);
     }
   } catch (const nlohmann::json::exception& e) {

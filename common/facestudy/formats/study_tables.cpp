@@ -96,8 +96,10 @@ std::vector<Trial> ReadTrials(const std::filesystem::path& path) {
             ct = t.Column("trial"), ca = t.Column("a_side"), cr = t.Column("response"),
             cc = t.Column("chose_a"), crt = t.Column("rt_s");
   std::vector<Trial> out;
-  // A trial is one row: the same participant, block and trial twice would count twice.
-  std::map<std::tuple<std::string, int, int>, int> seen;
+  // A trial is one row per question: the same participant, block, trial and question
+  // twice would count twice.
+  std::map<std::tuple<std::string, int, int, std::string>, int> seen;
+  const int cq = t.Column("question");
   for (size_t i = 0; i < t.rows.size(); ++i) {
     const auto& r = t.rows[i];
     Trial tr;
@@ -115,13 +117,18 @@ std::vector<Trial> ReadTrials(const std::filesystem::path& path) {
     if (tr.trial < 1)
       throw InputError(t.file, t.lines[i],
                        "trial '" + r[ct] + "' is not a trial number (1, 2, ...)");
+    if (cq >= 0) {  // a question's id names files of the report: letters and digits
+      tr.question = r[static_cast<size_t>(cq)];
+      CheckId(tr.question, "question", t.file, t.lines[i]);
+    }
     const auto [it, first] =
-        seen.emplace(std::tuple{tr.participant, tr.block, tr.trial}, t.lines[i]);
+        seen.emplace(std::tuple{tr.participant, tr.block, tr.trial, tr.question}, t.lines[i]);
     if (!first)
-      throw InputError(t.file, t.lines[i],
-                       "participant " + tr.participant + ", block " + std::to_string(tr.block) +
-                           ", trial " + std::to_string(tr.trial) + " again (first on line " +
-                           std::to_string(it->second) + "): a duplicate row");
+      throw InputError(
+          t.file, t.lines[i],
+          "participant " + tr.participant + ", block " + std::to_string(tr.block) + ", trial " +
+              std::to_string(tr.trial) + (tr.question.empty() ? "" : ", question " + tr.question) +
+              " again (first on line " + std::to_string(it->second) + "): a duplicate row");
     tr.a_left = Side(r[ca], t, i, "a_side");
     tr.response_left = Side(r[cr], t, i, "response");
     if (r[cc] != "0" && r[cc] != "1")
@@ -137,7 +144,6 @@ std::vector<Trial> ReadTrials(const std::filesystem::path& path) {
                        "rt_s '" + r[crt] + "' is negative: a reaction time is 0 s or more");
     ReadConditions(t, i, tr);
     ReadCounts(t, i, tr);
-    if (const int q = t.Column("question"); q >= 0) tr.question = t.rows[i][static_cast<size_t>(q)];
     if (const int c = t.Column("catch_correct"); c >= 0) {
       const std::string& v = t.rows[i][static_cast<size_t>(c)];
       if (!v.empty() && v != "0" && v != "1")

@@ -94,6 +94,29 @@ TEST(ApplyExclusions, MedianResponseTimeLeavesOutNaNAndCatchTrials) {
   EXPECT_EQ(none.notes[0], "no trial records a response time: median_rt_below excludes nobody");
 }
 
+// A trial of two questions is read once by the rules: its first question's row. The
+// second's time runs from its own prompt over clips already playing (fast), and its row
+// copies the trial's focus losses.
+TEST(ApplyExclusions, TheRulesReadTheFirstQuestionOfATrialOfSeveral) {
+  std::vector<Trial> rows;
+  for (int k = 1; k <= 4; ++k) {
+    Trial first = T("P1", k % 2 == 0, 1.7), second = T("P1", k % 2 == 0, 0.3);
+    first.trial = second.trial = k;
+    first.question = "lipsync", second.question = "realism";
+    first.focus_lost = second.focus_lost = 1;
+    rows.push_back(first), rows.push_back(second);
+  }
+  StudyTables t = Tables(rows);
+  t.plan.questions = {{"lipsync", "Lip sync?"}, {"realism", "Realism?"}};
+  const ExclusionResult r =
+      ApplyExclusions(t, {{"median_rt_below", 0.6}, {"focus_losses_above", 5}});
+  EXPECT_TRUE(r.exclusions.empty()) << r.exclusions.front().rule;
+  const ExclusionResult four = ApplyExclusions(t, {{"focus_losses_above", 3}});
+  ASSERT_EQ(four.exclusions.size(), 1u);
+  EXPECT_DOUBLE_EQ(four.exclusions[0].value, 4) << "4 trials, 1 loss each: not 8";
+  EXPECT_EQ(four.kept.trials.size(), 0u);
+}
+
 // 9 of 10 on the left, and 9 of 10 on the right, are both 0.9 on one side; 6 of 10 is 0.6.
 TEST(ApplyExclusions, OneSideCountsTheLargerSide) {
   std::vector<Trial> trials;

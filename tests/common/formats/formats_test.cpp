@@ -279,6 +279,33 @@ TEST_F(FormatsTest, TrialsAreCountedOnceWhateverTheirQuestions) {
   EXPECT_EQ(CountTrials({}), 0u);
 }
 
+// The trials table of a study of several questions reads back: a row per trial and
+// question, the same question of a trial twice refused, a question id that is no id
+// (it names the report's files) refused.
+TEST_F(FormatsTest, TrialsOfSeveralQuestionsRoundTrip) {
+  Trial a{"S01", "Happy", 1, 1, false, true, 0, 0.5};
+  a.question = "lipsync";
+  Trial b = a;
+  b.question = "realism", b.response_left = false, b.chose_a = 1;
+  WriteTrials({a, b}, dir_ / "q.csv");
+  const std::vector<Trial> back = ReadTrials(dir_ / "q.csv");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].question, "lipsync");
+  EXPECT_EQ(back[1].question, "realism");
+  EXPECT_EQ(back[1].chose_a, 1);
+  const std::string head =
+      "participant,expression,block,trial,a_side,response,chose_a,rt_s,question\n";
+  Write("d.csv",
+        head + "S01,Happy,1,1,left,left,1,0.5,lipsync\nS01,Happy,1,1,left,left,1,0.5,lipsync\n");
+  std::string e = ErrorOf([&] { ReadTrials(dir_ / "d.csv"); });
+  EXPECT_NE(e.find("d.csv:3: participant S01, block 1, trial 1, question lipsync again"),
+            std::string::npos)
+      << e;
+  Write("b.csv", head + "S01,Happy,1,1,left,left,1,0.5,../x\n");
+  e = ErrorOf([&] { ReadTrials(dir_ / "b.csv"); });
+  EXPECT_NE(e.find("b.csv:2: question '../x'"), std::string::npos) << e;
+}
+
 // The pair's conditions travel with each trial; the shown and chosen ones are written
 // for people and checked on reading; a table without them is A against B.
 TEST_F(FormatsTest, TrialsCarryTheirConditionsAndRefuseContradictions) {
