@@ -5,8 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "facestudy/common/option_field.h"
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/option_field.h"
 #include "facestudy/common/text_fields.h"
 #include "stimuli/actors/facs_table.h"
 #include "stimuli/capture/capture_readers.h"

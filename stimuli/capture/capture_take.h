@@ -37,8 +37,8 @@ enum class CaptureFormat { kAuto, kOpenFace, kLiveLinkFace, kBlendshapeCsv };
 
 // "auto", "openface", "live-link-face", "blendshape-csv": the names --capture-format takes.
 const char* CaptureFormatName(CaptureFormat format);
-// The format of one of those names; throws InputError(OptionField("capture_format"), 0, ...) for any
-// other.
+// The format of one of those names; throws InputError(OptionField("capture_format"), 0, ...) for
+// any other.
 CaptureFormat ParseCaptureFormat(const std::string& name);
 
 // How OpenFace's AU intensities (0 to 5, FACS A to E) become weights (0 to 1).

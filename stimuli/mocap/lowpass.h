@@ -28,8 +28,9 @@ std::vector<Biquad> ButterworthLowpass(int order, double cutoff_hz, double rate_
 // Forward-backward filtering of `x` in place (any length; under 2 samples: unchanged).
 void FilterForwardBackward(const std::vector<Biquad>& sections, std::vector<double>& x);
 
-// Filters every coordinate of every marker of `seq` in place. Throws InputError(OptionField("lowpass_hz"))
-// for a cutoff at or above half the sampling rate or an order that is not 2, 4, 6 or 8.
+// Filters every coordinate of every marker of `seq` in place. Throws
+// InputError(OptionField("lowpass_hz")) for a cutoff at or above half the sampling rate or an order
+// that is not 2, 4, 6 or 8.
 void LowpassMarkers(MarkerSequence& seq, const LowpassOptions& options);
 
 }  // namespace facestudy::mocap

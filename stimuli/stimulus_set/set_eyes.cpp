@@ -1,7 +1,7 @@
 #include "stimuli/stimulus_set/set_eyes.h"
 
-#include "facestudy/common/option_field.h"
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/option_field.h"
 #include "stimuli/retarget/eye_gaze.h"
 #include "stimuli/retarget/lid_follow.h"
 
