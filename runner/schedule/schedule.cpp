@@ -8,6 +8,8 @@
 namespace facestudy::schedule {
 
 uint64_t ParticipantSeed(long long study_seed, const std::string& participant) {
+  // FNV-1a's step with another start than its offset basis (a digit short of it): not
+  // Fnv1a (random.h), and kept, since every stored schedule was drawn from it.
   uint64_t h = 1469598103934665603ull;
   for (unsigned char c : participant) h = (h ^ c) * 1099511628211ull;
   return h ^ (static_cast<uint64_t>(study_seed) * 0x9E3779B97F4A7C15ull);

@@ -98,13 +98,6 @@ std::map<std::string, std::string> ObserverAnswers(const Observer& o) {
 
 namespace {
 
-// FNV-1a of `text`: the same on every platform (std::hash is not).
-uint64_t Fnv1a(const std::string& text) {
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (const char c : text) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
-  return h;
-}
-
 // An answer drawn from `item`'s declared type with `rng` (SimulatedAnswer's fallback).
 std::string DeclaredTypeAnswer(const protocol::QuestionnaireItem& item, Random& rng) {
   if (item.type == "text") return "simulated";

@@ -1,5 +1,7 @@
 #include "runner/simulate/window_observer.h"
 
+#include "facestudy/common/random.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -31,10 +33,8 @@ SimulatedResponse WindowObserver::NextTrial(const std::string& expression, bool 
 }
 
 SimulatedResponse WindowObserver::NextQuestion(const std::string& question, bool a_left) {
-  // FNV-1a of the id (the same on every platform, as std::hash is not) moves the draw's
-  // seed, so each question of a trial gets a draw of its own.
-  uint64_t salt = 0xcbf29ce484222325ull;
-  for (const char c : question) salt = (salt ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
+  // The id's hash moves the draw's seed, so each question of a trial gets a draw of its own.
+  const uint64_t salt = Fnv1a(question);
   SimulatedResponse r =
       catch_ ? DrawResponseFrom(model_, observer_, CatchRight(model_), a_left, seed_ ^ salt, index_,
                                 trial_)

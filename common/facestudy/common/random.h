@@ -5,8 +5,17 @@
 
 #include <cmath>
 #include <cstdint>
+#include <string_view>
 
 namespace facestudy {
+
+// FNV-1a (64 bits) of `text`: a seed from a name, the same on every platform (std::hash
+// is not). The schedules, the simulated answers and the window's simulated questions.
+inline uint64_t Fnv1a(std::string_view text) {
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (const char c : text) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
+  return h;
+}
 
 class Random {
  public:

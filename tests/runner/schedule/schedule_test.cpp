@@ -18,6 +18,13 @@ using test::TempDir;
 
 using ScheduleTest = TempDir;
 
+// Every stored schedule was drawn from this seed: it must never change (known answers,
+// computed by hand from its definition).
+TEST(ParticipantSeed, IsTheSameForEveryStudyEverRun) {
+  EXPECT_EQ(schedule::ParticipantSeed(2006, "S01"), 9595067284530391821ull);
+  EXPECT_EQ(schedule::ParticipantSeed(7, "P10"), 963219751496115675ull);
+}
+
 TEST_F(ScheduleTest, CounterbalancedShuffledAndReproducible) {
   const protocol::Protocol p = ResolvedWithStandIns(Write("p.toml", kProtocol));
   const auto a = schedule::MakeSchedule(p, "P01");
