@@ -25,6 +25,7 @@
 #include "stimuli/retarget/retarget.h"
 #include "stimuli/solve/solve_take.h"
 #include "stimuli/stimulus_set/pictures.h"
+#include "stimuli/stimulus_set/render_workers.h"
 #include "stimuli/stimulus_set/technique.h"
 
 namespace facestudy::stimulus_set {
@@ -84,15 +85,6 @@ struct TakeJob {
   const std::array<int, 2>& BlinkRowsA(const MovieScene& scene) const {
     return aus_a.empty() ? scene.blink_rows_a : blink_rows_a;
   }
-};
-
-// How one movie came out.
-struct MovieResult {
-  double coverage = 0;         // face share of the first frame, 0..1
-  double mesh_difference = 0;  // mm, technique A's movie only (A against B)
-  double residual = 0;         // rms marker residual of the decomposition, mm
-  bool touches_border = false;
-  double seconds_mesh = 0, seconds_render = 0, seconds_encode = 0;
 };
 
 // Renders movie <stem>_<technique>.mp4 (technique: TechniqueName of each of
