@@ -10,6 +10,7 @@ add_library(facestudy_cli
   solve_evaluate.cpp
   analyze_command.cpp
   stimuli_command.cpp
+  stimuli_sequences.cpp
   import_command.cpp
   plan_command.cpp
   catch_command.cpp

@@ -20,6 +20,8 @@ void AddInspectCommand(CLI::App& app);
 void AddSolveCommand(CLI::App& app);
 void AddAnalyzeCommand(CLI::App& app);
 void AddStimuliCommand(CLI::App& app);
+// `stimuli sequences` under `stimuli` (stimuli_sequences.cpp).
+CLI::App* AddSequencesCommand(CLI::App& stimuli);
 void AddImportCommand(CLI::App& app);
 void AddPlanCommand(CLI::App& app);
 void AddCatchCommand(CLI::App& app);

@@ -127,8 +127,9 @@ void AddStimuliCommand(CLI::App& app) {
                   "as a shard folder for `stimuli merge` (a Slurm job array: "
                   "--shard $((SLURM_ARRAY_TASK_ID))/N)");
   CLI::App* merge = AddMergeCommand(*cmd);
-  cmd->callback([a, units, merge] {
-    if (merge->parsed()) return;  // `stimuli merge` ran
+  CLI::App* sequences = AddSequencesCommand(*cmd);
+  cmd->callback([a, units, merge, sequences] {
+    if (merge->parsed() || sequences->parsed()) return;  // a subcommand ran
     const stimulus_set::StimulusSetOptions o = OptionsOf(*a, units->count() > 0);
     const stimulus_set::StimulusSetSummary s = stimulus_set::BuildStimulusSet(o, a->out);
     for (const std::string& w : s.warnings)

@@ -90,6 +90,7 @@ add_library(facestudy_stimuli_media
   stimulus_set/technique.cpp
   stimulus_set/movie_jobs.cpp
   stimulus_set/render_workers.cpp
+  stimulus_set/sequence_set.cpp
   stimulus_set/drawn_face.cpp
   stimulus_set/stimulus_set.cpp
   stimulus_set/set_inputs.cpp

@@ -36,27 +36,16 @@ Eigen::Vector2d Closure(const MovieScene& scene, const TakeJob& tk, Technique t,
   return c;
 }
 
-// One movie: sub-frame f + 1 is drawn while f is still being rasterized (Submit /
-// Collect; where the driver rasterizes on threads of its own); each movie frame averages
-// its sub-frames and is encoded on its own thread.
+// Technique `t`'s movie of take `tk`: its rig posed by the weights, the eyes and lids
+// following the gaze, moved by the head motion.
 MovieResult RenderMovie(const MovieScene& scene, render::OffscreenRenderer& renderer,
                         const TakeJob& tk, Technique t, const fs::path& root) {
-  const char* technique = TechniqueName(t);
+  const std::string stem = tk.stem + "_" + TechniqueName(t);
   const bool is_a = t == Technique::kA;
-  const int w = scene.video.width, h = scene.video.height;
-  MovieResult out;
-  video::H264Options encoding = scene.video;
-  encoding.audio = tk.sound;  // the take's sound, in every technique's movie
-  video::BackgroundEncoder writer(root / (tk.stem + "_" + technique + ".mp4"), encoding);
-  render::MotionBlur blur(static_cast<size_t>(w) * h * 3, tk.sub_per_frame);
-  std::vector<uint8_t> rgb;
-  std::vector<std::vector<uint8_t>> strip;
-  std::vector<std::string> strip_captions;
   metrics::MeshDifference diff;
   const solve::Decomposition& d = tk.Weights(t);
   const retarget::Rig& rig = t == Technique::kB ? tk.rig_b : tk.RigA(scene);
-  auto submit = [&](int f) {
-    auto tm = Clock::now();
+  auto mesh_at = [&](int f) {
     Eigen::Matrix3Xf mesh = retarget::Pose(rig, d.weights.col(f));
     if (is_a) diff.Add(mesh, retarget::Pose(tk.rig_b, tk.solved.b.weights.col(f)));
     if (scene.eye_rig.valid() && f < tk.gaze.cols()) {
@@ -65,7 +54,38 @@ MovieResult RenderMovie(const MovieScene& scene, render::OffscreenRenderer& rend
       RotateEyes(scene.eye_rig, tk.gaze.col(f), mesh);
     }
     const Eigen::Isometry3d& m = tk.motion[static_cast<size_t>(f)];
-    mesh = (m.linear().cast<float>() * mesh).colwise() + m.translation().cast<float>();
+    return Eigen::Matrix3Xf((m.linear().cast<float>() * mesh).colwise() +
+                            m.translation().cast<float>());
+  };
+  MovieResult out =
+      RenderMeshMovie(scene, renderer, tk.frames, tk.sub_per_frame, mesh_at, tk.sound,
+                      root / (stem + ".mp4"), root / "pictures" / (stem + "_filmstrip.png"));
+  const Eigen::VectorXd& res = d.residual_mm;
+  out.residual =
+      std::sqrt(res.squaredNorm() / static_cast<double>(std::max<Eigen::Index>(1, res.size())));
+  if (is_a) out.mesh_difference = diff.Mean();
+  return out;
+}
+
+}  // namespace
+
+MovieResult RenderMeshMovie(const MovieScene& scene, render::OffscreenRenderer& renderer,
+                            int frames, int sub_per_frame,
+                            const std::function<Eigen::Matrix3Xf(int)>& mesh_at,
+                            std::shared_ptr<const audio::Audio> sound, const fs::path& mp4,
+                            const fs::path& filmstrip) {
+  const int w = scene.video.width, h = scene.video.height;
+  MovieResult out;
+  video::H264Options encoding = scene.video;
+  encoding.audio = std::move(sound);
+  video::BackgroundEncoder writer(mp4, encoding);
+  render::MotionBlur blur(static_cast<size_t>(w) * h * 3, sub_per_frame);
+  std::vector<uint8_t> rgb;
+  std::vector<std::vector<uint8_t>> strip;
+  std::vector<std::string> strip_captions;
+  auto submit = [&](int f) {
+    auto tm = Clock::now();
+    const Eigen::Matrix3Xf mesh = mesh_at(f);
     const Eigen::Matrix3Xf v = mesh * scene.sub->positions_t;
     const Eigen::Matrix3Xf nrm = scene.sub->Normals(mesh, v);
     out.seconds_mesh += SecondsSince(tm);
@@ -73,7 +93,7 @@ MovieResult RenderMovie(const MovieScene& scene, render::OffscreenRenderer& rend
     renderer.Submit(v, nrm, scene.camera);
     out.seconds_render += SecondsSince(tm);
   };
-  const int subframes = tk.frames * tk.sub_per_frame;
+  const int subframes = frames * sub_per_frame;
   if (subframes > 0) submit(0);
   for (int f = 0, n = 0; f < subframes; ++f) {
     if (f + 1 < subframes) submit(f + 1);
@@ -85,7 +105,7 @@ MovieResult RenderMovie(const MovieScene& scene, render::OffscreenRenderer& rend
     if (n == 0) out.coverage = metrics::FaceCoverage(frame, scene.renderer.background);
     out.touches_border |= metrics::TouchesFrameBorder(frame, w, h, scene.renderer.background);
     writer.Add(frame);  // encoded on the writer's thread; its time is counted there
-    if (n % std::max(1, tk.frames / 8) == 0 && strip.size() < 8) {
+    if (n % std::max(1, frames / 8) == 0 && strip.size() < 8) {
       strip.push_back(frame);
       char cap[32];
       std::snprintf(cap, sizeof cap, "%.2f s", n / static_cast<double>(scene.video.fps));
@@ -95,16 +115,9 @@ MovieResult RenderMovie(const MovieScene& scene, render::OffscreenRenderer& rend
   }
   writer.Finish();
   out.seconds_encode = writer.seconds();
-  WriteFileAtomically(root / "pictures" / (tk.stem + "_" + technique + "_filmstrip.png"),
-                      ImageGridPng(strip, strip_captions, w, h, 8, 4));
-  const Eigen::VectorXd& res = d.residual_mm;
-  out.residual =
-      std::sqrt(res.squaredNorm() / static_cast<double>(std::max<Eigen::Index>(1, res.size())));
-  if (is_a) out.mesh_difference = diff.Mean();
+  WriteFileAtomically(filmstrip, ImageGridPng(strip, strip_captions, w, h, 8, 4));
   return out;
 }
-
-}  // namespace
 
 const solve::Decomposition& TakeJob::Weights(Technique t) const {
   return t == Technique::kA ? solved.a : t == Technique::kB ? solved.b : a_raw;

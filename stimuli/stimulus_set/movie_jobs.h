@@ -87,6 +87,20 @@ struct TakeJob {
   }
 };
 
+// One movie of `frames` frames, each the average of `sub_per_frame` sub-frames (motion
+// blur, render/motion_blur.h), sub-frame f drawing mesh_at(f) (3 x V vertices of the
+// scene's mesh, mm, model frame) through scene.sub with scene.camera; sub-frame f + 1 is
+// drawn while f is still being rasterized (Submit / Collect), each movie frame encoded on
+// a thread of its own into `mp4` (H.264, scene.video, with `sound` when not null), and
+// eight frames written as the PNG `filmstrip`. Returns the coverage of the first frame,
+// whether any frame touches the border, and the stage times (mesh_at's in seconds_mesh).
+MovieResult RenderMeshMovie(const MovieScene& scene, render::OffscreenRenderer& renderer,
+                            int frames, int sub_per_frame,
+                            const std::function<Eigen::Matrix3Xf(int)>& mesh_at,
+                            std::shared_ptr<const audio::Audio> sound,
+                            const std::filesystem::path& mp4,
+                            const std::filesystem::path& filmstrip);
+
 // Renders movie <stem>_<technique>.mp4 (technique: TechniqueName of each of
 // scene.techniques) and its filmstrip for every take into
 // `root`, in `workers` forked processes; each first frames scene.neutral

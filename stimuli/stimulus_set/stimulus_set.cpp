@@ -240,16 +240,15 @@ std::string StimulusSetSummary::WrittenReport() const {
 std::string StimulusSetSummary::BriefReport() const {
   char b[512];
   std::snprintf(b, sizeof b,
-                "%d expressions, %d movies, %d frames in %.1f s (solve %.2f s; summed over %d "
+                "%d %s, %d movies, %d frames in %.1f s (solve %.2f s; summed over %d "
                 "render workers: mesh %.2f s, render %.2f s, encode %.2f s)\n"
                 "renderer: %s",
-                expressions, movies, frames, seconds_total, seconds_solve, render_threads,
-                seconds_mesh, seconds_render, seconds_encode, renderer.c_str());
+                expressions, items.c_str(), movies, frames, seconds_total, seconds_solve,
+                render_threads, seconds_mesh, seconds_render, seconds_encode, renderer.c_str());
   std::string out = b;
   if (takes_with_sound > 0)
-    out += "\nsound: " + std::to_string(takes_with_sound) +
-           " of the takes brought theirs (a WAV "
-           "or movie beside them), in every technique's movie";
+    out += "\nsound: " + std::to_string(takes_with_sound) + " of the " + sources +
+           " brought theirs (a WAV or movie beside them), in every " + conditions + "'s movie";
   return out;
 }
 

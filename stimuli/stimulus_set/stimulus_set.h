@@ -86,6 +86,10 @@ struct StimulusSetOptions {
 
 struct StimulusSetSummary {
   int expressions = 0, movies = 0, frames = 0;
+  // What the report calls the items, what brings a sound and a condition: "expressions",
+  // "takes" and "technique" for takes; "utterances", "utterances" and "method" for vertex
+  // sequences (sequence_set.h).
+  std::string items = "expressions", sources = "takes", conditions = "technique";
   int takes_with_sound = 0;  // takes that brought their sound (take_sound.h)
   std::string renderer;
   int render_threads = 1;
@@ -106,7 +110,8 @@ struct StimulusSetSummary {
   // library code returns its warnings and never writes them itself.
   std::vector<std::string> warnings;
   // "N expressions, M movies, F frames in T s (solve ...)\nrenderer: ...", and with sound
-  // "\nsound: K of the takes brought theirs (a WAV or movie beside them)".
+  // "\nsound: K of the takes brought theirs (a WAV or movie beside them), in every
+  // technique's movie" (`items`, `sources` and `conditions` for the words).
   std::string BriefReport() const;
   // What `facestudy stimuli` tells the user: "wrote OUT/manifest.json", or for a shard
   // "wrote shard K of N (n of the takes) to OUT", then a line break and BriefReport().
