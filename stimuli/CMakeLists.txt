@@ -47,6 +47,7 @@ add_library(facestudy_stimuli_core
   retarget/retarget.cpp
   retarget/eye_gaze.cpp
   retarget/lid_follow.cpp
+  retarget/lid_seal.cpp
   metrics/stimulus_metrics.cpp
   capture/capture_rows.cpp
   capture/arkit_aus.cpp

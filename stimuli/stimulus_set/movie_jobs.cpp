@@ -48,9 +48,10 @@ MovieResult RenderMovie(const MovieScene& scene, render::OffscreenRenderer& rend
   auto mesh_at = [&](int f) {
     Eigen::Matrix3Xf mesh = retarget::Pose(rig, d.weights.col(f));
     if (is_a) diff.Add(mesh, retarget::Pose(tk.rig_b, tk.solved.b.weights.col(f)));
+    const Eigen::Vector2d closure = Closure(scene, tk, t, d.weights, f);
+    if (scene.seal.valid()) SealLids(scene.seal, closure, mesh);
     if (scene.eye_rig.valid() && f < tk.gaze.cols()) {
-      if (scene.lids.valid())
-        FollowLids(scene.lids, tk.gaze.col(f), Closure(scene, tk, t, d.weights, f), mesh);
+      if (scene.lids.valid()) FollowLids(scene.lids, tk.gaze.col(f), closure, mesh);
       RotateEyes(scene.eye_rig, tk.gaze.col(f), mesh);
     }
     const Eigen::Isometry3d& m = tk.motion[static_cast<size_t>(f)];

@@ -22,6 +22,7 @@
 #include "stimuli/render/offscreen_renderer.h"
 #include "stimuli/retarget/eye_gaze.h"
 #include "stimuli/retarget/lid_follow.h"
+#include "stimuli/retarget/lid_seal.h"
 #include "stimuli/retarget/retarget.h"
 #include "stimuli/solve/solve_take.h"
 #include "stimuli/stimulus_set/pictures.h"
@@ -44,6 +45,8 @@ struct MovieScene {
   retarget::EyeRig eye_rig;  // valid: the eyes follow each take's gaze (EyeGeometry::kTracked)
   // With the eye rig: the lids follow the gaze by the model's look shapes (none: they stay).
   retarget::LidRig lids;
+  // The lids sealed at a full blink (retarget/lid_seal.h); not valid: left as posed.
+  retarget::LidSeal seal;
   // Per eye (the actor's left, right): the row of its blink (AU45, or AU45L / AU45R) in
   // technique A's weights, -1 without one; a blink lets the lids' look shapes go
   // (retarget::LookWeights). Technique B's blink is its second weight.

@@ -215,6 +215,7 @@ MovieScene SceneOf(const StimulusSetOptions& o, const Inputs& in) {
   scene.neutral = in.scan.neutral.vertices.cast<float>();
   scene.techniques = o.techniques;
   scene.blink_rows_a = retarget::BlinkRows(in.basis.aus);
+  scene.seal = retarget::LidSealOf(in.scan);
   return scene;
 }
 
