@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 struct StimuliArgs {
   std::string actors, basis, takes, model, out = "results/stimuli", aus, ground_truth;
-  std::string eyes = "auto", units = "mm", techniques = "A,B", shard;
+  std::string eyes = "auto", units = "mm", techniques = "A,B", shard, framing = "fixed";
   int subdivision = -1, render_threads = 0;
   bool quiet = false, per_pixel = false;
 };
@@ -41,6 +41,7 @@ stimulus_set::StimulusSetOptions OptionsOf(const StimuliArgs& a, bool units_give
   o.techniques = stimulus_set::ParseTechniques(a.techniques);
   o.quiet = a.quiet;
   o.eyes = stimulus_set::ParseEyeGeometry(a.eyes);
+  o.framing = stimulus_set::ParseFraming(a.framing);
   o.subdivision = a.subdivision;
   o.model_units = ParseLengthUnit(a.units).value_or(LengthUnit::kMm);  // CLI::IsMember
   o.render_threads = a.render_threads;
@@ -110,6 +111,11 @@ void AddStimuliCommand(CLI::App& app) {
                   "when a capture take has gaze and the face has eyeballs, else none (with "
                   "--shard, give --eyes: each shard resolves auto from its own takes)")
       ->check(CLI::IsMember({"none", "static", "tracked", "auto"}))
+      ->capture_default_str();
+  cmd->add_option("--framing", a->framing,
+                  "fixed: one camera for every take (the paper's); per-take: each take's camera "
+                  "moved back until its head motion keeps the face inside the frame")
+      ->check(CLI::IsMember({"fixed", "per-take"}))
       ->capture_default_str();
   cmd->add_option("--subdivision", a->subdivision,
                   "Loop subdivision steps, 0 or 1 (default: 1 for meshes under 10,000 vertices)")

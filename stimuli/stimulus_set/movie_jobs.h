@@ -47,6 +47,8 @@ struct MovieScene {
   retarget::LidRig lids;
   // The lids sealed at a full blink (retarget/lid_seal.h); not valid: left as posed.
   retarget::LidSeal seal;
+  // Framing::kPerTake: each take's camera is FrameTake's, else every take has `camera`.
+  bool frame_per_take = false;
   // Per eye (the actor's left, right): the row of its blink (AU45, or AU45L / AU45R) in
   // technique A's weights, -1 without one; a blink lets the lids' look shapes go
   // (retarget::LookWeights). Technique B's blink is its second weight.
@@ -103,6 +105,17 @@ MovieResult RenderMeshMovie(const MovieScene& scene, render::OffscreenRenderer& 
                             std::shared_ptr<const audio::Audio> sound,
                             const std::filesystem::path& mp4,
                             const std::filesystem::path& filmstrip);
+
+// Pixels kept free at each border of a take framed on its own (FrameTake).
+inline constexpr int kFramingMarginPx = 4;
+
+// The camera of take `tk` framed on its own: scene.camera moved back along its axis until
+// the face of technique A's movie (every fourth movie frame and the last, drawn with
+// `renderer`, whose mesh is the scene's) stays kFramingMarginPx inside every border, in at
+// most 4 rounds; scene.camera itself when it does already. *scale: the face's size
+// against scene.camera's (1, or below 1 for a take framed farther).
+render::Camera FrameTake(const MovieScene& scene, const TakeJob& tk,
+                         render::OffscreenRenderer& renderer, double* scale);
 
 // Renders movie <stem>_<technique>.mp4 (technique: TechniqueName of each of
 // scene.techniques) and its filmstrip for every take into

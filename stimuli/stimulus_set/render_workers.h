@@ -19,6 +19,7 @@ struct MovieResult {
   double mesh_difference = 0;  // mm, technique A's movie only (A against B)
   double residual = 0;         // rms marker residual of the decomposition, mm
   bool touches_border = false;
+  double framing_scale = 1;  // the take's face size against the set's camera (FrameTake)
   double seconds_mesh = 0, seconds_render = 0, seconds_encode = 0;
 };
 

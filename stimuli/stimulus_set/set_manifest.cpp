@@ -32,6 +32,8 @@ formats::ManifestExpression ManifestEntry(const TakeJob& tk, const fs::path& pat
     if (tk.sound) e.audio[t] = tk.sound_entry;
     e.touches_border = e.touches_border || r.touches_border;
   }
+  if (o.framing == Framing::kPerTake && !results.empty())
+    e.covariates["framing_scale"] = results.front().framing_scale;  // A's, the take's camera
   e.peak_frame_120hz = tk.solved.b_basis.peak_frame;
   e.head_pose = formats::HeadPosePathFor(fs::path("weights") / (tk.stem + ".csv")).generic_string();
   return e;

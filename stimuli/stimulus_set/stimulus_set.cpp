@@ -216,10 +216,18 @@ MovieScene SceneOf(const StimulusSetOptions& o, const Inputs& in) {
   scene.techniques = o.techniques;
   scene.blink_rows_a = retarget::BlinkRows(in.basis.aus);
   scene.seal = retarget::LidSealOf(in.scan);
+  scene.frame_per_take = o.framing == Framing::kPerTake;
   return scene;
 }
 
 }  // namespace
+
+Framing ParseFraming(const std::string& name) {
+  if (name == "fixed") return Framing::kFixed;
+  if (name == "per-take") return Framing::kPerTake;
+  throw InputError(OptionField("framing"), 0,
+                   "is \"" + name + "\"; it is fixed (one camera for every take) or per-take");
+}
 
 fs::path Figure5Picture(const formats::StimulusManifest& m) {
   const formats::ManifestExpression* e = m.Find(formats::Figure5Item(m));
@@ -332,9 +340,13 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
   manifest.renderer = sum.renderer;
   for (const auto& e : manifest.expressions)  // rendered all the same, never thrown away
     if (e.touches_border)
-      sum.warnings.push_back(e.take + ": the face touches the frame border in " + e.name +
-                             " (head motion carries it out of the frame at 50 % coverage): "
-                             "rendered, and face_touches_frame_border recorded in the manifest");
+      sum.warnings.push_back(
+          e.take + ": the face touches the frame border in " + e.name +
+          (o.framing == Framing::kPerTake
+               ? " although its camera was moved back for its head motion"
+               : " (head motion carries it out of the frame at 50 % coverage; --framing "
+                 "per-take frames each take on its own)") +
+          ": rendered, and face_touches_frame_border recorded in the manifest");
   for (auto& e : manifest.expressions)
     for (const auto& [condition, movie] : e.movies)
       e.sha256[condition] = video::FileSha256Hex(root / movie);

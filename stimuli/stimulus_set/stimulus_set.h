@@ -40,6 +40,18 @@ namespace facestudy::stimulus_set {
 // set, of the built-in takes, keeps none).
 enum class EyeGeometry { kNone, kStatic, kTracked, kAuto };
 
+// How the takes are framed: one camera for every take, framed on the neutral face at 50 %
+// of the frame (fixed, the paper's: a take whose head motion carries the face to a border
+// is rendered so, warned about and recorded), or each take's own camera, moved back from
+// that one as far as its head motion needs for the face to stay inside the frame over
+// all its frames (per-take: its face scale is recorded in the manifest's covariates as
+// framing_scale, 1 for a take that needs no more room).
+enum class Framing { kFixed, kPerTake };
+
+// "fixed" or "per-take" into a Framing; throws InputError(OptionField("framing"), 0, ...)
+// for any other word.
+Framing ParseFraming(const std::string& name);
+
 // "none", "static", "tracked" ("auto" for kAuto).
 const char* EyeGeometryName(EyeGeometry eyes);
 
@@ -68,6 +80,7 @@ struct StimulusSetOptions {
   // capture has (captures); else those AUs only.
   std::vector<std::string> aus;
   EyeGeometry eyes = EyeGeometry::kAuto;
+  Framing framing = Framing::kFixed;
   // The techniques rendered, the set's conditions in this order (CheckTechniques: A
   // required, two or more, none twice); {A, B} is the paper's set.
   std::vector<Technique> techniques = {Technique::kA, Technique::kB};

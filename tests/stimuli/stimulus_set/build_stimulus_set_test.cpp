@@ -213,30 +213,67 @@ TEST_F(BuildStimulusSet_, ACaptureDrivesTheFacesOwnShapesWithoutABasis) {
 // An OpenFace take whose head moves 150 mm to the side in its first second: the face
 // reaches the frame's border, and the set is rendered all the same, the take warned about
 // and recorded; a set is never thrown away for one take.
-TEST_F(BuildStimulusSet_, ATakeThatTouchesTheBorderIsRenderedWarnedAndRecorded) {
-  StimulusSetOptions o = Actors();
+// Two OpenFace takes: "turn" moves 145 mm sideways in 1 s, "still" does not move.
+StimulusSetOptions WithTurnAndStill(StimulusSetOptions o, const fs::path& dir) {
   o.basis.clear();
   o.ground_truth.clear();
-  fs::create_directories(dir_ / "captures");
-  {
-    std::ofstream csv(dir_ / "captures" / "turn.csv");
+  fs::create_directories(dir);
+  for (const char* name : {"turn", "still"}) {
+    std::ofstream csv(dir / (std::string(name) + ".csv"));
     csv << "frame, timestamp, confidence, success, pose_Tx, pose_Ty, pose_Tz, pose_Rx, pose_Ry, "
            "pose_Rz, AU12_r\n";
+    const double mm_per_frame = std::string(name) == "turn" ? 5.0 : 0.0;
     for (int f = 0; f < 30; ++f)
-      csv << f + 1 << ", " << f / 30.0 << ", 0.98, 1, " << 5.0 * f << ", 0, 600, 0, 0, 0, 2.5\n";
+      csv << f + 1 << ", " << f / 30.0 << ", 0.98, 1, " << mm_per_frame * f
+          << ", 0, 600, 0, 0, 0, 2.5\n";
   }
-  o.takes = dir_ / "captures";
-  const std::optional<StimulusSetSummary> built = Build(o);
+  o.takes = dir;
+  return o;
+}
+
+TEST_F(BuildStimulusSet_, ATakeThatTouchesTheBorderIsRenderedWarnedAndRecorded) {
+  const std::optional<StimulusSetSummary> built =
+      Build(WithTurnAndStill(Actors(), dir_ / "captures"));
   if (!built) GTEST_SKIP() << "no EGL display on this machine";
   const StimulusSetSummary& s = *built;
   bool warned = false;
   for (const std::string& w : s.warnings)
-    warned |= w.rfind("turn.csv: the face touches the frame border in turn", 0) == 0;
+    warned |= w.rfind("turn.csv: the face touches the frame border in turn", 0) == 0 &&
+              w.find("--framing per-take") != std::string::npos;
   EXPECT_TRUE(warned);
   const formats::StimulusManifest m = formats::ReadStimulusManifest(dir_ / "set" / "manifest.json");
-  ASSERT_EQ(m.expressions.size(), 1u);
-  EXPECT_TRUE(m.expressions[0].touches_border);
-  EXPECT_GT(fs::file_size(dir_ / "set" / m.expressions[0].Movie("A")), 1000u);
+  ASSERT_EQ(m.expressions.size(), 2u);  // the rest of the set too
+  for (const formats::ManifestExpression& e : m.expressions) {
+    EXPECT_EQ(e.touches_border, e.name == "turn") << e.name;
+    EXPECT_EQ(e.covariates.count("framing_scale"), 0u);  // one camera: nothing to record
+    EXPECT_GT(fs::file_size(dir_ / "set" / e.Movie("A")), 1000u);
+  }
+}
+
+// --framing per-take: the turning take's camera moves back until the face stays inside the
+// frame over all its frames, and its face scale is recorded; the still take keeps the
+// set's camera (scale 1) and its first frame's coverage.
+TEST_F(BuildStimulusSet_, PerTakeFramingKeepsAMovingFaceInsideTheFrame) {
+  StimulusSetOptions o = WithTurnAndStill(Actors(), dir_ / "captures");
+  o.framing = Framing::kPerTake;
+  const std::optional<StimulusSetSummary> built = Build(o);
+  if (!built) GTEST_SKIP() << "no EGL display on this machine";
+  for (const std::string& w : built->warnings)
+    EXPECT_EQ(w.find("touches the frame border"), std::string::npos) << w;
+  const formats::StimulusManifest m = formats::ReadStimulusManifest(dir_ / "set" / "manifest.json");
+  ASSERT_EQ(m.expressions.size(), 2u);
+  const formats::ManifestExpression* turn = m.Find("turn");
+  const formats::ManifestExpression* still = m.Find("still");
+  ASSERT_TRUE(turn && still);
+  EXPECT_FALSE(turn->touches_border);
+  EXPECT_LT(turn->covariates.at("framing_scale"), 0.9);
+  EXPECT_GT(turn->covariates.at("framing_scale"), 0.3);
+  EXPECT_DOUBLE_EQ(still->covariates.at("framing_scale"), 1.0);
+  EXPECT_NEAR(still->face_coverage_start.at("A"), 0.5, 0.03);
+  // Coverage falls as the square of the scale, within the 2 % the framing allows.
+  EXPECT_NEAR(
+      turn->face_coverage_start.at("A"),
+      still->face_coverage_start.at("A") * std::pow(turn->covariates.at("framing_scale"), 2), 0.03);
 }
 
 }  // namespace
