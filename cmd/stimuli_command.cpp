@@ -18,7 +18,7 @@ struct StimuliArgs {
   std::string actors, basis, takes, model, out = "results/stimuli", aus, ground_truth;
   std::string eyes = "auto", units = "mm", techniques = "A,B", shard, framing = "fixed";
   int subdivision = -1, render_threads = 0;
-  bool quiet = false, per_pixel = false;
+  bool quiet = false, per_pixel = false, every = false;
 };
 
 // The library's options from the command line's (units_given: --model-units was given).
@@ -45,7 +45,7 @@ stimulus_set::StimulusSetOptions OptionsOf(const StimuliArgs& a, bool units_give
   o.subdivision = a.subdivision;
   o.model_units = ParseLengthUnit(a.units).value_or(LengthUnit::kMm);  // CLI::IsMember
   o.render_threads = a.render_threads;
-  o.per_pixel_lighting = a.per_pixel;
+  o.per_pixel_lighting = a.per_pixel, o.every_subframe = a.every;
   if (!a.shard.empty()) o.shard = stimulus_set::ParseShard(a.shard);
   return o;
 }
@@ -125,9 +125,10 @@ void AddStimuliCommand(CLI::App& app) {
                   "(default: one per core, at most 4)")
       ->check(WholeNumber(0, 16));
   cmd->add_flag("--quiet", a->quiet, "No progress output");
+  cmd->add_flag("--every-subframe", a->every,
+                "Draw all 4 sub-frames of every frame (default: as many as its motion needs)");
   cmd->add_flag("--per-pixel-lighting", a->per_pixel,
-                "Blinn shading per pixel instead of per vertex (61 dB apart on the subdivided "
-                "face; 1.2x slower on llvmpipe)");
+                "Blinn shading per pixel instead of per vertex (61 dB apart; 1.2x slower)");
   cmd->add_option("--shard", a->shard,
                   "K/N: render only share K of N of the takes (take k when k mod N = K - 1), "
                   "as a shard folder for `stimuli merge` (a Slurm job array: "

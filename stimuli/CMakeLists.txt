@@ -90,6 +90,7 @@ add_library(facestudy_stimuli_media
   stimulus_set/contact_sheet.cpp
   stimulus_set/technique.cpp
   stimulus_set/movie_jobs.cpp
+  stimulus_set/mesh_movie.cpp
   stimulus_set/render_workers.cpp
   stimulus_set/sequence_set.cpp
   stimulus_set/drawn_face.cpp

@@ -76,7 +76,8 @@ add_executable(media_tests stimuli/render/offscreen_renderer_test.cpp
   stimuli/stimulus_set/lid_follow_render_test.cpp stimuli/stimulus_set/shards_test.cpp
   stimuli/stimulus_set/build_stimulus_set_test.cpp stimuli/stimulus_set/set_eyes_test.cpp
   stimuli/stimulus_set/stimulus_set_test.cpp stimuli/stimulus_set/catch_movies_test.cpp
-  stimuli/stimulus_set/sequence_set_test.cpp stimuli/stimulus_set/blink_render_test.cpp)
+  stimuli/stimulus_set/sequence_set_test.cpp stimuli/stimulus_set/blink_render_test.cpp
+  stimuli/stimulus_set/mesh_movie_test.cpp)
 target_link_libraries(media_tests PRIVATE facestudy_stimuli_media facestudy_warnings GTest::gtest_main)
 gtest_discover_tests(media_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT_MODIFICATION "${FACESTUDY_GL_TEST_ENV_MOD}")
 

@@ -14,6 +14,7 @@
 #include "stimuli/metrics/stimulus_metrics.h"
 #include "stimuli/render/motion_blur.h"
 #include "stimuli/stimulus_set/drawn_face.h"
+#include "stimuli/stimulus_set/mesh_movie.h"
 #include "stimuli/stimulus_set/render_workers.h"
 
 namespace facestudy::stimulus_set {
@@ -95,56 +96,6 @@ double ExtentRatio(const std::vector<uint8_t>& rgb, int w, int h, const Eigen::V
 }
 
 }  // namespace
-
-MovieResult RenderMeshMovie(const MovieScene& scene, render::OffscreenRenderer& renderer,
-                            int frames, int sub_per_frame,
-                            const std::function<Eigen::Matrix3Xf(int)>& mesh_at,
-                            std::shared_ptr<const audio::Audio> sound, const fs::path& mp4,
-                            const fs::path& filmstrip) {
-  const int w = scene.video.width, h = scene.video.height;
-  MovieResult out;
-  video::H264Options encoding = scene.video;
-  encoding.audio = std::move(sound);
-  video::BackgroundEncoder writer(mp4, encoding);
-  render::MotionBlur blur(static_cast<size_t>(w) * h * 3, sub_per_frame);
-  std::vector<uint8_t> rgb;
-  std::vector<std::vector<uint8_t>> strip;
-  std::vector<std::string> strip_captions;
-  auto submit = [&](int f) {
-    auto tm = Clock::now();
-    const Eigen::Matrix3Xf mesh = mesh_at(f);
-    const Eigen::Matrix3Xf v = mesh * scene.sub->positions_t;
-    const Eigen::Matrix3Xf nrm = scene.sub->Normals(mesh, v);
-    out.seconds_mesh += SecondsSince(tm);
-    tm = Clock::now();
-    renderer.Submit(v, nrm, scene.camera);
-    out.seconds_render += SecondsSince(tm);
-  };
-  const int subframes = frames * sub_per_frame;
-  if (subframes > 0) submit(0);
-  for (int f = 0, n = 0; f < subframes; ++f) {
-    if (f + 1 < subframes) submit(f + 1);
-    const auto tm = Clock::now();
-    renderer.Collect(&rgb);
-    out.seconds_render += SecondsSince(tm);
-    if (!blur.Add(rgb)) continue;
-    const std::vector<uint8_t>& frame = blur.frame();
-    if (n == 0) out.coverage = metrics::FaceCoverage(frame, scene.renderer.background);
-    out.touches_border |= metrics::TouchesFrameBorder(frame, w, h, scene.renderer.background);
-    writer.Add(frame);  // encoded on the writer's thread; its time is counted there
-    if (n % std::max(1, frames / 8) == 0 && strip.size() < 8) {
-      strip.push_back(frame);
-      char cap[32];
-      std::snprintf(cap, sizeof cap, "%.2f s", n / static_cast<double>(scene.video.fps));
-      strip_captions.push_back(cap);
-    }
-    ++n;
-  }
-  writer.Finish();
-  out.seconds_encode = writer.seconds();
-  WriteFileAtomically(filmstrip, ImageGridPng(strip, strip_captions, w, h, 8, 4));
-  return out;
-}
 
 render::Camera FrameTake(const MovieScene& scene, const TakeJob& tk,
                          render::OffscreenRenderer& renderer, double* scale) {

@@ -49,6 +49,9 @@ struct MovieScene {
   retarget::LidSeal seal;
   // Framing::kPerTake: each take's camera is FrameTake's, else every take has `camera`.
   bool frame_per_take = false;
+  // Every sub-frame drawn, however little a frame moves (mesh_movie.h: else as many as
+  // its motion needs).
+  bool every_subframe = false;
   // Per eye (the actor's left, right): the row of its blink (AU45, or AU45L / AU45R) in
   // technique A's weights, -1 without one; a blink lets the lids' look shapes go
   // (retarget::LookWeights). Technique B's blink is its second weight.
@@ -91,20 +94,6 @@ struct TakeJob {
     return aus_a.empty() ? scene.blink_rows_a : blink_rows_a;
   }
 };
-
-// One movie of `frames` frames, each the average of `sub_per_frame` sub-frames (motion
-// blur, render/motion_blur.h), sub-frame f drawing mesh_at(f) (3 x V vertices of the
-// scene's mesh, mm, model frame) through scene.sub with scene.camera; sub-frame f + 1 is
-// drawn while f is still being rasterized (Submit / Collect), each movie frame encoded on
-// a thread of its own into `mp4` (H.264, scene.video, with `sound` when not null), and
-// eight frames written as the PNG `filmstrip`. Returns the coverage of the first frame,
-// whether any frame touches the border, and the stage times (mesh_at's in seconds_mesh).
-MovieResult RenderMeshMovie(const MovieScene& scene, render::OffscreenRenderer& renderer,
-                            int frames, int sub_per_frame,
-                            const std::function<Eigen::Matrix3Xf(int)>& mesh_at,
-                            std::shared_ptr<const audio::Audio> sound,
-                            const std::filesystem::path& mp4,
-                            const std::filesystem::path& filmstrip);
 
 // Pixels kept free at each border of a take framed on its own (FrameTake).
 inline constexpr int kFramingMarginPx = 4;

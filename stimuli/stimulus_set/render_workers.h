@@ -20,6 +20,7 @@ struct MovieResult {
   double residual = 0;         // rms marker residual of the decomposition, mm
   bool touches_border = false;
   double framing_scale = 1;  // the take's face size against the set's camera (FrameTake)
+  int pictures_drawn = 0, subframes = 0;  // of the sub-frames there were (mesh_movie.h)
   double seconds_mesh = 0, seconds_render = 0, seconds_encode = 0;
 };
 

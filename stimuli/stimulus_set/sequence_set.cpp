@@ -21,6 +21,7 @@
 #include "stimuli/model/ply.h"
 #include "stimuli/stimulus_set/contact_sheet.h"
 #include "stimuli/stimulus_set/drawn_face.h"
+#include "stimuli/stimulus_set/mesh_movie.h"
 #include "stimuli/stimulus_set/movie_jobs.h"
 #include "stimuli/stimulus_set/render_workers.h"
 #include "stimuli/stimulus_set/take_sound.h"
@@ -275,6 +276,7 @@ StimulusSetSummary BuildSequenceSet(const SequenceSetOptions& o, const fs::path&
     sum.seconds_encode += r.seconds_encode;
     const SequenceMovie& mv = in.movies[static_cast<size_t>(k)];
     sum.frames += mv.frames, ++sum.movies;
+    sum.pictures_drawn += r.pictures_drawn, sum.subframes += r.subframes;
     progress.Step(mv.utterance + " " + mv.method);
   };
   scene.camera = RunRenderWorkers(scene.renderer, n_jobs, sum.render_threads, start, job, done);

@@ -217,6 +217,7 @@ MovieScene SceneOf(const StimulusSetOptions& o, const Inputs& in) {
   scene.blink_rows_a = retarget::BlinkRows(in.basis.aus);
   scene.seal = retarget::LidSealOf(in.scan);
   scene.frame_per_take = o.framing == Framing::kPerTake;
+  scene.every_subframe = o.every_subframe;
   return scene;
 }
 
@@ -255,6 +256,13 @@ std::string StimulusSetSummary::BriefReport() const {
                 expressions, items.c_str(), movies, frames, seconds_total, seconds_solve,
                 render_threads, seconds_mesh, seconds_render, seconds_encode, renderer.c_str());
   std::string out = b;
+  if (subframes > pictures_drawn && pictures_drawn > 0) {
+    std::snprintf(b, sizeof b,
+                  "\nmotion blur: %d pictures drawn for %d sub-frames (as many as each "
+                  "frame's motion needs, 2 pixels apart at most)",
+                  pictures_drawn, subframes);
+    out += b;
+  }
   if (takes_with_sound > 0)
     out += "\nsound: " + std::to_string(takes_with_sound) + " of the " + sources +
            " brought theirs (a WAV or movie beside them), in every " + conditions + "'s movie";
@@ -328,6 +336,7 @@ StimulusSetSummary BuildStimulusSet(const StimulusSetOptions& o, const fs::path&
                        sum.seconds_mesh += m.seconds_mesh, sum.seconds_render += m.seconds_render,
                            sum.seconds_encode += m.seconds_encode;
                        ++sum.movies;
+                       sum.pictures_drawn += m.pictures_drawn, sum.subframes += m.subframes;
                        sum.frames += jobs[k].frames;
                      }
                      manifest.expressions.push_back(ManifestEntry(jobs[k], paths[k], o, results));

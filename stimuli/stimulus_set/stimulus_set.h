@@ -89,6 +89,9 @@ struct StimulusSetOptions {
   // fixed pipeline of the paper's time did; on the subdivided face (triangles of about
   // 2 pixels) it is 61 dB from per pixel and 1.2x faster on llvmpipe (bench/render_bench).
   bool per_pixel_lighting = false;
+  // Every sub-frame of the motion blur drawn (as sets were before; mesh_movie.h), instead
+  // of one or two pictures of a frame whose vertices move at most 1 or 2 pixels in it.
+  bool every_subframe = false;
   // Movies rendered at once, each in a worker process of its own; 0: one per core (at most
   // 4).
   int render_threads = 0;
@@ -99,6 +102,7 @@ struct StimulusSetOptions {
 
 struct StimulusSetSummary {
   int expressions = 0, movies = 0, frames = 0;
+  int pictures_drawn = 0, subframes = 0;  // of the motion blur's sub-frames (mesh_movie.h)
   // What the report calls the items, what brings a sound and a condition: "expressions",
   // "takes" and "technique" for takes; "utterances", "utterances" and "method" for vertex
   // sequences (sequence_set.h).

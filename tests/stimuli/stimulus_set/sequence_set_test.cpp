@@ -191,6 +191,21 @@ TEST_F(SequenceSet_, TwoMethodsRenderWithTheirSoundAndTheLipVertexErrorOfThePape
   EXPECT_TRUE(fs::exists(dir_ / "set" / "pictures" / "hello_ours_filmstrip.png"));
 }
 
+// The motion blur draws a frame once where nothing moves and every sub-frame where the
+// mouth moves pixels in it: a still method's 45 frames take 45 pictures, the moving
+// truth's most of its 180 sub-frames.
+TEST_F(SequenceSet_, AStillSequenceIsDrawnOnceAFrame) {
+  formats::WriteNpy(dir_ / "seq" / "ours" / "hello.npy", Sequence(v_, mouth_, 0, 0),
+                    formats::NpyFloat::kFloat32);
+  SequenceSetOptions o = Options();
+  o.truth.clear(), o.lip_vertices.clear();
+  const std::optional<StimulusSetSummary> built = Build(o);
+  if (!built) GTEST_SKIP() << "no EGL display on this machine";
+  EXPECT_EQ(built->subframes, 2 * 4 * kFrames);
+  EXPECT_GT(built->pictures_drawn, 2 * kFrames);  // the truth: more than once a frame
+  EXPECT_LT(built->pictures_drawn, built->subframes);
+}
+
 TEST_F(SequenceSet_, BadInputIsRefusedNamingTheFileAndNothingIsWritten) {
   auto refused = [&](const SequenceSetOptions& o, const std::string& file,
                      const std::string& words) {
