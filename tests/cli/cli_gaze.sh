@@ -15,7 +15,10 @@ PY
   ok "$(cat "$tmp/gt_gaze.txt")" || bad "ground truth gaze: $(tail -2 "$tmp/gt_gaze.txt")"
 mkdir -p "$tmp/one"
 cp "$A/mocap/takes/happy.c3d" "$tmp/one/"
-one=(--basis "$A/mocap/basis" --takes "$tmp/one" --model "$A/scan" --ground-truth "$A/ground_truth.json" --quiet)
+# Every sub-frame drawn: as the motion needs would blur the moving mouth by the eyes'
+# saccades too, where the frame's largest motion is theirs.
+one=(--basis "$A/mocap/basis" --takes "$tmp/one" --model "$A/scan" --ground-truth "$A/ground_truth.json" --quiet
+  --every-subframe)
 if "$fs" stimuli "${one[@]}" --eyes tracked --out "$tmp/one_tracked" >/dev/null 2>&1 &&
   "$fs" stimuli "${one[@]}" --eyes static --out "$tmp/one_static" >/dev/null 2>&1 &&
   "$fs" stimuli "${one[@]}" --out "$tmp/one_auto" >/dev/null 2>&1; then
