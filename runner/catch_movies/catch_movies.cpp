@@ -7,19 +7,23 @@ std::vector<stimulus_set::FrozenMovie> FrozenMoviesOf(const protocol::Protocol& 
   for (const protocol::Pair& pair : p.catch_pairs)
     if (pair.condition_b == protocol::kFrozenCondition)
       out.push_back({pair.movie_a, pair.movie_b, pair.expression, pair.condition_a});
+    else if (pair.condition_b == protocol::kOffsetCondition)
+      out.push_back({pair.movie_a, pair.movie_b, pair.expression, pair.condition_a,
+                     protocol::kCatchOffsetMs});
   return out;
 }
 
 std::vector<std::string> CatchMoviesSummary::Notes() const {
   if (movies.made == 0) return {};
-  return {"made " + std::to_string(movies.made) + " frozen catch movie" +
+  return {"made " + std::to_string(movies.made) + " " +
+          (kind == protocol::kOffsetCondition ? "offset" : "frozen") + " catch movie" +
           (movies.made == 1 ? "" : "s") + " in " + stimuli.string() + " (" +
           std::to_string(movies.present) + " already there)"};
 }
 
 std::string CatchMoviesSummary::BriefReport() const {
   if (kind.empty()) return "the protocol has no catch trials: no movies to make";
-  if (kind != protocol::kFrozenCondition)
+  if (kind == protocol::kIdenticalCondition)
     return "its catch trials (kind \"" + kind +
            "\") show the stimulus set's own clips: no movies to make";
   return movies.BriefReport() + ", in " + stimuli.string();

@@ -3,7 +3,9 @@
 // catch trials of kind "frozen", each item's clip in the design's first condition frozen
 // on its first frame, written into the stimulus set at the path its catch pair names
 // (protocol::FrozenMoviePath) and recorded in the set's manifest
-// (stimulus_set::MakeFrozenMovies). Catch trials of kind "identical" show the set's own
+// (stimulus_set::MakeFrozenMovies); for kind "offset", each such clip with its pictures
+// protocol::kCatchOffsetMs behind its sound (protocol::OffsetMoviePath), made and
+// recorded the same way. Catch trials of kind "identical" show the set's own
 // clips, and a protocol without [catch] none: nothing is made for them. `facestudy catch`
 // is the explicit call; `run`, `serve` and `simulate --visual` make them before a session.
 //
@@ -19,8 +21,9 @@
 
 namespace facestudy::catch_movies {
 
-// The frozen movies `p`'s catch pairs show (pairs resolved): for each pair whose second
-// condition is protocol::kFrozenCondition, {its movie_a, its movie_b, item, condition_a}.
+// The catch movies `p`'s catch pairs show (pairs resolved): for each pair whose second
+// condition is protocol::kFrozenCondition, {its movie_a, its movie_b, item, condition_a},
+// and for protocol::kOffsetCondition the same with lag_ms = protocol::kCatchOffsetMs.
 // Empty for any other kind of catch trial and for a protocol without them.
 std::vector<stimulus_set::FrozenMovie> FrozenMoviesOf(const protocol::Protocol& p);
 

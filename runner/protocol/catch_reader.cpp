@@ -20,21 +20,24 @@ void ReadCatch(const toml::table& root, const std::string& file, Protocol& p) {
   const bool xab = p.design.xab();
   c.kind = fields::Get<std::string>(t, file, "kind", xab ? kIdenticalCondition : kFrozenCondition);
   const int kind_line = t.get("kind") ? fields::Line(*t.get("kind")) : c.line;
-  if (c.kind != kFrozenCondition && c.kind != kIdenticalCondition)
+  if (c.kind != kFrozenCondition && c.kind != kIdenticalCondition && c.kind != kOffsetCondition)
     throw InputError(file, kind_line,
                      "kind = \"" + c.kind +
                          "\": a catch trial is kind = \"frozen\" (a clip against the same clip "
-                         "frozen on its first frame, for a pairs design) or \"identical\" (a "
-                         "candidate identical to the reference, for an XAB design)");
+                         "frozen on its first frame, for a pairs design), \"offset\" (a clip "
+                         "against the same clip 400 ms out of sync with its sound, for a pairs "
+                         "design with sound) or \"identical\" (a candidate identical to the "
+                         "reference, for an XAB design)");
   if (c.kind == kIdenticalCondition && !xab)
     throw InputError(file, kind_line,
                      "kind = \"identical\" needs an XAB design ([design] kind = \"xab\"), where "
                      "a candidate can be the reference itself; a pairs design takes kind = "
                      "\"frozen\" (a clip against the same clip frozen on its first frame)");
-  if (c.kind == kFrozenCondition && xab)
+  if ((c.kind == kFrozenCondition || c.kind == kOffsetCondition) && xab)
     throw InputError(file, kind_line,
-                     "kind = \"frozen\" needs a pairs design; an XAB design takes kind = "
-                     "\"identical\" (a candidate identical to the reference)");
+                     "kind = \"" + c.kind +
+                         "\" needs a pairs design; an XAB design takes kind = \"identical\" (a "
+                         "candidate identical to the reference)");
   p.catch_trials = c;
 }
 

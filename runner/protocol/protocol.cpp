@@ -242,6 +242,9 @@ void ResolveCatchPairs(Protocol& p, const formats::StimulusManifest& m,
     if (p.catch_trials.kind == kFrozenCondition)
       p.catch_pairs.push_back(
           {n, clip, FrozenMoviePath(n, condition), condition, kFrozenCondition, {}});
+    else if (p.catch_trials.kind == kOffsetCondition)
+      p.catch_pairs.push_back(
+          {n, clip, OffsetMoviePath(n, condition), condition, kOffsetCondition, {}});
     else
       p.catch_pairs.push_back(
           {n, e->reference, clip, kIdenticalCondition, condition, e->reference});
@@ -252,6 +255,11 @@ void ResolveCatchPairs(Protocol& p, const formats::StimulusManifest& m,
 
 std::string FrozenMoviePath(const std::string& item, const std::string& condition) {
   return "catch/" + FileNamePart(item) + "_" + FileNamePart(condition) + "_frozen.mp4";
+}
+
+std::string OffsetMoviePath(const std::string& item, const std::string& condition) {
+  return "catch/" + FileNamePart(item) + "_" + FileNamePart(condition) + "_offset" +
+         std::to_string(kCatchOffsetMs) + ".mp4";
 }
 
 Protocol ReadProtocol(const fs::path& path) {
@@ -268,6 +276,10 @@ Protocol ReadProtocol(const fs::path& path) {
   ReadDesign(root, file, p);
   ReadCatch(root, file, p);  // after the design, whose kind it takes; before [exclusion]
   ReadAudio(root, file, p);  // after the design: "reference" needs an XAB design
+  if (p.catch_trials.kind == kOffsetCondition && !p.audio.plays())
+    throw InputError(file, p.catch_trials.line,
+                     "[catch] kind = \"offset\" shows a clip out of sync with its sound, and "
+                     "this protocol plays none: add [audio] play = \"left\" (or \"right\")");
   ReadKeys(root, file, p);
   ReadDisplay(root, file, p);
   ReadTimingAndInstructions(root, file, p);

@@ -90,21 +90,31 @@ using QuestionnaireItem = formats::QuestionnaireItem;
 //   "frozen" (pairs designs): a clip against the same clip frozen on its first frame
 //     ("which face moves?"): the moving clip is right;
 //   "identical" (XAB designs): a candidate identical to the reference (the reference clip
-//     itself) against a condition's clip: the identical one is right.
+//     itself) against a condition's clip: the identical one is right;
+//   "offset" (pairs designs whose [audio] plays a clip's sound): a clip against the same
+//     clip with its pictures kCatchOffsetMs behind its sound ("which face is in sync with
+//     the voice?"): the one in sync is right.
 struct CatchTrials {
   int per_block = 0;  // catch trials in every block; 0: none
-  std::string kind;   // "frozen" or "identical"
+  std::string kind;   // "frozen", "identical" or "offset"
   int line = 0;       // of the table, for messages
   bool any() const { return per_block > 0; }
 };
 inline constexpr const char* kFrozenCondition = "frozen";        // a frozen catch clip
 inline constexpr const char* kIdenticalCondition = "identical";  // the reference as candidate
+inline constexpr const char* kOffsetCondition = "offset";        // an offset catch clip
+// How far an offset catch clip's pictures lag its sound, ms: far beyond the 45 ms lead and
+// 125 ms lag at which viewers begin to notice asynchrony (ITU-R BT.1359).
+inline constexpr int kCatchOffsetMs = 400;
 
 // The frozen copy of item `item`'s clip in condition `condition` (a frozen catch trial's
 // second clip), relative to the stimulus set: "catch/<item>_<condition>_frozen.mp4", each
 // name kept to letters, digits, '-' and '_' (any other byte becomes '_'). The one spelling
 // of that path: the stimulus set's catch movies write it, ResolvePairs points at it.
 std::string FrozenMoviePath(const std::string& item, const std::string& condition);
+// The same for the offset copy (an offset catch trial's second clip):
+// "catch/<item>_<condition>_offset400.mp4" (kCatchOffsetMs).
+std::string OffsetMoviePath(const std::string& item, const std::string& condition);
 
 // [online]: how `facestudy serve` runs the protocol in participants' browsers.
 struct OnlineOptions {

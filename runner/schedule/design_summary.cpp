@@ -94,6 +94,9 @@ std::string DesignSummary::Report() const {
     o += "catch trials: " + std::to_string(catch_per_block) + " in every block besides (" +
          (catch_kind == protocol::kFrozenCondition
               ? "a clip against the same clip frozen on its first frame; the moving one is right"
+          : catch_kind == protocol::kOffsetCondition
+              ? "a clip against the same clip with its pictures 400 ms behind its sound; the "
+                "one in sync is right"
               : "a candidate identical to the reference; it is right") +
          "), counted in the trials per participant and left out of the analysis\n";
   o += std::string("sides: ") +

@@ -84,13 +84,16 @@ void CheckOneSize(const std::vector<ClipSize>& sizes, CheckedMovies& out) {
 }
 
 // InputError unless `path` is a file: for a frozen catch trial's clip, what makes it.
-void RequireFile(const fs::path& path, bool frozen_copy) {
+void RequireFile(const fs::path& path, const std::string& catch_copy) {
   if (fs::is_regular_file(path)) return;
-  if (frozen_copy && !fs::exists(path))
+  if (!catch_copy.empty() && !fs::exists(path))
     throw InputError(path.string(), 0,
-                     "is missing: it is a catch trial's clip frozen on its first frame, which "
-                     "`facestudy catch` makes in the stimulus set (run, serve and simulate "
-                     "with a window make it too)");
+                     "is missing: it is a catch trial's clip " +
+                         std::string(catch_copy == protocol::kOffsetCondition
+                                         ? "with its pictures 400 ms behind its sound"
+                                         : "frozen on its first frame") +
+                         ", which `facestudy catch` makes in the stimulus set (run, serve and "
+                         "simulate with a window make it too)");
   throw InputError(path.string(), 0, "is not a movie file");
 }
 
@@ -112,7 +115,10 @@ CheckedMovies CheckMovies(const protocol::Protocol& p, Viewer viewer) {
     for (const std::string& movie : pair.movies()) {
       if (out.movies.count(movie)) continue;
       const fs::path path = p.stimuli / movie;
-      RequireFile(path, pair.condition_b == protocol::kFrozenCondition && movie == pair.movie_b);
+      const bool copy = (pair.condition_b == protocol::kFrozenCondition ||
+                         pair.condition_b == protocol::kOffsetCondition) &&
+                        movie == pair.movie_b;
+      RequireFile(path, copy ? pair.condition_b : std::string());
       const fs::path real = fs::canonical(path);
       const auto rel = real.lexically_relative(root);
       if (viewer == Viewer::kBrowser && (rel.empty() || *rel.begin() == ".."))

@@ -219,11 +219,11 @@ bool Session::Finish() {
 
 const protocol::Pair& PairOf(const protocol::Protocol& p, const schedule::PlannedTrial& t) {
   if (!t.catch_kind.empty()) {  // a catch trial: its item's catch pair of that kind
-    const bool frozen = t.catch_kind == protocol::kFrozenCondition;
+    const bool identical = t.catch_kind == protocol::kIdenticalCondition;
     for (const auto& pair : p.catch_pairs)
       if (pair.expression == t.expression &&
-          (frozen ? pair.condition_b == protocol::kFrozenCondition
-                  : pair.condition_a == protocol::kIdenticalCondition))
+          (identical ? pair.condition_a == protocol::kIdenticalCondition
+                     : pair.condition_b == t.catch_kind))
         return pair;
     throw InputError(p.file.string(), 0,
                      "has no catch trial of kind " + t.catch_kind + " for expression " +

@@ -9,6 +9,7 @@
 #include "facestudy/common/number_text.h"
 #include "facestudy/common/progress.h"
 #include "facestudy/formats/stimulus_manifest.h"
+#include "media/audio_track.h"
 #include "media/file_digest.h"
 #include "media/h264_writer.h"
 #include "media/movie_reader.h"
@@ -45,10 +46,29 @@ formats::ManifestExpression& ItemOf(formats::StimulusManifest& m, const FrozenMo
 bool AlreadyThere(const formats::ManifestExpression& e, const FrozenMovie& want,
                   const fs::path& set_dir) {
   const fs::path target = set_dir / want.target;
-  const auto frozen = e.frozen.find(want.condition);
-  const auto digest = e.sha256.find(formats::FrozenDigestKey(want.condition));
-  return fs::is_regular_file(target) && frozen != e.frozen.end() && frozen->second == want.target &&
+  const auto& made = want.lag_ms > 0 ? e.offset : e.frozen;
+  const auto frozen = made.find(want.condition);
+  const auto digest = e.sha256.find(want.lag_ms > 0 ? formats::OffsetDigestKey(want.condition)
+                                                    : formats::FrozenDigestKey(want.condition));
+  return fs::is_regular_file(target) && frozen != made.end() && frozen->second == want.target &&
          digest != e.sha256.end() && digest->second == video::FileSha256Hex(target);
+}
+
+// The encoding of a catch copy of the movie `reader` reads: its size and its whole frame
+// rate (`what` names the copy for the message).
+video::H264Options CopyOptions(const video::MovieReader& reader, const fs::path& source,
+                               const char* what) {
+  const double fps = reader.fps();
+  const long whole = std::lround(fps);
+  if (whole < 1 || std::abs(fps - static_cast<double>(whole)) > 1e-3 * fps)
+    throw InputError(source.string(), 0,
+                     "runs at " + NumberText("%g", fps) + " fps: " + what +
+                         " is written at a whole number of frames per second only (re-import "
+                         "the set with --transcode --fps N)");
+  video::H264Options o;
+  o.width = reader.width(), o.height = reader.height(), o.fps = static_cast<int>(whole);
+  o.crf = kFrozenCrf;
+  return o;
 }
 
 // Writes `target`: `source`'s first frame, held for as many frames as `source` has, at
@@ -59,19 +79,44 @@ void WriteFrozen(const fs::path& source, const fs::path& target) {
   if (!reader.Next(&first)) throw InputError(source.string(), 0, "has no decodable frames");
   int frames = 1;
   while (reader.Next(nullptr)) ++frames;
-  const double fps = reader.fps();
-  const long whole = std::lround(fps);
-  if (whole < 1 || std::abs(fps - static_cast<double>(whole)) > 1e-3 * fps)
-    throw InputError(source.string(), 0,
-                     "runs at " + NumberText("%g", fps) +
-                         " fps: a frozen catch movie is written at a whole number of frames "
-                         "per second only (re-import the set with --transcode --fps N)");
-  video::H264Options o;
-  o.width = reader.width(), o.height = reader.height(), o.fps = static_cast<int>(whole);
-  o.crf = kFrozenCrf;
+  const video::H264Options o = CopyOptions(reader, source, "a frozen catch movie");
   fs::create_directories(target.parent_path());
   video::H264Mp4Writer writer(target, o);
   for (int f = 0; f < frames; ++f) writer.Add(first);
+  writer.Finish();
+}
+
+// Writes `target`: `source` with its pictures `lag_ms` behind its sound (rounded to whole
+// frames; the first frame held that long, as many cut at the end), its sound as it is.
+void WriteLagged(const fs::path& source, const fs::path& target, int lag_ms) {
+  if (!video::ProbeAudio(source))
+    throw InputError(source.string(), 0,
+                     "has no sound: an offset catch movie shows the clip out of sync with its "
+                     "sound (import the set's movies with their sound)");
+  video::MovieReader reader(source, video::MovieReader::Pixels::kRgb24);
+  int frames = 0;
+  while (reader.Next(nullptr)) ++frames;
+  video::H264Options o = CopyOptions(reader, source, "an offset catch movie");
+  const int lag = static_cast<int>(std::lround(lag_ms * o.fps / 1000.0));
+  if (frames <= lag)
+    throw InputError(source.string(), 0,
+                     "has " + std::to_string(frames) + " frames: an offset catch movie holds its " +
+                         "first frame " + std::to_string(lag) + " frames, so it needs more");
+  double start_s = 0;
+  audio::Audio sound = video::DecodeAudio(source, video::kMovieAudioRateHz, &start_s);
+  video::FitAudioToPictures(sound, start_s, static_cast<double>(frames) / o.fps, 1.0 / o.fps,
+                            source.filename().string());
+  o.audio = std::make_shared<const audio::Audio>(std::move(sound));
+  reader.Rewind();
+  std::vector<uint8_t> rgb;
+  fs::create_directories(target.parent_path());
+  video::H264Mp4Writer writer(target, o);
+  if (!reader.Next(&rgb)) throw InputError(source.string(), 0, "has no decodable frames");
+  for (int f = 0; f < lag; ++f) writer.Add(rgb);
+  for (int f = lag; f < frames; ++f) {
+    writer.Add(rgb);
+    if (f + 1 < frames && !reader.Next(&rgb)) break;
+  }
   writer.Finish();
 }
 
@@ -81,7 +126,8 @@ std::string FrozenMoviesSummary::BriefReport() const {
   std::string made_text = std::to_string(made) + " made";
   for (size_t i = 0; i < written.size(); ++i)
     made_text += (i == 0 ? " (" : ", ") + written[i] + (i + 1 == written.size() ? ")" : "");
-  return "frozen catch movies: " + made_text + ", " + std::to_string(present) + " already there";
+  return std::string(lagged ? "offset" : "frozen") + " catch movies: " + made_text + ", " +
+         std::to_string(present) + " already there";
 }
 
 FrozenMoviesSummary MakeFrozenMovies(const fs::path& set_dir,
@@ -93,6 +139,7 @@ FrozenMoviesSummary MakeFrozenMovies(const fs::path& set_dir,
   std::set<std::string> seen;
   FrozenMoviesSummary s;
   for (const FrozenMovie& want : wanted) {
+    s.lagged |= want.lag_ms > 0;
     const formats::ManifestExpression& e = ItemOf(m, want, set_dir, manifest_path.string());
     if (!seen.insert(want.target).second) continue;
     if (AlreadyThere(e, want, set_dir))
@@ -104,10 +151,16 @@ FrozenMoviesSummary MakeFrozenMovies(const fs::path& set_dir,
   Progress progress("catch movies", static_cast<int>(to_make.size()), quiet);
   for (const FrozenMovie* want : to_make) {
     const fs::path target = set_dir / want->target;
-    WriteFrozen(set_dir / want->source, target);
     formats::ManifestExpression& e = ItemOf(m, *want, set_dir, manifest_path.string());
-    e.frozen[want->condition] = want->target;
-    e.sha256[formats::FrozenDigestKey(want->condition)] = video::FileSha256Hex(target);
+    if (want->lag_ms > 0) {
+      WriteLagged(set_dir / want->source, target, want->lag_ms);
+      e.offset[want->condition] = want->target;
+      e.sha256[formats::OffsetDigestKey(want->condition)] = video::FileSha256Hex(target);
+    } else {
+      WriteFrozen(set_dir / want->source, target);
+      e.frozen[want->condition] = want->target;
+      e.sha256[formats::FrozenDigestKey(want->condition)] = video::FileSha256Hex(target);
+    }
     s.written.push_back(want->target);
     ++s.made;
     progress.Step(want->target);

@@ -28,6 +28,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import fixtures  # noqa: E402
 import cases_data  # noqa: E402
 import cases_files  # noqa: E402
+import cases_sequences  # noqa: E402
 import cases_special  # noqa: E402
 import cases_study  # noqa: E402
 
@@ -108,7 +109,7 @@ def main():
     fs_bin = os.path.abspath(sys.argv[1])
     only = sys.argv[sys.argv.index("--only") + 1] if "--only" in sys.argv else ""
     all_cases = (cases_data.cases() + cases_files.cases() + cases_study.cases() +
-                 cases_special.cases())
+                 cases_special.cases() + cases_sequences.cases())
     names = [c.name for c in all_cases]
     dup = {n for n in names if names.count(n) > 1}
     if dup:

@@ -122,9 +122,11 @@ void DescribeCatchColumn(json& j) {
       "condition_a, left out of the analysis (trials.csv marks it in catch_correct)",
       {{"frozen", "a clip against the same clip frozen on its first frame"},
        {"identical", "a candidate identical to the reference clip"},
+       {"offset", "a clip against the same clip with its pictures 400 ms behind its sound"},
        {"n/a", "a trial of the design"}});
   const json levels = {{"frozen", "catch trial: the other clip frozen on its first frame"},
-                       {"identical", "catch trial: the reference clip itself as a candidate"}};
+                       {"identical", "catch trial: the reference clip itself as a candidate"},
+                       {"offset", "catch trial: the other clip 400 ms out of sync with its sound"}};
   for (const char* c :
        {"condition_a", "condition_b", "left_condition", "right_condition", "chosen_condition"})
     if (j[c].contains("Levels"))
@@ -273,9 +275,9 @@ BehRow ReadRow(const CsvTable& t, size_t i) {
     b.question = Cell(t, i, "question");
   if (t.Column("catch") >= 0 && Cell(t, i, "catch") != "n/a") {
     b.catch_kind = Cell(t, i, "catch");
-    if (b.catch_kind != "frozen" && b.catch_kind != "identical")
+    if (b.catch_kind != "frozen" && b.catch_kind != "identical" && b.catch_kind != "offset")
       throw InputError(t.file, t.lines[i],
-                       "catch '" + b.catch_kind + "' is not frozen, identical or n/a");
+                       "catch '" + b.catch_kind + "' is not frozen, identical, offset or n/a");
   }
   if (t.Column("audio_offset_ms") >= 0 && Cell(t, i, "audio_offset_ms") != "n/a")
     b.audio_offset_ms = CsvNumber(Cell(t, i, "audio_offset_ms"), t, i, "audio_offset_ms");

@@ -21,7 +21,8 @@
 // technique rendered: A, B and A-raw), and for a take from a blendshape capture capture
 // {format, mapping}. Catch trials add frozen {condition: path}: the condition's movie
 // frozen on its first frame (stimuli/stimulus_set/catch_movies.h), its digest in sha256
-// under "frozen:<condition>" (FrozenDigestKey); written only when there is one. A movie
+// under "frozen:<condition>" (FrozenDigestKey); written only when there is one; "offset"
+// catch trials add offset {condition: path} the same way ("offset:<condition>"). A movie
 // with sound adds audio {condition or "reference": {codec, rate_hz, channels, duration_s,
 // start_s, loudness_lufs}} (ManifestAudio); written only for a set with sound.
 //
@@ -59,6 +60,10 @@ struct ManifestExpression {
   // condition -> its movie frozen on the first frame (a catch trial's still clip), a path
   // relative to the manifest; its digest in sha256 under FrozenDigestKey. Empty: none made.
   std::map<std::string, std::string> frozen;
+  // condition -> its movie whose pictures lag its sound (an "offset" catch trial's clip,
+  // stimuli/stimulus_set/catch_movies.h), relative to the manifest; its digest in sha256
+  // under OffsetDigestKey. Empty: none made.
+  std::map<std::string, std::string> offset;
   // condition or kReferenceKey -> its movie's sound; a movie without sound has no entry.
   std::map<std::string, ManifestAudio> audio;
   std::string take;  // the mocap take, relative to the takes folder
@@ -88,6 +93,10 @@ inline constexpr const char* kReferenceKey = "reference";
 // "frozen:<condition>".
 inline std::string FrozenDigestKey(const std::string& condition) {
   return "frozen:" + condition;
+}
+// The same for its offset movie: "offset:<condition>".
+inline std::string OffsetDigestKey(const std::string& condition) {
+  return "offset:" + condition;
 }
 
 struct StimulusManifest {

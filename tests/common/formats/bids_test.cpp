@@ -129,6 +129,7 @@ TEST_F(BidsTest, CatchTrialsAreMarkedOnlyWhereThereAreSome) {
   EXPECT_TRUE(j["catch"]["Levels"].contains("frozen"));
   EXPECT_TRUE(j["chosen_condition"]["Levels"].contains("frozen"));
   EXPECT_TRUE(j["condition_b"]["Levels"].contains("identical"));
+  EXPECT_TRUE(j["catch"]["Levels"].contains("offset"));
   const std::vector<BehRow> back = ReadBehTsv(dir_ / (std::string(kStem) + ".tsv"));
   ASSERT_EQ(back.size(), 3u);
   EXPECT_EQ(back[0].catch_kind, "");
@@ -137,7 +138,7 @@ TEST_F(BidsTest, CatchTrialsAreMarkedOnlyWhereThereAreSome) {
   std::string bad = text;
   bad.replace(bad.find("\tfrozen\n"), 8, "\tstill\n");
   EXPECT_NE(ErrorOf(Write("bad.tsv", bad))
-                .find("bad.tsv:3: catch 'still' is not frozen, identical "
+                .find("bad.tsv:3: catch 'still' is not frozen, identical, offset "
                       "or n/a"),
             std::string::npos);
 }

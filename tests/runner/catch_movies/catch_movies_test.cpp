@@ -7,12 +7,17 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "facestudy/common/input_error.h"
 #include "facestudy/formats/stimulus_manifest.h"
+#include "media/audio_track.h"
 #include "media/h264_writer.h"
 #include "media/probe.h"
 #include "runner/session/movie_check.h"
@@ -48,6 +53,21 @@ class CatchMoviesTest : public test::TempDir {
     video::H264Mp4Writer w(dir_ / "set" / rel, {64, 48, 30, 20, "ultrafast", 1});
     for (int f = 0; f < 5; ++f)
       w.Add(std::vector<uint8_t>(64 * 48 * 3, static_cast<uint8_t>(60 + 30 * f)));
+    w.Finish();
+  }
+  // A 30-frame 64 x 48 movie at 30 fps, 4 levels brighter a frame, with a 1 s 440 Hz tone.
+  void SoundMovie(const std::string& rel) {
+    audio::Audio tone;
+    tone.rate_hz = 48000;
+    tone.channels.assign(1, std::vector<float>(48000));
+    for (size_t i = 0; i < tone.channels[0].size(); ++i)
+      tone.channels[0][i] = static_cast<float>(0.2 * std::sin(2 * M_PI * 440 * i / 48000.0));
+    video::H264Options o{64, 48, 30, 20, "ultrafast", 1};
+    o.audio = std::make_shared<const audio::Audio>(std::move(tone));
+    fs::create_directories((dir_ / "set" / rel).parent_path());
+    video::H264Mp4Writer w(dir_ / "set" / rel, o);
+    for (int f = 0; f < 30; ++f)
+      w.Add(std::vector<uint8_t>(64 * 48 * 3, static_cast<uint8_t>(40 + 4 * f)));
     w.Finish();
   }
   // A protocol of design `kind` over the set, with `catch_table` after it.
@@ -94,6 +114,68 @@ TEST_F(CatchMoviesTest, AFrozenCatchTableGetsItsMoviesAndTheMovieCheckPasses) {
   EXPECT_EQ(again.movies.made, 0);
   EXPECT_EQ(again.movies.present, 2);
   EXPECT_TRUE(again.Notes().empty());
+}
+
+// A pairs protocol with sound and [catch] kind = "offset": each item's first-condition
+// clip is copied with its pictures 400 ms (12 frames at 30 fps) behind its sound, which it
+// keeps from frame 0; the copy has the source's 30 frames, its first 13 the source's frame
+// 0 and frame 13 the source's frame 1; the movie check passes. Without sound in the
+// protocol the kind is refused at the [catch] line, and a clip without sound at the clip.
+TEST_F(CatchMoviesTest, AnOffsetCatchTableGetsCopiesOutOfSyncWithTheirSound) {
+  for (const std::string item : {"happy", "sad one"}) SoundMovie("movies/ours/" + item + ".mp4");
+  const std::string audio = "[audio]\nplay = \"left\"\nrequired = false\n\n";
+  const CatchMoviesOptions o =
+      Protocol("pairs", audio + "[catch]\nper_block = 1\nkind = \"offset\"\n");
+  const CatchMoviesSummary s = MakeCatchMovies(o);
+  EXPECT_EQ(s.kind, "offset");
+  EXPECT_EQ(s.movies.made, 2);
+  EXPECT_EQ(s.movies.written, (std::vector<std::string>{"catch/happy_ours_offset400.mp4",
+                                                        "catch/sad_one_ours_offset400.mp4"}));
+  ASSERT_EQ(s.Notes().size(), 1u);
+  EXPECT_NE(s.Notes()[0].find("made 2 offset catch movies in "), std::string::npos) << s.Notes()[0];
+  const fs::path copy = dir_ / "set/catch/happy_ours_offset400.mp4";
+  std::vector<std::vector<uint8_t>> frames;
+  const video::MovieInfo info = video::ProbeMovie(copy, &frames);
+  ASSERT_EQ(info.frames, 30);
+  auto mean = [&](int f) {
+    double sum = 0;
+    for (uint8_t b : frames[static_cast<size_t>(f)]) sum += b;
+    return sum / static_cast<double>(frames[static_cast<size_t>(f)].size());
+  };
+  EXPECT_NEAR(mean(12), mean(0), 1.0);        // frame 0 held for the lag
+  EXPECT_NEAR(mean(13) - mean(0), 4.0, 1.5);  // then the source's frame 1 (4 levels up)
+  const std::optional<video::AudioStreamInfo> a = video::ProbeAudio(copy);
+  ASSERT_TRUE(a);
+  EXPECT_NEAR(a->start_s, 0.0, 1e-3);
+  EXPECT_NEAR(a->duration_s, 1.0, 0.03);
+  const formats::StimulusManifest m = formats::ReadStimulusManifest(dir_ / "set/manifest.json");
+  EXPECT_EQ(m.Find("happy")->offset.at("ours"), "catch/happy_ours_offset400.mp4");
+  EXPECT_EQ(m.Find("happy")->sha256.count("offset:ours"), 1u);
+  EXPECT_TRUE(m.Find("happy")->frozen.empty());
+  protocol::Protocol p = protocol::ReadProtocol(o.protocol);
+  protocol::ResolvePairs(p);
+  EXPECT_EQ(session::CheckMovies(p, session::Viewer::kBrowser)
+                .movies.at("catch/sad_one_ours_offset400.mp4")
+                .frames,
+            30);
+  EXPECT_EQ(MakeCatchMovies(p, true).movies.present, 2);
+  // A clip without sound: refused naming it.
+  Movie("movies/ours/happy.mp4");
+  fs::remove_all(dir_ / "set/catch");
+  try {
+    MakeCatchMovies(o);
+    ADD_FAILURE() << "a clip without sound was copied out of sync";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("happy.mp4: has no sound"), std::string::npos) << e.what();
+  }
+  // No sound played: refused at the [catch] table's line.
+  try {
+    protocol::ReadProtocol(
+        Protocol("pairs", "[catch]\nper_block = 1\nkind = \"offset\"\n").protocol);
+    ADD_FAILURE() << "an offset catch trial without sound was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("plays none: add [audio]"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(CatchMoviesTest, IdenticalCatchTrialsAndNoCatchTrialsMakeNothing) {

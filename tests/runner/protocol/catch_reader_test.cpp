@@ -74,6 +74,12 @@ TEST_F(CatchFile, BadDeclarationsAreRefusedAtTheirLine) {
        "be the reference itself; a pairs design takes kind = \"frozen\""},
       {CatchProtocol("xab", "per_block = 2\nkind = \"frozen\"\n"), 12,
        "kind = \"frozen\" needs a pairs design; an XAB design takes kind = \"identical\""},
+      {CatchProtocol("xab", "per_block = 2\nkind = \"offset\"\n"), 12,
+       "kind = \"offset\" needs a pairs design; an XAB design takes kind = \"identical\""},
+      // Offset without [audio]: the protocol plays no sound, said at the [catch] line.
+      {CatchProtocol("pairs", "per_block = 2\nkind = \"offset\"\n"), 10,
+       "[catch] kind = \"offset\" shows a clip out of sync with its sound, and this protocol "
+       "plays none"},
       {CatchProtocol("pairs", "per_block = 2\nkind = \"blank\"\n"), 12,
        "kind = \"blank\": a catch trial is kind = \"frozen\""},
       {CatchProtocol("pairs", "per_block = 0\n"), 11,
@@ -112,6 +118,7 @@ TEST_F(CatchFile, FrozenMoviePathKeepsNamesSafeForFiles) {
   EXPECT_EQ(protocol::FrozenMoviePath("I1", "ours"), "catch/I1_ours_frozen.mp4");
   EXPECT_EQ(protocol::FrozenMoviePath("Happy face", "A-raw"), "catch/Happy_face_A-raw_frozen.mp4");
   EXPECT_EQ(protocol::FrozenMoviePath("../x", "v1.2/b"), "catch/___x_v1_2_b_frozen.mp4");
+  EXPECT_EQ(protocol::OffsetMoviePath("Happy face", "ours"), "catch/Happy_face_ours_offset400.mp4");
 }
 
 TEST_F(CatchFile, ResolvePairsMakesOneCatchPairPerItemOfTheFirstCondition) {
