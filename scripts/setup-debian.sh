@@ -16,7 +16,7 @@ packages=(
   libsqlite3-dev libcairo2-dev libcpp-httplib-dev libssl-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xdotool x11-utils fonts-dejavu-core python3 bc chromium nodejs
+  xvfb xdotool x11-utils fonts-dejavu-core python3 python3-numpy bc chromium nodejs
   clang libclang-rt-14-dev clang-format
   r-base-core r-cran-lme4 r-cran-bradleyterry2 r-cran-bayesfactor r-cran-ordinal
 )

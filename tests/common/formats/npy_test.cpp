@@ -259,8 +259,12 @@ TEST_F(NpyTest, WriteNpyWritesAtomicallyAndReadNpyReadsIt) {
 }
 
 TEST_F(NpyTest, ReadsAFileNumPyWrites) {
-  if (std::system("python3 -c 'import numpy' >/dev/null 2>&1") != 0)
-    GTEST_SKIP() << "python3 with numpy is not installed";
+  // Debian's python3, where python3-numpy installs (scripts/setup-debian.sh), before any
+  // other python3 on the PATH.
+  const std::string python =
+      std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  if (std::system((python + " -c 'import numpy' >/dev/null 2>&1").c_str()) != 0)
+    GTEST_SKIP() << "python3 with numpy is not installed (Debian's python3-numpy)";
   const std::string script =
       "import numpy as n; a = n.arange(24, dtype='<f4').reshape(2, 4, 3) / 8; "
       "n.save('" +
@@ -268,7 +272,7 @@ TEST_F(NpyTest, ReadsAFileNumPyWrites) {
       "', a); "
       "n.save('" +
       (dir_ / "f.npy").string() + "', n.asfortranarray(a.astype('>f8')))";
-  ASSERT_EQ(std::system(("python3 -c \"" + script + "\"").c_str()), 0);
+  ASSERT_EQ(std::system((python + " -c \"" + script + "\"").c_str()), 0);
   for (const char* f : {"a.npy", "f.npy"}) {
     const NpyArray a = ReadNpy(dir_ / f);
     EXPECT_EQ(a.shape, (std::vector<int64_t>{2, 4, 3})) << f;
