@@ -5,6 +5,7 @@ add_library(facestudy_analysis
   stats/binomial.cpp
   stats/glmm.cpp
   stats/glmm_laplace.cpp
+  stats/clmm.cpp
   stats/bradley_terry_glmm.cpp
   stats/bayes_factor.cpp
   stats/paired_comparison.cpp
@@ -15,6 +16,7 @@ add_library(facestudy_analysis
   study/pair_analysis.cpp
   study/study_correlations.cpp
   study/exclusions.cpp
+  study/ratings.cpp
   report/line_plot.cpp
   report/report_document.cpp
   report/figure6.cpp

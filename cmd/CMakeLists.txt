@@ -9,6 +9,7 @@ add_library(facestudy_cli
   solve_command.cpp
   solve_evaluate.cpp
   analyze_command.cpp
+  analyze_ratings.cpp
   stimuli_command.cpp
   stimuli_sequences.cpp
   import_command.cpp

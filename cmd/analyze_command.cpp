@@ -13,7 +13,7 @@ namespace facestudy::cli {
 namespace {
 struct AnalyzeArgs {
   exporting::AnalysisInputs in;
-  std::string out = "results/analysis";
+  std::string out = "results/analysis", ratings;
   double alpha = 0.05;
   bool no_mixed = false, no_exclusions = false;
 };
@@ -39,6 +39,10 @@ void AddAnalyzeCommand(CLI::App& app) {
   cmd->add_option("--study", a->in.study,
                   "A study folder with study.sqlite (written by facestudy simulate)")
       ->excludes(trials);  // one source of trials: the other would be ignored
+  cmd->add_option("--ratings", a->ratings,
+                  "A table of ratings (participant,item,condition,rating[,question]): mean "
+                  "opinion scores with intervals and the ordinal mixed model, instead of trials")
+      ->excludes(trials);
   cmd->add_option("--out", a->out,
                   "Folder for results.json, report.html, report.md, tables and figures")
       ->capture_default_str();
@@ -46,6 +50,7 @@ void AddAnalyzeCommand(CLI::App& app) {
   cmd->add_flag("--no-mixed-model", a->no_mixed,
                 "Skip the trial-level mixed-effects logistic regression");
   cmd->callback([a] {
+    if (!a->ratings.empty()) return AnalyzeRatings(a->ratings, a->out);
     const auto start = std::chrono::steady_clock::now();
     const study::StudyTables t = exporting::AnalysisTables(a->in);
     study::StudyAnalysisOptions o;

@@ -19,6 +19,8 @@ void AddConvertCommand(CLI::App& app);
 void AddInspectCommand(CLI::App& app);
 void AddSolveCommand(CLI::App& app);
 void AddAnalyzeCommand(CLI::App& app);
+// `analyze --ratings FILE --out DIR` (analyze_ratings.cpp).
+void AnalyzeRatings(const std::string& file, const std::string& out);
 void AddStimuliCommand(CLI::App& app);
 // `stimuli sequences` under `stimuli` (stimuli_sequences.cpp).
 CLI::App* AddSequencesCommand(CLI::App& stimuli);

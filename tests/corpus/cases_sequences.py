@@ -1,6 +1,7 @@
 """Corpus cases: talking-head methods' vertex sequences (`stimuli sequences`) and the
-sound beside them: a .npy that is truncated, of integers, holding NaN or of another
-vertex count than the template; a method without an utterance; a WAV that is not audio."""
+sound beside them (a .npy that is truncated, of integers, holding NaN or of another vertex
+count than the template; a method without an utterance; a WAV that is not audio), and
+tables of ratings (`analyze --ratings`)."""
 
 import math
 import os
@@ -67,4 +68,23 @@ def cases():
              sequences(put("other/bye.npy", good)), r"has no (hello|bye)\.npy"),
         Case("sequences: a WAV that is not audio", sequences(put("hello.wav", b"RIFF0000WAVEjunk")),
              r"hello\.wav: "),
+    ]
+
+
+def ratings(text, needle, name):
+    """`analyze --ratings` on a broken table."""
+    def make(world, folder):
+        return ["analyze", "--ratings", text_file(folder, "ratings.csv", text),
+                "--out", os.path.join(folder, "out")]
+    return Case("ratings: " + name, make, needle)
+
+
+def ratings_cases():
+    return [
+        ratings("participant,item,rating\na,x,3\n", r"ratings\.csv:1: missing columns: condition",
+                "a missing column"),
+        ratings("participant,item,condition,rating\na,x,one,good\nb,x,two,3\n",
+                r"ratings\.csv:2: rating 'good' is not a number", "a rating that is no number"),
+        ratings("participant,item,condition,rating\na,x,one,3\nb,x,one,4\n",
+                r"ratings\.csv:1: rates one condition only", "one condition"),
     ]

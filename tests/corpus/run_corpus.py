@@ -109,7 +109,8 @@ def main():
     fs_bin = os.path.abspath(sys.argv[1])
     only = sys.argv[sys.argv.index("--only") + 1] if "--only" in sys.argv else ""
     all_cases = (cases_data.cases() + cases_files.cases() + cases_study.cases() +
-                 cases_special.cases() + cases_sequences.cases())
+                 cases_special.cases() + cases_sequences.cases() +
+                 cases_sequences.ratings_cases())
     names = [c.name for c in all_cases]
     dup = {n for n in names if names.count(n) > 1}
     if dup:

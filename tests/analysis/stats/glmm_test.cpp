@@ -203,16 +203,7 @@ TEST(Glmm, SeparatedDataReportNoConvergence) {
 std::string RunR(const GlmmData& d) {
   std::string in = std::to_string(d.y.size()) + " " + std::to_string(d.X.cols()) + " " +
                    std::to_string(d.levels1) + " " + std::to_string(d.levels2) + "\n";
-  char b[64];
-  for (size_t i = 0; i < d.y.size(); ++i) {
-    in += std::to_string(d.y[i]) + " " + std::to_string(d.group1[i]) + " " +
-          std::to_string(d.group2[i]);
-    for (Eigen::Index j = 0; j < d.X.cols(); ++j) {
-      std::snprintf(b, sizeof b, " %.17g", d.X(static_cast<Eigen::Index>(i), j));
-      in += b;
-    }
-    in += "\n";
-  }
+  in += test::CaseRows(d.y, d.group1, d.group2, d.X);
   return test::RunRScript("glmm_reference.R", in);
 }
 

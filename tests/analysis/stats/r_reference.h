@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 namespace facestudy::test {
 
@@ -30,6 +31,24 @@ inline bool ReferencesRequired() {
 // Runs tests/tools/<script> [args] with `input` on its standard input (through a temporary
 // file, removed after) and returns what it printed on its standard output; R's messages
 // on standard error are dropped. Empty when Rscript cannot be run.
+// The rows of a case file for the R scripts: per row "y group1 group2 x_1 ... x_p", the
+// x values with 17 significant digits (x: rows x p, row-major access through `x(i, j)`).
+template <typename Matrix>
+std::string CaseRows(const std::vector<int>& y, const std::vector<int>& group1,
+                     const std::vector<int>& group2, const Matrix& x) {
+  std::string in;
+  char b[64];
+  for (size_t i = 0; i < y.size(); ++i) {
+    in += std::to_string(y[i]) + " " + std::to_string(group1[i]) + " " + std::to_string(group2[i]);
+    for (long j = 0; j < static_cast<long>(x.cols()); ++j) {
+      std::snprintf(b, sizeof b, " %.17g", x(static_cast<long>(i), j));
+      in += b;
+    }
+    in += "\n";
+  }
+  return in;
+}
+
 inline std::string RunRScript(const std::string& script, const std::string& input,
                               const std::string& args = {}) {
   const std::string file = "/tmp/facestudy_r_input_" + std::to_string(::getpid()) + ".txt";
@@ -53,13 +72,15 @@ inline std::string RunRScript(const std::string& script, const std::string& inpu
 
 // At the top of a live comparison: skips (or, where references are required, fails) with
 // a message naming the Debian package when R cannot load `package`.
-#define FACESTUDY_REQUIRE_R_PACKAGE(package, debian)                                          \
-  do {                                                                                        \
-    if (!::facestudy::test::HasRPackage(package)) {                                           \
-      if (::facestudy::test::ReferencesRequired())                                            \
-        FAIL() << "R with " package " (" debian ") is required here (CI): run "              \
-                  "scripts/setup-debian.sh";                                                  \
-      GTEST_SKIP() << "R with " package " (" debian ") is not installed: compared with the " \
-                      "known answers only (scripts/setup-debian.sh installs it)";             \
-    }                                                                                         \
+#define FACESTUDY_REQUIRE_R_PACKAGE(package, debian)                              \
+  do {                                                                            \
+    if (!::facestudy::test::HasRPackage(package)) {                               \
+      if (::facestudy::test::ReferencesRequired())                                \
+        FAIL() << "R with " package " (" debian                                   \
+                  ") is required here (CI): run "                                 \
+                  "scripts/setup-debian.sh";                                      \
+      GTEST_SKIP() << "R with " package " (" debian                               \
+                      ") is not installed: compared with the "                    \
+                      "known answers only (scripts/setup-debian.sh installs it)"; \
+    }                                                                             \
   } while (0)

@@ -1,0 +1,74 @@
+#pragma once
+// The analysis of ratings (ITU-T P.910's ACR and DCR, a 0-100 slider): a lab's table of
+// ratings, one row a rating, read as it is, then per question
+//   - the mean opinion score (MOS) per condition and per item x condition with its 95 %
+//     interval, Student t over participants (each participant's mean of the condition's
+//     ratings first, so that a participant counts once: R's t.test on those means);
+//   - for ratings on whole points, the cumulative link mixed model (stats/clmm.h: logit
+//     link, the condition as fixed effect against the first condition, random intercepts
+//     for participant and item), as R's ordinal::clmm fits it.
+//
+// The table (CSV or TSV): columns participant, item, condition, rating (a number), and
+// optionally question (one analysis each; empty: "rating"). Conditions keep the order in
+// which the table first names them; the first is the model's reference.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "analysis/stats/clmm.h"
+
+namespace facestudy::study {
+
+struct Rating {
+  std::string participant, item, condition, question;
+  double value = 0;
+  int line = 0;  // of the table
+};
+
+struct RatingsTable {
+  std::string file;
+  std::vector<Rating> ratings;
+  std::vector<std::string> questions, conditions;  // in the order first named
+};
+
+// Reads the table. Throws InputError(file, line, ...) for: missing columns, an empty
+// participant, item or condition, a rating that is not a finite number, no rows, and one
+// condition only (nothing to compare).
+RatingsTable ReadRatings(const std::filesystem::path& path);
+
+// One mean opinion score: of a condition (item empty) or of an item x condition.
+struct Mos {
+  std::string question, condition, item;
+  int participants = 0;                              // n of the t interval
+  double mean = 0, sd = 0, ci_low = 0, ci_high = 0;  // the rating's unit; NaN interval for n < 2
+};
+
+// Per question: every condition's MOS, then every item x condition's (items in the order
+// first named), 95 % intervals.
+std::vector<Mos> MeanOpinionScores(const RatingsTable& t);
+
+// The model of one question's ratings.
+struct RatingsModel {
+  std::string question;
+  bool fitted = false;
+  std::string not_fitted;               // why not, for people: "the ratings are not whole points"
+  int lowest_point = 0, points = 0;     // the scale: categories lowest .. lowest + points - 1
+  std::vector<std::string> conditions;  // the reference first; beta is of the others
+  stats::ClmmFit fit;
+  int participants = 0, items = 0, ratings = 0;
+};
+
+// The cumulative link mixed model per question (RatingsModel::not_fitted where its
+// ratings are not whole numbers, span fewer than 2 points or more than 101).
+std::vector<RatingsModel> FitRatingModels(const RatingsTable& t);
+
+// Writes into `dir`: mos.csv (question, condition, participants, mos, sd, ci_low, ci_high),
+// mos_items.csv (with item), model.csv (question, term, estimate, se, z, p: the
+// thresholds, each condition against the reference, the two sds) and ratings.md (the
+// tables for people). Returns the text printed by `facestudy analyze --ratings`.
+std::string WriteRatingsResults(const RatingsTable& t, const std::vector<Mos>& mos,
+                                const std::vector<RatingsModel>& models,
+                                const std::filesystem::path& dir);
+
+}  // namespace facestudy::study

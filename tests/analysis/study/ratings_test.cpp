@@ -1,0 +1,116 @@
+// The analysis of a table of ratings (analysis/study/ratings.h): the mean opinion scores'
+// intervals equal R's t.test on each participant's mean (known answers from R 4.2.2), the
+// model is the cumulative link mixed model of the ratings' points against the first
+// condition, a slider's ratings get the MOS without it, and bad tables are refused at their
+// line.
+#include "analysis/study/ratings.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "facestudy/common/input_error.h"
+#include "tests/temp_dir.h"
+
+namespace facestudy::study {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Ratings_ : public test::TempDir {
+ protected:
+  RatingsTable Table(const std::string& text) { return ReadRatings(Write("ratings.csv", text)); }
+};
+
+// 5 participants x 2 items x 2 conditions on 5 points.
+constexpr const char* kAcr =
+    "participant,item,condition,rating\n"
+    "p1,s1,ours,5\np1,s1,base,3\np1,s2,ours,4\np1,s2,base,2\n"
+    "p2,s1,ours,4\np2,s1,base,4\np2,s2,ours,5\np2,s2,base,3\n"
+    "p3,s1,ours,3\np3,s1,base,2\np3,s2,ours,4\np3,s2,base,1\n"
+    "p4,s1,ours,5\np4,s1,base,4\np4,s2,ours,5\np4,s2,base,3\n"
+    "p5,s1,ours,2\np5,s1,base,2\np5,s2,ours,3\np5,s2,base,3\n";
+
+TEST_F(Ratings_, MosIntervalsEqualRsTTestOnTheParticipantsMeans) {
+  const RatingsTable t = Table(kAcr);
+  EXPECT_EQ(t.conditions, (std::vector<std::string>{"ours", "base"}));
+  const std::vector<Mos> mos = MeanOpinionScores(t);
+  // R: t.test(aggregate(rating ~ participant, d[d$condition == c, ], mean)$rating)
+  const struct {
+    const char *condition, *item;
+    double mean, low, high;
+  } r[] = {{"ours", "", 4, 2.7583360017962359, 5.2416639982037649},
+           {"base", "", 2.7, 1.6611493663164327, 3.7388506336835681},
+           {"ours", "s2", 4.2, 3.1611493663164327, 5.2388506336835681}};
+  for (const auto& want : r) {
+    const Mos* got = nullptr;
+    for (const Mos& m : mos)
+      if (m.condition == want.condition && m.item == want.item) got = &m;
+    ASSERT_TRUE(got) << want.condition << " " << want.item;
+    EXPECT_EQ(got->participants, 5);
+    EXPECT_NEAR(got->mean, want.mean, 1e-12);
+    EXPECT_NEAR(got->ci_low, want.low, 1e-9);
+    EXPECT_NEAR(got->ci_high, want.high, 1e-9);
+  }
+  EXPECT_EQ(mos.size(), 2u + 4u);  // 2 conditions, 2 items x 2 conditions
+}
+
+TEST_F(Ratings_, TheModelIsFittedOnTheRatingsPointsAgainstTheFirstCondition) {
+  const std::vector<RatingsModel> models = FitRatingModels(Table(kAcr));
+  ASSERT_EQ(models.size(), 1u);
+  const RatingsModel& m = models[0];
+  ASSERT_TRUE(m.fitted) << m.not_fitted;
+  EXPECT_EQ(m.lowest_point, 1);
+  EXPECT_EQ(m.points, 5);
+  EXPECT_EQ(m.fit.thresholds.size(), 4);
+  ASSERT_EQ(m.fit.beta.size(), 1);
+  EXPECT_EQ(m.fit.names[0], "base");
+  EXPECT_LT(m.fit.beta[0], 0);  // base is rated lower than ours
+  EXPECT_EQ(m.participants, 5);
+  EXPECT_EQ(m.items, 2);
+  // The files for people and programs.
+  const std::string text =
+      WriteRatingsResults(Table(kAcr), MeanOpinionScores(Table(kAcr)), models, dir_);
+  EXPECT_NE(text.find("rating: ours 4.00 [2.76, 5.24] base 2.70 [1.66, 3.74]"), std::string::npos)
+      << text;
+  for (const char* f : {"mos.csv", "mos_items.csv", "model.csv", "ratings.md"})
+    EXPECT_TRUE(fs::exists(dir_ / f)) << f;
+}
+
+TEST_F(Ratings_, ASlidersRatingsGetTheirMosButNoOrdinalModel) {
+  const RatingsTable t = Table(
+      "participant,item,condition,rating,question\n"
+      "a,x,one,72.5,quality\na,x,two,40,quality\nb,x,one,80,quality\nb,x,two,55.5,quality\n");
+  const std::vector<RatingsModel> models = FitRatingModels(t);
+  ASSERT_EQ(models.size(), 1u);
+  EXPECT_EQ(models[0].question, "quality");
+  EXPECT_FALSE(models[0].fitted);
+  EXPECT_NE(models[0].not_fitted.find("not whole points"), std::string::npos);
+  EXPECT_NEAR(MeanOpinionScores(t)[0].mean, 76.25, 1e-12);
+}
+
+TEST_F(Ratings_, BadTablesAreRefusedAtTheirLine) {
+  auto refusal = [&](const std::string& text) {
+    try {
+      Table(text);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(refusal("participant,item,rating\na,x,3\n").find("missing columns: condition"),
+            std::string::npos);
+  EXPECT_NE(refusal("participant,item,condition,rating\na,x,one,good\n")
+                .find("ratings.csv:2: rating 'good' is not a number"),
+            std::string::npos);
+  EXPECT_NE(
+      refusal("participant,item,condition,rating\n,x,one,3\n").find(":2: participant is empty"),
+      std::string::npos);
+  EXPECT_NE(refusal("participant,item,condition,rating\na,x,one,3\nb,x,one,4\n")
+                .find("rates one condition only (one)"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace facestudy::study
