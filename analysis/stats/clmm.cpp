@@ -81,18 +81,20 @@ double ClmmLaplace(const OrdinalData& d, const Eigen::VectorXd& theta, const Eig
   double h = Inner(d, theta, xb, s1, s2, b, &grad, &neg_h);
   // Newton's method, halving a step that lowers h; done when the full step is below 1e-10
   // (h is concave, so a step that rounding alone refuses is taken whole).
+  Eigen::VectorXd grad_next;
+  Eigen::MatrixXd neg_h_next;
   for (int it = 0; it < 100; ++it) {
     const Eigen::VectorXd step = neg_h.llt().solve(grad);
-    const double size = step.lpNorm<Eigen::Infinity>();
-    if (!(size > 1e-10)) break;
+    if (!(step.lpNorm<Eigen::Infinity>() > 1e-10)) break;
+    // The full step with its gradient and Hessian in one pass; halved only if it lowers h.
     Eigen::VectorXd next = b + step;
-    double h_next = Inner(d, theta, xb, s1, s2, next, nullptr, nullptr);
+    double h_next = Inner(d, theta, xb, s1, s2, next, &grad_next, &neg_h_next);
     for (double t = 0.5; t > 1e-6 && !(h_next >= h - 1e-9); t /= 2) {
       next = b + t * step;
-      h_next = Inner(d, theta, xb, s1, s2, next, nullptr, nullptr);
+      h_next = Inner(d, theta, xb, s1, s2, next, &grad_next, &neg_h_next);
     }
-    b = next;
-    h = Inner(d, theta, xb, s1, s2, b, &grad, &neg_h);
+    b.swap(next), grad.swap(grad_next), neg_h.swap(neg_h_next);
+    h = h_next;
   }
   const Eigen::LLT<Eigen::MatrixXd> llt(neg_h);
   const double f = h - llt.matrixLLT().diagonal().array().log().sum();
