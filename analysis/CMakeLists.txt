@@ -17,6 +17,7 @@ add_library(facestudy_analysis
   study/study_correlations.cpp
   study/exclusions.cpp
   study/ratings.cpp
+  study/rating_screening.cpp
   report/line_plot.cpp
   report/report_document.cpp
   report/figure6.cpp

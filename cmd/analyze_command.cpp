@@ -50,7 +50,7 @@ void AddAnalyzeCommand(CLI::App& app) {
   cmd->add_flag("--no-mixed-model", a->no_mixed,
                 "Skip the trial-level mixed-effects logistic regression");
   cmd->callback([a] {
-    if (!a->ratings.empty()) return AnalyzeRatings(a->ratings, a->out);
+    if (!a->ratings.empty()) return AnalyzeRatings(a->ratings, a->out, !a->no_exclusions);
     const auto start = std::chrono::steady_clock::now();
     const study::StudyTables t = exporting::AnalysisTables(a->in);
     study::StudyAnalysisOptions o;

@@ -20,7 +20,8 @@ void AddInspectCommand(CLI::App& app);
 void AddSolveCommand(CLI::App& app);
 void AddAnalyzeCommand(CLI::App& app);
 // `analyze --ratings FILE --out DIR` (analyze_ratings.cpp).
-void AnalyzeRatings(const std::string& file, const std::string& out);
+// `exclusions`: observers that BT.500's screening rejects are left out.
+void AnalyzeRatings(const std::string& file, const std::string& out, bool exclusions);
 void AddStimuliCommand(CLI::App& app);
 // `stimuli sequences` under `stimuli` (stimuli_sequences.cpp).
 CLI::App* AddSequencesCommand(CLI::App& stimuli);

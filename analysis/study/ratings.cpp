@@ -172,7 +172,8 @@ std::vector<RatingsModel> FitRatingModels(const RatingsTable& t) {
 }
 
 std::string WriteRatingsResults(const RatingsTable& t, const std::vector<Mos>& mos,
-                                const std::vector<RatingsModel>& models, const fs::path& dir) {
+                                const std::vector<RatingsModel>& models, const fs::path& dir,
+                                const std::string& more_md) {
   std::vector<std::vector<std::string>> by_condition{
       {"question", "condition", "participants", "mos", "sd", "ci_low", "ci_high"}},
       by_item{{"question", "item", "condition", "participants", "mos", "sd", "ci_low", "ci_high"}};
@@ -242,7 +243,7 @@ std::string WriteRatingsResults(const RatingsTable& t, const std::vector<Mos>& m
   WriteFileAtomically(dir / "mos.csv", FormatCsv(by_condition));
   WriteFileAtomically(dir / "mos_items.csv", FormatCsv(by_item));
   WriteFileAtomically(dir / "model.csv", FormatCsv(model));
-  WriteFileAtomically(dir / "ratings.md", md);
+  WriteFileAtomically(dir / "ratings.md", md + more_md);
   return text;
 }
 

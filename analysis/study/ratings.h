@@ -67,8 +67,9 @@ std::vector<RatingsModel> FitRatingModels(const RatingsTable& t);
 // mos_items.csv (with item), model.csv (question, term, estimate, se, z, p: the
 // thresholds, each condition against the reference, the two sds) and ratings.md (the
 // tables for people). Returns the text printed by `facestudy analyze --ratings`.
+// `more_md` (the screening's section) is appended to ratings.md.
 std::string WriteRatingsResults(const RatingsTable& t, const std::vector<Mos>& mos,
                                 const std::vector<RatingsModel>& models,
-                                const std::filesystem::path& dir);
+                                const std::filesystem::path& dir, const std::string& more_md = {});
 
 }  // namespace facestudy::study

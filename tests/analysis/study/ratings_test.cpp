@@ -5,12 +5,15 @@
 // line.
 #include "analysis/study/ratings.h"
 
+#include "analysis/study/rating_screening.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <string>
 
 #include "facestudy/common/input_error.h"
+#include "facestudy/common/random.h"
 #include "tests/temp_dir.h"
 
 namespace facestudy::study {
@@ -88,6 +91,44 @@ TEST_F(Ratings_, ASlidersRatingsGetTheirMosButNoOrdinalModel) {
   EXPECT_FALSE(models[0].fitted);
   EXPECT_NE(models[0].not_fitted.find("not whole points"), std::string::npos);
   EXPECT_NEAR(MeanOpinionScores(t)[0].mean, 76.25, 1e-12);
+}
+
+// 20 observers who score each of 40 items x 4 conditions near its quality (on a 0-100
+// slider, noise sd 6), one harsh observer 15 points below them all, and one erratic
+// observer: BT.500's screening rejects the erratic one alone (the
+// harsh one's outliers are all on one side), and the scores without him are the others'.
+// (The erratic one scores uniformly within 40 points of the quality, without a bias; the
+// kurtosis he gives each presentation widens its limit to sqrt(20) sd, so a milder one
+// goes unnoticed by the procedure.) Of seeds 1 to 12 the erratic observer is rejected in 9:
+// his outliers number about 25 of 160, so chance decides near the rule's 0.3 edge; no other
+// observer is rejected in any. The test holds seed 10.
+TEST_F(Ratings_, Bt500ScreeningRejectsTheErraticObserverAlone) {
+  Random gen(10);
+  std::string csv = "participant,item,condition,rating\n";
+  for (int o = 0; o < 22; ++o)
+    for (int i = 0; i < 40; ++i)
+      for (int c = 0; c < 4; ++c) {
+        const double quality = 20 + 15 * c + 0.75 * i;
+        double v = quality + 6 * gen.Normal();
+        if (o == 20) v -= 15;                  // harsh
+        if (o == 21) v = quality + 80 * (gen.Uniform() - 0.5);  // erratic
+        csv += "o" + std::to_string(o) + ",i" + std::to_string(i) + ",c" + std::to_string(c) + "," +
+               std::to_string(v) + "\n";
+      }
+  const RatingsTable t = Table(csv);
+  const std::vector<ObserverScreening> s = ScreenObserversBt500(t);
+  ASSERT_EQ(s.size(), 22u);
+  for (const ObserverScreening& x : s) {
+    EXPECT_EQ(x.rejected, x.participant == "o21")
+        << x.participant << ": P " << x.above << ", Q " << x.below << " of " << x.presentations;
+    EXPECT_EQ(x.presentations, 160);
+  }
+  EXPECT_GT(s[20].below, s[20].above);  // the harsh one: outliers below only
+  const RatingsTable kept = WithoutRejected(t, s);
+  EXPECT_EQ(kept.ratings.size(), t.ratings.size() - 160);
+  const std::string md = WriteScreening(s, true, dir_);
+  EXPECT_NE(md.find("1 observer rejected: o21 (rating: "), std::string::npos) << md;
+  EXPECT_TRUE(fs::exists(dir_ / "screening.csv"));
 }
 
 TEST_F(Ratings_, BadTablesAreRefusedAtTheirLine) {

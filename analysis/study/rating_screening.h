@@ -1,0 +1,39 @@
+#pragma once
+// Observer screening of ratings by ITU-R BT.500-14's procedure (Annex 1 to Part 2, 2.3.1),
+// per question: for every presentation (item x condition; an observer's repeats of it
+// averaged first), the mean, the standard deviation and the kurtosis
+// beta2 = m4 / m2^2 of the observers' scores; the limit is 2 sd where the scores are
+// normal (2 <= beta2 <= 4), sqrt(20) sd otherwise. Each observer counts P, the
+// presentations scored at or above mean + limit, and Q, those at or below mean - limit; an
+// observer is rejected when (P + Q) / presentations > 0.05 and |(P - Q) / (P + Q)| < 0.3
+// (many outliers, on both sides: not a harsh or a lenient observer but an erratic one).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "analysis/study/ratings.h"
+
+namespace facestudy::study {
+
+struct ObserverScreening {
+  std::string question, participant;
+  int presentations = 0;     // the presentations the observer scored
+  int above = 0, below = 0;  // P and Q
+  bool rejected = false;
+};
+
+// Per question, every observer of the table in the order first named. Presentations that
+// fewer than 3 observers scored are left out (no spread to compare with).
+std::vector<ObserverScreening> ScreenObserversBt500(const RatingsTable& t);
+
+// Writes screening.csv (question, participant, presentations, above, below, rejected) into
+// `dir` and returns the section of ratings.md that says who was rejected and whether they
+// were left out (`applied`).
+std::string WriteScreening(const std::vector<ObserverScreening>& s, bool applied,
+                           const std::filesystem::path& dir);
+
+// `t` without the ratings of the observers rejected for their question.
+RatingsTable WithoutRejected(const RatingsTable& t, const std::vector<ObserverScreening>& s);
+
+}  // namespace facestudy::study
