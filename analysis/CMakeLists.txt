@@ -6,6 +6,7 @@ add_library(facestudy_analysis
   stats/glmm.cpp
   stats/glmm_laplace.cpp
   stats/clmm.cpp
+  stats/lmm.cpp
   stats/bradley_terry_glmm.cpp
   stats/bayes_factor.cpp
   stats/paired_comparison.cpp

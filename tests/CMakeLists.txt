@@ -88,6 +88,7 @@ add_executable(analysis_tests
   analysis/stats/bayes_factor_test.cpp
   analysis/stats/glmm_test.cpp
   analysis/stats/clmm_test.cpp
+  analysis/stats/lmm_test.cpp
   analysis/study/ratings_test.cpp
   analysis/stats/bradley_terry_glmm_test.cpp
   analysis/stats/paired_comparison_test.cpp

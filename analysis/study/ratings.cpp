@@ -100,6 +100,30 @@ RatingsModel ModelInput(const RatingsTable& t, const std::string& q, stats::Ordi
   return m;
 }
 
+// A question's ratings as the linear model takes them: X = [1, condition dummies].
+stats::LmmData LinearInput(const RatingsTable& t, const std::string& q, RatingsModel& m) {
+  stats::LmmData d;
+  std::map<std::string, int> participants, items;
+  std::vector<double> y, rows;
+  d.x_names.push_back("intercept");
+  for (size_t c = 1; c < t.conditions.size(); ++c) d.x_names.push_back(t.conditions[c]);
+  for (const Rating& r : t.ratings) {
+    if (r.question != q) continue;
+    const int a =
+        participants.emplace(r.participant, static_cast<int>(participants.size())).first->second;
+    const int e = items.emplace(r.item, static_cast<int>(items.size())).first->second;
+    y.push_back(r.value), d.group1.push_back(a), d.group2.push_back(e), rows.push_back(1);
+    for (size_t c = 1; c < t.conditions.size(); ++c) rows.push_back(r.condition == t.conditions[c]);
+  }
+  d.levels1 = static_cast<int>(participants.size()), d.levels2 = static_cast<int>(items.size());
+  d.y = Eigen::Map<Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size()));
+  d.X = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+      rows.data(), static_cast<Eigen::Index>(y.size()),
+      static_cast<Eigen::Index>(t.conditions.size()));
+  m.participants = d.levels1, m.items = d.levels2, m.ratings = static_cast<int>(y.size());
+  return d;
+}
+
 }  // namespace
 
 RatingsTable ReadRatings(const fs::path& path) {
@@ -165,11 +189,86 @@ std::vector<RatingsModel> FitRatingModels(const RatingsTable& t) {
     if (m.not_fitted.empty()) {
       m.fit = stats::FitClmm(d);
       m.fitted = true;
+    } else if (m.not_fitted.rfind("the ratings are not whole", 0) == 0 ||
+               m.not_fitted.rfind("the ratings span", 0) == 0) {
+      m.lmm = stats::FitLmm(LinearInput(t, q, m));
+      m.fitted = m.linear = true;
+      m.not_fitted.clear();
     }
     out.push_back(std::move(m));
   }
   return out;
 }
+
+namespace {
+
+using Rows = std::vector<std::vector<std::string>>;
+
+// A model's rows of model.csv, its part of ratings.md and of the console's text.
+void OrdinalSection(const RatingsModel& r, Rows& model, std::string& md, std::string& text) {
+  const std::string& q = r.question;
+  md +=
+      "\nCumulative link mixed model (logit; random intercepts for participant and item; "
+      "Laplace), against " +
+      r.conditions.front() + ", on " + std::to_string(r.points) +
+      " points:\n\n| term | estimate | SE | z | p |\n|---|---|---|---|---|\n";
+  for (Eigen::Index j = 0; j < r.fit.thresholds.size(); ++j) {
+    const std::string term = "threshold " + std::to_string(r.lowest_point + j) + "|" +
+                             std::to_string(r.lowest_point + j + 1);
+    model.push_back({q, term, Num(r.fit.thresholds[j]), Num(r.fit.threshold_se[j]), "", ""});
+  }
+  for (Eigen::Index j = 0; j < r.fit.beta.size(); ++j) {
+    const std::string term = r.fit.names[static_cast<size_t>(j)] + " vs " + r.conditions.front();
+    model.push_back(
+        {q, term, Num(r.fit.beta[j]), Num(r.fit.se[j]), Num(r.fit.z[j]), Num(r.fit.p[j])});
+    md += "| " + term + " | " + Num(r.fit.beta[j], "%.3f") + " | " + Num(r.fit.se[j], "%.3f") +
+          " | " + Num(r.fit.z[j], "%.2f") + " | " + Num(r.fit.p[j], "%.3g") + " |\n";
+    text += "  " + term + ": " + Num(r.fit.beta[j], "%.3f") + " (SE " + Num(r.fit.se[j], "%.3f") +
+            ", p " + Num(r.fit.p[j], "%.3g") + ")\n";
+  }
+  model.push_back({q, "sd participant", Num(r.fit.sd1), "", "", ""});
+  model.push_back({q, "sd item", Num(r.fit.sd2), "", "", ""});
+  md += "\nParticipants' sd " + Num(r.fit.sd1, "%.3f") + ", items' sd " + Num(r.fit.sd2, "%.3f") +
+        " (logit scale); log-likelihood " + Num(r.fit.log_likelihood, "%.3f") +
+        (r.fit.converged ? "" : "; **the optimiser did not converge**") + ".\n";
+}
+
+void LinearSection(const RatingsModel& r, Rows& model, std::string& md, std::string& text) {
+  const std::string& q = r.question;
+  const stats::LmmFit& f = r.lmm;
+  md += "\nLinear mixed model (REML; random intercepts for participant and item), against " +
+        r.conditions.front() +
+        ", in the ratings' unit:\n\n| term | estimate | SE | t |\n"
+        "|---|---|---|---|\n";
+  for (Eigen::Index j = 0; j < f.beta.size(); ++j) {
+    const std::string term = j == 0
+                                 ? r.conditions.front() + " (intercept)"
+                                 : f.names[static_cast<size_t>(j)] + " vs " + r.conditions.front();
+    model.push_back({q, term, Num(f.beta[j]), Num(f.se[j]), Num(f.t[j]), ""});
+    md += "| " + term + " | " + Num(f.beta[j], "%.3f") + " | " + Num(f.se[j], "%.3f") + " | " +
+          Num(f.t[j], "%.2f") + " |\n";
+    if (j > 0)
+      text += "  " + term + ": " + Num(f.beta[j], "%.3f") + " (SE " + Num(f.se[j], "%.3f") + ")\n";
+  }
+  model.push_back({q, "sd participant", Num(f.sd1), "", "", ""});
+  model.push_back({q, "sd item", Num(f.sd2), "", "", ""});
+  model.push_back({q, "sd residual", Num(f.sd_residual), "", "", ""});
+  md += "\nParticipants' sd " + Num(f.sd1, "%.3f") + ", items' sd " + Num(f.sd2, "%.3f") +
+        ", residual sd " + Num(f.sd_residual, "%.3f") + "; REML criterion " +
+        Num(f.reml_criterion, "%.3f") +
+        (f.converged ? "" : "; **the optimiser did not converge**") + ".\n";
+}
+
+void ModelSection(const RatingsModel& r, Rows& model, std::string& md, std::string& text) {
+  if (!r.fitted)
+    md += "\nNo model: " + r.not_fitted + ".\n";
+  else if (r.linear)
+    LinearSection(r, model, md, text);
+  else
+    OrdinalSection(r, model, md, text);
+}
+
+}  // namespace
 
 std::string WriteRatingsResults(const RatingsTable& t, const std::vector<Mos>& mos,
                                 const std::vector<RatingsModel>& models, const fs::path& dir,
@@ -206,39 +305,8 @@ std::string WriteRatingsResults(const RatingsTable& t, const std::vector<Mos>& m
                 ", " + Num(m.ci_high, "%.2f") + "]";
       }
     text += "\n";
-    for (const RatingsModel& r : models) {
-      if (r.question != q) continue;
-      if (!r.fitted) {
-        md += "\nNo ordinal model: " + r.not_fitted + ".\n";
-        continue;
-      }
-      md +=
-          "\nCumulative link mixed model (logit; random intercepts for participant and "
-          "item; Laplace), against " +
-          r.conditions.front() + ", on " + std::to_string(r.points) +
-          " points:\n\n| term | estimate | SE | z | p |\n|---|---|---|---|---|\n";
-      for (Eigen::Index j = 0; j < r.fit.thresholds.size(); ++j) {
-        const std::string term = "threshold " + std::to_string(r.lowest_point + j) + "|" +
-                                 std::to_string(r.lowest_point + j + 1);
-        model.push_back({q, term, Num(r.fit.thresholds[j]), Num(r.fit.threshold_se[j]), "", ""});
-      }
-      for (Eigen::Index j = 0; j < r.fit.beta.size(); ++j) {
-        const std::string term =
-            r.fit.names[static_cast<size_t>(j)] + " vs " + r.conditions.front();
-        model.push_back(
-            {q, term, Num(r.fit.beta[j]), Num(r.fit.se[j]), Num(r.fit.z[j]), Num(r.fit.p[j])});
-        md += "| " + term + " | " + Num(r.fit.beta[j], "%.3f") + " | " + Num(r.fit.se[j], "%.3f") +
-              " | " + Num(r.fit.z[j], "%.2f") + " | " + Num(r.fit.p[j], "%.3g") + " |\n";
-        text += "  " + term + ": " + Num(r.fit.beta[j], "%.3f") + " (SE " +
-                Num(r.fit.se[j], "%.3f") + ", p " + Num(r.fit.p[j], "%.3g") + ")\n";
-      }
-      model.push_back({q, "sd participant", Num(r.fit.sd1), "", "", ""});
-      model.push_back({q, "sd item", Num(r.fit.sd2), "", "", ""});
-      md += "\nParticipants' sd " + Num(r.fit.sd1, "%.3f") + ", items' sd " +
-            Num(r.fit.sd2, "%.3f") + " (logit scale); log-likelihood " +
-            Num(r.fit.log_likelihood, "%.3f") +
-            (r.fit.converged ? "" : "; **the optimiser did not converge**") + ".\n";
-    }
+    for (const RatingsModel& r : models)
+      if (r.question == q) ModelSection(r, model, md, text);
   }
   WriteFileAtomically(dir / "mos.csv", FormatCsv(by_condition));
   WriteFileAtomically(dir / "mos_items.csv", FormatCsv(by_item));

@@ -6,7 +6,8 @@
 //     ratings first, so that a participant counts once: R's t.test on those means);
 //   - for ratings on whole points, the cumulative link mixed model (stats/clmm.h: logit
 //     link, the condition as fixed effect against the first condition, random intercepts
-//     for participant and item), as R's ordinal::clmm fits it.
+//     for participant and item), as R's ordinal::clmm fits it; for others (a slider's),
+//     the linear mixed model of the same terms by REML (stats/lmm.h), as lme4::lmer does.
 //
 // The table (CSV or TSV): columns participant, item, condition, rating (a number), and
 // optionally question (one analysis each; empty: "rating"). Conditions keep the order in
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "analysis/stats/clmm.h"
+#include "analysis/stats/lmm.h"
 
 namespace facestudy::study {
 
@@ -56,11 +58,13 @@ struct RatingsModel {
   int lowest_point = 0, points = 0;     // the scale: categories lowest .. lowest + points - 1
   std::vector<std::string> conditions;  // the reference first; beta is of the others
   stats::ClmmFit fit;
+  bool linear = false;  // fitted as the linear mixed model (lmm), not the ordinal one
+  stats::LmmFit lmm;
   int participants = 0, items = 0, ratings = 0;
 };
 
-// The cumulative link mixed model per question (RatingsModel::not_fitted where its
-// ratings are not whole numbers, span fewer than 2 points or more than 101).
+// Per question the cumulative link mixed model of whole points (2 to 101 of them), else
+// the linear mixed model (RatingsModel::not_fitted where every rating is the same).
 std::vector<RatingsModel> FitRatingModels(const RatingsTable& t);
 
 // Writes into `dir`: mos.csv (question, condition, participants, mos, sd, ci_low, ci_high),

@@ -59,18 +59,8 @@ OrdinalData Simulate(const Design& s) {
   return d;
 }
 
-// R's line: loglik, sd1, sd2, then (estimate, se) per threshold and per beta.
-std::vector<double> ParseLine(const std::string& line) {
-  std::vector<double> r;
-  for (const char* c = line.c_str();;) {
-    char* end = nullptr;
-    const double v = std::strtod(c, &end);
-    if (end == c) break;
-    r.push_back(v), c = end;
-  }
-  return r;
-}
-
+// R's line (test::ParseNumbers): loglik, sd1, sd2, then (estimate, se) per threshold
+// and per beta.
 void ExpectEqualsR(const ClmmFit& f, const std::vector<double>& r, const std::string& what) {
   const size_t k = static_cast<size_t>(f.thresholds.size()), p = static_cast<size_t>(f.beta.size());
   ASSERT_EQ(r.size(), 3 + 2 * (k + p)) << what;
@@ -133,7 +123,7 @@ TEST(ClmmOrdinal, EqualsClmmOnKnownAnswersWithin1e3) {
   for (const Known& k : kFromR) {
     const ClmmFit f = FitClmm(Simulate(k.design));
     EXPECT_TRUE(f.converged) << "seed " << k.design.seed;
-    ExpectEqualsR(f, ParseLine(k.r_line), "seed " + std::to_string(k.design.seed));
+    ExpectEqualsR(f, test::ParseNumbers(k.r_line), "seed " + std::to_string(k.design.seed));
   }
 }
 
@@ -163,7 +153,7 @@ TEST(ClmmOrdinal, EqualsClmmOnRandomDesignsWhenRIsInstalled) {
     const OrdinalData d = Simulate(s);
     const std::string line = RunR(d);
     std::printf("seed %llu: R %s", static_cast<unsigned long long>(s.seed), line.c_str());
-    ExpectEqualsR(FitClmm(d), ParseLine(line), "seed " + std::to_string(s.seed));
+    ExpectEqualsR(FitClmm(d), test::ParseNumbers(line), "seed " + std::to_string(s.seed));
   }
 }
 

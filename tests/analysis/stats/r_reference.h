@@ -31,6 +31,18 @@ inline bool ReferencesRequired() {
 // Runs tests/tools/<script> [args] with `input` on its standard input (through a temporary
 // file, removed after) and returns what it printed on its standard output; R's messages
 // on standard error are dropped. Empty when Rscript cannot be run.
+// The numbers of one line an R script printed, in order.
+inline std::vector<double> ParseNumbers(const std::string& line) {
+  std::vector<double> r;
+  for (const char* c = line.c_str();;) {
+    char* end = nullptr;
+    const double v = std::strtod(c, &end);
+    if (end == c) break;
+    r.push_back(v), c = end;
+  }
+  return r;
+}
+
 // The rows of a case file for the R scripts: per row "y group1 group2 x_1 ... x_p", the
 // x values with 17 significant digits (x: rows x p, row-major access through `x(i, j)`).
 template <typename Matrix>

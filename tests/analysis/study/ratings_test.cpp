@@ -81,15 +81,18 @@ TEST_F(Ratings_, TheModelIsFittedOnTheRatingsPointsAgainstTheFirstCondition) {
     EXPECT_TRUE(fs::exists(dir_ / f)) << f;
 }
 
-TEST_F(Ratings_, ASlidersRatingsGetTheirMosButNoOrdinalModel) {
+TEST_F(Ratings_, ASlidersRatingsGetTheLinearMixedModel) {
   const RatingsTable t = Table(
       "participant,item,condition,rating,question\n"
       "a,x,one,72.5,quality\na,x,two,40,quality\nb,x,one,80,quality\nb,x,two,55.5,quality\n");
   const std::vector<RatingsModel> models = FitRatingModels(t);
   ASSERT_EQ(models.size(), 1u);
   EXPECT_EQ(models[0].question, "quality");
-  EXPECT_FALSE(models[0].fitted);
-  EXPECT_NE(models[0].not_fitted.find("not whole points"), std::string::npos);
+  EXPECT_TRUE(models[0].fitted);
+  EXPECT_TRUE(models[0].linear);
+  ASSERT_EQ(models[0].lmm.beta.size(), 2);
+  EXPECT_NEAR(models[0].lmm.beta[0], 76.25, 1e-6);  // the reference condition's mean
+  EXPECT_NEAR(models[0].lmm.beta[1], 47.75 - 76.25, 1e-6);
   EXPECT_NEAR(MeanOpinionScores(t)[0].mean, 76.25, 1e-12);
 }
 
@@ -110,7 +113,7 @@ TEST_F(Ratings_, Bt500ScreeningRejectsTheErraticObserverAlone) {
       for (int c = 0; c < 4; ++c) {
         const double quality = 20 + 15 * c + 0.75 * i;
         double v = quality + 6 * gen.Normal();
-        if (o == 20) v -= 15;                  // harsh
+        if (o == 20) v -= 15;                                   // harsh
         if (o == 21) v = quality + 80 * (gen.Uniform() - 0.5);  // erratic
         csv += "o" + std::to_string(o) + ",i" + std::to_string(i) + ",c" + std::to_string(c) + "," +
                std::to_string(v) + "\n";
