@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 namespace facestudy::stats {
 
@@ -146,21 +147,31 @@ Eigen::VectorXd Start(const OrdinalData& d, const Params& m) {
 }
 
 // -F's gradient in z by central differences.
+// Far from the optimum (`forward`, with -F at z `f`) forward differences, half the cost:
+// their error, about 1e-5 of the curvature, is far below the gradient there.
 Eigen::VectorXd Gradient(const OrdinalData& d, const Params& m, const Eigen::VectorXd& z,
-                         Eigen::VectorXd& b, int& evaluations) {
+                         Eigen::VectorXd& b, int& evaluations, bool forward = false, double f = 0) {
   Eigen::VectorXd g(z.size());
-  for (Eigen::Index j = 0; j < z.size(); ++j) {
-    const double h = 1e-5 * (1 + std::abs(z[j]));
-    Eigen::VectorXd a = z, c = z;
-    a[j] += h, c[j] -= h;
-    g[j] = -(LaplaceAt(d, m, m.Natural(a), b, evaluations) -
-             LaplaceAt(d, m, m.Natural(c), b, evaluations)) /
-           (2 * h);
-  }
+  // The coordinates shared by two threads, each with its own random-effects start.
+  auto part = [&](Eigen::Index first, Eigen::VectorXd start, int* count) {
+    for (Eigen::Index j = first; j < z.size(); j += 2) {
+      const double h = 1e-5 * (1 + std::abs(z[j]));
+      Eigen::VectorXd a = z, c = z;
+      a[j] += h, c[j] -= h;
+      const double fa = -LaplaceAt(d, m, m.Natural(a), start, *count);
+      g[j] = forward ? (fa - f) / h : (fa + LaplaceAt(d, m, m.Natural(c), start, *count)) / (2 * h);
+    }
+  };
+  int second = 0;
+  std::thread other(part, 1, b, &second);
+  part(0, b, &evaluations);
+  other.join();
+  evaluations += second;
   return g;
 }
 
-// F's Hessian in the natural parameters w by central differences.
+// F's Hessian in the natural parameters w by central differences, its rows shared by two
+// threads (each with its own random-effects start; the evaluations are independent).
 Eigen::MatrixXd Hessian(const OrdinalData& d, const Params& m, const Eigen::VectorXd& w,
                         Eigen::VectorXd& b, int& evaluations) {
   const Eigen::Index n = w.size();
@@ -168,18 +179,26 @@ Eigen::MatrixXd Hessian(const OrdinalData& d, const Params& m, const Eigen::Vect
   Eigen::VectorXd h(n);
   for (Eigen::Index j = 0; j < n; ++j) h[j] = 1e-4 * (1 + std::abs(w[j]));
   const double f0 = LaplaceAt(d, m, w, b, evaluations);
-  auto at = [&](Eigen::Index i, double si, Eigen::Index j, double sj) {
-    Eigen::VectorXd x = w;
-    x[i] += si * h[i], x[j] += sj * h[j];
-    return LaplaceAt(d, m, x, b, evaluations);
+  auto rows = [&](Eigen::Index first, Eigen::VectorXd start, int* count) {
+    auto at = [&](Eigen::Index i, double si, Eigen::Index j, double sj) {
+      Eigen::VectorXd x = w;
+      x[i] += si * h[i], x[j] += sj * h[j];
+      return LaplaceAt(d, m, x, start, *count);
+    };
+    for (Eigen::Index i = first; i < n; i += 2) {
+      hess(i, i) = (at(i, 1, i, 0) - 2 * f0 + at(i, -1, i, 0)) / (h[i] * h[i]);
+      for (Eigen::Index j = 0; j < i; ++j)
+        hess(i, j) = (at(i, 1, j, 1) - at(i, 1, j, -1) - at(i, -1, j, 1) + at(i, -1, j, -1)) /
+                     (4 * h[i] * h[j]);
+    }
   };
-  for (Eigen::Index i = 0; i < n; ++i) {
-    hess(i, i) = (at(i, 1, i, 0) - 2 * f0 + at(i, -1, i, 0)) / (h[i] * h[i]);
-    for (Eigen::Index j = 0; j < i; ++j)
-      hess(i, j) = hess(j, i) =
-          (at(i, 1, j, 1) - at(i, 1, j, -1) - at(i, -1, j, 1) + at(i, -1, j, -1)) /
-          (4 * h[i] * h[j]);
-  }
+  int second = 0;
+  std::thread other(rows, 1, b, &second);
+  rows(0, b, &evaluations);
+  other.join();
+  evaluations += second;
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < i; ++j) hess(j, i) = hess(i, j);
   return hess;
 }
 
@@ -220,7 +239,10 @@ ClmmFit FitClmm(const OrdinalData& d) {
       fit.converged = g.lpNorm<Eigen::Infinity>() < 1e-4;
       break;
     }
-    const Eigen::VectorXd g_next = Gradient(d, m, z_next, b, fit.evaluations);
+    const bool far = g.lpNorm<Eigen::Infinity>() > 1e-1;
+    Eigen::VectorXd g_next = Gradient(d, m, z_next, b, fit.evaluations, far, f_next);
+    if (far && g_next.lpNorm<Eigen::Infinity>() <= 1e-1)  // near now: the accurate one
+      g_next = Gradient(d, m, z_next, b, fit.evaluations);
     const Eigen::VectorXd s = z_next - z, y = g_next - g;
     const double sy = s.dot(y);
     if (sy > 1e-12) {  // the BFGS update of the inverse Hessian
