@@ -28,7 +28,8 @@ add_library(facestudy_analysis
   report/question_report.cpp
   report/exclusion_report.cpp
   report/model_check_report.cpp
-  report/study_report.cpp)
+  report/study_report.cpp
+  report/mos_figure.cpp)
 facestudy_include_root(facestudy_analysis analysis)
 target_link_libraries(facestudy_analysis
   PUBLIC facestudy_common facestudy_formats Eigen3::Eigen Boost::boost

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <set>
 
+#include "analysis/report/mos_figure.h"
 #include "analysis/study/rating_screening.h"
 #include "analysis/study/ratings.h"
 #include "cmd/commands.h"
@@ -21,6 +22,7 @@ void AnalyzeRatings(const std::string& file, const std::string& out, bool exclus
   AtomicFolder folder(out, "ratings.md");  // whole, or not at all
   const std::string screened = study::WriteScreening(screening, exclusions, folder.staging());
   const std::string text = study::WriteRatingsResults(t, mos, models, folder.staging(), screened);
+  report::WriteMosFigure(t, mos, folder.staging() / "mos");
   folder.Commit();
   int rejected = 0;
   for (const study::ObserverScreening& x : screening) rejected += x.rejected;
@@ -31,7 +33,7 @@ void AnalyzeRatings(const std::string& file, const std::string& out, bool exclus
   std::printf(
       "%zu ratings, %zu participants, %zu items, %zu conditions (BT.500 screening: %d "
       "observer(s) rejected%s)\n\n%s\nwrote mos.csv, mos_items.csv, model.csv, "
-      "screening.csv and ratings.md to %s in %.0f ms\n",
+      "screening.csv, mos.png and ratings.md to %s in %.0f ms\n",
       t.ratings.size(), participants.size(), items.size(), t.conditions.size(), rejected,
       rejected == 0 ? ""
       : exclusions  ? ", left out"

@@ -5,6 +5,7 @@
 // line.
 #include "analysis/study/ratings.h"
 
+#include "analysis/report/mos_figure.h"
 #include "analysis/study/rating_screening.h"
 
 #include <gtest/gtest.h>
@@ -79,6 +80,12 @@ TEST_F(Ratings_, TheModelIsFittedOnTheRatingsPointsAgainstTheFirstCondition) {
       << text;
   for (const char* f : {"mos.csv", "mos_items.csv", "model.csv", "ratings.md"})
     EXPECT_TRUE(fs::exists(dir_ / f)) << f;
+  report::WriteMosFigure(Table(kAcr), MeanOpinionScores(Table(kAcr)), dir_ / "mos");
+  std::ifstream png(dir_ / "mos.png", std::ios::binary);
+  std::string magic(8, '\0');
+  png.read(magic.data(), 8);
+  EXPECT_EQ(magic, "\x89PNG\r\n\x1a\n");
+  EXPECT_GT(fs::file_size(dir_ / "mos.svg"), 1000u);
 }
 
 TEST_F(Ratings_, ASlidersRatingsGetTheLinearMixedModel) {
