@@ -13,7 +13,7 @@ namespace facestudy::cli {
 namespace {
 struct AnalyzeArgs {
   exporting::AnalysisInputs in;
-  std::string out = "results/analysis", ratings;
+  std::string out = "results/analysis", ratings, reference;
   double alpha = 0.05;
   bool no_mixed = false, no_exclusions = false;
 };
@@ -43,6 +43,9 @@ void AddAnalyzeCommand(CLI::App& app) {
                   "A table of ratings (participant,item,condition,rating[,question]): mean "
                   "opinion scores with intervals and the ordinal mixed model, instead of trials")
       ->excludes(trials);
+  cmd->add_option("--reference", a->reference,
+                  "With --ratings: the (hidden) reference condition: each condition's difference "
+                  "to it, and MUSHRA's post-screening on a 0-100 scale");
   cmd->add_option("--out", a->out,
                   "Folder for results.json, report.html, report.md, tables and figures")
       ->capture_default_str();
@@ -50,7 +53,8 @@ void AddAnalyzeCommand(CLI::App& app) {
   cmd->add_flag("--no-mixed-model", a->no_mixed,
                 "Skip the trial-level mixed-effects logistic regression");
   cmd->callback([a] {
-    if (!a->ratings.empty()) return AnalyzeRatings(a->ratings, a->out, !a->no_exclusions);
+    if (!a->ratings.empty())
+      return AnalyzeRatings(a->ratings, a->reference, a->out, !a->no_exclusions);
     const auto start = std::chrono::steady_clock::now();
     const study::StudyTables t = exporting::AnalysisTables(a->in);
     study::StudyAnalysisOptions o;

@@ -20,8 +20,10 @@ void AddInspectCommand(CLI::App& app);
 void AddSolveCommand(CLI::App& app);
 void AddAnalyzeCommand(CLI::App& app);
 // `analyze --ratings FILE --out DIR` (analyze_ratings.cpp).
-// `exclusions`: observers that BT.500's screening rejects are left out.
-void AnalyzeRatings(const std::string& file, const std::string& out, bool exclusions);
+// `exclusions`: observers that the screening rejects are left out; `reference`: the
+// reference condition, or empty.
+void AnalyzeRatings(const std::string& file, const std::string& reference, const std::string& out,
+                    bool exclusions);
 void AddStimuliCommand(CLI::App& app);
 // `stimuli sequences` under `stimuli` (stimuli_sequences.cpp).
 CLI::App* AddSequencesCommand(CLI::App& stimuli);

@@ -25,7 +25,7 @@ std::vector<ObserverScreening> ScreenObserversBt500(const RatingsTable& t) {
       if (seen.insert(r.participant).second) observers.push_back(r.participant);
     }
     std::map<std::string, ObserverScreening> by;
-    for (const std::string& o : observers) by[o] = {q, o, 0, 0, 0, false};
+    for (const std::string& o : observers) by[o] = {"BT.500", q, o, 0, 0, 0, false};
     for (const auto& [presentation, per] : scores) {
       if (per.size() < 3) continue;
       double m1 = 0;
@@ -60,23 +60,54 @@ std::vector<ObserverScreening> ScreenObserversBt500(const RatingsTable& t) {
   return out;
 }
 
+std::vector<ObserverScreening> ScreenObserversMushra(const RatingsTable& t,
+                                                     const std::string& reference) {
+  std::vector<ObserverScreening> out;
+  for (const std::string& q : t.questions) {
+    // observer -> item -> (sum, n) of the reference's ratings
+    std::map<std::string, std::map<std::string, std::pair<double, int>>> ref;
+    std::vector<std::string> observers;
+    for (const Rating& r : t.ratings) {
+      if (r.question != q || r.condition != reference) continue;
+      auto& per = ref[r.participant];
+      if (per.empty()) observers.push_back(r.participant);
+      per[r.item].first += r.value, ++per[r.item].second;
+    }
+    for (const std::string& o : observers) {
+      ObserverScreening x{"MUSHRA", q, o, 0, 0, 0, false};
+      for (const auto& [item, s] : ref[o]) {
+        ++x.presentations;
+        x.below += s.first / s.second < 90;
+      }
+      x.rejected = x.below > 0.15 * x.presentations;
+      out.push_back(x);
+    }
+  }
+  return out;
+}
+
 std::string WriteScreening(const std::vector<ObserverScreening>& s, bool applied,
                            const std::filesystem::path& dir) {
   std::vector<std::vector<std::string>> rows{
-      {"question", "participant", "presentations", "above", "below", "rejected"}};
+      {"rule", "question", "participant", "presentations", "above", "below", "rejected"}};
   std::string who;
-  int rejected = 0;
+  int rejected = 0;  // observers, each once whatever rules reject them
+  std::set<std::pair<std::string, std::string>> once;
   for (const ObserverScreening& x : s) {
-    rows.push_back({x.question, x.participant, std::to_string(x.presentations),
+    rows.push_back({x.rule, x.question, x.participant, std::to_string(x.presentations),
                     std::to_string(x.above), std::to_string(x.below), x.rejected ? "1" : "0"});
     if (!x.rejected) continue;
-    ++rejected;
+    rejected += once.insert({x.question, x.participant}).second;
     who += std::string(who.empty() ? "" : ", ") + x.participant + " (" + x.question + ": " +
-           std::to_string(x.above + x.below) + " of " + std::to_string(x.presentations) +
-           " presentations outside the limits)";
+           (x.rule == "MUSHRA"
+                ? "the hidden reference below 90 in " + std::to_string(x.below) + " of " +
+                      std::to_string(x.presentations) + " items, MUSHRA's rule"
+                : std::to_string(x.above + x.below) + " of " + std::to_string(x.presentations) +
+                      " presentations outside the limits, BT.500's rule") +
+           ")";
   }
   WriteFileAtomically(dir / "screening.csv", FormatCsv(rows));
-  std::string md = "\n## Observer screening (ITU-R BT.500)\n\n";
+  std::string md = "\n## Observer screening\n\n";
   if (rejected == 0) return md + "No observer is rejected.\n";
   return md + std::to_string(rejected) + " observer" + (rejected == 1 ? "" : "s") +
          " rejected: " + who +

@@ -17,6 +17,7 @@
 namespace facestudy::study {
 
 struct ObserverScreening {
+  std::string rule = "BT.500";  // "BT.500", or "MUSHRA" (ScreenObserversMushra)
   std::string question, participant;
   int presentations = 0;     // the presentations the observer scored
   int above = 0, below = 0;  // P and Q
@@ -32,6 +33,13 @@ std::vector<ObserverScreening> ScreenObserversBt500(const RatingsTable& t);
 // were left out (`applied`).
 std::string WriteScreening(const std::vector<ObserverScreening>& s, bool applied,
                            const std::filesystem::path& dir);
+
+// BS.1534's post-screening of MUSHRA listeners, per question: an observer is rejected who
+// rates the hidden reference (condition `reference`) below 90 in more than 15 % of the
+// items he rated it in (presentations: those items; below: those below 90; above: 0).
+// For ratings on a 0-100 scale.
+std::vector<ObserverScreening> ScreenObserversMushra(const RatingsTable& t,
+                                                     const std::string& reference);
 
 // `t` without the ratings of the observers rejected for their question.
 RatingsTable WithoutRejected(const RatingsTable& t, const std::vector<ObserverScreening>& s);

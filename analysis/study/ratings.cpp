@@ -181,6 +181,58 @@ std::vector<Mos> MeanOpinionScores(const RatingsTable& t) {
   return out;
 }
 
+std::vector<Mos> DifferencesToReference(const RatingsTable& t, const std::string& reference) {
+  std::vector<Mos> out;
+  for (const std::string& q : t.questions) {
+    // participant -> item -> condition -> (sum, n)
+    std::map<std::string, std::map<std::string, std::map<std::string, std::pair<double, int>>>> v;
+    std::vector<std::string> order;
+    for (const Rating& r : t.ratings) {
+      if (r.question != q) continue;
+      auto& per = v[r.participant];
+      if (per.empty()) order.push_back(r.participant);
+      auto& [sum, n] = per[r.item][r.condition];
+      sum += r.value, ++n;
+    }
+    for (const std::string& c : t.conditions) {
+      if (c == reference) continue;
+      std::vector<double> means;
+      for (const std::string& p : order) {
+        double sum = 0;
+        int n = 0;
+        for (const auto& [item, by] : v[p]) {
+          const auto a = by.find(c), b = by.find(reference);
+          if (a == by.end() || b == by.end()) continue;
+          sum += a->second.first / a->second.second - b->second.first / b->second.second, ++n;
+        }
+        if (n > 0) means.push_back(sum / n);
+      }
+      Mos m = Interval(means);
+      m.question = q, m.condition = c;
+      if (m.participants > 0) out.push_back(m);
+    }
+  }
+  return out;
+}
+
+std::string WriteDifferences(const std::vector<Mos>& differences, const std::string& reference,
+                             const fs::path& dir) {
+  std::vector<std::vector<std::string>> rows{
+      {"question", "condition", "participants", "difference", "sd", "ci_low", "ci_high"}};
+  std::string md = "\n## Differences to the reference (" + reference +
+                   ")\n\nEach participant's mean over items of the condition's rating less "
+                   "the reference's, with 95 % intervals.\n\n| question | condition | "
+                   "difference | 95 % interval |\n|---|---|---|---|\n";
+  for (const Mos& m : differences) {
+    rows.push_back({m.question, m.condition, std::to_string(m.participants), Num(m.mean), Num(m.sd),
+                    Num(m.ci_low), Num(m.ci_high)});
+    md += "| " + m.question + " | " + m.condition + " | " + Num(m.mean, "%.2f") + " | " +
+          Num(m.ci_low, "%.2f") + " to " + Num(m.ci_high, "%.2f") + " |\n";
+  }
+  WriteFileAtomically(dir / "mos_differences.csv", FormatCsv(rows));
+  return md;
+}
+
 std::vector<RatingsModel> FitRatingModels(const RatingsTable& t) {
   std::vector<RatingsModel> out;
   for (const std::string& q : t.questions) {

@@ -50,6 +50,18 @@ struct Mos {
 // first named), 95 % intervals.
 std::vector<Mos> MeanOpinionScores(const RatingsTable& t);
 
+// Per question, each condition's difference to `reference` (a condition of the table: the
+// hidden reference of MUSHRA, or ACR-HR's reference, whose DMOS is this difference + 5):
+// per participant the mean over items of the condition's rating less the reference's of
+// the same item (repeats averaged first), then the t interval over participants; item
+// empty. Items a participant did not rate in both are left out.
+std::vector<Mos> DifferencesToReference(const RatingsTable& t, const std::string& reference);
+
+// Writes mos_differences.csv (question, condition, participants, difference, sd, ci_low,
+// ci_high) into `dir` and returns its section of ratings.md.
+std::string WriteDifferences(const std::vector<Mos>& differences, const std::string& reference,
+                             const std::filesystem::path& dir);
+
 // The model of one question's ratings.
 struct RatingsModel {
   std::string question;

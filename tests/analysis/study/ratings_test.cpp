@@ -141,6 +141,39 @@ TEST_F(Ratings_, Bt500ScreeningRejectsTheErraticObserverAlone) {
   EXPECT_TRUE(fs::exists(dir_ / "screening.csv"));
 }
 
+// Differences to a reference: per participant the mean over items of the condition less
+// the reference; kAcr's ours - base per participant (base as the reference): p1 (2 + 2) / 2,
+// p2 (0 + 2) / 2, p3 (1 + 3) / 2, p4 (1 + 2) / 2, p5 (0 + 0) / 2.
+TEST_F(Ratings_, DifferencesToTheReferenceAreEachParticipantsMeanDifference) {
+  const std::vector<Mos> d = DifferencesToReference(Table(kAcr), "base");
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].condition, "ours");
+  EXPECT_EQ(d[0].participants, 5);
+  EXPECT_NEAR(d[0].mean, (2 + 1 + 2 + 1.5 + 0) / 5.0, 1e-12);
+  EXPECT_LT(d[0].ci_low, d[0].mean);
+  EXPECT_GT(d[0].ci_high, d[0].mean);
+  EXPECT_NE(WriteDifferences(d, "base", dir_).find("| rating | ours | 1.30 |"), std::string::npos);
+}
+
+// MUSHRA's post-screening: the hidden reference below 90 in more than 15 % of the items.
+// Of 8 items, an observer below 90 in 2 (25 %) is rejected, one below in 1 (12.5 %) kept.
+TEST_F(Ratings_, MushraPostScreeningRejectsWhoMissesTheHiddenReference) {
+  std::string csv = "participant,item,condition,rating\n";
+  for (const std::string o : {"a", "b", "c"})
+    for (int i = 0; i < 8; ++i) {
+      const bool low = (o == "b" && i < 2) || (o == "c" && i < 1);
+      csv += o + ",i" + std::to_string(i) + ",ref," + (low ? "80" : "98") + "\n";
+      csv += o + ",i" + std::to_string(i) + ",ours,60\n";
+    }
+  const std::vector<ObserverScreening> s = ScreenObserversMushra(Table(csv), "ref");
+  ASSERT_EQ(s.size(), 3u);
+  for (const ObserverScreening& x : s) {
+    EXPECT_EQ(x.rule, "MUSHRA");
+    EXPECT_EQ(x.presentations, 8);
+    EXPECT_EQ(x.rejected, x.participant == "b") << x.participant << ": " << x.below;
+  }
+}
+
 TEST_F(Ratings_, BadTablesAreRefusedAtTheirLine) {
   auto refusal = [&](const std::string& text) {
     try {
