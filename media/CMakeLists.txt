@@ -7,6 +7,7 @@ add_library(facestudy_media
   probe.cpp
   file_digest.cpp
   transcode.cpp
+  remux.cpp
   audio_track.cpp
   background_encoder.cpp)
 facestudy_include_root(facestudy_media media)

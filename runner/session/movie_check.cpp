@@ -21,7 +21,10 @@ std::string BrowserProblem(const video::MovieInfo& info) {
   if (info.codec != "h264") return "is " + info.codec + ", not H.264";
   if (info.pixel_format != "yuv420p")
     return "is H.264 " + info.pixel_format + ", which browsers do not decode (need yuv420p)";
-  if (!info.faststart) return "has its index (moov) after the media: rewrite it with faststart";
+  if (!info.faststart)
+    return "has its index (moov) after the media, which a browser cannot play as it arrives: "
+           "import the set again with facestudy import (it rewrites such movies with their "
+           "index first, without re-encoding)";
   return "";
 }
 

@@ -5,9 +5,11 @@
 #include <optional>
 #include <set>
 
+#include "facestudy/common/ascii.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/number_text.h"
 #include "facestudy/common/progress.h"
+#include "media/remux.h"
 #include "stimuli/stimulus_set/movie_sound.h"
 
 namespace facestudy::stimulus_set {
@@ -84,7 +86,16 @@ Written WriteClips(const std::map<ClipKey, std::string>& placed,
         if (sound) sound->entry.loudness_lufs = MeasureWritten(dst);  // as encoded
       } else {
         sound = CopiedMovieSound(src);
-        fs::copy_file(src, dst);
+        // A browser plays an MP4 as it arrives only with its index first: rewritten so,
+        // its streams copied (not re-encoded), where it has it after the media.
+        const bool mp4 =
+            HasExtension(src, ".mp4") || HasExtension(src, ".m4v") || HasExtension(src, ".mov");
+        if (mp4 && !info.faststart) {
+          video::RemuxFaststart(src, dst);
+          ++out.remuxed;
+        } else {
+          fs::copy_file(src, dst);
+        }
         out.frames[key] = info.frames;
       }
       if (sound) {

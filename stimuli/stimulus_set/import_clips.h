@@ -62,9 +62,11 @@ std::map<ClipKey, std::string> Placement(const ImportTable& t, bool transcode);
 struct Written {
   std::map<ClipKey, int> frames;
   std::map<ClipKey, formats::ManifestAudio> sound;
+  int remuxed = 0;  // copies rewritten with their index first (media/remux.h)
 };
 
-// Copies or re-encodes every file of `placed` into `root`, each with its sound
+// Copies or re-encodes every file of `placed` into `root` (a copied MP4 or MOV whose index
+// follows the media rewritten with it first, its streams copied), each with its sound
 // (re-encoded: fitted to its pictures, shifted, levelled to o.loudness_lufs); sound
 // warnings go to `warnings`. Throws InputError(table, line) for a movie that does not
 // transcode, or a shifted one without sound.

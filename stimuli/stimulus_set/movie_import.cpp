@@ -240,6 +240,9 @@ std::string MovieImportSummary::BriefReport() const {
                 "%d items x %d conditions: %d movies (%d re-encoded), %dx%d at %d fps, in %.1f s\n",
                 items, conditions, movies, transcoded, width, height, fps, seconds_total);
   std::string s = b;
+  if (remuxed > 0)
+    s += std::to_string(remuxed) + " of them rewritten with their index first (not re-encoded), " +
+         "as a browser needs to play them as they arrive\n";
   if (with_sound > 0)
     s += std::to_string(with_sound) + " of the set's movies have sound" +
          (std::isnan(loudness_lufs)
@@ -310,6 +313,7 @@ MovieImportSummary ImportMovies(const MovieImportOptions& o) {
   sum.movies = static_cast<int>(t.rows.size());
   sum.transcoded = o.transcode ? static_cast<int>(placed.size()) : 0;
   sum.with_sound = static_cast<int>(written.sound.size());
+  sum.remuxed = written.remuxed;
   sum.fps = m.fps, sum.width = m.width, sum.height = m.height;
   sum.loudness_lufs = o.loudness_lufs;
   sum.seconds_total = SecondsSince(start);

@@ -58,7 +58,8 @@ struct MovieImportOptions {
 
 struct MovieImportSummary {
   int items = 0, conditions = 0, movies = 0, transcoded = 0;
-  int with_sound = 0;                   // files written with sound (movies and references)
+  int with_sound = 0;  // files written with sound (movies and references)
+  int remuxed = 0;     // copies rewritten with their index (moov) first, not re-encoded
   double loudness_lufs = std::nan("");  // levelled to, or NaN
   int fps = 0, width = 0, height = 0;
   double seconds_total = 0;

@@ -66,7 +66,8 @@ def run(fs, quick, stimuli, tmp, check):
 
     # Movies a browser cannot play in lockstep: MPEG-4 Part 2, and H.264 without faststart.
     for kind, args, needle in (("mpeg4", ["-c:v", "mpeg4"], "not H.264"),
-                               ("slowstart", ["-c", "copy"], "faststart")):
+                               ("slowstart", ["-c", "copy"],
+                                "import the set again with facestudy import (it rewrites")):
         bad = os.path.join(work, "set-" + kind)
         shutil.copytree(stimuli, bad)
         movie = sorted(f for f in os.listdir(bad) if f.lower().startswith("happy") and f.endswith(".mp4"))[0]

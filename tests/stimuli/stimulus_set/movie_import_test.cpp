@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -91,6 +92,32 @@ TEST_F(MovieImportTest, ATableOfMoviesBecomesASchemaTwoStimulusSet) {
   EXPECT_DOUBLE_EQ(happy.condition_covariates.at("render_ms").at("base"), 1);
   EXPECT_EQ(m.expressions[1].condition_covariates.at("render_ms").count("base"), 0u);  // empty
   EXPECT_TRUE(fs::exists(dir_ / "set" / m.expressions[1].Movie("base")));
+}
+
+// A copied MP4 whose index follows the media (ffmpeg's default without +faststart) is
+// rewritten with it first, its frames and bytes of video the same (not re-encoded), and
+// that is said; one already faststart is copied byte for byte.
+TEST_F(MovieImportTest, AMovieWithItsIndexLastIsRewrittenWithItFirst) {
+  Movie("fast.mp4", 12);
+  Movie("src.mp4", 12, 30, 64, 48, 50);
+  const std::string cmd = "ffmpeg -v error -y -i '" + (dir_ / "src.mp4").string() +
+                          "' -c copy -f mp4 '" + (dir_ / "slow.mp4").string() + "'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "ffmpeg (Debian's ffmpeg) is needed";
+  ASSERT_FALSE(video::ProbeMovie(dir_ / "slow.mp4").faststart);
+  const auto s = Import("item,condition,movie\nx,A,fast.mp4\nx,B,slow.mp4\n");
+  EXPECT_EQ(s.remuxed, 1);
+  EXPECT_NE(s.BriefReport().find("1 of them rewritten with their index first (not re-encoded)"),
+            std::string::npos)
+      << s.BriefReport();
+  const formats::StimulusManifest m = formats::ReadStimulusManifest(dir_ / "set/manifest.json");
+  std::vector<std::vector<uint8_t>> before, after;
+  video::ProbeMovie(dir_ / "slow.mp4", &before);
+  const video::MovieInfo i = video::ProbeMovie(dir_ / "set" / m.expressions[0].Movie("B"), &after);
+  EXPECT_TRUE(i.faststart);
+  EXPECT_EQ(i.frames, 12);
+  EXPECT_EQ(before, after);  // the same decoded pixels: the stream was copied
+  EXPECT_EQ(video::FileSha256Hex(dir_ / "fast.mp4"),
+            video::FileSha256Hex(dir_ / "set" / m.expressions[0].Movie("A")));
 }
 
 TEST_F(MovieImportTest, TranscodingMapsRatesExactlyAndPadsToTheSize) {
