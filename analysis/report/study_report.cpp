@@ -202,13 +202,19 @@ std::string WriteFigure5(const study::WeightCourses& w, const fs::path& dir, int
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+// What the report calls a study's items: the paper's "expression", "item" in a lab's own
+// study (an utterance, a sentence, a clip of its own).
+std::string ItemWord(const study::StudyResults& r) {
+  return r.plan.paper ? "expression" : "item";
+}
+
 void AnovaSection(const study::StudyResults& r, Document& doc) {
   const auto& a = r.rm_anova;
-  doc.Heading("Repeated-measures ANOVA (expression)");
-  if (!(a.df1 >= 1 && a.df2 >= 1)) {  // one expression, or too few complete participants
-    doc.Paragraph(
-        "Not computed: it needs at least 2 expressions and 2 participants who saw "
-        "every one of them.");
+  const std::string item = ItemWord(r);
+  doc.Heading("Repeated-measures ANOVA (" + item + ")");
+  if (!(a.df1 >= 1 && a.df2 >= 1)) {  // one item, or too few complete participants
+    doc.Paragraph("Not computed: it needs at least 2 " + item +
+                  "s and 2 participants who saw every one of them.");
     return;
   }
   doc.Paragraph(
@@ -224,6 +230,7 @@ void AnovaSection(const study::StudyResults& r, Document& doc) {
 }
 
 void ModelSections(const study::StudyResults& r, Document& doc) {
+  const std::string item = ItemWord(r);
   doc.Heading("Correlations");
   DocTable co{{"x", "y", "n", "r [95 % CI]", "p", "Spearman rho"}, {}, {}};
   for (const auto& c : r.correlations)
@@ -236,15 +243,12 @@ void ModelSections(const study::StudyResults& r, Document& doc) {
   doc.Table(co);
   doc.Heading("Learning across blocks");
   if (!(r.block_trend.df2 >= 1))
-    doc.Paragraph(
-        "Not computed: the trend over blocks needs at least 2 expressions (its "
-        "repeated unit).");
+    doc.Paragraph("Not computed: the trend over blocks needs at least 2 " + item +
+                  "s (its repeated unit).");
   else
-    doc.Paragraph(
-        "Linear trend of the mean preference over blocks, expressions as the repeated unit: "
-        "F(1, " +
-        ReportNumber("%g", r.block_trend.df2) + ") = " + ReportNumber("%.3f", r.block_trend.F) +
-        ", " + PIs(r.block_trend.p) + ".");
+    doc.Paragraph("Linear trend of the mean preference over blocks, " + item +
+                  "s as the repeated unit: F(1, " + ReportNumber("%g", r.block_trend.df2) + ") = " +
+                  ReportNumber("%.3f", r.block_trend.F) + ", " + PIs(r.block_trend.p) + ".");
   int biased = 0;
   for (const auto& s : r.side_bias) biased += s.p_holm < 0.05;
   doc.Heading("Side bias");
@@ -255,13 +259,13 @@ void ModelSections(const study::StudyResults& r, Document& doc) {
     const auto& g = *r.glmm;
     doc.Heading("Mixed-effects logistic regression");
     doc.Paragraph(
-        "`chose_a ~ 1 + (1 | participant) + (1 | expression)`, Laplace approximation. "
-        "Intercept " +
-        ReportNumber("%.3f", g.beta[0]) + " (SE " + ReportNumber("%.3f", g.se[0]) + ", z = " +
-        ReportNumber("%.2f", g.z[0]) + ", " + PIs(g.p[0]) + "), odds ratio for " + r.condition_a +
-        " " + ReportNumber("%.2f", std::exp(g.beta[0])) + "; SD of participant intercepts " +
-        ReportNumber("%.3f", g.sd1) + ", of expression intercepts " + ReportNumber("%.3f", g.sd2) +
-        (g.converged ? "" : " (optimiser did not converge)") + ".");
+        "`chose_a ~ 1 + (1 | participant) + (1 | " + item +
+        ")`, Laplace approximation. Intercept " + ReportNumber("%.3f", g.beta[0]) + " (SE " +
+        ReportNumber("%.3f", g.se[0]) + ", z = " + ReportNumber("%.2f", g.z[0]) + ", " +
+        PIs(g.p[0]) + "), odds ratio for " + r.condition_a + " " +
+        ReportNumber("%.2f", std::exp(g.beta[0])) + "; SD of participant intercepts " +
+        ReportNumber("%.3f", g.sd1) + ", of " + item + " intercepts " +
+        ReportNumber("%.3f", g.sd2) + (g.converged ? "" : " (optimiser did not converge)") + ".");
   }
 }
 
@@ -270,7 +274,7 @@ Document ReportDocument(const study::StudyResults& r, const std::string& fig6_sv
                         const std::string& fig5_svg) {
   Document doc(r.plan.study_name.empty() ? "Study analysis" : r.plan.study_name);
   doc.Paragraph(std::to_string(r.participants.size()) + " participants, " +
-                std::to_string(r.expressions.size()) + " expressions, " +
+                std::to_string(r.expressions.size()) + " " + ItemWord(r) + "s, " +
                 std::to_string(r.blocks.size()) + " blocks. " +
                 (r.plan.kind == "xab"
                      ? "Overall share choosing " + r.condition_a +
@@ -290,13 +294,13 @@ Document ReportDocument(const study::StudyResults& r, const std::string& fig6_sv
   const std::string tailed = TailedWord(r.tail);
   doc.Figure({"figure6.png", fig6_svg,
               (r.plan.paper ? "Figure 6: mean" : "Mean") + std::string(" preference for ") +
-                  r.condition_a + " over " + r.condition_b +
-                  " per expression (±SEM); light bars p < .05 " + tailed +
+                  r.condition_a + " over " + r.condition_b + " per " + ItemWord(r) +
+                  " (±SEM); light bars p < .05 " + tailed +
                   (speed ? "; line: head speed (mm/s, right axis)" : "")});
   if (!fig5_svg.empty())
     doc.Figure({"figure5.png", fig5_svg,
                 "Figure 5: morph weights over time, technique A (top) and B (bottom)"});
-  doc.Heading("Preference per expression");
+  doc.Heading("Preference per " + ItemWord(r));
   doc.Paragraph(
       std::string(r.tail == stats::Tail::kTwo ? "Two" : "One") +
       "-tailed t tests of the preference for " + r.condition_a + " over " + r.condition_b +
@@ -308,7 +312,7 @@ Document ReportDocument(const study::StudyResults& r, const std::string& fig6_sv
       " against chance (Cauchy prior, r = sqrt(2)/2, as R's ttestBF and JASP): above 3 "
       "is evidence for a preference, below 1/3 evidence for chance, between them neither.");
   const bool two = r.tail == stats::Tail::kTwo;
-  DocTable ex{{"expression", "n", "mean", "SEM", "t", "p (" + tailed + ")", "p (Holm)",
+  DocTable ex{{ItemWord(r), "n", "mean", "SEM", "t", "p (" + tailed + ")", "p (Holm)",
                "d [95 % CI]", two ? "BF10" : "BF+0"},
               {},
               {}};

@@ -263,7 +263,8 @@ void OrdinalSection(const RatingsModel& r, Rows& model, std::string& md, std::st
       "\nCumulative link mixed model (logit; random intercepts for participant and item; "
       "Laplace), against " +
       r.conditions.front() + ", on " + std::to_string(r.points) +
-      " points:\n\n| term | estimate | SE | z | p |\n|---|---|---|---|---|\n";
+      " points (a positive estimate: rated higher than " + r.conditions.front() +
+      "; log odds):\n\n| term | estimate | SE | z | p |\n|---|---|---|---|---|\n";
   for (Eigen::Index j = 0; j < r.fit.thresholds.size(); ++j) {
     const std::string term = "threshold " + std::to_string(r.lowest_point + j) + "|" +
                              std::to_string(r.lowest_point + j + 1);

@@ -265,7 +265,7 @@ StudyTables OnePair(const StudyTables& tables, StudyResults& R) {
   for (const Trial& t : tables.trials)
     if (t.condition_a == R.condition_a && t.condition_b == R.condition_b) one.trials.push_back(t);
   R.notes.push_back("The trials compare " + std::to_string(pairs.size()) +
-                    " pairs of conditions: the per-expression analysis (t tests, ANOVA, "
+                    " pairs of conditions: the per-item analysis (t tests, ANOVA, "
                     "correlations, mixed model) is of " +
                     R.condition_a + " against " + R.condition_b +
                     " alone; every condition is ranked under 'conditions'.");

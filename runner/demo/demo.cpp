@@ -117,11 +117,11 @@ void RunStudy(const fs::path& root, const DemoOptions& options, const Steps& ste
   steps.Stage("6/6 analysing");
   const study::StudyResults r = study::AnalyzeStudy(exporting::AnalysisTables(st));
   // The observer model against the paper: 200 simulated studies of the same design.
-  const report::ModelCheck check = simulate::PaperModelCheck(
-      simulate::PaperStudySimulator(p, options.participants), simulate::ObserverModel{}, 200,
-      options.seed,
-      "The built-in observer model (runner/simulate/observer.h), fitted to the paper by "
-      "simulated moments (`facestudy observer fit`, docs/observer.md).");
+  const report::ModelCheck check =
+      simulate::PaperModelCheck(simulate::PaperStudySimulator(p, options.participants),
+                                simulate::ObserverModel{}, 200, options.seed,
+                                "The built-in observer model, fitted to the paper by "
+                                "simulated moments (`facestudy observer fit`, docs/observer.md).");
   report::WriteStudyReport(r, root, &check);
   st.SetStudyValue("stimuli", fs::absolute(options.out / "stimuli").string());
   summary.paper_table = report::PaperTable(r);

@@ -99,7 +99,7 @@ TEST_F(PairReport, ThreeConditionsLeadWithEveryPairNamedByItsConditions) {
   const size_t section = md.find("## Every pair of conditions");
   EXPECT_LT(md.find(" participants, "), section) << "after the opening paragraph";
   EXPECT_LT(section, md.find("![Figure 6"));
-  EXPECT_LT(section, md.find("## Preference per expression"));
+  EXPECT_LT(section, md.find("## Preference per item"));  // a lab's study: its items
 
   // "| ours vs baseline | 160 | 69 % [61, 76] | t | df | p | d [lo, hi] | BF10 | p (Holm) |"
   const std::string s = Section(md, "Every pair of conditions");
