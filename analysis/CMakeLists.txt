@@ -7,6 +7,7 @@ add_library(facestudy_analysis
   stats/glmm_laplace.cpp
   stats/clmm.cpp
   stats/lmm.cpp
+  stats/subject_model.cpp
   stats/bradley_terry_glmm.cpp
   stats/bayes_factor.cpp
   stats/paired_comparison.cpp
@@ -18,6 +19,7 @@ add_library(facestudy_analysis
   study/study_correlations.cpp
   study/exclusions.cpp
   study/ratings.cpp
+  study/rating_subjects.cpp
   study/rating_screening.cpp
   report/line_plot.cpp
   report/report_document.cpp
@@ -29,7 +31,9 @@ add_library(facestudy_analysis
   report/exclusion_report.cpp
   report/model_check_report.cpp
   report/study_report.cpp
-  report/mos_figure.cpp)
+  report/mos_figure.cpp
+  report/mushra_figure.cpp
+  report/ratings_report.cpp)
 facestudy_include_root(facestudy_analysis analysis)
 target_link_libraries(facestudy_analysis
   PUBLIC facestudy_common facestudy_formats Eigen3::Eigen Boost::boost

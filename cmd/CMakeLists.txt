@@ -20,6 +20,7 @@ add_library(facestudy_cli
   export_command.cpp
   serve_command.cpp
   links_command.cpp
+  approvals_command.cpp
   demo_command.cpp
   power_command.cpp
   observer_command.cpp)

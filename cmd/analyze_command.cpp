@@ -55,6 +55,9 @@ void AddAnalyzeCommand(CLI::App& app) {
   cmd->callback([a] {
     if (!a->ratings.empty())
       return AnalyzeRatings(a->ratings, a->reference, a->out, !a->no_exclusions);
+    if (!a->in.study.empty())  // a rating study's answers are ratings, not choices
+      if (const study::RatingsTable r = exporting::RatingsTableOf(a->in.study); !r.ratings.empty())
+        return AnalyzeRatingsTable(r, a->reference, a->out, !a->no_exclusions);
     const auto start = std::chrono::steady_clock::now();
     const study::StudyTables t = exporting::AnalysisTables(a->in);
     study::StudyAnalysisOptions o;

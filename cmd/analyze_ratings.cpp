@@ -6,50 +6,48 @@
 #include <set>
 
 #include "analysis/report/mos_figure.h"
+#include "analysis/report/ratings_report.h"
 #include "analysis/study/rating_screening.h"
+#include "analysis/study/rating_subjects.h"
 #include "analysis/study/ratings.h"
 #include "cmd/commands.h"
 #include "facestudy/common/atomic_output.h"
+#include "facestudy/common/csv.h"
 #include "facestudy/common/input_error.h"
 
 namespace facestudy::cli {
 
-namespace {
-
-// BT.500's screening, and with a reference on a 0-100 scale MUSHRA's too.
-std::vector<study::ObserverScreening> Screen(const study::RatingsTable& t,
-                                             const std::string& reference) {
-  std::vector<study::ObserverScreening> s = study::ScreenObserversBt500(t);
-  double lo = 1e300, hi = -1e300;
-  for (const study::Rating& r : t.ratings) lo = std::min(lo, r.value), hi = std::max(hi, r.value);
-  if (!reference.empty() && lo >= 0 && hi <= 100 && hi - lo > 10) {
-    const std::vector<study::ObserverScreening> m = study::ScreenObserversMushra(t, reference);
-    s.insert(s.end(), m.begin(), m.end());
-  }
-  return s;
-}
-
-}  // namespace
-
 void AnalyzeRatings(const std::string& file, const std::string& reference, const std::string& out,
                     bool exclusions) {
+  AnalyzeRatingsTable(study::ReadRatings(file), reference, out, exclusions);
+}
+
+void AnalyzeRatingsTable(const study::RatingsTable& all, const std::string& given,
+                         const std::string& out, bool exclusions) {
   const auto start = std::chrono::steady_clock::now();
-  const study::RatingsTable all = study::ReadRatings(file);
+  const std::string& reference = given.empty() ? all.reference : given;  // the study's own
+  const std::string& file = all.file;
   if (!reference.empty() &&
       std::find(all.conditions.begin(), all.conditions.end(), reference) == all.conditions.end())
     throw InputError("--reference", 0, "'" + reference + "' is no condition of " + file);
-  const std::vector<study::ObserverScreening> screening = Screen(all, reference);
+  const std::vector<study::ObserverScreening> screening = study::ScreenObservers(all, reference);
   const study::RatingsTable t = exclusions ? study::WithoutRejected(all, screening) : all;
   const std::vector<study::Mos> mos = study::MeanOpinionScores(t);
   const std::vector<study::RatingsModel> models = study::FitRatingModels(t);
   AtomicFolder folder(out, "ratings.md");  // whole, or not at all
   std::string screened = study::WriteScreening(screening, exclusions, folder.staging());
-  if (!reference.empty())
-    screened = study::WriteDifferences(study::DifferencesToReference(t, reference), reference,
-                                       folder.staging()) +
-               screened;
+  WriteFileAtomically(folder.staging() / "exclusions.csv",
+                      FormatCsv(study::ScreeningExclusionRows(screening)));
+  report::RatingsReportInput in{&t, mos, {}, reference, models, screening, exclusions, {}};
+  if (!reference.empty()) {
+    in.differences = study::DifferencesToReference(t, reference);
+    screened = study::WriteDifferences(in.differences, reference, folder.staging()) + screened;
+  }
+  in.subjects = study::FitSubjectModels(t);
+  screened += study::WriteSubjectModels(in.subjects, folder.staging());
   const std::string text = study::WriteRatingsResults(t, mos, models, folder.staging(), screened);
   report::WriteMosFigure(t, mos, folder.staging() / "mos");
+  report::WriteRatingsReport(in, folder.staging());
   folder.Commit();
   int rejected = 0;
   std::set<std::pair<std::string, std::string>> out_of;  // (question, observer), once
@@ -62,7 +60,9 @@ void AnalyzeRatings(const std::string& file, const std::string& reference, const
   std::printf(
       "%zu ratings, %zu participants, %zu items, %zu conditions (screening: %d "
       "observer(s) rejected%s)\n\n%s\nwrote mos.csv, mos_items.csv, model.csv, "
-      "screening.csv, mos.png and ratings.md to %s in %.0f ms\n",
+      "screening.csv, exclusions.csv, subject_model.csv, mos.png, ratings.md, report.html and "
+      "report.md to %s in "
+      "%.0f ms\n",
       t.ratings.size(), participants.size(), items.size(), t.conditions.size(), rejected,
       rejected == 0 ? ""
       : exclusions  ? ", left out"

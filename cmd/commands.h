@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/study/ratings.h"
 #include "runner/protocol/protocol.h"
 #include "runner/simulate/observer.h"
 #include "runner/store/study_store.h"
@@ -24,6 +25,10 @@ void AddAnalyzeCommand(CLI::App& app);
 // reference condition, or empty.
 void AnalyzeRatings(const std::string& file, const std::string& reference, const std::string& out,
                     bool exclusions);
+// The same of a table already read (a rating study's, exporting::RatingsTableOf); an empty
+// `reference` takes the table's own (the study design's).
+void AnalyzeRatingsTable(const study::RatingsTable& table, const std::string& reference,
+                         const std::string& out, bool exclusions);
 void AddStimuliCommand(CLI::App& app);
 // `stimuli sequences` under `stimuli` (stimuli_sequences.cpp).
 CLI::App* AddSequencesCommand(CLI::App& stimuli);
@@ -38,6 +43,7 @@ void AddDemoCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddServeCommand(CLI::App& app);
 void AddLinksCommand(CLI::App& app);
+void AddApprovalsCommand(CLI::App& app);
 
 // --speed-slope, --intercept, --lapse (with `lapse`) into `model` and --observer FILE into
 // `observer`, on `cmd` (shared_helpers.cpp).

@@ -77,6 +77,7 @@ int main(int argc, char** argv) {
   facestudy::cli::AddRunCommand(app);
   facestudy::cli::AddServeCommand(app);
   facestudy::cli::AddLinksCommand(app);
+  facestudy::cli::AddApprovalsCommand(app);
   facestudy::cli::AddSimulateCommand(app);
   facestudy::cli::AddExportCommand(app);
   facestudy::cli::AddAnalyzeCommand(app);

@@ -10,6 +10,7 @@
 #include "runner/present/simulated_session.h"
 #include "runner/present/study_session.h"
 #include "runner/protocol/protocol.h"
+#include "runner/protocol/rating_reader.h"
 
 namespace facestudy::cli {
 
@@ -83,6 +84,7 @@ void AddRunCommand(CLI::App& app) {
   cmd->callback([a] {
     CheckId(a->participant, "participant id", "--participant");
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
+    protocol::RequireChoiceDesign(p, "the lab window (facestudy run)");
     p.photodiode = p.photodiode || a->photodiode;
     protocol::ResolvePairs(p, a->stimuli);
     for (const auto& n : catch_movies::MakeCatchMovies(p).Notes())

@@ -1,4 +1,6 @@
 // facestudy serve: the protocol in participants' browsers, into the study's store.
+#include <unistd.h>
+
 #include <cstdio>
 
 #include "cmd/commands.h"
@@ -66,6 +68,11 @@ void AddServeCommand(CLI::App& app) {
                   "With --behind-proxy: the proxy's address, whose X-Forwarded-For is believed "
                   "(repeatable; default 127.0.0.1 and ::1)")
       ->take_all();
+  cmd->add_option("--admin-token-file", o->admin_token_file,
+                  "The dashboard's token, from this file (default: a new one, in "
+                  "<study>/admin_token)");
+  cmd->add_flag("--show-results", o->server.show_results,
+                "The dashboard shows the choices made so far (hidden by default)");
   cmd->callback([o] {
     LogToConsole(o->server);
     o->prepare_movies = [](const protocol::Protocol& p) {
@@ -73,6 +80,8 @@ void AddServeCommand(CLI::App& app) {
     };
     const web::ServeSummary s = web::ServeStudy(*o, [](const web::ServeSummary& listening) {
       std::printf("%s\n", listening.ListeningLine().c_str());
+      // The token only to a terminal: a log (a file, a pipe) never holds it.
+      std::printf("%s\n", listening.DashboardLine(::isatty(STDOUT_FILENO) == 1).c_str());
       std::fflush(stdout);
     });
     std::printf("%s\n", s.BriefReport().c_str());

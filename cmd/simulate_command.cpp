@@ -7,6 +7,7 @@
 #include "runner/catch_movies/catch_movies.h"
 #include "runner/present/simulated_session.h"
 #include "runner/protocol/protocol.h"
+#include "runner/protocol/rating_reader.h"
 #include "runner/simulate/observer.h"
 #include "runner/store/opened_study.h"
 #include "runner/store/record_study.h"
@@ -70,6 +71,7 @@ void AddSimulateCommand(CLI::App& app) {
   AddSimulateFlags(cmd, *a);
   cmd->callback([a, cmd] {
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
+    protocol::RequireChoiceDesign(p, "facestudy simulate");
     protocol::ResolvePairs(p, a->stimuli);
     a->o.model = simulate::WithWorths(a->worths, p, a->o.model);
     a->o.model = ObserverFromOptions(*cmd, a->observer, a->o.model);

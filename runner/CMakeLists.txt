@@ -11,6 +11,8 @@ add_library(facestudy_runner
   protocol/questionnaire_reader.cpp
   protocol/analysis_reader.cpp
   protocol/audio_reader.cpp
+  protocol/online_reader.cpp
+  protocol/rating_reader.cpp
   schedule/schedule.cpp
   schedule/design_summary.cpp
   session/session.cpp
@@ -18,6 +20,8 @@ add_library(facestudy_runner
   session/refreshes_per_movie_frame.cpp
   store/schema.cpp
   store/study_store.cpp
+  store/online_store.cpp
+  store/rating_rows.cpp
   store/store_open.cpp
   store/store_check.cpp
   store/record_study.cpp
@@ -103,10 +107,16 @@ set(FACESTUDY_PAGE_ASSETS
   "/static/player.js|${FACESTUDY_PAGE_DIR}/player.js"
   "/static/screens.js|${FACESTUDY_PAGE_DIR}/screens.js"
   "/static/sound.js|${FACESTUDY_PAGE_DIR}/sound.js"
+  "/static/rating_screen.js|${FACESTUDY_PAGE_DIR}/rating_screen.js"
+  "/static/mushra_screen.js|${FACESTUDY_PAGE_DIR}/mushra_screen.js"
+  "/static/device_check.js|${FACESTUDY_PAGE_DIR}/device_check.js"
   "/static/audio_sync.js|${FACESTUDY_PAGE_DIR}/audio_sync.js"
   "/static/headphone_check.js|${FACESTUDY_PAGE_DIR}/headphone_check.js"
   "/static/style.css|${FACESTUDY_PAGE_DIR}/style.css"
-  "/static/mp4box.all.min.js|${FACESTUDY_PAGE_DIR}/vendor/mp4box.all.min.js")
+  "/static/mp4box.all.min.js|${FACESTUDY_PAGE_DIR}/vendor/mp4box.all.min.js"
+  "/admin|${PROJECT_SOURCE_DIR}/runner/web/admin/admin.html"
+  "/admin/admin.js|${PROJECT_SOURCE_DIR}/runner/web/admin/admin.js"
+  "/admin/admin.css|${PROJECT_SOURCE_DIR}/runner/web/admin/admin.css")
 set(page_files)
 foreach(entry IN LISTS FACESTUDY_PAGE_ASSETS)
   string(REGEX REPLACE "^.*\\|" "" f "${entry}")
@@ -128,11 +138,23 @@ add_library(facestudy_web
   web/http_server.cpp
   web/request_schema.cpp
   web/web_study.cpp
+  web/web_study_plan.cpp
   web/web_server.cpp
   web/browser_timing.cpp
   web/stop_signals.cpp
   web/serve_study.cpp
   web/signed_links.cpp
+  web/prolific_ids.cpp
+  web/prolific_links.cpp
+  web/approvals.cpp
+  web/private_file.cpp
+  web/device_check.cpp
+  web/online_places.cpp
+  web/admin_state.cpp
+  web/admin_routes.cpp
+  web/web_study_online.cpp
+  web/page_json.cpp
+  web/rating_answers.cpp
   ${PROJECT_BINARY_DIR}/generated/page_assets.cpp)
 facestudy_include_root(facestudy_web runner/web)
 target_link_libraries(facestudy_web

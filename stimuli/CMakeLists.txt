@@ -102,6 +102,7 @@ add_library(facestudy_stimuli_media
   stimulus_set/import_clips.cpp
   stimulus_set/take_sound.cpp
   stimulus_set/set_manifest.cpp
+  stimulus_set/anchor_movies.cpp
   stimulus_set/catch_movies.cpp
   stimulus_set/shards.cpp)
 facestudy_include_root(facestudy_stimuli_media stimuli/stimulus_set)

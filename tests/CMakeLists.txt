@@ -76,6 +76,7 @@ add_executable(media_tests stimuli/render/offscreen_renderer_test.cpp
   stimuli/stimulus_set/lid_follow_render_test.cpp stimuli/stimulus_set/shards_test.cpp
   stimuli/stimulus_set/build_stimulus_set_test.cpp stimuli/stimulus_set/set_eyes_test.cpp
   stimuli/stimulus_set/stimulus_set_test.cpp stimuli/stimulus_set/catch_movies_test.cpp
+  stimuli/stimulus_set/anchor_movies_test.cpp
   stimuli/stimulus_set/sequence_set_test.cpp stimuli/stimulus_set/blink_render_test.cpp
   stimuli/stimulus_set/mesh_movie_test.cpp)
 target_link_libraries(media_tests PRIVATE facestudy_stimuli_media facestudy_warnings GTest::gtest_main)
@@ -89,6 +90,7 @@ add_executable(analysis_tests
   analysis/stats/glmm_test.cpp
   analysis/stats/clmm_test.cpp
   analysis/stats/lmm_test.cpp
+  analysis/stats/subject_model_test.cpp
   analysis/study/ratings_test.cpp
   analysis/stats/bradley_terry_glmm_test.cpp
   analysis/stats/paired_comparison_test.cpp
@@ -100,6 +102,7 @@ add_executable(analysis_tests
   analysis/report/model_check_report_test.cpp
   analysis/report/pair_report_test.cpp
   analysis/report/study_report_test.cpp
+  analysis/report/ratings_report_test.cpp
   analysis/study/pair_bayes_test.cpp)
 target_link_libraries(analysis_tests PRIVATE facestudy_analysis facestudy_warnings GTest::gtest_main
                       PkgConfig::CAIRO)
@@ -114,6 +117,7 @@ add_executable(runner_tests
   runner/protocol/catch_reader_test.cpp
   runner/protocol/analysis_reader_test.cpp
   runner/protocol/audio_reader_test.cpp
+  runner/protocol/mushra_design_test.cpp
   runner/schedule/schedule_test.cpp
   runner/schedule/design_schedule_test.cpp
   runner/schedule/catch_schedule_test.cpp
@@ -154,7 +158,9 @@ add_executable(web_tests runner/web/web_study_test.cpp runner/web/rate_limiter_t
   runner/web/http_server_test.cpp runner/web/browser_timing_test.cpp
   runner/web/stop_signals_test.cpp runner/web/signed_links_test.cpp
   runner/web/web_study_questions_test.cpp runner/web/catch_movies_served_test.cpp
-  runner/web/web_study_audio_test.cpp)
+  runner/web/web_study_audio_test.cpp runner/web/online_study_test.cpp
+  runner/web/rating_trials_test.cpp
+  runner/web/mushra_trials_test.cpp)
 target_link_libraries(web_tests PRIVATE facestudy_web facestudy_media facestudy_warnings GTest::gtest_main
   PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 gtest_discover_tests(web_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
@@ -218,6 +224,8 @@ if(NODE)
   add_test(NAME web.trial_questions COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/trial_questions_test.mjs)
   add_test(NAME web.audio_sync COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/audio_sync_test.mjs)
   add_test(NAME web.headphone_check COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/headphone_check_test.mjs)
+  add_test(NAME web.online_page COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/online_page_test.mjs)
+  add_test(NAME web.rating_page COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/rating_page_test.mjs)
 else()
   message(STATUS "node not found: web.page_logic is not run (scripts/setup-debian.sh installs nodejs)")
 endif()
@@ -226,6 +234,24 @@ add_test(NAME web.browser
          COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web/browser_test.py $<TARGET_FILE:facestudy>)
 set_tests_properties(web.browser PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
                      ENVIRONMENT_MODIFICATION "${FACESTUDY_GL_TEST_ENV_MOD}")
+# An online study run as a lab runs it: Prolific links, robots by mouse and touch, one
+# without WebCodecs, the dashboard watched by a second browser, quotas, approvals.
+add_test(NAME web.online_browser
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web/online_browser_test.py $<TARGET_FILE:facestudy>)
+set_tests_properties(web.online_browser PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
+                     ENVIRONMENT_MODIFICATION "${FACESTUDY_GL_TEST_ENV_MOD}")
+# Rating trials (ACR and a slider) rated by mouse, keys and touch, stored, exported, analysed.
+add_test(NAME web.rating_browser
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web/rating_browser_test.py $<TARGET_FILE:facestudy>)
+set_tests_properties(web.rating_browser PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+# Clips too large to keep whole, decoded as rings: lockstep over loops, the renderer's memory.
+add_test(NAME web.mushra_browser
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web/mushra_browser_test.py $<TARGET_FILE:facestudy>)
+set_tests_properties(web.mushra_browser PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+
+add_test(NAME web.ring_browser
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web/ring_browser_test.py $<TARGET_FILE:facestudy>)
+set_tests_properties(web.ring_browser PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 # The page's sound in headless chromium: the page's modules served as serve does, a harness
 # for app.js, movies with sound made by ffmpeg (77: chromium or ffmpeg absent).
 add_test(NAME web.audio_browser COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web/audio_browser_test.py)

@@ -12,7 +12,7 @@ namespace facestudy::report {
 
 namespace {
 
-constexpr int kPanelW = 420, kPanelH = 300, kLeft = 56, kBottom = 48, kTop = 34;
+constexpr int kPanelW = 420, kPanelH = 340, kLeft = 56, kBottom = 88, kTop = 34;
 
 // One question's panel with its origin at (x0, 0).
 void DrawPanel(cairo_t* cr, double x0, const std::string& question,
@@ -48,7 +48,10 @@ void DrawPanel(cairo_t* cr, double x0, const std::string& question,
         cairo_move_to(cr, cx - 6, y_of(v)), cairo_line_to(cr, cx + 6, y_of(v));
       cairo_stroke(cr);
     }
-    CairoText(cr, cx, kTop + h + 8, m.condition, 11, 0.5, 0);
+    if (static_cast<double>(m.condition.size()) * 6.2 > slot)  // a long name, slanted
+      CairoText(cr, cx + 4, kTop + h + 8, m.condition, 11, 1, 0, -M_PI / 6);
+    else
+      CairoText(cr, cx, kTop + h + 8, m.condition, 11, 0.5, 0);
   }
   CairoText(cr, x0 + 14, kTop + h / 2, "MOS (95 % interval)", 11, 0.5, 0.5, -M_PI / 2);
 }

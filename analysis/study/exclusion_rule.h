@@ -15,9 +15,16 @@ struct ExclusionRule {
   int line = 0;      // in the protocol, for messages; 0: not from a file
 };
 
-inline const char* const kExclusionRuleNames[] = {"catch_correct_below", "median_rt_below",
-                                                  "one_side_above",      "early_answers_above",
-                                                  "focus_losses_above",  "dropped_refreshes_above"};
+inline const char* const kExclusionRuleNames[] = {
+    "catch_correct_below", "median_rt_below",
+    "one_side_above",      "early_answers_above",
+    "focus_losses_above",  "dropped_refreshes_above",
+    "bt500_outside_above", "hidden_reference_below_90_above"};
+
+// The two rules of a rating study's observer screening (rating_screening.h), applied by the
+// ratings analysis; a study of choices has no data for them.
+inline constexpr const char* kBt500Rule = "bt500_outside_above";
+inline constexpr const char* kMushraRule = "hidden_reference_below_90_above";
 
 // "" when `rule` names a known rule whose bound lies in its range, else the problem in
 // words ("one_side_above must lie between 0.5 and 1", "unknown rule 'fast'; the rules

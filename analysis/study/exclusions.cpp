@@ -31,6 +31,10 @@ constexpr BoundRange kRanges[] = {
     {"early_answers_above", 0, 1, false, "must lie between 0 and 1 (a share of the trials)"},
     {"focus_losses_above", 0, kInf, false, "must be a count of 0 or more"},
     {"dropped_refreshes_above", 0, 1, false, "must lie between 0 and 1 (a share of the trials)"},
+    {"bt500_outside_above", 0, 1, false,
+     "must lie between 0 and 1 (a share of the presentations; BT.500's is 0.05)"},
+    {"hidden_reference_below_90_above", 0, 1, false,
+     "must lie between 0 and 1 (a share of the items; BS.1534's is 0.15)"},
 };
 
 const BoundRange* RangeOf(const std::string& name) {
@@ -99,7 +103,10 @@ std::string NoDataNote(const std::string& name) {
       {"one_side_above", "no trial records an answer"},
       {"early_answers_above", "no trial has both a response time and its item's clip duration"},
       {"focus_losses_above", "no trial records focus losses"},
-      {"dropped_refreshes_above", "no trial records dropped refreshes"}};
+      {"dropped_refreshes_above", "no trial records dropped refreshes"},
+      {"bt500_outside_above", "no trial is rated (a rule of a rating study's screening)"},
+      {"hidden_reference_below_90_above",
+       "no trial is rated (a rule of a rating study's screening)"}};
   return what.at(name) + ": " + name + " excludes nobody";
 }
 

@@ -18,8 +18,16 @@
 //   dropped_refreshes_above  fraction 0-1: share of the trials recording refreshes that
 //                            dropped one (Trial::refreshes_dropped > 0) above it (the
 //                            browser's timing marked poor)
-// A participant without data for a rule (no catch trial, no response time, ...) is not
-// excluded by it.
+//   bt500_outside_above      fraction 0-1 (a rating study's; BT.500's is 0.05): share of
+//                            the presentations whose score lies outside the observers'
+//                            limit, on both sides alike, above it (rating_screening.h)
+//   hidden_reference_below_90_above
+//                            fraction 0-1 (a 0-100 rating study with a reference; BS.1534's
+//                            is 0.15): share of the items whose hidden reference the
+//                            observer rated below 90, above it
+// The last two are applied by the ratings analysis; a study of choices has no data for
+// them. A participant without data for a rule (no catch trial, no response time, ...) is
+// not excluded by it.
 
 #include <string>
 #include <vector>

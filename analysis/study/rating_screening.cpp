@@ -1,5 +1,6 @@
 #include "analysis/study/rating_screening.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -7,10 +8,11 @@
 
 #include "facestudy/common/atomic_output.h"
 #include "facestudy/common/csv.h"
+#include "facestudy/formats/study_tables.h"
 
 namespace facestudy::study {
 
-std::vector<ObserverScreening> ScreenObserversBt500(const RatingsTable& t) {
+std::vector<ObserverScreening> ScreenObserversBt500(const RatingsTable& t, double bound) {
   std::vector<ObserverScreening> out;
   for (const std::string& q : t.questions) {
     // presentation -> observer -> (sum, n); observers in the order first named
@@ -52,7 +54,7 @@ std::vector<ObserverScreening> ScreenObserversBt500(const RatingsTable& t) {
     for (const std::string& o : observers) {
       ObserverScreening& x = by[o];
       const int pq = x.above + x.below;
-      x.rejected = x.presentations > 0 && pq > 0.05 * x.presentations &&
+      x.rejected = x.presentations > 0 && pq > bound * x.presentations &&
                    std::abs(static_cast<double>(x.above - x.below) / pq) < 0.3;
       out.push_back(x);
     }
@@ -61,7 +63,7 @@ std::vector<ObserverScreening> ScreenObserversBt500(const RatingsTable& t) {
 }
 
 std::vector<ObserverScreening> ScreenObserversMushra(const RatingsTable& t,
-                                                     const std::string& reference) {
+                                                     const std::string& reference, double bound) {
   std::vector<ObserverScreening> out;
   for (const std::string& q : t.questions) {
     // observer -> item -> (sum, n) of the reference's ratings
@@ -79,7 +81,7 @@ std::vector<ObserverScreening> ScreenObserversMushra(const RatingsTable& t,
         ++x.presentations;
         x.below += s.first / s.second < 90;
       }
-      x.rejected = x.below > 0.15 * x.presentations;
+      x.rejected = x.below > bound * x.presentations;
       out.push_back(x);
     }
   }
@@ -124,6 +126,40 @@ RatingsTable WithoutRejected(const RatingsTable& t, const std::vector<ObserverSc
   for (const Rating& r : t.ratings)
     if (!rejected.count({r.question, r.participant})) out.ratings.push_back(r);
   return out;
+}
+
+std::vector<ObserverScreening> ScreenObservers(const RatingsTable& t,
+                                               const std::string& reference) {
+  std::vector<ExclusionRule> rules = t.rules;
+  if (rules.empty()) {  // none declared: both at their standards, MUSHRA's where it applies
+    rules.push_back({kBt500Rule, 0.05, 0});
+    double lo = 1e300, hi = -1e300;
+    for (const Rating& r : t.ratings) lo = std::min(lo, r.value), hi = std::max(hi, r.value);
+    if (!reference.empty() && lo >= 0 && hi <= 100 && hi - lo > 10)
+      rules.push_back({kMushraRule, 0.15, 0});
+  }
+  std::vector<ObserverScreening> out;
+  for (const ExclusionRule& rule : rules) {
+    if (rule.name == kMushraRule && reference.empty()) continue;  // no hidden reference
+    std::vector<ObserverScreening> s = rule.name == kMushraRule
+                                           ? ScreenObserversMushra(t, reference, rule.bound)
+                                           : ScreenObserversBt500(t, rule.bound);
+    for (ObserverScreening& x : s) x.bound = rule.bound;
+    out.insert(out.end(), s.begin(), s.end());
+  }
+  return out;
+}
+
+std::vector<std::vector<std::string>> ScreeningExclusionRows(
+    const std::vector<ObserverScreening>& s) {
+  std::vector<std::vector<std::string>> rows{{"participant", "rule", "value", "bound"}};
+  for (const ObserverScreening& x : s)
+    if (x.rejected)
+      rows.push_back({x.participant, x.rule == "MUSHRA" ? kMushraRule : kBt500Rule,
+                      formats::FormatNumber(static_cast<double>(x.above + x.below) /
+                                            std::max(1, x.presentations)),
+                      formats::FormatNumber(x.bound)});
+  return rows;
 }
 
 }  // namespace facestudy::study

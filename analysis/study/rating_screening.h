@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/study/exclusion_rule.h"
 #include "analysis/study/ratings.h"
 
 namespace facestudy::study {
@@ -22,11 +23,12 @@ struct ObserverScreening {
   int presentations = 0;     // the presentations the observer scored
   int above = 0, below = 0;  // P and Q
   bool rejected = false;
+  double bound = 0;  // the rule's: a share of the presentations
 };
 
 // Per question, every observer of the table in the order first named. Presentations that
 // fewer than 3 observers scored are left out (no spread to compare with).
-std::vector<ObserverScreening> ScreenObserversBt500(const RatingsTable& t);
+std::vector<ObserverScreening> ScreenObserversBt500(const RatingsTable& t, double bound = 0.05);
 
 // Writes screening.csv (question, participant, presentations, above, below, rejected) into
 // `dir` and returns the section of ratings.md that says who was rejected and whether they
@@ -35,11 +37,22 @@ std::string WriteScreening(const std::vector<ObserverScreening>& s, bool applied
                            const std::filesystem::path& dir);
 
 // BS.1534's post-screening of MUSHRA listeners, per question: an observer is rejected who
-// rates the hidden reference (condition `reference`) below 90 in more than 15 % of the
-// items he rated it in (presentations: those items; below: those below 90; above: 0).
+// rates the hidden reference (condition `reference`) below 90 in more than `bound` (BS.1534:
+// 15 %) of the items he rated it in (presentations: those items; below: those below 90; above: 0).
 // For ratings on a 0-100 scale.
 std::vector<ObserverScreening> ScreenObserversMushra(const RatingsTable& t,
-                                                     const std::string& reference);
+                                                     const std::string& reference,
+                                                     double bound = 0.15);
+
+// The screening rules to apply to `t`: its study's declared ones (RatingsTable::rules),
+// else both at their standards (kBt500Rule 0.05, and kMushraRule 0.15 when `reference`
+// is a condition rated on a 0-100 scale); each rule's observers in turn.
+std::vector<ObserverScreening> ScreenObservers(const RatingsTable& t, const std::string& reference);
+
+// exclusions.csv's rows (participant, rule, value, bound) of the observers `s` rejects: the
+// rule's name (exclusions.h), the share outside (BT.500) or below 90 (MUSHRA), its bound.
+std::vector<std::vector<std::string>> ScreeningExclusionRows(
+    const std::vector<ObserverScreening>& s);
 
 // `t` without the ratings of the observers rejected for their question.
 RatingsTable WithoutRejected(const RatingsTable& t, const std::vector<ObserverScreening>& s);

@@ -79,6 +79,10 @@ RatingsModel ModelInput(const RatingsTable& t, const std::string& q, stats::Ordi
     participants.emplace(r.participant, static_cast<int>(participants.size()));
     items.emplace(r.item, static_cast<int>(items.size()));
   }
+  if (participants.size() < 2) {  // participant intercepts of one level: nothing to fit
+    m.not_fitted = "the ratings are one participant's: a mixed model needs two or more";
+    return m;
+  }
   if (m.not_fitted.empty() && hi - lo < 1) m.not_fitted = "every rating is the same point";
   if (m.not_fitted.empty() && hi - lo > 100) m.not_fitted = "the ratings span more than 101 points";
   if (!m.not_fitted.empty()) return m;
@@ -276,8 +280,11 @@ void OrdinalSection(const RatingsModel& r, Rows& model, std::string& md, std::st
         {q, term, Num(r.fit.beta[j]), Num(r.fit.se[j]), Num(r.fit.z[j]), Num(r.fit.p[j])});
     md += "| " + term + " | " + Num(r.fit.beta[j], "%.3f") + " | " + Num(r.fit.se[j], "%.3f") +
           " | " + Num(r.fit.z[j], "%.2f") + " | " + Num(r.fit.p[j], "%.3g") + " |\n";
-    text += "  " + term + ": " + Num(r.fit.beta[j], "%.3f") + " (SE " + Num(r.fit.se[j], "%.3f") +
-            ", p " + Num(r.fit.p[j], "%.3g") + ")\n";
+    text += "  " + term + ": " + Num(r.fit.beta[j], "%.3f") +
+            (std::isfinite(r.fit.se[j])
+                 ? " (SE " + Num(r.fit.se[j], "%.3f") + ", p " + Num(r.fit.p[j], "%.3g") + ")"
+                 : " (no standard error: the model's curvature is flat)") +
+            "\n";
   }
   model.push_back({q, "sd participant", Num(r.fit.sd1), "", "", ""});
   model.push_back({q, "sd item", Num(r.fit.sd2), "", "", ""});
@@ -313,9 +320,10 @@ void LinearSection(const RatingsModel& r, Rows& model, std::string& md, std::str
 }
 
 void ModelSection(const RatingsModel& r, Rows& model, std::string& md, std::string& text) {
-  if (!r.fitted)
+  if (!r.fitted) {
     md += "\nNo model: " + r.not_fitted + ".\n";
-  else if (r.linear)
+    text += "  no model: " + r.not_fitted + "\n";
+  } else if (r.linear)
     LinearSection(r, model, md, text);
   else
     OrdinalSection(r, model, md, text);
@@ -351,11 +359,13 @@ std::string WriteRatingsResults(const RatingsTable& t, const std::vector<Mos>& m
     text += q + ":";
     for (const Mos& m : mos)
       if (m.question == q && m.item.empty()) {
+        const bool one = !std::isfinite(m.ci_low);  // one participant: no interval
         md += "| " + m.condition + " | " + std::to_string(m.participants) + " | " +
-              Num(m.mean, "%.2f") + " | " + Num(m.ci_low, "%.2f") + " to " +
-              Num(m.ci_high, "%.2f") + " |\n";
-        text += " " + m.condition + " " + Num(m.mean, "%.2f") + " [" + Num(m.ci_low, "%.2f") +
-                ", " + Num(m.ci_high, "%.2f") + "]";
+              Num(m.mean, "%.2f") + " | " +
+              (one ? "n/a" : Num(m.ci_low, "%.2f") + " to " + Num(m.ci_high, "%.2f")) + " |\n";
+        text += " " + m.condition + " " + Num(m.mean, "%.2f") +
+                (one ? " [no interval: one participant]"
+                     : " [" + Num(m.ci_low, "%.2f") + ", " + Num(m.ci_high, "%.2f") + "]");
       }
     text += "\n";
     for (const RatingsModel& r : models)

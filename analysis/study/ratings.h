@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "analysis/study/exclusion_rule.h"
+
 #include "analysis/stats/clmm.h"
 #include "analysis/stats/lmm.h"
 
@@ -32,6 +34,12 @@ struct RatingsTable {
   std::string file;
   std::vector<Rating> ratings;
   std::vector<std::string> questions, conditions;  // in the order first named
+  // The condition the others are judged against, when the study's design names one (a
+  // DCR or MUSHRA study's reference, its hidden reference among the rated); else empty.
+  std::string reference = {};
+  // The study's declared screening rules (exclusion_rule.h: kBt500Rule, kMushraRule), with
+  // their bounds; empty: none declared (rating_screening.h ScreenObservers).
+  std::vector<ExclusionRule> rules = {};
 };
 
 // Reads the table. Throws InputError(file, line, ...) for: missing columns, an empty

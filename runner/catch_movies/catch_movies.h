@@ -6,8 +6,9 @@
 // (stimulus_set::MakeFrozenMovies); for kind "offset", each such clip with its pictures
 // protocol::kCatchOffsetMs behind its sound (protocol::OffsetMoviePath), made and
 // recorded the same way. Catch trials of kind "identical" show the set's own
-// clips, and a protocol without [catch] none: nothing is made for them. `facestudy catch`
-// is the explicit call; `run`, `serve` and `simulate --visual` make them before a session.
+// clips, and a protocol without [catch] none: nothing is made for them. A MUSHRA design's
+// anchors are made here too (AnchorMoviesOf, stimuli/stimulus_set/anchor_movies.h). `facestudy
+// catch` is the explicit call; `run`, `serve` and `simulate --visual` make them before a session.
 //
 // This stage sits above the runner and the stimulus set (it includes both), as the demo
 // does; neither includes it.
@@ -27,10 +28,16 @@ namespace facestudy::catch_movies {
 // Empty for any other kind of catch trial and for a protocol without them.
 std::vector<stimulus_set::FrozenMovie> FrozenMoviesOf(const protocol::Protocol& p);
 
+// The anchors of a MUSHRA design `p` (pairs resolved): for each item and anchor kind,
+// {its reference clip, protocol::AnchorMoviePath, item, reference, 0, kind}; empty for
+// another design.
+std::vector<stimulus_set::FrozenMovie> AnchorMoviesOf(const protocol::Protocol& p);
+
 struct CatchMoviesSummary {
   std::string kind;               // the protocol's catch kind; empty: no [catch] table
   std::filesystem::path stimuli;  // the stimulus set written into
   stimulus_set::FrozenMoviesSummary movies;
+  stimulus_set::FrozenMoviesSummary anchors;  // a MUSHRA design's (AnchorMoviesOf)
   // What was made, for the console: one line when a movie was written ("made 4 frozen
   // catch movies in <set>: ..."), none otherwise.
   std::vector<std::string> Notes() const;

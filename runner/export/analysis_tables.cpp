@@ -1,11 +1,13 @@
 #include "runner/export/analysis_tables.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/option_field.h"
 #include "runner/export/study_export.h"
 #include "runner/protocol/protocol.h"
+#include "runner/store/record_study.h"
 #include "runner/store/study_folder.h"
 
 namespace facestudy::exporting {
@@ -67,6 +69,32 @@ study::StudyTables AnalysisTables(const AnalysisInputs& in) {
   if (!in.metrics.empty()) t.metrics = formats::ReadMetrics(in.metrics);
   if (manifest.empty() && in.metrics.extension() == ".json") manifest = in.metrics;
   AddStimulusSet(t, manifest);
+  return t;
+}
+
+study::RatingsTable RatingsTableOf(const fs::path& study) {
+  const auto store = store::OpenStudyForReading(study);
+  study::RatingsTable t;
+  t.file = store->path();
+  auto once = [](std::vector<std::string>& list, const std::string& name) {
+    if (std::find(list.begin(), list.end(), name) == list.end()) list.push_back(name);
+  };
+  if (const auto d = store::RecordedDesign(*store); d && (d->kind == "mushra" || d->kind == "dcr"))
+    t.reference = d->reference;
+  for (const study::ExclusionRule& r : store::RecordedAnalysisPlan(*store).exclusions)
+    if (r.name == study::kBt500Rule || r.name == study::kMushraRule) t.rules.push_back(r);
+  for (const store::TrialRecord& r : store->Trials())
+    for (const store::RatingRecord& x : r.ratings) {  // a MUSHRA clip's its own condition
+      const std::string& condition = x.position > 0 ? x.condition : r.condition_a;
+      t.ratings.push_back({r.participant, r.expression, condition, x.question, x.value, 0});
+      once(t.questions, x.question);
+      once(t.conditions, condition);
+    }
+  const auto ref = std::find(t.conditions.begin(), t.conditions.end(), t.reference);
+  if (ref != t.conditions.end())
+    std::rotate(t.conditions.begin(), ref, ref + 1);  // the model's base
+  else
+    t.reference.clear();  // a DCR study's: shown before each clip, never rated itself
   return t;
 }
 

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <string>
 
+#include "analysis/study/ratings.h"
 #include "analysis/study/study_tables.h"
 #include "facestudy/formats/stimulus_manifest.h"
 #include "runner/store/study_store.h"
@@ -47,5 +48,11 @@ struct AnalysisInputs {
 // nor `study` is given; (study, 0, ...) for a study that is a file, has no study.sqlite
 // or no recorded trial yet; the readers' errors for broken files.
 study::StudyTables AnalysisTables(const AnalysisInputs& inputs);
+
+// A rating study's answers as the ratings analysis takes them (analysis/study/ratings.h):
+// one row per rated trial and question (item the trial's, condition the rated one), the
+// valid trials in presentation order; file the study's database. No rows for a study whose
+// trials are choices. Throws InputError for a folder that holds no study.
+study::RatingsTable RatingsTableOf(const std::filesystem::path& study);
 
 }  // namespace facestudy::exporting

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "facestudy/common/atomic_output.h"
+#include "facestudy/common/csv.h"
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/names.h"
 #include "facestudy/common/version.h"
@@ -178,6 +179,13 @@ int WriteBehaviouralFiles(const store::StudyStore& s, const std::string& task,
                           t.focus_lost,    numbers.count(t.session) ? numbers.at(t.session) : 0};
       if (questions) row.question = design.questions.front().first;
       row.catch_kind = t.catch_kind, row.audio_offset_ms = t.timing.audio_offset_ms;
+      for (const store::RatingRecord& r : t.ratings) {  // a rating trial: a row per question
+        if (questions) row.question = r.question;
+        row.rating = r.value, row.rt_s = r.submit_s;
+        if (r.position > 0) row.condition_a = r.condition;  // a MUSHRA trial: a row per clip too
+        f.rows.push_back(row);
+      }
+      if (!t.ratings.empty()) continue;
       f.rows.push_back(row);
       for (const store::QuestionResponse& q : t.further) {  // one row per further question
         row.question = q.question, row.response_left = q.response_left;
@@ -222,6 +230,7 @@ study::StudyTables StudyTablesFrom(const store::StudyStore& s) {
   const std::string first =
       design && design->questions.size() > 1 ? design->questions.front().first : "";
   for (const auto& r : s.Trials()) {
+    if (!r.ratings.empty()) continue;  // a rating is no choice: ratings.csv holds them
     // Dropped refreshes are known where refreshes were counted (not for simulated trials).
     t.trials.push_back({r.participant, r.expression, r.block, r.trial, r.a_left, r.response_left,
                         r.chose_a, r.rt_s, r.condition_a, r.condition_b, r.focus_lost,
@@ -259,6 +268,34 @@ study::StudyTables StudyTablesFrom(const store::StudyStore& s) {
   return t;
 }
 
+namespace {
+
+// A rating design's answers as derivatives/facestudy/ratings.csv, the table `analyze
+// --ratings` reads (participant, item, condition, question, rating, then first_move_s,
+// submit_s, plays, watched, block, trial, position: a MUSHRA clip's place in the order
+// shown, empty for a one-clip trial), the valid trials in presentation order; 0 files
+// for a study without ratings.
+int WriteRatingsTable(const store::StudyStore& s, const fs::path& dir) {
+  std::vector<std::vector<std::string>> rows{{"participant", "item", "condition", "question",
+                                              "rating", "first_move_s", "submit_s", "plays",
+                                              "watched", "block", "trial", "position"}};
+  auto num = [](double v) { return std::isfinite(v) ? formats::FormatNumber(v) : std::string(); };
+  for (const store::TrialRecord& t : s.Trials())
+    for (const store::RatingRecord& r : t.ratings) {  // a MUSHRA clip's: its own
+      const bool clip = r.position > 0;
+      rows.push_back({t.participant, t.expression, clip ? r.condition : t.condition_a, r.question,
+                      num(r.value), num(r.first_move_s), num(r.submit_s),
+                      std::to_string(clip ? r.plays : t.plays), num(clip ? r.watched : t.watched),
+                      std::to_string(t.block), std::to_string(t.trial),
+                      clip ? std::to_string(r.position) : std::string()});
+    }
+  if (rows.size() == 1) return 0;
+  WriteFileAtomically(dir / "ratings.csv", FormatCsv(rows));
+  return 1;
+}
+
+}  // namespace
+
 int ExportStudy(const store::StudyStore& s, const fs::path& out) {
   fs::create_directories(out);
   // The ids name files: a database written by another program, or edited, must not choose
@@ -275,6 +312,7 @@ int ExportStudy(const store::StudyStore& s, const fs::path& out) {
   files += WriteBehaviouralFiles(s, task, design, out);
   // superseded trials left out
   files += WriteDerivedTables(StudyTablesFrom(s), task, out / kDerivativesFolder);
+  files += WriteRatingsTable(s, out / kDerivativesFolder);
   return files;
 }
 

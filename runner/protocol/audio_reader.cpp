@@ -39,6 +39,10 @@ void ReadAudio(const toml::table& root, const std::string& file, Protocol& p) {
   const toml::table& t = fields::Table(root, file, "audio", false);
   fields::OnlyKeys(t, file, "[audio]",
                    {"play", "device", "volume_db", "required", "headphone_check", "click"});
+  if (p.design.ratings())
+    throw InputError(file, fields::Line(t),
+                     "[audio] goes with pairs and XAB designs in this version: rating trials "
+                     "play their clips without sound");
   AudioPlan a;
   a.given = true;
   a.line = fields::Line(t);

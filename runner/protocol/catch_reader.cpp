@@ -9,6 +9,10 @@ void ReadCatch(const toml::table& root, const std::string& file, Protocol& p) {
   if (!root.get("catch")) return;
   const toml::table& t = fields::Table(root, file, "catch", false);
   fields::OnlyKeys(t, file, "[catch]", {"per_block", "kind"});
+  if (p.design.ratings())
+    throw InputError(file, fields::Line(t),
+                     "[catch] goes with pairs and XAB designs: a rating design's catch trials "
+                     "(a clip of known quality) are not built yet");
   CatchTrials c;
   c.line = fields::Line(t);
   const int per_block = fields::Get<int>(t, file, "per_block", 0, true);

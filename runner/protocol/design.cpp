@@ -4,6 +4,7 @@
 
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/names.h"
+#include "runner/protocol/rating_reader.h"
 #include "runner/protocol/toml_fields.h"
 
 namespace facestudy::protocol {
@@ -42,9 +43,11 @@ void ReadQuestions(const toml::array& a, const std::string& file, Design& d) {
     if (!q)
       throw InputError(file, Line(n),
                        "question is a text, or [[design.question]] tables with id and prompt");
-    OnlyKeys(*q, file, "[[design.question]]", {"id", "prompt"});
+    OnlyKeys(*q, file, "[[design.question]]",
+             {"id", "prompt", "scale", "points", "lowest", "labels", "min", "max"});
     Question x;
     x.line = Line(*q);
+    x.scale = ReadScale(*q, file, d);
     x.id = Get<std::string>(*q, file, "id", "", true);
     CheckId(x.id, "question id", file, Line(*q->get("id")));
     x.prompt = Get<std::string>(*q, file, "prompt", "", true);
@@ -65,6 +68,47 @@ void ReadQuestions(const toml::array& a, const std::string& file, Design& d) {
   d.question = d.questions.front().prompt;
 }
 
+// A rating design's conditions (default every one of the set's), reference (dcr: needed,
+// shown before each clip) and play_through; pairs and layout are for choices.
+void ReadRatingDesign(const toml::table& t, const std::string& file, Design& d) {
+  for (const char* key : {"pairs", "layout"})
+    if (const toml::node* n = t.get(key))
+      throw InputError(file, Line(*n),
+                       std::string(key) +
+                           " goes with kind = \"pairs\" or \"xab\"; a rating "
+                           "design rates its conditions one clip at a time");
+  if (const toml::node* c = t.get("conditions")) {
+    if (!c->is_array() || c->as_array()->empty())
+      throw InputError(file, Line(*c), "conditions must be a list of the set's conditions");
+    for (const auto& x : *c->as_array()) {
+      d.rated.push_back(ConditionName(x, file));
+      if (std::count(d.rated.begin(), d.rated.end(), d.rated.back()) > 1)
+        throw InputError(file, Line(x), "the condition '" + d.rated.back() + "' is listed twice");
+    }
+  }
+  d.play_through = Get<bool>(t, file, "play_through", true);
+  if (const toml::node* r = t.get("reference")) {
+    if (d.kind == "acr")
+      throw InputError(file, Line(*r),
+                       "reference goes with kind = \"dcr\" (shown before each clip); an ACR "
+                       "design rates a hidden reference as one of its conditions");
+    d.reference = ConditionName(*r, file);
+  } else if (d.kind == "dcr") {
+    throw InputError(file, d.line,
+                     "kind = \"dcr\" needs reference = \"NAME\": the condition each clip is "
+                     "shown after and judged against");
+  } else if (d.mushra()) {
+    throw InputError(file, d.line,
+                     "kind = \"mushra\" needs reference = \"NAME\": the condition shown "
+                     "labelled, and hidden among the rated clips");
+  }
+  if (std::find(d.rated.begin(), d.rated.end(), d.reference) != d.rated.end() && d.kind != "acr")
+    throw InputError(file, d.line,
+                     "the reference '" + d.reference + "' cannot be rated against itself" +
+                         (d.mushra() ? " (it is hidden among the clips anyway)" : ""));
+  ReadAnchors(t, file, d);
+}
+
 // [design]'s layout (xab only) and question (default kXabQuestion for xab, none for pairs).
 void ReadPresentation(const toml::table& t, const std::string& file, Design& d) {
   if (const toml::node* l = t.get("layout")) {
@@ -79,6 +123,14 @@ void ReadPresentation(const toml::table& t, const std::string& file, Design& d) 
   const toml::node* q = t.get("question");
   if (q && q->is_array()) {
     ReadQuestions(*q->as_array(), file, d);
+    return;
+  }
+  if (d.ratings()) {  // one question of the kind's scale, its prompt the design's question
+    Question x = DefaultRatingQuestion(d);
+    x.prompt = Get<std::string>(t, file, "question", x.prompt);
+    CheckPrompt(x.prompt, file, q ? Line(*q) : d.line);
+    d.questions = {x};
+    d.question = x.prompt;
     return;
   }
   d.question = Get<std::string>(t, file, "question", d.xab() ? kXabQuestion : "");
@@ -97,14 +149,27 @@ void ReadDesign(const toml::table& root, const std::string& file, Protocol& p) {
   const toml::table& t = Table(root, file, "design", false);
   Design& d = p.design;
   d.given = true, d.line = Line(t);
-  OnlyKeys(t, file, "[design]", {"kind", "pairs", "reference", "layout", "question"});
+  OnlyKeys(t, file, "[design]",
+           {"kind", "pairs", "reference", "layout", "question", "conditions", "play_through",
+            "anchors"});
   d.kind = Get<std::string>(t, file, "kind", "pairs");
-  if (d.kind != "pairs" && d.kind != "xab")
+  if (d.kind != "pairs" && d.kind != "xab" && !d.ratings())
     throw InputError(file, Line(*t.get("kind")),
                      "kind = \"" + d.kind +
                          "\": a design is kind = \"pairs\" (2AFC between two conditions of "
-                         "one item) or \"xab\" (two candidates against the item's reference)");
+                         "one item), \"xab\" (two candidates against the item's reference), "
+                         "\"acr\" (one clip rated on a scale), \"dcr\" (a clip's impairment "
+                         "against the reference rated) or \"mushra\" (every condition's clip "
+                         "rated at once against the labelled reference)");
   ReadPresentation(t, file, d);
+  if (d.ratings()) {
+    ReadRatingDesign(t, file, d);
+    return;
+  }
+  for (const char* key : {"conditions", "play_through", "anchors"})
+    if (const toml::node* n = t.get(key))
+      throw InputError(file, Line(*n),
+                       std::string(key) + " goes with kind = \"acr\", \"dcr\" or \"mushra\"");
   const toml::node* pairs = t.get("pairs");
   if (pairs && pairs->is_array()) {
     d.pairs = "list";
@@ -155,6 +220,14 @@ std::vector<std::pair<std::string, std::string>> ConditionPairs(const Protocol& 
                          " does not have (its conditions: " + list + ")");
   };
   std::vector<std::pair<std::string, std::string>> out;
+  if (d.ratings()) {  // (rated condition, the reference it is shown after, or "")
+    if (!d.reference.empty()) check(d.reference);
+    for (const auto& c : d.rated.empty() ? have : d.rated) {
+      check(c);
+      if (c != d.reference) out.push_back({c, d.reference});
+    }
+    return out;
+  }
   if (d.pairs == "list") {
     for (const auto& [a, b] : d.listed) check(a), check(b);
     return d.listed;

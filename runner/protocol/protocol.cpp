@@ -17,6 +17,7 @@
 #include "runner/protocol/catch_reader.h"
 #include "runner/protocol/design.h"
 #include "runner/protocol/exclusion_reader.h"
+#include "runner/protocol/online_reader.h"
 #include "runner/protocol/questionnaire_reader.h"
 #include "runner/protocol/toml_fields.h"
 
@@ -50,12 +51,17 @@ void ReadStudy(const toml::table& root, const std::string& file, const fs::path&
   if (p.blocks < 1 || p.blocks > kMaxBlocks)
     throw InputError(file, Line(*study.get("blocks")),
                      "blocks must be 1 to " + std::to_string(kMaxBlocks));
-  if (p.blocks % 2 != 0)
-    throw InputError(file, Line(*study.get("blocks")),
-                     "pairs cannot be counterbalanced over " + std::to_string(p.blocks) +
-                         " blocks: each pair must show each of its conditions on the left in "
-                         "exactly half of them; the smallest block count that can is " +
-                         std::to_string(p.blocks + 1) + " (use an even number)");
+}
+
+// A design that shows pairs side by side needs an even block count; a rating design,
+// whose clips have no side, takes any.
+void CheckBlocksEven(const toml::table& root, const std::string& file, const Protocol& p) {
+  if (p.blocks % 2 == 0 || p.design.ratings()) return;
+  throw InputError(file, Line(*Table(root, file, "study", true).get("blocks")),
+                   "pairs cannot be counterbalanced over " + std::to_string(p.blocks) +
+                       " blocks: each pair must show each of its conditions on the left in "
+                       "exactly half of them; the smallest block count that can is " +
+                       std::to_string(p.blocks + 1) + " (use an even number)");
 }
 
 // [pairs]: from_manifest, or the expressions by name. A protocol with a [design] and no
@@ -176,40 +182,6 @@ void ReadTimingAndInstructions(const toml::table& root, const std::string& file,
   p.instructions_end = Get<std::string>(ins, file, "end", "");
 }
 
-// [online]: browser sessions (facestudy serve).
-void ReadOnline(const toml::table& root, const std::string& file, Protocol& p) {
-  const toml::table& t = Table(root, file, "online", false);
-  OnlyKeys(t, file, "[online]",
-           {"allow_browser_timing", "store_external_id", "completion_url", "completion_code",
-            "repeat_focus_lost", "card_calibration", "virtual_chinrest", "require_signed_links",
-            "prolific_study_id"});
-  OnlineOptions& o = p.online;
-  o.require_signed_links = Get<bool>(t, file, "require_signed_links", false);
-  o.prolific_study_id = Get<std::string>(t, file, "prolific_study_id", "");
-  if (!o.prolific_study_id.empty())
-    CheckId(o.prolific_study_id, "Prolific study id", file, Line(*t.get("prolific_study_id")));
-  o.allow_browser_timing = Get<bool>(t, file, "allow_browser_timing", false);
-  o.store_external_id = Get<bool>(t, file, "store_external_id", false);
-  o.completion_url = Get<std::string>(t, file, "completion_url", "");
-  o.completion_code = Get<std::string>(t, file, "completion_code", "");
-  o.repeat_focus_lost = Get<bool>(t, file, "repeat_focus_lost", false);
-  o.card_calibration = Get<bool>(t, file, "card_calibration", false);
-  o.virtual_chinrest = Get<bool>(t, file, "virtual_chinrest", false);
-  const std::string& url = o.completion_url;
-  if (!url.empty() && url.rfind("https://", 0) != 0 && url.rfind("http://", 0) != 0)
-    throw InputError(file, Line(*t.get("completion_url")),
-                     "completion_url must start with https:// or http://");
-  for (const char c : url)
-    if (c <= ' ' || c == '"' || c == '<' || c == '>' || c == '\\' || c == 0x7f)
-      throw InputError(file, Line(*t.get("completion_url")),
-                       "completion_url holds a space, quote, angle bracket or control character");
-  if (!o.completion_code.empty())
-    CheckId(o.completion_code, "completion code", file, Line(*t.get("completion_code")));
-  if (o.virtual_chinrest && !o.card_calibration)
-    throw InputError(file, Line(*t.get("virtual_chinrest")),
-                     "virtual_chinrest needs card_calibration = true (it measures in mm)");
-}
-
 // A name kept to letters, digits, '-' and '_' (any other byte '_'), for a file name.
 std::string FileNamePart(const std::string& name) {
   std::string out = name;
@@ -218,6 +190,32 @@ std::string FileNamePart(const std::string& name) {
           c == '_'))
       c = '_';
   return out;
+}
+
+// The one trial of a MUSHRA design's item `e` (its movies checked but the anchors', which
+// runner/catch_movies makes): the labelled reference, then hidden every rated condition,
+// the reference and the anchors (protocol.h, Pair::hidden).
+Pair MushraPair(const Protocol& p, const formats::ManifestExpression& e) {
+  const std::string& ref = p.design.reference;
+  Pair pair{e.name, e.Movie(ref), "", ref, ref, ""};
+  for (const auto& c : p.condition_pairs) pair.hidden.push_back({c.first, e.Movie(c.first)});
+  pair.hidden.push_back({ref, e.Movie(ref)});
+  for (const auto& movie : pair.movies())
+    if (!fs::exists(p.stimuli / movie))
+      throw InputError((p.stimuli / movie).string(), 0, "movie of '" + e.name + "' is missing");
+  for (const std::string& kind : p.design.anchors) {
+    if (e.movies.count(AnchorCondition(kind)))
+      throw InputError(p.file.string(), p.design.line,
+                       "the set has a condition named '" + AnchorCondition(kind) +
+                           "', the name of the anchor facestudy makes: rename it");
+    pair.hidden.push_back({AnchorCondition(kind), AnchorMoviePath(e.name, ref, kind)});
+  }
+  if (static_cast<int>(pair.hidden.size()) > kMaxHiddenClips)
+    throw InputError(p.file.string(), p.design.line,
+                     "a MUSHRA trial of " + std::to_string(pair.hidden.size()) +
+                         " hidden clips (conditions, the reference and the anchors): it shows " +
+                         std::to_string(kMaxHiddenClips) + " at most");
+  return pair;
 }
 
 // With [catch]: one catch pair per item of `names` (protocol.h, Protocol::catch_pairs),
@@ -262,6 +260,16 @@ std::string OffsetMoviePath(const std::string& item, const std::string& conditio
          std::to_string(kCatchOffsetMs) + ".mp4";
 }
 
+std::string AnchorMoviePath(const std::string& item, const std::string& reference,
+                            const std::string& kind) {
+  return "anchors/" + FileNamePart(item) + "_" + FileNamePart(reference) + "_" +
+         FileNamePart(kind) + ".mp4";
+}
+
+std::string AnchorCondition(const std::string& kind) {
+  return "anchor_" + kind;
+}
+
 Protocol ReadProtocol(const fs::path& path) {
   const std::string file = path.string();
   RequireRegularFile(path);
@@ -274,6 +282,7 @@ Protocol ReadProtocol(const fs::path& path) {
   ReadStudy(root, file, path, p);
   ReadPairs(root, file, p);
   ReadDesign(root, file, p);
+  CheckBlocksEven(root, file, p);
   ReadCatch(root, file, p);  // after the design, whose kind it takes; before [exclusion]
   ReadAudio(root, file, p);  // after the design: "reference" needs an XAB design
   if (p.catch_trials.kind == kOffsetCondition && !p.audio.plays())
@@ -320,10 +329,14 @@ void ResolvePairs(Protocol& p, const fs::path& stimuli) {
                        "item '" + n + "' has no reference clip, and " + p.file.string() +
                            " asks for an XAB design (kind = \"xab\"), which shows every "
                            "item's reference: import the set with a reference column");
+    if (p.design.mushra()) {
+      p.pairs.push_back(MushraPair(p, *found));
+      continue;
+    }
     for (const auto& [a, b] : p.condition_pairs) {
       Pair pair{n,
                 found->Movie(a),
-                found->Movie(b),
+                b.empty() ? std::string() : found->Movie(b),  // ACR: one clip
                 a,
                 b,
                 p.design.xab() ? found->reference : std::string()};

@@ -17,16 +17,25 @@ namespace facestudy::protocol {
 // conditions. "a" is the pair's first condition in the design's order ("A" in the paper's
 // design); a trial's a_left and chose_a refer to it. In an XAB design the two are the
 // candidates, shown with the item's reference clip.
+// What one trial shows of an item: two conditions' clips (pairs, XAB), or in a rating
+// design the rated condition's clip (movie_a, condition_a) and, for DCR, the reference
+// condition's shown before it (movie_b, condition_b; both empty for ACR).
 struct Pair {
   std::string expression;        // the item: its name in the stimulus manifest
   std::string movie_a, movie_b;  // the two conditions' movies, relative to the stimulus set
   std::string condition_a = "A", condition_b = "B";
   std::string reference = {};  // XAB: the item's reference clip, relative to the set; else empty
+  // MUSHRA: movie_a is the labelled reference (condition_a its condition); these are the
+  // hidden clips, (condition, movie relative to the set) in the design's order: every
+  // rated condition, the hidden reference, then the anchors (AnchorMoviePath).
+  std::vector<std::pair<std::string, std::string>> hidden = {};
 
-  // The movies a trial of this pair shows: movie_a, movie_b and the reference if any.
+  // The movies a trial of this pair shows: movie_a, movie_b (if any) and the reference.
   std::vector<std::string> movies() const {
-    std::vector<std::string> out{movie_a, movie_b};
+    std::vector<std::string> out{movie_a};
+    if (!movie_b.empty()) out.push_back(movie_b);
     if (!reference.empty()) out.push_back(reference);
+    for (const auto& h : hidden) out.push_back(h.second);
     return out;
   }
 };
@@ -34,19 +43,36 @@ struct Pair {
 // The question shown with every trial of an XAB design unless the protocol says another.
 inline constexpr const char* kXabQuestion = "Which is closer to the reference?";
 
+// A rating question's scale (a question of an "acr" or "dcr" design, rating_reader.h).
+struct Scale {
+  // "categories": whole points lowest .. lowest + points - 1, each labelled (ITU-T P.910's
+  // ACR: 5 Excellent .. 1 Bad; its DCR: 5 Imperceptible .. 1 Very annoying); "slider":
+  // any value from min to max, its two ends labelled; "": no rating (pairs, XAB).
+  std::string kind;
+  int lowest = 1, points = 0;
+  std::vector<std::string> labels;  // categories: one per point, the lowest first; slider: 2
+  double min = 0, max = 100;
+  bool rating() const { return !kind.empty(); }
+  // Whether `v` is a value of the scale: one of its points, or within the slider's range.
+  bool Takes(double v) const;
+};
+
 // One question asked of every trial ([[design.question]]): the participant answers it
-// with the left/right keys, for the clip on that side.
+// with the left/right keys, for the clip on that side, or, in a rating design, on its
+// scale.
 struct Question {
   std::string id;      // the answer's name in the store, the export and the analysis
   std::string prompt;  // shown above the clips while it is asked; empty: none (the paper's)
   int line = 0;        // in the protocol, for messages
+  Scale scale = {};    // a rating design's; empty otherwise
 };
 
 // The id of the one question of a design that declares none: "preference" for pairs
 // (which is more natural, in the paper), "closer" for XAB (closer to the reference).
 inline constexpr const char* kPairsQuestionId = "preference";
 inline constexpr const char* kXabQuestionId = "closer";
-inline constexpr int kMaxQuestions = 8;  // asked in turn of one trial
+inline constexpr int kMaxQuestions = 8;     // asked in turn of one trial
+inline constexpr int kMaxHiddenClips = 16;  // a MUSHRA trial's hidden clips at most
 
 // [design]: which conditions of the stimulus set a study compares, and how.
 struct Design {
@@ -72,6 +98,19 @@ struct Design {
   std::vector<Question> questions;
   int line = 0;  // of the table, for messages about it
   bool xab() const { return kind == "xab"; }
+  // "acr" (one clip, then its rating) or "dcr" (the reference, then the clip, then the
+  // rating of its impairment): every item x rated condition once a block, no sides.
+  // "mushra" (ITU-R BS.1534 taken over for video): the labelled reference and, hidden in
+  // an order drawn per trial, every rated condition, the reference itself and the anchors,
+  // looping in lockstep, each rated on a slider: every item once a block.
+  bool ratings() const { return kind == "acr" || kind == "dcr" || mushra(); }
+  bool mushra() const { return kind == "mushra"; }
+  std::vector<std::string> rated;  // the conditions rated; empty: every one of the set's
+                                   // (for dcr and mushra, but the reference)
+  // MUSHRA: the anchors facestudy makes from each item's reference clip (media/anchor.h:
+  // "quarter_resolution", "frame_drop"), hidden among the rated clips.
+  std::vector<std::string> anchors;
+  bool play_through = true;  // the rating opens once the clip has played to its end
   // `questions`, or for a design made in code without them the one question of its kind
   // (kPairsQuestionId or kXabQuestionId) with `question` as its prompt.
   std::vector<Question> Asked() const {
@@ -116,6 +155,16 @@ std::string FrozenMoviePath(const std::string& item, const std::string& conditio
 // "catch/<item>_<condition>_offset400.mp4" (kCatchOffsetMs).
 std::string OffsetMoviePath(const std::string& item, const std::string& condition);
 
+// A MUSHRA anchor of kind `kind` (Design::anchors) made from item `item`'s clip in the
+// reference condition `reference`, relative to the stimulus set:
+// "anchors/<item>_<reference>_<kind>.mp4" (names as FrozenMoviePath keeps them); the one
+// spelling of that path (runner/catch_movies makes it, ResolvePairs points at it). Its
+// condition in the store, the export and the analysis: AnchorCondition(kind),
+// "anchor_<kind>".
+std::string AnchorMoviePath(const std::string& item, const std::string& reference,
+                            const std::string& kind);
+std::string AnchorCondition(const std::string& kind);
+
 // [online]: how `facestudy serve` runs the protocol in participants' browsers.
 struct OnlineOptions {
   // A protocol whose timing policy is "vsync" runs in browsers only with this set: a
@@ -132,6 +181,23 @@ struct OnlineOptions {
   bool require_signed_links = false;
   // Set: a Prolific join (PROLIFIC_PID) must carry this STUDY_ID, or it is refused.
   std::string prolific_study_id;
+  // Counterbalancing cells (0: none, every participant a schedule of their own): cell k
+  // (1..cells) has one schedule for all its participants, and an even cell shows the
+  // schedule of the odd cell before it with every side mirrored. A new participant gets
+  // the cell that needs one most (fewest finished or in progress, the lowest first).
+  int cells = 0;
+  int quota_per_cell = 0;  // participants a cell takes (finished or in progress); 0: no limit
+  // A participant in progress not seen for this long has abandoned the study: their place
+  // in their cell is given to someone else (they may still come back and finish), minutes.
+  double abandon_after_minutes = 30;
+  std::string consent;          // the consent screen's text; empty: none shown
+  std::string screen_out_code;  // the code of a participant the device check turns away
+  // The device check's policy: "any", "desktop" (no phone or tablet) or "mobile".
+  std::string devices = "any";
+  int min_width_px = 0, min_height_px = 0;  // the page's window at least (CSS px); 0: any
+  // Trials repeated for dropped refreshes or lost focus, at most this fraction of a
+  // participant's trials (rounded down); after that drops are recorded and the trial kept.
+  double max_repeat_fraction = 0.1;
 };
 
 struct Protocol {

@@ -6,6 +6,7 @@
 #include <map>
 #include <tuple>
 
+#include "facestudy/common/number_text.h"
 #include "facestudy/formats/stimulus_manifest.h"
 #include "runner/schedule/schedule.h"
 
@@ -71,10 +72,53 @@ DesignSummary SummarizeDesign(const protocol::Protocol& p) {
   d.mean_clip_s = p.pairs.empty() ? 0 : sum / static_cast<double>(p.pairs.size());
   d.session_s = d.mean_clip_s * d.trials_per_participant;
   std::tie(d.balanced_over_blocks, d.balanced_within_blocks) = Balance(p, MakeSchedule(p, "P01"));
+  if (!p.design.ratings()) return d;
+  d.reference = p.design.reference;
+  if (p.design.mushra() && !p.pairs.empty())
+    for (const auto& h : p.pairs.front().hidden) d.rated.push_back(h.first);
+  else
+    for (const auto& c : p.condition_pairs) d.rated.push_back(c.first);
+  for (const protocol::Question& q : p.design.questions)
+    d.questions.push_back(q.id + " (" +
+                          (q.scale.kind == "slider"
+                               ? "a slider from " + NumberText("%g", q.scale.min) + " to " +
+                                     NumberText("%g", q.scale.max)
+                               : std::to_string(q.scale.points) + " points, " +
+                                     q.scale.labels.front() + " to " + q.scale.labels.back()) +
+                          ")");
   return d;
 }
 
+std::string DesignSummary::RatingReport() const {
+  std::string o = "kind: " + kind +
+                  (kind == "acr"   ? " (one clip at a time, then its rating)"
+                   : kind == "dcr" ? " (the reference, then the clip, then the rating of its "
+                                     "impairment against it)"
+                                   : " (the labelled reference and the hidden clips at once, "
+                                     "looping together, each rated)") +
+                  "\n" + (kind == "mushra" ? "hidden clips: " : "conditions rated: ");
+  for (size_t k = 0; k < rated.size(); ++k) o += (k ? ", " : "") + rated[k];
+  if (!reference.empty()) o += "\nreference: " + reference;
+  o += "\nquestions: ";
+  for (size_t k = 0; k < questions.size(); ++k) o += (k ? "; " : "") + questions[k];
+  char b[512];
+  std::snprintf(b, sizeof b,
+                "\nitems: %d, blocks: %d\ntrials per block: %d (%s)\ntrials per participant: "
+                "%d, in an order shuffled per participant; clips have no side\n",
+                items, blocks, trials_per_block,
+                kind == "mushra" ? "every item once" : "every item in every condition rated",
+                trials_per_participant);
+  o += b;
+  std::snprintf(b, sizeof b, "mean clip: %.2f s; session: at least %s (%s)\n", mean_clip_s,
+                Minutes(session_s).c_str(),
+                kind == "mushra" ? "each trial's clips played through once"
+                : kind == "dcr"  ? "each clip played once, and its reference"
+                                 : "each clip played once");
+  return o + b;
+}
+
 std::string DesignSummary::Report() const {
+  if (!rated.empty()) return RatingReport();
   std::string o = "kind: " + kind +
                   (kind == "xab" ? " (the item's reference clip and two candidates, " + layout + ")"
                                  : " (two conditions of one item side by side)") +

@@ -26,7 +26,13 @@ struct DesignSummary {
   // Checked on a sample participant's schedule: every pair shows its first condition on
   // the left in half of the blocks, and (rule 2) every block is balanced within.
   bool balanced_over_blocks = false, balanced_within_blocks = false;
-  std::string Report() const;  // several lines, for the terminal
+  // A rating design's (acr, dcr, mushra): the conditions rated (in a MUSHRA trial with the
+  // hidden reference and the anchors: its hidden clips), the reference, the questions.
+  std::vector<std::string> rated;
+  std::string reference;
+  std::vector<std::string> questions;  // "id (scale)"
+  std::string Report() const;          // several lines, for the terminal
+  std::string RatingReport() const;    // Report's for a rating design
 };
 
 // `protocol` with its pairs resolved (ResolvePairs). Durations come from the stimulus

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
 
 #include "facestudy/common/random.h"
 
@@ -22,6 +23,18 @@ void Shuffle(std::vector<T>& v, Random& rng) {
     std::swap(v[i - 1], v[static_cast<size_t>(rng.Uniform() * static_cast<double>(i))]);
 }
 }  // namespace
+
+std::vector<int> HiddenOrder(long long study_seed, const std::string& participant, int trial,
+                             int clips) {
+  if (clips < 1) throw std::invalid_argument("HiddenOrder: a trial hides at least one clip");
+  constexpr uint64_t kHiddenStream = 0x4D55534852414F52ull;  // apart from the schedule's
+  Random rng(ParticipantSeed(study_seed, participant) ^ kHiddenStream ^
+             (static_cast<uint64_t>(trial) * 0x9E3779B97F4A7C15ull));
+  std::vector<int> order(static_cast<size_t>(clips));
+  std::iota(order.begin(), order.end(), 0);
+  Shuffle(order, rng);
+  return order;
+}
 
 int ScheduleRule(const protocol::Protocol& p) {
   return p.design.given || p.condition_pairs.size() > 1 ? 2 : 1;
@@ -140,13 +153,33 @@ std::vector<PlannedTrial> MakeSchedule(const protocol::Protocol& p,
       t.index = static_cast<int>(out.size()) + 1, t.block = block + 1;
       t.expression = pair.expression;
       t.condition_a = pair.condition_a, t.condition_b = pair.condition_b;
-      t.a_left = left[k][block];
+      t.a_left = p.design.ratings() || left[k][block];  // a rated clip has no side
       out.push_back(t);
     }
   }
   if (!p.catch_trials.any() || p.catch_pairs.empty()) return out;
   Random catch_rng(ParticipantSeed(p.seed, participant) ^ kCatchStream);
   return WithCatchTrials(p, out, catch_rng);
+}
+
+std::vector<PlannedTrial> CellSchedule(const protocol::Protocol& p, int cell) {
+  if (cell < 1) throw std::invalid_argument("CellSchedule: cells count from 1");
+  const int odd = cell % 2 == 1 ? cell : cell - 1;
+  std::vector<PlannedTrial> plan = MakeSchedule(p, "cell" + std::to_string(odd));
+  if (cell == odd) return plan;
+  if (!p.design.ratings()) {
+    for (PlannedTrial& t : plan) t.a_left = !t.a_left;
+    return plan;
+  }
+  // A rating design's clips have no side: the even cell sees each block in reverse order.
+  for (auto begin = plan.begin(); begin != plan.end();) {
+    auto end = std::find_if(begin, plan.end(),
+                            [&](const PlannedTrial& t) { return t.block != begin->block; });
+    std::reverse(begin, end);
+    begin = end;
+  }
+  for (size_t i = 0; i < plan.size(); ++i) plan[i].index = static_cast<int>(i) + 1;
+  return plan;
 }
 
 }  // namespace facestudy::schedule

@@ -1,6 +1,7 @@
 #include "runner/session/session.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "facestudy/common/input_error.h"
@@ -9,7 +10,9 @@ namespace facestudy::session {
 
 RepeatPolicy RepeatPolicy::Of(const protocol::Protocol& p) {
   RepeatPolicy r;
-  r.dropped_refreshes = p.repeat_dropped_trials;
+  // A MUSHRA trial's clips wait for a late frame rather than drop it, and its participant
+  // pauses and scrubs at will: late refreshes are stored, never a reason to ask it again.
+  r.dropped_refreshes = p.repeat_dropped_trials && !p.design.mushra();
   r.focus_lost = p.online.repeat_focus_lost;
   return r;
 }
@@ -17,8 +20,11 @@ RepeatPolicy RepeatPolicy::Of(const protocol::Protocol& p) {
 SessionRules SessionRules::Of(const protocol::Protocol& p) {
   const std::string block_break =
       p.instructions_block_break.empty() ? kBlockBreakText : p.instructions_block_break;
-  return {RepeatPolicy::Of(p), p.instructions_start, block_break,
-          p.instructions_end,  p.questionnaire,      p.design.questions};
+  SessionRules r{RepeatPolicy::Of(p), p.instructions_start, block_break,       p.instructions_end,
+                 p.questionnaire,     p.design.questions,   p.design.ratings()};
+  if (p.design.mushra() && !p.pairs.empty())
+    r.clips_rated = static_cast<int>(p.pairs.front().hidden.size());
+  return r;
 }
 
 const char* StepName(StepKind kind) {
@@ -145,6 +151,14 @@ int Session::RepeatCount(int index) const {
                                         [&](const auto& q) { return q.repeat_of == original; }));
 }
 
+int Session::RepeatsLeft() const {
+  const auto repeats =
+      std::count_if(plan_.begin(), plan_.end(), [](const auto& q) { return q.repeat_of > 0; });
+  const auto originals = static_cast<long>(plan_.size()) - repeats;
+  const auto cap = static_cast<long>(std::floor(rules_.repeat.max_fraction * originals + 1e-9));
+  return static_cast<int>(std::max<long>(0, cap - repeats));
+}
+
 schedule::PlannedTrial PlanRepeat(const std::vector<schedule::PlannedTrial>& plan,
                                   const schedule::PlannedTrial& t) {
   int end = 0;
@@ -168,12 +182,21 @@ AnswerOutcome Session::Answer(const TrialAnswer& a) {
                 (planned.a_left ? " (A left)" : " (A right)"),
             std::nullopt, 0};
   // Every question of the trial answered: the first in response_left, the others in order.
-  const size_t asked = std::max<size_t>(rules_.questions.size(), 1);
-  if (a.further_left.size() + 1 != asked)
+  // A MUSHRA trial: each question of every clip, question by question.
+  const size_t clips = rules_.ratings ? static_cast<size_t>(std::max(rules_.clips_rated, 1)) : 1;
+  const size_t asked = std::max<size_t>(rules_.questions.size(), 1) * clips;
+  const size_t answered = rules_.ratings ? a.ratings.size() : a.further_left.size() + 1;
+  if (answered != asked)
     return {Verdict::kMismatch,
             name + " asks " + std::to_string(asked) + (asked == 1 ? " question" : " questions") +
-                ", answered " + std::to_string(a.further_left.size() + 1),
+                ", answered " + std::to_string(answered),
             std::nullopt, 0};
+  for (size_t i = 0; rules_.ratings && i < asked; ++i)
+    if (!rules_.questions[i / clips].scale.Takes(a.ratings[i]))
+      return {Verdict::kMismatch,
+              name + ": " + std::to_string(a.ratings[i]) + " is not on the scale of question '" +
+                  rules_.questions[i / clips].id + "'",
+              std::nullopt, 0};
   const auto stored = answers_.find(a.trial);
   if (stored != answers_.end()) {
     if (stored->second == a.response_left) return {Verdict::kDuplicate, "", std::nullopt, 0};
@@ -187,7 +210,7 @@ AnswerOutcome Session::Answer(const TrialAnswer& a) {
   const RepeatPolicy& r = rules_.repeat;
   const bool bad = (r.dropped_refreshes && a.quality.refreshes_dropped > 0) ||
                    (r.focus_lost && a.quality.focus_lost > 0);
-  if (bad && RepeatCount(a.trial) < r.max_repeats) {
+  if (bad && RepeatCount(a.trial) < r.max_repeats && RepeatsLeft() > 0) {
     out.repeat = PlanRepeat(plan_, planned);
     for (auto& q : plan_)
       if (q.index >= out.repeat->index) ++q.index;

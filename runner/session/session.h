@@ -30,11 +30,14 @@ namespace facestudy::session {
 
 // When a trial is shown again: after dropped refreshes (the protocol's
 // repeat_dropped_trials), after the page lost focus ([online] repeat_focus_lost), and at
-// most `max_repeats` times per original trial.
+// most `max_repeats` times per original trial, and in all at most `max_fraction` of the
+// plan's original trials (rounded down; the browser's [online] max_repeat_fraction): past
+// that a bad trial is kept, its drops recorded.
 struct RepeatPolicy {
   bool dropped_refreshes = false;
   bool focus_lost = false;
   int max_repeats = 2;
+  double max_fraction = 1;
   static RepeatPolicy Of(const protocol::Protocol& p);
 };
 
@@ -44,6 +47,8 @@ struct SessionRules {
   std::string instructions_start, instructions_block_break, instructions_end;
   std::vector<protocol::QuestionnaireItem> questionnaire;
   std::vector<protocol::Question> questions;  // of every trial, in order (the design's)
+  bool ratings = false;  // a rating design: each trial answered on the questions' scales
+  int clips_rated = 1;   // clips each question rates in a trial (MUSHRA: its hidden clips)
   static SessionRules Of(const protocol::Protocol& p);
 };
 
@@ -118,6 +123,9 @@ struct TrialAnswer {
   // The answers to the design's further questions (questions[1..]), in order: true for
   // the left clip. Exactly one per further question, or the answer is refused.
   std::vector<bool> further_left = {};
+  // A rating design's answers: one value per question, in order, each on its scale
+  // (protocol::Scale::Takes); response_left and further_left are then unused.
+  std::vector<double> ratings = {};
 };
 
 enum class Verdict {
@@ -178,6 +186,8 @@ class Session {
   bool finished() const { return finished_; }
   // How often the original of trial `index` has been planned again.
   int RepeatCount(int index) const;
+  // Repeats the plan may still take under RepeatPolicy::max_fraction (0 when at the cap).
+  int RepeatsLeft() const;
 
  private:
   Step TrialOrBreak(int index, bool after_answer) const;

@@ -1,5 +1,7 @@
 #include "runner/simulate/power_study.h"
 
+#include "runner/protocol/rating_reader.h"
+
 #include <charconv>
 #include <chrono>
 
@@ -301,6 +303,7 @@ PowerStudySummary RunPowerStudy(const PowerStudyOptions& options, const fs::path
   if (const std::optional<Problem> p = FirstProblem(options))
     throw InputError(OptionField(p->field), 0, p->text);
   protocol::Protocol p = protocol::ReadProtocol(options.protocol);
+  protocol::RequireChoiceDesign(p, "facestudy power");
   protocol::ResolvePairs(p, options.stimuli);
   const auto t0 = std::chrono::steady_clock::now();
   AtomicFolder folder(out, "power.csv");  // refused before the work, written whole after

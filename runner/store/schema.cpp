@@ -28,6 +28,12 @@ CREATE TABLE IF NOT EXISTS answers (participant TEXT NOT NULL, item TEXT NOT NUL
 CREATE TABLE IF NOT EXISTS question_responses (participant TEXT NOT NULL, trial INTEGER NOT NULL, question TEXT NOT NULL,
   response_left INTEGER NOT NULL, chose_a INTEGER NOT NULL, rt_s REAL NOT NULL, PRIMARY KEY (participant, trial, question),
   FOREIGN KEY (participant, trial) REFERENCES responses(participant, trial));
+CREATE TABLE IF NOT EXISTS online_participants (participant TEXT PRIMARY KEY REFERENCES participants(id),
+  cell INTEGER, consented TEXT, device_checked TEXT, device_passed INTEGER, device_check TEXT);
+CREATE TABLE IF NOT EXISTS ratings (participant TEXT NOT NULL, trial INTEGER NOT NULL, question TEXT NOT NULL,
+  value REAL NOT NULL, first_move_s REAL, submit_s REAL, plays INTEGER, watched REAL, condition TEXT,
+  position INTEGER NOT NULL DEFAULT 0, PRIMARY KEY (participant, trial, question, position),
+  FOREIGN KEY (participant, trial) REFERENCES responses(participant, trial));
 )";
 
 // Schema 1 -> 2: the columns schema 2 added, on a database written by an older program.
@@ -93,6 +99,36 @@ ALTER TABLE frame_timing ADD COLUMN audio_offset_ms REAL;
 ALTER TABLE sessions ADD COLUMN audio TEXT;
 UPDATE schema_version SET version = 8;
 )";
+
+// Schema 8 -> 9: browser sessions as an online study runs them. online_participants: the
+// counterbalancing cell given (NULL: none), when consent was given (NULL: not asked or not
+// yet), the device check's time, verdict (1 passed, 0 turned away) and findings (JSON);
+// ratings: a rating design's answers, one row per trial and question (the value on the
+// question's scale, s from the rating's onset to its first move and to its submit, the
+// clip's plays and the share of it watched).
+const char* kMigrate8To9 = R"(
+CREATE TABLE IF NOT EXISTS online_participants (participant TEXT PRIMARY KEY REFERENCES participants(id),
+  cell INTEGER, consented TEXT, device_checked TEXT, device_passed INTEGER, device_check TEXT);
+CREATE TABLE IF NOT EXISTS ratings (participant TEXT NOT NULL, trial INTEGER NOT NULL, question TEXT NOT NULL,
+  value REAL NOT NULL, first_move_s REAL, submit_s REAL, plays INTEGER, watched REAL,
+  PRIMARY KEY (participant, trial, question), FOREIGN KEY (participant, trial) REFERENCES responses(participant, trial));
+UPDATE schema_version SET version = 9;
+)";
+
+// Schema 9 -> 10: a MUSHRA trial rates several clips: a rating row names its clip's
+// condition and its place in the order shown (position; 0 for a one-clip trial, whose
+// condition is the trial's), so the ratings table is made anew with the position in its key.
+const char* kMigrate9To10 = R"(
+CREATE TABLE ratings_10 (participant TEXT NOT NULL, trial INTEGER NOT NULL, question TEXT NOT NULL,
+  value REAL NOT NULL, first_move_s REAL, submit_s REAL, plays INTEGER, watched REAL, condition TEXT,
+  position INTEGER NOT NULL DEFAULT 0, PRIMARY KEY (participant, trial, question, position),
+  FOREIGN KEY (participant, trial) REFERENCES responses(participant, trial));
+INSERT INTO ratings_10 (participant, trial, question, value, first_move_s, submit_s, plays, watched)
+  SELECT participant, trial, question, value, first_move_s, submit_s, plays, watched FROM ratings;
+DROP TABLE ratings;
+ALTER TABLE ratings_10 RENAME TO ratings;
+UPDATE schema_version SET version = 10;
+)";
 }  // namespace
 
 const char* SchemaSql() {
@@ -101,8 +137,9 @@ const char* SchemaSql() {
 
 const std::vector<SchemaMigration>& SchemaMigrations() {
   static const std::vector<SchemaMigration> steps{
-      {2, kMigrate1To2}, {3, kMigrate2To3}, {4, kMigrate3To4}, {5, kMigrate4To5},
-      {6, kMigrate5To6}, {7, kMigrate6To7}, {8, kMigrate7To8}};
+      {2, kMigrate1To2}, {3, kMigrate2To3}, {4, kMigrate3To4},
+      {5, kMigrate4To5}, {6, kMigrate5To6}, {7, kMigrate6To7},
+      {8, kMigrate7To8}, {9, kMigrate8To9}, {10, kMigrate9To10}};
   return steps;
 }
 
@@ -123,7 +160,10 @@ const std::vector<StoredTable>& StoredTables() {
 
 const std::vector<AddedTable>& AddedTables() {
   static const std::vector<AddedTable> tables{
-      {{"question_responses", "participant, trial, question, response_left, chose_a, rt_s"}, 7}};
+      {{"question_responses", "participant, trial, question, response_left, chose_a, rt_s"}, 7},
+      {{"online_participants", "participant, cell, consented, device_checked, device_passed"}, 9},
+      {{"ratings", "participant, trial, question, value"}, 9},
+      {{"ratings", "participant, trial, question, value, condition, position"}, 10}};
   return tables;
 }
 

@@ -10,6 +10,7 @@
 
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/names.h"
+#include "runner/store/rating_rows.h"
 #include "runner/store/schema.h"
 #include "runner/store/sqlite_util.h"
 
@@ -174,6 +175,7 @@ void StudyStore::RecordTrial(long long session, const TrialRecord& t,
           .Bind(5, static_cast<long long>(q.chose_a))
           .Bind(6, q.rt_s)
           .Step();
+    InsertRatings(db_, t);
     if (repeat && repeat->index <= t.trial)
       throw std::logic_error("store: a repeat must come after the trial it repeats");
     if (repeat) {
@@ -287,6 +289,7 @@ std::vector<TrialRecord> StudyStore::Trials(bool include_superseded) const {
   while (q.Step())
     further[{q.Text(0), static_cast<int>(q.Int(1))}].push_back(
         {q.Text(2), q.Int(3) != 0, static_cast<int>(q.Int(4)), q.Double(5)});
+  const auto ratings = ReadRatingRows(db_);
   std::vector<TrialRecord> out;
   while (s.Step()) {
     TrialRecord t{s.Text(0),
@@ -308,6 +311,8 @@ std::vector<TrialRecord> StudyStore::Trials(bool include_superseded) const {
     t.catch_kind = s.Text(21);
     if (const auto f = further.find({t.participant, t.trial}); f != further.end())
       t.further = f->second;
+    if (const auto r = ratings.find({t.participant, t.trial}); r != ratings.end())
+      t.ratings = r->second.ratings, t.plays = r->second.plays, t.watched = r->second.watched;
     if (include_superseded || !t.superseded) out.push_back(t);
   }
   return out;

@@ -32,7 +32,9 @@ namespace facestudy::store {
 //    others (an older store has no catch trials).
 // 8: sound: frame_timing.audio_offset_ms (NULL: no sound played, as in every older store)
 //    and sessions.audio (the sound device or the page's audio context; NULL: no sound).
-inline constexpr int kSchemaVersion = 8;
+// 9: online_participants: a browser participant's counterbalancing cell, consent and
+//    device check (online_store.cpp); ratings: a rating design's answers (rating_rows.h).
+inline constexpr int kSchemaVersion = 10;
 
 // The problem of a study given as a file (study.sqlite itself, say).
 inline constexpr const char* kStudyIsAFolder =
@@ -82,6 +84,20 @@ struct QuestionResponse {
   double rt_s = 0;  // s from the moment the question was shown
 };
 
+// A rating design's answer to one question of a trial.
+struct RatingRecord {
+  std::string question;                              // its id
+  double value = 0;                                  // on the question's scale
+  double first_move_s = std::nan(""), submit_s = 0;  // s from the rating's onset
+  // A MUSHRA trial's clip: its condition, its place (1 ..) in the order shown, how often
+  // it was played through and the share of its frames shown while it was the one
+  // selected. A one-clip trial's rating: condition empty (the trial's condition_a),
+  // position 0, plays -1 and watched NaN (the trial's plays and watched).
+  std::string condition = {};
+  int position = 0, plays = -1;
+  double watched = std::nan("");
+};
+
 struct TrialRecord {
   std::string participant, expression;
   int block = 0, trial = 0;
@@ -102,6 +118,11 @@ struct TrialRecord {
   // A catch trial's kind (planned_trials.catch_kind); its right answer is condition_a, so
   // chose_a says whether it was answered right. Empty: not a catch trial.
   std::string catch_kind = {};
+  // A rating design's answers, one per question in order (empty otherwise), how often the
+  // clip was played and the share of it watched (0 to 1; NaN: not said).
+  std::vector<RatingRecord> ratings = {};
+  int plays = 0;
+  double watched = std::nan("");
 };
 
 // A session as the store holds it: Sessions() returns them.
@@ -109,6 +130,23 @@ struct StoredSession {
   long long id = 0;  // what StartSession returned
   std::string participant;
   SessionInfo info;
+};
+
+// A participant as an online study's dashboard and approvals see them (OnlineParticipants).
+struct OnlineParticipant {
+  std::string participant;  // the pseudonym
+  int cell = 0;             // the counterbalancing cell (0: none)
+  bool finished = false;
+  // UTC "YYYY-MM-DD HH:MM:SS": joined; consent given and device checked ("" for not yet);
+  // the last trial answered, else the last session started, else the join.
+  std::string joined, consented, device_checked, last_activity;
+  int device_passed = -1;    // the device check: 1 passed, 0 turned away, -1 not done
+  std::string device_check;  // its findings (JSON; "" when not done)
+  int trials_planned = 0, trials_answered = 0;  // repeats included
+  int catch_answered = 0, catch_right = 0;
+  long long refreshes_shown = 0, refreshes_dropped = 0;  // over the answered trials
+  std::string client;  // the last session's environment (SessionInfo::client; "" for none)
+  double measured_refresh_hz = 0;  // the last session's
 };
 
 // How a command opens the store: writers (run, simulate, demo) may create and migrate it;
@@ -160,6 +198,13 @@ class StudyStore {
   std::string SessionParticipant(long long session) const;
   // Keeps the raw external id (a Prolific PID, say) of a pseudonymous participant.
   void SetExternalId(const std::string& participant, const std::string& external_id);
+  // Online studies (online_store.cpp): the participant's cell, consent given now, and
+  // the device check's verdict and findings (JSON) now. The participant must exist.
+  void SetCell(const std::string& participant, int cell);
+  void SetConsented(const std::string& participant);
+  void SaveDeviceCheck(const std::string& participant, bool passed, const std::string& findings);
+  // Every participant, in the order they joined, with what OnlineParticipant holds.
+  std::vector<OnlineParticipant> OnlineParticipants() const;
   void SaveAnswers(const std::string& participant,
                    const std::map<std::string, std::string>& answers);
   void Finish(const std::string& participant, long long session);

@@ -12,6 +12,7 @@
 
 #include "facestudy/common/input_error.h"
 #include "runner/session/movie_check.h"
+#include "runner/web/admin_routes.h"
 #include "runner/web/http_server.h"
 #include "runner/web/page_assets.h"
 #include "runner/web/rate_limiter.h"
@@ -34,6 +35,13 @@ const char* kCsp =
 struct Movies {
   std::map<std::string, std::string> urls;  // movie (relative path) -> "/movies/<n>.mp4"
   std::vector<std::string> bytes;           // by n
+  // The largest, which the device check decodes (the heaviest to play).
+  std::string heaviest_url() const {
+    size_t best = 0;
+    for (size_t i = 1; i < bytes.size(); ++i)
+      if (bytes[i].size() > bytes[best].size()) best = i;
+    return bytes.empty() ? "" : "/movies/" + std::to_string(best) + ".mp4";
+  }
 };
 
 // Each movie once, as the session's movie check passes it for a browser (H.264 4:2:0 in
@@ -89,9 +97,9 @@ long MovieIndex(std::string_view path) {
   return std::stol(std::string(digits));
 }
 
-// "/api/<name>" for the four requests of WebStudy: name; else "".
+// "/api/<name>" for the requests of WebStudy: name; else "".
 std::string ApiName(std::string_view path) {
-  for (const char* name : {"join", "session", "trial", "finish"})
+  for (const char* name : {"join", "session", "trial", "finish", "device", "consent"})
     if (path == std::string("/api/") + name) return name;
   return {};
 }
@@ -114,7 +122,10 @@ struct WebServer::Impl {
         per_address(o.rate_per_address, 2 * o.rate_per_address, 100000, o.clock),
         per_token(o.rate_per_token, 2 * o.rate_per_token, 100000, o.clock),
         joins_per_address(o.joins_per_address, 10 * o.joins_per_address, 100000, o.clock),
-        server(o.bind, o.port, Limits(o), Handlers(), o.io_threads, 2) {}
+        admin({o.admin_token, o.show_results, o.behind_proxy}, study, o.clock),
+        server(o.bind, o.port, Limits(o), Handlers(), o.io_threads, 2) {
+    study.SetDeviceClip(movies.heaviest_url());
+  }
   static HttpLimits Limits(const ServeOptions& o) {
     HttpLimits l;
     l.max_body_bytes = kMaxBodyBytes;
@@ -132,6 +143,7 @@ struct WebServer::Impl {
   Movies movies;
   WebStudy study;
   RateLimiter per_address, per_token, joins_per_address;
+  AdminRoutes admin;
   HttpServer server;  // last: its threads go before what they use
 };
 
@@ -159,6 +171,10 @@ HttpReply WebServer::Impl::ApiReply(const std::string& name, const HttpRequest& 
       reply = study.StartSession(token, req.body);
     else if (name == "trial")
       reply = study.Trial(token, req.body);
+    else if (name == "device")
+      reply = study.Device(token, req.body);
+    else if (name == "consent")
+      reply = study.Consent(token, req.body);
     else
       reply = study.Finish(token, req.body);
     if (!options.quiet && (name == "join" || name == "finish")) {
@@ -184,7 +200,10 @@ HttpReply WebServer::Impl::ApiReply(const std::string& name, const HttpRequest& 
 HttpHandlers WebServer::Impl::Handlers() {
   HttpHandlers h;
   h.handle = [this](const HttpRequest& req) { return Handle(req); };
-  h.is_slow = [](const HttpRequest& req) { return req.method == "POST"; };
+  h.is_slow = [](const HttpRequest& req) {  // what reads or writes the store
+    return req.method == "POST" || req.path == "/admin/api/state" ||
+           req.path == "/admin/export/trials.csv";
+  };
   h.on_internal_error = options.problem;
   h.default_headers = {{"Content-Security-Policy", kCsp},
                        {"X-Content-Type-Options", "nosniff"},
@@ -202,6 +221,7 @@ HttpReply WebServer::Impl::Handle(const HttpRequest& req) {
     r.headers.emplace_back("Retry-After", "1");
     return r;
   }
+  if (AdminRoutes::IsAdminPath(req.path)) return admin.Handle(req, client);
   if (req.method == "GET") {
     for (const PageAsset& a : PageAssets())
       if (req.path == a.url) {
@@ -211,7 +231,8 @@ HttpReply WebServer::Impl::Handle(const HttpRequest& req) {
         r.headers.emplace_back("Cache-Control", "no-cache");
         return r;
       }
-    const long n = MovieIndex(req.path);
+    const std::string blind = study.MovieOfBlindUrl(req.path);  // a MUSHRA trial's hidden clip
+    const long n = MovieIndex(blind.empty() ? req.path : blind);
     if (n >= 0 && static_cast<size_t>(n) < movies.bytes.size()) {
       HttpReply r;
       r.body = movies.bytes[static_cast<size_t>(n)];

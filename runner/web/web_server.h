@@ -1,13 +1,15 @@
 #pragma once
 // The HTTP side of `facestudy serve` (HttpServer: Boost.Beast): the page, its own static
-// files and the study's movies, from memory, and the four JSON requests of WebStudy.
+// files and the study's movies, from memory, and the JSON requests of WebStudy (join,
+// session, trial, finish, device, consent).
 // Nothing else: every other path is 404, whatever its encoding. Every reply carries a
 // Content Security Policy (same origin only), nosniff, no-referrer and DENY framing; API
 // replies are not cached. Bodies over 16 KiB (413), chunked or without Content-Length
 // (411) are refused before they are read; POSTs must be application/json (415); a movie
 // is served whole or by one byte range (multi-range: 416). Rate limits: per client
 // address (every request, and joins apart), per session token (API requests), token
-// buckets, 429 when empty. A failing store is 503 with Retry-After. No admin endpoint.
+// buckets, 429 when empty. A failing store is 503 with Retry-After. The dashboard, behind
+// its token, is admin_routes.h.
 
 #include <filesystem>
 #include <functional>
@@ -35,6 +37,10 @@ struct ServeOptions {
   // of `trusted_proxies` (from anyone else the header is ignored).
   bool behind_proxy = false;
   std::vector<std::string> trusted_proxies = {"127.0.0.1", "::1"};
+  // The experimenter's dashboard (admin_routes.h): its token (empty: no dashboard, every
+  // /admin path 404) and whether it shows the choices made so far.
+  std::string admin_token;
+  bool show_results = false;
   SteadyClock clock;  // the rate limiters' clock (tests); steady_clock::now when empty
   // Where the server's lines go (the library writes none itself): `info` a participant
   // joining or finishing (unless quiet), `problem` what an operator should see (a busy

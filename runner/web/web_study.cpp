@@ -17,6 +17,8 @@
 #include "runner/session/stored_session.h"
 #include "runner/store/record_study.h"
 #include "runner/web/crypto.h"
+#include "runner/web/page_json.h"
+#include "runner/web/rating_answers.h"
 #include "runner/web/request_schema.h"
 
 namespace facestudy::web {
@@ -26,69 +28,12 @@ using nlohmann::json;
 
 namespace {
 
-// A questionnaire item as the page renders it (screens.js): id, prompt, type, options (the
-// answers it takes: choice options, scale points), choices [{value, text}] (text: what
-// the screen shows, a scale's point with its label); a number's and a scale's minimum and
-// maximum, a number's unit ("" for none) and range (its declared range and unit in words,
-// as the lab window shows them: "18 to 99 years"; "" where it declares neither).
-json QuestionnaireItemJson(const protocol::QuestionnaireItem& item) {
-  json choices = json::array();
-  const std::vector<std::string> values = item.choices();
-  for (size_t i = 0; i < values.size(); ++i)
-    choices.push_back({{"value", values[i]}, {"text", item.ChoiceText(i)}});
-  json j = {{"id", item.id},
-            {"prompt", item.prompt},
-            {"type", item.type},
-            {"options", values},
-            {"choices", choices},
-            {"unit", item.unit},
-            {"range", item.RangeText()}};
-  if (item.numeric()) j["minimum"] = item.Minimum(), j["maximum"] = item.Maximum();
-  return j;
-}
-
 // The longest response time a trial's answer may report, s (the first question's and
 // every further one's, each from its own onset).
 constexpr double kMaxResponseSeconds = 3600;
 
 // The largest sound offset from frame 0 a trial may report, ms (either way).
 constexpr double kMaxAudioOffsetMs = 1e4;
-
-// What the page needs of the protocol: keys, rates, colours, questionnaire, the design's
-// kind, layout, trial question (the first question's prompt) and questions [{id, prompt}]
-// in the order they are asked, [online], and for a protocol whose trials play sound
-// audio {play, volume_db, headphone_check} (absent otherwise: the page plays none); the
-// texts come with the steps.
-json ProtocolJson(const protocol::Protocol& p) {
-  json q = json::array();
-  for (const auto& item : p.questionnaire) q.push_back(QuestionnaireItemJson(item));
-  json questions = json::array();
-  for (const auto& x : p.design.Asked()) questions.push_back({{"id", x.id}, {"prompt", x.prompt}});
-  json j = {{"name", p.name},
-            {"key_left", p.key_left},
-            {"key_right", p.key_right},
-            {"refresh_hz", p.refresh_hz},
-            {"movie_fps", p.movie_fps},
-            {"background", {p.background[0], p.background[1], p.background[2]}},
-            {"fullscreen", p.fullscreen},
-            {"photodiode", p.photodiode},
-            {"pair_width_deg", p.pair_width_deg},
-            {"viewing_distance_cm", p.viewing_distance_cm},
-            {"questionnaire", q},
-            {"design",
-             {{"kind", p.design.kind},
-              {"layout", p.design.layout},
-              {"question", p.design.question},
-              {"questions", questions}}},
-            {"repeat_focus_lost", p.online.repeat_focus_lost},
-            {"card_calibration", p.online.card_calibration},
-            {"virtual_chinrest", p.online.virtual_chinrest}};
-  if (p.audio.plays())
-    j["audio"] = {{"play", protocol::SoundClipName(p.audio.play)},
-                  {"volume_db", p.audio.volume_db},
-                  {"headphone_check", p.audio.headphone_check}};
-  return j;
-}
 
 // What sessions.audio keeps of a browser session's sound: the page's audio context, as
 // the client object `sent` describes it (its audio* entries: sample rate, output and base
@@ -163,18 +108,6 @@ void CheckAdmission(const store::StudyStore& store, const std::string& id) {
   if (!d.admitted()) throw WebError(409, d.participant_message);
 }
 
-// What a step is on the page: {kind, text, trial}; for a break {..., then}, the step after
-// it (the session core's StepAfterBreak); for a trial {..., pause}, its pause (PauseOf),
-// which names the step Escape again goes to {..., stop} (StepAfterPause; another key
-// shows the trial again): the page makes up no step.
-json StepJson(const session::Step& s) {
-  json j = {{"kind", session::StepName(s.kind)}, {"text", s.text}, {"trial", s.trial}};
-  if (s.kind == session::StepKind::kBlockBreak) j["then"] = StepJson(session::StepAfterBreak(s));
-  if (s.kind == session::StepKind::kTrial) j["pause"] = StepJson(session::PauseOf(s));
-  if (s.kind == session::StepKind::kPause) j["stop"] = StepJson(session::StepAfterPause(s, true));
-  return j;
-}
-
 }  // namespace
 
 std::string StudySecret(const fs::path& study) {
@@ -206,10 +139,14 @@ WebStudy::WebStudy(const protocol::Protocol& p, const fs::path& study,
       rules_(session::SessionRules::Of(p)),
       movie_urls_(movie_urls),
       problem_(std::move(problem)),
+      study_(study),
       store_(study, store::Access::kWrite) {
   store::RecordStudy(store_, p_);
   secret_ = StudySecret(study);
   protocol_json_ = ProtocolJson(p_).dump();
+  rules_.repeat.max_fraction = p_.online.max_repeat_fraction;
+  prolific_ids_ = ReadProlificIds(study);
+  LoadPlaces();
 }
 
 std::string WebStudy::Pseudonym(const std::string& external_id) const {
@@ -233,22 +170,6 @@ std::string WebStudy::Participant(const std::string& token) const {
 std::string WebStudy::CompletionCode(const std::string& participant) const {
   if (!p_.online.completion_code.empty()) return p_.online.completion_code;
   return AsciiUpper(HmacSha256Hex(secret_, "complete:" + participant).substr(0, 10));
-}
-
-std::string WebStudy::PlanJson(const std::vector<schedule::PlannedTrial>& trials) const {
-  json plan = json::array();
-  for (const auto& t : trials) {
-    const session::ShownMovies shown = session::MoviesOf(p_, t);
-    plan.push_back({{"trial", t.index},
-                    {"block", t.block},
-                    {"expression", t.expression},
-                    {"a_left", t.a_left},
-                    {"repeat_of", t.repeat_of},
-                    {"left", movie_urls_.at(shown.left)},
-                    {"right", movie_urls_.at(shown.right)}});
-    if (!shown.reference.empty()) plan.back()["reference"] = movie_urls_.at(shown.reference);
-  }
-  return plan.dump();
 }
 
 std::string SignLink(const std::string& secret, const std::string& external_id) {
@@ -297,15 +218,18 @@ std::string WebStudy::Join(const std::string& body) {
     throw WebError(429, "too many joins for this participant: slow down");
   std::lock_guard<std::mutex> lock(mutex_);
   CheckAdmission(store_, id);
-  store_.SavePlan(id, schedule::MakeSchedule(p_, id));
+  store_.SavePlan(id, PlanFor(id));
+  if (places_[id].cell > 0) store_.SetCell(id, places_[id].cell);
   if (p_.online.store_external_id) store_.SetExternalId(id, external);
+  if (prolific) KeepProlificId(id, j);
+  Seen(id);
   session::Session s = session::StoredSession(store_, id, rules_);
   const session::Step begin = s.Begin();
   const session::Step then = s.Continue();
   return R"({"token":")" + TokenFor(id) + R"(","participant":")" + id + R"(","protocol":)" +
-         protocol_json_ + R"(,"plan":)" + PlanJson(s.plan()) + R"(,"next":)" +
+         protocol_json_ + R"(,"plan":)" + PlanJson(s.plan(), id) + R"(,"next":)" +
          std::to_string(s.next_unanswered()) + R"(,"step":)" + StepJson(begin).dump() +
-         R"(,"then":)" + StepJson(then).dump() + "}";
+         R"(,"then":)" + StepJson(then).dump() + R"(,"online":)" + OnlineJoinJson(id) + "}";
 }
 
 std::string WebStudy::StartSession(const std::string& token, const std::string& body) {
@@ -337,6 +261,8 @@ std::string WebStudy::StartSession(const std::string& token, const std::string& 
     throw WebError(429, "too many new sessions for this participant: slow down");
   std::lock_guard<std::mutex> lock(mutex_);
   CheckAdmission(store_, id);
+  CheckOnlineGate(id);
+  Seen(id);
   if (store_.SessionCount(id) >= kMaxSessionsPerParticipant)
     throw WebError(409, "this participant has started " +
                             std::to_string(kMaxSessionsPerParticipant) +
@@ -347,19 +273,31 @@ std::string WebStudy::StartSession(const std::string& token, const std::string& 
 
 std::string WebStudy::Trial(const std::string& token, const std::string& body) {
   const std::string id = Participant(token);
-  const json j = ParseBody(body, {"session", "trial", "expression", "a_left", "response", "rt_s",
-                                  "refreshes_shown", "refreshes_dropped", "interval_ms_max",
-                                  "work_ms_median", "focus_lost", "further", "audio_offset_ms"});
+  const bool rating = p_.design.ratings();
+  const json j =
+      rating ? ParseBody(body, {"session", "trial", "expression", "a_left", "ratings", "plays",
+                                "watched", "refreshes_shown", "refreshes_dropped",
+                                "interval_ms_max", "work_ms_median", "focus_lost"})
+             : ParseBody(body, {"session", "trial", "expression", "a_left", "response", "rt_s",
+                                "refreshes_shown", "refreshes_dropped", "interval_ms_max",
+                                "work_ms_median", "focus_lost", "further", "audio_offset_ms"});
   const long long session = IntField(j, "session", 1, 1LL << 52);
   store::TrialRecord t;
   t.participant = id;
   t.trial = static_cast<int>(IntField(j, "trial", 1, 1 << 24));
   t.expression = TextField(j, "expression", 64);
   t.a_left = BoolField(j, "a_left");
-  t.response_left = ResponseLeft(j, "response");
-  t.chose_a = t.response_left == t.a_left ? 1 : 0;
-  t.rt_s = NumberField(j, "rt_s", 0, kMaxResponseSeconds);
-  t.further = FurtherAnswers(j, p_.design.Asked(), t.a_left);
+  if (rating) {  // the answers on the scales; the choice columns hold 0
+    const RatedTrial r =
+        ParseRatedTrial(j, p_.design.Asked(), rules_.clips_rated, p_.design.play_through);
+    t.ratings = r.ratings, t.plays = r.plays, t.watched = r.watched;
+    t.rt_s = r.ratings.front().submit_s;
+  } else {
+    t.response_left = ResponseLeft(j, "response");
+    t.chose_a = t.response_left == t.a_left ? 1 : 0;
+    t.rt_s = NumberField(j, "rt_s", 0, kMaxResponseSeconds);
+    t.further = FurtherAnswers(j, p_.design.Asked(), t.a_left);
+  }
   t.refreshes_shown = static_cast<int>(IntField(j, "refreshes_shown", 0, 10000000));
   t.refreshes_dropped = static_cast<int>(IntField(j, "refreshes_dropped", 0, 10000000));
   t.timing.interval_ms_max = NumberField(j, "interval_ms_max", 0, 1e7);
@@ -374,10 +312,12 @@ std::string WebStudy::Trial(const std::string& token, const std::string& body) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (store_.SessionParticipant(session) != id)
     throw WebError(403, "session " + std::to_string(session) + " is not this participant's");
+  CheckOnlineGate(id);
   session::Session s = session::StoredSession(store_, id, rules_);
   session::TrialAnswer answer{
       t.trial, t.expression, t.a_left, t.response_left, {t.refreshes_dropped, t.focus_lost}};
   for (const store::QuestionResponse& r : t.further) answer.further_left.push_back(r.response_left);
+  for (const store::RatingRecord& r : t.ratings) answer.ratings.push_back(r.value);
   const session::AnswerOutcome out = s.Answer(answer);
   if (out.verdict == session::Verdict::kConflict && problem_)
     problem_(id + " sent a different answer to trial " + std::to_string(t.trial) +
@@ -385,14 +325,17 @@ std::string WebStudy::Trial(const std::string& token, const std::string& body) {
   const bool duplicate = out.verdict == session::Verdict::kDuplicate;
   if (!duplicate && out.verdict != session::Verdict::kRecord) throw WebError(409, out.message);
   if (!duplicate) {
+    if (p_.design.mushra()) NameClips(s.plan()[static_cast<size_t>(t.trial - 1)], id, t);
     t.repeat_of = out.repeat_of;
     store_.RecordTrial(session, t, out.repeat);
     ++trials_recorded_;
+    ++places_[id].answered;
   }
+  Seen(id);
   return std::string(R"({"recorded":true,"duplicate":)") + (duplicate ? "true" : "false") +
-         R"(,"repeat":)" + (out.repeat ? "true" : "false") + R"(,"plan":)" + PlanJson(s.plan()) +
-         R"(,"next":)" + std::to_string(s.next_unanswered()) + R"(,"step":)" +
-         StepJson(s.StepAfterAnswers()).dump() + R"(,"resume":)" +
+         R"(,"repeat":)" + (out.repeat ? "true" : "false") + R"(,"plan":)" +
+         PlanJson(s.plan(), id) + R"(,"next":)" + std::to_string(s.next_unanswered()) +
+         R"(,"step":)" + StepJson(s.StepAfterAnswers()).dump() + R"(,"resume":)" +
          StepJson(s.StepAfterInstructions()).dump() + "}";
 }
 
@@ -405,6 +348,7 @@ std::string WebStudy::Finish(const std::string& token, const std::string& body) 
   std::lock_guard<std::mutex> lock(mutex_);
   if (store_.SessionParticipant(session) != id)
     throw WebError(403, "session " + std::to_string(session) + " is not this participant's");
+  CheckOnlineGate(id);
   session::Session s = session::StoredSession(store_, id, rules_);
   if (!s.finished()) {
     const std::string problem = s.CheckAnswers(answers);
@@ -412,6 +356,7 @@ std::string WebStudy::Finish(const std::string& token, const std::string& body) 
     if (!s.Finish()) throw WebError(409, "trials remain unanswered");
     store_.SaveAnswers(id, answers);
     store_.Finish(id, session);
+    places_[id].finished = true;
   }
   return json{{"completion_code", CompletionCode(id)}, {"completion_url", p_.online.completion_url}}
       .dump();

@@ -25,6 +25,8 @@
 #include "runner/schedule/schedule.h"
 #include "runner/session/session.h"
 #include "runner/store/study_store.h"
+#include "runner/web/online_places.h"
+#include "runner/web/prolific_ids.h"
 #include "runner/web/rate_limiter.h"
 
 namespace facestudy::web {
@@ -80,6 +82,29 @@ class WebStudy {
   // POST /api/finish {session, answers{}}: the questionnaire, and the participant is
   // finished; returns {completion_code, completion_url}. Repeating it is harmless.
   std::string Finish(const std::string& token, const std::string& body);
+  // POST /api/device {DeviceFindings' fields}: the device check, judged (JudgeDevice),
+  // stored with its time (a later check replaces it) and returned as {passed, failed[],
+  // reasons[], screen_out_code, screen_out_url} (the code and URL only for a failed one: the
+  // protocol's screen_out_code, and Prolific's completion link with it for a Prolific
+  // participant). A participant turned away may start no session until a check passes.
+  std::string Device(const std::string& token, const std::string& body);
+  // POST /api/consent {accepted: true}: consent given, stored with its time. With an
+  // [online] consent text a session cannot start before it (403).
+  std::string Consent(const std::string& token, const std::string& body);
+  // What the experimenter's dashboard shows (admin_state.h), as JSON; the choices made
+  // only with `show_results`.
+  std::string AdminState(bool show_results);
+  // The study's trials so far as the export's derived trials.csv (pseudonyms only).
+  std::string ExportTrialsCsv();
+
+  // The clip the device check decodes (the study's heaviest), by its URL.
+  // The movie URL ("/movies/<n>.mp4") a MUSHRA clip's blind URL ("/movies/b/<24 hex>.mp4",
+  // one per participant, trial and place, so that neither its name nor its number tells
+  // which condition it is) stands for; empty for any other path. Thread-safe.
+  std::string MovieOfBlindUrl(const std::string& path) const;
+  void SetDeviceClip(const std::string& url) { device_clip_ = url; }
+  // The wall clock of last-seen times and abandonment (tests); system_clock::now by default.
+  void SetClock(std::function<WallClock::time_point()> now) { now_ = std::move(now); }
 
   // The pseudonym a token names; WebError 401 for a token this study did not issue.
   std::string Participant(const std::string& token) const;
@@ -92,13 +117,39 @@ class WebStudy {
 
  private:
   void CheckLink(const nlohmann::json& join, bool prolific, const std::string& external) const;
-  std::string PlanJson(const std::vector<schedule::PlannedTrial>& trials) const;
+  void NameClips(const schedule::PlannedTrial& planned, const std::string& id,
+                 store::TrialRecord& t) const;
+  std::string PlanJson(const std::vector<schedule::PlannedTrial>& trials,
+                       const std::string& participant) const;
   std::string CompletionCode(const std::string& participant) const;
+  // Under mutex_ (web_study_online.cpp): the plan of participant `id` (a newcomer of a
+  // study with cells gets one, or 409 when all are full); a request seen from `id`; the
+  // Prolific ids of a Prolific join kept; the online part of the join's reply.
+  std::vector<schedule::PlannedTrial> PlanFor(const std::string& id);
+  void Seen(const std::string& id);
+  // 403 for a participant the device check turned away, or without the consent asked for
+  // (StartSession, Trial and Finish).
+  void CheckOnlineGate(const std::string& id) const;
+  void KeepProlificId(const std::string& id, const nlohmann::json& join);
+  std::string OnlineJoinJson(const std::string& id) const;
+  void LoadPlaces();
+  std::map<std::string, Place> places_;
+  std::map<std::string, ProlificId> prolific_ids_;
+  std::function<WallClock::time_point()> now_ = [] { return WallClock::now(); };
+  std::string device_clip_;
+  std::string admin_cache_;  // AdminState's last reply, its time and whether with results
+  WallClock::time_point admin_cache_time_{};
+  bool admin_cache_results_ = false;
   protocol::Protocol p_;
   session::SessionRules rules_;
   std::map<std::string, std::string> movie_urls_;
   std::function<void(const std::string&)> problem_;
   std::string secret_, protocol_json_;
+  // A MUSHRA trial's hidden clips by their blind URLs (BlindUrl): "/movies/b/<hex>.mp4" ->
+  // the movie's own URL; filled as plans are sent, read by the server's GET.
+  mutable std::mutex blind_mutex_;
+  mutable std::map<std::string, std::string> blind_urls_;
+  std::filesystem::path study_;
   mutable std::mutex mutex_;
   store::StudyStore store_;
   int trials_recorded_ = 0;

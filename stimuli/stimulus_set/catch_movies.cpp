@@ -13,6 +13,7 @@
 #include "media/file_digest.h"
 #include "media/h264_writer.h"
 #include "media/movie_reader.h"
+#include "stimuli/stimulus_set/anchor_movies.h"
 
 namespace facestudy::stimulus_set {
 
@@ -46,10 +47,12 @@ formats::ManifestExpression& ItemOf(formats::StimulusManifest& m, const FrozenMo
 bool AlreadyThere(const formats::ManifestExpression& e, const FrozenMovie& want,
                   const fs::path& set_dir) {
   const fs::path target = set_dir / want.target;
-  const auto& made = want.lag_ms > 0 ? e.offset : e.frozen;
-  const auto frozen = made.find(want.condition);
-  const auto digest = e.sha256.find(want.lag_ms > 0 ? formats::OffsetDigestKey(want.condition)
-                                                    : formats::FrozenDigestKey(want.condition));
+  const bool anchor = !want.anchor.empty();
+  const auto& made = anchor ? e.anchors : want.lag_ms > 0 ? e.offset : e.frozen;
+  const auto frozen = made.find(anchor ? want.anchor : want.condition);
+  const auto digest = e.sha256.find(anchor            ? formats::AnchorDigestKey(want.anchor)
+                                    : want.lag_ms > 0 ? formats::OffsetDigestKey(want.condition)
+                                                      : formats::FrozenDigestKey(want.condition));
   return fs::is_regular_file(target) && frozen != made.end() && frozen->second == want.target &&
          digest != e.sha256.end() && digest->second == video::FileSha256Hex(target);
 }
@@ -126,8 +129,10 @@ std::string FrozenMoviesSummary::BriefReport() const {
   std::string made_text = std::to_string(made) + " made";
   for (size_t i = 0; i < written.size(); ++i)
     made_text += (i == 0 ? " (" : ", ") + written[i] + (i + 1 == written.size() ? ")" : "");
-  return std::string(lagged ? "offset" : "frozen") + " catch movies: " + made_text + ", " +
-         std::to_string(present) + " already there";
+  return std::string(anchors  ? "MUSHRA anchors"
+                     : lagged ? "offset catch movies"
+                              : "frozen catch movies") +
+         ": " + made_text + ", " + std::to_string(present) + " already there";
 }
 
 FrozenMoviesSummary MakeFrozenMovies(const fs::path& set_dir,
@@ -140,6 +145,7 @@ FrozenMoviesSummary MakeFrozenMovies(const fs::path& set_dir,
   FrozenMoviesSummary s;
   for (const FrozenMovie& want : wanted) {
     s.lagged |= want.lag_ms > 0;
+    s.anchors |= !want.anchor.empty();
     const formats::ManifestExpression& e = ItemOf(m, want, set_dir, manifest_path.string());
     if (!seen.insert(want.target).second) continue;
     if (AlreadyThere(e, want, set_dir))
@@ -148,11 +154,16 @@ FrozenMoviesSummary MakeFrozenMovies(const fs::path& set_dir,
       to_make.push_back(&want);
   }
   if (to_make.empty()) return s;
-  Progress progress("catch movies", static_cast<int>(to_make.size()), quiet);
+  Progress progress(s.anchors ? "MUSHRA anchors" : "catch movies", static_cast<int>(to_make.size()),
+                    quiet);
   for (const FrozenMovie* want : to_make) {
     const fs::path target = set_dir / want->target;
     formats::ManifestExpression& e = ItemOf(m, *want, set_dir, manifest_path.string());
-    if (want->lag_ms > 0) {
+    if (!want->anchor.empty()) {
+      WriteAnchor(set_dir / want->source, target, want->anchor);
+      e.anchors[want->anchor] = want->target;
+      e.sha256[formats::AnchorDigestKey(want->anchor)] = video::FileSha256Hex(target);
+    } else if (want->lag_ms > 0) {
       WriteLagged(set_dir / want->source, target, want->lag_ms);
       e.offset[want->condition] = want->target;
       e.sha256[formats::OffsetDigestKey(want->condition)] = video::FileSha256Hex(target);

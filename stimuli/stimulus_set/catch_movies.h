@@ -28,6 +28,9 @@ struct FrozenMovie {
   // > 0: not frozen but lagged: the pictures this many ms behind the sound, rounded to
   // whole frames (an "offset" catch clip; recorded under `offset`).
   int lag_ms = 0;
+  // Not empty: not frozen but a MUSHRA anchor of this kind (anchor_movies.h), recorded
+  // under the item's `anchors` and its digest under formats::AnchorDigestKey.
+  std::string anchor = {};
 };
 
 struct FrozenMoviesSummary {
@@ -35,6 +38,7 @@ struct FrozenMoviesSummary {
   int present = 0;                   // already there with the digest the manifest records
   std::vector<std::string> written;  // the targets made, in the order wanted
   bool lagged = false;               // the movies wanted were lagged copies (the report's word)
+  bool anchors = false;              // ... or MUSHRA anchors
   // "frozen catch movies: 2 made (catch/a.mp4, catch/b.mp4), 1 already there" ("offset
   // catch movies" for lagged copies), no newline.
   std::string BriefReport() const;

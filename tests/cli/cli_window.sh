@@ -203,7 +203,7 @@ TOML
        --participants 1 --visual >"$tmp/questions.txt" 2>&1 && python3 - "$tmp/questions/study.sqlite" <<'PY'
 import sqlite3, sys
 db = sqlite3.connect(sys.argv[1])
-assert db.execute("SELECT version FROM schema_version").fetchone()[0] == 8
+assert db.execute("SELECT version FROM schema_version").fetchone()[0] >= 8  # with question_responses
 responses = db.execute("SELECT r.participant, r.trial, p.a_left FROM responses r JOIN planned_trials p "
                        "ON p.participant = r.participant AND p.trial = r.trial ORDER BY r.trial").fetchall()
 assert len(responses) >= 4, responses                     # 2 items x 2 blocks, repeats included

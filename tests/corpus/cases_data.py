@@ -122,6 +122,50 @@ PROTOCOL_CASES = [
     ("seed negative", replace('seed = 3', 'seed = -3'), r"p\.toml:5: seed -3 is negative"),
     ("empty protocol", lambda t: "", r"missing \[study\]"),
     ("binary protocol", lambda t: "\x00\x01\x02garbage\xff", r"p\.toml:\d+: "),
+    ("ratings: a scale of one point", lambda t: t + '\n[design]\nkind = "acr"\n\n[[design.question]]\n'
+     'id = "q"\nprompt = "How good?"\nscale = "categories"\npoints = 1\nlabels = ["only"]\n',
+     r"p\.toml:\d+: a scale of 1 point: a rating scale has 2 to 11"),
+    ("ratings: labels that do not match the points", lambda t: t + '\n[design]\nkind = "acr"\n\n'
+     '[[design.question]]\nid = "q"\nprompt = "How good?"\npoints = 5\nlabels = ["bad", "ok", "good"]\n',
+     r"p\.toml:\d+: 3 labels for 5 points"),
+    ("ratings: a slider whose range is empty", lambda t: t + '\n[design]\nkind = "acr"\n\n'
+     '[[design.question]]\nid = "q"\nprompt = "How good?"\nscale = "slider"\nmin = 50\nmax = 50\n',
+     r"p\.toml:\d+: a slider's range must run from min to a larger max"),
+    ("ratings: a rating question on a pairs trial", lambda t: t + '\n[design]\nkind = "pairs"\n\n'
+     '[[design.question]]\nid = "q"\nprompt = "Which?"\nscale = "acr"\n',
+     r"p\.toml:\d+: scale: a rating scale goes with kind = \"acr\", \"dcr\" or \"mushra\""),
+    ("ratings: dcr without a reference", lambda t: t + '\n[design]\nkind = "dcr"\n',
+     r"p\.toml:\d+: kind = \"dcr\" needs reference"),
+    ("ratings: an unknown scale", lambda t: t + '\n[design]\nkind = "acr"\n\n[[design.question]]\n'
+     'id = "q"\nprompt = "How good?"\nscale = "stars"\n',
+     r'p\.toml:\d+: scale = "stars": a scale is'),
+    ("ratings: a MUSHRA design without a reference", lambda t: t + '\n[design]\nkind = "mushra"\n',
+     r'p\.toml:\d+: kind = "mushra" needs reference = "NAME"'),
+    ("ratings: an anchor of unknown kind", lambda t: t + '\n[design]\nkind = "mushra"\nreference = "A"\n'
+     'anchors = ["lowpass"]\n', r'p\.toml:\d+: an anchor is "quarter_resolution" .*, not "lowpass"'),
+    ("ratings: MUSHRA on categories", lambda t: t + '\n[design]\nkind = "mushra"\nreference = "A"\n\n'
+     '[[design.question]]\nid = "q"\nprompt = "How good?"\nscale = "acr"\n',
+     r'p\.toml:\d+: a MUSHRA trial rates each of its clips on a slider'),
+    ("ratings: anchors on ACR", lambda t: t + '\n[design]\nkind = "acr"\nanchors = ["frame_drop"]\n',
+     r'p\.toml:\d+: anchors go with kind = "mushra"'),
+    ("ratings: a screening bound above 1", lambda t: t + "\n[exclusion]\nbt500_outside_above = 2\n",
+     r"p\.toml:\d+: bt500_outside_above must lie between 0 and 1"),
+    ("online: too many cells", lambda t: t + "\n[online]\ncells = 65\n",
+     r"p\.toml:\d+: cells must be 0 \(none\) to 64, not 65"),
+    ("online: a quota without cells", lambda t: t + "\n[online]\nquota_per_cell = 5\n",
+     r"p\.toml:\d+: quota_per_cell needs cells"),
+    ("online: a quota of 0", lambda t: t + "\n[online]\ncells = 2\nquota_per_cell = 0\n",
+     r"p\.toml:\d+: quota_per_cell must be at least 1"),
+    ("online: abandoned at once", lambda t: t + "\n[online]\nabandon_after_minutes = 0\n",
+     r"p\.toml:\d+: abandon_after_minutes must be a number of minutes above 0"),
+    ("online: unknown devices", lambda t: t + '\n[online]\ndevices = "tv"\n',
+     r'p\.toml:\d+: devices = "tv": it must be "any", "desktop"'),
+    ("online: a negative window", lambda t: t + "\n[online]\nmin_width_px = -1\n",
+     r"p\.toml:\d+: min_width_px must be 0 \(any\) or more"),
+    ("online: repeats past every trial", lambda t: t + "\n[online]\nmax_repeat_fraction = 1.5\n",
+     r"p\.toml:\d+: max_repeat_fraction must be 0 to 1"),
+    ("online: a screen-out code with a space", lambda t: t + '\n[online]\nscreen_out_code = "NO FIT"\n',
+     r"p\.toml:\d+: .*screen-out code"),
 ]
 
 
@@ -131,6 +175,13 @@ def protocol_cases():
         def make(world, folder, change=change):
             return simulate_with(change(P), world, folder)
         out.append(Case("protocol: " + name, make, needle))
+    out.append(Case("approvals: a study without Prolific participants",
+                    lambda w, f: ["approvals", "--study", w.study, "--out", os.path.join(f, "out")],
+                    r"no participant of this study came by a Prolific link"))
+    out.append(Case("links: Prolific refused by signed links",
+                    lambda w, f: ["links", "--prolific", "--protocol", text_file(
+                        f, "p.toml", P + "\n[online]\nrequire_signed_links = true\n")],
+                    r"p\.toml.*require_signed_links is set without prolific_study_id"))
     out.append(Case("protocol: missing file",
                     lambda w, f: ["simulate", "--protocol", os.path.join(f, "nope.toml"),
                                   "--study", os.path.join(f, "s")], r"nope\.toml"))

@@ -156,12 +156,22 @@ void DescribeSoundColumn(json& j) {
       {"Units", "ms"}};
 }
 
+bool HasRatings(const BehFiles& f) {
+  for (const BehRow& r : f.rows)
+    if (std::isfinite(r.rating)) return true;
+  return false;
+}
+
 json Sidecar(const BehFiles& f) {
   json j = {{"TaskName", f.task}};
   DescribeTrialColumns(j);
   DescribeDesignColumns(j, f.design);
   if (HasCatchTrials(f)) DescribeCatchColumn(j);
   if (HasSound(f)) DescribeSoundColumn(j);
+  if (HasRatings(f))
+    j["rating"] = {{"Description",
+                    "the rating of the row's clip (condition_a) on the question's scale (the "
+                    "sidecar's Design names the questions; response and chose_a are n/a)"}};
   j["Design"] = json::parse(DesignJson(f.design));
   j["Sessions"] = json::array();
   for (const BehSession& s : f.sessions) j["Sessions"].push_back(SessionJson(s));
@@ -335,11 +345,16 @@ int WriteBehFiles(const BehFiles& f, const std::filesystem::path& study_dir) {
   if (catches) tsv[0].push_back("catch");
   const bool sound = HasSound(f);  // a silent file keeps its bytes
   if (sound) tsv[0].push_back("audio_offset_ms");
+  const bool ratings = HasRatings(f);
+  if (ratings) tsv[0].push_back("rating");
   for (const BehRow& t : f.rows) {
     tsv.push_back(RowCells(t));
+    if (std::isfinite(t.rating))
+      tsv.back()[4] = tsv.back()[5] = tsv.back()[14] = "n/a";  // no choice
     if (questions) tsv.back().push_back(t.question.empty() ? "n/a" : t.question);
     if (catches) tsv.back().push_back(t.catch_kind.empty() ? "n/a" : t.catch_kind);
     if (sound) tsv.back().push_back(NumberOrNa(t.audio_offset_ms));
+    if (ratings) tsv.back().push_back(NumberOrNa(t.rating));
   }
   const std::string stem = BehStem(f.participant, f.task);
   WriteFileAtomically(dir / (stem + ".tsv"), FormatTsv(tsv));

@@ -56,6 +56,10 @@ struct BehRow {
   // written, as the column `audio_offset_ms`, only when some row of the file has one.
   // NaN: no sound (n/a).
   double audio_offset_ms = std::nan("");
+  // A rating design's answer to the row's question, on its scale; written, as the column
+  // `rating`, only when some row of the file has one (its response and chose_a are then
+  // n/a). NaN: not a rating (n/a).
+  double rating = std::nan("");
 };
 
 // What a study compares, as the sidecar's Design states it.

@@ -60,7 +60,13 @@ void ReadClips(const JsonField& e, const std::vector<std::string>& conditions,
       x.offset[c] = v.String();
       if (x.offset[c].empty()) v.Fail("names an empty movie");
     }
+  if (e.Has("anchors"))
+    for (const auto& [kind, v] : e.At("anchors").Members()) {
+      x.anchors[kind] = v.String();
+      if (x.anchors[kind].empty()) v.Fail("names an empty movie");
+    }
   std::set<std::string> digested{kReferenceKey};  // the keys a digest may have
+  for (const auto& [kind, movie] : x.anchors) digested.insert(AnchorDigestKey(kind));
   for (const auto& [c, movie] : x.movies) digested.insert(c);
   for (const auto& [c, movie] : x.frozen) digested.insert(FrozenDigestKey(c));
   for (const auto& [c, movie] : x.offset) digested.insert(OffsetDigestKey(c));
@@ -125,7 +131,7 @@ ManifestExpression ReadExpression(const JsonField& e, const std::vector<std::str
   // The name is data; the files are paths inside the stimulus set, never out of it.
   CheckLabel(x.name, "expression name", e.file());
   std::vector<const std::string*> files{&x.reference, &x.head_pose};
-  for (const auto* paths : {&x.movies, &x.frozen, &x.offset, &x.gltf, &x.weights})
+  for (const auto* paths : {&x.movies, &x.frozen, &x.offset, &x.anchors, &x.gltf, &x.weights})
     for (const auto& [c, file] : *paths) files.push_back(&file);
   for (const std::string* rel : files)
     if (!rel->empty()) Under(".", *rel, "the file of '" + x.name + "'", e.file());
@@ -247,6 +253,7 @@ void WriteStimulusManifest(const StimulusManifest& m, const std::filesystem::pat
     if (!x.reference.empty()) e["reference"] = x.reference;
     if (!x.frozen.empty()) e["frozen"] = x.frozen;
     if (!x.offset.empty()) e["offset"] = x.offset;
+    if (!x.anchors.empty()) e["anchors"] = x.anchors;
     for (const auto& [k, a] : x.audio)
       e["audio"][k] = {{"codec", a.codec},       {"rate_hz", a.rate_hz},
                        {"channels", a.channels}, {"duration_s", a.duration_s},

@@ -22,7 +22,8 @@
 // {format, mapping}. Catch trials add frozen {condition: path}: the condition's movie
 // frozen on its first frame (stimuli/stimulus_set/catch_movies.h), its digest in sha256
 // under "frozen:<condition>" (FrozenDigestKey); written only when there is one; "offset"
-// catch trials add offset {condition: path} the same way ("offset:<condition>"). A movie
+// catch trials add offset {condition: path} the same way ("offset:<condition>"), MUSHRA
+// designs anchors {kind: path} ("anchor:<kind>"). A movie
 // with sound adds audio {condition or "reference": {codec, rate_hz, channels, duration_s,
 // start_s, loudness_lufs}} (ManifestAudio); written only for a set with sound.
 //
@@ -64,6 +65,10 @@ struct ManifestExpression {
   // stimuli/stimulus_set/catch_movies.h), relative to the manifest; its digest in sha256
   // under OffsetDigestKey. Empty: none made.
   std::map<std::string, std::string> offset;
+  // anchor kind -> a MUSHRA anchor made from the item's reference condition's movie
+  // (stimuli/stimulus_set/anchor_movies.h), relative to the manifest; its digest in sha256
+  // under AnchorDigestKey. Empty: none made.
+  std::map<std::string, std::string> anchors;
   // condition or kReferenceKey -> its movie's sound; a movie without sound has no entry.
   std::map<std::string, ManifestAudio> audio;
   std::string take;  // the mocap take, relative to the takes folder
@@ -97,6 +102,10 @@ inline std::string FrozenDigestKey(const std::string& condition) {
 // The same for its offset movie: "offset:<condition>".
 inline std::string OffsetDigestKey(const std::string& condition) {
   return "offset:" + condition;
+}
+// The same for its MUSHRA anchor of kind `kind`: "anchor:<kind>".
+inline std::string AnchorDigestKey(const std::string& kind) {
+  return "anchor:" + kind;
 }
 
 struct StimulusManifest {

@@ -1,11 +1,15 @@
-import { afterPause, backoffMs, domKey, inTrials, isFinal, shownDegrees, trialBody, trialLayout, trialPrompts,
-  trialSizePx } from './logic.js';
+import { afterPause, backoffMs, domKey, inTrials, isFinal, isRatingDesign, progressText, ratingBody, shownDegrees,
+  trialBody, trialLayout, trialPrompts, trialSizePx } from './logic.js';
+import { rateScreen } from './rating_screen.js';
+import { identifyTiles, mushraTrial } from './mushra_screen.js';
+import { measureDevice } from './device_check.js';
 import { audioStartS, hasSound, soundClip, soundRate } from './audio_sync.js';
 import { Player } from './player.js';
 import { Sound } from './sound.js';
 import { Screens } from './screens.js';
 
-// The participant's session: join, instructions, calibration, the trials in lockstep,
+// The participant's session: join, the device check, consent, instructions, calibration,
+// the trials in lockstep (answered by key, click or tap; "trial N of M" above them),
 // block breaks, the questionnaire, the completion code. A trial asks the design's
 // questions in turn while its clips play, and posts their answers together (logic.js
 // trialBody); Escape at any of them pauses the trial. Each answered trial is kept in
@@ -13,8 +17,9 @@ import { Screens } from './screens.js';
 // backoff until the server acknowledges it; the next trial starts only then, so a reload,
 // a lost connection or a server restart resumes at the first unanswered trial.
 const state = { phase: 'loading', trial: 0, acked: 0, stats: { drawn: 0, lastK: -1 }, loadMs: [], gapMs: [],
-                audioOffsets: [], sound: Sound.state };
+                trialMs: [], ackMs: [], answeredBy: [], audioOffsets: [], sound: Sound.state };
 state.identifyShown = Player.identifyShown;  // for the browser tests' canvas read-backs
+state.identifyTiles = identifyTiles;
 window.facestudy = state;  // the one window global: the browser tests read it
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
@@ -83,20 +88,32 @@ async function calibrate(proto, key) {
 
 // A clip whose sound plays: its pictures and, decoded from a copy of the bytes, its sound.
 async function withSound(url, bytes) {
-  const [clip, sound] = await Promise.all([Player.loadClip(bytes.slice(0)), Sound.decode(bytes).catch(() => null)]);
+  const [clip, sound] = await Promise.all([Player.loadClip(bytes.slice(0), HEAD_FRAMES),
+                                           Sound.decode(bytes).catch(() => null)]);
   if (!clip.timing || !sound) throw new Refused('movie ' + url + ' has no sound this browser can play');
   clip.sound = sound;
   return clip;
 }
 
-// The clips of a planned trial, downloaded and decoded: a promise of [left, right] and,
-// in an XAB trial, the reference third; the clip whose sound plays (protocol audio.play)
-// with its sound.
+// The frames of a clip decoded before its trial may start (half a second at 30 fps): the
+// rest is decoded while it plays (Player.more), so that the gap between trials is the
+// decoding of these alone, however busy the machine.
+const HEAD_FRAMES = 15;
+
+// The clips of a planned trial, downloaded and their first frames decoded: a promise of
+// [left, right] and, in an XAB trial, the reference third; the clip whose sound plays
+// (protocol audio.play) with its sound.
 function loadPair(t, audio) {
-  const urls = t.reference ? [t.left, t.right, t.reference] : [t.left, t.right];
+  if (t.clips) {  // a MUSHRA trial: the reference, then the hidden clips, sharing the trial's budget
+    const urls = [t.reference, ...t.clips], budget = Player.TRIAL_BUDGET_BYTES / urls.length;
+    return { trial: t.trial, left: t.reference, right: t.clips.join(' '), reference: null,
+             clips: Promise.all(urls.map((u) => download(u).then((b) => Player.loadClip(b, HEAD_FRAMES, budget)))) };
+  }
+  const urls = [t.left, t.right, t.reference].filter((u) => u);  // a rating trial: one or two
   const heard = soundClip(audio, t);
   return { trial: t.trial, left: t.left, right: t.right, reference: t.reference,
-           clips: Promise.all(urls.map((u) => download(u).then((b) => (u === heard ? withSound(u, b) : Player.loadClip(b))))) };
+           clips: Promise.all(urls.map((u) => download(u).then((b) => (u === heard ? withSound(u, b)
+                                                                       : Player.loadClip(b, HEAD_FRAMES))))) };
 }
 
 // The player's sound hook for a trial of `clips` (the one with .sound plays), or null.
@@ -109,11 +126,55 @@ async function trialSound(s, clips) {
 
 // A loaded pair kept for showing again.
 function kept(t, clips) {
+  if (t.clips) return { trial: t.trial, left: t.reference, right: t.clips.join(' '), reference: null, clips: Promise.resolve(clips) };
   return { trial: t.trial, left: t.left, right: t.right, reference: t.reference, clips: Promise.resolve(clips) };
+}
+
+// A pair shown again from its first frame: as it is loaded, or, for clips decoded as
+// rings (whose first frames are gone), loaded again.
+function keptOrReloaded(t, clips, audio) {
+  if (Player.replayable(clips)) return kept(t, clips);
+  drop(kept(t, clips));
+  return loadPair(t, audio);
+}
+
+// A rating trial (ITU-T P.910): for DCR the reference (the plan's `right`) once, then the
+// rated clip once (to its end unless the design lets Enter cut it short), then the rating
+// screen, whose "Play again" shows them again. Returns the body's ratings, plays and
+// watched, with the timing of the plays summed (the last one's intervals).
+async function rateTrial(s, canvas, left, reference, layout, reload) {
+  const questions = s.proto.design.questions;
+  const keys = s.proto.design.play_through ? {} : { Enter: 'cut' };
+  const timing = { refreshes_shown: 0, refreshes_dropped: 0, interval_ms_max: 0, work_ms_median: 0 };
+  let plays = 0, watched = 0, previous = null;
+  for (;;) {
+    for (const clip of reference ? [reference, left] : [left]) {
+      canvas.hidden = false;
+      document.getElementById('screen').hidden = true;
+      state.phase = 'trial';
+      const r = await Player.play(canvas, { left: clip }, { hold: s.hold, periodMs: s.periodMs, keys, stats: state.stats,
+        layout, once: true, prompts: [''], photodiode: s.proto.photodiode, background: document.body.style.background });
+      timing.refreshes_shown += r.refreshes_shown;
+      timing.refreshes_dropped += r.refreshes_dropped;
+      timing.interval_ms_max = Math.max(timing.interval_ms_max, r.interval_ms_max);
+      timing.work_ms_median = r.work_ms_median;
+      if (clip === left) watched = Math.max(watched, r.watched);
+    }
+    plays += 1;
+    state.phase = 'rating';
+    const out = await rateScreen(questions, previous);
+    if (!out.again) return { ratings: out.ratings, plays, watched, timing };
+    previous = out.previous;
+    if (!Player.replayable([left, reference].filter((c) => c))) {  // a ring's first frames are gone
+      [left, reference] = await reload();
+      state.clips = { left, right: reference };
+    }
+  }
 }
 
 // Whether `q` holds the clips of planned trial `t`.
 function holds(q, t) {
+  if (t.clips) return !!q && q.left === t.reference && q.right === t.clips.join(' ');
   return !!q && q.left === t.left && q.right === t.right && q.reference === t.reference;
 }
 
@@ -141,11 +202,18 @@ async function runTrials(s) {
     state.phase = 'loading';
     Screens.show('Loading…');
     const loadStart = performance.now();
+    const progress = document.getElementById('progress');
+    progress.textContent = progressText(t.trial, s.plan, state.trialMs);
+    progress.hidden = false;
     let pair = prefetch;
     if (!holds(prefetch, t)) { drop(prefetch); pair = loadPair(t, s.proto.audio); }
-    const loaded = await pair.clips;
+    let loaded = await pair.clips;  // a rating trial's "Play again" may load a ring's clips anew
     const [left, right, reference] = loaded;
     state.loadMs.push(performance.now() - loadStart);  // what was left of download + demux + decode
+    const loop = Math.min(...loaded.map((c) => c.count));  // the trial loops at its shortest clip
+    const mushra = s.proto.design.kind === 'mushra';  // every clip at once, looping, then rated together
+    for (const clip of loaded)  // the rest of its frames, as it plays (a rating trial's clips one after another)
+      Player.more(clip, isRatingDesign(s.proto.design) && !mushra ? clip.count : loop);
     const after = s.plan[t.trial];  // the next planned trial, loading while this one plays
     prefetch = after ? loadPair(after, s.proto.audio) : null;
     const layout = trialLayout(s.proto.design, left.width, left.height);
@@ -165,23 +233,33 @@ async function runTrials(s) {
     window.addEventListener('blur', lost);
     window.addEventListener('focus', lost);
     document.addEventListener('visibilitychange', lost);
-    const sound = await trialSound(s, state.clips);
-    const r = await Player.play(canvas, state.clips, { hold: s.hold, periodMs: s.periodMs, keys, stats: state.stats, sound,
-      photodiode: s.proto.photodiode, layout, prompts: trialPrompts(s.proto.design),
-      background: document.body.style.background });
+    const rating = isRatingDesign(s.proto.design);  // one clip (DCR: after the reference), then its rating
+    const sound = rating ? null : await trialSound(s, state.clips);
+    const reloadPair = async () => { drop(kept(t, loaded)); loaded = await loadPair(t, s.proto.audio).clips;
+                                     for (const c of loaded) Player.more(c, c.count); return loaded; };
+    if (mushra) state.clips = { tiles: loaded };
+    const r = mushra ? await mushraTrial(canvas, left, loaded.slice(1), { periodMs: s.periodMs, hold: s.hold,
+                         questions: s.proto.design.questions, stats: state.stats, background: document.body.style.background,
+                         playThrough: s.proto.design.play_through,
+                         seek: Player.seek, ahead: Player.ahead })
+      : rating ? await rateTrial(s, canvas, left, right, layout, reloadPair)
+                     : await Player.play(canvas, state.clips, { hold: s.hold, periodMs: s.periodMs, keys, stats: state.stats, sound,
+                         photodiode: s.proto.photodiode, layout, prompts: trialPrompts(s.proto.design),
+                         background: document.body.style.background });
     window.removeEventListener('blur', lost);
     window.removeEventListener('focus', lost);
     document.removeEventListener('visibilitychange', lost);
     // The gap from the key that ended the trial before to this pair's first frame.
-    if (lastKeyMs !== null) state.gapMs.push({ trial: t.trial, ms: r.onset_ms - lastKeyMs });
-    lastKeyMs = r.key_ms;
+    if (lastKeyMs !== null && !rating) state.gapMs.push({ trial: t.trial, ms: r.onset_ms - lastKeyMs });
+    lastKeyMs = rating ? null : r.key_ms;
     state.clips = null;
     if (r.answer === 'escape') {
       drop(prefetch);
-      prefetch = kept(t, loaded);  // shown again
+      prefetch = keptOrReloaded(t, loaded, s.proto.audio);  // shown again
       lastKeyMs = null;
       state.phase = 'paused';
-      s.step = afterPause(s.step, await Screens.ask(s.step.pause.text));
+      s.step = afterPause(s.step, await Screens.ask(s.step.pause.text, null,
+                                                    [{ label: 'Go on', key: 'Enter' }, { label: 'Stop', key: 'Escape' }]));
       if (s.step.kind === 'stopped') {
         drop(prefetch);
         Screens.show(s.step.text);
@@ -191,18 +269,25 @@ async function runTrials(s) {
       continue;
     }
     // Kept until the reply: a repeat planned at the end of a block shows this pair next.
-    const shown = kept(t, loaded);
-    const body = trialBody({ session: s.session, trial: t.trial, expression: t.expression, a_left: t.a_left,
-                             refreshes_shown: r.refreshes_shown, refreshes_dropped: r.refreshes_dropped,
-                             interval_ms_max: r.interval_ms_max, work_ms_median: r.work_ms_median,
-                             focus_lost: focusLost, ...(sound ? { audio_offset_ms: sound.result.offset_ms } : {}) },
-                           r.answers);
+    const shown = Player.replayable(loaded) ? kept(t, loaded) : (drop(kept(t, loaded)), null);
+    const played = rating ? r.timing : r;
+    const fields = { session: s.session, trial: t.trial, expression: t.expression, a_left: t.a_left,
+                     refreshes_shown: played.refreshes_shown, refreshes_dropped: played.refreshes_dropped,
+                     interval_ms_max: played.interval_ms_max, work_ms_median: played.work_ms_median, focus_lost: focusLost };
+    const body = rating ? ratingBody(fields, r.ratings, r.plays, r.watched)
+                        : trialBody({ ...fields, ...(sound ? { audio_offset_ms: sound.result.offset_ms } : {}) }, r.answers);
     if (sound) state.audioOffsets.push({ trial: t.trial, ...sound.result });
+    state.underruns = (state.underruns || 0) + (r.decoder_underruns || 0);
     localStorage.setItem(s.key + ':pending', JSON.stringify(body));
     state.phase = 'saving';
+    const posted = performance.now();
     const reply = await api('trial', body, s.token);
+    state.ackMs.push(performance.now() - posted);
     localStorage.removeItem(s.key + ':pending');
     state.acked += 1;
+    state.trialMs.push(performance.now() - loadStart);
+    state.answeredBy.push(rating ? ['rating'] : r.answers.map((a) => a.by));
+    if (rating) (state.ratings = state.ratings || []).push({ trial: t.trial, ratings: r.ratings, plays: r.plays });
     s.plan = reply.plan;
     s.step = reply.step;
     const next = inTrials(s.step) ? s.plan[s.step.trial - 1] : null;
@@ -214,7 +299,37 @@ async function runTrials(s) {
     }
   }
   drop(prefetch);
+  document.getElementById('progress').hidden = true;
   return true;
+}
+
+// The device check (device_check.js), judged by the server: false, with the reasons and
+// the screen-out code on screen, for a browser it turns away.
+async function deviceCheck(s, online) {
+  state.phase = 'device check';
+  Screens.show('Checking that this browser can run the study…');
+  const { findings } = await measureDevice({ clipUrl: online.device_clip, download, loadClip: Player.loadClip,
+                                             release: Player.release, measureRefresh: Player.measureRefresh });
+  state.device = findings;
+  const verdict = await api('device', findings, s.token);
+  state.deviceVerdict = verdict;
+  if (verdict.passed) return true;
+  Screens.screenedOut(verdict.reasons, verdict.screen_out_code, verdict.screen_out_url);
+  state.phase = 'screened out';
+  return false;
+}
+
+// The protocol's consent screen, unless given before: false when declined.
+async function consent(s, online) {
+  if (!online.consent || online.consented) return true;
+  state.phase = 'consent';
+  if (await Screens.consent(online.consent)) {
+    await api('consent', { accepted: true }, s.token);
+    return true;
+  }
+  Screens.show('You chose not to take part. You will not be asked anything; you may close this page.');
+  state.phase = 'declined';
+  return false;
 }
 
 // Sound on (the participant's click), the volume screen and the protocol's headphone check:
@@ -248,6 +363,8 @@ async function main() {
   state.participant = join.participant;
   const bg = s.proto.background.map((x) => Math.round(x * 255));
   document.body.style.background = `rgb(${bg[0]}, ${bg[1]}, ${bg[2]})`;
+  if (join.online && !((join.online.device_passed || (await deviceCheck(s, join.online))) &&
+                        (await consent(s, join.online)))) return;
   state.phase = 'instructions';
   await Screens.ask(join.step.text);  // the start instructions, or "welcome back"
   if (document.documentElement.requestFullscreen)

@@ -72,6 +72,8 @@ export function pairSizePx(clipW, clipH, proto, calib, windowW, windowH) {
 // clip is w x h. Returns { width, height, left, right, reference, question, label }, each
 // part { x, y, w, h } or null. tests/cases/trial_layout_cases.json pins both.
 export function trialLayout(design, w, h) {
+  if (isRatingDesign(design))  // one clip at a time, the question asked after it
+    return { width: w, height: h, left: { x: 0, y: 0, w, h }, right: null, reference: null, question: null, label: null };
   const xab = !!design && design.kind === 'xab';
   const between = xab && design.layout === 'reference_between';
   const band = Math.max(1, Math.round(h / 8)), gap = Math.max(1, Math.round(h / 16));
@@ -101,7 +103,7 @@ export function trialLayout(design, w, h) {
 // for a pair, else fitted to 96 % of the window's width and 90 % of its height. For a
 // pair without a question this is pairSizePx.
 export function trialSizePx(layout, clipW, proto, calib, windowW, windowH) {
-  if (!layout.reference && !layout.question)
+  if (!layout.reference && !layout.question && layout.right)
     return pairSizePx(clipW, layout.height, proto, calib, windowW, windowH);
   let scale = Math.min((windowW * 0.96) / layout.width, (windowH * 0.9) / layout.height);
   const deg = shownDegrees(proto, calib);
@@ -176,4 +178,98 @@ export function trialBody(fields, answers) {
   const body = { ...fields, response: answers[0].response, rt_s: answers[0].rt_s };
   if (answers.length > 1) body.further = answers.slice(1).map(({ response, rt_s }) => ({ response, rt_s }));
   return body;
+}
+
+// The clip of a trial laid out as `layout` (trialLayout) under a point (x, y) of the
+// canvas's own pixels: 'left' or 'right' for the two candidates (a click or a tap on one
+// chooses it), null for the reference, the question band or the space between.
+export function clipAt(layout, x, y) {
+  for (const side of ['left', 'right']) {
+    const r = layout[side];
+    if (r && x >= r.x && x < r.x + r.w && y >= r.y && y < r.y + r.h) return side;
+  }
+  return null;
+}
+
+// A point of a pointer event at (clientX, clientY) in the pixels of a canvas `width` x
+// `height` shown in the CSS box `rect` ({left, top, width, height}).
+export function canvasPoint(clientX, clientY, rect, width, height) {
+  return { x: ((clientX - rect.left) * width) / rect.width, y: ((clientY - rect.top) * height) / rect.height };
+}
+
+// "Trial 3 of 24 · about 4 minutes left" for planned trial `index` (1-based) of `plan`
+// (repeats included, as the server plans them), the time left estimated from the median
+// of `trialMs` (the trials so far, each from its loading to its answer's acknowledgement);
+// without any yet, the count alone.
+export function progressText(index, plan, trialMs) {
+  const total = plan.length, left = Math.max(0, total - index + 1);
+  let text = `Trial ${index} of ${total}`;
+  if (trialMs.length) {
+    const sorted = [...trialMs].sort((a, b) => a - b);
+    const minutes = (left * sorted[Math.floor(sorted.length / 2)]) / 60000;
+    text += minutes < 1 ? ' · less than a minute left'
+                        : ` · about ${Math.ceil(minutes)} minute${Math.ceil(minutes) === 1 ? '' : 's'} left`;
+  }
+  return text;
+}
+
+// Whether a browser is a phone's or a tablet's: navigator.userAgentData.mobile where the
+// browser has it, else its user agent (iPad OS reports a Mac with a touch screen).
+export function isMobile(userAgent, userAgentData, maxTouchPoints) {
+  if (userAgentData && typeof userAgentData.mobile === 'boolean' && userAgentData.mobile) return true;
+  if (/Mobi|Android|iPhone|iPad|iPod/.test(userAgent)) return true;
+  return /Macintosh/.test(userAgent) && maxTouchPoints > 1;
+}
+
+// Whether a design rates clips (ITU-T P.910's ACR and DCR, one at a time; MUSHRA's together).
+export function isRatingDesign(design) {
+  return !!design && (design.kind === 'acr' || design.kind === 'dcr' || design.kind === 'mushra');
+}
+
+// What the rating screen offers for a question's scale (the server's {kind, lowest,
+// points, labels, min, max}): a categorical scale's points, the highest first as P.910
+// lays them out, each {value, label, key} (key: the digit that picks it, for up to 9
+// points, 0 for a tenth); a slider's {min, max, low, high} (its ends' labels).
+export function ratingChoices(scale) {
+  if (scale.kind === 'slider') return { slider: { min: scale.min, max: scale.max, low: scale.labels[0], high: scale.labels[1] } };
+  const points = [];
+  for (let i = scale.points - 1; i >= 0; --i) {
+    const value = scale.lowest + i;
+    points.push({ value, label: scale.labels[i], key: scale.points <= 10 ? String((i + 1) % 10) : null });
+  }
+  return { points };
+}
+
+// The body of an answered rating trial: `fields` (session, trial, expression, a_left and
+// the timing), the ratings [{value, first_move_s, submit_s}] in question order, plays and
+// the share of the clip watched.
+export function ratingBody(fields, ratings, plays, watched) {
+  if (!ratings.length) throw new Error('a rating trial needs a rating per question');
+  return { ...fields, ratings, plays, watched: Math.max(0, Math.min(1, watched)) };
+}
+
+// A MUSHRA trial's hidden clips' labels: A, B, ... in the order shown.
+export function mushraLabel(i) {
+  return String.fromCharCode(65 + i);
+}
+
+// Where a MUSHRA trial's `count` tiles of w x h go on its canvas (the reference first):
+// up to 4 a row, each under a label band of h/10 (at least 24 px), 2 % of w apart.
+// Returns { width, height, band, tiles: [{x, y, w, h}] } in canvas pixels.
+export function mushraGrid(count, w, h) {
+  const cols = Math.min(4, count), rows = Math.ceil(count / cols);
+  const band = Math.max(24, Math.round(h / 10)), gap = Math.max(4, Math.round(w / 50));
+  const tiles = [];
+  for (let i = 0; i < count; ++i) {
+    const col = i % cols, row = Math.floor(i / cols);
+    tiles.push({ x: gap + col * (w + gap), y: band + row * (h + band), w, h });
+  }
+  return { width: gap + cols * (w + gap), height: rows * (h + band) + gap, band, tiles };
+}
+
+// Whether a MUSHRA trial may be submitted: every slider (values[question][clip]) moved and,
+// unless the design lets a clip be rated unplayed (playThrough false), every clip played
+// through (watched[clip], its share of one loop shown, at least 0.98).
+export function mushraReady(values, watched, playThrough = true) {
+  return values.every((q) => q.every((v) => v !== null)) && (!playThrough || watched.every((x) => x >= 0.98));
 }

@@ -1,4 +1,4 @@
-import { advance, questionAnswer } from './logic.js';
+import { advance, canvasPoint, clipAt, questionAnswer } from './logic.js';
 
 // Lockstep playback of a stimulus pair on one canvas.
 // loadClip(): a whole MP4 (already downloaded) is demuxed and decoded into ImageBitmaps
@@ -13,27 +13,85 @@ import { advance, questionAnswer } from './logic.js';
 // (the first question) or the refresh that first showed the question's prompt (the others);
 // both are on performance.now()'s clock.
 export const Player = (() => {
-  // The clip of a downloaded MP4, decoded to ImageBitmaps in the decoder worker.
+  // The clip of a downloaded MP4, decoded to ImageBitmaps in the decoder worker as it is
+  // needed: loadClip(buffer, head) resolves once the clip's first `head` frames are in
+  // (all when head is left out) with { width, height, count (frames), frames (filled in
+  // as they come), timing, duration_s, done (a promise: every frame in) }; more(clip)
+  // asks for the rest, release(clip) stops its decoding and frees its frames.
   let worker = null, nextId = 0;
-  const waiting = new Map();
-  function loadClip(buffer) {
+  const clips = new Map();
+  function onMessage(e) {
+    const d = e.data, c = clips.get(d.id);
+    if (!c) { if (d.frame) d.frame.close(); return; }
+    if (d.error) { clips.delete(d.id); c.fail(new Error(d.error)); return; }
+    if (d.meta) {
+      Object.assign(c.clip, d.meta);
+      c.clip.frames = new Array(d.meta.count);
+    } else if (d.frame) {
+      const clip = c.clip;
+      if (d.cycle === 0 && clip.frames[d.index] === undefined) clip.decoded += 1;
+      if (clip.frames[d.index]) clip.frames[d.index].close();  // a ring's slot, shown before
+      const keep = c.keep && d.index < (clip.loop || clip.count);
+      if (!keep) d.frame.close();
+      clip.frames[d.index] = keep ? d.frame : c.keep ? undefined : null;  // null: decoded, not kept
+    } else if (d.done) {
+      clips.delete(d.id);
+      c.clip.complete = true;
+      c.allIn();
+    }
+    if (!c.started && c.clip.frames && (c.clip.complete || c.clip.decoded >= Math.min(c.head, c.clip.count))) {
+      c.started = true;
+      c.ready(c.clip);
+    }
+  }
+  // The bytes a trial's clips may take as bitmaps before they are decoded as rings (a few
+  // frames ahead of the one shown, again on every loop) instead of whole: a pair of
+  // 132-frame 480 x 640 clips (324 MB) is kept whole, MUSHRA's seven 10 s clips are rings.
+  const TRIAL_BUDGET_BYTES = 400e6;
+  // keep false: every frame closed as it comes (the device check times the decoding).
+  function loadClip(buffer, head = Infinity, budget = TRIAL_BUDGET_BYTES / 2, keep = true) {
     if (!worker) {
       worker = new Worker('/static/decoder.js');
-      worker.onmessage = (e) => {
-        const w = waiting.get(e.data.id);
-        waiting.delete(e.data.id);
-        if (e.data.error) w.reject(new Error(e.data.error));
-        else w.resolve({ width: e.data.width, height: e.data.height, frames: e.data.frames, timing: e.data.timing });
-      };
+      worker.onmessage = onMessage;
     }
     const id = nextId++;
+    const clip = { id, frames: null, decoded: 0, complete: false };
     return new Promise((resolve, reject) => {
-      waiting.set(id, { resolve, reject });
-      worker.postMessage({ id, buffer }, [buffer]);
+      let allIn = null;
+      clip.done = new Promise((r, j) => { allIn = r; clip.failDone = j; });
+      clip.done.catch(() => {});
+      clips.set(id, { clip, head, keep, started: false, ready: resolve, allIn: () => allIn(clip),
+                      fail: (err) => { reject(err); clip.failDone(err); } });
+      worker.postMessage({ id, buffer, want: head, budget }, [buffer]);
     });
   }
 
-  function release(clip) { for (const b of clip.frames) b.close(); }
+  // The rest of the clip's frames, as it plays in a trial that loops after `loop` frames.
+  function more(clip, loop) {
+    if (clip.ring) clip.loop = loop;
+    if (!clip.complete && worker) worker.postMessage({ id: clip.id, want: Infinity, loop });
+  }
+
+  // A ring's playhead: movie frame `m` of its trial (loops counted) is on screen.
+  function ahead(clip, m) {
+    if (worker && clip.ring) worker.postMessage({ id: clip.id, playhead: m });
+  }
+
+  // A ring decoded again from frame f, as loop `cycle` of its trial (a MUSHRA scrubber).
+  function seek(clip, f, cycle) {
+    if (worker && clip.ring) worker.postMessage({ id: clip.id, seek: f, cycle });
+  }
+
+  // Whether a trial's clips can be shown again from their first frame as they are (a
+  // ring's first frames are gone once shown: it is loaded again).
+  function replayable(clips) { return clips.every((c) => !c.ring); }
+
+  function release(clip) {
+    if (!clip.complete && worker) worker.postMessage({ id: clip.id, cancel: true });
+    clips.delete(clip.id);
+    for (const b of clip.frames || []) if (b) b.close();
+    clip.frames = [];
+  }
 
   // The refresh period (ms): the median of `count` rAF intervals.
   function measureRefresh(count = 90) {
@@ -92,7 +150,7 @@ export const Player = (() => {
   }
 
   // Plays until every question of the trial is answered with one of `keys` (DOM key values
-  // -> 'left' | 'right'), or until a key that maps to 'escape' (at any question: the whole
+  // -> 'left' | 'right') or a click or tap on a candidate, or until a key that maps to 'escape' (at any question: the whole
   // trial is shown again after the pause). clips: { left, right, reference } (reference
   // only in an XAB trial); opt.layout where they go (logic.js trialLayout), opt.prompts
   // the questions' prompts in order (logic.js trialPrompts; the band shows each in turn),
@@ -104,10 +162,11 @@ export const Player = (() => {
   function play(canvas, clips, opt) {
     const ctx = canvas.getContext('2d', { alpha: false });
     const { left, right, reference } = clips, layout = opt.layout;
-    const shownClips = [[left, layout.left], [right, layout.right]];
+    const shownClips = [[left, layout.left]];
+    if (right && layout.right) shownClips.push([right, layout.right]);  // a rating trial: one clip
     if (reference) shownClips.push([reference, layout.reference]);
     const w = left.width, h = left.height;
-    const n = Math.min(...shownClips.map(([c]) => c.frames.length));
+    const n = Math.min(...shownClips.map(([c]) => c.count));
     canvas.width = layout.width;
     canvas.height = layout.height;
     const plain = !reference && !layout.question;  // a pair: the clips fill the canvas
@@ -116,7 +175,8 @@ export const Player = (() => {
     const prompts = opt.prompts && opt.prompts.length ? opt.prompts : [''];
     stats.asked = 0;
     return new Promise((resolve) => {
-      let clock = { onset: null }, shown = -1, raf = 0, patch = -1;
+      let clock = { onset: null }, shown = -1, shownM = 0, raf = 0, patch = -1, underruns = 0, closedTo = 0, aheadM = -1;
+      const rings = shownClips.filter(([clip]) => clip.ring);
       // The question asked (its index) and when its prompt was first shown (null: not yet).
       let asked = 0, askedSince = null, promptShown = 0;
       const answers = [], work = [];
@@ -141,42 +201,84 @@ export const Player = (() => {
           patch = -1;  // the band lies under the photodiode's corner
         }
         if (askedSince === null) { askedSince = ts; stats.asked = asked; }
-        if (k !== shown) {  // the same k in every clip, in one callback
+        if (rings.length && m !== aheadM) {  // a ring's frames before the one on screen go, and its
+          const upTo = Math.min(m, shownM);    // worker decodes on from m, drawn or not
+          for (const [clip] of rings) {
+            for (let pos = closedTo; pos < upTo; ++pos) {
+              const j = pos % n;
+              if (j !== shown && clip.frames[j]) { clip.frames[j].close(); clip.frames[j] = undefined; }
+            }
+            ahead(clip, m);
+          }
+          closedTo = Math.max(closedTo, upTo);
+          aheadM = m;
+        }
+        if (k !== shown && shownClips.every(([clip]) => clip.frames[k])) {  // the same k in every clip
           for (const [clip, r] of shownClips) ctx.drawImage(clip.frames[k], r.x, r.y, w, h);
           shown = k;
+          shownM = m;
           patch = -1;
+        } else if (k !== shown) {
+          underruns += 1;  // frame k not decoded yet: the last one stays, the refresh is lost
         }
-        if (opt.photodiode && patch !== m % 2) {  // white on even frames, black on odd
-          patch = m % 2;
+        if (opt.once && m >= n) {  // one pass of the clip (a rating trial's), to its end
+          finish('end', ts);
+          return;
+        }
+        if (opt.photodiode && patch !== shownM % 2) {  // white on even frames, black on odd
+          patch = shownM % 2;
           ctx.fillStyle = patch === 0 ? '#ffffff' : '#000000';
           ctx.fillRect(0, 0, patchSide(h), patchSide(h));
         }
         stats.drawn += 1;
-        stats.lastK = k;
-        stats.lastM = m;
+        stats.lastK = shown;  // what the canvas shows (k, unless frame k was not decoded)
+        stats.lastM = shownM;
         work.push(performance.now() - t0);
         raf = requestAnimationFrame(step);
+      };
+      // An answer ('left' | 'right' | 'escape') at `ms` (the event's timeStamp), by `how`
+      // ('key', 'mouse', 'touch', 'pen'): the trial ends once every question has one.
+      const answerWith = (answer, ms, how) => {
+        if (answer !== 'escape' && answer !== 'cut') {
+          if (askedSince === null) return;  // the next prompt is not on screen yet
+          answers.push({ ...questionAnswer(answer, ms, askedSince), by: how });
+          if (answers.length < prompts.length) { asked += 1; askedSince = null; return; }
+        }
+        finish(answer, ms);
+      };
+      // The end of the trial's playing: an answer, escape, 'cut' (a rating trial's clip cut
+      // short) or 'end' (opt.once: played to its end); `watched` the share of one pass seen.
+      const finish = (answer, ms) => {
+        cancelAnimationFrame(raf);
+        window.removeEventListener('keydown', onKey, true);
+        canvas.removeEventListener('pointerdown', onPointer);
+        if (opt.sound) opt.sound.stop();
+        work.sort((a, b) => a - b);
+        const first = answers.length ? answers[0] : { response: answer, rt_s: 0 };
+        resolve({ answer: first.response, rt_s: first.rt_s, answers, key_ms: ms,
+                  watched: Math.min(1, (clock.m === undefined ? 0 : clock.m + 1) / n),
+                  onset_ms: clock.onset, refreshes_shown: clock.tick + 1, refreshes_dropped: clock.dropped + underruns,
+                  decoder_underruns: underruns,
+                  interval_ms_max: clock.maxGap, work_ms_median: work[Math.floor(work.length / 2)] || 0 });
       };
       const onKey = (e) => {
         if (e.repeat || clock.onset === null) return;
         const answer = opt.keys[e.key.length === 1 ? e.key.toUpperCase() : e.key];
         if (!answer) return;
         e.preventDefault();
-        if (answer !== 'escape') {
-          if (askedSince === null) return;  // the next prompt is not on screen yet
-          answers.push(questionAnswer(answer, e.timeStamp, askedSince));
-          if (answers.length < prompts.length) { asked += 1; askedSince = null; return; }
-        }
-        cancelAnimationFrame(raf);
-        window.removeEventListener('keydown', onKey, true);
-        if (opt.sound) opt.sound.stop();
-        work.sort((a, b) => a - b);
-        const first = answer === 'escape' ? { response: 'escape', rt_s: 0 } : answers[0];
-        resolve({ answer: first.response, rt_s: first.rt_s, answers, key_ms: e.timeStamp,
-                  onset_ms: clock.onset, refreshes_shown: clock.tick + 1, refreshes_dropped: clock.dropped,
-                  interval_ms_max: clock.maxGap, work_ms_median: work[Math.floor(work.length / 2)] || 0 });
+        answerWith(answer, e.timeStamp, 'key');
+      };
+      // A click or a tap on a candidate chooses it (pointer events: mouse, touch and pen).
+      const onPointer = (e) => {
+        if (clock.onset === null || !e.isPrimary || opt.once) return;
+        const p = canvasPoint(e.clientX, e.clientY, canvas.getBoundingClientRect(), canvas.width, canvas.height);
+        const side = clipAt(layout, p.x, p.y);
+        if (!side) return;
+        e.preventDefault();
+        answerWith(side, e.timeStamp, e.pointerType || 'mouse');
       };
       window.addEventListener('keydown', onKey, true);
+      canvas.addEventListener('pointerdown', onPointer);
       raf = requestAnimationFrame(step);
     });
   }
@@ -192,7 +294,11 @@ export const Player = (() => {
   function identifyShown(canvas, left, right, at) {
     const tall = Math.round((side * left.height) / left.width);
     const c = new OffscreenCanvas(side, tall), g = c.getContext('2d', { willReadFrequently: true });
-    const thumbs = (clip) => clip.thumbs || (clip.thumbs = clip.frames.map((f) => thumbnail(g, f, 0, clip.width, clip.height, tall)));
+    const thumbs = (clip) => {  // made once per frame, as the frames come in
+      clip.thumbs = clip.thumbs || [];
+      clip.frames.forEach((f, i) => { if (f && !clip.thumbs[i]) clip.thumbs[i] = thumbnail(g, f, 0, clip.width, clip.height, tall); });
+      return clip.thumbs;
+    };
     // The photodiode patch covers the left clip's corner: its pixels are not compared.
     const ps = Math.ceil((patchSide(left.height) * side) / left.width) + 1;
     const skip = (j, clip) => clip === left && (j / 4) % side < ps && Math.floor(j / 4 / side) < ps;
@@ -215,5 +321,6 @@ export const Player = (() => {
     return { left: best(l, left), right: best(r, right), leftSd: sd(l), rightSd: sd(r), patch };
   }
 
-  return { loadClip, release, measureRefresh, play, identifyShown };
+  return { loadClip, more, ahead, seek, replayable, release, measureRefresh, play, identifyShown,
+           TRIAL_BUDGET_BYTES };
 })();

@@ -1,4 +1,5 @@
-// The page's screens, as the lab runner's: text that waits for a key, the questionnaire
+// The page's screens, as the lab runner's: text that waits for a key (or a button's click
+// or tap), consent, the device check's refusal, the questionnaire
 // (an HTML form with a submit button), and the optional calibrations of the virtual
 // chinrest (Li et al. 2020): a credit card's width (85.6 mm) for CSS pixels per mm, and
 // the blind spot (13.5 degrees from fixation) for the viewing distance. What the form
@@ -15,25 +16,53 @@ export const Screens = (() => {
     document.getElementById('pair').hidden = true;
   }
 
-  // Shows `text`; resolves with the DOM key pressed (any key, or one of `keys`).
-  function ask(text, keys) {
-    show(text);
-    return new Promise((resolve) => {
-      const onKey = (e) => {
-        if (e.repeat) return;
-        if (keys && !keys.includes(e.key)) return;
-        e.preventDefault();
-        window.removeEventListener('keydown', onKey, true);
-        resolve(e.key);
-      };
-      window.addEventListener('keydown', onKey, true);
-    });
-  }
-
   function el(tag, props, children) {
     const e = Object.assign(document.createElement(tag), props || {});
     for (const c of children || []) e.append(c);
     return e;
+  }
+
+  // Shows `text`; resolves with the DOM key pressed (any key, or one of `keys`), or the
+  // key of a button clicked or tapped: `buttons` [{label, key}] under the text (default
+  // one, Continue, as Enter, where any key goes on; none where only `keys` do).
+  function ask(text, keys, buttons) {
+    show(text);
+    const shown = buttons || (keys ? [] : [{ label: 'Continue', key: 'Enter' }]);
+    const row = el('div', { className: 'buttons' });
+    for (const b of shown)
+      row.append(el('button', { type: 'button', textContent: b.label }));
+    if (shown.length) screen().append(row);
+    return new Promise((resolve) => {
+      const done = (key) => {
+        window.removeEventListener('keydown', onKey, true);
+        resolve(key);
+      };
+      const onKey = (e) => {
+        if (e.repeat) return;
+        if (keys && !keys.includes(e.key)) return;
+        e.preventDefault();
+        done(e.key);
+      };
+      [...row.children].forEach((button, i) => button.addEventListener('click', () => done(shown[i].key)));
+      window.addEventListener('keydown', onKey, true);
+    });
+  }
+
+  // The protocol's consent text with "I agree" and "I do not agree"; resolves true or false.
+  async function consent(text) {
+    const key = await ask(text, ['Y', 'y', 'N', 'n'],
+                          [{ label: 'I agree (Y)', key: 'Y' }, { label: 'I do not agree (N)', key: 'N' }]);
+    return key.toUpperCase() === 'Y';
+  }
+
+  // The end of the road for a browser the device check turned away: its reasons and, when
+  // the study has one, the screen-out code (and the link that returns it).
+  function screenedOut(reasons, code, url) {
+    show('This study cannot run in this browser.\n\n' + reasons.join('\n') + '\n');
+    if (code) {
+      screen().append('Your code: ', el('div', { className: 'code', textContent: code, id: 'screen-out-code' }));
+      if (url) screen().append(el('p', {}, [el('a', { href: url, textContent: 'Return to Prolific', id: 'screen-out-link' })]));
+    }
   }
 
   // The questionnaire: one fieldset per item; resolves with { id: value }.
@@ -122,5 +151,5 @@ export const Screens = (() => {
     return distances.reduce((a, b) => a + b, 0) / distances.length;
   }
 
-  return { show, ask, questionnaire, cardCalibration, blindSpot };
+  return { show, ask, consent, screenedOut, questionnaire, cardCalibration, blindSpot };
 })();

@@ -7,6 +7,7 @@
 
 #include "analysis/report/mos_figure.h"
 #include "analysis/study/rating_screening.h"
+#include "analysis/study/rating_subjects.h"
 
 #include <gtest/gtest.h>
 
@@ -139,6 +140,38 @@ TEST_F(Ratings_, Bt500ScreeningRejectsTheErraticObserverAlone) {
   const std::string md = WriteScreening(s, true, dir_);
   EXPECT_NE(md.find("1 observer rejected: o21 (rating: "), std::string::npos) << md;
   EXPECT_TRUE(fs::exists(dir_ / "screening.csv"));
+}
+
+// The P.913 subject model of a table: the harsh observer's bias is the most negative,
+// the erratic one's inconsistency the largest, each with its interval in the section and
+// subject_model.csv (a row per clip's quality, per participant's bias and inconsistency).
+TEST_F(Ratings_, TheSubjectModelFindsTheHarshAndTheErraticObserver) {
+  Random gen(11);
+  std::string csv = "participant,item,condition,rating\n";
+  for (int o = 0; o < 12; ++o)
+    for (int i = 0; i < 6; ++i)
+      for (int c = 0; c < 3; ++c) {
+        double v = 2 + c + 0.1 * i + 0.3 * gen.Normal();
+        if (o == 10) v -= 1;                   // harsh
+        if (o == 11) v += 1.5 * gen.Normal();  // erratic
+        csv += "o" + std::to_string(o) + ",i" + std::to_string(i) + ",c" + std::to_string(c) + "," +
+               std::to_string(v) + "\n";
+      }
+  const std::vector<SubjectModelResult> r = FitSubjectModels(Table(csv));
+  ASSERT_EQ(r.size(), 1u);
+  ASSERT_TRUE(r[0].fitted) << r[0].not_fitted;
+  const auto& f = r[0].fit;
+  for (int o = 0; o < 10; ++o) {
+    EXPECT_LT(f.bias[10].value, f.bias[o].value);
+    EXPECT_GT(f.inconsistency[11].value, f.inconsistency[o].value);
+  }
+  EXPECT_LT(f.bias[10].ci_high, 0);
+  const std::string md = WriteSubjectModels(r, dir_);
+  EXPECT_NE(md.find("| o10 | -"), std::string::npos) << md;
+  std::ifstream in(dir_ / "subject_model.csv");
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) ++rows;
+  EXPECT_EQ(rows, 1 + 18 + 12 + 12);
 }
 
 // Differences to a reference: per participant the mean over items of the condition less

@@ -66,7 +66,8 @@ TEST_F(SoundStoreTest, AnOffsetAndASessionsSoundOutputRoundTrip) {
   const fs::path file = dir_ / "study.sqlite";
   EXPECT_EQ(Query(file, "SELECT audio_offset_ms FROM frame_timing WHERE trial = 3"), "NULL");
   EXPECT_EQ(Query(file, "SELECT audio FROM sessions WHERE id = 2"), "NULL");
-  EXPECT_EQ(Query(file, "SELECT version FROM schema_version"), "8");
+  EXPECT_EQ(Query(file, "SELECT version FROM schema_version"),
+            std::to_string(store::kSchemaVersion));
 }
 
 TEST_F(SoundStoreTest, ASchemaSevenStoreReadsAsSilentAndMigrates) {
@@ -110,7 +111,8 @@ TEST_F(SoundStoreTest, ASchemaSevenStoreReadsAsSilentAndMigrates) {
     r.timing.audio_offset_ms = 0.25;
     s.RecordTrial(s.StartSession("P01", info), r);
   }
-  EXPECT_EQ(Query(file, "SELECT version FROM schema_version"), "8");
+  EXPECT_EQ(Query(file, "SELECT version FROM schema_version"),
+            std::to_string(store::kSchemaVersion));
   const store::StudyStore s(dir_, store::Access::kRead);
   const auto trials = s.Trials();
   ASSERT_EQ(trials.size(), 2u);

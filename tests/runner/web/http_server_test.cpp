@@ -195,7 +195,8 @@ TEST_F(HttpServerTest, CapsConnectionsPerAddress) {
   EXPECT_TRUE(fifth.ReadAll(&reply, 2000ms));  // closed at accept
   EXPECT_EQ(reply, "");
   held.clear();
-  for (int i = 0; i < 200 && server_->open_connections() > 0; ++i) std::this_thread::sleep_for(10ms);
+  for (int i = 0; i < 200 && server_->open_connections() > 0; ++i)
+    std::this_thread::sleep_for(10ms);
   EXPECT_EQ(Status(Ask("GET / HTTP/1.1\r\nConnection: close\r\n\r\n")), 200);
 }
 
@@ -209,7 +210,8 @@ TEST_F(HttpServerTest, ABlockedSlowHandlerLeavesTheRestServedAndItsQueueBounded)
     waiting.back()->Send("GET /slow HTTP/1.1\r\n\r\n");
   }
   std::this_thread::sleep_for(200ms);
-  EXPECT_EQ(Status(Ask("GET /slow HTTP/1.1\r\nConnection: close\r\n\r\n")), 503);  // the queue is full
+  EXPECT_EQ(Status(Ask("GET /slow HTTP/1.1\r\nConnection: close\r\n\r\n")),
+            503);  // the queue is full
   EXPECT_EQ(Status(Ask("GET /movie HTTP/1.1\r\nConnection: close\r\n\r\n")), 200);
   release_ = true;
   for (auto& w : waiting) {

@@ -17,6 +17,7 @@
 #include "runner/web/crypto.h"
 #include "runner/web/web_server.h"
 #include "runner/web/web_study.h"
+#include "tests/runner/web/web_study_fixture.h"
 #include "tests/temp_dir.h"
 
 namespace facestudy::web {
@@ -37,52 +38,7 @@ TEST(Crypto, RandomHexIsFreshAndSameSecretComparesWhole) {
   EXPECT_FALSE(SameSecret("abc", "abcd"));
 }
 
-class WebStudyTest : public test::TempDir {
- protected:
-  void SetUp() override {
-    TempDir::SetUp();
-    fs::create_directories(dir_ / "stimuli");
-    p_.file = dir_ / "p.toml";
-    p_.name = "webtest";
-    p_.stimuli = dir_ / "stimuli";
-    p_.blocks = 2;
-    p_.seed = 3;
-    p_.repeat_dropped_trials = true;
-    p_.questionnaire = {{"age", "Age", "number", {}},
-                        {"hand", "Hand", "choice", {"left", "right"}}};
-    for (const char* e : {"Happy", "Sad"}) {
-      const std::string n = std::string(e);
-      p_.pairs.push_back({n, n + "_A.mp4", n + "_B.mp4"});
-      urls_[n + "_A.mp4"] = "/movies/" + n + "A.mp4";
-      urls_[n + "_B.mp4"] = "/movies/" + n + "B.mp4";
-    }
-  }
-  static int Status(const std::function<void()>& f) {
-    try {
-      f();
-    } catch (const WebError& e) {
-      return e.status;
-    }
-    return 200;
-  }
-  // A trial body answering `t` of `plan` on the left.
-  static std::string Answer(long long session, const json& t, int dropped = 0) {
-    return json{{"session", session},
-                {"trial", t["trial"]},
-                {"expression", t["expression"]},
-                {"a_left", t["a_left"]},
-                {"response", "left"},
-                {"rt_s", 0.8},
-                {"refreshes_shown", 50},
-                {"refreshes_dropped", dropped},
-                {"interval_ms_max", 17.0},
-                {"work_ms_median", 0.3},
-                {"focus_lost", 0}}
-        .dump();
-  }
-  protocol::Protocol p_;
-  std::map<std::string, std::string> urls_;
-};
+// WebStudyTest: web_study_fixture.h.
 
 // The page gets each item as declared: a scale's points with what the screen shows of
 // them, a number's range and unit.
@@ -309,6 +265,7 @@ TEST_F(WebStudyTest, ABreakComesWithItsTextAndTheStepAfterIt) {
 }
 
 TEST_F(WebStudyTest, DroppedRefreshesRepeatTheTrialAndFinishingRefusesAJoin) {
+  p_.online.max_repeat_fraction = 1;  // any trial may repeat (the cap: the test below)
   WebStudy w(p_, dir_ / "study", urls_);
   const json a = json::parse(w.Join(R"({"participant":"A2"})"));
   const long long s =
@@ -332,6 +289,7 @@ TEST_F(WebStudyTest, DroppedRefreshesRepeatTheTrialAndFinishingRefusesAJoin) {
 TEST_F(WebStudyTest, OnlineOptionsFocusRepeatsRawIdsAndTheCompletionLink) {
   p_.repeat_dropped_trials = false;
   p_.online.repeat_focus_lost = true;
+  p_.online.max_repeat_fraction = 1;
   p_.online.store_external_id = true;
   p_.online.completion_code = "C0DE42";
   p_.online.completion_url = "https://app.prolific.com/submissions/complete?cc=C0DE42";
