@@ -9,11 +9,10 @@
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/option_field.h"
 #include "facestudy/common/random.h"
-#include "facestudy/common/version.h"
 #include "facestudy/formats/stimulus_manifest.h"
 #include "runner/schedule/schedule.h"
-#include "runner/session/stored_session.h"
 #include "runner/simulate/inattentive.h"
+#include "runner/simulate/simulated_sessions.h"
 
 namespace facestudy::simulate {
 
@@ -245,55 +244,41 @@ SimulationSummary Simulate(const protocol::Protocol& p, store::StudyStore& store
   SimulationSummary sum;
   double chose = 0;
   int preference_trials = 0;  // the trials of the design: catch trials left out
-  for (int i = 1; i <= n; ++i) {
-    const std::string id = SimulatedParticipantId(i, n);
-    // A finished participant is skipped; an interrupted one continues.
-    if (!session::Admit(session::StoredParticipant(store, id), {/*resume=*/true, /*again=*/false})
-             .admitted())
-      continue;
+  auto careless_one = [&careless](int i) {
+    return std::binary_search(careless.begin(), careless.end(), i);
+  };
+  const AnswerTrial answer = [&](int i, const std::string& id, const schedule::PlannedTrial& tr) {
     const Observer o = DrawObserver(m, seed, i);
-    const bool at_random = std::binary_search(careless.begin(), careless.end(), i);
-    store.SavePlan(id, schedule::MakeSchedule(p, id));
-    const long long session =
-        store.StartSession(id, {"simulated", "none (data-only)", "simulated", kVersion, 0});
-    session::Session core = session::StoredSession(store, id, session::SessionRules::Of(p));
-    for (session::Step step = core.StepAfterAnswers();
-         step.kind == session::StepKind::kTrial || step.kind == session::StepKind::kBlockBreak;
-         step = core.current()) {
-      const schedule::PlannedTrial tr = core.trial(step.trial);
-      std::vector<SimulatedResponse> r;  // one per question, each from its own stream
-      const bool catch_trial = !tr.catch_kind.empty();
-      for (size_t k = 0; k < questions.size(); ++k) {
-        const ObserverModel mk = ForQuestion(m, questions[k].id);
-        const uint64_t sk = seed + 0x9E3779B97F4A7C15ull * k;  // k = 0: the seed itself
-        // A catch trial's first condition is right: an attentive observer misses it only
-        // when a lapse guesses wrong.
-        const double pa = catch_trial ? CatchRight(mk)
-                                      : PreferFirst(mk, o, tr.condition_a, tr.condition_b,
-                                                    ZOf(z_of, tr.expression));
-        r.push_back(at_random ? DrawInattentiveResponse(sk, i, tr.index)
-                              : DrawResponseFrom(mk, o, pa, tr.a_left, sk, i, tr.index));
-      }
-      const bool a = r[0].left == tr.a_left;
-      session::TrialAnswer answer{tr.index, tr.expression, tr.a_left, r[0].left, {}};
-      store::TrialRecord rec{id,        tr.expression, tr.block,  tr.index, tr.a_left,
-                             r[0].left, a ? 1 : 0,     r[0].rt_s, 0,        0};
-      for (size_t k = 1; k < r.size(); ++k) {
-        answer.further_left.push_back(r[k].left);
-        rec.further.push_back(
-            {questions[k].id, r[k].left, r[k].left == tr.a_left ? 1 : 0, r[k].rt_s});
-      }
-      const session::AnswerOutcome out = core.Answer(answer);
-      rec.repeat_of = out.repeat_of;
-      store.RecordTrial(session, rec, out.repeat);
-      ++sum.trials;
-      if (!catch_trial) chose += a, ++preference_trials;
+    std::vector<SimulatedResponse> r;  // one per question, each from its own stream
+    const bool catch_trial = !tr.catch_kind.empty();
+    for (size_t k = 0; k < questions.size(); ++k) {
+      const ObserverModel mk = ForQuestion(m, questions[k].id);
+      const uint64_t sk = seed + 0x9E3779B97F4A7C15ull * k;  // k = 0: the seed itself
+      // A catch trial's first condition is right: an attentive observer misses it only
+      // when a lapse guesses wrong.
+      const double pa = catch_trial ? CatchRight(mk)
+                                    : PreferFirst(mk, o, tr.condition_a, tr.condition_b,
+                                                  ZOf(z_of, tr.expression));
+      r.push_back(careless_one(i) ? DrawInattentiveResponse(sk, i, tr.index)
+                                  : DrawResponseFrom(mk, o, pa, tr.a_left, sk, i, tr.index));
     }
-    store.SaveAnswers(id, SimulatedAnswers(m, p.questionnaire, o, seed, i));
-    if (!core.Finish()) throw std::logic_error("simulate: trials remain unanswered at the end");
-    store.Finish(id, session);
-    ++sum.participants, sum.inattentive += at_random;
-  }
+    const bool a = r[0].left == tr.a_left;
+    SimulatedTrial t{
+        {tr.index, tr.expression, tr.a_left, r[0].left, {}},
+        {id, tr.expression, tr.block, tr.index, tr.a_left, r[0].left, a ? 1 : 0, r[0].rt_s, 0, 0}};
+    for (size_t k = 1; k < r.size(); ++k) {
+      t.answer.further_left.push_back(r[k].left);
+      t.record.further.push_back(
+          {questions[k].id, r[k].left, r[k].left == tr.a_left ? 1 : 0, r[k].rt_s});
+    }
+    ++sum.trials;
+    if (!catch_trial) chose += a, ++preference_trials;
+    return t;
+  };
+  sum.participants = RunSimulatedSessions(p, store, n, answer, [&](int i) {
+    sum.inattentive += careless_one(i);
+    return SimulatedAnswers(m, p.questionnaire, DrawObserver(m, seed, i), seed, i);
+  });
   sum.mean_preference = preference_trials ? chose / preference_trials : 0;
   sum.study = store.path();
   return sum;
