@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cmd/commands.h"
+#include "facestudy/common/input_error.h"
 #include "runner/catch_movies/catch_movies.h"
 #include "runner/present/simulated_session.h"
 #include "runner/protocol/protocol.h"
@@ -21,7 +22,7 @@ struct SimulateArgs {
   std::string protocol, stimuli, study, timing_policy, observer;
   present::WindowSimulationOptions o;  // participants, seed, model, full_rt, realtime
   bool visual = false;
-  std::vector<std::string> worths;
+  std::vector<std::string> worths, qualities;
   double inattentive = 0;  // the fraction of participants answering at random and fast
 };
 
@@ -40,6 +41,10 @@ void AddSimulateFlags(CLI::App* cmd, SimulateArgs& a) {
                   "NAME=LOGODDS, repeatable: a condition's worth for designs of other conditions "
                   "than A against B (the Bradley-Terry observer; 0 for a condition not named); "
                   "QUESTION:NAME=LOGODDS for one question of several");
+  cmd->add_option("--quality", a.qualities,
+                  "NAME=Q, repeatable: a rated condition's quality for a rating design, a "
+                  "fraction 0 to 1 of the scale (0.75: a mean of 4 on 1-5, 75 on 0-100); "
+                  "QUESTION:NAME=Q for one question of several");
   auto* visual = cmd->add_flag("--visual", a.visual,
                                "Drive the real window and its key handling (needs a display or "
                                "Xvfb)");
@@ -71,8 +76,14 @@ void AddSimulateCommand(CLI::App& app) {
   AddSimulateFlags(cmd, *a);
   cmd->callback([a, cmd] {
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
-    protocol::RequireChoiceDesign(p, "facestudy simulate");
+    if (a->visual) protocol::RequireChoiceDesign(p, "facestudy simulate --visual");
     protocol::ResolvePairs(p, a->stimuli);
+    if (p.design.ratings() ? !a->worths.empty() : !a->qualities.empty())
+      throw InputError(p.design.ratings() ? "--worth" : "--quality", 0,
+                       p.design.ratings() ? "worths are for choices; this design rates its "
+                                            "clips: give each condition's quality"
+                                          : "qualities are for rating designs; this design "
+                                            "asks for choices: give each condition's worth");
     a->o.model = simulate::WithWorths(a->worths, p, a->o.model);
     a->o.model = ObserverFromOptions(*cmd, a->observer, a->o.model);
     store::OpenedStudy opened(a->study);
@@ -85,6 +96,14 @@ void AddSimulateCommand(CLI::App& app) {
       const present::WindowSimulationSummary r = present::SimulateInWindow(p, s, a->o);
       for (const auto& w : r.warnings) std::fprintf(stderr, "facestudy: warning: %s\n", w.c_str());
       std::printf("%s\n", r.BriefReport().c_str());
+      return;
+    }
+    if (p.design.ratings()) {
+      const simulate::RaterModel rater = simulate::WithQualities(a->qualities, p, a->o.model.rater);
+      std::printf("%s\n", simulate::SimulateRatings(p, s, a->o.participants, a->o.seed, rater,
+                                                    a->o.model, a->inattentive)
+                              .BriefReport()
+                              .c_str());
       return;
     }
     const simulate::SimulationSummary r =

@@ -41,6 +41,11 @@ add_library(facestudy_runner
   simulate/power_study.cpp
   simulate/paper_model_check.cpp
   simulate/observer_fit_file.cpp
+  simulate/rater.cpp
+  simulate/rater_file.cpp
+  simulate/rating_simulation.cpp
+  simulate/rating_power.cpp
+  simulate/simulated_sessions.cpp
   export/study_export.cpp
   export/analysis_tables.cpp)
 facestudy_include_root(facestudy_runner runner/input runner/protocol runner/schedule

@@ -143,6 +143,8 @@ add_executable(runner_tests
   runner/simulate/observer_test.cpp
   runner/simulate/inattentive_test.cpp
   runner/simulate/inattentive_exclusion_test.cpp
+  runner/simulate/rater_test.cpp
+  runner/simulate/rating_power_test.cpp
   runner/simulate/catch_trials_test.cpp
   runner/simulate/question_coverage_test.cpp
   runner/simulate/window_observer_test.cpp

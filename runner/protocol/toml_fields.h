@@ -6,8 +6,10 @@
 
 #include <toml++/toml.h>
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <set>
 #include <string>
 #include <type_traits>
@@ -72,6 +74,14 @@ T Get(const toml::table& t, const std::string& file, const char* key, T fallback
     if (n->is_string()) return *n->value<std::string>();
   }
   throw InputError(file, Line(*n), std::string("'") + key + "' has the wrong type");
+}
+
+// Node `n` (of key `key`) as a finite number; InputError(file, its line) otherwise.
+inline double FiniteNumber(const toml::node& n, const std::string& file, const std::string& key) {
+  const std::optional<double> v = n.value<double>();
+  if (!v || !std::isfinite(*v))
+    throw InputError(file, Line(n), "'" + key + "' must be a finite number");
+  return *v;
 }
 
 }  // namespace facestudy::protocol::fields

@@ -38,6 +38,7 @@
 #include "facestudy/formats/stimulus_manifest.h"
 #include "runner/protocol/protocol.h"
 #include "runner/simulate/answer_distribution.h"
+#include "runner/simulate/rater.h"
 #include "runner/store/study_store.h"
 
 namespace facestudy::simulate {
@@ -58,6 +59,9 @@ struct ObserverModel {
   // Questionnaire item id -> how every participant answers it (the observer file's
   // [answers.ITEM]); an item not named is answered from its declared type.
   std::map<std::string, AnswerDistribution> answers = {};
+  // How simulated participants rate the clips of a rating design (rater.h; the observer
+  // file's [rater] table).
+  RaterModel rater = {};
   // The observer file the model was read from (ReadObserverModel), for messages; "" for
   // the built-in model.
   std::string file = {};

@@ -10,6 +10,7 @@
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/number_text.h"
 #include "runner/protocol/toml_fields.h"
+#include "runner/simulate/rater_file.h"
 
 namespace facestudy::simulate {
 
@@ -52,10 +53,7 @@ const std::vector<Section>& Sections() {
 }
 
 double Number(const toml::node& n, const std::string& file, const std::string& key) {
-  const std::optional<double> v = n.value<double>();
-  if (!v || !std::isfinite(*v))
-    throw InputError(file, Line(n), "'" + key + "' must be a finite number");
-  return *v;
+  return protocol::fields::FiniteNumber(n, file, key);
 }
 
 void ReadSection(const toml::table& t, const Section& s, const std::string& file,
@@ -171,6 +169,10 @@ ObserverModel ReadObserverModel(const std::filesystem::path& path) {
       }
       continue;
     }
+    if (name == "rater") {  // rating designs' raters
+      ReadRaterTable(*v.as_table(), file, m.rater);
+      continue;
+    }
     if (name == "answers") {  // [answers.ITEM] tables
       ReadAnswers(*v.as_table(), file, m);
       continue;
@@ -214,6 +216,7 @@ void WriteObserverModel(const ObserverModel& m, const std::filesystem::path& pat
       out << toml::value<std::string>(name) << b;
     }
   }
+  if (m.rater.Differs()) WriteRaterTable(m.rater, out);
   WriteAnswers(m, out);
   WriteFileAtomically(path, out.str());
 }

@@ -24,6 +24,8 @@
 //                   (observer.h, SimulatedAnswer). Whether the protocol has the item and
 //                   the item takes those answers is checked when a simulation starts
 //                   (CheckModelAnswers), not here.
+//   [rater], [rater.quality]  how simulated participants rate the clips of a rating
+//                   design (rater_file.h)
 
 #include <filesystem>
 #include <string>

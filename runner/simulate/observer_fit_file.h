@@ -15,12 +15,12 @@
 namespace facestudy::simulate {
 
 struct ObserverFitSummary {
-  ObserverModel start;   // the model the fit started from
-  ObserverFit fit;       // the fitted model, its loss before and after, the evaluations
-  int studies = 0;       // simulated studies per evaluation of the loss
-  int participants = 0;  // per simulated study
-  double seconds = 0;    // wall time of the fit, s
-  report::ModelCheck check;  // the fitted model against the paper (seed 1 as "ours")
+  ObserverModel start;        // the model the fit started from
+  ObserverFit fit;            // the fitted model, its loss before and after, the evaluations
+  int studies = 0;            // simulated studies per evaluation of the loss
+  int participants = 0;       // per simulated study
+  double seconds = 0;         // wall time of the fit, s
+  report::ModelCheck check;   // the fitted model against the paper (seed 1 as "ours")
   std::filesystem::path out;  // the observer TOML written
 
   // The loss before and after, each fitted parameter at the start and fitted (4

@@ -1,7 +1,5 @@
 #include "runner/simulate/power_study.h"
 
-#include "runner/protocol/rating_reader.h"
-
 #include <charconv>
 #include <chrono>
 
@@ -12,6 +10,7 @@
 #include "facestudy/common/option_field.h"
 #include "facestudy/common/text_fields.h"
 #include "runner/simulate/observer_file.h"
+#include "runner/simulate/rating_power.h"
 
 namespace facestudy::simulate {
 
@@ -107,7 +106,9 @@ std::string TableText(const PowerStudySummary& summary) {
   std::string s = PadRight("participants", 14) + " " + PadLeft("ANOVA", 8) + " " +
                   PadLeft("any", 8) + "  per expression\n";
   if (overall == 1) {
-    s = PadRight("participants", 14) + " " + PadLeft("all", 8) + "  per pair of conditions (";
+    s = PadRight("participants", 14) + " " + PadLeft("all", 8) +
+        (summary.model == PowerModel::kRater ? "  per condition against " + summary.base + " ("
+                                             : "  per pair of conditions (");
     for (size_t k = 0; k < summary.labels.size(); ++k) s += (k ? ", " : "") + summary.labels[k];
     s += ")\n";
   }
@@ -151,6 +152,26 @@ PowerStudySummary PairStudy(const protocol::Protocol& p, const std::vector<Pilot
     s.table.power.push_back({pt.all_pairs_power});
     s.table.power.back().insert(s.table.power.back().end(), pt.pair_power.begin(),
                                 pt.pair_power.end());
+  }
+  return s;
+}
+
+// A rating design's power study (rating_power.h).
+PowerStudySummary RatingStudy(const protocol::Protocol& p, const PowerOptions& o) {
+  const RatingPower r = EstimateRatingPower(p, o);
+  PowerStudySummary s;
+  s.base = r.conditions.front();
+  s.table.columns = {"all_conditions"};
+  for (const std::string& q : r.questions)
+    for (size_t c = 1; c < r.conditions.size(); ++c) {
+      const bool several = r.questions.size() > 1;
+      s.table.columns.push_back((several ? q + ":" : "") + r.conditions[c] + "_vs_" + s.base);
+      s.labels.push_back((several ? q + ": " : "") + r.conditions[c]);
+    }
+  for (const RatingPowerPoint& pt : r.points) {
+    s.table.participants.push_back(pt.participants);
+    s.table.power.push_back({pt.all_power});
+    s.table.power.back().insert(s.table.power.back().end(), pt.power.begin(), pt.power.end());
   }
   return s;
 }
@@ -245,6 +266,7 @@ std::vector<int> ParseSampleSizes(const std::string& text) {
 }
 
 PowerModel ChoosePowerModel(const protocol::Protocol& protocol, bool has_pilot) {
+  if (protocol.design.ratings()) return PowerModel::kRater;
   if (has_pilot) return PowerModel::kPilot;
   const std::vector<std::pair<std::string, std::string>> paper{{"A", "B"}};
   return protocol.condition_pairs == paper ? PowerModel::kPaper : PowerModel::kObserver;
@@ -270,7 +292,14 @@ PowerStudySummary PowerStudy(const protocol::Protocol& protocol, const PowerOpti
                              const std::string& pilot_file) {
   PowerStudySummary s;
   const PowerModel model = ChoosePowerModel(protocol, pilot != nullptr);
-  if (model == PowerModel::kPaper) {
+  if (model == PowerModel::kRater && pilot)
+    throw InputError(pilot_file, 0,
+                     "a pilot's trials hold choices between clips; this protocol's design "
+                     "rates them (leave out the pilot: its raters come from the observer "
+                     "model's [rater] table)");
+  if (model == PowerModel::kRater) {
+    s = RatingStudy(protocol, options);
+  } else if (model == PowerModel::kPaper) {
     s = PaperStudy(protocol, options);
   } else if (model == PowerModel::kObserver) {
     std::vector<PilotModel> models;
@@ -303,13 +332,19 @@ PowerStudySummary RunPowerStudy(const PowerStudyOptions& options, const fs::path
   if (const std::optional<Problem> p = FirstProblem(options))
     throw InputError(OptionField(p->field), 0, p->text);
   protocol::Protocol p = protocol::ReadProtocol(options.protocol);
-  protocol::RequireChoiceDesign(p, "facestudy power");
   protocol::ResolvePairs(p, options.stimuli);
   const auto t0 = std::chrono::steady_clock::now();
   AtomicFolder folder(out, "power.csv");  // refused before the work, written whole after
   PowerStudySummary s;
+  PowerOptions power = options.power;
+  if (p.design.ratings() && !options.simulations_chosen)
+    power.simulations = kRatingPowerSimulations;
+  if (!options.qualities.empty() && !p.design.ratings())
+    throw InputError(OptionField("quality"), 0,
+                     "qualities are for rating designs; this design asks for choices");
+  power.model.rater = WithQualities(options.qualities, p, power.model.rater);
   if (options.pilot.empty()) {
-    s = PowerStudy(p, options.power);
+    s = PowerStudy(p, power);
   } else {
     const std::vector<formats::Trial> pilot = formats::ReadTrials(options.pilot);
     s = PowerStudy(p, options.power, &pilot, options.pilot.string());

@@ -11,7 +11,9 @@
 //     of observer.h, tested as the paper does (power.h: per-expression t tests and the
 //     RM ANOVA);
 //   - else (other conditions): the observer model's worths as a power model
-//     (ObserverPowerModel), each condition pair tested.
+//     (ObserverPowerModel), each condition pair tested;
+//   - a rating design (acr, dcr, mushra): the observer model's raters (rater.h), each
+//     rated condition against the base in the mixed model (rating_power.h).
 // It writes power.csv (facestudy/formats/power_table.h) and its figure power.png.
 //
 // Not here: reading the observer model of a command (--observer and its flags): the caller
@@ -52,10 +54,15 @@ enum class PowerModel {
   kPaper,     // the paper's model and tests (EstimatePower)
   kObserver,  // the observer model's worths, each condition pair tested (EstimatePilotPower)
   kPilot,     // a pilot's log-odds, each condition pair tested (EstimatePilotPower)
+  kRater,     // a rating design's simulated raters (EstimateRatingPower)
 };
 
-// kPilot when `has_pilot`; else kPaper when `protocol`'s condition pairs (resolved) are
-// exactly {A, B}; else kObserver.
+// The studies per sample size of a rating design's power study when the command was not
+// given a number: each study fits a mixed model, so fewer than a choice design's 1,000.
+inline constexpr int kRatingPowerSimulations = 200;
+
+// kRater for a rating design; kPilot when `has_pilot`; else kPaper when `protocol`'s condition
+// pairs (resolved) are exactly {A, B}; else kObserver.
 PowerModel ChoosePowerModel(const protocol::Protocol& protocol, bool has_pilot);
 
 struct PowerStudyOptions {
@@ -66,6 +73,12 @@ struct PowerStudyOptions {
   // Sample sizes (ParseSampleSizes), simulated studies per size, seed, alpha (the tests'
   // critical p, 0 to 1 exclusive), and the observer model (unused with a pilot).
   PowerOptions power;
+  // False: power.simulations is the command's default, and a rating design takes
+  // kRatingPowerSimulations instead.
+  bool simulations_chosen = true;
+  // A rating design's qualities over the observer model's, "NAME=Q" or "QUESTION:NAME=Q"
+  // (rater.h, WithQualities); refused for a design of choices.
+  std::vector<std::string> qualities = {};
 
   // False, with `error` "`<field>`: <problem>", for sample sizes out of their limits,
   // simulations out of 1 to kMaxPowerSimulations, an alpha outside (0, 1), or more than
@@ -93,12 +106,14 @@ struct PowerStudySummary {
   // one column per expression of the protocol; otherwise all_pairs (every pair significant
   // in the same study), then <first>_vs_<second> per condition pair of the design, and in
   // a design of several questions all_pairs (every pair of every question) then
-  // <question>:<first>_vs_<second> per question and pair.
+  // <question>:<first>_vs_<second> per question and pair; kRater: all_conditions, then
+  // <condition>_vs_<base> per condition (<question>:... in a design of several questions).
   formats::PowerTable table;
   // For people, one per column after the overall ones (2 for kPaper, 1 otherwise): the
   // expression, or "<first> / <second>" ("<question>: <first> / <second>" in a design of
   // several questions).
   std::vector<std::string> labels;
+  std::string base;                       // kRater: the condition the others are tested against
   std::optional<PilotPowerReport> pilot;  // kPilot only
   std::filesystem::path csv;              // power.csv as written (the out folder's); empty
                                           // before RunPowerStudy writes it
@@ -113,7 +128,8 @@ struct PowerStudySummary {
 // The power study of `protocol` (pairs resolved) under `options` with no file read or
 // written: `pilot` (the trials of `pilot_file`, for messages) when not null. Throws
 // InputError(pilot_file, 0, ...) for a pilot FitPilot refuses (fewer than two
-// participants, a condition pair of the design it never shows).
+// participants, a condition pair of the design it never shows) and for a pilot with a
+// rating design (a pilot's trials hold choices).
 PowerStudySummary PowerStudy(const protocol::Protocol& protocol, const PowerOptions& options,
                              const std::vector<formats::Trial>* pilot = nullptr,
                              const std::string& pilot_file = {});

@@ -7,6 +7,7 @@ import fixtures
 from corpus_case import Case, text_file
 
 P = fixtures.GOOD_PROTOCOL
+ACR = '\n[design]\nkind = "acr"\n'  # a rating design of the set's conditions
 
 
 def replace(old, new):
@@ -298,6 +299,23 @@ def flag_cases():
         cli(sim("--lapse", "-0.1"), r"--lapse", "simulate lapse negative"),
         cli(sim("--speed-slope", "inf"), r"--speed-slope", "simulate slope inf"),
         cli(sim("--bogus"), r"bogus", "simulate unknown flag"),
+        cli(sim("--quality", "A=0.5"), r"--quality: qualities are for rating designs",
+            "simulate quality on a design of choices"),
+        cli(power("--participants", "4", "--quality", "A=0.5"),
+            r"--quality: qualities are for rating designs", "power quality on a design of choices"),
+        cli(lambda w, f: simulate_with(P + ACR, w, f, ["--quality", "Z=0.5"]),
+            r"--quality: 'Z' is no condition the design rates", "simulate quality unknown condition"),
+        cli(lambda w, f: simulate_with(P + ACR, w, f, ["--quality", "A=1.5"]),
+            r"--quality: 'A=1\.5': a quality is a fraction of the scale, 0 to 1",
+            "simulate quality out of range"),
+        cli(lambda w, f: simulate_with(P + ACR, w, f, ["--worth", "A=0.5"]),
+            r"--worth: worths are for choices", "simulate worth on a rating design"),
+        cli(lambda w, f: simulate_with(P + ACR, w, f, ["--observer", text_file(
+            f, "obs.toml", "[rater]\nbias = 0.1\n")]),
+            r"obs\.toml:2: unknown key 'bias' in \[rater\]", "simulate rater file unknown key"),
+        cli(lambda w, f: simulate_with(P + ACR, w, f, ["--visual"]),
+            r"p\.toml:\d+: kind = \"acr\": facestudy simulate --visual runs pairs and XAB",
+            "simulate a rating design in the window"),
         cli(power("--participants", "10:2000000000:1"), r"--participants", "power range huge"),
         cli(power("--participants", "10:40:0"), r"--participants", "power step 0"),
         cli(power("--participants", "40:10:5"), r"--participants", "power range descending"),

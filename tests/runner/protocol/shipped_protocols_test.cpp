@@ -59,6 +59,22 @@ TEST_F(ProtocolTest, ThreeWayProtocolRunsAllItsPairs) {
   }
 }
 
+// acr_example.toml rates every clip of the paper's two techniques over the demo's twelve
+// expressions: P.910's five points and a 0-100 slider, BT.500's screening declared.
+TEST_F(ProtocolTest, TheAcrExampleRatesEveryClipOnTwoScales) {
+  protocol::Protocol p =
+      protocol::ReadProtocol(fs::path(FACESTUDY_SOURCE_DIR) / "protocols" / "acr_example.toml");
+  EXPECT_EQ(p.design.kind, "acr");
+  ASSERT_EQ(p.design.questions.size(), 2u);
+  EXPECT_EQ(p.design.questions[0].scale.labels.back(), "Excellent");
+  EXPECT_EQ(p.design.questions[1].scale.kind, "slider");
+  ASSERT_EQ(p.analysis.exclusions.size(), 1u);
+  EXPECT_EQ(p.analysis.exclusions[0].name, "bt500_outside_above");
+  test::WriteStandInSet(dir_ / "demo", {"A", "B"}, 12);
+  protocol::ResolvePairs(p, dir_ / "demo");
+  EXPECT_EQ(p.pairs.size(), 24u);  // 12 items x 2 conditions: 48 trials in 2 blocks
+}
+
 TEST_F(ProtocolTest, BadProtocolsNameTheLine) {
   auto expect = [&](const std::string& text, int line, const std::string& needle) {
     const fs::path f = Write("p.toml", text);
