@@ -115,6 +115,7 @@ set(FACESTUDY_PAGE_ASSETS
   "/static/rating_screen.js|${FACESTUDY_PAGE_DIR}/rating_screen.js"
   "/static/mushra_screen.js|${FACESTUDY_PAGE_DIR}/mushra_screen.js"
   "/static/device_check.js|${FACESTUDY_PAGE_DIR}/device_check.js"
+  "/static/before_trials.js|${FACESTUDY_PAGE_DIR}/before_trials.js"
   "/static/audio_sync.js|${FACESTUDY_PAGE_DIR}/audio_sync.js"
   "/static/headphone_check.js|${FACESTUDY_PAGE_DIR}/headphone_check.js"
   "/static/style.css|${FACESTUDY_PAGE_DIR}/style.css"

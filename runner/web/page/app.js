@@ -2,7 +2,7 @@ import { afterPause, backoffMs, domKey, inTrials, isFinal, isRatingDesign, progr
   trialBody, trialLayout, trialPrompts, trialSizePx } from './logic.js';
 import { rateScreen } from './rating_screen.js';
 import { identifyTiles, mushraTrial } from './mushra_screen.js';
-import { measureDevice } from './device_check.js';
+import { consent, deviceCheck, soundSetup } from './before_trials.js';
 import { audioStartS, hasSound, soundClip, soundRate } from './audio_sync.js';
 import { Player } from './player.js';
 import { Sound } from './sound.js';
@@ -303,54 +303,8 @@ async function runTrials(s) {
   return true;
 }
 
-// The device check (device_check.js), judged by the server: false, with the reasons and
-// the screen-out code on screen, for a browser it turns away.
-async function deviceCheck(s, online) {
-  state.phase = 'device check';
-  Screens.show('Checking that this browser can run the study…');
-  const { findings } = await measureDevice({ clipUrl: online.device_clip, download, loadClip: Player.loadClip,
-                                             release: Player.release, measureRefresh: Player.measureRefresh });
-  state.device = findings;
-  const verdict = await api('device', findings, s.token);
-  state.deviceVerdict = verdict;
-  if (verdict.passed) return true;
-  Screens.screenedOut(verdict.reasons, verdict.screen_out_code, verdict.screen_out_url);
-  state.phase = 'screened out';
-  return false;
-}
-
-// The protocol's consent screen, unless given before: false when declined.
-async function consent(s, online) {
-  if (!online.consent || online.consented) return true;
-  state.phase = 'consent';
-  if (await Screens.consent(online.consent)) {
-    await api('consent', { accepted: true }, s.token);
-    return true;
-  }
-  Screens.show('You chose not to take part. You will not be asked anything; you may close this page.');
-  state.phase = 'declined';
-  return false;
-}
-
-// Sound on (the participant's click), the volume screen and the protocol's headphone check:
-// what the session's client record keeps of them.
-async function soundSetup(audio) {
-  state.phase = 'sound';
-  await Sound.unlock();
-  const volumeDb = audio.volume_db || 0;
-  await Sound.volumeScreen(volumeDb);
-  const out = Sound.describe();
-  if (audio.headphone_check === 'woods2017') {
-    state.phase = 'headphone check';
-    const r = await Sound.headphoneCheck(volumeDb);
-    Object.assign(out, { headphoneCheck: 'woods2017', headphoneCorrect: r.correct, headphoneTrials: r.trials,
-                         headphonePassed: r.passed });
-    state.headphone = r;
-  }
-  return out;
-}
-
 async function main() {
+  const ctx = { api, download, state };  // what the screens before the trials need
   const body = joinBody();
   if (!body.participant && !body.PROLIFIC_PID) {
     Screens.show('This link has no participant id. Please use the link you were given.');
@@ -363,14 +317,14 @@ async function main() {
   state.participant = join.participant;
   const bg = s.proto.background.map((x) => Math.round(x * 255));
   document.body.style.background = `rgb(${bg[0]}, ${bg[1]}, ${bg[2]})`;
-  if (join.online && !((join.online.device_passed || (await deviceCheck(s, join.online))) &&
-                        (await consent(s, join.online)))) return;
+  if (join.online && !((join.online.device_passed || (await deviceCheck(ctx, s, join.online))) &&
+                        (await consent(ctx, s, join.online)))) return;
   state.phase = 'instructions';
   await Screens.ask(join.step.text);  // the start instructions, or "welcome back"
   if (document.documentElement.requestFullscreen)
     document.documentElement.requestFullscreen().catch(() => {});  // stored as it stands below
   s.calib = await calibrate(s.proto, s.key);
-  const heard = hasSound(s.proto.audio) ? await soundSetup(s.proto.audio) : {};
+  const heard = hasSound(s.proto.audio) ? await soundSetup(state, s.proto.audio) : {};
   Screens.show('Measuring your display…');
   s.periodMs = await Player.measureRefresh();
   const hz = 1000 / s.periodMs;
