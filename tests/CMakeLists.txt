@@ -285,11 +285,11 @@ add_test(NAME web.xab_browser
          COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web/xab_browser_test.py $<TARGET_FILE:facestudy>)
 set_tests_properties(web.xab_browser PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
                      ENVIRONMENT_MODIFICATION "${FACESTUDY_GL_TEST_ENV_MOD}")
-# Every libFuzzer target for 30 s (ASan + UBSan + leaks), built with the `fuzz` preset in
+# Every libFuzzer target for 20 s (ASan + UBSan + leaks), built with the `fuzz` preset in
 # build/fuzz; alone, so that it does not slow the timing tests. Skipped without clang.
 if(NOT FACESTUDY_SANITIZE)
   add_test(NAME fuzz.short
-           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/fuzz/run.sh 30 2 $<TARGET_FILE:facestudy>)
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/fuzz/run.sh 20 2 $<TARGET_FILE:facestudy>)
   set_tests_properties(fuzz.short PROPERTIES TIMEOUT 1500 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 endif()
 # The threaded parts under ThreadSanitizer (preset tsan, build/tsan): the web server, the

@@ -131,8 +131,9 @@ TEST(ClmmOrdinal, EqualsClmmOnKnownAnswersWithin1e3) {
 // line for each known design is printed, to regenerate kFromR.
 TEST(ClmmOrdinal, EqualsClmmOnRandomDesignsWhenRIsInstalled) {
   FACESTUDY_REQUIRE_R_PACKAGE("ordinal", "r-cran-ordinal");
+  // Random designs only: the committed known answers are EqualsClmmOnKnownAnswersWithin1e3's
+  // (R's clmm takes some 15 s a design here).
   std::vector<Design> designs;
-  for (const Known& k : kFromR) designs.push_back(k.design);
   std::mt19937 rng(23);
   std::uniform_int_distribution<int> participants(12, 35), items(5, 15), conditions(2, 4);
   std::uniform_real_distribution<double> beta(-1, 1), sd(0.2, 1.0);
