@@ -260,6 +260,10 @@ add_test(NAME web.audio_browser COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/w
 set_tests_properties(web.audio_browser PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 # The same end to end through facestudy serve: movies with a tone imported with --transcode,
 # [audio] with the headphone check, one whole session; the store's offsets (77: a tool absent).
+# Rating trials with sound: the rated clip's sound in sync with its first frame, stored.
+add_test(NAME web.rating_sound
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web/rating_sound_browser_test.py $<TARGET_FILE:facestudy>)
+set_tests_properties(web.rating_sound PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 add_test(NAME web.served_sound
          COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web/served_sound_test.py $<TARGET_FILE:facestudy>)
 set_tests_properties(web.served_sound PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)

@@ -32,6 +32,17 @@ SoundClip ParsePlay(const std::string& play, const std::string& file, int line, 
                        "side), \"reference\" (an XAB design's reference clip) or \"none\"");
 }
 
+// A rating design's `play`: "rated" (the rated clip's sound; a DCR trial's reference plays
+// silent) or "none".
+SoundClip RatedPlay(const std::string& play, const std::string& file, int line) {
+  if (play == "rated") return SoundClip::kLeft;
+  if (play == "none") return SoundClip::kNone;
+  throw InputError(file, line,
+                   "play = \"" + play +
+                       "\": a rating design plays the rated clip's sound (\"rated\") or none "
+                       "(\"none\")");
+}
+
 }  // namespace
 
 void ReadAudio(const toml::table& root, const std::string& file, Protocol& p) {
@@ -39,16 +50,20 @@ void ReadAudio(const toml::table& root, const std::string& file, Protocol& p) {
   const toml::table& t = fields::Table(root, file, "audio", false);
   fields::OnlyKeys(t, file, "[audio]",
                    {"play", "device", "volume_db", "required", "headphone_check", "click"});
-  if (p.design.ratings())
+  if (p.design.mushra())
     throw InputError(file, fields::Line(t),
-                     "[audio] goes with pairs and XAB designs in this version: rating trials "
-                     "play their clips without sound");
+                     "[audio] goes with pairs, XAB, acr and dcr designs in this version: MUSHRA "
+                     "trials play their clips without sound");
   AudioPlan a;
   a.given = true;
   a.line = fields::Line(t);
   const bool xab = p.design.xab();
-  a.play = ParsePlay(fields::Get<std::string>(t, file, "play", xab ? "reference" : "left"), file,
-                     LineOf(t, "play", a.line), xab);
+  if (p.design.ratings())  // the rated clip is the trial's one (its left, on the page)
+    a.play = RatedPlay(fields::Get<std::string>(t, file, "play", "rated"), file,
+                       LineOf(t, "play", a.line));
+  else
+    a.play = ParsePlay(fields::Get<std::string>(t, file, "play", xab ? "reference" : "left"), file,
+                       LineOf(t, "play", a.line), xab);
   a.device = fields::Get<std::string>(t, file, "device", "");
   a.volume_db = fields::Get<double>(t, file, "volume_db", 0.0);
   if (!std::isfinite(a.volume_db) || a.volume_db < kMinVolumeDb || a.volume_db > kMaxVolumeDb)

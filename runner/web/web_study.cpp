@@ -275,12 +275,13 @@ std::string WebStudy::Trial(const std::string& token, const std::string& body) {
   const std::string id = Participant(token);
   const bool rating = p_.design.ratings();
   const json j =
-      rating ? ParseBody(body, {"session", "trial", "expression", "a_left", "ratings", "plays",
-                                "watched", "refreshes_shown", "refreshes_dropped",
-                                "interval_ms_max", "work_ms_median", "focus_lost"})
-             : ParseBody(body, {"session", "trial", "expression", "a_left", "response", "rt_s",
-                                "refreshes_shown", "refreshes_dropped", "interval_ms_max",
-                                "work_ms_median", "focus_lost", "further", "audio_offset_ms"});
+      rating
+          ? ParseBody(body, {"session", "trial", "expression", "a_left", "ratings", "plays",
+                             "watched", "refreshes_shown", "refreshes_dropped", "interval_ms_max",
+                             "work_ms_median", "focus_lost", "audio_offset_ms"})
+          : ParseBody(body, {"session", "trial", "expression", "a_left", "response", "rt_s",
+                             "refreshes_shown", "refreshes_dropped", "interval_ms_max",
+                             "work_ms_median", "focus_lost", "further", "audio_offset_ms"});
   const long long session = IntField(j, "session", 1, 1LL << 52);
   store::TrialRecord t;
   t.participant = id;

@@ -142,6 +142,10 @@ PROTOCOL_CASES = [
      r'p\.toml:\d+: scale = "stars": a scale is'),
     ("ratings: a MUSHRA design without a reference", lambda t: t + '\n[design]\nkind = "mushra"\n',
      r'p\.toml:\d+: kind = "mushra" needs reference = "NAME"'),
+    ("ratings: sound with MUSHRA", lambda t: t + '\n[design]\nkind = "mushra"\nreference = "A"\n'
+     '\n[audio]\nplay = "rated"\n', r'p\.toml:\d+: \[audio\] goes with pairs, XAB, acr and dcr designs'),
+    ("ratings: a side's sound in a rating design", lambda t: t + '\n[design]\nkind = "acr"\n'
+     '\n[audio]\nplay = "left"\n', r'p\.toml:\d+: play = "left": a rating design plays the rated clip'),
     ("ratings: an anchor of unknown kind", lambda t: t + '\n[design]\nkind = "mushra"\nreference = "A"\n'
      'anchors = ["lowpass"]\n', r'p\.toml:\d+: an anchor is "quarter_resolution" .*, not "lowpass"'),
     ("ratings: MUSHRA on categories", lambda t: t + '\n[design]\nkind = "mushra"\nreference = "A"\n\n'

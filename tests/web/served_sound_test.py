@@ -160,11 +160,13 @@ def trials(page):
         page.wait_for(f"window.facestudy.acked >= {done}", 60)
 
 
-def session(fs, set_dir, tmp):
-    """One participant through the whole served session; returns what the page kept."""
-    proto = os.path.join(tmp, "sound.toml")
+def run_served(fs, set_dir, tmp, protocol, participant, steps):
+    """`facestudy serve` of `protocol` (TOML text) over `set_dir`, one chromium page with
+    PRELUDE at `participant`'s link, and steps(page) for what the participant does (a dict
+    of what the page kept, or a CdpError). Returns (that dict or None, the study folder)."""
+    proto = os.path.join(tmp, "study.toml")
     with open(proto, "w") as f:
-        f.write(PROTOCOL)
+        f.write(protocol)
     study, port = os.path.join(tmp, "study"), serve_checks.free_port()
     log = open(os.path.join(tmp, "serve.log"), "wb")
     server = subprocess.Popen([fs, "serve", "--protocol", proto, "--stimuli", set_dir, "--study", study,
@@ -176,23 +178,11 @@ def session(fs, set_dir, tmp):
         return None, study
     b = cdp.Browser()
     page = b.new_page()
-    out = {}
     try:
         page.send("Page.addScriptToEvaluateOnNewDocument", {"source": PRELUDE})
-        page.goto(f"http://127.0.0.1:{port}/?participant=ear01")
+        page.goto(f"http://127.0.0.1:{port}/?participant={participant}")
         page.wait_for("window.facestudy && window.facestudy.phase === 'instructions'")
-        page.key("SPACE")
-        out["headphone"] = sound_screens(page)
-        out["trials"] = trials(page)
-        if page.eval("window.facestudy.phase") == "end":
-            page.key("SPACE")
-        page.wait_for("window.facestudy.phase === 'questionnaire' || window.facestudy.phase === 'done'")
-        if page.eval("!!document.getElementById('submit')"):
-            click(page, "submit")  # the protocol's default questionnaire, its fields left as they are
-        out["code"] = page.wait_for("window.facestudy.phase === 'done' && window.facestudy.completionCode", 20)
-        out["offsets"] = page.eval("window.facestudy.audioOffsets")
-        out["starts"] = page.eval("window.facestudy.sound.starts")
-        out["unlocked"] = page.eval("window.facestudy.sound.unlockedAtMs")
+        out = steps(page)
     except cdp.CdpError as e:
         check(False, f"the session in the browser: {e} (phase "
                      f"{page.eval('window.facestudy && window.facestudy.phase')}, error "
@@ -205,6 +195,31 @@ def session(fs, set_dir, tmp):
         server.wait(timeout=20)
         log.close()
     return out, study
+
+
+def finish_session(page):
+    """The end screen, the questionnaire left as it is, the completion code."""
+    if page.eval("window.facestudy.phase") == "end":
+        page.key("SPACE")
+    page.wait_for("window.facestudy.phase === 'questionnaire' || window.facestudy.phase === 'done'")
+    if page.eval("!!document.getElementById('submit')"):
+        click(page, "submit")  # the protocol's default questionnaire, its fields left as they are
+    return page.wait_for("window.facestudy.phase === 'done' && window.facestudy.completionCode", 20)
+
+
+def session(fs, set_dir, tmp):
+    """One participant through the whole served session; returns what the page kept."""
+    def steps(page):
+        out = {}
+        page.key("SPACE")
+        out["headphone"] = sound_screens(page)
+        out["trials"] = trials(page)
+        out["code"] = finish_session(page)
+        out["offsets"] = page.eval("window.facestudy.audioOffsets")
+        out["starts"] = page.eval("window.facestudy.sound.starts")
+        out["unlocked"] = page.eval("window.facestudy.sound.unlockedAtMs")
+        return out
+    return run_served(fs, set_dir, tmp, PROTOCOL, "ear01", steps)
 
 
 def examine_store(fs, study, tmp, page):

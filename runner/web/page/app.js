@@ -146,14 +146,20 @@ async function rateTrial(s, canvas, left, reference, layout, reload) {
   const questions = s.proto.design.questions;
   const keys = s.proto.design.play_through ? {} : { Enter: 'cut' };
   const timing = { refreshes_shown: 0, refreshes_dropped: 0, interval_ms_max: 0, work_ms_median: 0 };
-  let plays = 0, watched = 0, previous = null;
+  let plays = 0, watched = 0, previous = null, offsetMs = null;
   for (;;) {
     for (const clip of reference ? [reference, left] : [left]) {
       canvas.hidden = false;
       document.getElementById('screen').hidden = true;
       state.phase = 'trial';
+      const sound = clip === left ? await trialSound(s, { left }) : null;  // the rated clip's, if it plays
       const r = await Player.play(canvas, { left: clip }, { hold: s.hold, periodMs: s.periodMs, keys, stats: state.stats,
-        layout, once: true, prompts: [''], photodiode: s.proto.photodiode, background: document.body.style.background });
+        layout, once: true, prompts: [''], photodiode: s.proto.photodiode, background: document.body.style.background,
+        sound });
+      if (sound && offsetMs === null) {  // the first play's, as a trial of pairs stores its one
+        offsetMs = sound.result.offset_ms;
+        state.audioOffsets.push({ trial: s.step.trial, ...sound.result });
+      }
       timing.refreshes_shown += r.refreshes_shown;
       timing.refreshes_dropped += r.refreshes_dropped;
       timing.interval_ms_max = Math.max(timing.interval_ms_max, r.interval_ms_max);
@@ -163,7 +169,7 @@ async function rateTrial(s, canvas, left, reference, layout, reload) {
     plays += 1;
     state.phase = 'rating';
     const out = await rateScreen(questions, previous);
-    if (!out.again) return { ratings: out.ratings, plays, watched, timing };
+    if (!out.again) return { ratings: out.ratings, plays, watched, timing, offsetMs };
     previous = out.previous;
     if (!Player.replayable([left, reference].filter((c) => c))) {  // a ring's first frames are gone
       [left, reference] = await reload();
@@ -274,7 +280,8 @@ async function runTrials(s) {
     const fields = { session: s.session, trial: t.trial, expression: t.expression, a_left: t.a_left,
                      refreshes_shown: played.refreshes_shown, refreshes_dropped: played.refreshes_dropped,
                      interval_ms_max: played.interval_ms_max, work_ms_median: played.work_ms_median, focus_lost: focusLost };
-    const body = rating ? ratingBody(fields, r.ratings, r.plays, r.watched)
+    const body = rating ? ratingBody({ ...fields, ...(r.offsetMs != null ? { audio_offset_ms: r.offsetMs } : {}) },
+                                     r.ratings, r.plays, r.watched)
                         : trialBody({ ...fields, ...(sound ? { audio_offset_ms: sound.result.offset_ms } : {}) }, r.answers);
     if (sound) state.audioOffsets.push({ trial: t.trial, ...sound.result });
     state.underruns = (state.underruns || 0) + (r.decoder_underruns || 0);

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "facestudy/common/input_error.h"
 #include "runner/protocol/protocol.h"
 #include "tests/runner/temp_dir.h"
 
@@ -39,6 +40,30 @@ TEST_F(AudioFile, DefaultsFollowTheDesign) {
   p = protocol::ReadProtocol(Write("x.toml", AudioProtocol("xab", "")));
   EXPECT_EQ(p.audio.play, protocol::SoundClip::kReference);
   EXPECT_TRUE(p.audio.plays());
+}
+
+// A rating design plays the rated clip's sound (the trial's one clip, its left) or none; a
+// side, and any sound in a MUSHRA trial, are refused at their line.
+TEST_F(AudioFile, ARatingDesignPlaysTheRatedClipOrNone) {
+  protocol::Protocol p = protocol::ReadProtocol(Write("p.toml", AudioProtocol("acr", "")));
+  EXPECT_EQ(p.audio.play, protocol::SoundClip::kLeft);
+  p = protocol::ReadProtocol(Write("n.toml", AudioProtocol("acr", "play = \"none\"\n")));
+  EXPECT_FALSE(p.audio.plays());
+  auto refused = [&](const std::string& text, int line, const std::string& needle) {
+    try {
+      protocol::ReadProtocol(Write("bad.toml", text));
+      ADD_FAILURE() << needle;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), line) << e.what();
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  refused(AudioProtocol("acr", "play = \"left\"\n"), 11,
+          "a rating design plays the rated clip's sound (\"rated\") or none");
+  refused(
+      "[study]\nname = \"a\"\nstimuli = \"set\"\nblocks = 2\nseed = 5\n\n[design]\nkind = "
+      "\"mushra\"\nreference = \"A\"\n\n[audio]\n",
+      11, "MUSHRA trials play their clips without sound");
 }
 
 TEST_F(AudioFile, EveryKeyIsRead) {

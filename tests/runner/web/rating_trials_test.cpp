@@ -111,5 +111,30 @@ TEST_F(RatingTrialsTest, ARatingOffItsScaleOrMissingIsRefused) {
   EXPECT_EQ(Status([&] { w.Trial(a["token"], Rated(s, t, 3, 50).dump()); }), 200);
 }
 
+TEST_F(RatingTrialsTest, TheRatedClipsSoundOffsetIsStoredAndRefusedWithoutSound) {
+  {
+    WebStudy silent(p_, dir_ / "silent", urls_);
+    const json a = json::parse(silent.Join(R"({"participant":"R3"})"));
+    const long long s =
+        json::parse(silent.StartSession(a["token"], R"({"refresh_hz":60,"client":{}})"))["session"];
+    json body = Rated(s, a["plan"][0], 3, 50);
+    body["audio_offset_ms"] = 1.5;
+    EXPECT_EQ(Status([&] { silent.Trial(a["token"], body.dump()); }), 400);  // no [audio]
+  }
+  p_.audio.given = true, p_.audio.play = protocol::SoundClip::kLeft;  // play = "rated"
+  WebStudy w(p_, dir_ / "study", urls_);
+  const json a = json::parse(w.Join(R"({"participant":"R4"})"));
+  EXPECT_EQ(a["protocol"]["audio"]["play"], "left");  // the page plays the plan's `left`
+  const long long s =
+      json::parse(w.StartSession(a["token"], R"({"refresh_hz":60,"client":{}})"))["session"];
+  json body = Rated(s, a["plan"][0], 3, 50);
+  body["audio_offset_ms"] = -2.25;
+  w.Trial(a["token"], body.dump());
+  const store::StudyStore st(dir_ / "study", store::Access::kRead);
+  ASSERT_EQ(st.Trials().size(), 1u);
+  EXPECT_DOUBLE_EQ(st.Trials()[0].timing.audio_offset_ms, -2.25);
+  EXPECT_EQ(st.Trials()[0].ratings.size(), 2u);
+}
+
 }  // namespace
 }  // namespace facestudy::web
