@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +16,7 @@
 #include <set>
 #include <string>
 
+#include "analysis/study/rating_screening.h"
 #include "analysis/study/rating_subjects.h"
 #include "analysis/study/ratings.h"
 #include "facestudy/common/input_error.h"
@@ -31,10 +34,10 @@ namespace {
 class Raters : public test::TempDir {
  protected:
   // A protocol of two blocks with the [design] keys `design`, its set at dir_/set.
-  protocol::Protocol Resolved(const std::string& design) {
+  protocol::Protocol Resolved(const std::string& design, int blocks = 2) {
     protocol::Protocol p = protocol::ReadProtocol(Write(
-        "p.toml",
-        "[study]\nname = \"r\"\nstimuli = \"set\"\nblocks = 2\nseed = 5\n\n[design]\n" + design));
+        "p.toml", "[study]\nname = \"r\"\nstimuli = \"set\"\nblocks = " + std::to_string(blocks) +
+                      "\nseed = 5\n\n[design]\n" + design));
     protocol::ResolvePairs(p);
     return p;
   }
@@ -186,6 +189,32 @@ TEST_F(Raters, AMushraTrialRatesEveryHiddenClipTheReferenceHighAndTheAnchorLow) 
   EXPECT_NEAR(mos["ours"] - mos["anchor_quarter_resolution"],
               100 * (kDefaultQuality - kAnchorQuality), 5);
   EXPECT_NEAR(mos["ours"], mos["base"], 5);
+}
+
+// The simulator's inattentive raters (uniform over the scale) are what BT.500's screening
+// exists to find: it rejects them and keeps the attentive ones.
+TEST_F(Raters, BT500ScreeningRejectsTheInattentiveRatersAndFewOthers) {
+  test::WriteStandInSet(dir_ / "set", {"base", "ours", "poor"}, 12);
+  const protocol::Protocol p = Resolved("kind = \"acr\"\n", 1);  // repeats would be averaged
+  const RaterModel m = WithQualities({"ours=0.75", "poor=0.25"}, p, {});
+  store::StudyStore s(dir_ / "study");
+  store::RecordStudy(s, p);
+  constexpr int kN = 30;
+  const RatingSimulationSummary r = SimulateRatings(p, s, kN, 8, m, ObserverModel{}, 0.1);
+  ASSERT_EQ(r.inattentive, 3);
+  std::set<std::string> careless;
+  for (const auto& id : nlohmann::json::parse(s.StudyValue("simulated_inattentive")))
+    careless.insert(id.get<std::string>());
+  int caught = 0, others = 0;
+  for (const study::ObserverScreening& o :
+       study::ScreenObserversBt500(exporting::RatingsTableOf(dir_ / "study")))
+    if (o.rejected) (careless.count(o.participant) ? caught : others) += 1;
+  // BT.500's 2-sd limit leaves about 5 % of an attentive rater's scores outside: a few of
+  // them pass its 5 % bound by chance.
+  std::printf("BT.500 rejects %d of the 3 inattentive raters and %d of the %d others\n", caught,
+              others, kN - 3);
+  EXPECT_EQ(caught, 3);
+  EXPECT_LE(others, 3);
 }
 
 TEST_F(Raters, AQualityThatIsNoFractionOrNamesNoRatedConditionOrQuestionIsRefused) {
