@@ -84,7 +84,7 @@ void AddRunCommand(CLI::App& app) {
   cmd->callback([a] {
     CheckId(a->participant, "participant id", "--participant");
     protocol::Protocol p = protocol::ReadProtocol(a->protocol);
-    protocol::RequireChoiceDesign(p, "the lab window (facestudy run)");
+    protocol::RequireWindowDesign(p);
     p.photodiode = p.photodiode || a->photodiode;
     protocol::ResolvePairs(p, a->stimuli);
     for (const auto& n : catch_movies::MakeCatchMovies(p).Notes())

@@ -87,6 +87,9 @@ add_library(facestudy_present
   present/host.cpp
   present/glfw_display.cpp
   present/presenter.cpp
+  present/pair_streams.cpp
+  present/rating_window.cpp
+  present/glfw_input.cpp
   present/swap_clock.cpp
   present/study_session.cpp
   present/simulated_session.cpp

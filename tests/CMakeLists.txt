@@ -175,9 +175,10 @@ gtest_discover_tests(video_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${
 add_executable(present_tests runner/present/trial_loop_test.cpp runner/present/pair_layout_test.cpp
   runner/present/questionnaire_keys_test.cpp runner/present/presenter_test.cpp
   runner/present/simulated_session_test.cpp runner/present/virtual_display_test.cpp
-  runner/present/further_questions_test.cpp runner/present/trial_sound_test.cpp)
+  runner/present/further_questions_test.cpp runner/present/trial_sound_test.cpp
+  runner/present/rating_window_test.cpp)
 target_link_libraries(present_tests PRIVATE facestudy_present facestudy_warnings GTest::gtest_main
-                      nlohmann_json::nlohmann_json)
+                      nlohmann_json::nlohmann_json PkgConfig::STB)
 target_compile_definitions(present_tests PRIVATE FACESTUDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(present_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FACESTUDY_TEST_ENV}")
 
@@ -278,6 +279,11 @@ set_tests_properties(cli.xab_window PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE SKIP_
 add_test(NAME cli.catch_window
          COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/catch_window.py $<TARGET_FILE:facestudy>)
 set_tests_properties(cli.catch_window PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
+                     ENVIRONMENT_MODIFICATION "${FACESTUDY_GL_TEST_ENV_MOD}")
+# An ACR session in the lab window answered by mouse clicks (XTEST), the values stored.
+add_test(NAME cli.rating_window
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/rating_window.py $<TARGET_FILE:facestudy>)
+set_tests_properties(cli.rating_window PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
                      ENVIRONMENT_MODIFICATION "${FACESTUDY_GL_TEST_ENV_MOD}")
 # The window's sound (PortAudio on ALSA's null device, from an .asoundrc of the test's
 # own): every trial's offset to its first frame's flip, and the refusal without a device.

@@ -23,10 +23,18 @@ struct KeyEvent {
 // Whether `name` is a key name a protocol may use.
 bool IsKeyName(const std::string& name);
 
-// Key presses and typed characters in arrival order.
+// A press of the mouse's left button: where, in the text screen's pixels (0..kTextWidth,
+// 0..kTextHeight from its top-left; outside it: negative or beyond), and when.
+struct Click {
+  double x = 0, y = 0;
+  Clock::time_point time;
+};
+
+// Key presses, typed characters and clicks in arrival order.
 struct InputQueue {
   std::deque<KeyEvent> keys;
   std::deque<unsigned> chars;  // Unicode code points
+  std::deque<Click> clicks;
 };
 
 }  // namespace facestudy::input

@@ -10,6 +10,7 @@
 
 #include "facestudy/common/input_error.h"
 #include "facestudy/common/option_field.h"
+#include "runner/present/glfw_input.h"
 #include "runner/present/swap_clock.h"
 
 namespace facestudy::present {
@@ -27,48 +28,6 @@ const char* kFs =
 
 double Seconds(Clock::duration d) {
   return std::chrono::duration<double>(d).count();
-}
-
-// GLFW's key code as a key name (runner/input/keys.h), "" for a key no session uses.
-std::string KeyName(int key) {
-  switch (key) {
-    case GLFW_KEY_LEFT:
-      return "LEFT";
-    case GLFW_KEY_RIGHT:
-      return "RIGHT";
-    case GLFW_KEY_UP:
-      return "UP";
-    case GLFW_KEY_DOWN:
-      return "DOWN";
-    case GLFW_KEY_SPACE:
-      return "SPACE";
-    case GLFW_KEY_ENTER:
-    case GLFW_KEY_KP_ENTER:
-      return "ENTER";
-    case GLFW_KEY_ESCAPE:
-      return "ESCAPE";
-    case GLFW_KEY_BACKSPACE:
-      return "BACKSPACE";
-    default:
-      break;
-  }
-  if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) return std::string(1, char('A' + key - GLFW_KEY_A));
-  if (key >= GLFW_KEY_0 && key <= GLFW_KEY_9) return std::string(1, char('0' + key - GLFW_KEY_0));
-  if (key >= GLFW_KEY_KP_0 && key <= GLFW_KEY_KP_9)
-    return std::string(1, char('0' + key - GLFW_KEY_KP_0));
-  return "";
-}
-
-// Context travels through the GLFW window's user pointer, not a global.
-void OnKey(GLFWwindow* w, int key, int, int action, int) {
-  if (action != GLFW_PRESS) return;
-  const std::string name = KeyName(key);
-  if (!name.empty())
-    static_cast<input::InputQueue*>(glfwGetWindowUserPointer(w))
-        ->keys.push_back({name, Clock::now()});
-}
-void OnChar(GLFWwindow* w, unsigned c) {
-  static_cast<input::InputQueue*>(glfwGetWindowUserPointer(w))->chars.push_back(c);
 }
 
 GLuint CompiledShader(GLenum kind, const char* source) {
@@ -134,9 +93,7 @@ GlfwDisplay::GlfwDisplay(const DisplayConfig& p, int clip_w, int clip_h, int mon
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(1);
-  glfwSetWindowUserPointer(window_, &input_);
-  glfwSetKeyCallback(window_, OnKey);
-  glfwSetCharCallback(window_, OnChar);
+  InstallInputCallbacks(window_, &input_);
   driver_ = std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
   swap_clock_ = SwapClock::ForWindow(window_);
   int ww, wh;
@@ -297,7 +254,7 @@ void GlfwDisplay::Draw(bool pair, bool clear, int set) {
     glUniform4f(rect_, -1, -1, 2, 2);
     glUniform1f(flip_, 0);
     DrawRect(trial_.left, tex_[ClipTexture(set, 0)]);
-    DrawRect(trial_.right, tex_[ClipTexture(set, 1)]);
+    if (trial_.right.w > 0) DrawRect(trial_.right, tex_[ClipTexture(set, 1)]);
     if (trial_.reference.w > 0) DrawRect(trial_.reference, tex_[ClipTexture(set, kReferenceSide)]);
     if (clear && (question_ || label_)) {  // premultiplied white-on-shadow letters
       glEnable(GL_BLEND);

@@ -3,7 +3,8 @@
 // on the chosen monitor, or windowed), textures for two sets of clips and the text
 // screen, the trial's text labels, swap timestamps (GLX_OML_sync_control where offered, else
 // glFinish plus the steady clock), and key presses translated to key names in the event callbacks.
-// The one file of the presenter that includes GLFW and OpenGL.
+// With glfw_input.cpp (its callbacks), the one file of the presenter that includes GLFW and
+// OpenGL.
 
 #include <memory>
 #include <string>

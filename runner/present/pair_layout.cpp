@@ -17,6 +17,7 @@ struct Extent {
 Extent PerClipHeight(const Arrangement& a, double ca) {
   constexpr double kBand = 1.0 / 8, kGap = 1.0 / 16;
   const double q = a.question ? kBand : 0;
+  if (a.single) return {ca, 1 + q};
   if (!a.reference) return {2 * ca, 1 + q};
   if (a.between) return {3 * ca + 2 * kGap, 1 + kBand + q};
   return {2 * ca, 2 + kGap + kBand + q};
@@ -28,6 +29,7 @@ Arrangement Arrangement::Of(const protocol::Protocol& p) {
   // A band when any question has a prompt: several questions show theirs in turn in it.
   bool band = !p.design.question.empty();
   for (const protocol::Question& q : p.design.questions) band = band || !q.prompt.empty();
+  if (p.design.ratings()) return {false, false, false, true};  // the prompts are the rating's
   return {p.design.xab(), p.design.layout == "reference_between", band};
 }
 
@@ -36,9 +38,11 @@ TrialLayout ArrangeClips(const Arrangement& a, int w, int h) {
   const int band = std::max(1, static_cast<int>(std::lround(h / 8.0)));
   const int gap = std::max(1, static_cast<int>(std::lround(h / 16.0)));
   int y = 0;
-  l.width = a.reference && a.between ? 3 * w + 2 * gap : 2 * w;
+  l.width = a.single ? w : a.reference && a.between ? 3 * w + 2 * gap : 2 * w;
   if (a.question) l.question = {0, 0, l.width, band}, y = band;
-  if (!a.reference) {
+  if (a.single) {
+    l.left = {0, y, w, h};  // right stays empty (w == 0)
+  } else if (!a.reference) {
     l.left = {0, y, w, h}, l.right = {w, y, w, h};
   } else if (a.between) {
     l.label = {w + gap, y, w, band};
@@ -102,6 +106,12 @@ double PairScale(const PairSize& size, int clip_w, int clip_h, int fb_w, int fb_
 
 double TextScale(int fb_w, int fb_h) {
   return std::min(fb_w / double(kTextWidth), fb_h / double(kTextHeight));
+}
+
+void TextPoint(int fb_w, int fb_h, double fx, double fy, double* tx, double* ty) {
+  const double s = TextScale(fb_w, fb_h);
+  *tx = (fx - (fb_w - kTextWidth * s) / 2) / s;
+  *ty = (fy - (fb_h - kTextHeight * s) / 2) / s;
 }
 
 ClipLayout LayOutClips(const PairSize& size, int clip_w, int clip_h, int fb_w, int fb_h,

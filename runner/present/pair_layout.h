@@ -32,8 +32,9 @@ struct Arrangement {
   bool reference = false;  // an XAB trial: the reference is a third clip
   bool between = false;    // reference_between (else reference_above)
   bool question = false;   // a band for the trial's questions (each prompt in turn)
+  bool single = false;     // a rating trial's one clip (acr), centred; no right clip
   static Arrangement Of(const protocol::Protocol& p);
-  bool plain_pair() const { return !reference && !question; }
+  bool plain_pair() const { return !reference && !question && !single; }
 };
 
 // What the monitor reports; 0 where it reports nothing.
@@ -91,6 +92,9 @@ ClipLayout LayOutClips(const PairSize& size, int clip_w, int clip_h, int fb_w, i
 double PairScale(const PairSize& size, int clip_w, int clip_h, int fb_w, int fb_h,
                  const Arrangement& a = {});
 double TextScale(int fb_w, int fb_h);
+// Framebuffer pixel (fx, fy) (from its top-left) in the text screen's pixels (kTextWidth x
+// kTextHeight, shown at TextScale and centred), for the clicks of a rating screen.
+void TextPoint(int fb_w, int fb_h, double fx, double fy, double* tx, double* ty);
 
 // The widest pair (two clips side by side, framebuffer pixels) whose arrangement fits in
 // fb_w x fb_h, for clips of aspect clip_aspect (width / height).

@@ -18,6 +18,8 @@
 #include "runner/present/further_questions.h"
 #include "runner/present/glfw_display.h"
 #include "runner/present/host.h"
+#include "runner/present/pair_streams.h"
+#include "runner/present/rating_window.h"
 #include "runner/present/text_screens.h"
 #include "runner/present/trial_loop.h"
 #include "runner/present/trial_sound.h"
@@ -32,71 +34,6 @@
 namespace facestudy::present {
 
 namespace {
-
-constexpr int kRingFrames = 12;  // movie frames decoded ahead of display, per clip
-
-// A clip decoding ahead of display, as the trial loop takes it.
-class StreamSource final : public FrameSource {
- public:
-  explicit StreamSource(std::unique_ptr<playback::ClipStream> s) : stream(std::move(s)) {}
-  const std::vector<uint8_t>& Pop() override { return stream->Pop(); }
-  std::unique_ptr<playback::ClipStream> stream;
-};
-
-// The clips of a trial (a pair, or an XAB trial's candidates and reference), decoding
-// ahead of display.
-struct PairStreams {
-  session::ShownMovies shown;
-  std::unique_ptr<StreamSource> left, right, reference;  // reference: XAB trials only
-  std::unique_ptr<sound::PreparedSound> sound;           // the trial's; null: silent
-
-  // By side, as the trial loop and the display take them (left, right, reference).
-  std::vector<FrameSource*> clips() const {
-    std::vector<FrameSource*> out{left.get(), right.get()};
-    if (reference) out.push_back(reference.get());
-    return out;
-  }
-  int underruns() const {
-    int n = 0;
-    for (const StreamSource* s : {left.get(), right.get(), reference.get()})
-      if (s) n += s->stream->underruns();
-    return n;
-  }
-};
-
-// The clips of a planned trial, opened (decoding starts at once, a thread per clip). All
-// loop over the shortest clip's frames (an XAB trial's three have one count: the movie
-// check made sure), so they stay frame-locked; the clips of one trial pass their frame
-// buffers on to those of the next through `pool`.
-std::unique_ptr<PairStreams> OpenPair(const protocol::Protocol& p,
-                                      const session::CheckedMovies& movies, const Display& display,
-                                      const std::shared_ptr<playback::FramePool>& pool,
-                                      const schedule::PlannedTrial& tr,
-                                      const sound::SoundOutput* output,
-                                      std::vector<std::string>* warnings) {
-  const session::ShownMovies shown = session::MoviesOf(p, tr);
-  int n = std::min(movies.movies.at(shown.left).frames, movies.movies.at(shown.right).frames);
-  if (!shown.reference.empty()) n = std::min(n, movies.movies.at(shown.reference).frames);
-  auto streams = std::make_unique<PairStreams>();
-  streams->shown = shown;
-  auto open = [&](const std::string& movie) {
-    return std::make_unique<StreamSource>(std::make_unique<playback::ClipStream>(
-        p.stimuli / movie, n, kRingFrames, display.shown_width(), display.shown_height(),
-        video::MovieReader::Pixels::kBgraBottomUp, pool));
-  };
-  streams->left = open(shown.left);
-  streams->right = open(shown.right);
-  if (!shown.reference.empty()) streams->reference = open(shown.reference);
-  if (output)  // the sound of the clip the protocol plays, prepared for the stream
-    if (auto heard = MovieSound(p.stimuli, SoundMovie(p.audio, shown), 1.0 / p.movie_fps)) {
-      for (const std::string& w : heard->warnings)  // once each, not once a trial
-        if (std::find(warnings->begin(), warnings->end(), w) == warnings->end())
-          warnings->push_back(w);
-      if (p.audio.click) AddClick(*heard);
-      streams->sound = std::make_unique<sound::PreparedSound>(output->Prepare(*heard));
-    }
-  return streams;
-}
 
 // The record of an answered trial, with its timing figures.
 store::TrialRecord Record(const std::string& participant, const schedule::PlannedTrial& tr,
@@ -181,6 +118,7 @@ struct Session {
   SessionSummary& sum;
   ShowPrompt show_prompt;               // the question band's text (the window's)
   sound::SoundOutput* sound = nullptr;  // the protocol's sound output; null: silent
+  const TextRenderer* text = nullptr;   // the window's (a rating trial's screen)
 
   std::unique_ptr<PairStreams> Open(int trial) {  // trial counts from 1
     return OpenPair(p, movies, display, pool, core.trial(trial), sound, &sum.warnings);
@@ -214,6 +152,27 @@ void StoreTrial(Session& s, const schedule::PlannedTrial& tr, const TrialRun& fi
   s.sum.dropped_refreshes += run.dropped;
   if (s.sound) s.sum.audio_offsets_ms.push_back(first.audio_offset_ms);
   s.sum.max_work_ms = std::max(s.sum.max_work_ms, rec.timing.work_ms_max);
+  s.sum.work_ms_medians.push_back(rec.timing.work_ms_median);
+  ++s.sum.trials;
+}
+
+// Records rating trial `tr`: its clip's play `run`, the ratings of its screen `rated`
+// (their times from the screen's onset), as the session core decides.
+void StoreRatedTrial(Session& s, const schedule::PlannedTrial& tr, const TrialRun& run,
+                     const WindowRating& rated, const PairStreams& streams) {
+  store::TrialRecord rec = Record(s.o.participant, tr, run, streams, false);
+  rec.response_left = false, rec.chose_a = 0;
+  rec.ratings = rated.ratings, rec.plays = 1, rec.watched = 1;  // played to its end, once
+  rec.rt_s = rated.ratings.front().submit_s;
+  session::TrialAnswer answer{tr.index, tr.expression, tr.a_left, false, {run.dropped, 0}};
+  for (const store::RatingRecord& r : rated.ratings) answer.ratings.push_back(r.value);
+  const session::AnswerOutcome out = s.core.Answer(answer);
+  if (out.verdict != session::Verdict::kRecord)
+    throw std::logic_error("presenter: the session refused trial " + std::to_string(tr.index) +
+                           ": " + out.message);
+  s.store.RecordTrial(s.id, rec, out.repeat);
+  s.sum.dropped_refreshes += run.dropped;
+  if (s.sound) s.sum.audio_offsets_ms.push_back(run.audio_offset_ms);
   s.sum.work_ms_medians.push_back(rec.timing.work_ms_median);
   ++s.sum.trials;
 }
@@ -269,12 +228,18 @@ bool RunTrials(Session& s) {
                         tr.a_left, tr.expression);
       pb.auto_key = a.key, pb.auto_delay_s = a.delay_s;
     }
-    TrialRun run = PlaySounding(s, *streams, pb);
+    const bool rating = s.p.design.ratings();  // one clip, played to its end, then rated
+    TrialPlayback play = pb;
+    if (rating) play.once_frames = streams->frames, play.response_keys.clear();
+    TrialRun run = PlaySounding(s, *streams, play);
     FurtherAnswers further;  // the design's later questions, asked while the clips play on
-    if (run.key.key != "ESCAPE")
+    WindowRating rated;
+    if (run.key.key != "ESCAPE" && rating)
+      rated = AskRating(s.display, s.pacer, *s.text, s.p.background, s.p.design.Asked());
+    else if (run.key.key != "ESCAPE")
       further = AskFurtherQuestions(s.display, s.pacer, streams->clips(), pb, s.p.design.questions,
                                     s.show_prompt, s.o.autopilot, tr.a_left);
-    if (run.key.key == "ESCAPE" || further.escaped) {
+    if (run.key.key == "ESCAPE" || further.escaped || rated.escaped) {
       // The session core's pause: the whole trial again (every question), or stopped.
       streams.reset();
       const session::Step pause = session::PauseOf(step);
@@ -286,7 +251,10 @@ bool RunTrials(Session& s) {
     // planned by the answer may change which trial that is.
     const int count = static_cast<int>(s.core.plan().size());
     if (tr.index < count) prefetched = s.Open(tr.index + 1);
-    StoreTrial(s, tr, run, further, *streams);
+    if (rating)
+      StoreRatedTrial(s, tr, run, rated, *streams);
+    else
+      StoreTrial(s, tr, run, further, *streams);
     if (static_cast<int>(s.core.plan().size()) != count) {
       prefetched.reset();
       if (tr.index < static_cast<int>(s.core.plan().size())) prefetched = s.Open(tr.index + 1);
@@ -378,7 +346,7 @@ SessionSummary RunSession(const protocol::Protocol& p,
             // A finished participant runs again only with allow_finished: as one who is not.
             session::Session(session::SessionRules::Of(p), store.Plan(o.participant),
                              store.Answers(o.participant), false),
-            sum, show_prompt, output.get()};
+            sum, show_prompt, output.get(), &text};
   if (!RunTrials(s)) {
     sum.quit_early = true;
     return sum;

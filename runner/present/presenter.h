@@ -27,6 +27,8 @@
 // while waiting for the next swap, so a key's time is exact to the event loop's wake-up;
 // with vsync they are handled after each swap, up to one refresh late. The reaction time
 // runs from the onset of the trial's first frame (a further question's from its prompt's).
+// A rating design (acr) shows each trial's one clip centred, played once to its end, then
+// the rating screen (rating_window.h), answered by mouse clicks or digit keys.
 // Instructions, block breaks and the questionnaire are text on screen (DejaVu Sans). Escape pauses;
 // quitting keeps every recorded trial. FACESTUDY_NO_OML=1 in the environment ignores the OML
 // extension.

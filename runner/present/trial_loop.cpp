@@ -104,6 +104,8 @@ TrialRun PlayTrial(Display& display, Pacer& pacer, const std::vector<FrameSource
       auto_key.clear();
     }
     run.key = TakeResponse(display.input(), run.onset.time, pb.response_keys);
+    if (run.key.key.empty() && pb.once_frames > 0 && run.refreshes >= pb.once_frames * fpm)
+      run.key = {"END", Clock::now()};
     if (display.Closed()) run.key = {"ESCAPE", Clock::now()};
     if (!run.key.key.empty()) return run;
   }

@@ -41,10 +41,14 @@ struct TrialPlayback {
   // no lead.
   std::function<void(Clock::time_point)> start_sound = {};
   double sound_lead_s = 0;  // s
+  // > 0: the clip plays once, its movie frames 0 .. once_frames - 1, and the trial ends
+  // after the last one's refreshes with the key "END" (a rating trial's clip played to its
+  // end); response keys still end it earlier. 0: the clips loop until a response.
+  int once_frames = 0;
 };
 
 struct TrialRun {
-  input::KeyEvent key;  // a response key, or ESCAPE (pressed, or the window closed)
+  input::KeyEvent key;  // a response key, ESCAPE (pressed, or the window closed) or END
   SwapTime onset;       // the swap that showed the first frame
   int refreshes = 0;    // swaps from the first frame to the response
   int dropped = 0;      // refreshes missed: MSC jumps, or intervals over 1.5 periods

@@ -167,8 +167,22 @@ void RequireChoiceDesign(const Protocol& p, const std::string& command) {
   if (!p.design.ratings()) return;
   throw InputError(p.file.string(), p.design.line,
                    "kind = \"" + p.design.kind + "\": " + command +
-                       " runs pairs and XAB designs; rating trials run in participants' "
-                       "browsers in this version (facestudy serve)");
+                       " drives the window with choices only in this version: simulate raters "
+                       "without --visual (data-only)");
+}
+
+void RequireWindowDesign(const Protocol& p) {
+  if (!p.design.ratings()) return;
+  if (p.design.kind != "acr")
+    throw InputError(p.file.string(), p.design.line,
+                     "kind = \"" + p.design.kind +
+                         "\": the lab window (facestudy run) rates acr trials; dcr and mushra "
+                         "trials run in participants' browsers in this version (facestudy serve)");
+  if (p.design.Asked().size() > static_cast<size_t>(kMaxWindowRatingQuestions))
+    throw InputError(p.file.string(), p.design.line,
+                     "the lab window shows at most " + std::to_string(kMaxWindowRatingQuestions) +
+                         " rating questions on one screen; this design asks " +
+                         std::to_string(p.design.Asked().size()));
 }
 
 }  // namespace facestudy::protocol

@@ -46,9 +46,14 @@ void ReadAnchors(const toml::table& t, const std::string& file, Design& d);
 // its kind, its kind's scale.
 Question DefaultRatingQuestion(const Design& d);
 
-// Throws InputError(the protocol, its [design] line) for a rating design: `command` (the
-// lab window's `run`, `simulate`, `power`) shows pairs and XAB trials only in this version;
-// rating trials run in participants' browsers (`serve`).
+// Throws InputError(the protocol, its [design] line) for a rating design: `command`
+// (`simulate --visual`) drives the window with simulated choices only in this version.
 void RequireChoiceDesign(const Protocol& p, const std::string& command);
+
+inline constexpr int kMaxWindowRatingQuestions = 3;  // on the lab window's rating screen
+// Throws InputError(the protocol, its [design] line) for a design the lab window does not
+// run: a rating design other than acr (dcr and mushra run in participants' browsers), or
+// one of more than kMaxWindowRatingQuestions questions (one screen shows them all).
+void RequireWindowDesign(const Protocol& p);
 
 }  // namespace facestudy::protocol

@@ -317,8 +317,18 @@ def flag_cases():
         cli(lambda w, f: simulate_with(P + ACR, w, f, ["--observer", text_file(
             f, "obs.toml", "[rater]\nbias = 0.1\n")]),
             r"obs\.toml:2: unknown key 'bias' in \[rater\]", "simulate rater file unknown key"),
+        cli(lambda w, f: ["run", "--protocol", text_file(f, "p.toml", P + '\n[design]\nkind = "dcr"\n'
+                                                      'reference = "A"\n'), "--stimuli", w.set,
+                          "--study", os.path.join(f, "s"), "--participant", "P1"],
+            r'p\.toml:\d+: kind = "dcr": the lab window \(facestudy run\) rates acr trials',
+            "run a dcr design in the window"),
+        cli(lambda w, f: ["run", "--protocol", text_file(f, "p.toml", P + ACR + "".join(
+            f'\n[[design.question]]\nid = "q{i}"\nprompt = "Q{i}?"\n' for i in range(4))),
+                          "--stimuli", w.set, "--study", os.path.join(f, "s"), "--participant", "P1"],
+            r"p\.toml:\d+: the lab window shows at most 3 rating questions on one screen; this "
+            r"design asks 4", "run four rating questions in the window"),
         cli(lambda w, f: simulate_with(P + ACR, w, f, ["--visual"]),
-            r"p\.toml:\d+: kind = \"acr\": facestudy simulate --visual runs pairs and XAB",
+            r"p\.toml:\d+: kind = \"acr\": facestudy simulate --visual drives the window with choices",
             "simulate a rating design in the window"),
         cli(power("--participants", "10:2000000000:1"), r"--participants", "power range huge"),
         cli(power("--participants", "10:40:0"), r"--participants", "power step 0"),
