@@ -19,6 +19,7 @@ add_library(facestudy_analysis
   study/study_correlations.cpp
   study/exclusions.cpp
   study/ratings.cpp
+  study/rating_consistency.cpp
   study/rating_subjects.cpp
   study/rating_screening.cpp
   report/line_plot.cpp
@@ -33,7 +34,8 @@ add_library(facestudy_analysis
   report/study_report.cpp
   report/mos_figure.cpp
   report/mushra_figure.cpp
-  report/ratings_report.cpp)
+  report/ratings_report.cpp
+  report/ratings_json.cpp)
 facestudy_include_root(facestudy_analysis analysis)
 target_link_libraries(facestudy_analysis
   PUBLIC facestudy_common facestudy_formats Eigen3::Eigen Boost::boost

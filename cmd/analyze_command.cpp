@@ -6,6 +6,7 @@
 #include "analysis/study/study_analysis.h"
 #include "cmd/commands.h"
 #include "facestudy/common/atomic_output.h"
+#include "facestudy/common/csv.h"
 #include "runner/export/analysis_tables.h"
 
 namespace facestudy::cli {
@@ -17,6 +18,13 @@ struct AnalyzeArgs {
   double alpha = 0.05;
   bool no_mixed = false, no_exclusions = false;
 };
+// Whether the table `file` holds ratings (a `rating` column, no `response`): what
+// `export` writes as ratings.csv, or a lab's own table of them.
+bool IsRatingsTable(const std::string& file) {
+  const CsvTable t = ReadCsvTable(file);
+  return t.Column("rating") >= 0 && t.Column("response") < 0;
+}
+
 }  // namespace
 
 void AddAnalyzeCommand(CLI::App& app) {
@@ -25,7 +33,8 @@ void AddAnalyzeCommand(CLI::App& app) {
   auto a = std::make_shared<AnalyzeArgs>();
   CLI::Option* trials = cmd->add_option(
       "--trials", a->in.trials,
-      "trials.csv: participant,expression,block,trial,a_side,response,chose_a,rt_s");
+      "trials.csv: participant,expression,block,trial,a_side,response,chose_a,rt_s; or a "
+      "table of ratings (participant,item,condition,rating[,question][,block]), as --ratings");
   cmd->add_option("--participants", a->in.participants,
                   "participants.csv: participant, then one column per questionnaire item");
   cmd->add_option("--protocol", a->in.protocol,
@@ -55,6 +64,8 @@ void AddAnalyzeCommand(CLI::App& app) {
   cmd->callback([a] {
     if (!a->ratings.empty())
       return AnalyzeRatings(a->ratings, a->reference, a->out, !a->no_exclusions);
+    if (!a->in.trials.empty() && IsRatingsTable(a->in.trials))  // an export's ratings.csv
+      return AnalyzeRatings(a->in.trials, a->reference, a->out, !a->no_exclusions);
     if (!a->in.study.empty())  // a rating study's answers are ratings, not choices
       if (const study::RatingsTable r = exporting::RatingsTableOf(a->in.study); !r.ratings.empty())
         return AnalyzeRatingsTable(r, a->reference, a->out, !a->no_exclusions);

@@ -6,7 +6,9 @@
 #include <set>
 
 #include "analysis/report/mos_figure.h"
+#include "analysis/report/ratings_json.h"
 #include "analysis/report/ratings_report.h"
+#include "analysis/study/rating_consistency.h"
 #include "analysis/study/rating_screening.h"
 #include "analysis/study/rating_subjects.h"
 #include "analysis/study/ratings.h"
@@ -45,9 +47,12 @@ void AnalyzeRatingsTable(const study::RatingsTable& all, const std::string& give
   }
   in.subjects = study::FitSubjectModels(t);
   screened += study::WriteSubjectModels(in.subjects, folder.staging());
+  in.consistency = study::RatingConsistency(t);
+  screened += study::WriteConsistency(in.consistency, folder.staging());
   const std::string text = study::WriteRatingsResults(t, mos, models, folder.staging(), screened);
   report::WriteMosFigure(t, mos, folder.staging() / "mos");
   report::WriteRatingsReport(in, folder.staging());
+  report::WriteRatingsJson(in, folder.staging());
   folder.Commit();
   int rejected = 0;
   std::set<std::pair<std::string, std::string>> out_of;  // (question, observer), once
@@ -57,17 +62,19 @@ void AnalyzeRatingsTable(const study::RatingsTable& all, const std::string& give
   for (const study::Rating& r : t.ratings) participants.insert(r.participant), items.insert(r.item);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::string consistency = study::ConsistencySummary(in.consistency);
+  if (!consistency.empty()) consistency += "\n";
   std::printf(
       "%zu ratings, %zu participants, %zu items, %zu conditions (screening: %d "
-      "observer(s) rejected%s)\n\n%s\nwrote mos.csv, mos_items.csv, model.csv, "
-      "screening.csv, exclusions.csv, subject_model.csv, mos.png, ratings.md, report.html and "
-      "report.md to %s in "
-      "%.0f ms\n",
+      "observer(s) rejected%s)\n\n%s%s\nwrote results.json, mos.csv, mos_items.csv, model.csv, "
+      "screening.csv, exclusions.csv, subject_model.csv, %smos.png, ratings.md, report.html "
+      "and report.md to %s in %.0f ms\n",
       t.ratings.size(), participants.size(), items.size(), t.conditions.size(), rejected,
       rejected == 0 ? ""
       : exclusions  ? ", left out"
                     : ", kept",
-      text.c_str(), out.c_str(), ms);
+      text.c_str(), consistency.c_str(), in.consistency.empty() ? "" : "consistency.csv, ",
+      out.c_str(), ms);
 }
 
 }  // namespace facestudy::cli

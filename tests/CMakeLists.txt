@@ -92,6 +92,7 @@ add_executable(analysis_tests
   analysis/stats/lmm_test.cpp
   analysis/stats/subject_model_test.cpp
   analysis/study/ratings_test.cpp
+  analysis/study/rating_consistency_test.cpp
   analysis/stats/bradley_terry_glmm_test.cpp
   analysis/stats/paired_comparison_test.cpp
   analysis/study/condition_ranking_test.cpp
@@ -103,6 +104,7 @@ add_executable(analysis_tests
   analysis/report/pair_report_test.cpp
   analysis/report/study_report_test.cpp
   analysis/report/ratings_report_test.cpp
+  analysis/report/ratings_json_test.cpp
   analysis/study/pair_bayes_test.cpp)
 target_link_libraries(analysis_tests PRIVATE facestudy_analysis facestudy_warnings GTest::gtest_main
                       PkgConfig::CAIRO)

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/study/rating_consistency.h"
 #include "analysis/study/rating_screening.h"
 #include "analysis/study/rating_subjects.h"
 #include "analysis/study/ratings.h"
@@ -24,6 +25,7 @@ struct RatingsReportInput {
   std::vector<study::ObserverScreening> screening;
   bool screened_out = true;  // the rejected observers were left out
   std::vector<study::SubjectModelResult> subjects;
+  std::vector<study::Consistency> consistency = {};  // over repeated blocks; may be empty
 };
 
 // Writes report.html and report.md into `dir`, and mushra.png/.svg (the box plots) where

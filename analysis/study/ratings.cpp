@@ -136,7 +136,7 @@ RatingsTable ReadRatings(const fs::path& path) {
   RatingsTable t;
   t.file = c.file;
   const int p = c.Column("participant"), i = c.Column("item"), k = c.Column("condition"),
-            q = c.Column("question");
+            q = c.Column("question"), b = c.Column("block");
   for (size_t r = 0; r < c.rows.size(); ++r) {
     Rating x;
     x.participant = c.rows[r][static_cast<size_t>(p)];
@@ -150,6 +150,12 @@ RatingsTable ReadRatings(const fs::path& path) {
                                   std::pair("item", &x.item), std::pair("condition", &x.condition)})
       if (v->empty()) throw InputError(c.file, x.line, std::string(name) + " is empty");
     x.value = CsvNumber(c.rows[r][static_cast<size_t>(c.Column("rating"))], c, r, "rating");
+    if (b >= 0 && !c.rows[r][static_cast<size_t>(b)].empty()) {
+      const double block = CsvNumber(c.rows[r][static_cast<size_t>(b)], c, r, "block");
+      if (block != std::round(block) || block < 1 || block > 1e6)
+        throw InputError(c.file, x.line, "block must be a whole number from 1");
+      x.block = static_cast<int>(block);
+    }
     AddOnce(t.questions, x.question), AddOnce(t.conditions, x.condition);
     t.ratings.push_back(std::move(x));
   }

@@ -10,7 +10,8 @@
 //     the linear mixed model of the same terms by REML (stats/lmm.h), as lme4::lmer does.
 //
 // The table (CSV or TSV): columns participant, item, condition, rating (a number), and
-// optionally question (one analysis each; empty: "rating"). Conditions keep the order in
+// optionally question (one analysis each; empty: "rating") and block (a whole number from
+// 1: each participant's consistency over blocks). Conditions keep the order in
 // which the table first names them; the first is the model's reference.
 
 #include <filesystem>
@@ -27,7 +28,8 @@ namespace facestudy::study {
 struct Rating {
   std::string participant, item, condition, question;
   double value = 0;
-  int line = 0;  // of the table
+  int line = 0;   // of the table
+  int block = 0;  // the block it was given in (1 ..); 0: not known
 };
 
 struct RatingsTable {

@@ -86,7 +86,8 @@ study::RatingsTable RatingsTableOf(const fs::path& study) {
   for (const store::TrialRecord& r : store->Trials())
     for (const store::RatingRecord& x : r.ratings) {  // a MUSHRA clip's its own condition
       const std::string& condition = x.position > 0 ? x.condition : r.condition_a;
-      t.ratings.push_back({r.participant, r.expression, condition, x.question, x.value, 0});
+      t.ratings.push_back(
+          {r.participant, r.expression, condition, x.question, x.value, 0, r.block});
       once(t.questions, x.question);
       once(t.conditions, condition);
     }
