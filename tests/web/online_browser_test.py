@@ -157,11 +157,23 @@ def robot(page, url, touch, sides, midway=lambda: None):
         if p != "trial":
             break
         trial = page.eval("window.facestudy.trial")
+        # The trial's own frames, not the session's count so far: its clips are playing, so
+        # the page takes a click on them (one before their first frame is ignored, as it is
+        # for a person, who would click again: so does the robot, twice at most).
+        page.eval("window.facestudy.drawnAtStart = window.facestudy.stats.drawn")
+        page.wait_for("window.facestudy.stats.drawn > window.facestudy.drawnAtStart + 10", 60)
         side = sides[n % len(sides)]
         n += 1
-        harness.tap(page, *harness.point_of(page, "document.getElementById('pair')", 0.25 if side == "left" else 0.75), touch)
+        for attempt in range(3):
+            harness.tap(page, *harness.point_of(page, "document.getElementById('pair')",
+                                                0.25 if side == "left" else 0.75), touch)
+            try:
+                page.wait_for(f"window.facestudy.acked >= {len(chosen) + 1}", 20)
+                break
+            except cdp.CdpError:
+                if attempt == 2 or page.eval("window.facestudy.trial") != trial:
+                    raise
         chosen[trial] = side
-        page.wait_for(f"window.facestudy.acked >= {len(chosen)}")
         if len(chosen) == 3:
             midway()
     browser_test.finish_questionnaire(page)
