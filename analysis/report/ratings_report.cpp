@@ -86,10 +86,10 @@ void ScreeningSection(Document& doc, const RatingsReportInput& in) {
   for (const study::ObserverScreening& s : in.screening) {
     const bool mushra = s.rule == "MUSHRA";
     const std::string share = Num(100 * s.bound, "%g") + " %";
-    rules.insert(
-        mushra
-            ? "BS.1534's (the hidden reference below 90 in more than " + share + " of the items)"
-            : "ITU-R BT.500's (outside the limit in more than " + share + " of the presentations)");
+    rules.insert(mushra ? "BS.1534's post-screening (the hidden reference below 90 in more than " +
+                              share + " of the items)"
+                        : "ITU-R BT.500's screening (scores outside its limit in more than " +
+                              share + " of the presentations)");
     if (s.rejected)
       t.rows.push_back({mushra ? "BS.1534 (hidden reference)" : "BT.500", s.question, s.participant,
                         std::to_string(s.presentations), std::to_string(s.above),
@@ -98,13 +98,13 @@ void ScreeningSection(Document& doc, const RatingsReportInput& in) {
   std::string which;
   for (const std::string& r : rules) which += (which.empty() ? "" : " and ") + r;
   if (t.rows.empty()) {
-    doc.Paragraph("No observer was rejected by " + which + " screening.");
+    doc.Paragraph("No observer was rejected by " + which + ".");
     return;
   }
-  doc.Paragraph(
-      std::to_string(t.rows.size()) + " observer rejection(s) by " + which + " screening; " +
-      (in.screened_out ? "their ratings are left out of everything above."
-                       : "their ratings are kept (the analysis was asked to keep them)."));
+  doc.Paragraph(std::to_string(t.rows.size()) + " observer rejection(s) by " + which + "; " +
+                (in.screened_out
+                     ? "their ratings are left out of everything above."
+                     : "their ratings are kept (the analysis was asked to keep them)."));
   doc.Table(t);
 }
 

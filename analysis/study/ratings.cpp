@@ -80,7 +80,9 @@ RatingsModel ModelInput(const RatingsTable& t, const std::string& q, stats::Ordi
     items.emplace(r.item, static_cast<int>(items.size()));
   }
   if (participants.size() < 2) {  // participant intercepts of one level: nothing to fit
-    m.not_fitted = "the ratings are one participant's: a mixed model needs two or more";
+    m.not_fitted = participants.empty()
+                       ? "no ratings are left to fit (the screening rejected every observer)"
+                       : "the ratings are one participant's: a mixed model needs two or more";
     return m;
   }
   if (m.not_fitted.empty() && hi - lo < 1) m.not_fitted = "every rating is the same point";
